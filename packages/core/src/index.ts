@@ -1,0 +1,71 @@
+/**
+ * @animlab/core: exact animation math and the animlab scene model.
+ * Pure TypeScript: no DOM, no Node built-ins, no three.js.
+ */
+
+export { type CardinalOptions, cardinalSpline } from "./curves/cardinal.js";
+export { cardinalMatrix, cardinalTensionFromTau, tauFromCardinalTension } from "./curves/cardinalMatrix.js";
+export { type CatmullRomOptions, catmullRomSpline } from "./curves/catmullRom.js";
+export { type ClosestPoint, closestPointOnCurve } from "./curves/closestPoint.js";
+export type { SplineOptions } from "./curves/curveOptions.js";
+export {
+  ENDPOINT_MODES,
+  type EndpointMode,
+  segmentControlPoints,
+  segmentCountFor,
+} from "./curves/endpoints.js";
+export { hermiteToPowerForm } from "./curves/hermite.js";
+export {
+  type KochanekBartelsKey,
+  type KochanekBartelsOptions,
+  kochanekBartelsSpline,
+} from "./curves/kochanekBartels.js";
+export { PiecewiseCubic } from "./curves/piecewiseCubic.js";
+export { MAX_GRAIN, MAX_SAMPLES, sampleCount, sampleCurve, tessellateCurve } from "./curves/sampling.js";
+export { AnimlabInputError, describeValue } from "./errors.js";
+export {
+  type Dimension,
+  type PointList,
+  type PointsInput,
+  toNestedArrays,
+  toPointList,
+} from "./geometry/pointList.js";
+export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
+export { SERIES_COLORS, seriesColor } from "./render/palette.js";
+export {
+  type PathDrawing,
+  type PathDrawingOptions,
+  pathSceneCurves,
+  pathSceneDrawing,
+} from "./render/pathDrawing.js";
+export { drawingToSvg, escapeXml, shapeToSvg } from "./render/svg.js";
+export {
+  fitView,
+  type OrthographicView,
+  projectPoints,
+  toScene,
+  toView,
+  type ViewTransform,
+} from "./render/viewTransform.js";
+export {
+  formatIssue,
+  formatJsonPath,
+  parseScene,
+  parseSceneText,
+  type SceneIssue,
+  SceneValidationError,
+  validateScene,
+} from "./scene/parseScene.js";
+export { buildPathCurve } from "./scene/pathCurve.js";
+export { type PathSample, samplePathScene } from "./scene/samplePath.js";
+export {
+  type CurveSpec,
+  type PathDisplay,
+  type PathScene,
+  type PathSpec,
+  SCENE_FORMAT_VERSION,
+  type Scene,
+  type SceneInput,
+  sceneJsonSchema,
+  sceneSchema,
+} from "./scene/schema.js";

@@ -1,0 +1,23 @@
+/**
+ * Colours for overlaid curves: the Okabe-Ito palette (Okabe and Ito, "Color Universal Design",
+ * 2008), distinguishable under the common colour-vision deficiencies, without its yellow, which
+ * is too faint on white.
+ */
+export const SERIES_COLORS = [
+  "#0072b2",
+  "#d55e00",
+  "#009e73",
+  "#cc79a7",
+  "#e69f00",
+  "#56b4e9",
+  "#000000",
+] as const;
+
+export function seriesColor(index: number): string {
+  return SERIES_COLORS[((index % SERIES_COLORS.length) + SERIES_COLORS.length) % SERIES_COLORS.length]!;
+}
+
+export const CONTROL_POINT_COLOR = "#d62728";
+export const SAMPLE_COLOR = "#222222";
+export const GUIDE_COLOR = "#9a9a9a";
+export const TANGENT_COLOR = "#2ca02c";

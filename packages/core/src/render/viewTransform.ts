@@ -1,0 +1,99 @@
+/**
+ * Maps scene coordinates (x right, y up; 3D points first projected by {@link OrthographicView})
+ * to view coordinates (pixels, x right, y down):
+ *
+ *   viewX = offsetX + scale * x,   viewY = offsetY - scale * y.
+ */
+export interface ViewTransform {
+  scale: number;
+  offsetX: number;
+  offsetY: number;
+}
+
+export function toView(view: ViewTransform, x: number, y: number, out: number[] = [0, 0]): number[] {
+  out[0] = view.offsetX + view.scale * x;
+  out[1] = view.offsetY - view.scale * y;
+  return out;
+}
+
+export function toScene(view: ViewTransform, viewX: number, viewY: number, out: number[] = [0, 0]): number[] {
+  out[0] = (viewX - view.offsetX) / view.scale;
+  out[1] = (view.offsetY - viewY) / view.scale;
+  return out;
+}
+
+/**
+ * The transform that fits the bounding box of `xy` (flat 2D scene coordinates) into a
+ * width x height picture with `padding` pixels on each side, uniformly scaled and centred.
+ * A box of zero size (one point) gets scale 1.
+ */
+export function fitView(
+  xy: ArrayLike<number>,
+  width: number,
+  height: number,
+  padding: number,
+): ViewTransform {
+  let minX = Number.POSITIVE_INFINITY;
+  let minY = Number.POSITIVE_INFINITY;
+  let maxX = Number.NEGATIVE_INFINITY;
+  let maxY = Number.NEGATIVE_INFINITY;
+  for (let i = 0; i + 1 < xy.length; i += 2) {
+    const x = xy[i]!;
+    const y = xy[i + 1]!;
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+  }
+  if (!(minX <= maxX)) return { scale: 1, offsetX: width / 2, offsetY: height / 2 };
+  const spanX = maxX - minX;
+  const spanY = maxY - minY;
+  const availableX = Math.max(1, width - 2 * padding);
+  const availableY = Math.max(1, height - 2 * padding);
+  const candidates = [
+    spanX > 0 ? availableX / spanX : Number.POSITIVE_INFINITY,
+    spanY > 0 ? availableY / spanY : Number.POSITIVE_INFINITY,
+  ];
+  let scale = Math.min(candidates[0]!, candidates[1]!);
+  if (!Number.isFinite(scale)) scale = 1;
+  const centreX = (minX + maxX) / 2;
+  const centreY = (minY + maxY) / 2;
+  return { scale, offsetX: width / 2 - scale * centreX, offsetY: height / 2 + scale * centreY };
+}
+
+/**
+ * Orthographic projection of 3D points for 2D pictures: a camera at `azimuth` degrees about
+ * the y (up) axis and `elevation` degrees above the x-z plane, looking at the origin. With
+ * theta = azimuth, phi = elevation the screen axes are
+ *   right = (cos theta, 0, -sin theta),   up = (-sin phi sin theta, cos phi, -sin phi cos theta),
+ * both orthogonal to the viewing direction (cos phi sin theta, sin phi, cos phi cos theta).
+ */
+export interface OrthographicView {
+  azimuth: number;
+  elevation: number;
+}
+
+/** Projects flat points of dimension `dim` to flat 2D; 2D input is copied unchanged. */
+export function projectPoints(coords: ArrayLike<number>, dim: 2 | 3, view: OrthographicView): Float64Array {
+  const count = Math.floor(coords.length / dim);
+  const out = new Float64Array(count * 2);
+  if (dim === 2) {
+    for (let i = 0; i < count * 2; i++) out[i] = coords[i]!;
+    return out;
+  }
+  const theta = (view.azimuth * Math.PI) / 180;
+  const phi = (view.elevation * Math.PI) / 180;
+  const rx = Math.cos(theta);
+  const rz = -Math.sin(theta);
+  const ux = -Math.sin(phi) * Math.sin(theta);
+  const uy = Math.cos(phi);
+  const uz = -Math.sin(phi) * Math.cos(theta);
+  for (let i = 0; i < count; i++) {
+    const x = coords[i * 3]!;
+    const y = coords[i * 3 + 1]!;
+    const z = coords[i * 3 + 2]!;
+    out[i * 2] = rx * x + rz * z;
+    out[i * 2 + 1] = ux * x + uy * y + uz * z;
+  }
+  return out;
+}
