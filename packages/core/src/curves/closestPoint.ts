@@ -16,7 +16,7 @@ const NEWTON_ITERATIONS = 8;
 
 /**
  * The point of the curve nearest to `query` (used by the studio to report the segment and u
- * under the cursor). Each segment is scanned at 16 steps; the best candidate is refined by
+ * under the cursor). Each segment is scanned at 16 steps and its best candidate refined by
  * Newton's method on f(u) = (P(u) - q) · P'(u), f'(u) = |P'(u)|^2 + (P(u) - q) · P''(u),
  * clamped to [0, 1] and accepted only when it lowers the distance.
  */
@@ -40,35 +40,43 @@ export function closestPointOnCurve(curve: PiecewiseCubic, query: ArrayLike<numb
   let bestU = 0;
   let best = Number.POSITIVE_INFINITY;
   for (let segment = 0; segment < curve.segmentCount; segment++) {
+    let segmentU = 0;
+    let segmentBest = Number.POSITIVE_INFINITY;
     for (let j = 0; j <= COARSE_STEPS; j++) {
       const u = j / COARSE_STEPS;
       const d = squaredDistance(segment, u);
-      if (d < best) {
-        best = d;
-        bestSegment = segment;
-        bestU = u;
+      if (d < segmentBest) {
+        segmentBest = d;
+        segmentU = u;
       }
     }
-  }
-  let u = bestU;
-  for (let iteration = 0; iteration < NEWTON_ITERATIONS; iteration++) {
-    curve.pointAt(bestSegment, u, p);
-    curve.derivativeAt(bestSegment, u, d1);
-    curve.secondDerivativeAt(bestSegment, u, d2);
-    let f = 0;
-    let df = 0;
-    for (let axis = 0; axis < dim; axis++) {
-      const r = p[axis]! - query[axis]!;
-      f += r * d1[axis]!;
-      df += d1[axis]! * d1[axis]! + r * d2[axis]!;
+    // Newton refinement within this segment (a minimum at a shared end point is found from
+    // whichever side reaches it, so each segment is refined, not only the coarse winner).
+    for (let iteration = 0; iteration < NEWTON_ITERATIONS; iteration++) {
+      curve.pointAt(segment, segmentU, p);
+      curve.derivativeAt(segment, segmentU, d1);
+      curve.secondDerivativeAt(segment, segmentU, d2);
+      let f = 0;
+      let df = 0;
+      for (let axis = 0; axis < dim; axis++) {
+        const r = p[axis]! - query[axis]!;
+        f += r * d1[axis]!;
+        df += d1[axis]! * d1[axis]! + r * d2[axis]!;
+      }
+      if (!(df > 0)) break;
+      const next = Math.min(1, Math.max(0, segmentU - f / df));
+      const d = squaredDistance(segment, next);
+      if (!(d < segmentBest)) break;
+      segmentBest = d;
+      segmentU = next;
     }
-    if (!(df > 0)) break;
-    const next = Math.min(1, Math.max(0, u - f / df));
-    const d = squaredDistance(bestSegment, next);
-    if (!(d < best)) break;
-    best = d;
-    u = next;
+    if (segmentBest < best) {
+      best = segmentBest;
+      bestSegment = segment;
+      bestU = segmentU;
+    }
   }
+  const u = bestU;
   curve.pointAt(bestSegment, u, p);
   return { segment: bestSegment, u, distance: Math.sqrt(best), point: Array.from(p.subarray(0, dim)) };
 }

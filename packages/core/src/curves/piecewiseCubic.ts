@@ -125,8 +125,10 @@ export class PiecewiseCubic {
 
   /**
    * Curvature. In 2D the signed curvature (x'y'' - y'x'') / |P'|^3 (positive turning
-   * counter-clockwise); in 3D the unsigned |P' x P''| / |P'|^3. Where |P'| = 0 the curvature is
-   * undefined and 0 is returned (documented convention, never NaN).
+   * counter-clockwise); in 3D the unsigned |P' x P''| / |P'|^3. Computed as
+   * (T x P'') / |P'|^2 with the unit tangent T = P'/|P'|, which avoids underflow of |P'|^3.
+   * Where |P'| = 0, or is so small that the value overflows, the curvature is undefined and 0
+   * is returned (documented convention: never NaN or infinity).
    */
   curvatureAt(segment: number, u: number): number {
     const d1 = this.derivativeAt(segment, u, scratchA);
@@ -134,15 +136,18 @@ export class PiecewiseCubic {
     if (this.dim === 2) {
       const speed = Math.hypot(d1[0]!, d1[1]!);
       if (speed === 0) return 0;
-      const cross = d1[0]! * d2[1]! - d1[1]! * d2[0]!;
-      return cross / (speed * speed * speed);
+      const cross = (d1[0]! / speed) * d2[1]! - (d1[1]! / speed) * d2[0]!;
+      return finiteOrZero(cross / speed / speed);
     }
     const speed = Math.hypot(d1[0]!, d1[1]!, d1[2]!);
     if (speed === 0) return 0;
-    const cx = d1[1]! * d2[2]! - d1[2]! * d2[1]!;
-    const cy = d1[2]! * d2[0]! - d1[0]! * d2[2]!;
-    const cz = d1[0]! * d2[1]! - d1[1]! * d2[0]!;
-    return Math.hypot(cx, cy, cz) / (speed * speed * speed);
+    const tx = d1[0]! / speed;
+    const ty = d1[1]! / speed;
+    const tz = d1[2]! / speed;
+    const cx = ty * d2[2]! - tz * d2[1]!;
+    const cy = tz * d2[0]! - tx * d2[2]!;
+    const cz = tx * d2[1]! - ty * d2[0]!;
+    return finiteOrZero(Math.hypot(cx, cy, cz) / speed / speed);
   }
 
   /**
@@ -184,6 +189,10 @@ export class PiecewiseCubic {
 const scratchA = new Float64Array(3);
 const scratchB = new Float64Array(3);
 const scratchLocation = { segment: 0, u: 0 };
+
+function finiteOrZero(value: number): number {
+  return Number.isFinite(value) ? value : 0;
+}
 
 function normalizeInPlace(v: Float64Array | number[], dim: number): boolean {
   const length = dim === 2 ? Math.hypot(v[0]!, v[1]!) : Math.hypot(v[0]!, v[1]!, v[2]!);

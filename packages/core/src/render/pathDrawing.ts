@@ -140,7 +140,7 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
     }
   }
   if (display.showSamples) {
-    curves.forEach((entry, index) => {
+    curves.forEach((entry) => {
       const samples = toViewFlat(project(sampleCurve(entry.curve, path.grain).coords));
       for (let i = 0; i < samples.length; i += 2) {
         shapes.push({
