@@ -1,0 +1,52 @@
+import { readFileSync, statSync } from "node:fs";
+import { formatIssue, parseSceneText, type Scene, SceneValidationError } from "@animlab/core";
+import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
+
+/** Scene files larger than this are refused before they are read (they are hand-edited JSON). */
+export const MAX_SCENE_BYTES = 64 * 1024 * 1024;
+
+/** Reads and validates a scene file; every failure is a {@link CliError} with exit code 2. */
+export function readSceneFile(file: string): Scene {
+  let text: string;
+  try {
+    const size = statSync(file).size;
+    if (size > MAX_SCENE_BYTES)
+      throw new CliError(
+        `${file}: scene file too large (${size} bytes, limit ${MAX_SCENE_BYTES})`,
+        EXIT_BAD_INPUT,
+      );
+    text = readFileSync(file, "utf8");
+  } catch (error) {
+    if (error instanceof CliError) throw error;
+    const code = (error as NodeJS.ErrnoException).code;
+    const reason =
+      code === "ENOENT" ? "no such file" : code === "EISDIR" ? "is a directory" : (error as Error).message;
+    throw new CliError(`${file}: cannot read scene file: ${reason}`, EXIT_BAD_INPUT);
+  }
+  try {
+    return parseSceneText(text, file);
+  } catch (error) {
+    if (error instanceof SceneValidationError) throw new CliError(error.message, EXIT_BAD_INPUT);
+    throw error;
+  }
+}
+
+/** All problems of a scene file, one line each (for `animlab validate`). */
+export function sceneFileProblems(file: string): string[] {
+  try {
+    readSceneFile(file);
+    return [];
+  } catch (error) {
+    if (error instanceof CliError) {
+      // Re-read to list every issue rather than the summary line.
+      try {
+        parseSceneText(readFileSync(file, "utf8"), file);
+      } catch (inner) {
+        if (inner instanceof SceneValidationError)
+          return inner.issues.map((issue) => `${file}: ${formatIssue(issue)}`);
+      }
+      return [error.message];
+    }
+    throw error;
+  }
+}

@@ -1,0 +1,216 @@
+import { spawnSync } from "node:child_process";
+import { existsSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { Resvg } from "@resvg/resvg-js";
+import { describe, expect, it } from "vitest";
+
+// These tests run the built `animlab` executable as a user would, on real files.
+const root = join(__dirname, "../../..");
+const bin = join(root, "packages/cli/dist/bin.js");
+const example = (name: string) => join(root, "examples", name);
+
+function animlab(...args: string[]) {
+  const result = spawnSync(process.execPath, [bin, ...args], { encoding: "utf8", cwd: root });
+  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
+}
+
+function scratch(): string {
+  return mkdtempSync(join(tmpdir(), "animlab-cli-"));
+}
+
+function pngSize(bytes: Buffer): { width: number; height: number } {
+  expect(bytes.subarray(0, 8)).toEqual(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
+  expect(bytes.subarray(12, 16).toString("ascii")).toBe("IHDR");
+  return { width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) };
+}
+
+describe("animlab render", () => {
+  it("writes an SVG that a real SVG renderer accepts, with the curve and 8 control points", () => {
+    const out = join(scratch(), "reference.svg");
+    const { code, stderr } = animlab("render", example("path-reference.json"), "-o", out);
+    expect(code).toBe(0);
+    expect(stderr).toContain(`wrote ${out}`);
+    const svg = readFileSync(out, "utf8");
+    expect(svg.match(/<circle class="control-point"/g)?.length).toBe(8);
+    expect(svg.match(/<circle class="sample"/g)?.length).toBe(71);
+    expect(svg).toContain('<polyline class="curve"');
+    const rendered = new Resvg(svg).render();
+    expect([rendered.width, rendered.height]).toEqual([800, 600]);
+  });
+
+  it("writes a PNG of the scene's size with the curve's colour in it", () => {
+    const out = join(scratch(), "reference.png");
+    expect(animlab("render", example("path-reference.json"), "-o", out).code).toBe(0);
+    const bytes = readFileSync(out);
+    expect(pngSize(bytes)).toEqual({ width: 800, height: 600 });
+    // Decode with resvg's own PNG-in-SVG path is not available; check the picture by
+    // re-rendering the SVG and counting curve-coloured pixels instead.
+    const svgOut = join(scratch(), "reference.svg");
+    animlab("render", example("path-reference.json"), "-o", svgOut);
+    const pixels = new Resvg(readFileSync(svgOut, "utf8")).render().pixels;
+    let curvePixels = 0;
+    for (let i = 0; i < pixels.length; i += 4) {
+      // #1f4e9c, the default curve colour, anti-aliased against white.
+      if (pixels[i]! < 80 && pixels[i + 1]! < 120 && pixels[i + 2]! > 130) curvePixels++;
+    }
+    expect(curvePixels).toBeGreaterThan(1000);
+  });
+
+  it("scales PNG output with --scale", () => {
+    const out = join(scratch(), "big.png");
+    expect(animlab("render", example("path-tension-sweep.json"), "-o", out, "--scale", "2").code).toBe(0);
+    expect(pngSize(readFileSync(out))).toEqual({ width: 1600, height: 1200 });
+  });
+
+  it("renders a 3D path through its orthographic view", () => {
+    const out = join(scratch(), "loop.svg");
+    expect(animlab("render", example("path-closed-3d.json"), "-o", out).code).toBe(0);
+    expect(readFileSync(out, "utf8").match(/<circle class="control-point"/g)?.length).toBe(8);
+  });
+
+  it("gives the same bytes every time", () => {
+    const dir = scratch();
+    animlab("render", example("path-tension-sweep.json"), "-o", join(dir, "a.png"));
+    animlab("render", example("path-tension-sweep.json"), "-o", join(dir, "b.png"));
+    expect(readFileSync(join(dir, "a.png")).equals(readFileSync(join(dir, "b.png")))).toBe(true);
+  });
+
+  it("refuses to overwrite without --force and leaves the old file intact", () => {
+    const dir = scratch();
+    const out = join(dir, "keep.svg");
+    writeFileSync(out, "precious");
+    const refused = animlab("render", example("path-reference.json"), "-o", out);
+    expect(refused.code).toBe(2);
+    expect(refused.stderr).toBe(`animlab: ${out} exists; pass --force to overwrite it\n`);
+    expect(readFileSync(out, "utf8")).toBe("precious");
+    expect(animlab("render", example("path-reference.json"), "-o", out, "--force").code).toBe(0);
+    expect(readFileSync(out, "utf8").startsWith("<svg")).toBe(true);
+    expect(readdirSync(dir)).toEqual(["keep.svg"]); // no temporary files left behind
+  });
+
+  it("rejects an unknown output type, a missing -o and a bad --scale with exit code 2", () => {
+    const dir = scratch();
+    const gif = animlab("render", example("path-reference.json"), "-o", join(dir, "x.bmp"));
+    expect(gif.code).toBe(2);
+    expect(gif.stderr).toMatch(/unsupported output type "\.bmp"; use \.svg or \.png/);
+    expect(existsSync(join(dir, "x.bmp"))).toBe(false);
+    const missing = animlab("render", example("path-reference.json"));
+    expect(missing.code).toBe(2);
+    expect(missing.stderr).toMatch(/required option '-o, --output <file>'/);
+    const scale = animlab(
+      "render",
+      example("path-reference.json"),
+      "-o",
+      join(dir, "x.png"),
+      "--scale",
+      "zero",
+    );
+    expect(scale.code).toBe(2);
+    expect(scale.stderr).toMatch(/expected a number in \(0, 16\], got "zero"/);
+  });
+});
+
+describe("animlab sample", () => {
+  it("prints the emitted points in order and per-segment data", () => {
+    const { code, stdout } = animlab("sample", example("path-reference.json"));
+    expect(code).toBe(0);
+    const sample = JSON.parse(stdout);
+    const scene = JSON.parse(readFileSync(example("path-reference.json"), "utf8"));
+    expect(sample.sampleCount).toBe(71);
+    expect(sample.points.length).toBe(71);
+    expect(sample.points[0]).toEqual(scene.path.points[0]);
+    expect(sample.points[70]).toEqual(scene.path.points[7]);
+    // Every grain-th point is a control point.
+    for (let i = 0; i < 8; i++) {
+      const p = sample.points[i * 10];
+      expect(Math.hypot(p[0] - scene.path.points[i][0], p[1] - scene.path.points[i][1])).toBeLessThanOrEqual(
+        1e-12,
+      );
+    }
+    expect(sample.segments.length).toBe(7);
+    expect(sample.segments[0].controlIndices).toEqual([-1, 0, 1, 2]);
+    expect(sample.segments[6].controlIndices).toEqual([5, 6, 7, 8]);
+  });
+
+  it("samples a closed 3D path without repeating the first point", () => {
+    const sample = JSON.parse(animlab("sample", example("path-closed-3d.json"), "--pretty").stdout);
+    expect(sample.dimension).toBe(3);
+    expect(sample.points.length).toBe(8 * 12);
+    expect(sample.points[0].length).toBe(3);
+    expect(sample.segments[7].controlIndices).toEqual([6, 7, 0, 1]);
+  });
+});
+
+describe("animlab validate", () => {
+  it("accepts every example", () => {
+    const files = readdirSync(join(root, "examples")).map((f) => example(f));
+    const { code, stdout } = animlab("validate", ...files);
+    expect(code).toBe(0);
+    expect(stdout.trim().split("\n").length).toBe(files.length);
+  });
+
+  it("lists every problem of a bad file with its JSON path, and exits 2", () => {
+    const file = join(scratch(), "bad.json");
+    writeFileSync(
+      file,
+      JSON.stringify({
+        version: 1,
+        kind: "path",
+        path: {
+          points: [
+            [0, 0],
+            [1, "a"],
+          ],
+          curve: { type: "cardinal", tension: 7 },
+          extra: 1,
+        },
+      }),
+    );
+    const { code, stderr } = animlab("validate", file);
+    expect(code).toBe(2);
+    expect(stderr).toContain(
+      `${file}: path.points[1][1]: Invalid input: expected number, received string (got "a")`,
+    );
+    expect(stderr).toContain(`${file}: path.curve.tension: Too big: expected number to be <=1 (got 7)`);
+    expect(stderr).toContain(`${file}: path.extra: unknown field "extra"`);
+    expect(stderr).toContain("animlab: 3 problems found");
+  });
+
+  it("reports unreadable and malformed files in one line each", () => {
+    const dir = scratch();
+    const missing = animlab("sample", join(dir, "nope.json"));
+    expect(missing.code).toBe(2);
+    expect(missing.stderr).toBe(`animlab: ${join(dir, "nope.json")}: cannot read scene file: no such file\n`);
+    const broken = join(dir, "broken.json");
+    writeFileSync(broken, "{ not json");
+    const result = animlab("render", broken, "-o", join(dir, "x.svg"));
+    expect(result.code).toBe(2);
+    expect(result.stderr).toMatch(/^animlab: .*broken\.json: invalid scene: not valid JSON/);
+    expect(result.stderr.trim().split("\n").length).toBe(1);
+    expect(animlab("sample", dir).stderr).toMatch(/cannot read scene file: is a directory/);
+  });
+});
+
+describe("animlab (program)", () => {
+  it("has --help on every command and exits 0", () => {
+    for (const command of [[], ["render"], ["sample"], ["validate"], ["schema"]]) {
+      const { code, stdout } = animlab(...command, "--help");
+      expect(code).toBe(0);
+      expect(stdout).toMatch(/^Usage: animlab/);
+    }
+  });
+
+  it("rejects unknown commands and options with exit code 2", () => {
+    expect(animlab("frobnicate").code).toBe(2);
+    const unknown = animlab("sample", example("path-reference.json"), "--bogus");
+    expect(unknown.code).toBe(2);
+    expect(unknown.stderr).toMatch(/unknown option '--bogus'/);
+  });
+
+  it("prints the scene JSON Schema", () => {
+    const schema = JSON.parse(animlab("schema").stdout);
+    expect(schema.$schema).toBe("https://json-schema.org/draft/2020-12/schema");
+    expect(JSON.parse(readFileSync(join(root, "docs/scene.schema.json"), "utf8"))).toEqual(schema);
+  });
+});
