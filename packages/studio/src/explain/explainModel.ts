@@ -1,0 +1,86 @@
+import { type CurveSpec, type PathSample, type PathScene, samplePathScene } from "@animlab/core";
+import { cardinalEquivalentTau } from "../state/curveConversion.js";
+import { formatIndex, formatNumber } from "../ui/format.js";
+
+/** Which Cardinal matrix M(tau) explains the current curve, and how. */
+export interface MatrixExplanation {
+  /** The tau whose M(tau) draws this curve exactly, or undefined when no single matrix does. */
+  tau: number | undefined;
+  note: string;
+}
+
+export function explainMatrix(curve: CurveSpec): MatrixExplanation {
+  const tau = cardinalEquivalentTau(curve);
+  switch (curve.type) {
+    case "cardinal":
+      return { tau, note: `Cardinal spline, τ = ${formatNumber(curve.tension)}.` };
+    case "catmull-rom":
+      return tau === undefined
+        ? {
+            tau,
+            note: `Catmull-Rom with α = ${formatNumber(curve.alpha)} has no single basis matrix: its tangents depend on the distances between the control points. With α = 0 (uniform) it is M(0.5).`,
+          }
+        : { tau, note: "Uniform Catmull-Rom (α = 0) is the Cardinal spline with τ = 0.5." };
+    case "kochanek-bartels":
+      return tau === undefined
+        ? {
+            tau,
+            note: "Kochanek-Bartels with continuity or bias ≠ 0 (or per-key values) has no single Cardinal matrix: the tangents in and out of each key differ.",
+          }
+        : {
+            tau,
+            note: `Kochanek-Bartels with C = B = 0 is the Cardinal spline with τ = (1 − T) / 2 = ${formatNumber(tau)}.`,
+          };
+  }
+}
+
+/** One of the four control points P(i−1) .. P(i+2) of a segment, as the Explain panel lists it. */
+export interface GeometryRow {
+  /** "P(i−1)", "P(i)", "P(i+1)", "P(i+2)". */
+  role: string;
+  /** "P0", or for phantom / wrapped points e.g. "P(−1) = P0 (duplicated)". */
+  source: string;
+  phantom: boolean;
+  point: number[];
+}
+
+const ROLES = ["P(i−1)", "P(i)", "P(i+1)", "P(i+2)"];
+
+/**
+ * The four points of segment `segment` with their indices, marking the phantom points of an
+ * open path (index −1 and n) and the wrapped indices of a closed one.
+ */
+export function geometryRows(scene: PathScene, sample: PathSample, segment: number): GeometryRow[] {
+  const data = sample.segments[segment];
+  if (!data) return [];
+  const n = scene.path.points.length;
+  const reflect = scene.path.endpoints === "reflect";
+  return data.controlIndices.map((index, j) => {
+    const raw = segment - 1 + j;
+    const point = data.controlPoints[j]!;
+    let source = `P${index}`;
+    let phantom = false;
+    if (scene.path.closed) {
+      if (raw !== index) source = `P(${formatIndex(raw)}) = P${index} (wrapped: closed path)`;
+    } else if (index < 0) {
+      phantom = true;
+      source = reflect ? "P(−1) = 2·P0 − P1 (reflected)" : "P(−1) = P0 (duplicated)";
+    } else if (index >= n) {
+      phantom = true;
+      source = reflect ? `P(${n}) = 2·P${n - 1} − P${n - 2} (reflected)` : `P(${n}) = P${n - 1} (duplicated)`;
+    }
+    return { role: ROLES[j]!, source, phantom, point };
+  });
+}
+
+const samples = new WeakMap<PathScene, PathSample>();
+
+/** core's samplePathScene, computed once per scene object (scenes are immutable). */
+export function sampleOf(scene: PathScene): PathSample {
+  let sample = samples.get(scene);
+  if (!sample) {
+    sample = samplePathScene(scene);
+    samples.set(scene, sample);
+  }
+  return sample;
+}

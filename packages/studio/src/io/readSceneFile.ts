@@ -1,0 +1,18 @@
+import { type PathScene, parseSceneText } from "@animlab/core";
+
+/** Scene files larger than this are refused before reading (a scene is a few kilobytes). */
+export const MAX_SCENE_FILE_BYTES = 5 * 1024 * 1024;
+
+/**
+ * Reads and validates a scene file with core. Throws core's SceneValidationError (its message
+ * names the JSON path of the problem and the value found) or an Error for unreadable files.
+ */
+export async function readSceneFile(file: File): Promise<PathScene> {
+  if (file.size > MAX_SCENE_FILE_BYTES) {
+    throw new Error(
+      `the file is ${file.size} bytes; scene files larger than ${MAX_SCENE_FILE_BYTES} bytes are refused`,
+    );
+  }
+  const text = await file.text();
+  return parseSceneText(text);
+}

@@ -1,0 +1,163 @@
+import { cardinalMatrix, type PathScene } from "@animlab/core";
+import { explainMatrix, geometryRows, sampleOf } from "../explain/explainModel.js";
+import type { Hover } from "../state/interaction.js";
+import { el } from "./dom.js";
+import { formatFixed, formatNumber, formatPoint } from "./format.js";
+
+const ROW_LABELS = ["u³", "u²", "u", "1"];
+const COLUMN_LABELS = ["P(i−1)", "P(i)", "P(i+1)", "P(i+2)"];
+const AXES = ["x", "y", "z"];
+
+/**
+ * The Explain panel: the Cardinal basis matrix M(tau) with the matrix form of the segment,
+ * and, for the segment under the pointer, its index i, the local parameter u, the four control
+ * points it uses (phantom points marked) and its power-form coefficients.
+ */
+export class ExplainPanel {
+  readonly element: HTMLElement;
+  private readonly matrixNote: HTMLElement;
+  private readonly matrixBlock: HTMLElement;
+  private readonly matrixCells: HTMLTableCellElement[] = [];
+  private readonly tauCaption: HTMLElement;
+  private readonly segment: HTMLElement;
+  private readonly u: HTMLElement;
+  private readonly detail: HTMLElement;
+  private readonly hint: HTMLElement;
+  private readonly geometryBody: HTMLTableSectionElement;
+  private readonly coefficientTable: HTMLTableElement;
+  private readonly point: HTMLElement;
+
+  constructor() {
+    this.tauCaption = el("caption", { text: "M(τ)" });
+    const head = el("thead", {}, [
+      el("tr", {}, [
+        el("th", { attrs: { scope: "col" } }),
+        ...COLUMN_LABELS.map((c) => el("th", { text: c, attrs: { scope: "col" } })),
+      ]),
+    ]);
+    const body = el("tbody");
+    for (let row = 0; row < 4; row++) {
+      const cells: HTMLTableCellElement[] = [];
+      for (let column = 0; column < 4; column++) {
+        const cell = el("td", { attrs: { "data-row": String(row), "data-column": String(column) } });
+        cells.push(cell);
+        this.matrixCells.push(cell);
+      }
+      body.append(el("tr", {}, [el("th", { text: ROW_LABELS[row]!, attrs: { scope: "row" } }), ...cells]));
+    }
+    const matrix = el("table", { className: "matrix", testId: "explain-matrix" }, [
+      this.tauCaption,
+      head,
+      body,
+    ]);
+    this.matrixNote = el("p", { className: "hint", testId: "explain-matrix-note" });
+    this.matrixBlock = el("div", { className: "matrix-block" }, [matrix]);
+
+    this.segment = el("span", { className: "value", testId: "explain-segment", text: "—" });
+    this.u = el("span", { className: "value", testId: "explain-u", text: "—" });
+    this.hint = el("p", { className: "hint", text: "Move the pointer over the curve to inspect a segment." });
+    this.geometryBody = el("tbody");
+    const geometry = el("table", { className: "geometry", testId: "explain-controls" }, [
+      el("caption", { text: "Geometry vector G" }),
+      this.geometryBody,
+    ]);
+    this.coefficientTable = el("table", { className: "coefficients", testId: "explain-coefficients" });
+    this.point = el("p", { className: "point", testId: "explain-point" });
+    this.detail = el("div", { className: "segment-detail" }, [geometry, this.point, this.coefficientTable]);
+
+    this.element = el("div", { className: "explain-panel", testId: "explain" }, [
+      el("h2", { text: "Explain" }),
+      el("section", { className: "panel-section" }, [
+        el("h3", { text: "Cardinal matrix form" }),
+        el("p", { className: "formula", testId: "explain-formula" }, [
+          el("span", { text: "P(u) = [u³ u² u 1] · M(τ) · " }),
+          el("span", { className: "continued", text: "[P(i−1) P(i) P(i+1) P(i+2)]ᵀ" }),
+        ]),
+        this.matrixNote,
+        this.matrixBlock,
+      ]),
+      el("section", { className: "panel-section" }, [
+        el("h3", { text: "Segment under the pointer" }),
+        el("dl", { className: "readout" }, [
+          el("dt", { text: "Segment i" }),
+          el("dd", {}, [this.segment]),
+          el("dt", { text: "u" }),
+          el("dd", {}, [this.u]),
+        ]),
+        this.hint,
+        this.detail,
+      ]),
+    ]);
+  }
+
+  update(scene: PathScene, hover: Hover | null): void {
+    this.updateMatrix(scene);
+    this.updateSegment(scene, hover);
+  }
+
+  private updateMatrix(scene: PathScene): void {
+    const { tau, note } = explainMatrix(scene.path.curve);
+    this.matrixNote.textContent = note;
+    this.matrixBlock.hidden = tau === undefined;
+    if (tau === undefined) return;
+    this.tauCaption.textContent = `M(τ = ${formatNumber(tau)})`;
+    const m = cardinalMatrix(tau);
+    this.matrixCells.forEach((cell, k) => {
+      const value = m[k]!;
+      cell.textContent = formatNumber(value);
+      cell.dataset.value = String(value);
+    });
+  }
+
+  private updateSegment(scene: PathScene, hover: Hover | null): void {
+    const sample = hover ? sampleOf(scene) : undefined;
+    const data = hover && sample ? sample.segments[hover.segment] : undefined;
+    this.hint.hidden = data !== undefined;
+    this.detail.hidden = data === undefined;
+    if (!hover || !sample || !data) {
+      this.segment.textContent = "—";
+      this.u.textContent = "—";
+      delete this.segment.dataset.value;
+      delete this.u.dataset.value;
+      return;
+    }
+    const i = hover.segment;
+    const next = scene.path.closed ? (i + 1) % scene.path.points.length : i + 1;
+    this.segment.textContent = `${i} (from P${i} to P${next})`;
+    this.segment.dataset.value = String(i);
+    this.u.textContent = formatFixed(hover.u, 3);
+    this.u.dataset.value = String(hover.u);
+
+    this.geometryBody.replaceChildren(
+      ...geometryRows(scene, sample, i).map((row) =>
+        el("tr", { className: row.phantom ? "phantom" : "" }, [
+          el("th", { text: row.role, attrs: { scope: "row" } }),
+          el("td", { text: row.source }),
+          el("td", { className: "coords", text: formatPoint(row.point) }),
+        ]),
+      ),
+    );
+    this.point.textContent = `P(${formatFixed(hover.u, 3)}) = ${formatPoint(hover.point)}`;
+
+    const dim = scene.path.dimension;
+    this.coefficientTable.replaceChildren(
+      el("caption", { text: "Power form P(u) = a u³ + b u² + c u + d" }),
+      el("thead", {}, [
+        el("tr", {}, [
+          el("th"),
+          ...AXES.slice(0, dim).map((a) => el("th", { text: a, attrs: { scope: "col" } })),
+        ]),
+      ]),
+      el(
+        "tbody",
+        {},
+        ["a", "b", "c", "d"].map((name, row) =>
+          el("tr", {}, [
+            el("th", { text: name, attrs: { scope: "row" } }),
+            ...data.coefficients.map((axis) => el("td", { text: formatNumber(axis[row]!, 3) })),
+          ]),
+        ),
+      ),
+    );
+  }
+}

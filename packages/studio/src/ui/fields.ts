@@ -1,0 +1,244 @@
+import { el, uniqueId } from "./dom.js";
+
+/**
+ * Labelled form controls for the parameter panel. Each control has a <label> and a stable
+ * data-testid. Value callbacks report live changes ("input" events, e.g. while a slider is
+ * dragged) and the end of a gesture ("change"), which the panel uses to close an undo group.
+ * A callback returns false when the value was refused; the control is then marked invalid.
+ */
+export interface SliderFieldOptions {
+  testId: string;
+  label: string;
+  min: number;
+  max: number;
+  step: number;
+  /** Upper bound of the number box when it exceeds the slider's (e.g. grain). */
+  numberMax?: number;
+  hint?: string;
+  onInput: (value: number) => boolean;
+  onEnd: () => void;
+}
+
+export class SliderField {
+  readonly element: HTMLElement;
+  readonly range: HTMLInputElement;
+  readonly number: HTMLInputElement;
+  private value = Number.NaN;
+
+  constructor(private readonly options: SliderFieldOptions) {
+    const id = uniqueId(options.testId);
+    this.range = el("input", {
+      testId: `${options.testId}-range`,
+      attrs: {
+        type: "range",
+        id,
+        min: String(options.min),
+        max: String(options.max),
+        step: String(options.step),
+      },
+    });
+    this.number = el("input", {
+      testId: `${options.testId}-number`,
+      className: "number",
+      attrs: {
+        type: "number",
+        min: String(options.min),
+        max: String(options.numberMax ?? options.max),
+        step: String(options.step),
+        "aria-label": `${options.label} (number)`,
+        inputmode: "decimal",
+      },
+    });
+    const label = el("label", { text: options.label, attrs: { for: id } });
+    this.element = el("div", { className: "field slider-field" }, [
+      label,
+      el("div", { className: "slider-row" }, [this.range, this.number]),
+      options.hint ? el("p", { className: "hint", text: options.hint }) : null,
+    ]);
+    this.range.addEventListener("input", () => this.report(this.range.valueAsNumber));
+    this.range.addEventListener("change", () => options.onEnd());
+    this.number.addEventListener("input", () => {
+      if (this.number.value.trim() === "") return; // still typing ("-", "0.")
+      this.report(Number(this.number.value));
+    });
+    this.number.addEventListener("change", () => {
+      this.options.onEnd();
+      this.showValue(true); // a refused or empty entry reverts to the scene's value
+    });
+  }
+
+  /** Shows the scene's value (leaves a focused number box alone while it reads the same). */
+  setValue(value: number): void {
+    this.value = value;
+    this.showValue(false);
+  }
+
+  setDisabled(disabled: boolean): void {
+    this.range.disabled = disabled;
+    this.number.disabled = disabled;
+  }
+
+  private showValue(force: boolean): void {
+    const value = this.value;
+    this.range.value = String(Math.min(Math.max(value, this.options.min), this.options.max));
+    const typing = document.activeElement === this.number && Number(this.number.value) === value;
+    if (force || !typing) this.number.value = String(value);
+    if (force) this.setInvalid(false);
+  }
+
+  private report(value: number): void {
+    this.setInvalid(!this.options.onInput(value));
+  }
+
+  private setInvalid(invalid: boolean): void {
+    if (invalid) this.number.setAttribute("aria-invalid", "true");
+    else this.number.removeAttribute("aria-invalid");
+  }
+}
+
+export interface CheckboxFieldOptions {
+  testId: string;
+  label: string;
+  onChange: (checked: boolean) => void;
+}
+
+export class CheckboxField {
+  readonly element: HTMLElement;
+  readonly input: HTMLInputElement;
+
+  constructor(options: CheckboxFieldOptions) {
+    const id = uniqueId(options.testId);
+    this.input = el("input", { testId: options.testId, attrs: { type: "checkbox", id } });
+    this.input.addEventListener("change", () => options.onChange(this.input.checked));
+    this.element = el("div", { className: "field checkbox-field" }, [
+      this.input,
+      el("label", { text: options.label, attrs: { for: id } }),
+    ]);
+  }
+
+  setChecked(checked: boolean): void {
+    this.input.checked = checked;
+  }
+}
+
+export interface SelectFieldOptions<T extends string> {
+  testId: string;
+  label: string;
+  options: readonly { value: T; label: string }[];
+  onChange: (value: T) => void;
+}
+
+export class SelectField<T extends string> {
+  readonly element: HTMLElement;
+  readonly select: HTMLSelectElement;
+
+  constructor(options: SelectFieldOptions<T>) {
+    const id = uniqueId(options.testId);
+    this.select = el(
+      "select",
+      { testId: options.testId, className: "control", attrs: { id } },
+      options.options.map((option) => el("option", { text: option.label, attrs: { value: option.value } })),
+    );
+    const values = options.options.map((option) => option.value);
+    this.select.addEventListener("change", () => {
+      const value = values.find((v) => v === this.select.value);
+      if (value !== undefined) options.onChange(value);
+    });
+    this.element = el("div", { className: "field select-field" }, [
+      el("label", { text: options.label, attrs: { for: id } }),
+      this.select,
+    ]);
+  }
+
+  setValue(value: T): void {
+    this.select.value = value;
+  }
+
+  setDisabled(disabled: boolean): void {
+    this.select.disabled = disabled;
+  }
+}
+
+export interface TextFieldOptions {
+  testId: string;
+  label: string;
+  maxLength: number;
+  onInput: (value: string) => boolean;
+  onEnd: () => void;
+}
+
+export class TextField {
+  readonly element: HTMLElement;
+  readonly input: HTMLInputElement;
+
+  constructor(options: TextFieldOptions) {
+    const id = uniqueId(options.testId);
+    this.input = el("input", {
+      testId: options.testId,
+      className: "control",
+      attrs: { type: "text", id, maxlength: String(options.maxLength), spellcheck: "false" },
+    });
+    this.input.addEventListener("input", () => {
+      if (options.onInput(this.input.value)) this.input.removeAttribute("aria-invalid");
+      else this.input.setAttribute("aria-invalid", "true");
+    });
+    this.input.addEventListener("change", () => options.onEnd());
+    this.element = el("div", { className: "field text-field" }, [
+      el("label", { text: options.label, attrs: { for: id } }),
+      this.input,
+    ]);
+  }
+
+  setValue(value: string): void {
+    if (this.input.value !== value) this.input.value = value;
+  }
+}
+
+export interface NumberFieldOptions {
+  testId: string;
+  label: string;
+  step: number;
+  onInput: (value: number) => boolean;
+  onEnd: () => void;
+}
+
+/** A labelled number box (e.g. a control point's coordinate). */
+export class NumberField {
+  readonly element: HTMLElement;
+  readonly input: HTMLInputElement;
+  private value = Number.NaN;
+
+  constructor(options: NumberFieldOptions) {
+    const id = uniqueId(options.testId);
+    this.input = el("input", {
+      testId: options.testId,
+      className: "number",
+      attrs: { type: "number", id, step: String(options.step), inputmode: "decimal" },
+    });
+    this.input.addEventListener("input", () => {
+      if (this.input.value.trim() === "") return;
+      const ok = options.onInput(Number(this.input.value));
+      if (ok) this.input.removeAttribute("aria-invalid");
+      else this.input.setAttribute("aria-invalid", "true");
+    });
+    this.input.addEventListener("change", () => {
+      options.onEnd();
+      this.input.value = Number.isFinite(this.value) ? String(this.value) : "";
+      this.input.removeAttribute("aria-invalid");
+    });
+    this.element = el("div", { className: "field number-field" }, [
+      el("label", { text: options.label, attrs: { for: id } }),
+      this.input,
+    ]);
+  }
+
+  setValue(value: number): void {
+    this.value = value;
+    const typing = document.activeElement === this.input && Number(this.input.value) === value;
+    if (!typing) this.input.value = Number.isFinite(value) ? String(value) : "";
+  }
+
+  setDisabled(disabled: boolean): void {
+    this.input.disabled = disabled;
+  }
+}

@@ -1,0 +1,22 @@
+import type { StudioActions } from "../app/actions.js";
+
+/** Dropping a .json file anywhere on the page opens it (validated by core, like Open…). */
+export function installFileDrop(target: HTMLElement, actions: StudioActions): void {
+  const hasFiles = (event: DragEvent) => event.dataTransfer?.types.includes("Files") ?? false;
+  target.addEventListener("dragover", (event) => {
+    if (!hasFiles(event)) return;
+    event.preventDefault();
+    if (event.dataTransfer) event.dataTransfer.dropEffect = "copy";
+    target.classList.add("drop-target");
+  });
+  target.addEventListener("dragleave", (event) => {
+    if (event.relatedTarget === null) target.classList.remove("drop-target");
+  });
+  target.addEventListener("drop", (event) => {
+    if (!hasFiles(event)) return;
+    event.preventDefault();
+    target.classList.remove("drop-target");
+    const file = event.dataTransfer?.files[0];
+    if (file) void actions.openFile(file);
+  });
+}

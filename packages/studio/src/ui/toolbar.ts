@@ -1,0 +1,88 @@
+import type { StudioActions } from "../app/actions.js";
+import type { Example } from "../examples.js";
+import { el } from "./dom.js";
+import { errorMessage } from "./statusBar.js";
+
+function button(testId: string, text: string, title: string, onClick: () => void): HTMLButtonElement {
+  const node = el("button", { className: "button", text, testId, attrs: { type: "button", title } });
+  node.addEventListener("click", onClick);
+  return node;
+}
+
+/** The toolbar: Examples, Open…, Save, Undo, Redo, Export SVG, Export PNG, Fit view. */
+export class Toolbar {
+  readonly element: HTMLElement;
+  private readonly undoButton: HTMLButtonElement;
+  private readonly redoButton: HTMLButtonElement;
+
+  constructor(actions: StudioActions, examples: readonly Example[]) {
+    const menu = el(
+      "select",
+      { testId: "examples", className: "menu", attrs: { "aria-label": "Load an example scene" } },
+      [
+        el("option", { text: "Examples…", attrs: { value: "" } }),
+        ...examples.map((example) => el("option", { text: example.title, attrs: { value: example.id } })),
+      ],
+    );
+    menu.addEventListener("change", () => {
+      const example = examples.find((e) => e.id === menu.value);
+      menu.value = "";
+      if (example) actions.load(example.scene, `example “${example.title}”`);
+    });
+
+    const fileInput = el("input", {
+      testId: "open-file",
+      className: "visually-hidden",
+      attrs: {
+        type: "file",
+        accept: ".json,application/json",
+        "aria-label": "Scene file to open",
+        tabindex: "-1",
+      },
+    });
+    fileInput.addEventListener("change", () => {
+      const file = fileInput.files?.[0];
+      fileInput.value = "";
+      if (file) void actions.openFile(file);
+    });
+
+    this.undoButton = button("undo", "Undo", "Undo (Ctrl+Z)", () => actions.undo());
+    this.redoButton = button("redo", "Redo", "Redo (Ctrl+Shift+Z or Ctrl+Y)", () => actions.redo());
+    const group = (label: string, children: Node[]) =>
+      el("div", { className: "toolbar-group", attrs: { role: "group", "aria-label": label } }, children);
+
+    this.element = el(
+      "header",
+      { className: "toolbar", attrs: { role: "toolbar", "aria-label": "Studio" } },
+      [
+        el("div", { className: "brand" }, [
+          el("strong", { text: "animlab" }),
+          el("span", { text: "Path lab" }),
+        ]),
+        group("Scene", [
+          menu,
+          button("open", "Open…", "Open a scene file (.json); you can also drop one on the page", () =>
+            fileInput.click(),
+          ),
+          fileInput,
+          button("save", "Save", "Download the scene as JSON", () => actions.save()),
+        ]),
+        group("History", [this.undoButton, this.redoButton]),
+        group("Export", [
+          button("export-svg", "Export SVG", "Download the picture as SVG", () => actions.exportSvg()),
+          button("export-png", "Export PNG", "Download the picture as PNG", () => {
+            actions.exportPng().catch((error: unknown) => actions.status.error(errorMessage(error)));
+          }),
+        ]),
+        group("View", [
+          button("fit-view", "Fit view", "Fit the view to the whole path", () => actions.fitView()),
+        ]),
+      ],
+    );
+  }
+
+  update(canUndo: boolean, canRedo: boolean): void {
+    this.undoButton.disabled = !canUndo;
+    this.redoButton.disabled = !canRedo;
+  }
+}
