@@ -1,0 +1,113 @@
+import { readFileSync } from "node:fs";
+import { test as base, expect, type Locator, type Page } from "@playwright/test";
+
+/**
+ * Shared test fixture: every test starts on a fresh page of the built studio (each test has its
+ * own browser context, so localStorage starts empty) and fails if the page logs a console
+ * error or throws.
+ */
+export const test = base.extend<{ studio: Page }>({
+  studio: async ({ page }, use) => {
+    const problems: string[] = [];
+    page.on("console", (message) => {
+      if (message.type() === "error") problems.push(`console.error: ${message.text()}`);
+    });
+    page.on("pageerror", (error) => problems.push(`page error: ${error.message}`));
+    await page.goto("./");
+    await expect(page.locator("circle.control-point")).toHaveCount(8);
+    await use(page);
+    expect(problems, "no console errors or page errors").toEqual([]);
+  },
+});
+
+export { expect };
+
+export type Point = [number, number];
+
+/** "x0,y0 x1,y1 ..." -> [[x0, y0], [x1, y1], ...] */
+export function parsePoints(attribute: string | null): Point[] {
+  if (!attribute) return [];
+  return attribute
+    .trim()
+    .split(/\s+/)
+    .map((pair) => {
+      const [x, y] = pair.split(",").map(Number);
+      return [x!, y!];
+    });
+}
+
+export async function curvePoints(page: Page, selector = "polyline.curve"): Promise<Point[]> {
+  return parsePoints(await page.locator(selector).first().getAttribute("points"));
+}
+
+export async function circleCentre(circle: Locator): Promise<Point> {
+  const [cx, cy] = await Promise.all([circle.getAttribute("cx"), circle.getAttribute("cy")]);
+  return [Number(cx), Number(cy)];
+}
+
+export async function controlPoints(page: Page): Promise<Point[]> {
+  return page
+    .locator("circle.control-point")
+    .evaluateAll((circles) =>
+      circles.map((c) => [Number(c.getAttribute("cx")), Number(c.getAttribute("cy"))]),
+    );
+}
+
+/** Maps drawing (SVG user) coordinates to page coordinates for page.mouse. */
+export async function toPage(page: Page, point: Point): Promise<Point> {
+  return page.locator('[data-testid="path-view"]').evaluate((svg, [x, y]) => {
+    const matrix = (svg as SVGSVGElement).getScreenCTM();
+    if (!matrix) throw new Error("no screen CTM");
+    const p = new DOMPoint(x, y).matrixTransform(matrix);
+    return [p.x, p.y] as [number, number];
+  }, point);
+}
+
+/** CSS pixels per drawing unit of the on-screen SVG. */
+export async function pageScale(page: Page): Promise<number> {
+  return page.locator('[data-testid="path-view"]').evaluate((svg) => {
+    const matrix = (svg as SVGSVGElement).getScreenCTM();
+    return matrix ? Math.hypot(matrix.a, matrix.b) : 1;
+  });
+}
+
+export function distance(a: Point, b: Point): number {
+  return Math.hypot(a[0] - b[0], a[1] - b[1]);
+}
+
+/** Distance from p to the line through a and b. */
+export function distanceToLine(p: Point, a: Point, b: Point): number {
+  const dx = b[0] - a[0];
+  const dy = b[1] - a[1];
+  const length = Math.hypot(dx, dy);
+  if (length === 0) return distance(p, a);
+  return Math.abs(dx * (p[1] - a[1]) - dy * (p[0] - a[0])) / length;
+}
+
+/** Drags from one drawing position to another with real mouse events. */
+export async function dragInDrawing(page: Page, from: Point, to: Point, steps = 6): Promise<void> {
+  const start = await toPage(page, from);
+  const end = await toPage(page, to);
+  await page.mouse.move(start[0], start[1]);
+  await page.mouse.down();
+  await page.mouse.move(end[0], end[1], { steps });
+  await page.mouse.up();
+}
+
+/** Sets a range input's value and fires input + change, as a slider gesture does. */
+export async function setRange(locator: Locator, values: number[]): Promise<void> {
+  await locator.evaluate((input, list) => {
+    const range = input as HTMLInputElement;
+    for (const value of list) {
+      range.value = String(value);
+      range.dispatchEvent(new Event("input", { bubbles: true }));
+    }
+    range.dispatchEvent(new Event("change", { bubbles: true }));
+  }, values);
+}
+
+/** An example scene of the repository (examples/<id>.json), as parsed JSON. */
+export function exampleScene(id: string): Record<string, unknown> {
+  const url = new URL(`../../../examples/${id}.json`, import.meta.url);
+  return JSON.parse(readFileSync(url, "utf8")) as Record<string, unknown>;
+}
