@@ -97,7 +97,11 @@ export class ExplainPanel {
 
   private updateMatrix(scene: PathScene): void {
     const { tau, note } = explainMatrix(scene.path.curve);
-    this.matrixNote.textContent = note;
+    const compared = scene.display.compareTensions;
+    this.matrixNote.textContent =
+      compared && compared.length > 0
+        ? `${note} The view overlays Cardinal curves at τ = ${compared.map((t) => formatNumber(t)).join(", ")}; the segment readout follows the middle one.`
+        : note;
     this.matrixBlock.hidden = tau === undefined;
     if (tau === undefined) return;
     this.tauCaption.textContent = `M(τ = ${formatNumber(tau)})`;

@@ -1,0 +1,40 @@
+// Takes the README screenshot of the studio (docs/images/studio-path-lab.png): the built studio
+// on its default scene at 1280 x 800, with the pointer on segment 2 so the Explain panel and the
+// highlighted segment show. Run `npm run build -w @animlab/studio` first, then
+// `npm run screenshot -w @animlab/studio`.
+import { mkdirSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+import { preview } from "vite";
+
+const studio = join(dirname(fileURLToPath(import.meta.url)), "..");
+const output = join(studio, "../../docs/images/studio-path-lab.png");
+const port = Number(process.env.PORT ?? 4179);
+
+const server = await preview({ root: studio, preview: { port, strictPort: true, host: "127.0.0.1" } });
+let browser;
+try {
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? "/usr/bin/chromium",
+    args: ["--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
+  });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  await page.goto(`http://127.0.0.1:${port}/`);
+  await page.locator("circle.control-point").nth(7).waitFor();
+  // Point at segment 2 (core draws 48 chords per segment).
+  const points = (await page.locator("polyline.curve").getAttribute("points")).split(" ");
+  const at = points[2 * 48 + 20].split(",").map(Number);
+  const [x, y] = await page.locator('[data-testid="path-view"]').evaluate((svg, [vx, vy]) => {
+    const p = new DOMPoint(vx, vy).matrixTransform(svg.getScreenCTM());
+    return [p.x, p.y];
+  }, at);
+  await page.mouse.move(x, y);
+  await page.locator("polyline.highlight").waitFor();
+  mkdirSync(dirname(output), { recursive: true });
+  await page.screenshot({ path: output });
+  console.log(`wrote ${output}`);
+} finally {
+  await browser?.close();
+  await server.close();
+}
