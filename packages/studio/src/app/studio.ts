@@ -7,9 +7,10 @@ import {
   type ViewTransform,
 } from "@animlab/core";
 import { DEFAULT_EXAMPLE_ID, loadExamples } from "../examples.js";
-import { Autosave, restoreAutosave } from "../state/autosave.js";
+import { Autosave, type Restored, restoreAutosave } from "../state/autosave.js";
 import { InteractionState } from "../state/interaction.js";
 import { fittedView, SceneStore } from "../state/sceneStore.js";
+import { browserStorage } from "../state/storage.js";
 import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
 import { installFileDrop } from "../ui/fileDrop.js";
@@ -49,7 +50,8 @@ export function startStudio(root: HTMLElement): void {
   const { examples, errors } = loadExamples();
   const fallback =
     examples.find((e) => e.id === DEFAULT_EXAMPLE_ID)?.scene ?? examples[0]?.scene ?? minimalScene();
-  const restored = restoreAutosave(window.localStorage);
+  const storage = browserStorage();
+  const restored: Restored = storage ? restoreAutosave(storage) : { kind: "none" };
   let initial: { scene: PathScene; view: ViewTransform };
   if (restored.kind === "restored") {
     initial = { scene: restored.scene, view: restored.view ?? fittedView(restored.scene) };
@@ -60,7 +62,7 @@ export function startStudio(root: HTMLElement): void {
   const store = new SceneStore(initial);
   const interaction = new InteractionState();
   const actions = new StudioActions(store, interaction, status);
-  new Autosave(store, window.localStorage, (error) => status.error(error.message));
+  if (storage) new Autosave(store, storage, (error) => status.error(error.message));
 
   const toolbar = new Toolbar(actions, examples);
   const parameters = new ParameterPanel(actions);
@@ -94,12 +96,8 @@ export function startStudio(root: HTMLElement): void {
         viewHost.append(view3d.element);
         lastView = null; // frame the camera on first show
         scheduleRender();
-        return view3d;
       })
-      .catch((error: unknown) => {
-        status.error(`The 3D view is unavailable: ${errorMessage(error)}`);
-        return null;
-      });
+      .catch((error: unknown) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`));
     return null;
   };
 
@@ -159,5 +157,9 @@ export function startStudio(root: HTMLElement): void {
       `The autosaved scene could not be restored (${restored.error.message}); showing the default example.`,
     );
   }
+  if (!storage)
+    status.warning(
+      "Autosave is off: this browser does not allow localStorage here. Use Save to keep your work.",
+    );
   for (const error of errors) status.error(`An example failed to load: ${error}`);
 }
