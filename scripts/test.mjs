@@ -26,7 +26,13 @@ const step = (name, status) => {
 
 step("lint (biome)", run(root, "npx", ["biome", "check", "."]));
 const built = step("build", run(root, "npm", ["run", "build"]));
-step("type-check", run(root, "npx", ["tsc", "-p", "packages/core/tsconfig.json"]));
+for (const project of [
+  "packages/core/tsconfig.json",
+  "packages/core/test/tsconfig.json",
+  "packages/cli/test/tsconfig.json",
+]) {
+  step(`type-check ${project}`, run(root, "npx", ["tsc", "-p", project]));
+}
 
 const reports = mkdtempSync(join(tmpdir(), "animlab-test-"));
 const unitReport = join(reports, "vitest.json");

@@ -3,6 +3,16 @@
  * Pure TypeScript: no DOM, no Node built-ins, no three.js.
  */
 
+export {
+  type ArcLengthOptions,
+  ArcLengthParameterization,
+  type CurveLocation,
+  INVERSION_MODES,
+  type InversionMode,
+  type OutOfRangePolicy,
+} from "./arclength/arcLengthParameterization.js";
+export { GAUSS_LEGENDRE_8, gaussLegendreRule, type QuadratureRule } from "./arclength/gaussLegendre.js";
+export { type IntegralEstimate, integrateSpeed } from "./arclength/integrateSpeed.js";
 export { type CardinalOptions, cardinalSpline } from "./curves/cardinal.js";
 export { cardinalMatrix, cardinalTensionFromTau, tauFromCardinalTension } from "./curves/cardinalMatrix.js";
 export { type CatmullRomOptions, catmullRomSpline } from "./curves/catmullRom.js";

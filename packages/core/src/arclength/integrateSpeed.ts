@@ -1,0 +1,93 @@
+import { GAUSS_LEGENDRE_8 } from "./gaussLegendre.js";
+import { speedFromCoefficients } from "./segmentSpeed.js";
+
+const { nodes, weights } = GAUSS_LEGENDRE_8;
+
+/** Fixed 8-point Gauss-Legendre estimate of the integral of |P_i'| over [u0, u1]. */
+export function gaussSpeedIntegral(
+  derivatives: Float64Array,
+  dim: number,
+  segment: number,
+  u0: number,
+  u1: number,
+): number {
+  const half = (u1 - u0) / 2;
+  const mid = (u0 + u1) / 2;
+  let sum = 0;
+  for (let k = 0; k < 8; k++) {
+    sum += weights[k]! * speedFromCoefficients(derivatives, dim, segment, mid + half * nodes[k]!);
+  }
+  return sum * half;
+}
+
+export interface IntegralEstimate {
+  value: number;
+  /** An upper estimate of |value - exact| (sum of |refined - coarse| over accepted intervals). */
+  error: number;
+}
+
+/** Deepest bisection of an interval (2^-40 of the segment's parameter range). */
+const MAX_DEPTH = 40;
+
+// Explicit stack of pending intervals (u0, u1, coarse estimate, tolerance, depth), reused.
+let stack = new Float64Array(5 * 64);
+
+/**
+ * Adaptive Gauss-Legendre quadrature of the arc-length integrand:
+ *
+ *   A_i(u0, u1) = integral from u0 to u1 of |P_i'(v)| dv.
+ *
+ * An interval's 8-point estimate G is compared with the sum of the estimates on its two
+ * halves; when |G_left + G_right - G| <= tolerance the refined sum is accepted, otherwise each
+ * half is refined with half the tolerance (Parent, Computer Animation, 3rd ed., section 3.2.1,
+ * "adaptive Gaussian integration"). The returned error is the sum of the accepted differences,
+ * which bounds the error of the coarse estimates and (by a factor of about 2^16 for a smooth
+ * integrand) overstates that of the refined sum. Intervals are never split past 2^-40.
+ */
+export function integrateSpeed(
+  derivatives: Float64Array,
+  dim: number,
+  segment: number,
+  u0: number,
+  u1: number,
+  tolerance: number,
+): IntegralEstimate {
+  if (u1 === u0) return { value: 0, error: 0 };
+  let value = 0;
+  let error = 0;
+  let top = 0;
+  const push = (a: number, b: number, coarse: number, tol: number, depth: number) => {
+    if (top + 5 > stack.length) {
+      const grown = new Float64Array(stack.length * 2);
+      grown.set(stack);
+      stack = grown;
+    }
+    stack[top] = a;
+    stack[top + 1] = b;
+    stack[top + 2] = coarse;
+    stack[top + 3] = tol;
+    stack[top + 4] = depth;
+    top += 5;
+  };
+  push(u0, u1, gaussSpeedIntegral(derivatives, dim, segment, u0, u1), tolerance, 0);
+  while (top > 0) {
+    top -= 5;
+    const a = stack[top]!;
+    const b = stack[top + 1]!;
+    const coarse = stack[top + 2]!;
+    const tol = stack[top + 3]!;
+    const depth = stack[top + 4]!;
+    const m = (a + b) / 2;
+    const left = gaussSpeedIntegral(derivatives, dim, segment, a, m);
+    const right = gaussSpeedIntegral(derivatives, dim, segment, m, b);
+    const difference = Math.abs(left + right - coarse);
+    if (difference <= tol || depth >= MAX_DEPTH) {
+      value += left + right;
+      error += difference;
+    } else {
+      push(a, m, left, tol / 2, depth + 1);
+      push(m, b, right, tol / 2, depth + 1);
+    }
+  }
+  return { value, error };
+}
