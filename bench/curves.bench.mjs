@@ -8,8 +8,16 @@ import { Bench } from "tinybench";
 
 // Ten unevenly spaced 3D points (the ANCHORS.md test curve shape).
 const points = [
-  [0, 0, 0], [1, 2, 0.5], [1.5, 2.2, 1], [4, 1, 0.2], [5, -1, -1],
-  [5.2, -1.1, -0.8], [7, 0, 0], [8, 3, 1], [11, 2, 2], [12, 0, 0],
+  [0, 0, 0],
+  [1, 2, 0.5],
+  [1.5, 2.2, 1],
+  [4, 1, 0.2],
+  [5, -1, -1],
+  [5.2, -1.1, -0.8],
+  [7, 0, 0],
+  [8, 3, 1],
+  [11, 2, 2],
+  [12, 0, 0],
 ];
 const vectors = points.map(([x, y, z]) => new Vector3(x, y, z));
 const threeUniform = new CatmullRomCurve3(vectors, false, "catmullrom", 0.5);
@@ -27,7 +35,10 @@ for (let j = 0; j <= 10_000; j++) {
   const t = j / 10_000;
   threeUniform.getPoint(t, target);
   ours.pointAtParameter(t * segments, out);
-  worstPosition = Math.max(worstPosition, Math.hypot(target.x - out[0], target.y - out[1], target.z - out[2]));
+  worstPosition = Math.max(
+    worstPosition,
+    Math.hypot(target.x - out[0], target.y - out[1], target.z - out[2]),
+  );
 }
 
 // 2. Tangent accuracy: three.js getTangent is a finite difference; ours is analytic.
@@ -88,10 +99,18 @@ const nsPerOp = (name) => bench.tasks.find((t) => t.name === name).result.latenc
 const rows = bench.tasks.map((t) => [t.name, `${(t.result.latency.mean * 1e6).toFixed(1)} ns`]);
 console.table(Object.fromEntries(rows));
 const ratio = (a, b) => (nsPerOp(a) / nsPerOp(b)).toFixed(2);
-console.log(`same curve as three.js catmullrom/0.5 (reflected ends): worst position difference ${worstPosition.toExponential(2)}`);
+console.log(
+  `same curve as three.js catmullrom/0.5 (reflected ends): worst position difference ${worstPosition.toExponential(2)}`,
+);
 console.log(`three.js getTangent worst angle error vs analytic: ${worstTangentDegrees.toFixed(3)} degrees`);
-console.log(`ratio three.js/animlab, position query (uniform): ${ratio("three.js getPoint (catmullrom)", "animlab pointAtParameter (cardinal)")}`);
-console.log(`ratio three.js/animlab, position query (centripetal): ${ratio("three.js getPoint (centripetal)", "animlab pointAtParameter (centripetal)")}`);
+console.log(
+  `ratio three.js/animlab, position query (uniform): ${ratio("three.js getPoint (catmullrom)", "animlab pointAtParameter (cardinal)")}`,
+);
+console.log(
+  `ratio three.js/animlab, position query (centripetal): ${ratio("three.js getPoint (centripetal)", "animlab pointAtParameter (centripetal)")}`,
+);
 console.log(`ratio three.js/animlab, tangent query: ${ratio("three.js getTangent", "animlab derivativeAt")}`);
-console.log(`ratio three.js/animlab, 9,000 samples: ${ratio("three.js getPoints(9000)", "animlab sampleCurve(grain 1000)")}`);
+console.log(
+  `ratio three.js/animlab, 9,000 samples: ${ratio("three.js getPoints(9000)", "animlab sampleCurve(grain 1000)")}`,
+);
 if (sink === 42) console.log("");
