@@ -13,6 +13,10 @@ export default defineConfig({
         },
       },
       {
+        extends: "./packages/studio/vite.config.ts",
+        test: { name: "studio", include: ["packages/studio/test/**/*.test.ts"], environment: "node" },
+      },
+      {
         test: {
           name: "repo",
           include: ["scripts/test/**/*.test.ts"],

@@ -32,6 +32,7 @@ export {
 } from "./curves/kochanekBartels.js";
 export { PiecewiseCubic } from "./curves/piecewiseCubic.js";
 export { MAX_GRAIN, MAX_SAMPLES, sampleCount, sampleCurve, tessellateCurve } from "./curves/sampling.js";
+export { tangentHandles } from "./curves/tangentHandles.js";
 export { AnimlabInputError, describeValue } from "./errors.js";
 export {
   type Dimension,
@@ -41,14 +42,32 @@ export {
   toPointList,
 } from "./geometry/pointList.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
-export { SERIES_COLORS, seriesColor } from "./render/palette.js";
+export {
+  CONTROL_POINT_COLOR,
+  GUIDE_COLOR,
+  HIGHLIGHT_COLOR,
+  SAMPLE_COLOR,
+  SELECTED_POINT_FILL,
+  SERIES_COLORS,
+  seriesColor,
+  TANGENT_COLOR,
+} from "./render/palette.js";
 export {
   type PathDrawing,
   type PathDrawingOptions,
   pathSceneCurves,
   pathSceneDrawing,
 } from "./render/pathDrawing.js";
-export { drawingToSvg, escapeXml, shapeToSvg } from "./render/svg.js";
+export {
+  drawingToSvg,
+  escapeXml,
+  SVG_FONT_FAMILY,
+  type SvgElementSpec,
+  shapeSvgSpec,
+  shapeToSvg,
+  svgNumber,
+  svgPoints,
+} from "./render/svg.js";
 export {
   fitView,
   type OrthographicView,

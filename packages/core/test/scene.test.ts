@@ -235,7 +235,8 @@ describe("pathSceneDrawing", () => {
   it("serialises to SVG with escaped text", () => {
     const svg = drawingToSvg(pathSceneDrawing(scene), 'a <b> & "c"');
     expect(svg.startsWith('<svg xmlns="http://www.w3.org/2000/svg"')).toBe(true);
-    expect(svg).toContain("<title>a &#60;b&#62; &#38; &#34;c&#34;</title>");
+    expect(svg).toContain('<title id="animlab-title">a &#60;b&#62; &#38; &#34;c&#34;</title>');
+    expect(svg).toContain('role="img" aria-labelledby="animlab-title"');
     expect(svg.match(/<circle class="control-point"/g)?.length).toBe(8);
     expect(svg.trimEnd().endsWith("</svg>")).toBe(true);
   });

@@ -95,6 +95,8 @@ test("Save downloads the scene as <title>.json, which opens again", async ({ stu
   const scene = JSON.parse(await readFile((await download.path())!, "utf8"));
   expect(scene).toMatchObject({ version: 1, kind: "path", title: "Lab 2: figure 3 / τ sweep" });
   expect(scene.path.points).toHaveLength(8);
+  // The examples' relative "$schema" would not resolve beside the saved file: it is left out.
+  expect(scene).not.toHaveProperty("$schema");
 
   // Load another example, then open the saved file: the saved scene comes back.
   await page.getByTestId("examples").selectOption("path-uneven-centripetal");

@@ -36,6 +36,12 @@ export interface CurveLocation {
 const STRIDE = 6;
 /** Deepest subdivision of a segment while building its table (intervals of 2^-24 in u). */
 const MAX_TABLE_DEPTH = 24;
+/**
+ * Most table intervals per segment. Ordinary segments need tens; past this (degenerate input
+ * such as coordinates near the underflow limit) the rest of the segment becomes exact-solve
+ * intervals, so the build time stays bounded.
+ */
+const MAX_INTERVALS_PER_SEGMENT = 4096;
 /** Narrowest table interval in u; below it an interval is a leaf solved exactly. */
 const MIN_TABLE_INTERVAL = 2 ** -30;
 /** Newton/bisection iteration cap (each halves the bracket at worst: 2^-64 < 1 ulp of u). */
@@ -452,7 +458,9 @@ export class ArcLengthParameterization {
     }
     // The model error before the Newton step; one step squares the relative error, so 1e-6 of
     // the length leaves ~1e-11 of it after (measured in bench/arclength.bench.mjs).
-    const modelTolerance = Math.max(1e-6 * this.totalLengthEstimate(), this.tolerance);
+    const modelTolerance = Math.max(1e-6 * this.totalLengthEstimate(), this.tolerance, 1e-9 * length);
+    // Tolerance after the Newton step, never below rounding level of the segment's length.
+    const newtonTolerance = Math.max(this.tolerance / 64, 64 * Number.EPSILON * length);
     const tinySpeed = 1e-9 * length;
     const refine = (
       u0: number,
@@ -506,9 +514,10 @@ export class ArcLengthParameterization {
         // 2), so that the three check points represent it.
         const fastest = Math.max(v0, v1, vm, vq1, vq3);
         const slowest = Math.min(v0, v1, vm, vq1, vq3);
-        trusted = error <= modelTolerance && afterNewton <= this.tolerance / 64 && fastest <= 2 * slowest;
+        trusted = error <= modelTolerance && afterNewton <= newtonTolerance && fastest <= 2 * slowest;
       }
-      if (trusted || depth >= MAX_TABLE_DEPTH || u1 - u0 <= MIN_TABLE_INTERVAL) {
+      const budgetSpent = exact.length >= MAX_INTERVALS_PER_SEGMENT;
+      if (trusted || depth >= MAX_TABLE_DEPTH || u1 - u0 <= MIN_TABLE_INTERVAL || budgetSpent) {
         records.push(s0, s1, u0, u1, v0 > 0 ? 1 / v0 : 0, v1 > 0 ? 1 / v1 : 0);
         exact.push(trusted ? 0 : 1);
         return;

@@ -80,9 +80,13 @@ export function integrateSpeed(
     const m = (a + b) / 2;
     const left = gaussSpeedIntegral(derivatives, dim, segment, a, m);
     const right = gaussSpeedIntegral(derivatives, dim, segment, m, b);
-    const difference = Math.abs(left + right - coarse);
-    if (difference <= tol || depth >= MAX_DEPTH) {
-      value += left + right;
+    const refined = left + right;
+    const difference = Math.abs(refined - coarse);
+    // Nothing is gained below rounding level: accept once the halves agree to 16 ulp of the
+    // value, whatever the tolerance (a tolerance that underflows, for tiny coordinates,
+    // would otherwise split every interval to the depth limit).
+    if (difference <= tol || difference <= 16 * Number.EPSILON * Math.abs(refined) || depth >= MAX_DEPTH) {
+      value += refined;
       error += difference;
     } else {
       push(a, m, left, tol / 2, depth + 1);

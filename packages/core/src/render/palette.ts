@@ -21,3 +21,5 @@ export const CONTROL_POINT_COLOR = "#d62728";
 export const SAMPLE_COLOR = "#222222";
 export const GUIDE_COLOR = "#9a9a9a";
 export const TANGENT_COLOR = "#2ca02c";
+export const HIGHLIGHT_COLOR = "#ff7f0e";
+export const SELECTED_POINT_FILL = "#ffffff";

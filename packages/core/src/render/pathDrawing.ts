@@ -1,10 +1,19 @@
 import { cardinalSpline } from "../curves/cardinal.js";
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { sampleCurve, tessellateCurve } from "../curves/sampling.js";
+import { tangentHandles } from "../curves/tangentHandles.js";
 import { buildPathCurve } from "../scene/pathCurve.js";
 import type { PathScene } from "../scene/schema.js";
 import type { Drawing, Shape } from "./drawing.js";
-import { CONTROL_POINT_COLOR, GUIDE_COLOR, SAMPLE_COLOR, seriesColor, TANGENT_COLOR } from "./palette.js";
+import {
+  CONTROL_POINT_COLOR,
+  GUIDE_COLOR,
+  HIGHLIGHT_COLOR,
+  SAMPLE_COLOR,
+  SELECTED_POINT_FILL,
+  seriesColor,
+  TANGENT_COLOR,
+} from "./palette.js";
 import { fitView, projectPoints, toView, type ViewTransform } from "./viewTransform.js";
 
 export interface PathDrawingOptions {
@@ -111,28 +120,17 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
       role: "highlight",
       points: toViewFlat(project(segmentPoints)),
       closed: false,
-      stroke: "#ff7f0e",
+      stroke: HIGHLIGHT_COLOR,
       strokeWidth: 5,
     });
   }
   if (display.showTangents) {
-    // The tangent P'(0) at each segment's start, drawn at a third of its length: the Bezier
-    // handle of the segment (a Hermite tangent m corresponds to a Bezier handle m / 3).
-    const p = new Float64Array(3);
-    const d = new Float64Array(3);
-    const handleCount = main.segmentCount + (main.closed ? 0 : 1);
-    for (let i = 0; i < handleCount; i++) {
-      const segment = Math.min(i, main.segmentCount - 1);
-      const u = i < main.segmentCount ? 0 : 1;
-      main.pointAt(segment, u, p);
-      main.derivativeAt(segment, u, d);
-      const line: number[] = [];
-      for (let axis = 0; axis < dim; axis++) line.push(p[axis]! - d[axis]! / 3);
-      for (let axis = 0; axis < dim; axis++) line.push(p[axis]! + d[axis]! / 3);
+    const handles = project(tangentHandles(main));
+    for (let i = 0; i + 3 < handles.length; i += 4) {
       shapes.push({
         type: "polyline",
         role: "tangent",
-        points: toViewFlat(project(line)),
+        points: toViewFlat(handles.subarray(i, i + 4)),
         closed: false,
         stroke: TANGENT_COLOR,
         strokeWidth: 1.5,
@@ -165,7 +163,7 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
         cx: controlView[i]!,
         cy: controlView[i + 1]!,
         r: selected ? 7 : 5.5,
-        fill: selected ? "#ffffff" : CONTROL_POINT_COLOR,
+        fill: selected ? SELECTED_POINT_FILL : CONTROL_POINT_COLOR,
         stroke: CONTROL_POINT_COLOR,
         strokeWidth: 2,
         index,

@@ -6,45 +6,95 @@ export function escapeXml(text: string): string {
 }
 
 /** Coordinates are written with at most 3 decimals (a thousandth of a pixel). */
-function num(value: number): string {
+export function svgNumber(value: number): string {
   const rounded = Math.round(value * 1000) / 1000;
   return Object.is(rounded, -0) ? "0" : String(rounded);
 }
 
-function pointsAttribute(points: number[]): string {
+/** Flat view coordinates as an SVG `points` attribute: "x0,y0 x1,y1 ...". */
+export function svgPoints(points: ArrayLike<number>): string {
   const parts: string[] = [];
-  for (let i = 0; i + 1 < points.length; i += 2) parts.push(`${num(points[i]!)},${num(points[i + 1]!)}`);
+  for (let i = 0; i + 1 < points.length; i += 2)
+    parts.push(`${svgNumber(points[i]!)},${svgNumber(points[i + 1]!)}`);
   return parts.join(" ");
 }
 
-export function shapeToSvg(shape: Shape): string {
+export const SVG_FONT_FAMILY = "DejaVu Sans, Arial, Helvetica, sans-serif";
+
+/**
+ * The SVG element of one shape: its tag, attributes (unescaped, in document order) and text.
+ * The class is the shape's role; `data-index` and `data-tag` carry the control point index and
+ * the compared curve's label. The studio builds its live elements from this and
+ * {@link shapeToSvg} serialises it, so the picture on screen is the exported picture.
+ */
+export interface SvgElementSpec {
+  tag: "polyline" | "polygon" | "circle" | "text";
+  attributes: [string, string][];
+  text?: string;
+}
+
+export function shapeSvgSpec(shape: Shape): SvgElementSpec {
   switch (shape.type) {
     case "polyline": {
-      const tag = shape.closed ? "polygon" : "polyline";
-      const dash = shape.dash ? ` stroke-dasharray="${escapeXml(shape.dash)}"` : "";
-      const data = shape.tag !== undefined ? ` data-tag="${escapeXml(shape.tag)}"` : "";
-      return `<${tag} class="${shape.role}"${data} points="${pointsAttribute(shape.points)}" fill="none" stroke="${escapeXml(shape.stroke)}" stroke-width="${num(shape.strokeWidth)}" stroke-linejoin="round" stroke-linecap="round"${dash}/>`;
+      const attributes: [string, string][] = [["class", shape.role]];
+      if (shape.tag !== undefined) attributes.push(["data-tag", shape.tag]);
+      attributes.push(
+        ["points", svgPoints(shape.points)],
+        ["fill", "none"],
+        ["stroke", shape.stroke],
+        ["stroke-width", svgNumber(shape.strokeWidth)],
+        ["stroke-linejoin", "round"],
+        ["stroke-linecap", "round"],
+      );
+      if (shape.dash) attributes.push(["stroke-dasharray", shape.dash]);
+      return { tag: shape.closed ? "polygon" : "polyline", attributes };
     }
     case "circle": {
-      const stroke = shape.stroke
-        ? ` stroke="${escapeXml(shape.stroke)}" stroke-width="${num(shape.strokeWidth ?? 1)}"`
-        : "";
-      const index = shape.index !== undefined ? ` data-index="${shape.index}"` : "";
-      return `<circle class="${shape.role}"${index} cx="${num(shape.cx)}" cy="${num(shape.cy)}" r="${num(shape.r)}" fill="${escapeXml(shape.fill)}"${stroke}/>`;
+      const attributes: [string, string][] = [["class", shape.role]];
+      if (shape.index !== undefined) attributes.push(["data-index", String(shape.index)]);
+      attributes.push(
+        ["cx", svgNumber(shape.cx)],
+        ["cy", svgNumber(shape.cy)],
+        ["r", svgNumber(shape.r)],
+        ["fill", shape.fill],
+      );
+      if (shape.stroke)
+        attributes.push(["stroke", shape.stroke], ["stroke-width", svgNumber(shape.strokeWidth ?? 1)]);
+      return { tag: "circle", attributes };
     }
     case "text": {
-      const anchor = shape.anchor ? ` text-anchor="${shape.anchor}"` : "";
-      return `<text class="${shape.role}" x="${num(shape.x)}" y="${num(shape.y)}" font-size="${num(shape.size)}" font-family="DejaVu Sans, Arial, Helvetica, sans-serif" fill="${escapeXml(shape.fill)}"${anchor}>${escapeXml(shape.text)}</text>`;
+      const attributes: [string, string][] = [
+        ["class", shape.role],
+        ["x", svgNumber(shape.x)],
+        ["y", svgNumber(shape.y)],
+        ["font-size", svgNumber(shape.size)],
+        ["font-family", SVG_FONT_FAMILY],
+        ["fill", shape.fill],
+      ];
+      if (shape.anchor) attributes.push(["text-anchor", shape.anchor]);
+      return { tag: "text", attributes, text: shape.text };
     }
   }
 }
 
-/** A standalone SVG document of the drawing. */
+export function shapeToSvg(shape: Shape): string {
+  const { tag, attributes, text } = shapeSvgSpec(shape);
+  const attributeText = attributes.map(([name, value]) => ` ${name}="${escapeXml(value)}"`).join("");
+  return text === undefined
+    ? `<${tag}${attributeText}/>`
+    : `<${tag}${attributeText}>${escapeXml(text)}</${tag}>`;
+}
+
+/**
+ * A standalone SVG document of the drawing, with `role="img"` and its title as the
+ * accessible name.
+ */
 export function drawingToSvg(drawing: Drawing, title?: string): string {
+  const label = title ? ' role="img" aria-labelledby="animlab-title"' : ' role="img"';
   const lines = [
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${drawing.width}" height="${drawing.height}" viewBox="0 0 ${drawing.width} ${drawing.height}">`,
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${drawing.width}" height="${drawing.height}" viewBox="0 0 ${drawing.width} ${drawing.height}"${label}>`,
   ];
-  if (title) lines.push(`<title>${escapeXml(title)}</title>`);
+  if (title) lines.push(`<title id="animlab-title">${escapeXml(title)}</title>`);
   lines.push(
     `<rect class="background" x="0" y="0" width="${drawing.width}" height="${drawing.height}" fill="${escapeXml(drawing.background)}"/>`,
   );

@@ -116,7 +116,9 @@ export class StudioActions {
   }
 
   save(): void {
-    const { scene } = this.store;
+    // A relative "$schema" (as in the repository's examples) would not resolve next to the
+    // saved file, so it is left out; the format is identified by "version" and "kind".
+    const { $schema: _relativeSchema, ...scene } = this.store.scene;
     const name = `${fileStem(scene.title)}.json`;
     downloadBlob(new Blob([`${JSON.stringify(scene, null, 2)}\n`], { type: "application/json" }), name);
     this.status.info(`Saved ${name}`);

@@ -1,5 +1,4 @@
-import type { Drawing } from "@animlab/core";
-import { svgShapeSpec } from "./svgShape.js";
+import { type Drawing, shapeSvgSpec } from "@animlab/core";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 
@@ -37,7 +36,7 @@ export class SvgDrawingRenderer {
     const ordinals = new Map<string, number>();
     let cursor: ChildNode | null = this.background.nextSibling;
     for (const shape of drawing.shapes) {
-      const spec = svgShapeSpec(shape);
+      const spec = shapeSvgSpec(shape);
       const family = `${spec.tag}.${shape.role}`;
       const ordinal = ordinals.get(family) ?? 0;
       ordinals.set(family, ordinal + 1);
@@ -59,9 +58,10 @@ function setAttribute(element: Element, name: string, value: string): void {
   if (element.getAttribute(name) !== value) element.setAttribute(name, value);
 }
 
-function syncAttributes(element: Element, attributes: Record<string, string>): void {
+function syncAttributes(element: Element, attributes: [string, string][]): void {
+  const wanted = new Set(attributes.map(([name]) => name));
   for (const name of element.getAttributeNames()) {
-    if (!(name in attributes)) element.removeAttribute(name);
+    if (!wanted.has(name)) element.removeAttribute(name);
   }
-  for (const [name, value] of Object.entries(attributes)) setAttribute(element, name, value);
+  for (const [name, value] of attributes) setAttribute(element, name, value);
 }

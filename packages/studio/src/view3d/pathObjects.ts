@@ -4,6 +4,7 @@ import {
   type PiecewiseCubic,
   pathSceneCurves,
   sampleCurve,
+  tangentHandles,
   tessellateCurve,
 } from "@animlab/core";
 import {
@@ -113,19 +114,8 @@ export function buildPathObjects(
   }
 
   if (display.showTangents) {
-    // As core's 2D drawing: P'(0) at each segment start, drawn as the Bezier handle P ± P'/3.
-    const coords: number[] = [];
-    const p = new Float64Array(3);
-    const d = new Float64Array(3);
-    const count = mainCurve.segmentCount + (mainCurve.closed ? 0 : 1);
-    for (let i = 0; i < count; i++) {
-      const segment = Math.min(i, mainCurve.segmentCount - 1);
-      const u = i < mainCurve.segmentCount ? 0 : 1;
-      mainCurve.pointAt(segment, u, p);
-      mainCurve.derivativeAt(segment, u, d);
-      for (let axis = 0; axis < 3; axis++) coords.push(p[axis]! - d[axis]! / 3);
-      for (let axis = 0; axis < 3; axis++) coords.push(p[axis]! + d[axis]! / 3);
-    }
+    // Core's tangent handles P ± P'/3 at every control point, as in the 2D drawing.
+    const coords = tangentHandles(mainCurve);
     const geometry = new BufferGeometry();
     geometry.setAttribute("position", new Float32BufferAttribute(coords, 3));
     const tangents = new LineSegments(geometry, new LineBasicMaterial({ color: THEME_3D.tangent }));

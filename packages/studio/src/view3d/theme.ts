@@ -1,14 +1,23 @@
+import {
+  CONTROL_POINT_COLOR,
+  GUIDE_COLOR,
+  HIGHLIGHT_COLOR,
+  SAMPLE_COLOR,
+  SELECTED_POINT_FILL,
+  TANGENT_COLOR,
+} from "@animlab/core";
+
 /**
- * Colours of the 3D view, the same as core's 2D drawing palette (render/palette.ts), so both
- * views read alike. The curve colours themselves come from core (pathSceneCurves).
+ * Colours of the 3D view: core's drawing palette (render/palette.ts), so both views read
+ * alike, plus the grid's own. The curve colours themselves come from core (pathSceneCurves).
  */
 export const THEME_3D = {
-  controlPoint: "#d62728",
-  selectedPoint: "#ffffff",
-  sample: "#222222",
-  guide: "#9a9a9a",
-  tangent: "#2ca02c",
-  highlight: "#ff7f0e",
+  controlPoint: CONTROL_POINT_COLOR,
+  selectedPoint: SELECTED_POINT_FILL,
+  sample: SAMPLE_COLOR,
+  guide: GUIDE_COLOR,
+  tangent: TANGENT_COLOR,
+  highlight: HIGHLIGHT_COLOR,
   grid: "#c8ccd4",
   gridCentre: "#9aa1ad",
 } as const;
