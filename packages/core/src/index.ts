@@ -34,6 +34,7 @@ export { PiecewiseCubic } from "./curves/piecewiseCubic.js";
 export { MAX_GRAIN, MAX_SAMPLES, sampleCount, sampleCurve, tessellateCurve } from "./curves/sampling.js";
 export { tangentHandles } from "./curves/tangentHandles.js";
 export { AnimlabInputError, describeValue } from "./errors.js";
+export { angleAbout, rotateAbout, rotationMinimizingNormals } from "./frames/rotationMinimizingFrames.js";
 export {
   type Dimension,
   type PointList,
@@ -41,7 +42,15 @@ export {
   toNestedArrays,
   toPointList,
 } from "./geometry/pointList.js";
+export { Motion, type MotionOptions, type MotionSample, STANDARD_GRAVITY } from "./motion/motion.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
+export {
+  ARC_LENGTH_MARKER_COLOR,
+  type MotionDrawingOptions,
+  motionSceneDrawing,
+  OBJECT_COLOR,
+  UNIFORM_MARKER_COLOR,
+} from "./render/motionDrawing.js";
 export {
   CONTROL_POINT_COLOR,
   GUIDE_COLOR,
@@ -76,25 +85,47 @@ export {
   toView,
   type ViewTransform,
 } from "./render/viewTransform.js";
+export { buildSceneMotion, type SceneMotion, speedProfileFunction } from "./scene/motionBuild.js";
 export {
   formatIssue,
   formatJsonPath,
   parseScene,
+  parseSceneOfKind,
   parseSceneText,
   type SceneIssue,
   SceneValidationError,
   validateScene,
 } from "./scene/parseScene.js";
 export { buildPathCurve } from "./scene/pathCurve.js";
+export {
+  type MotionFrameSample,
+  type MotionSampleResult,
+  sampleMotionScene,
+  uniformParameterPositions,
+} from "./scene/sampleMotion.js";
 export { type PathSample, samplePathScene } from "./scene/samplePath.js";
+export { sampleScene, sceneDrawing } from "./scene/sceneDispatch.js";
 export {
   type CurveSpec,
+  type MotionDisplay,
+  type MotionScene,
+  type MotionSpec,
   type PathDisplay,
   type PathScene,
   type PathSpec,
   SCENE_FORMAT_VERSION,
   type Scene,
   type SceneInput,
+  type SpeedProfileSpec,
   sceneJsonSchema,
   sceneSchema,
 } from "./scene/schema.js";
+export type { DistanceTimeFunction } from "./timing/distanceTime.js";
+export {
+  accelerateCruiseDecelerate,
+  constantSpeed,
+  cruiseSpeed,
+  sineEase,
+  sineEaseWithCruise,
+} from "./timing/profiles.js";
+export { type DistanceTimeKey, VelocityCurve } from "./timing/velocityCurve.js";

@@ -41,7 +41,7 @@ describe("scene format v1", () => {
   it.each(examples)("accepts examples/%s", (file) => {
     const scene = parseSceneText(readFileSync(join(root, "examples", file), "utf8"), file);
     expect(scene.version).toBe(1);
-    expect(scene.kind).toBe("path");
+    expect(scene.kind).toBe(file.split("-")[0]);
   });
 
   it("applies documented defaults", () => {

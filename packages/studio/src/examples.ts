@@ -19,7 +19,10 @@ export function loadExamples(): { examples: Example[]; errors: string[] } {
   for (const [path, json] of Object.entries(files)) {
     const id = path.slice(path.lastIndexOf("/") + 1).replace(/\.json$/, "");
     try {
-      const scene = parseScene(json, `${id}.json`);
+      const parsed = parseScene(json, `${id}.json`);
+      // Scenes of other labs (motion, ...) are listed by those labs.
+      if (parsed.kind !== "path") continue;
+      const scene = parsed;
       examples.push({ id, title: scene.title, scene });
     } catch (error) {
       errors.push(error instanceof Error ? error.message : String(error));

@@ -1,4 +1,4 @@
-import { drawingToSvg, pathSceneDrawing } from "@animlab/core";
+import { drawingToSvg, sceneDrawing } from "@animlab/core";
 import { outputFormat, writeFileAtomic } from "../output.js";
 import { svgToPng } from "../rasterize.js";
 import { readSceneFile } from "../sceneFile.js";
@@ -13,7 +13,7 @@ export interface RenderOptions {
 export function renderCommand(sceneFile: string, options: RenderOptions): string {
   const format = outputFormat(options.output);
   const scene = readSceneFile(sceneFile);
-  const svg = drawingToSvg(pathSceneDrawing(scene), scene.title);
+  const svg = drawingToSvg(sceneDrawing(scene), scene.title);
   writeFileAtomic(options.output, format === "svg" ? svg : svgToPng(svg, options.scale), options.force);
   return options.output;
 }

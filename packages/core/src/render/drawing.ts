@@ -22,7 +22,10 @@ export type ShapeRole =
   | "phantom-point"
   | "label"
   | "legend"
-  | "highlight";
+  | "highlight"
+  | "arc-length-marker"
+  | "uniform-marker"
+  | "object";
 
 export interface PolylineShape {
   type: "polyline";
@@ -33,6 +36,8 @@ export interface PolylineShape {
   stroke: string;
   strokeWidth: number;
   dash?: string;
+  /** Fill of a closed shape (default none). */
+  fill?: string;
   /** Free-form tag, e.g. the tau of a compared curve. */
   tag?: string;
 }

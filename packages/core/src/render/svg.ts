@@ -40,7 +40,7 @@ export function shapeSvgSpec(shape: Shape): SvgElementSpec {
       if (shape.tag !== undefined) attributes.push(["data-tag", shape.tag]);
       attributes.push(
         ["points", svgPoints(shape.points)],
-        ["fill", "none"],
+        ["fill", shape.fill ?? "none"],
         ["stroke", shape.stroke],
         ["stroke-width", svgNumber(shape.strokeWidth)],
         ["stroke-linejoin", "round"],

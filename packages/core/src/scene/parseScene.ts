@@ -102,3 +102,22 @@ export function validateScene(input: unknown): SceneIssue[] {
   const result = sceneSchema.safeParse(input);
   return result.success ? [] : toSceneIssues(result.error, input);
 }
+
+/**
+ * Parses a scene and requires one kind, for a lab that opens only its own scenes: a scene of
+ * another kind is a validation error at `kind` naming both.
+ */
+export function parseSceneOfKind<K extends Scene["kind"]>(
+  input: unknown,
+  kind: K,
+  source?: string,
+): Extract<Scene, { kind: K }> {
+  const scene = parseScene(input, source);
+  if (scene.kind !== kind) {
+    throw new SceneValidationError(
+      [{ path: "kind", message: `expected a "${kind}" scene here, got "${scene.kind}"` }],
+      source,
+    );
+  }
+  return scene as Extract<Scene, { kind: K }>;
+}

@@ -135,12 +135,181 @@ export const pathSceneSchema = z.strictObject({
   display: pathDisplaySchema.default(pathDisplaySchema.parse({})),
 });
 
-export const sceneSchema = z.discriminatedUnion("kind", [pathSceneSchema]);
+const positiveSeconds = finite.gt(0, { message: "expected a positive number of seconds" });
+
+export const speedProfileSchema = z.discriminatedUnion("type", [
+  z.strictObject({ type: z.literal("constant") }).describe("Constant speed."),
+  z.strictObject({ type: z.literal("sine") }).describe("Sine ease-in/ease-out: s = (1 - cos(pi t)) / 2."),
+  z
+    .strictObject({
+      type: z.literal("sine-cruise"),
+      easeIn: unit("End of the sine acceleration, as a fraction of the duration.").default(0.2),
+      easeOut: unit("Start of the sine deceleration, as a fraction of the duration.").default(0.8),
+    })
+    .describe("Sine ease with a constant-speed middle (Parent eqs. 3.23-3.24)."),
+  z
+    .strictObject({
+      type: z.literal("accelerate-cruise-decelerate"),
+      accelerateUntil: unit("End of the constant acceleration, as a fraction of the duration.").default(0.25),
+      decelerateFrom: unit("Start of the constant deceleration, as a fraction of the duration.").default(
+        0.75,
+      ),
+    })
+    .describe("From rest to a cruise speed, cruise, back to rest (Parent's parabolic ease)."),
+  z
+    .strictObject({
+      type: z.literal("velocity-curve"),
+      keys: z
+        .array(z.strictObject({ t: unit("Normalised time."), s: unit("Normalised distance.") }))
+        .min(2)
+        .describe("Keys of the distance-time curve V(u) = (T(u), s(u)), from t = 0 to t = 1."),
+      tension: unit("Cardinal tau of the distance-time spline.").default(0.5),
+    })
+    .describe("The course's velocity curve: a spline through (time, distance) keys."),
+]);
+
+export const motionSchema = z
+  .strictObject({
+    duration: positiveSeconds.max(3600).default(5).describe("Seconds."),
+    fps: z.number().int({ message: "expected an integer" }).min(1).max(240).default(30),
+    profile: speedProfileSchema.default({
+      type: "accelerate-cruise-decelerate",
+      accelerateUntil: 0.25,
+      decelerateFrom: 0.75,
+    }),
+    distance: z
+      .strictObject({
+        unit: z
+          .enum(["fraction", "absolute"])
+          .default("fraction")
+          .describe("Fractions of the path length, or lengths."),
+        from: finite.min(0).default(0),
+        to: finite.min(0).optional().describe("Default: the end of the path."),
+      })
+      .default({ unit: "fraction", from: 0 }),
+    inversion: z
+      .enum(["table", "newton", "bisection"])
+      .default("table")
+      .describe(
+        "How u = A^-1(s) is solved per frame: real-time table, Newton-bisection, or the course's bisection.",
+      ),
+    orientation: z
+      .strictObject({
+        mode: z
+          .enum(["rmf", "up"])
+          .default("rmf")
+          .describe("3D: rotation-minimizing frames, or stay upright."),
+        up: z.tuple([finite, finite, finite]).default([0, 1, 0]),
+        banking: unit("Roll into turns: atan(banking * v^2 * kappa / g).").default(0),
+      })
+      .default({ mode: "rmf", up: [0, 1, 0], banking: 0 }),
+    object: z
+      .strictObject({
+        model: z.enum(["car", "arrow"]).default("car"),
+        size: finite
+          .min(0)
+          .default(0)
+          .describe("Length of the object in scene units; 0 = 6% of the path's extent."),
+      })
+      .default({ model: "car", size: 0 }),
+  })
+  .superRefine((motion, context) => {
+    const { distance, profile } = motion;
+    if (distance.unit === "fraction") {
+      for (const key of ["from", "to"] as const) {
+        const value = distance[key];
+        if (value !== undefined && value > 1) {
+          context.addIssue({
+            code: "custom",
+            path: ["distance", key],
+            message: `a fraction must be in [0, 1], got ${value}`,
+            input: value,
+          });
+        }
+      }
+    }
+    if (profile.type === "velocity-curve") {
+      const { keys } = profile;
+      if (keys[0]!.t !== 0) {
+        context.addIssue({
+          code: "custom",
+          path: ["profile", "keys", 0, "t"],
+          message: `the first key must be at t = 0, got ${keys[0]!.t}`,
+          input: keys[0]!.t,
+        });
+      }
+      const last = keys.length - 1;
+      if (keys[last]!.t !== 1) {
+        context.addIssue({
+          code: "custom",
+          path: ["profile", "keys", last, "t"],
+          message: `the last key must be at t = 1, got ${keys[last]!.t}`,
+          input: keys[last]!.t,
+        });
+      }
+      for (let i = 1; i < keys.length; i++) {
+        if (!(keys[i]!.t > keys[i - 1]!.t)) {
+          context.addIssue({
+            code: "custom",
+            path: ["profile", "keys", i, "t"],
+            message: `times must increase: ${keys[i]!.t} follows ${keys[i - 1]!.t}`,
+            input: keys[i]!.t,
+          });
+        }
+      }
+    }
+    if (profile.type === "sine-cruise" && profile.easeIn > profile.easeOut) {
+      context.addIssue({
+        code: "custom",
+        path: ["profile", "easeOut"],
+        message: `must be at least easeIn (${profile.easeIn}), got ${profile.easeOut}`,
+        input: profile.easeOut,
+      });
+    }
+    if (profile.type === "accelerate-cruise-decelerate" && profile.accelerateUntil > profile.decelerateFrom) {
+      context.addIssue({
+        code: "custom",
+        path: ["profile", "decelerateFrom"],
+        message: `must be at least accelerateUntil (${profile.accelerateUntil}), got ${profile.decelerateFrom}`,
+        input: profile.decelerateFrom,
+      });
+    }
+  });
+
+export const motionDisplaySchema = pathDisplaySchema.extend({
+  showArcLengthMarkers: z
+    .boolean()
+    .default(true)
+    .describe("Mark the object's position at every frame (equal time steps)."),
+  showUniformMarkers: z
+    .boolean()
+    .default(true)
+    .describe("Mark the positions of naive uniform-u sampling, for comparison."),
+  markerCount: z.number().int().min(2).max(500).default(24).describe("How many markers of each kind."),
+  showSamples: z.boolean().default(false),
+});
+
+export const motionSceneSchema = z.strictObject({
+  $schema: z.string().optional(),
+  version: z.literal(SCENE_FORMAT_VERSION),
+  kind: z.literal("motion"),
+  title: z.string().max(200).default("Untitled motion"),
+  description: z.string().max(4000).optional(),
+  path: pathSchema,
+  motion: motionSchema.default(motionSchema.parse({})),
+  display: motionDisplaySchema.default(motionDisplaySchema.parse({})),
+});
+
+export const sceneSchema = z.discriminatedUnion("kind", [pathSceneSchema, motionSceneSchema]);
 
 export type CurveSpec = z.output<typeof curveSchema>;
 export type PathSpec = z.output<typeof pathSchema>;
 export type PathDisplay = z.output<typeof pathDisplaySchema>;
 export type PathScene = z.output<typeof pathSceneSchema>;
+export type SpeedProfileSpec = z.output<typeof speedProfileSchema>;
+export type MotionSpec = z.output<typeof motionSchema>;
+export type MotionDisplay = z.output<typeof motionDisplaySchema>;
+export type MotionScene = z.output<typeof motionSceneSchema>;
 export type Scene = z.output<typeof sceneSchema>;
 /** What a scene file may contain (defaults not yet applied). */
 export type SceneInput = z.input<typeof sceneSchema>;

@@ -1,6 +1,6 @@
 import {
   type PathScene,
-  parseScene,
+  parseSceneOfKind,
   pathSceneDrawing,
   sampleCount,
   segmentCountFor,
@@ -27,16 +27,19 @@ const MANY_SAMPLES = 5000;
 
 /** A two-point scene with core's defaults, should the bundled examples be unusable. */
 function minimalScene(): PathScene {
-  return parseScene({
-    version: 1,
-    kind: "path",
-    path: {
-      points: [
-        [0, 0],
-        [100, 100],
-      ],
+  return parseSceneOfKind(
+    {
+      version: 1,
+      kind: "path",
+      path: {
+        points: [
+          [0, 0],
+          [100, 100],
+        ],
+      },
     },
-  });
+    "path",
+  );
 }
 
 /** Builds the studio into `root` and starts it on the autosaved scene or the default example. */

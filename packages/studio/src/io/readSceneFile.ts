@@ -1,4 +1,4 @@
-import { type PathScene, parseSceneText } from "@animlab/core";
+import { type PathScene, parseSceneOfKind } from "@animlab/core";
 
 /** Scene files larger than this are refused before reading (a scene is a few kilobytes). */
 export const MAX_SCENE_FILE_BYTES = 5 * 1024 * 1024;
@@ -14,5 +14,11 @@ export async function readSceneFile(file: File): Promise<PathScene> {
     );
   }
   const text = await file.text();
-  return parseSceneText(text);
+  let json: unknown;
+  try {
+    json = JSON.parse(text);
+  } catch (error) {
+    throw new Error(`not valid JSON: ${(error as Error).message}`);
+  }
+  return parseSceneOfKind(json, "path");
 }

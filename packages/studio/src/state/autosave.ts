@@ -1,4 +1,4 @@
-import { type PathScene, parseSceneText, type ViewTransform } from "@animlab/core";
+import { type PathScene, parseSceneOfKind, type ViewTransform } from "@animlab/core";
 import type { SceneStore, Snapshot } from "./sceneStore.js";
 
 /** localStorage key of the autosaved scene (core's scene format v1, as JSON). */
@@ -21,7 +21,7 @@ export function restoreAutosave(storage: Storage): Restored {
   }
   if (text === null) return { kind: "none" };
   try {
-    const scene = parseSceneText(text, "autosaved scene");
+    const scene = parseSceneOfKind(JSON.parse(text), "path", "autosaved scene");
     return { kind: "restored", scene, view: readView(storage.getItem(VIEW_STORAGE_KEY)) };
   } catch (error) {
     return { kind: "invalid", error: asError(error) };

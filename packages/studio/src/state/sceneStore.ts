@@ -1,4 +1,4 @@
-import { type PathScene, parseScene, pathSceneDrawing, type ViewTransform } from "@animlab/core";
+import { type PathScene, parseSceneOfKind, pathSceneDrawing, type ViewTransform } from "@animlab/core";
 import { Emitter } from "./emitter.js";
 import { type CommitOptions, History } from "./history.js";
 
@@ -59,7 +59,7 @@ export class SceneStore {
   propose(candidate: unknown, options: ProposeOptions = {}): ProposeResult {
     let scene: PathScene;
     try {
-      scene = parseScene(candidate);
+      scene = parseSceneOfKind(candidate, "path");
     } catch (error) {
       return { ok: false, error: error instanceof Error ? error : new Error(String(error)) };
     }

@@ -1,0 +1,225 @@
+import { ArcLengthParameterization, type InversionMode } from "../arclength/arcLengthParameterization.js";
+import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
+import { AnimlabInputError, requireNumberInRange } from "../errors.js";
+import { rotateAbout, rotationMinimizingNormals } from "../frames/rotationMinimizingFrames.js";
+import type { DistanceTimeFunction } from "../timing/distanceTime.js";
+
+/** Standard gravity in scene units per second squared, for banking (tan(bank) = v^2 kappa / g). */
+export const STANDARD_GRAVITY = 9.81;
+
+export interface MotionOptions {
+  /** Duration of the motion in seconds (> 0). */
+  duration: number;
+  /** The distance-time function (normalised), e.g. accelerateCruiseDecelerate(0.2, 0.8). */
+  profile: DistanceTimeFunction;
+  /** Arc length where the motion starts and ends; default the whole path, 0 to L. */
+  fromLength?: number;
+  toLength?: number;
+  /** Inversion of the arc length for each frame; default `table` (real-time, C1 speed). */
+  inversion?: InversionMode;
+  /** 3D orientation: `rmf` rotation-minimizing frames started from `up`, or `up` (stay upright). */
+  orientation?: "rmf" | "up";
+  /** The up direction of 3D objects; default +y. */
+  up?: readonly [number, number, number];
+  /** Banking strength in [0, 1]: roll into turns by atan(banking * v^2 kappa / g). */
+  banking?: number;
+}
+
+/** Where the moving object is at one instant. */
+export interface MotionSample {
+  time: number;
+  /** Arc length from the path's start. */
+  s: number;
+  segment: number;
+  u: number;
+  position: number[];
+  /** Unit tangent (direction of travel along the path). */
+  tangent: number[];
+  /** Speed along the path (length units per second) and its rate of change. */
+  speed: number;
+  acceleration: number;
+  /** 2D: heading angle of the tangent, radians from +x counter-clockwise. */
+  heading?: number;
+  /** 3D: the object's up (normal) and lateral (binormal = tangent x normal) axes. */
+  normal?: number[];
+  binormal?: number[];
+  /** 3D: roll from banking, radians about the tangent. */
+  bank?: number;
+}
+
+const FRAME_TABLE_MIN = 256;
+const FRAME_TABLE_MAX = 8192;
+
+/**
+ * An object moving along a path curve Q at a speed the user controls (the course's lab 4):
+ * at time t the distance is s(t) = from + D * profile(t / duration) with D = to - from, the
+ * curve parameter is A^-1(s) and the position Q(A^-1(s)) (Parent, section 3.2). The speed is
+ * D / duration * profile'(t / duration) exactly, not a finite difference of positions.
+ */
+export class Motion {
+  readonly curve: PiecewiseCubic;
+  readonly arc: ArcLengthParameterization;
+  readonly duration: number;
+  readonly fromLength: number;
+  readonly toLength: number;
+  readonly inversion: InversionMode;
+  private readonly profile: DistanceTimeFunction;
+  private readonly banking: number;
+  private readonly up: readonly [number, number, number];
+  private readonly orientation: "rmf" | "up";
+  // 3D frame table at equal arc length: s and the rotation-minimizing normals.
+  private frameS: Float64Array = new Float64Array(0);
+  private frameNormals: Float64Array = new Float64Array(0);
+
+  constructor(curve: PiecewiseCubic, options: MotionOptions, arc?: ArcLengthParameterization) {
+    this.curve = curve;
+    this.arc = arc ?? new ArcLengthParameterization(curve);
+    const L = this.arc.totalLength;
+    this.duration = options.duration;
+    if (typeof this.duration !== "number" || !(this.duration > 0) || !Number.isFinite(this.duration)) {
+      throw new AnimlabInputError("duration", options.duration, "a positive number of seconds");
+    }
+    this.fromLength = requireNumberInRange("fromLength", options.fromLength ?? 0, 0, L);
+    this.toLength = requireNumberInRange("toLength", options.toLength ?? L, 0, L);
+    this.inversion = options.inversion ?? "table";
+    this.profile = options.profile;
+    this.banking = requireNumberInRange("banking", options.banking ?? 0, 0, 1);
+    this.orientation = options.orientation ?? "rmf";
+    this.up = options.up ?? [0, 1, 0];
+    if (curve.dim === 3) this.buildFrameTable();
+  }
+
+  /** The object at time t (clamped to [0, duration]). */
+  sampleAt(time: number): MotionSample {
+    const t = time <= 0 ? 0 : time >= this.duration ? this.duration : time;
+    const x = t / this.duration;
+    const span = this.toLength - this.fromLength;
+    // At the end time the distance is exactly `to`, whatever rounding the profile has.
+    const s =
+      x === 1
+        ? this.toLength
+        : clampLength(this.fromLength + span * this.profile.distance(x), this.arc.totalLength);
+    const location = this.arc.parameterAtLength(s, { segment: 0, u: 0 }, this.inversion);
+    const { dim } = this.curve;
+    const position = Array.from(this.curve.pointAt(location.segment, location.u, new Float64Array(dim)));
+    const tangent = Array.from(this.curve.unitTangentAt(location.segment, location.u, new Float64Array(dim)));
+    const speed = (span / this.duration) * this.profile.velocity(x);
+    const acceleration = (span / (this.duration * this.duration)) * this.profile.acceleration(x);
+    const sample: MotionSample = {
+      time: t,
+      s,
+      segment: location.segment,
+      u: location.u,
+      position,
+      tangent,
+      speed,
+      acceleration,
+    };
+    if (span < 0) for (let k = 0; k < dim; k++) tangent[k] = -tangent[k]!;
+    if (dim === 2) {
+      sample.heading = Math.atan2(tangent[1]!, tangent[0]!);
+    } else {
+      const normal = this.normalAt(s, tangent);
+      let bank = 0;
+      if (this.banking > 0) {
+        // Lateral curvature: kappa = dT/ds = (Q'' - (Q'' . T) T) / |Q'|^2, projected on b = T x n.
+        const d1 = this.curve.derivativeAt(location.segment, location.u, new Float64Array(3));
+        const d2 = this.curve.secondDerivativeAt(location.segment, location.u, new Float64Array(3));
+        const speedU2 = d1[0]! * d1[0]! + d1[1]! * d1[1]! + d1[2]! * d1[2]!;
+        if (speedU2 > 0) {
+          const along = d2[0]! * tangent[0]! + d2[1]! * tangent[1]! + d2[2]! * tangent[2]!;
+          const b = cross(tangent, normal);
+          let lateral = 0;
+          for (let k = 0; k < 3; k++) lateral += ((d2[k]! - along * tangent[k]!) / speedU2) * b[k]!;
+          bank = Math.atan((this.banking * speed * speed * lateral) / STANDARD_GRAVITY);
+          const rolled = new Float64Array(normal);
+          rotateAbout(rolled, 0, tangent, 0, bank);
+          for (let k = 0; k < 3; k++) normal[k] = rolled[k]!;
+        }
+      }
+      sample.normal = normal;
+      sample.binormal = cross(tangent, normal);
+      sample.bank = bank;
+    }
+    return sample;
+  }
+
+  /** Samples at every frame time (see animation frame timing). */
+  sampleFrames(times: ArrayLike<number>): MotionSample[] {
+    const out: MotionSample[] = [];
+    for (let i = 0; i < times.length; i++) out.push(this.sampleAt(times[i]!));
+    return out;
+  }
+
+  /** The unit normal at arc length s: the frame table interpolated and made perpendicular to t. */
+  private normalAt(s: number, tangent: number[]): number[] {
+    if (this.orientation === "up") {
+      const n = perpendicularPart(this.up, tangent);
+      if (n) return n;
+    }
+    const table = this.frameS;
+    let lo = 0;
+    let hi = table.length - 2;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (table[mid]! <= s) lo = mid;
+      else hi = mid - 1;
+    }
+    const span = table[lo + 1]! - table[lo]!;
+    const w = span > 0 ? (s - table[lo]!) / span : 0;
+    const blended = [0, 1, 2].map(
+      (k) => (1 - w) * this.frameNormals[lo * 3 + k]! + w * this.frameNormals[(lo + 1) * 3 + k]!,
+    );
+    return (
+      perpendicularPart(blended, tangent) ?? [
+        this.frameNormals[lo * 3]!,
+        this.frameNormals[lo * 3 + 1]!,
+        this.frameNormals[lo * 3 + 2]!,
+      ]
+    );
+  }
+
+  private buildFrameTable(): void {
+    const L = this.arc.totalLength;
+    const count = Math.min(FRAME_TABLE_MAX, Math.max(FRAME_TABLE_MIN, 64 * this.curve.segmentCount)) + 1;
+    const points = new Float64Array(count * 3);
+    const tangents = new Float64Array(count * 3);
+    const fractions = new Float64Array(count);
+    this.frameS = new Float64Array(count);
+    const location = { segment: 0, u: 0 };
+    const p = new Float64Array(3);
+    const t = new Float64Array(3);
+    for (let i = 0; i < count; i++) {
+      const s = i === count - 1 ? L : (i / (count - 1)) * L;
+      this.frameS[i] = s;
+      fractions[i] = i / (count - 1);
+      this.arc.parameterAtLength(s, location, "table");
+      this.curve.pointAt(location.segment, location.u, p);
+      this.curve.unitTangentAt(location.segment, location.u, t);
+      points.set(p, i * 3);
+      tangents.set(t, i * 3);
+    }
+    const first = [tangents[0]!, tangents[1]!, tangents[2]!];
+    const initial = perpendicularPart(this.up, first) ?? perpendicularPart([1, 0, 0], first) ?? [0, 0, 1];
+    this.frameNormals = rotationMinimizingNormals(points, tangents, initial, this.curve.closed, fractions);
+  }
+}
+
+function clampLength(s: number, L: number): number {
+  return s < 0 ? 0 : s > L ? L : s;
+}
+
+function cross(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
+  return [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
+}
+
+/** v - (v . t) t normalised, or undefined when v is (nearly) parallel to t. */
+function perpendicularPart(v: ArrayLike<number>, t: ArrayLike<number>): number[] | undefined {
+  const d = v[0]! * t[0]! + v[1]! * t[1]! + v[2]! * t[2]!;
+  const x = v[0]! - d * t[0]!;
+  const y = v[1]! - d * t[1]!;
+  const z = v[2]! - d * t[2]!;
+  const length = Math.hypot(x, y, z);
+  if (!(length > 1e-6 * Math.hypot(v[0]!, v[1]!, v[2]!))) return undefined;
+  return [x / length, y / length, z / length];
+}

@@ -1,0 +1,157 @@
+import { buildSceneMotion, type SceneMotion } from "../scene/motionBuild.js";
+import { uniformParameterPositions } from "../scene/sampleMotion.js";
+import type { MotionScene, PathScene } from "../scene/schema.js";
+import type { Shape } from "./drawing.js";
+import { type PathDrawing, type PathDrawingOptions, pathSceneDrawing } from "./pathDrawing.js";
+import { projectPoints, toView } from "./viewTransform.js";
+
+export const ARC_LENGTH_MARKER_COLOR = "#0072b2";
+export const UNIFORM_MARKER_COLOR = "#d55e00";
+export const OBJECT_COLOR = "#cc3311";
+
+export interface MotionDrawingOptions extends PathDrawingOptions {
+  /** The time at which the object is drawn; default the end (the whole motion has happened). */
+  time?: number;
+  /** Reuse a built motion (the studio keeps one while playing). */
+  built?: SceneMotion;
+}
+
+/**
+ * A car seen from above, nose along +x, length 1, width 0.5, centred on the origin: body,
+ * then windscreen (a second closed outline).
+ */
+const CAR_BODY = [-0.5, -0.22, 0.38, -0.25, 0.5, -0.14, 0.5, 0.14, 0.38, 0.25, -0.5, 0.22];
+const CAR_WINDSCREEN = [0.08, -0.18, 0.24, -0.16, 0.24, 0.16, 0.08, 0.18];
+const ARROW = [-0.5, -0.25, 0.5, 0, -0.5, 0.25, -0.3, 0];
+
+/**
+ * The picture of a motion scene: the path (as the Path lab draws it), markers at the object's
+ * position at `markerCount` equal time steps (equal arc-length steps at constant speed) and,
+ * for comparison, at equal steps of the curve parameter u, and the object at `time`.
+ */
+export function motionSceneDrawing(scene: MotionScene, options: MotionDrawingOptions = {}): PathDrawing {
+  const pathScene: PathScene = {
+    version: scene.version,
+    kind: "path",
+    title: scene.title,
+    path: scene.path,
+    display: scene.display,
+  };
+  const drawing = pathSceneDrawing(pathScene, options);
+  const { view } = drawing;
+  const { display } = scene;
+  const dim = scene.path.dimension;
+  const built = options.built ?? buildSceneMotion(scene);
+  const { motion, curve } = built;
+  const xy = [0, 0];
+  const toViewPoint = (point: ArrayLike<number>): [number, number] => {
+    const projected = projectPoints(point, dim, display.view);
+    toView(view, projected[0]!, projected[1]!, xy);
+    return [xy[0]!, xy[1]!];
+  };
+  const shapes: Shape[] = [];
+  const markers = display.markerCount;
+  if (display.showUniformMarkers) {
+    uniformParameterPositions(curve, markers).forEach((p, index) => {
+      const [cx, cy] = toViewPoint(p);
+      shapes.push({
+        type: "circle",
+        role: "uniform-marker",
+        cx,
+        cy,
+        r: 5,
+        fill: "none",
+        stroke: UNIFORM_MARKER_COLOR,
+        strokeWidth: 1.5,
+        index,
+      });
+    });
+  }
+  if (display.showArcLengthMarkers) {
+    for (let i = 0; i < markers; i++) {
+      const sample = motion.sampleAt((i / (markers - 1)) * motion.duration);
+      const [cx, cy] = toViewPoint(sample.position);
+      shapes.push({
+        type: "circle",
+        role: "arc-length-marker",
+        cx,
+        cy,
+        r: 3,
+        fill: ARC_LENGTH_MARKER_COLOR,
+        index: i,
+      });
+    }
+  }
+  // The object at `time`, scaled to the scene (6% of the control points' extent by default).
+  const sample = motion.sampleAt(options.time ?? motion.duration);
+  const size = scene.motion.object.size > 0 ? scene.motion.object.size : 0.06 * extent(scene.path.points);
+  const outlines = scene.motion.object.model === "car" ? [CAR_BODY, CAR_WINDSCREEN] : [ARROW];
+  const forward = sample.tangent;
+  const side = dim === 2 ? [-forward[1]!, forward[0]!] : sample.binormal!;
+  outlines.forEach((outline, k) => {
+    const points: number[] = [];
+    for (let i = 0; i < outline.length; i += 2) {
+      const local = [outline[i]! * size, outline[i + 1]! * size];
+      const world = sample.position.map(
+        (c, axis) => c + local[0]! * forward[axis]! + local[1]! * side[axis]!,
+      );
+      points.push(...toViewPoint(world));
+    }
+    shapes.push({
+      type: "polyline",
+      role: "object",
+      points,
+      closed: true,
+      stroke: "#222222",
+      strokeWidth: 1.2,
+      fill: k === 0 ? OBJECT_COLOR : "#cfe3f2",
+    });
+  });
+  // Legend for the two kinds of markers.
+  const legend: Shape[] = [];
+  let row = 0;
+  const addLegend = (marker: Shape, text: string) => {
+    const y = drawing.height - 14 - row * 20;
+    legend.push({ ...marker, ...(marker.type === "circle" ? { cx: 24, cy: y - 4 } : {}) } as Shape);
+    legend.push({ type: "text", role: "legend", x: 38, y, text, size: 13, fill: "#222222" });
+    row++;
+  };
+  if (display.showUniformMarkers) {
+    addLegend(
+      {
+        type: "circle",
+        role: "legend",
+        cx: 0,
+        cy: 0,
+        r: 5,
+        fill: "none",
+        stroke: UNIFORM_MARKER_COLOR,
+        strokeWidth: 1.5,
+      },
+      "equal steps of u (naive)",
+    );
+  }
+  if (display.showArcLengthMarkers) {
+    addLegend(
+      { type: "circle", role: "legend", cx: 0, cy: 0, r: 3, fill: ARC_LENGTH_MARKER_COLOR },
+      "the object at equal time steps (arc length)",
+    );
+  }
+  drawing.shapes.push(...shapes, ...legend);
+  return drawing;
+}
+
+function extent(points: number[][]): number {
+  const dim = points[0]!.length;
+  let sum = 0;
+  for (let axis = 0; axis < dim; axis++) {
+    let lo = Number.POSITIVE_INFINITY;
+    let hi = Number.NEGATIVE_INFINITY;
+    for (const p of points) {
+      lo = Math.min(lo, p[axis]!);
+      hi = Math.max(hi, p[axis]!);
+    }
+    sum += (hi - lo) ** 2;
+  }
+  return Math.sqrt(sum) || 1;
+}

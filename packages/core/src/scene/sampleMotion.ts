@@ -1,0 +1,63 @@
+import { frameTimes, frameTiming } from "../animation/frameTiming.js";
+import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
+import type { MotionSample } from "../motion/motion.js";
+import { buildSceneMotion } from "./motionBuild.js";
+import type { MotionScene } from "./schema.js";
+
+export interface MotionFrameSample extends MotionSample {
+  frame: number;
+}
+
+export interface MotionSampleResult {
+  kind: "motion";
+  title: string;
+  dimension: 2 | 3;
+  duration: number;
+  fps: number;
+  frameCount: number;
+  /** Length of the path and the estimated error of that length. */
+  length: number;
+  lengthError: number;
+  fromLength: number;
+  toLength: number;
+  /** Per frame: t, s, segment and u, position, unit tangent, speed, acceleration, and heading (2D) or frame (3D). */
+  frames: MotionFrameSample[];
+  /**
+   * For comparison, the positions naive sampling would give: the same number of frames at equal
+   * steps of the global curve parameter (segment + u), which are not equal distances.
+   */
+  uniformParameterPositions: number[][];
+}
+
+/** Every frame of a motion scene (what `animlab sample` prints for a motion scene). */
+export function sampleMotionScene(scene: MotionScene): MotionSampleResult {
+  const { curve, arc, motion } = buildSceneMotion(scene);
+  const timing = frameTiming({ duration: scene.motion.duration, fps: scene.motion.fps });
+  const times = frameTimes(timing);
+  const frames = motion.sampleFrames(times).map((sample, frame) => ({ frame, ...sample }));
+  return {
+    kind: "motion",
+    title: scene.title,
+    dimension: scene.path.dimension,
+    duration: scene.motion.duration,
+    fps: scene.motion.fps,
+    frameCount: timing.frameCount,
+    length: arc.totalLength,
+    lengthError: arc.lengthError,
+    fromLength: motion.fromLength,
+    toLength: motion.toLength,
+    frames,
+    uniformParameterPositions: uniformParameterPositions(curve, timing.frameCount),
+  };
+}
+
+/** `count` points at equal steps of the global parameter t in [0, segmentCount]. */
+export function uniformParameterPositions(curve: PiecewiseCubic, count: number): number[][] {
+  const out: number[][] = [];
+  const p = new Float64Array(curve.dim);
+  for (let i = 0; i < count; i++) {
+    const t = count === 1 ? 0 : (i / (count - 1)) * curve.segmentCount;
+    out.push(Array.from(curve.pointAtParameter(t, p)));
+  }
+  return out;
+}
