@@ -1,6 +1,6 @@
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../errors.js";
-import { gaussSpeedIntegral, integrateSpeed } from "./integrateSpeed.js";
+import { gaussSpeedIntegral, integrateSpeed, shortSpeedIntegral } from "./integrateSpeed.js";
 import { derivativeCoefficients, speedFromCoefficients } from "./segmentSpeed.js";
 import { speedMinima } from "./speedMinima.js";
 
@@ -406,9 +406,9 @@ export class ArcLengthParameterization {
       (x3 - x2) * h * t[o + 5]!;
     if (u < u0) u = u0;
     else if (u > u1) u = u1;
-    // One Newton correction: u <- u - (A(u) - s) / |Q'(u)|, A(u) = s0 + G8(u0, u).
+    // One Newton correction: u <- u - (A(u) - s) / |Q'(u)|, A(u) = s0 + G4(u0, u).
     const { dim } = this.curve;
-    const f = s0 + gaussSpeedIntegral(this.derivatives, dim, segment, u0, u) - s;
+    const f = s0 + shortSpeedIntegral(this.derivatives, dim, segment, u0, u) - s;
     const v = speedFromCoefficients(this.derivatives, dim, segment, u);
     if (v > 0) {
       u -= f / v;

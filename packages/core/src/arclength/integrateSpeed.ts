@@ -1,4 +1,4 @@
-import { GAUSS_LEGENDRE_8 } from "./gaussLegendre.js";
+import { GAUSS_LEGENDRE_8, gaussLegendreRule } from "./gaussLegendre.js";
 import { speedFromCoefficients } from "./segmentSpeed.js";
 
 const { nodes, weights } = GAUSS_LEGENDRE_8;
@@ -94,4 +94,56 @@ export function integrateSpeed(
     }
   }
   return { value, error };
+}
+
+const { nodes: nodes4, weights: weights4 } = gaussLegendreRule(4);
+const X0 = nodes4[0]!;
+const X1 = nodes4[1]!;
+const W0 = weights4[0]!;
+const W1 = weights4[1]!;
+
+/**
+ * The integral of |P_i'| over a short interval [u0, u1] by the 4-point Gauss-Legendre rule
+ * (exact for degree 7), written out for 2D and 3D: the real-time table's Newton step. Its
+ * intervals are built so that the speed varies by less than a factor 2 and u(s) is within 1e-6
+ * of the length of a cubic Hermite model, where the 4-point rule is accurate to rounding (the
+ * 1e-10 round-trip tests in arcLength.test.ts check this against the 8-point rule).
+ */
+export function shortSpeedIntegral(
+  derivatives: Float64Array,
+  dim: number,
+  segment: number,
+  u0: number,
+  u1: number,
+): number {
+  const half = (u1 - u0) / 2;
+  const mid = (u0 + u1) / 2;
+  const o = segment * dim * 3;
+  const ax = derivatives[o]!;
+  const bx = derivatives[o + 1]!;
+  const cx = derivatives[o + 2]!;
+  const ay = derivatives[o + 3]!;
+  const by = derivatives[o + 4]!;
+  const cy = derivatives[o + 5]!;
+  let sum = 0;
+  if (dim === 2) {
+    for (let k = 0; k < 4; k++) {
+      const u = mid + half * (k === 0 ? X0 : k === 1 ? X1 : k === 2 ? -X1 : -X0);
+      const x = (ax * u + bx) * u + cx;
+      const y = (ay * u + by) * u + cy;
+      sum += (k === 0 || k === 3 ? W0 : W1) * Math.sqrt(x * x + y * y);
+    }
+  } else {
+    const az = derivatives[o + 6]!;
+    const bz = derivatives[o + 7]!;
+    const cz = derivatives[o + 8]!;
+    for (let k = 0; k < 4; k++) {
+      const u = mid + half * (k === 0 ? X0 : k === 1 ? X1 : k === 2 ? -X1 : -X0);
+      const x = (ax * u + bx) * u + cx;
+      const y = (ay * u + by) * u + cy;
+      const z = (az * u + bz) * u + cz;
+      sum += (k === 0 || k === 3 ? W0 : W1) * Math.sqrt(x * x + y * y + z * z);
+    }
+  }
+  return sum * half;
 }
