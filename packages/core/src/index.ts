@@ -43,6 +43,7 @@ export {
   toPointList,
 } from "./geometry/pointList.js";
 export { Motion, type MotionOptions, type MotionSample, STANDARD_GRAVITY } from "./motion/motion.js";
+export { motionAnimation, motionAnimationSettings } from "./motion/motionAnimation.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
 export {
   ARC_LENGTH_MARKER_COLOR,

@@ -271,3 +271,23 @@ describe("motion scenes", () => {
     expect(count("object")).toBe(2);
   });
 });
+
+describe("motionAnimation (the frames every output encodes)", () => {
+  it("has one frame per frame time, a still view, and the object moving along the path", async () => {
+    const { motionAnimation } = await import("../src/index.js");
+    const scene = example("motion-car-road.json");
+    const source = motionAnimation(scene);
+    expect(source.frameCount).toBe(Math.round(scene.motion.duration * scene.motion.fps) + 1);
+    expect([source.width, source.height]).toEqual([scene.display.width, scene.display.height]);
+    const curveOf = (svg: string) => svg.match(/<polyline class="curve"[^>]*points="([^"]+)"/)![1];
+    const objectOf = (svg: string) => svg.match(/<polygon class="object"[^>]*points="([^"]+)"/)![1];
+    const first = source.frameSvg(0);
+    const middle = source.frameSvg(90);
+    expect(curveOf(first)).toBe(curveOf(middle)); // the path and the view stay put
+    expect(objectOf(first)).not.toBe(objectOf(middle)); // the car moves
+    expect(source.frameSvg(90)).toBe(middle); // deterministic
+    expect(() => motionAnimation({ ...scene, kind: "path" } as unknown as MotionScene)).toThrow(
+      /^scene\.kind must be "motion"/,
+    );
+  });
+});
