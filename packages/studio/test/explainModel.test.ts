@@ -1,21 +1,24 @@
-import { type PathScene, parseScene } from "@animlab/core";
+import { type PathScene, parseSceneOfKind } from "@animlab/core";
 import { describe, expect, it } from "vitest";
 import { explainMatrix, geometryRows, sampleOf } from "../src/explain/explainModel.js";
 
 const scene = (changes: { closed?: boolean; endpoints?: "duplicate" | "reflect" } = {}): PathScene =>
-  parseScene({
-    version: 1,
-    kind: "path",
-    path: {
-      points: [
-        [0, 0],
-        [10, 10],
-        [20, 0],
-        [30, 10],
-      ],
-      ...changes,
+  parseSceneOfKind(
+    {
+      version: 1,
+      kind: "path",
+      path: {
+        points: [
+          [0, 0],
+          [10, 10],
+          [20, 0],
+          [30, 10],
+        ],
+        ...changes,
+      },
     },
-  });
+    "path",
+  );
 
 describe("Explain panel model", () => {
   it("marks the duplicated phantom points of an open path", () => {

@@ -1,4 +1,4 @@
-import { type PathScene, parseScene } from "@animlab/core";
+import { type PathScene, parseScene, parseSceneOfKind } from "@animlab/core";
 import { describe, expect, it } from "vitest";
 import {
   minimumPointCount,
@@ -9,24 +9,27 @@ import {
 } from "../src/state/sceneEdits.js";
 
 const base = (): PathScene =>
-  parseScene({
-    version: 1,
-    kind: "path",
-    path: {
-      points: [
-        [0, 0],
-        [10, 10],
-        [20, 0],
-      ],
-      curve: {
-        type: "kochanek-bartels",
-        tension: 0.2,
-        continuity: 0,
-        bias: 0,
-        keys: [{ tension: 1 }, { tension: 0 }, { tension: -1 }],
+  parseSceneOfKind(
+    {
+      version: 1,
+      kind: "path",
+      path: {
+        points: [
+          [0, 0],
+          [10, 10],
+          [20, 0],
+        ],
+        curve: {
+          type: "kochanek-bartels",
+          tension: 0.2,
+          continuity: 0,
+          bias: 0,
+          keys: [{ tension: 1 }, { tension: 0 }, { tension: -1 }],
+        },
       },
     },
-  });
+    "path",
+  );
 
 describe("scene edits", () => {
   it("never mutate their input", () => {
