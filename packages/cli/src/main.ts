@@ -1,5 +1,10 @@
 import { sceneJsonSchema } from "@animlab/core";
+import { ANIMATION_DEFAULTS } from "@animlab/core/animation";
 import { Command, CommanderError, InvalidArgumentError, Option } from "commander";
+import { ANIMATION_ONLY_OPTIONS } from "./animation/animationOptions.js";
+import { ANIMATION_OUTPUTS, animationOutputKind } from "./animation/outputKind.js";
+import { progressMode } from "./animation/progress.js";
+import { renderAnimationCommand } from "./animation/renderAnimation.js";
 import { renderCommand } from "./commands/render.js";
 import { sampleCommand } from "./commands/sample.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK, EXIT_RUNTIME } from "./exitCodes.js";
@@ -13,6 +18,30 @@ function positiveNumber(value: string): number {
   return parsed;
 }
 
+interface RenderCommandOptions {
+  output: string;
+  force: boolean;
+  quiet: boolean;
+  scale: number;
+  animate?: string;
+  fps?: string;
+  duration?: string;
+  frames?: string;
+  size?: string;
+  loop?: boolean;
+}
+
+/** A still picture takes no animation option: name the first one given. */
+function rejectAnimationOptions(command: Command): void {
+  const given = ANIMATION_ONLY_OPTIONS.find((name) => command.getOptionValueSource(name) === "cli");
+  if (given !== undefined) {
+    throw new CliError(
+      `--${given === "loop" && command.getOptionValue("loop") === false ? "no-loop" : given} applies to an animated output (${ANIMATION_OUTPUTS}) only`,
+      EXIT_BAD_INPUT,
+    );
+  }
+}
+
 export function buildProgram(write: (text: string) => void, writeError: (text: string) => void): Command {
   const program = new Command("animlab")
     .description("Render, sample and validate animlab scene files.")
@@ -23,16 +52,50 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
 
   program
     .command("render")
-    .description("Draw a scene to an SVG or PNG picture (the same picture as the studio's export).")
+    .description(
+      "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM or PNG sequence.",
+    )
     .argument("<scene>", "scene file (.json)")
-    .requiredOption("-o, --output <file>", "output picture: .svg or .png")
+    .requiredOption(
+      "-o, --output <file>",
+      `output: a picture (.svg or .png) or an animation (${ANIMATION_OUTPUTS})`,
+    )
     .addOption(
       new Option("--scale <factor>", "PNG pixels per SVG pixel").argParser(positiveNumber).default(1),
     )
+    .option("--animate <animation>", "animate the scene: tension (a path's Cardinal τ swept from 0 to 1)")
+    .option("--fps <number>", `animation: frames per second (default ${ANIMATION_DEFAULTS.fps})`)
+    .option("--duration <seconds>", `animation: length in seconds (default ${ANIMATION_DEFAULTS.duration})`)
+    .option("--frames <first:last>", "animation: output only these frames (indices from 0, inclusive)")
+    .option("--size <WxH>", "animation: frame size in pixels (default the scene's display size)")
+    .option("--loop", "animation: cyclic; the end frame is left out and a GIF repeats forever")
+    .option("--no-loop", "animation: plays once and shows both ends (the default)")
+    .option("-q, --quiet", "print no progress and no closing line", false)
     .option("-f, --force", "overwrite an existing output file", false)
-    .action((scene: string, options: { output: string; force: boolean; scale: number }) => {
-      const file = renderCommand(scene, options);
-      writeError(`wrote ${file}\n`);
+    .action(async (scene: string, options: RenderCommandOptions, command: Command) => {
+      const kind = animationOutputKind(options.output);
+      if (kind === null && options.animate === undefined) {
+        rejectAnimationOptions(command);
+        const file = renderCommand(scene, options);
+        if (!options.quiet) writeError(`wrote ${file}\n`);
+        return;
+      }
+      if (kind === null) {
+        throw new CliError(
+          `-o ${options.output}: --animate needs an animated output: ${ANIMATION_OUTPUTS}`,
+          EXIT_BAD_INPUT,
+        );
+      }
+      if (command.getOptionValueSource("scale") === "cli") {
+        throw new CliError("--scale applies to .png pictures; use --size for an animation", EXIT_BAD_INPUT);
+      }
+      const progress = progressMode(options.quiet, process.stderr.isTTY === true);
+      const done = await renderAnimationCommand(scene, { ...options, kind, progress }, writeError);
+      if (!options.quiet) {
+        writeError(
+          `wrote ${done.output} (${done.frameCount} frames, ${done.width} × ${done.height} px, ${done.fps} fps)\n`,
+        );
+      }
     });
 
   program

@@ -10,7 +10,7 @@ export function outputFormat(file: string): OutputFormat {
   if (extension === ".svg") return "svg";
   if (extension === ".png") return "png";
   throw new CliError(
-    `-o ${file}: unsupported output type "${extension || "(none)"}"; use .svg or .png`,
+    `-o ${file}: unsupported output type "${extension || "(none)"}"; use .svg or .png (an animation: .gif, .mp4, .webm or a directory/)`,
     EXIT_BAD_INPUT,
   );
 }

@@ -63,7 +63,7 @@ export function animationFrameCount(duration: number, fps: number, loop: boolean
     throw new AnimlabInputError(
       "duration",
       duration,
-      `at least half a frame interval at ${fps} fps (${0.5 / fps} s), so that the animation has an end`,
+      `at least half a frame interval at ${fps} fps (${Number((0.5 / fps).toPrecision(3))} s), so that the animation has an end`,
     );
   }
   const count = loop ? intervals : intervals + 1;

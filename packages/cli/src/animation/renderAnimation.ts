@@ -1,0 +1,121 @@
+import { existsSync } from "node:fs";
+import type { FrameSource } from "@animlab/core/animation";
+import { gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
+import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
+import { rasterizeSvg } from "../rasterize.js";
+import { readSceneFile } from "../sceneFile.js";
+import { type AnimationOptionText, buildSource, parseAnimationOptions } from "./animationOptions.js";
+import { selectAnimation } from "./animations.js";
+import type { FrameWriter } from "./frameWriter.js";
+import { gifWriter } from "./gifWriter.js";
+import type { AnimationOutputKind } from "./outputKind.js";
+import { checkFramesDirectory, pngSequenceWriter } from "./pngSequenceWriter.js";
+import { type ProgressMode, progressReporter } from "./progress.js";
+import { checkVideoSize, videoWriter } from "./videoWriter.js";
+
+export interface RenderAnimationOptions extends AnimationOptionText {
+  output: string;
+  kind: AnimationOutputKind;
+  animate?: string;
+  force: boolean;
+  progress: ProgressMode;
+}
+
+/** What was written, for the closing "wrote …" line. */
+export interface RenderedAnimation {
+  output: string;
+  frameCount: number;
+  width: number;
+  height: number;
+  fps: number;
+}
+
+/**
+ * `animlab render <scene> -o out.gif|out.mp4|out.webm|frames/`: every frame of the scene's
+ * animation (core's FrameSource: frame SVG → resvg pixels) into the chosen writer. Every input
+ * is checked before the first frame is rendered (exit 2); a failure or an interrupt (Ctrl-C)
+ * leaves no partial output (exit 1).
+ */
+export async function renderAnimationCommand(
+  sceneFile: string,
+  options: RenderAnimationOptions,
+  writeError: (text: string) => void,
+): Promise<RenderedAnimation> {
+  const { output, kind, force } = options;
+  const scene = readSceneFile(sceneFile);
+  const animate = selectAnimation(scene, options.animate, output);
+  const settings = parseAnimationOptions(options, scene.display);
+  const source = buildSource(() => animate(scene, settings));
+  const { timing } = validateAnimationSettings(settings);
+
+  if (kind === "frames") {
+    checkFramesDirectory(output, force);
+  } else if (existsSync(output) && !force) {
+    throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+  }
+  if (kind === "mp4" || kind === "webm") checkVideoSize(kind, source.width, source.height);
+  if (kind === "gif") {
+    const warning = gifTimingWarning(source.fps);
+    if (warning && options.progress !== "quiet") writeError(`animlab: warning: ${warning}\n`);
+  }
+
+  const writer = createWriter(kind, output, force, source, timing);
+  await renderFrames(source, writer, progressReporter(options.progress, writeError, `rendering ${output}`));
+  return {
+    output,
+    frameCount: source.frameCount,
+    width: source.width,
+    height: source.height,
+    fps: source.fps,
+  };
+}
+
+function createWriter(
+  kind: AnimationOutputKind,
+  output: string,
+  force: boolean,
+  source: FrameSource,
+  timing: { firstFrame: number; totalFrames: number },
+): FrameWriter {
+  switch (kind) {
+    case "gif":
+      return gifWriter(output, force, source);
+    case "frames":
+      return pngSequenceWriter(output, force, timing);
+    case "mp4":
+    case "webm":
+      return videoWriter(output, kind, force, source);
+  }
+}
+
+/** Renders and writes every frame, yielding between frames so that Ctrl-C is handled. */
+async function renderFrames(
+  source: FrameSource,
+  writer: FrameWriter,
+  progress: ReturnType<typeof progressReporter>,
+): Promise<void> {
+  let interrupted: NodeJS.Signals | null = null;
+  const onSignal = (signal: NodeJS.Signals) => {
+    interrupted = signal;
+  };
+  process.once("SIGINT", onSignal);
+  process.once("SIGTERM", onSignal);
+  progress.start(source.frameCount);
+  try {
+    for (let index = 0; index < source.frameCount; index++) {
+      await new Promise<void>((resolve) => setImmediate(resolve));
+      if (interrupted) throw new CliError(`interrupted (${interrupted}); nothing was written`, EXIT_RUNTIME);
+      const frame = rasterizeSvg(source.frameSvg(index));
+      await writer.write(frame, index);
+      progress.update(index + 1);
+    }
+    await writer.commit();
+  } catch (error) {
+    await writer.abort();
+    throw error;
+  } finally {
+    progress.stop();
+    process.off("SIGINT", onSignal);
+    process.off("SIGTERM", onSignal);
+  }
+}
