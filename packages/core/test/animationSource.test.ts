@@ -3,8 +3,11 @@ import { join } from "node:path";
 import { describe, expect, it } from "vitest";
 import {
   type AnimationSettings,
+  defaultSceneAnimation,
   drawingFrameSource,
+  findSceneAnimation,
   pathTensionAnimation,
+  sceneAnimations,
   sweepTension,
   tensionCaption,
 } from "../src/animation/index.js";
@@ -187,5 +190,22 @@ describe("drawingFrameSource", () => {
       draw: () => blank(21, 20),
     });
     expect(() => source.frameSvg(0)).toThrow("frame 0 was drawn at 21 × 20 px, not the animation's 20 × 20");
+  });
+});
+
+describe("scene animations (the registry the CLI and the studio read)", () => {
+  const scene = example("path-reference");
+
+  it("offers the tension sweep for a path scene, on request only", () => {
+    expect(sceneAnimations(scene).map((a) => [a.id, a.label])).toEqual([["tension", "τ sweep (0 → 1)"]]);
+    expect(defaultSceneAnimation(scene)).toBeUndefined();
+    const source = findSceneAnimation(scene, "tension").create(scene, settings);
+    expect(source.frameSvg(3)).toBe(pathTensionAnimation(scene, settings).frameSvg(3));
+  });
+
+  it("names the animations there are when asked for another", () => {
+    expect(() => findSceneAnimation(scene, "wobble")).toThrow(
+      new AnimlabInputError("animation", "wobble", 'one of "tension" for a path scene'),
+    );
   });
 });

@@ -1,6 +1,5 @@
 import { existsSync } from "node:fs";
-import type { FrameSource } from "@animlab/core/animation";
-import { gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
+import { type FrameSource, gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
 import { rasterizeSvg } from "../rasterize.js";
 import { readSceneFile } from "../sceneFile.js";
@@ -43,9 +42,9 @@ export async function renderAnimationCommand(
 ): Promise<RenderedAnimation> {
   const { output, kind, force } = options;
   const scene = readSceneFile(sceneFile);
-  const animate = selectAnimation(scene, options.animate, output);
+  const animation = selectAnimation(scene, options.animate, output);
   const settings = parseAnimationOptions(options, scene.display);
-  const source = buildSource(() => animate(scene, settings));
+  const source = buildSource(() => animation.create(scene, settings));
   const { timing } = validateAnimationSettings(settings);
 
   if (kind === "frames") {

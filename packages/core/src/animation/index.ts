@@ -18,6 +18,13 @@ export { GIF_MIN_RELIABLE_DELAY, gifFrameDelays, gifRepeat, gifTimingWarning } f
 export { pathTensionAnimation, sweepTension, tensionCaption } from "./pathTensionAnimation.js";
 export { describeTimeLeft, estimateSecondsLeft } from "./progressEstimate.js";
 export {
+  defaultSceneAnimation,
+  findSceneAnimation,
+  type SceneAnimation,
+  sceneAnimations,
+  TENSION_SWEEP,
+} from "./sceneAnimations.js";
+export {
   ANIMATION_DEFAULTS,
   type AnimationSettings,
   MAX_ANIMATION_SIZE,
