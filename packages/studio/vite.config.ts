@@ -6,9 +6,17 @@ import { defineConfig } from "vite";
 export default defineConfig({
   base: "./",
   resolve: {
-    alias: {
-      "@animlab/core": fileURLToPath(new URL("../core/src/index.ts", import.meta.url)),
-    },
+    // Exact matches: "@animlab/core" must not also rewrite "@animlab/core/animation".
+    alias: [
+      {
+        find: /^@animlab\/core$/,
+        replacement: fileURLToPath(new URL("../core/src/index.ts", import.meta.url)),
+      },
+      {
+        find: /^@animlab\/core\/animation$/,
+        replacement: fileURLToPath(new URL("../core/src/animation/index.ts", import.meta.url)),
+      },
+    ],
   },
   build: {
     target: "es2022",
