@@ -42,9 +42,30 @@ export {
   toNestedArrays,
   toPointList,
 } from "./geometry/pointList.js";
+export type { Anchor } from "./morph/anchor.js";
+export {
+  bestCyclicAlignment,
+  type CyclicAlignment,
+  type Outline,
+  resampleOutline,
+} from "./morph/correspondence.js";
+export { cyclicCorrelation, fftInPlace } from "./morph/fft.js";
+export {
+  Morph,
+  type MorphFrame,
+  type MorphKeyframeInput,
+  type MorphMethodName,
+  type MorphOptions,
+} from "./morph/morph.js";
+export { morphAnimation, morphAnimationSettings } from "./morph/morphAnimation.js";
+export { edgePolar, perimeter, signedArea, vertexCentroid, wrapAngle } from "./morph/polygon.js";
+export { type MorphQuality, morphQuality } from "./morph/quality.js";
+export { meanRotation } from "./morph/rotationRule.js";
+export { countSelfIntersections } from "./morph/selfIntersections.js";
 export { Motion, type MotionOptions, type MotionSample, STANDARD_GRAVITY } from "./motion/motion.js";
 export { motionAnimation, motionAnimationSettings } from "./motion/motionAnimation.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
+export { type MorphDrawing, type MorphDrawingOptions, morphSceneDrawing } from "./render/morphDrawing.js";
 export {
   ARC_LENGTH_MARKER_COLOR,
   type MotionDrawingOptions,
@@ -86,6 +107,7 @@ export {
   toView,
   type ViewTransform,
 } from "./render/viewTransform.js";
+export { buildSceneMorph, morphFrameTimes } from "./scene/morphBuild.js";
 export { buildSceneMotion, type SceneMotion, speedProfileFunction } from "./scene/motionBuild.js";
 export {
   formatIssue,
@@ -98,6 +120,7 @@ export {
   validateScene,
 } from "./scene/parseScene.js";
 export { buildPathCurve } from "./scene/pathCurve.js";
+export { type MorphSampleFrame, type MorphSampleResult, sampleMorphScene } from "./scene/sampleMorph.js";
 export {
   type MotionFrameSample,
   type MotionSampleResult,
@@ -108,6 +131,10 @@ export { type PathSample, samplePathScene } from "./scene/samplePath.js";
 export { sampleScene, sceneDrawing } from "./scene/sceneDispatch.js";
 export {
   type CurveSpec,
+  type MorphDisplay,
+  type MorphScene,
+  type MorphShapeSpec,
+  type MorphSpec,
   type MotionDisplay,
   type MotionScene,
   type MotionSpec,

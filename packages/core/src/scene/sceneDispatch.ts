@@ -1,25 +1,32 @@
+import type { Drawing } from "../render/drawing.js";
+import { morphSceneDrawing } from "../render/morphDrawing.js";
 import { motionSceneDrawing } from "../render/motionDrawing.js";
-import { type PathDrawing, pathSceneDrawing } from "../render/pathDrawing.js";
+import { pathSceneDrawing } from "../render/pathDrawing.js";
+import { type MorphSampleResult, sampleMorphScene } from "./sampleMorph.js";
 import { type MotionSampleResult, sampleMotionScene } from "./sampleMotion.js";
 import { type PathSample, samplePathScene } from "./samplePath.js";
 import type { Scene } from "./schema.js";
 
-/** The still picture of any scene: a path, or a motion with its markers and the object at the end. */
-export function sceneDrawing(scene: Scene): PathDrawing {
+/** The still picture of any scene: a path; a motion with its markers and the object at the end; a morph's onion skin. */
+export function sceneDrawing(scene: Scene): Drawing {
   switch (scene.kind) {
     case "path":
       return pathSceneDrawing(scene);
     case "motion":
       return motionSceneDrawing(scene);
+    case "morph":
+      return morphSceneDrawing(scene);
   }
 }
 
 /** The evaluated geometry of any scene (what `animlab sample` prints). */
-export function sampleScene(scene: Scene): PathSample | MotionSampleResult {
+export function sampleScene(scene: Scene): PathSample | MotionSampleResult | MorphSampleResult {
   switch (scene.kind) {
     case "path":
       return samplePathScene(scene);
     case "motion":
       return sampleMotionScene(scene);
+    case "morph":
+      return sampleMorphScene(scene);
   }
 }

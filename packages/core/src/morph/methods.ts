@@ -1,0 +1,156 @@
+import { type Anchor, anchorPoint, moveAnchorTo } from "./anchor.js";
+import { closeByLengthCorrection } from "./closure.js";
+import { edgeCount, edgePolar, wrapAngle } from "./polygon.js";
+import { meanRotation, unwrapTowards } from "./rotationRule.js";
+
+/**
+ * A morphing method as a codec: a keyframe shape is encoded as a vector of channels, channels
+ * are interpolated over time (ChannelTrack), and an in-between is decoded from them. Angles of
+ * a keyframe are unwrapped against the previous keyframe (rotationRule.ts), so that several
+ * keyframes turn continuously.
+ */
+export interface MorphMethod {
+  readonly name: "linear" | "vector" | "intrinsic";
+  channelCount(points: number): number;
+  encode(xy: Float64Array, previous?: { xy: Float64Array; channels: Float64Array }): Float64Array;
+  /** Writes the in-between into `out` (2n numbers) and returns its closure gap (0 if it closes). */
+  decode(channels: Float64Array, out: Float64Array, bracket: { a: Float64Array; b: Float64Array }): number;
+}
+
+export interface MethodOptions {
+  closed: boolean;
+  anchor: Anchor;
+  flip: boolean;
+}
+
+/** Linear interpolation of corresponding points: P_i(t) = (1 - t) P0_i + t P1_i. */
+export function linearMethod(): MorphMethod {
+  return {
+    name: "linear",
+    channelCount: (n) => 2 * n,
+    encode: (xy) => Float64Array.from(xy),
+    decode(channels, out) {
+      out.set(channels);
+      return 0;
+    },
+  };
+}
+
+/**
+ * The course's vector linear interpolation: each edge P(i+1) - P(i) in polar form (r_i,
+ * theta_i); r and theta are interpolated linearly (theta unwrapped by the mean-rotation rule)
+ * and the edges are chained head to tail from the anchor, itself interpolated linearly.
+ * Channels: [anchor x, anchor y, r_0 .. r_(m-1), theta_0 .. theta_(m-1)], m edges (n for a
+ * closed outline, n - 1 open). A closed outline is drawn from the first n chained points; the
+ * closure gap is |P_n - P_0|, how far the chain of all n edges misses its start.
+ */
+export function vectorMethod(options: MethodOptions): MorphMethod {
+  const { closed, anchor, flip } = options;
+  return {
+    name: "vector",
+    channelCount: (n) => 2 + 2 * edgeCount(n, closed),
+    encode(xy, previous) {
+      const n = xy.length / 2;
+      const m = edgeCount(n, closed);
+      const channels = new Float64Array(2 + 2 * m);
+      const [ax, ay] = anchorPoint(xy, anchor);
+      channels[0] = ax;
+      channels[1] = ay;
+      const lengths = channels.subarray(2, 2 + m);
+      const angles = channels.subarray(2 + m, 2 + 2 * m);
+      edgePolar(xy, closed, lengths, angles);
+      if (previous) {
+        const pl = previous.channels.subarray(2, 2 + m);
+        const pa = previous.channels.subarray(2 + m, 2 + 2 * m);
+        const phi = meanRotation(pl, pa, lengths, angles, flip);
+        unwrapTowards(pa, Float64Array.from(angles), phi, angles);
+      }
+      return channels;
+    },
+    decode(channels, out) {
+      const n = out.length / 2;
+      const m = edgeCount(n, closed);
+      let x = 0;
+      let y = 0;
+      out[0] = 0;
+      out[1] = 0;
+      for (let i = 0; i < m; i++) {
+        x += channels[2 + i]! * Math.cos(channels[2 + m + i]!);
+        y += channels[2 + i]! * Math.sin(channels[2 + m + i]!);
+        if (i + 1 < n) {
+          out[2 * (i + 1)] = x;
+          out[2 * (i + 1) + 1] = y;
+        }
+      }
+      const gap = closed ? Math.hypot(x, y) : 0;
+      moveAnchorTo(out, anchor, channels[0]!, channels[1]!);
+      return gap;
+    },
+  };
+}
+
+/**
+ * Intrinsic shape blending (Sederberg, Gao, Wang, Mu, "2-D shape blending: an intrinsic
+ * solution to the vertex path problem", SIGGRAPH 1993): interpolate the edge lengths L_i and
+ * the turning angles tau_i at the vertices (tau_i = wrap(alpha_i - alpha_(i-1))), with the
+ * first edge's direction alpha_0 unwrapped by the mean-rotation rule; rebuild the edge
+ * directions alpha_i = alpha_0 + tau_1 + ... + tau_i; for a closed outline adjust the lengths by
+ * the paper's least-squares correction so that the polygon closes (closure.ts).
+ * Channels: [anchor x, anchor y, alpha_0, L_0 .. L_(m-1), tau_1 .. tau_(m-1)].
+ */
+export function intrinsicMethod(options: MethodOptions): MorphMethod {
+  const { closed, anchor, flip } = options;
+  return {
+    name: "intrinsic",
+    channelCount: (n) => 3 + 2 * edgeCount(n, closed) - 1,
+    encode(xy, previous) {
+      const n = xy.length / 2;
+      const m = edgeCount(n, closed);
+      const channels = new Float64Array(3 + 2 * m - 1);
+      const [ax, ay] = anchorPoint(xy, anchor);
+      channels[0] = ax;
+      channels[1] = ay;
+      const lengths = channels.subarray(3, 3 + m);
+      const angles = new Float64Array(m);
+      edgePolar(xy, closed, lengths, angles);
+      for (let i = 1; i < m; i++) channels[3 + m + i - 1] = wrapAngle(angles[i]! - angles[i - 1]!);
+      let alpha0 = angles[0]!;
+      if (previous) {
+        const previousAngles = new Float64Array(m);
+        const previousLengths = new Float64Array(m);
+        edgePolar(previous.xy, closed, previousLengths, previousAngles);
+        const phi = meanRotation(previousLengths, previousAngles, lengths, angles, flip);
+        // The previous key's alpha_0 may itself be unwrapped (several keyframes): continue from it.
+        alpha0 = previous.channels[2]! + phi + wrapAngle(angles[0]! - previousAngles[0]! - phi);
+      }
+      channels[2] = alpha0;
+      return channels;
+    },
+    decode(channels, out, bracket) {
+      const n = out.length / 2;
+      const m = edgeCount(n, closed);
+      const lengths = Float64Array.from(channels.subarray(3, 3 + m));
+      const directions = new Float64Array(m);
+      directions[0] = channels[2]!;
+      for (let i = 1; i < m; i++) directions[i] = directions[i - 1]! + channels[3 + m + i - 1]!;
+      let gap = 0;
+      if (closed) {
+        const lengthsA = bracket.a.subarray(3, 3 + m);
+        const lengthsB = bracket.b.subarray(3, 3 + m);
+        gap = closeByLengthCorrection(lengths, directions, lengthsA, lengthsB);
+      }
+      let x = 0;
+      let y = 0;
+      out[0] = 0;
+      out[1] = 0;
+      for (let i = 0; i + 1 < n; i++) {
+        x += lengths[i]! * Math.cos(directions[i]!);
+        y += lengths[i]! * Math.sin(directions[i]!);
+        out[2 * (i + 1)] = x;
+        out[2 * (i + 1) + 1] = y;
+      }
+      moveAnchorTo(out, anchor, channels[0]!, channels[1]!);
+      return gap;
+    },
+  };
+}

@@ -1,0 +1,303 @@
+import { cardinalSpline } from "../curves/cardinal.js";
+import { sampleCurve } from "../curves/sampling.js";
+import { AnimlabInputError } from "../errors.js";
+import type { Anchor } from "./anchor.js";
+import { ChannelTrack } from "./channelTrack.js";
+import { applyAlignment, bestCyclicAlignment, type Outline, resampleOutline } from "./correspondence.js";
+import { intrinsicMethod, linearMethod, type MorphMethod, vectorMethod } from "./methods.js";
+import { type MorphQuality, morphQuality } from "./quality.js";
+
+export type MorphMethodName = "linear" | "vector" | "intrinsic" | "feature-spline";
+
+export interface MorphKeyframeInput {
+  time: number;
+  points: ReadonlyArray<readonly [number, number] | readonly number[]>;
+  /** Indices of feature points. */
+  features?: readonly number[];
+}
+
+export interface MorphOptions {
+  closed: boolean;
+  method: MorphMethodName;
+  anchor?: Anchor;
+  /** Send the mean rotation the other way round (see rotationRule.ts). */
+  flip?: boolean;
+  timing?: "linear" | "smooth";
+  correspondence?: {
+    mode: "index" | "auto";
+    samples?: number;
+    hints?: readonly (readonly [number, number])[];
+  };
+  spline?: { tension: number; grain: number };
+}
+
+export interface MorphFrame {
+  /** The in-between outline, flat [x0, y0, ...] (for feature-spline: the spline's samples). */
+  points: Float64Array;
+  /** |end of the chain of interpolated edges - its start| (0 for methods that close exactly). */
+  chainGap: number;
+}
+
+/**
+ * Keyframe shape interpolation: two or more keyframe outlines at increasing times, made to
+ * correspond (same point count; start point and direction chosen), encoded by a method into
+ * channels, interpolated over time, and decoded into in-betweens. Keys are reproduced exactly at
+ * their times (bit for bit: the key's own points are returned).
+ */
+export class Morph {
+  readonly closed: boolean;
+  readonly method: MorphMethodName;
+  readonly times: Float64Array;
+  /** The keyframes after correspondence (all the same point count). */
+  readonly keys: Outline[];
+  private readonly codec: MorphMethod;
+  private readonly track: ChannelTrack;
+  private readonly channels: Float64Array[];
+  private readonly encoded: Float64Array[];
+  private readonly spline: { tension: number; grain: number };
+  private readonly scratch: Float64Array;
+
+  constructor(keyframes: readonly MorphKeyframeInput[], options: MorphOptions) {
+    if (!Array.isArray(keyframes) || keyframes.length < 2) {
+      throw new AnimlabInputError("keyframes", keyframes, "an array of at least 2 keyframes");
+    }
+    this.closed = options.closed;
+    this.method = options.method;
+    this.spline = options.spline ?? { tension: 0.5, grain: 12 };
+    keyframes.forEach((key, k) => {
+      if (typeof key.time !== "number" || !Number.isFinite(key.time))
+        throw new AnimlabInputError(`keyframes[${k}].time`, key.time, "a finite number");
+      if (k > 0 && !(key.time > keyframes[k - 1]!.time)) {
+        throw new AnimlabInputError(
+          `keyframes[${k}].time`,
+          key.time,
+          `greater than keyframes[${k - 1}].time (${keyframes[k - 1]!.time})`,
+        );
+      }
+    });
+    this.times = Float64Array.from(keyframes, (k) => k.time);
+    let outlines = keyframes.map((key, k) => toOutline(key, k, this.closed));
+    outlines = matchOutlines(outlines, this.closed, options.correspondence ?? { mode: "index" });
+    if (this.method === "feature-spline") outlines = featureOutlines(outlines);
+    this.keys = outlines;
+    const methodOptions = {
+      closed: this.closed,
+      anchor: options.anchor ?? "first",
+      flip: options.flip ?? false,
+    };
+    const n = outlines[0]!.xy.length / 2;
+    if (typeof methodOptions.anchor === "number" && (methodOptions.anchor < 0 || methodOptions.anchor >= n)) {
+      throw new AnimlabInputError("anchor", methodOptions.anchor, `a point index in [0, ${n - 1}]`);
+    }
+    this.codec =
+      this.method === "linear"
+        ? linearMethod()
+        : this.method === "intrinsic"
+          ? intrinsicMethod(methodOptions)
+          : vectorMethod(methodOptions);
+    this.encoded = [];
+    outlines.forEach((outline, k) => {
+      const previous = k > 0 ? { xy: outlines[k - 1]!.xy, channels: this.encoded[k - 1]! } : undefined;
+      this.encoded.push(this.codec.encode(outline.xy, previous));
+    });
+    this.channels = this.encoded;
+    this.track = new ChannelTrack(this.times, this.channels, options.timing === "smooth");
+    this.scratch = new Float64Array(this.channels[0]!.length);
+  }
+
+  /** Points per in-between outline (before the feature-spline's spline sampling). */
+  get pointCount(): number {
+    return this.keys[0]!.xy.length / 2;
+  }
+
+  /** The in-between at `time` (clamped to the keyframe times). */
+  frameAt(time: number): MorphFrame {
+    const keyIndex = this.times.indexOf(time);
+    let points: Float64Array;
+    let chainGap = 0;
+    if (keyIndex >= 0) {
+      points = Float64Array.from(this.keys[keyIndex]!.xy);
+    } else {
+      const { key } = this.track.locate(time);
+      this.track.valueAt(time, this.scratch);
+      points = new Float64Array(this.keys[0]!.xy.length);
+      chainGap = this.codec.decode(this.scratch, points, {
+        a: this.channels[key]!,
+        b: this.channels[key + 1]!,
+      });
+    }
+    if (this.method === "feature-spline") points = this.splineThrough(points);
+    return { points, chainGap };
+  }
+
+  /** Quality figures of the in-between at `time` against the bracketing keyframes. */
+  qualityAt(time: number): MorphQuality {
+    const { key, x } = this.track.locate(time);
+    const frame = this.frameAt(time);
+    if (this.method === "feature-spline") {
+      // Measured on the interpolated feature polygon, before the spline.
+      const features = new Float64Array(this.keys[0]!.xy.length);
+      const keyIndex = this.times.indexOf(time);
+      let gap = 0;
+      if (keyIndex >= 0) features.set(this.keys[keyIndex]!.xy);
+      else {
+        this.track.valueAt(time, this.scratch);
+        gap = this.codec.decode(this.scratch, features, {
+          a: this.channels[key]!,
+          b: this.channels[key + 1]!,
+        });
+      }
+      return morphQuality(features, this.keys[key]!.xy, this.keys[key + 1]!.xy, x, this.closed, gap);
+    }
+    return morphQuality(
+      frame.points,
+      this.keys[key]!.xy,
+      this.keys[key + 1]!.xy,
+      x,
+      this.closed,
+      frame.chainGap,
+    );
+  }
+
+  private splineThrough(features: Float64Array): Float64Array {
+    const n = features.length / 2;
+    if (n < (this.closed ? 3 : 2)) return features;
+    const points: number[][] = [];
+    for (let i = 0; i < n; i++) points.push([features[2 * i]!, features[2 * i + 1]!]);
+    return sampleCurve(
+      cardinalSpline(points, { tension: this.spline.tension, closed: this.closed }),
+      this.spline.grain,
+    ).coords;
+  }
+}
+
+function toOutline(key: MorphKeyframeInput, k: number, closed: boolean): Outline {
+  const points = key.points;
+  if (!Array.isArray(points) || points.length < (closed ? 3 : 2)) {
+    throw new AnimlabInputError(`keyframes[${k}].points`, points, `at least ${closed ? 3 : 2} points`);
+  }
+  const xy = new Float64Array(points.length * 2);
+  points.forEach((p, i) => {
+    for (let axis = 0; axis < 2; axis++) {
+      const v = p?.[axis];
+      if (typeof v !== "number" || !Number.isFinite(v) || p.length !== 2) {
+        throw new AnimlabInputError(`keyframes[${k}].points[${i}]`, p, "a point [x, y] of finite numbers");
+      }
+      xy[2 * i + axis] = v;
+    }
+  });
+  const features = [...(key.features ?? [])];
+  features.forEach((f, i) => {
+    if (!Number.isInteger(f) || f < 0 || f >= points.length) {
+      throw new AnimlabInputError(
+        `keyframes[${k}].features[${i}]`,
+        f,
+        `a point index in [0, ${points.length - 1}]`,
+      );
+    }
+  });
+  return { xy, features: [...new Set(features)].sort((a, b) => a - b) };
+}
+
+/**
+ * Makes the keyframes correspond point for point. `index`: as given (equal counts required);
+ * `auto`: every key resampled along its length to the same count with its feature and hinted
+ * points kept, then, for closed outlines, each key's start point and direction chosen to best
+ * match the previous key (bestCyclicAlignment, O(n log n)). Hints [i, j] (point i of a key
+ * matches point j of the next) override the choice: the first hint fixes the start, a second
+ * the direction.
+ */
+function matchOutlines(
+  outlines: Outline[],
+  closed: boolean,
+  correspondence: NonNullable<MorphOptions["correspondence"]>,
+): Outline[] {
+  const hints = correspondence.hints ?? [];
+  hints.forEach(([i, j], h) => {
+    for (const [name, value] of [
+      ["0", i],
+      ["1", j],
+    ] as const) {
+      if (!Number.isInteger(value) || value < 0)
+        throw new AnimlabInputError(`correspondence.hints[${h}][${name}]`, value, "a point index");
+    }
+  });
+  let result = outlines;
+  if (correspondence.mode === "index") {
+    const n = outlines[0]!.xy.length;
+    outlines.forEach((o, k) => {
+      if (o.xy.length !== n) {
+        throw new AnimlabInputError(
+          `keyframes[${k}].points`,
+          o.xy.length / 2,
+          `${n / 2} points like keyframe 0 (or correspondence "auto")`,
+        );
+      }
+    });
+  } else {
+    const count = correspondence.samples ?? Math.max(...outlines.map((o) => o.xy.length / 2));
+    // Hinted points are kept through resampling: remember them as features, then find them again.
+    const hinted = outlines.map((o, k) => {
+      const extra = hints.flatMap(([i, j]) => [
+        ...(k > 0 ? [j] : []),
+        ...(k < outlines.length - 1 ? [i] : []),
+      ]);
+      const n = o.xy.length / 2;
+      extra.forEach((index) => {
+        if (index >= n)
+          throw new AnimlabInputError(
+            "correspondence.hints",
+            index,
+            `point indices below ${n} (keyframe ${k} has ${n} points)`,
+          );
+      });
+      return { xy: o.xy, features: [...new Set([...o.features, ...extra])].sort((a, b) => a - b) };
+    });
+    const mapping = hinted.map((o) => o.features);
+    result = hinted.map((o) => resampleOutline(o, closed, count));
+    const remap = (k: number, original: number) => result[k]!.features[mapping[k]!.indexOf(original)]!;
+    if (closed) {
+      for (let k = 1; k < result.length; k++) {
+        let alignment = bestCyclicAlignment(result[k - 1]!.xy, result[k]!.xy);
+        if (hints.length > 0) {
+          const n = result[k]!.xy.length / 2;
+          const [i0, j0] = hints[0]!;
+          const a0 = remap(k - 1, i0);
+          const b0 = remap(k, j0);
+          let reversed = false;
+          if (hints.length > 1) {
+            const [i1, j1] = hints[1]!;
+            const da = (remap(k - 1, i1) - a0 + n) % n;
+            const db = (remap(k, j1) - b0 + n) % n;
+            reversed = Math.abs(db - da) > Math.abs(n - db - da);
+          }
+          alignment = { offset: reversed ? (b0 + a0) % n : (b0 - a0 + n) % n, reversed, cost: 0 };
+        }
+        result[k] = applyAlignment(result[k]!, alignment);
+      }
+    }
+  }
+  return result;
+}
+
+/** The feature-spline method interpolates only the feature points (all points if none are marked). */
+function featureOutlines(outlines: Outline[]): Outline[] {
+  const counts = outlines.map((o) => (o.features.length > 0 ? o.features.length : o.xy.length / 2));
+  counts.forEach((c, k) => {
+    if (c !== counts[0])
+      throw new AnimlabInputError(
+        `keyframes[${k}].features`,
+        c,
+        `${counts[0]} feature points like keyframe 0`,
+      );
+  });
+  return outlines.map((o) => {
+    if (o.features.length === 0) return o;
+    const xy = new Float64Array(o.features.length * 2);
+    o.features.forEach((f, i) => {
+      xy[2 * i] = o.xy[2 * f]!;
+      xy[2 * i + 1] = o.xy[2 * f + 1]!;
+    });
+    return { xy, features: o.features.map((_, i) => i) };
+  });
+}

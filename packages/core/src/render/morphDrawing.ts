@@ -1,0 +1,142 @@
+import type { Morph } from "../morph/morph.js";
+import { buildSceneMorph, morphFrameTimes } from "../scene/morphBuild.js";
+import type { MorphScene } from "../scene/schema.js";
+import type { Drawing, Shape } from "./drawing.js";
+import { fitView, toView, type ViewTransform } from "./viewTransform.js";
+
+export interface MorphDrawingOptions {
+  /** Draw only the shape at this time (an animation frame); default the onion skin of every frame. */
+  time?: number;
+  view?: ViewTransform;
+  built?: Morph;
+  padding?: number;
+}
+
+export interface MorphDrawing extends Drawing {
+  view: ViewTransform;
+}
+
+/**
+ * The course's figure: start shape (pink), in-betweens (grey) and end shape (blue) in one
+ * picture — or, with `time`, the single shape of an animation frame with the keyframes faint
+ * behind it. Correspondence lines and vertex paths on request (display options).
+ */
+export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOptions = {}): MorphDrawing {
+  const { display } = scene;
+  const morph = options.built ?? buildSceneMorph(scene);
+  const times = morphFrameTimes(scene);
+  const frames = times.map(({ time }) => morph.frameAt(time).points);
+  let view = options.view;
+  if (!view) {
+    const all: number[] = [];
+    for (const f of frames) for (let i = 0; i < f.length; i++) all.push(f[i]!);
+    view = fitView(all, display.width, display.height, options.padding ?? 40);
+  }
+  const xy = [0, 0];
+  const toViewFlat = (points: ArrayLike<number>): number[] => {
+    const out = new Array<number>(points.length);
+    for (let i = 0; i < points.length; i += 2) {
+      toView(view, points[i]!, points[i + 1]!, xy);
+      out[i] = xy[0]!;
+      out[i + 1] = xy[1]!;
+    }
+    return out;
+  };
+  const shapes: Shape[] = [];
+  const lastKey = scene.keyframes.length - 1;
+  const colorOf = (keyframe: number | null) =>
+    keyframe === 0
+      ? display.startColor
+      : keyframe === lastKey
+        ? display.endColor
+        : keyframe === null
+          ? display.inbetweenColor
+          : display.endColor;
+  const outline = (points: Float64Array, color: string, width: number, tag: string, dash?: string) => {
+    shapes.push({
+      type: "polyline",
+      role: "curve",
+      points: toViewFlat(points),
+      closed: scene.closed,
+      stroke: color,
+      strokeWidth: width,
+      tag,
+      ...(dash ? { dash } : {}),
+    });
+  };
+  if (display.showVertexPaths && options.time === undefined) {
+    const n = morph.pointCount;
+    const dense = Array.from({ length: 33 }, (_, j) => {
+      const t0 = scene.keyframes[0]!.time;
+      const t1 = scene.keyframes[lastKey]!.time;
+      return morph.method === "feature-spline" ? null : morph.frameAt(t0 + ((t1 - t0) * j) / 32).points;
+    });
+    if (dense[0]) {
+      for (let i = 0; i < n; i++) {
+        const path: number[] = [];
+        for (const f of dense) path.push(f![2 * i]!, f![2 * i + 1]!);
+        shapes.push({
+          type: "polyline",
+          role: "tangent",
+          points: toViewFlat(path),
+          closed: false,
+          stroke: "#2ca02c",
+          strokeWidth: 1,
+          tag: `vertex ${i}`,
+        });
+      }
+    }
+  }
+  if (display.showCorrespondence && options.time === undefined) {
+    const a = morph.keys[0]!.xy;
+    const b = morph.keys[lastKey]!.xy;
+    for (let i = 0; i < a.length; i += 2) {
+      shapes.push({
+        type: "polyline",
+        role: "control-polygon",
+        points: toViewFlat([a[i]!, a[i + 1]!, b[i]!, b[i + 1]!]),
+        closed: false,
+        stroke: "#9a9a9a",
+        strokeWidth: 1,
+        dash: "3 3",
+      });
+    }
+  }
+  if (options.time === undefined) {
+    // In-betweens first, keyframes on top.
+    times.forEach(({ keyframe }, f) => {
+      if (keyframe === null) outline(frames[f]!, display.inbetweenColor, 1.2, `t = ${round(times[f]!.time)}`);
+    });
+    times.forEach(({ keyframe }, f) => {
+      if (keyframe !== null) outline(frames[f]!, colorOf(keyframe), 2.5, `keyframe ${keyframe}`);
+    });
+  } else {
+    scene.keyframes.forEach((_, k) => outline(morph.keys[k]!.xy, colorOf(k), 1, `keyframe ${k}`, "4 4"));
+    outline(morph.frameAt(options.time).points, "#222222", 2.5, `t = ${round(options.time)}`);
+  }
+  if (display.showPoints) {
+    const pointFrames =
+      options.time === undefined
+        ? times.map((t, f) => [frames[f]!, t.keyframe] as const).filter(([, k]) => k !== null)
+        : [[morph.frameAt(options.time).points, null] as const];
+    for (const [points, keyframe] of pointFrames) {
+      const v = toViewFlat(points);
+      for (let i = 0; i < v.length; i += 2) {
+        shapes.push({
+          type: "circle",
+          role: "sample",
+          cx: v[i]!,
+          cy: v[i + 1]!,
+          r: 2.5,
+          fill: keyframe === null ? "#222222" : colorOf(keyframe),
+          index: i / 2,
+        });
+      }
+    }
+  }
+  return { width: display.width, height: display.height, background: display.background, shapes, view };
+}
+
+function round(x: number): number {
+  return Math.round(x * 1000) / 1000;
+}

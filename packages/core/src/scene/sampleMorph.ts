@@ -1,0 +1,38 @@
+import type { MorphQuality } from "../morph/quality.js";
+import { buildSceneMorph, morphFrameTimes } from "./morphBuild.js";
+import type { MorphScene } from "./schema.js";
+
+export interface MorphSampleFrame extends MorphQuality {
+  time: number;
+  /** Index of the keyframe this frame is, or null for an in-between. */
+  keyframe: number | null;
+  points: number[][];
+}
+
+export interface MorphSampleResult {
+  kind: "morph";
+  title: string;
+  method: string;
+  closed: boolean;
+  pointCount: number;
+  frames: MorphSampleFrame[];
+}
+
+/** Every keyframe and in-between of a morph scene with its quality figures (`animlab sample`). */
+export function sampleMorphScene(scene: MorphScene): MorphSampleResult {
+  const morph = buildSceneMorph(scene);
+  const frames = morphFrameTimes(scene).map(({ time, keyframe }) => {
+    const { points } = morph.frameAt(time);
+    const nested: number[][] = [];
+    for (let i = 0; i < points.length; i += 2) nested.push([points[i]!, points[i + 1]!]);
+    return { time, keyframe, points: nested, ...morph.qualityAt(time) };
+  });
+  return {
+    kind: "morph",
+    title: scene.title,
+    method: scene.morph.method,
+    closed: scene.closed,
+    pointCount: morph.pointCount,
+    frames,
+  };
+}
