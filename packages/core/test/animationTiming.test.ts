@@ -5,6 +5,8 @@ import {
   animationFrameCount,
   describeTimeLeft,
   estimateSecondsLeft,
+  FRAME_FILE_PATTERN,
+  frameFileName,
   frameTimes,
   frameTiming,
   gifFrameDelays,
@@ -202,5 +204,16 @@ describe("progress estimates", () => {
     expect(describeTimeLeft(4.4)).toBe("about 4 s left");
     expect(describeTimeLeft(125)).toBe("about 2 min 5 s left");
     expect(describeTimeLeft(120)).toBe("about 2 min left");
+  });
+});
+
+describe("PNG sequence file names", () => {
+  it("pads to 4 digits, or to the last frame's digits, so they sort in order", () => {
+    expect(frameFileName(0, 73)).toBe("frame-0000.png");
+    expect(frameFileName(72, 73)).toBe("frame-0072.png");
+    expect(frameFileName(7, 12_001)).toBe("frame-00007.png");
+    expect(FRAME_FILE_PATTERN.test("frame-0072.png")).toBe(true);
+    expect(FRAME_FILE_PATTERN.test("frame-1.png")).toBe(false);
+    expect(FRAME_FILE_PATTERN.test("notes.txt")).toBe(false);
   });
 });

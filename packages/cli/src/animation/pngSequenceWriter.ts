@@ -1,18 +1,8 @@
 import { existsSync, mkdirSync, readdirSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
 import { dirname, join } from "node:path";
+import { FRAME_FILE_PATTERN, frameFileName } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
 import { type FrameWriter, temporaryBeside } from "./frameWriter.js";
-
-const FRAME_FILE = /^frame-\d+\.png$/;
-
-/**
- * The file name of animation frame `frame`: frame-0000.png, with at least 4 digits and as many
- * as the animation's last frame needs, so the names sort in frame order.
- */
-export function frameFileName(frame: number, totalFrames: number): string {
-  const digits = Math.max(4, String(totalFrames - 1).length);
-  return `frame-${String(frame).padStart(digits, "0")}.png`;
-}
 
 /**
  * Checks that `directory` may receive a PNG sequence: it is new or empty, or (with `force`)
@@ -29,7 +19,7 @@ export function checkFramesDirectory(directory: string, force: boolean): void {
   if (!force) {
     throw new CliError(`${directory} is not empty; pass --force to replace its frames`, EXIT_BAD_INPUT);
   }
-  const other = entries.find((entry) => !FRAME_FILE.test(entry));
+  const other = entries.find((entry) => !FRAME_FILE_PATTERN.test(entry));
   if (other !== undefined) {
     throw new CliError(
       `${directory} holds ${JSON.stringify(other)}, not only frame-NNNN.png files; it is not replaced even with --force (choose a new or empty directory)`,

@@ -3,6 +3,7 @@
  * animated output (the studio's "Export animation…" dialog and `animlab render`).
  */
 
+export { FRAME_FILE_PATTERN, frameFileName } from "./frameFiles.js";
 export { type DrawingFrameSourceOptions, drawingFrameSource, type FrameSource } from "./frameSource.js";
 export {
   animationFrameCount,

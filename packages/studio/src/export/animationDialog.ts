@@ -1,0 +1,338 @@
+import { AnimlabInputError, type Scene } from "@animlab/core";
+import {
+  ANIMATION_DEFAULTS,
+  type AnimationSettings,
+  describeTimeLeft,
+  type FrameSource,
+  gifTimingWarning,
+  type SceneAnimation,
+  sceneAnimations,
+  validateAnimationSettings,
+} from "@animlab/core/animation";
+import { downloadBlob } from "../io/download.js";
+import { fileStem } from "../io/fileName.js";
+import { el, uniqueId } from "../ui/dom.js";
+import { errorMessage } from "../ui/statusBar.js";
+import "./animationDialog.css";
+import type { EncoderFactory } from "./animationEncoder.js";
+import { ANIMATION_FORMATS, type AnimationFormat, formatInfo } from "./animationFormats.js";
+import { exportAnimation, isAbort } from "./exportAnimation.js";
+import { createGifEncoder } from "./gifEncoder.js";
+import { pngZipEncoderFactory } from "./pngZipEncoder.js";
+import { videoEncoderFactory, videoSupport } from "./videoEncoder.js";
+
+type DialogState = "idle" | "running" | "done" | "cancelled" | "error";
+
+/** The settings fields, named as core's AnimlabInputError names them. */
+type NumberFieldName = "fps" | "duration" | "width" | "height";
+
+/**
+ * "Export animation…": picks one of the scene's animations (core's registry: the Path lab's τ
+ * sweep; later labs add theirs there), a format (GIF, WebM, MP4, PNG sequence as a zip), fps,
+ * duration, size and loop, and exports the animation's FrameSource with a progress bar and a
+ * Cancel button. Settings are checked by core as they are typed; a video codec the browser
+ * cannot encode is named and its export disabled. A cancelled or failed export downloads
+ * nothing.
+ */
+export class AnimationDialog {
+  readonly element: HTMLDialogElement;
+  private scene: Scene | null = null;
+  private animations: readonly SceneAnimation[] = [];
+  private readonly animationSelect: HTMLSelectElement;
+  private readonly formatSelect: HTMLSelectElement;
+  private readonly numbers: Record<NumberFieldName, HTMLInputElement>;
+  private readonly loop: HTMLInputElement;
+  private readonly summary: HTMLElement;
+  private readonly codecNote: HTMLElement;
+  private readonly progress: HTMLProgressElement;
+  private readonly progressText: HTMLElement;
+  private readonly statusText: HTMLElement;
+  private readonly exportButton: HTMLButtonElement;
+  private readonly cancelButton: HTMLButtonElement;
+  private readonly fieldset: HTMLFieldSetElement;
+  private running: AbortController | null = null;
+  /** Increases with every settings change, so a late codec check for old settings is ignored. */
+  private check = 0;
+  private codecOk = true;
+
+  constructor(private readonly onExported: (message: string) => void) {
+    this.animationSelect = el("select", { testId: "animation-kind", className: "control" });
+    this.formatSelect = el(
+      "select",
+      { testId: "animation-format", className: "control" },
+      ANIMATION_FORMATS.map((format) => el("option", { text: format.label, attrs: { value: format.id } })),
+    );
+    const number = (name: NumberFieldName, step: string, min: string) =>
+      el("input", {
+        testId: `animation-${name}`,
+        className: "number",
+        attrs: { type: "number", step, min, inputmode: "decimal", name },
+      });
+    this.numbers = {
+      fps: number("fps", "any", "1"),
+      duration: number("duration", "any", "0"),
+      width: number("width", "1", "16"),
+      height: number("height", "1", "16"),
+    };
+    this.numbers.fps.value = String(ANIMATION_DEFAULTS.fps);
+    this.numbers.duration.value = String(ANIMATION_DEFAULTS.duration);
+    this.loop = el("input", { testId: "animation-loop", attrs: { type: "checkbox" } });
+    this.loop.checked = ANIMATION_DEFAULTS.loop;
+
+    this.summary = el("p", { className: "animation-summary", testId: "animation-summary" });
+    this.codecNote = el("p", { className: "animation-codec-note", testId: "animation-codec-note" });
+    this.codecNote.hidden = true;
+    this.progress = el("progress", { testId: "animation-progress", attrs: { max: "1", value: "0" } });
+    this.progressText = el("span", {
+      className: "animation-progress-text",
+      testId: "animation-progress-text",
+    });
+    this.statusText = el("p", {
+      className: "animation-status",
+      testId: "animation-status",
+      attrs: { "aria-live": "polite", role: "status" },
+    });
+    this.exportButton = el("button", {
+      className: "button primary",
+      text: "Export",
+      testId: "animation-export",
+      attrs: { type: "button" },
+    });
+    this.cancelButton = el("button", {
+      className: "button",
+      text: "Close",
+      testId: "animation-cancel",
+      attrs: { type: "button" },
+    });
+
+    const row = (label: string, control: HTMLElement, hint?: string) => {
+      const id = uniqueId("animation");
+      control.id = id;
+      return el("div", { className: "animation-row" }, [
+        el("label", { text: label, attrs: { for: id } }),
+        control,
+        hint ? el("span", { className: "hint", text: hint }) : null,
+      ]);
+    };
+    const sizeId = uniqueId("animation-size");
+    this.numbers.width.setAttribute("aria-label", "Width in pixels");
+    this.numbers.height.setAttribute("aria-label", "Height in pixels");
+    this.fieldset = el("fieldset", { className: "animation-fields" }, [
+      row("Animation", this.animationSelect),
+      row("Format", this.formatSelect),
+      row("Frames per second", this.numbers.fps),
+      row("Duration (s)", this.numbers.duration),
+      el("div", { className: "animation-row" }, [
+        el("span", { className: "label", text: "Size (px)", attrs: { id: sizeId } }),
+        el("span", { className: "animation-size", attrs: { role: "group", "aria-labelledby": sizeId } }, [
+          this.numbers.width,
+          "×",
+          this.numbers.height,
+        ]),
+      ]),
+      row("Loop", this.loop, "cyclic: the end frame is left out; a GIF repeats forever"),
+    ]);
+
+    this.element = el(
+      "dialog",
+      {
+        className: "animation-dialog",
+        testId: "animation-dialog",
+        attrs: { "aria-labelledby": "animation-title" },
+      },
+      [
+        el("h2", { text: "Export animation", attrs: { id: "animation-title" } }),
+        this.fieldset,
+        this.summary,
+        this.codecNote,
+        el("div", { className: "animation-progress" }, [this.progress, this.progressText]),
+        this.statusText,
+        el("div", { className: "animation-buttons" }, [this.cancelButton, this.exportButton]),
+      ],
+    );
+
+    for (const input of [
+      this.animationSelect,
+      this.formatSelect,
+      this.loop,
+      ...Object.values(this.numbers),
+    ]) {
+      input.addEventListener("input", () => this.refresh());
+      input.addEventListener("change", () => this.refresh());
+    }
+    this.exportButton.addEventListener("click", () => void this.run());
+    this.cancelButton.addEventListener("click", () => {
+      if (this.running) this.running.abort();
+      else this.element.close();
+    });
+    // Escape cancels a running export instead of hiding it.
+    this.element.addEventListener("cancel", (event) => {
+      if (this.running) {
+        event.preventDefault();
+        this.running.abort();
+      }
+    });
+    this.setState("idle", "");
+  }
+
+  /** Shows the dialog for `scene` (its own size as the default picture size). */
+  open(scene: Scene): void {
+    if (this.running) return;
+    this.scene = scene;
+    this.animations = sceneAnimations(scene);
+    this.animationSelect.replaceChildren(
+      ...this.animations.map((a) => el("option", { text: a.label, attrs: { value: a.id } })),
+    );
+    this.numbers.width.value = String(scene.display.width);
+    this.numbers.height.value = String(scene.display.height);
+    this.resetProgress();
+    this.setState("idle", "");
+    if (!this.element.isConnected) document.body.append(this.element);
+    if (!this.element.open) this.element.showModal();
+    this.refresh();
+  }
+
+  private get format(): AnimationFormat {
+    return formatInfo(this.formatSelect.value as AnimationFormat).id;
+  }
+
+  private settings(): AnimationSettings {
+    return {
+      fps: this.numbers.fps.valueAsNumber,
+      duration: this.numbers.duration.valueAsNumber,
+      width: this.numbers.width.valueAsNumber,
+      height: this.numbers.height.valueAsNumber,
+      loop: this.loop.checked,
+    };
+  }
+
+  /** The frame source of the current settings, or the reason there is none (shown in the summary). */
+  private source(): { source: FrameSource } | { problem: string; field?: string } {
+    const scene = this.scene;
+    const animation = this.animations.find((a) => a.id === this.animationSelect.value);
+    if (!scene || !animation)
+      return { problem: `A ${scene?.kind ?? "new"} scene has no animation to export yet.` };
+    try {
+      return { source: animation.create(scene, this.settings()) };
+    } catch (error) {
+      if (error instanceof AnimlabInputError) return { problem: error.message, field: error.field };
+      return { problem: errorMessage(error) };
+    }
+  }
+
+  /** Re-checks the settings and the codec after every change. */
+  private refresh(): void {
+    if (this.running) return;
+    const result = this.source();
+    for (const [name, input] of Object.entries(this.numbers)) {
+      if ("field" in result && result.field === name) input.setAttribute("aria-invalid", "true");
+      else input.removeAttribute("aria-invalid");
+    }
+    const check = ++this.check;
+    if ("problem" in result) {
+      this.summary.textContent = result.problem;
+      this.summary.dataset.valid = "false";
+      this.showCodec(null);
+      this.updateExportButton(false);
+      return;
+    }
+    const { source } = result;
+    const { timing } = validateAnimationSettings(this.settings());
+    const warning = this.format === "gif" ? gifTimingWarning(source.fps) : null;
+    this.summary.textContent = `${source.frameCount} frames · ${source.width} × ${source.height} px · ${timing.duration} s at ${source.fps} fps${warning ? `. ${warning}` : ""}`;
+    this.summary.dataset.valid = "true";
+    this.summary.dataset.frames = String(source.frameCount);
+    const format = this.format;
+    if (format !== "webm" && format !== "mp4") {
+      this.showCodec(null);
+      this.updateExportButton(true);
+      return;
+    }
+    this.updateExportButton(false);
+    void videoSupport(format, source).then((support) => {
+      if (check !== this.check) return; // the settings changed meanwhile
+      this.showCodec(support.ok ? null : support.reason);
+      this.updateExportButton(support.ok);
+    });
+  }
+
+  private showCodec(reason: string | null): void {
+    this.codecOk = reason === null;
+    this.codecNote.hidden = reason === null;
+    this.codecNote.textContent = reason ?? "";
+  }
+
+  private updateExportButton(ready: boolean): void {
+    this.exportButton.disabled = !ready || !this.codecOk || this.running !== null;
+  }
+
+  private async run(): Promise<void> {
+    const result = this.source();
+    const scene = this.scene;
+    if (this.running || !scene || "problem" in result) return;
+    const { source } = result;
+    const format = this.format;
+    const info = formatInfo(format);
+    const animation = this.animationSelect.value;
+    const name = `${fileStem(scene.title)}-${animation}${info.extension}`;
+    const controller = new AbortController();
+    this.running = controller;
+    this.setState("running", `Exporting ${name}…`);
+    this.resetProgress(source.frameCount);
+    try {
+      const blob = await exportAnimation(source, this.encoderFor(format), {
+        signal: controller.signal,
+        onProgress: ({ done, total, secondsLeft }) => {
+          this.progress.value = done;
+          this.progress.dataset.done = String(done);
+          const left = done < total ? describeTimeLeft(secondsLeft) : "";
+          this.progressText.textContent = `${done} / ${total} frames${left ? ` · ${left}` : ""}`;
+        },
+      });
+      if (controller.signal.aborted) throw new DOMException("cancelled", "AbortError");
+      downloadBlob(blob, name);
+      const message = `Exported ${name} (${source.frameCount} frames, ${source.width} × ${source.height} px)`;
+      this.setState("done", message);
+      this.onExported(message);
+    } catch (error) {
+      if (isAbort(error)) this.setState("cancelled", "Export cancelled: nothing was downloaded.");
+      else this.setState("error", `Export failed: ${errorMessage(error)}`);
+    } finally {
+      this.running = null;
+      this.fieldset.disabled = false;
+      this.cancelButton.textContent = "Close";
+      this.refresh();
+    }
+  }
+
+  private encoderFor(format: AnimationFormat): EncoderFactory {
+    switch (format) {
+      case "gif":
+        return createGifEncoder;
+      case "webm":
+      case "mp4":
+        return videoEncoderFactory(format);
+      case "png-zip": {
+        const { timing } = validateAnimationSettings(this.settings());
+        return pngZipEncoderFactory(timing.firstFrame, timing.totalFrames);
+      }
+    }
+  }
+
+  private resetProgress(total = 1): void {
+    this.progress.max = total;
+    this.progress.value = 0;
+    this.progress.dataset.done = "0";
+    this.progressText.textContent = "";
+  }
+
+  private setState(state: DialogState, message: string): void {
+    this.element.dataset.state = state;
+    this.statusText.dataset.state = state;
+    this.statusText.textContent = message;
+    const running = state === "running";
+    this.fieldset.disabled = running;
+    this.cancelButton.textContent = running ? "Cancel" : "Close";
+    this.exportButton.disabled = running || this.exportButton.disabled;
+  }
+}

@@ -1,0 +1,79 @@
+import { estimateSecondsLeft, type FrameSource } from "@animlab/core/animation";
+import { drawSvg } from "../io/rasterize.js";
+import type { AnimationEncoder, EncoderFactory, FrameCanvas } from "./animationEncoder.js";
+
+export interface ExportProgress {
+  done: number;
+  total: number;
+  /** Estimated seconds left; null before the first frame. */
+  secondsLeft: number | null;
+}
+
+export interface ExportOptions {
+  /** Aborting stops the export promptly: the promise rejects with an AbortError, no file. */
+  signal: AbortSignal;
+  onProgress(progress: ExportProgress): void;
+}
+
+/**
+ * Exports every frame of `source`: each frame's SVG (core's one picture pipeline) is drawn on
+ * one canvas by the browser's SVG renderer and handed to the encoder. Between frames the signal
+ * is checked, so Cancel takes effect within a frame; the encoder is then cancelled and nothing
+ * is returned.
+ */
+export async function exportAnimation(
+  source: FrameSource,
+  createEncoder: EncoderFactory,
+  { signal, onProgress }: ExportOptions,
+): Promise<Blob> {
+  const frame = frameCanvas(source.width, source.height);
+  const total = source.frameCount;
+  const started = performance.now();
+  signal.throwIfAborted();
+  const encoder = await createEncoder(frame, source);
+  try {
+    onProgress({ done: 0, total, secondsLeft: null });
+    for (let index = 0; index < total; index++) {
+      signal.throwIfAborted();
+      await drawSvg(frame.context, source.frameSvg(index), source.width, source.height);
+      signal.throwIfAborted();
+      await encoder.addFrame(index);
+      const done = index + 1;
+      onProgress({
+        done,
+        total,
+        secondsLeft: estimateSecondsLeft(done, total, (performance.now() - started) / 1000),
+      });
+    }
+    signal.throwIfAborted();
+    const file = await encoder.finish();
+    signal.throwIfAborted();
+    return file;
+  } catch (error) {
+    await cancelQuietly(encoder);
+    throw error;
+  }
+}
+
+/** True for the rejection of an aborted export. */
+export function isAbort(error: unknown): boolean {
+  return error instanceof DOMException && error.name === "AbortError";
+}
+
+function frameCanvas(width: number, height: number): FrameCanvas {
+  const canvas = document.createElement("canvas");
+  canvas.width = width;
+  canvas.height = height;
+  // Read back every frame (GIF): keep the pixels on the CPU.
+  const context = canvas.getContext("2d", { willReadFrequently: true });
+  if (!context) throw new Error("this browser gives no 2D canvas");
+  return { canvas, context };
+}
+
+async function cancelQuietly(encoder: AnimationEncoder): Promise<void> {
+  try {
+    await encoder.cancel();
+  } catch {
+    // The export already failed or was cancelled; that is what is reported.
+  }
+}
