@@ -214,3 +214,76 @@ describe("animlab (program)", () => {
     expect(JSON.parse(readFileSync(join(root, "docs/scene.schema.json"), "utf8"))).toEqual(schema);
   });
 });
+
+describe("motion and morph scenes", () => {
+  it("samples a motion scene: one entry per frame, ending at the end of the path at the end time", () => {
+    const { code, stdout } = animlab("sample", example("motion-car-road.json"));
+    expect(code).toBe(0);
+    const sample = JSON.parse(stdout);
+    expect(sample.kind).toBe("motion");
+    expect(sample.frameCount).toBe(181);
+    expect(sample.frames).toHaveLength(181);
+    const last = sample.frames[180];
+    expect(last.time).toBe(6);
+    expect(last.s).toBe(sample.length);
+    expect(last.speed).toBe(0);
+    expect(sample.frames[0].speed).toBe(0);
+    for (const key of ["t", "u", "s", "position", "tangent", "heading"]) {
+      expect(key === "t" ? "time" in last : key in last).toBe(true);
+    }
+  });
+
+  it("renders a motion scene's still picture with both kinds of markers and the car", () => {
+    const out = join(scratch(), "road.svg");
+    expect(animlab("render", example("motion-car-road.json"), "-o", out).code).toBe(0);
+    const svg = readFileSync(out, "utf8");
+    expect(svg.match(/<circle class="arc-length-marker"/g)?.length).toBe(25);
+    expect(svg.match(/<circle class="uniform-marker"/g)?.length).toBe(25);
+    expect(svg.match(/<polygon class="object"/g)?.length).toBe(2);
+  });
+
+  it("samples and renders a morph scene with the quality figures", () => {
+    const dir = scratch();
+    const file = join(dir, "square-to-diamond.json");
+    const square = [
+      [0, 0],
+      [100, 0],
+      [100, 100],
+      [0, 100],
+    ];
+    const diamond = square.map(([x, y]) => [
+      50 + (x! - 50) * Math.SQRT1_2 - (y! - 50) * Math.SQRT1_2,
+      50 + (x! - 50) * Math.SQRT1_2 + (y! - 50) * Math.SQRT1_2,
+    ]);
+    writeFileSync(
+      file,
+      JSON.stringify({
+        version: 1,
+        kind: "morph",
+        title: "square to diamond",
+        keyframes: [
+          { time: 0, shape: { points: square } },
+          { time: 1, shape: { points: diamond } },
+        ],
+        morph: { method: "vector", inbetweens: 3, anchor: "centroid" },
+      }),
+    );
+    const sample = JSON.parse(animlab("sample", file).stdout);
+    expect(sample.frames).toHaveLength(5);
+    expect(sample.frames.map((f: { keyframe: number | null }) => f.keyframe)).toEqual([
+      0,
+      null,
+      null,
+      null,
+      1,
+    ]);
+    for (const frame of sample.frames) {
+      expect(Math.abs(frame.area - 10000)).toBeLessThan(1e-6); // a rotation keeps the area
+      expect(frame.selfIntersections).toBe(0);
+      expect(frame.closureGap).toBeLessThan(1e-12);
+    }
+    const out = join(dir, "onion.svg");
+    expect(animlab("render", file, "-o", out).code).toBe(0);
+    expect(readFileSync(out, "utf8").match(/<polygon class="curve"/g)?.length).toBe(5);
+  });
+});
