@@ -34,6 +34,36 @@ export { PiecewiseCubic } from "./curves/piecewiseCubic.js";
 export { MAX_GRAIN, MAX_SAMPLES, sampleCount, sampleCurve, tessellateCurve } from "./curves/sampling.js";
 export { tangentHandles } from "./curves/tangentHandles.js";
 export { AnimlabInputError, describeValue } from "./errors.js";
+export {
+  type BasisKind,
+  basisAbscissae,
+  basisDerivatives,
+  basisWeights,
+  bernsteinDerivatives,
+  bernsteinWeights,
+  bsplineWeights,
+} from "./ffd/basis.js";
+export { applyDeformer, type DeformerKind, type DeformerSpec, type LatticeAxis } from "./ffd/deformers.js";
+export {
+  type FfdBinding,
+  type FfdOptions,
+  FreeFormDeformation,
+  type OutsidePolicy,
+} from "./ffd/freeFormDeformation.js";
+export {
+  controlIndex,
+  controlPointCount,
+  fitLattice,
+  initialControlPoints,
+  type Lattice,
+  type LocalFrame,
+  localCoordinates,
+  localFrame,
+  type Vec3,
+  validateLattice,
+} from "./ffd/lattice.js";
+export { vertexNormals } from "./ffd/meshNormals.js";
+export { cylinderMesh, planeMesh, type TriangleMesh } from "./ffd/proceduralMeshes.js";
 export { angleAbout, rotateAbout, rotationMinimizingNormals } from "./frames/rotationMinimizingFrames.js";
 export {
   type Dimension,

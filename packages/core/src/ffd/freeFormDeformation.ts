@@ -1,0 +1,421 @@
+import { AnimlabInputError } from "../errors.js";
+import { type BasisKind, basisDerivatives, basisWeights } from "./basis.js";
+import {
+  controlIndex,
+  controlPointCount,
+  initialControlPoints,
+  type Lattice,
+  type LocalFrame,
+  localCoordinates,
+  localFrame,
+  validateLattice,
+} from "./lattice.js";
+
+/**
+ * What happens to a point outside the lattice (local coordinates outside [0, 1]):
+ * - `unchanged` (Sederberg-Parry, the default): it is not deformed;
+ * - `clamp` (as Blender): it moves with the displacement of the nearest point of the lattice's
+ *   boundary (its local coordinates clamped to [0, 1]);
+ * - `falloff`: the clamped displacement fades smoothly to 0 over `falloff` (in local units)
+ *   outside the lattice: weight = smoothstep(1 - d / falloff), d the largest overshoot.
+ * Points on the faces (coordinates within 1e-9 of 0 or 1) are inside and deform (PyGeM#272
+ * skips some of them because a least-squares solve returns s = 1 + 9e-16).
+ */
+export type OutsidePolicy = "unchanged" | "clamp" | "falloff";
+
+export interface FfdOptions {
+  basis?: BasisKind;
+  outside?: OutsidePolicy;
+  /** Falloff distance in local units for `falloff`; default 0.25. */
+  falloff?: number;
+}
+
+/**
+ * Per-vertex data computed once per mesh and reused every frame: the local coordinates, the
+ * per-axis basis weights at the (clamped) coordinates, and the outside weight w (1 inside).
+ * Memory: 3 + (l + 1) + (m + 1) + (n + 1) + 1 doubles per vertex.
+ */
+export interface FfdBinding {
+  readonly count: number;
+  readonly rest: Float64Array;
+  readonly local: Float64Array;
+  readonly weightsS: Float64Array;
+  readonly weightsT: Float64Array;
+  readonly weightsU: Float64Array;
+  readonly influence: Float64Array;
+}
+
+const FACE_TOLERANCE = 1e-9;
+
+/**
+ * Free-form deformation (Sederberg and Parry 1986; the course's lab 3): a point with local
+ * coordinates (s, t, u) in the lattice moves to
+ *
+ *   X_ffd = sum_i b_i(s) [ sum_j b_j(t) [ sum_k b_k(u) P_ijk ] ]
+ *
+ * (Bernstein b: the course's formula). animlab evaluates it in displacement form,
+ * X' = X + w sum_ijk b_i(s) b_j(t) b_k(u) (P_ijk - P0_ijk), which is the same for points inside
+ * (the undeformed lattice reproduces X, so sum b P0 = X) but is exactly the identity when no
+ * control point has moved, and carries the outside policy's weight w. Cost: 7 flops per
+ * control point per vertex (one product for the weight, three multiply-adds).
+ */
+export class FreeFormDeformation {
+  readonly lattice: Lattice;
+  readonly basis: BasisKind;
+  readonly outside: OutsidePolicy;
+  readonly falloff: number;
+  readonly frame: LocalFrame;
+  /** The undeformed control points (flat xyz) and the current ones. */
+  readonly restControlPoints: Float64Array;
+  readonly controlPoints: Float64Array;
+  private readonly displacement: Float64Array;
+
+  constructor(lattice: Lattice, options: FfdOptions = {}) {
+    this.lattice = validateLattice(lattice);
+    this.basis = options.basis ?? "bernstein";
+    if (this.basis !== "bernstein" && this.basis !== "bspline")
+      throw new AnimlabInputError("basis", this.basis, '"bernstein" or "bspline"');
+    this.outside = options.outside ?? "unchanged";
+    if (!["unchanged", "clamp", "falloff"].includes(this.outside)) {
+      throw new AnimlabInputError("outside", this.outside, '"unchanged", "clamp" or "falloff"');
+    }
+    this.falloff = options.falloff ?? 0.25;
+    if (!(this.falloff > 0) || !Number.isFinite(this.falloff))
+      throw new AnimlabInputError("falloff", this.falloff, "a positive number");
+    this.frame = localFrame(lattice);
+    this.restControlPoints = initialControlPoints(lattice, this.basis);
+    this.controlPoints = Float64Array.from(this.restControlPoints);
+    this.displacement = new Float64Array(this.controlPoints.length);
+  }
+
+  get controlPointCount(): number {
+    return controlPointCount(this.lattice);
+  }
+
+  /** Index of P_ijk in controlPoints / 3. */
+  index(i: number, j: number, k: number): number {
+    return controlIndex(this.lattice, i, j, k);
+  }
+
+  /** Sets every control point (flat xyz, same length as controlPoints). */
+  setControlPoints(points: ArrayLike<number>): void {
+    if (points.length !== this.controlPoints.length) {
+      throw new AnimlabInputError(
+        "controlPoints",
+        points,
+        `${this.controlPoints.length} numbers (${this.controlPointCount} points)`,
+      );
+    }
+    for (let c = 0; c < points.length; c++) {
+      const v = points[c]!;
+      if (!Number.isFinite(v)) throw new AnimlabInputError(`controlPoints[${c}]`, v, "a finite number");
+      this.controlPoints[c] = v;
+      this.displacement[c] = v - this.restControlPoints[c]!;
+    }
+  }
+
+  /** Moves control point `index` by (dx, dy, dz). */
+  moveControlPoint(index: number, dx: number, dy: number, dz: number): void {
+    if (!Number.isInteger(index) || index < 0 || index >= this.controlPointCount) {
+      throw new AnimlabInputError(
+        "index",
+        index,
+        `a control point index in [0, ${this.controlPointCount - 1}]`,
+      );
+    }
+    const o = 3 * index;
+    this.controlPoints[o] = this.controlPoints[o]! + dx;
+    this.controlPoints[o + 1] = this.controlPoints[o + 1]! + dy;
+    this.controlPoints[o + 2] = this.controlPoints[o + 2]! + dz;
+    for (let a = 0; a < 3; a++)
+      this.displacement[o + a] = this.controlPoints[o + a]! - this.restControlPoints[o + a]!;
+  }
+
+  /** Computes the binding of a point set (flat xyz): local coordinates, basis weights, outside weight. */
+  bind(positions: ArrayLike<number>): FfdBinding {
+    const count = Math.floor(positions.length / 3);
+    if (positions.length !== count * 3)
+      throw new AnimlabInputError("positions", positions, "flat [x, y, z, ...] coordinates");
+    const { l, m, n } = this.lattice;
+    const rest = new Float64Array(count * 3);
+    const local = new Float64Array(count * 3);
+    const weightsS = new Float64Array(count * (l + 1));
+    const weightsT = new Float64Array(count * (m + 1));
+    const weightsU = new Float64Array(count * (n + 1));
+    const influence = new Float64Array(count);
+    const stu = new Float64Array(3);
+    for (let v = 0; v < count; v++) {
+      const x = positions[3 * v]!;
+      const y = positions[3 * v + 1]!;
+      const z = positions[3 * v + 2]!;
+      if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
+        throw new AnimlabInputError(`positions[${3 * v}..${3 * v + 2}]`, [x, y, z], "finite coordinates");
+      }
+      rest[3 * v] = x;
+      rest[3 * v + 1] = y;
+      rest[3 * v + 2] = z;
+      localCoordinates(this.frame, x, y, z, stu);
+      let overshoot = 0;
+      for (let a = 0; a < 3; a++) {
+        const c = stu[a]!;
+        local[3 * v + a] = c;
+        const over = c < -FACE_TOLERANCE ? -c : c > 1 + FACE_TOLERANCE ? c - 1 : 0;
+        if (over > overshoot) overshoot = over;
+        stu[a] = c < 0 ? 0 : c > 1 ? 1 : c;
+      }
+      influence[v] =
+        overshoot === 0
+          ? 1
+          : this.outside === "clamp"
+            ? 1
+            : this.outside === "falloff"
+              ? smoothFalloff(overshoot / this.falloff)
+              : 0;
+      basisWeights(this.basis, l, stu[0]!, weightsS, v * (l + 1));
+      basisWeights(this.basis, m, stu[1]!, weightsT, v * (m + 1));
+      basisWeights(this.basis, n, stu[2]!, weightsU, v * (n + 1));
+    }
+    return { count, rest, local, weightsS, weightsT, weightsU, influence };
+  }
+
+  /**
+   * Deformed positions of a bound point set into `out` (flat xyz, Float32Array or Float64Array),
+   * vertices [first, last) (for splitting the work between workers).
+   */
+  deform<T extends Float32Array | Float64Array>(
+    binding: FfdBinding,
+    out: T,
+    first = 0,
+    last = binding.count,
+  ): T {
+    const { l, m, n } = this.lattice;
+    const ls = l + 1;
+    const ms = m + 1;
+    const ns = n + 1;
+    const d = this.displacement;
+    const { rest, weightsS, weightsT, weightsU, influence } = binding;
+    for (let v = first; v < last; v++) {
+      const w = influence[v]!;
+      let x = 0;
+      let y = 0;
+      let z = 0;
+      if (w !== 0) {
+        let c = 0;
+        for (let i = 0; i < ls; i++) {
+          const bi = weightsS[v * ls + i]!;
+          for (let j = 0; j < ms; j++) {
+            const bij = bi * weightsT[v * ms + j]!;
+            for (let k = 0; k < ns; k++, c += 3) {
+              const b = bij * weightsU[v * ns + k]!;
+              x += b * d[c]!;
+              y += b * d[c + 1]!;
+              z += b * d[c + 2]!;
+            }
+          }
+        }
+      }
+      out[3 * v] = rest[3 * v]! + w * x;
+      out[3 * v + 1] = rest[3 * v + 1]! + w * y;
+      out[3 * v + 2] = rest[3 * v + 2]! + w * z;
+    }
+    return out;
+  }
+
+  /**
+   * After moving control point P_ijk by delta, updates deformed positions in place:
+   * X += w b_i(s) b_j(t) b_k(u) delta — exactly the change of the full evaluation, at 4 products
+   * and 3 additions per vertex. (Also apply the move itself with moveControlPoint.)
+   */
+  applyControlPointMove(
+    binding: FfdBinding,
+    index: number,
+    dx: number,
+    dy: number,
+    dz: number,
+    positions: Float32Array | Float64Array,
+  ): void {
+    const { l, m, n } = this.lattice;
+    const ls = l + 1;
+    const ms = m + 1;
+    const ns = n + 1;
+    const k = index % ns;
+    const j = Math.floor(index / ns) % ms;
+    const i = Math.floor(index / (ns * ms));
+    const { weightsS, weightsT, weightsU, influence } = binding;
+    for (let v = 0; v < binding.count; v++) {
+      const b = influence[v]! * weightsS[v * ls + i]! * weightsT[v * ms + j]! * weightsU[v * ns + k]!;
+      positions[3 * v] = positions[3 * v]! + b * dx;
+      positions[3 * v + 1] = positions[3 * v + 1]! + b * dy;
+      positions[3 * v + 2] = positions[3 * v + 2]! + b * dz;
+    }
+  }
+
+  /** The weight of every control point for vertex v (w b_i b_j b_k), flat, in control-point order. */
+  vertexWeights(
+    binding: FfdBinding,
+    v: number,
+    out = new Float64Array(this.controlPointCount),
+  ): Float64Array {
+    const { l, m, n } = this.lattice;
+    let c = 0;
+    for (let i = 0; i <= l; i++) {
+      for (let j = 0; j <= m; j++) {
+        for (let k = 0; k <= n; k++) {
+          out[c++] =
+            binding.influence[v]! *
+            binding.weightsS[v * (l + 1) + i]! *
+            binding.weightsT[v * (m + 1) + j]! *
+            binding.weightsU[v * (n + 1) + k]!;
+        }
+      }
+    }
+    return out;
+  }
+
+  /**
+   * Direct manipulation (Hsu, Hughes, Kaufman, "Direct manipulation of free-form deformations",
+   * SIGGRAPH 1992): move vertices `vertices` by `deltas` (flat xyz, one per vertex) by the
+   * smallest change of the control points, dP = B+ dX with B the (vertices x control points)
+   * matrix of weights and B+ = B^T (B B^T)^-1 its pseudo-inverse (rows independent). Applies
+   * the change to the control points and returns it (flat xyz per control point).
+   */
+  directManipulation(
+    binding: FfdBinding,
+    vertices: readonly number[],
+    deltas: ArrayLike<number>,
+  ): Float64Array {
+    const k = vertices.length;
+    if (k === 0 || deltas.length !== 3 * k)
+      throw new AnimlabInputError("deltas", deltas, `${3 * k} numbers (x, y, z per dragged vertex)`);
+    const c = this.controlPointCount;
+    const rows = vertices.map((v, r) => {
+      if (!Number.isInteger(v) || v < 0 || v >= binding.count)
+        throw new AnimlabInputError(`vertices[${r}]`, v, `a vertex index in [0, ${binding.count - 1}]`);
+      return this.vertexWeights(binding, v);
+    });
+    // G = B B^T (k x k), solved for each axis: G y = dX, then dP = B^T y.
+    const g = new Float64Array(k * k);
+    for (let a = 0; a < k; a++)
+      for (let b = 0; b < k; b++) {
+        let sum = 0;
+        for (let p = 0; p < c; p++) sum += rows[a]![p]! * rows[b]![p]!;
+        g[a * k + b] = sum;
+      }
+    const change = new Float64Array(3 * c);
+    for (let axis = 0; axis < 3; axis++) {
+      const rhs = Float64Array.from({ length: k }, (_, r) => deltas[3 * r + axis]!);
+      const y = solveSymmetric(g, rhs, k);
+      for (let p = 0; p < c; p++) {
+        let sum = 0;
+        for (let r = 0; r < k; r++) sum += rows[r]![p]! * y[r]!;
+        change[3 * p + axis] = sum;
+      }
+    }
+    for (let p = 0; p < c; p++)
+      this.moveControlPoint(p, change[3 * p]!, change[3 * p + 1]!, change[3 * p + 2]!);
+    return change;
+  }
+
+  /**
+   * The Jacobian determinant det(dX'/dX) at every bound vertex: > 0 where the deformation keeps
+   * orientation, <= 0 where the mesh folds over. dX'/dX = I + w D M with D = [sum b_s' dP,
+   * sum b_t' dP, sum b_u' dP] (derivatives of the basis along each local axis) and M the inverse
+   * of [S T U] (rows of the local frame). The outside weight is treated as constant.
+   */
+  jacobianDeterminants(binding: FfdBinding, out = new Float64Array(binding.count)): Float64Array {
+    const { l, m, n } = this.lattice;
+    const ds = new Float64Array(l + 1);
+    const dt = new Float64Array(m + 1);
+    const du = new Float64Array(n + 1);
+    const rows = [this.frame.sRow, this.frame.tRow, this.frame.uRow];
+    const d = this.displacement;
+    const dcol = new Float64Array(9);
+    const jm = new Float64Array(9);
+    for (let v = 0; v < binding.count; v++) {
+      const w = binding.influence[v]!;
+      const s = clamp01(binding.local[3 * v]!);
+      const t = clamp01(binding.local[3 * v + 1]!);
+      const u = clamp01(binding.local[3 * v + 2]!);
+      basisDerivatives(this.basis, l, s, ds);
+      basisDerivatives(this.basis, m, t, dt);
+      basisDerivatives(this.basis, n, u, du);
+      // D columns: derivative of the displacement along s, t, u (dcol[3 col + axis]).
+      dcol.fill(0);
+      let c = 0;
+      for (let i = 0; i <= l; i++) {
+        const bs = binding.weightsS[v * (l + 1) + i]!;
+        for (let j = 0; j <= m; j++) {
+          const bt = binding.weightsT[v * (m + 1) + j]!;
+          for (let k = 0; k <= n; k++, c += 3) {
+            const bu = binding.weightsU[v * (n + 1) + k]!;
+            const ws = ds[i]! * bt * bu;
+            const wt = bs * dt[j]! * bu;
+            const wu = bs * bt * du[k]!;
+            for (let a = 0; a < 3; a++) {
+              dcol[a] = dcol[a]! + ws * d[c + a]!;
+              dcol[3 + a] = dcol[3 + a]! + wt * d[c + a]!;
+              dcol[6 + a] = dcol[6 + a]! + wu * d[c + a]!;
+            }
+          }
+        }
+      }
+      // J = I + w sum_col dcol[col] (outer) rows[col]
+      jm.fill(0);
+      jm[0] = 1;
+      jm[4] = 1;
+      jm[8] = 1;
+      for (let col = 0; col < 3; col++) {
+        const row = rows[col]!;
+        for (let a = 0; a < 3; a++)
+          for (let b = 0; b < 3; b++) jm[a * 3 + b] = jm[a * 3 + b]! + w * dcol[3 * col + a]! * row[b]!;
+      }
+      out[v] =
+        jm[0]! * (jm[4]! * jm[8]! - jm[5]! * jm[7]!) -
+        jm[1]! * (jm[3]! * jm[8]! - jm[5]! * jm[6]!) +
+        jm[2]! * (jm[3]! * jm[7]! - jm[4]! * jm[6]!);
+    }
+    return out;
+  }
+}
+
+function clamp01(x: number): number {
+  return x < 0 ? 0 : x > 1 ? 1 : x;
+}
+
+/** smoothstep(1 - x) = 1 - 3x^2 + 2x^3 for x in [0, 1], 0 beyond. */
+function smoothFalloff(x: number): number {
+  if (x >= 1) return 0;
+  return 1 - x * x * (3 - 2 * x);
+}
+
+/** Solves G y = r for a small symmetric positive semi-definite G by Gaussian elimination with partial pivoting; singular directions get 0. */
+function solveSymmetric(g: Float64Array, r: Float64Array, k: number): Float64Array {
+  const a = Float64Array.from(g);
+  const b = Float64Array.from(r);
+  const scale = Math.max(1e-300, ...Array.from(g, Math.abs));
+  for (let col = 0; col < k; col++) {
+    let pivot = col;
+    for (let row = col + 1; row < k; row++)
+      if (Math.abs(a[row * k + col]!) > Math.abs(a[pivot * k + col]!)) pivot = row;
+    if (pivot !== col) {
+      for (let x = 0; x < k; x++) [a[col * k + x], a[pivot * k + x]] = [a[pivot * k + x]!, a[col * k + x]!];
+      [b[col], b[pivot]] = [b[pivot]!, b[col]!];
+    }
+    const p = a[col * k + col]!;
+    if (Math.abs(p) <= 1e-14 * scale) continue;
+    for (let row = col + 1; row < k; row++) {
+      const f = a[row * k + col]! / p;
+      for (let x = col; x < k; x++) a[row * k + x] = a[row * k + x]! - f * a[col * k + x]!;
+      b[row] = b[row]! - f * b[col]!;
+    }
+  }
+  const y = new Float64Array(k);
+  for (let row = k - 1; row >= 0; row--) {
+    const p = a[row * k + row]!;
+    if (Math.abs(p) <= 1e-14 * scale) continue;
+    let sum = b[row]!;
+    for (let x = row + 1; x < k; x++) sum -= a[row * k + x]! * y[x]!;
+    y[row] = sum / p;
+  }
+  return y;
+}
