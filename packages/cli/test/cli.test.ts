@@ -287,3 +287,43 @@ describe("motion and morph scenes", () => {
     expect(readFileSync(out, "utf8").match(/<polygon class="curve"/g)?.length).toBe(5);
   });
 });
+
+describe("animated motion and morph output", () => {
+  it("renders a motion scene as a GIF at the scene's own duration and fps, the car moving", async () => {
+    const { GifReader } = (await import("omggif")).default as unknown as {
+      GifReader: new (
+        b: Buffer,
+      ) => {
+        numFrames(): number;
+        width: number;
+        height: number;
+        decodeAndBlitFrameRGBA(i: number, out: Uint8Array): void;
+      };
+    };
+    const out = join(scratch(), "car.gif");
+    const { code } = animlab(
+      "render",
+      example("motion-car-road.json"),
+      "-o",
+      out,
+      "--size",
+      "160x120",
+      "--quiet",
+    );
+    expect(code).toBe(0);
+    const gif = new GifReader(readFileSync(out));
+    expect(gif.numFrames()).toBe(6 * 30 + 1);
+    expect([gif.width, gif.height]).toEqual([160, 120]);
+    const frame = (i: number) => {
+      const pixels = new Uint8Array(160 * 120 * 4);
+      gif.decodeAndBlitFrameRGBA(i, pixels);
+      return pixels;
+    };
+    const first = frame(0);
+    const middle = frame(90);
+    let differing = 0;
+    for (let p = 0; p < first.length; p += 4)
+      if (first[p] !== middle[p] || first[p + 1] !== middle[p + 1]) differing++;
+    expect(differing).toBeGreaterThan(20);
+  });
+});

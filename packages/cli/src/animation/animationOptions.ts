@@ -27,21 +27,22 @@ const OPTION_OF_FIELD: Record<string, string> = {
 export const ANIMATION_ONLY_OPTIONS = ["fps", "duration", "frames", "size", "loop", "animate"] as const;
 
 /**
- * Parses the option text into settings (defaults: ANIMATION_DEFAULTS and the scene's display
- * size). Text that is not a number or a WIDTHxHEIGHT / first:last pair is refused here; the
+ * Parses the option text into settings (defaults: the scene's own timing where its animation has
+ * one (a motion's duration and fps), else ANIMATION_DEFAULTS; the scene's display size). Text that is not a number or a WIDTHxHEIGHT / first:last pair is refused here; the
  * values themselves are checked by core when the frame source is built (see {@link buildSource}).
  */
 export function parseAnimationOptions(
   options: AnimationOptionText,
   sceneSize: { width: number; height: number },
+  sceneTiming: Partial<Pick<AnimationSettings, "fps" | "duration" | "loop">> = {},
 ): AnimationSettings {
+  const defaults = { ...ANIMATION_DEFAULTS, ...sceneTiming };
   const settings: AnimationSettings = {
     width: sceneSize.width,
     height: sceneSize.height,
-    fps: options.fps === undefined ? ANIMATION_DEFAULTS.fps : number("--fps", options.fps),
-    duration:
-      options.duration === undefined ? ANIMATION_DEFAULTS.duration : number("--duration", options.duration),
-    loop: options.loop ?? ANIMATION_DEFAULTS.loop,
+    fps: options.fps === undefined ? defaults.fps : number("--fps", options.fps),
+    duration: options.duration === undefined ? defaults.duration : number("--duration", options.duration),
+    loop: options.loop ?? defaults.loop,
   };
   if (options.size !== undefined) {
     const match = /^(\d+)[x×](\d+)$/i.exec(options.size.trim());

@@ -43,7 +43,7 @@ export async function renderAnimationCommand(
   const { output, kind, force } = options;
   const scene = readSceneFile(sceneFile);
   const animation = selectAnimation(scene, options.animate, output);
-  const settings = parseAnimationOptions(options, scene.display);
+  const settings = parseAnimationOptions(options, scene.display, animation.defaults?.(scene));
   const source = buildSource(() => animation.create(scene, settings));
   const { timing } = validateAnimationSettings(settings);
 

@@ -1,4 +1,6 @@
 import { AnimlabInputError } from "../errors.js";
+import { morphAnimation, morphAnimationSettings } from "../morph/morphAnimation.js";
+import { motionAnimation, motionAnimationSettings } from "../motion/motionAnimation.js";
 import type { Scene } from "../scene/schema.js";
 import type { FrameSource } from "./frameSource.js";
 import { pathTensionAnimation } from "./pathTensionAnimation.js";
@@ -17,6 +19,8 @@ export interface SceneAnimation {
   readonly description: string;
   /** The frames of the animation of `scene` (throws AnimlabInputError on bad settings). */
   create(scene: Scene, settings: AnimationSettings): FrameSource;
+  /** The scene's own timing (a motion's duration and fps), used where the user names none. */
+  defaults?(scene: Scene): Pick<AnimationSettings, "fps" | "duration" | "loop">;
 }
 
 interface KindAnimations {
@@ -35,6 +39,36 @@ export const TENSION_SWEEP: SceneAnimation = {
   },
 };
 
+export const MOTION_PLAY: SceneAnimation = {
+  id: "motion",
+  label: "The motion (the object along the path)",
+  description: "the object moving along the path at the scene's speed profile",
+  create(scene, settings) {
+    if (scene.kind !== "motion") throw new AnimlabInputError("scene.kind", scene.kind, '"motion"');
+    return motionAnimation(scene, settings);
+  },
+  defaults(scene) {
+    if (scene.kind !== "motion") throw new AnimlabInputError("scene.kind", scene.kind, '"motion"');
+    const { fps, duration, loop } = motionAnimationSettings(scene);
+    return { fps, duration, loop };
+  },
+};
+
+export const MORPH_PLAY: SceneAnimation = {
+  id: "morph",
+  label: "The morph (keyframe to keyframe)",
+  description: "the in-betweens from the first keyframe to the last",
+  create(scene, settings) {
+    if (scene.kind !== "morph") throw new AnimlabInputError("scene.kind", scene.kind, '"morph"');
+    return morphAnimation(scene, settings);
+  },
+  defaults(scene) {
+    if (scene.kind !== "morph") throw new AnimlabInputError("scene.kind", scene.kind, '"morph"');
+    const { fps, duration, loop } = morphAnimationSettings(scene);
+    return { fps, duration, loop };
+  },
+};
+
 /**
  * The animations of each scene kind: the one registry every output reads. A lab adds its kind
  * here (with `byDefault` when its scenes are animated, so `animlab render scene.json -o x.gif`
@@ -42,6 +76,8 @@ export const TENSION_SWEEP: SceneAnimation = {
  */
 const ANIMATIONS: Partial<Record<Scene["kind"], KindAnimations>> = {
   path: { animations: [TENSION_SWEEP] },
+  motion: { animations: [MOTION_PLAY], byDefault: "motion" },
+  morph: { animations: [MORPH_PLAY], byDefault: "morph" },
 };
 
 /** The animations `scene` offers (possibly none). */
