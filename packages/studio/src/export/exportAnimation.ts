@@ -34,6 +34,9 @@ export async function exportAnimation(
   try {
     onProgress({ done: 0, total, secondsLeft: null });
     for (let index = 0; index < total; index++) {
+      // A task boundary per frame: clicks (Cancel), repaints of the progress bar and other
+      // tasks run between frames instead of waiting for the whole export.
+      await nextTask();
       signal.throwIfAborted();
       await drawSvg(frame.context, source.frameSvg(index), source.width, source.height);
       signal.throwIfAborted();
@@ -58,6 +61,18 @@ export async function exportAnimation(
 /** True for the rejection of an aborted export. */
 export function isAbort(error: unknown): boolean {
   return error instanceof DOMException && error.name === "AbortError";
+}
+
+/** Resolves in a new task (a message to this window), after pending input and rendering. */
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      resolve();
+    };
+    channel.port2.postMessage(null);
+  });
 }
 
 function frameCanvas(width: number, height: number): FrameCanvas {
