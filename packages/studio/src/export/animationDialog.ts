@@ -74,10 +74,7 @@ export class AnimationDialog {
       width: number("width", "1", "16"),
       height: number("height", "1", "16"),
     };
-    this.numbers.fps.value = String(ANIMATION_DEFAULTS.fps);
-    this.numbers.duration.value = String(ANIMATION_DEFAULTS.duration);
     this.loop = el("input", { testId: "animation-loop", attrs: { type: "checkbox" } });
-    this.loop.checked = ANIMATION_DEFAULTS.loop;
 
     this.summary = el("p", { className: "animation-summary", testId: "animation-summary" });
     this.codecNote = el("p", { className: "animation-codec-note", testId: "animation-codec-note" });
@@ -151,6 +148,7 @@ export class AnimationDialog {
       ],
     );
 
+    this.animationSelect.addEventListener("change", () => this.applyTimingDefaults());
     for (const input of [
       this.animationSelect,
       this.formatSelect,
@@ -185,11 +183,25 @@ export class AnimationDialog {
     );
     this.numbers.width.value = String(scene.display.width);
     this.numbers.height.value = String(scene.display.height);
+    this.applyTimingDefaults();
     this.resetProgress();
     this.setState("idle", "");
     if (!this.element.isConnected) document.body.append(this.element);
     if (!this.element.open) this.element.showModal();
     this.refresh();
+  }
+
+  /** The selected animation's own timing (a motion's duration and fps), else core's defaults. */
+  private applyTimingDefaults(): void {
+    const scene = this.scene;
+    const animation = this.animations.find((a) => a.id === this.animationSelect.value);
+    const timing = {
+      ...ANIMATION_DEFAULTS,
+      ...(scene && animation?.defaults ? animation.defaults(scene) : {}),
+    };
+    this.numbers.fps.value = String(timing.fps);
+    this.numbers.duration.value = String(timing.duration);
+    this.loop.checked = timing.loop;
   }
 
   private get format(): AnimationFormat {
