@@ -1,4 +1,4 @@
-import { sceneJsonSchema } from "@animlab/core";
+import { AnimlabInputError, sceneJsonSchema } from "@animlab/core";
 import { ANIMATION_DEFAULTS } from "@animlab/core/animation";
 import { Command, CommanderError, InvalidArgumentError, Option } from "commander";
 import { ANIMATION_ONLY_OPTIONS } from "./animation/animationOptions.js";
@@ -101,12 +101,13 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
   program
     .command("sample")
     .description(
-      "Print the evaluated geometry of a scene as JSON (for a path: the emitted points and per-segment data).",
+      "Print the evaluated geometry of a scene as JSON: a path's emitted points and segments, a motion's frames (t, u, s, position, tangent or frame), a morph's in-betweens with quality figures, an FFD's lattice and deformed vertices per frame.",
     )
     .argument("<scene>", "scene file (.json)")
     .option("--pretty", "indent the JSON", false)
-    .action((scene: string, options: { pretty: boolean }) => {
-      write(sampleCommand(scene, options.pretty));
+    .option("--summary", "FFD: per frame only the bounds and fold-over count, not every vertex", false)
+    .action((scene: string, options: { pretty: boolean; summary: boolean }) => {
+      write(sampleCommand(scene, options.pretty, options.summary));
     });
 
   program
@@ -153,6 +154,11 @@ export async function runCli(
     if (error instanceof CliError) {
       writeError(`animlab: ${error.message}\n`);
       return error.exitCode;
+    }
+    if (error instanceof AnimlabInputError) {
+      // Input the scene allows but the command cannot take (e.g. a 2D picture of an FFD scene).
+      writeError(`animlab: ${error.message}\n`);
+      return EXIT_BAD_INPUT;
     }
     writeError(`animlab: ${(error as Error).message ?? String(error)}\n`);
     return EXIT_RUNTIME;

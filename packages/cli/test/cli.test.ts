@@ -11,7 +11,7 @@ const bin = join(root, "packages/cli/dist/bin.js");
 const example = (name: string) => join(root, "examples", name);
 
 function animlab(...args: string[]) {
-  const result = spawnSync(process.execPath, [bin, ...args], { encoding: "utf8", cwd: root });
+  const result = spawnSync(process.execPath, [bin, ...args], { encoding: "utf8", cwd: root, maxBuffer: 512 * 1024 * 1024 });
   return { code: result.status, stdout: result.stdout, stderr: result.stderr };
 }
 
@@ -325,5 +325,58 @@ describe("animated motion and morph output", () => {
     for (let p = 0; p < first.length; p += 4)
       if (first[p] !== middle[p] || first[p + 1] !== middle[p + 1]) differing++;
     expect(differing).toBeGreaterThan(20);
+  });
+});
+
+describe("FFD scenes", () => {
+  it("samples the twisting rod: every frame's lattice, a summary of the deformed mesh, no fold-over", () => {
+    const { code, stdout } = animlab("sample", example("ffd-twisting-rod.json"), "--summary");
+    expect(code).toBe(0);
+    const sample = JSON.parse(stdout);
+    expect(sample.kind).toBe("ffd");
+    expect(sample.frames).toHaveLength(4 * 24 + 1);
+    expect(sample.lattice).toMatchObject({ l: 2, m: 4, n: 2 });
+    expect(sample.frames[0].positions).toBeUndefined();
+    // At time 0 the lattice is at rest: the rod is its own bounds (radius 0.5, height 4).
+    const [lo, hi] = sample.frames[0].bounds;
+    expect(hi[1] - lo[1]).toBeCloseTo(4, 5);
+    expect(hi[0] - lo[0]).toBeCloseTo(1, 5);
+    // At the end it is bent: its x extent has grown.
+    const [lo1, hi1] = sample.frames.at(-1).bounds;
+    expect(hi1[0] - lo1[0]).toBeGreaterThan(1.5);
+    expect(sample.frames.every((f: { foldedVertices: number }) => f.foldedVertices === 0)).toBe(true);
+    expect(sample.localCoordinates[0].every((c: number) => c >= 0 && c <= 1)).toBe(true);
+  });
+
+  it("samples the teapot (three.js's TeapotGeometry) with every vertex, and refuses a 2D picture of a 3D scene", () => {
+    const sample = JSON.parse(animlab("sample", example("ffd-teapot-squash.json")).stdout);
+    expect(sample.vertexCount).toBeGreaterThan(1000);
+    expect(sample.frames[0].positions).toHaveLength(3 * sample.vertexCount);
+    const refused = animlab("render", example("ffd-teapot-squash.json"), "-o", join(scratch(), "x.svg"));
+    expect(refused.code).toBe(2);
+    expect(refused.stderr).toMatch(/FFD scenes are drawn in 3D/);
+  });
+
+  it("loads OBJ, STL and PLY meshes and reports bad ones in one line", () => {
+    const dir = scratch();
+    const obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
+    writeFileSync(join(dir, "tet.obj"), obj);
+    const scene = (path: string) => ({
+      version: 1,
+      kind: "ffd",
+      mesh: { type: "file", path },
+      animation: { duration: 1, fps: 2 },
+    });
+    writeFileSync(join(dir, "tet.json"), JSON.stringify(scene("tet.obj")));
+    const ok = JSON.parse(animlab("sample", join(dir, "tet.json")).stdout);
+    expect(ok.vertexCount).toBe(4);
+    expect(ok.triangleCount).toBe(4);
+    writeFileSync(join(dir, "bad.obj"), "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    writeFileSync(join(dir, "bad.json"), JSON.stringify(scene("bad.obj")));
+    const bad = animlab("sample", join(dir, "bad.json"));
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/not a finite number/);
+    writeFileSync(join(dir, "missing.json"), JSON.stringify(scene("nope.stl")));
+    expect(animlab("sample", join(dir, "missing.json")).stderr).toMatch(/mesh\.path: cannot read/);
   });
 });

@@ -62,6 +62,7 @@ export {
   type Vec3,
   validateLattice,
 } from "./ffd/lattice.js";
+export { LatticeAnimation } from "./ffd/latticeAnimation.js";
 export { vertexNormals } from "./ffd/meshNormals.js";
 export { cylinderMesh, planeMesh, type TriangleMesh } from "./ffd/proceduralMeshes.js";
 export { angleAbout, rotateAbout, rotationMinimizingNormals } from "./frames/rotationMinimizingFrames.js";
@@ -150,6 +151,7 @@ export {
   validateScene,
 } from "./scene/parseScene.js";
 export { buildPathCurve } from "./scene/pathCurve.js";
+export { type FfdSampleFrame, type FfdSampleResult, sampleFfdScene } from "./scene/sampleFfd.js";
 export { type MorphSampleFrame, type MorphSampleResult, sampleMorphScene } from "./scene/sampleMorph.js";
 export {
   type MotionFrameSample,
@@ -161,6 +163,8 @@ export { type PathSample, samplePathScene } from "./scene/samplePath.js";
 export { sampleScene, sceneDrawing } from "./scene/sceneDispatch.js";
 export {
   type CurveSpec,
+  type FfdMeshSpec,
+  type FfdScene,
   type MorphDisplay,
   type MorphScene,
   type MorphShapeSpec,

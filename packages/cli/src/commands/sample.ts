@@ -1,8 +1,18 @@
-import { sampleScene } from "@animlab/core";
+import { sampleFfdScene, sampleScene } from "@animlab/core";
+import { loadFfdMesh } from "../meshes.js";
 import { readSceneFile } from "../sceneFile.js";
 
-/** `animlab sample <scene>`: the evaluated geometry as JSON (for a motion: t, u, s, position and tangent or frame per frame). */
-export function sampleCommand(sceneFile: string, pretty: boolean): string {
-  const sample = sampleScene(readSceneFile(sceneFile));
+/**
+ * `animlab sample <scene>`: the evaluated geometry as JSON — for a path the emitted points and
+ * per-segment data; for a motion t, u, s, position and tangent or frame per frame; for a morph
+ * every in-between with its quality figures; for an FFD the lattice and deformed vertices per
+ * frame (only bounds and fold-over counts with `summary`).
+ */
+export function sampleCommand(sceneFile: string, pretty: boolean, summary = false): string {
+  const scene = readSceneFile(sceneFile);
+  const sample =
+    scene.kind === "ffd"
+      ? sampleFfdScene(scene, loadFfdMesh(scene.mesh, sceneFile), { summary })
+      : sampleScene(scene);
   return `${JSON.stringify(sample, null, pretty ? 2 : undefined)}\n`;
 }

@@ -1,3 +1,4 @@
+import { AnimlabInputError } from "../errors.js";
 import type { Drawing } from "../render/drawing.js";
 import { morphSceneDrawing } from "../render/morphDrawing.js";
 import { motionSceneDrawing } from "../render/motionDrawing.js";
@@ -16,6 +17,13 @@ export function sceneDrawing(scene: Scene): Drawing {
       return motionSceneDrawing(scene);
     case "morph":
       return morphSceneDrawing(scene);
+    case "ffd":
+      // A 3D mesh is drawn by a real renderer (the studio's three.js view), not by this 2D display list.
+      throw new AnimlabInputError(
+        "kind",
+        scene.kind,
+        'a 2D scene ("path", "motion" or "morph"); FFD scenes are drawn in 3D',
+      );
   }
 }
 
@@ -28,5 +36,11 @@ export function sampleScene(scene: Scene): PathSample | MotionSampleResult | Mor
       return sampleMotionScene(scene);
     case "morph":
       return sampleMorphScene(scene);
+    case "ffd":
+      throw new AnimlabInputError(
+        "kind",
+        scene.kind,
+        "a scene that needs no mesh; sample FFD scenes with sampleFfdScene(scene, mesh)",
+      );
   }
 }

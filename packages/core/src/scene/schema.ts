@@ -463,10 +463,165 @@ export const morphSceneSchema = z
     }
   });
 
+const vector3 = z.tuple([finite, finite, finite]);
+
+export const ffdMeshSchema = z.discriminatedUnion("type", [
+  z.strictObject({
+    type: z.literal("builtin"),
+    name: z
+      .enum(["cylinder", "plane", "teapot", "bunny"])
+      .describe(
+        "A built-in model: a finely tessellated cylinder or plane, the Utah teapot, the Stanford bunny.",
+      ),
+    resolution: z
+      .number()
+      .int()
+      .min(1)
+      .max(512)
+      .default(48)
+      .describe("Tessellation of the cylinder and plane."),
+  }),
+  z.strictObject({
+    type: z.literal("file"),
+    path: z
+      .string()
+      .min(1)
+      .max(1000)
+      .describe("A mesh file (OBJ, STL, PLY, glTF/GLB), relative to the scene file."),
+  }),
+]);
+
+const divisions = z.number().int().min(1).max(16);
+
+export const ffdLatticeSchema = z.strictObject({
+  divisions: z
+    .tuple([divisions, divisions, divisions])
+    .default([2, 2, 2])
+    .describe("l, m, n: the control planes along S, T, U number l + 1, m + 1, n + 1."),
+  basis: z.enum(["bernstein", "bspline"]).default("bernstein"),
+  fit: z
+    .strictObject({
+      margin: finite.min(0).max(2).default(0.05).describe("Fraction of each side added around the mesh."),
+    })
+    .optional()
+    .describe("Fit an axis-aligned lattice around the mesh (the default when no frame is given)."),
+  frame: z
+    .strictObject({ origin: vector3, s: vector3, t: vector3, u: vector3 })
+    .optional()
+    .describe("An explicit parallelepiped X0 + sS + tT + uU (any non-coplanar axes)."),
+  outside: z.enum(["unchanged", "clamp", "falloff"]).default("unchanged"),
+  falloff: finite.gt(0).default(0.25).describe("Falloff distance outside the lattice, in local units."),
+});
+
+const latticeIndex = z.tuple([z.number().int().min(0), z.number().int().min(0), z.number().int().min(0)]);
+
+export const ffdAnimationSchema = z.strictObject({
+  duration: positiveSeconds.max(3600).default(4),
+  fps: z.number().int().min(1).max(240).default(24),
+  timing: z
+    .enum(["linear", "smooth"])
+    .default("smooth")
+    .describe("Between lattice keyframes: linear or a C1 spline."),
+  keyframes: z
+    .array(
+      z.strictObject({
+        time: finite.min(0),
+        moves: z
+          .array(
+            z.strictObject({
+              point: latticeIndex.describe("[i, j, k] of the control point."),
+              offset: vector3,
+            }),
+          )
+          .default([]),
+      }),
+    )
+    .default([])
+    .describe("Lattice states: control-point offsets from rest at times."),
+  deformers: z
+    .array(
+      z.strictObject({
+        type: z.enum(["twist", "taper", "squash", "bend"]),
+        axis: z.enum(["s", "t", "u"]).default("t"),
+        from: finite.default(0).describe("Amount at time 0 (twist, bend: radians; taper, squash: factor)."),
+        to: finite.describe("Amount at the end."),
+      }),
+    )
+    .default([])
+    .describe("Procedural deformers on the control points, eased from `from` to `to` over the duration."),
+});
+
+export const ffdDisplaySchema = z.strictObject({
+  width: z.number().int().min(16).max(8192).default(800),
+  height: z.number().int().min(16).max(8192).default(600),
+  background: color.default("#f4f5f7"),
+  meshColor: color.default("#8fb3d9"),
+  latticeColor: color.default("#d62728"),
+  showLattice: z.boolean().default(true),
+  showFoldOver: z
+    .boolean()
+    .default(true)
+    .describe("Highlight vertices where the Jacobian determinant is <= 0."),
+  camera: z
+    .strictObject({
+      azimuth: finite.default(35),
+      elevation: finite.min(-89).max(89).default(20),
+      distance: finite.gt(0).default(2.2).describe("In units of the lattice's size."),
+    })
+    .default({ azimuth: 35, elevation: 20, distance: 2.2 }),
+});
+
+export const ffdSceneSchema = z
+  .strictObject({
+    $schema: z.string().optional(),
+    version: z.literal(SCENE_FORMAT_VERSION),
+    kind: z.literal("ffd"),
+    title: z.string().max(200).default("Untitled deformation"),
+    description: z.string().max(4000).optional(),
+    mesh: ffdMeshSchema.default({ type: "builtin", name: "cylinder", resolution: 48 }),
+    lattice: ffdLatticeSchema.default(ffdLatticeSchema.parse({})),
+    animation: ffdAnimationSchema.default(ffdAnimationSchema.parse({})),
+    display: ffdDisplaySchema.default(ffdDisplaySchema.parse({})),
+  })
+  .superRefine((scene, context) => {
+    const [l, m, n] = scene.lattice.divisions;
+    scene.animation.keyframes.forEach((key, k) => {
+      const previous = scene.animation.keyframes[k - 1];
+      if (previous && !(key.time > previous.time)) {
+        context.addIssue({
+          code: "custom",
+          path: ["animation", "keyframes", k, "time"],
+          message: `times must increase: ${key.time} follows ${previous.time}`,
+          input: key.time,
+        });
+      }
+      key.moves.forEach((move, index) => {
+        const [i, j, kk] = move.point;
+        if (i > l || j > m || kk > n) {
+          context.addIssue({
+            code: "custom",
+            path: ["animation", "keyframes", k, "moves", index, "point"],
+            message: `no control point [${i}, ${j}, ${kk}] in a ${l + 1} x ${m + 1} x ${n + 1} lattice`,
+            input: move.point,
+          });
+        }
+      });
+    });
+    if (scene.lattice.fit && scene.lattice.frame) {
+      context.addIssue({
+        code: "custom",
+        path: ["lattice", "frame"],
+        message: "give either fit or frame, not both",
+        input: scene.lattice.frame,
+      });
+    }
+  });
+
 export const sceneSchema = z.discriminatedUnion("kind", [
   pathSceneSchema,
   motionSceneSchema,
   morphSceneSchema,
+  ffdSceneSchema,
 ]);
 
 export type CurveSpec = z.output<typeof curveSchema>;
@@ -481,6 +636,8 @@ export type MorphShapeSpec = z.output<typeof morphShapeSchema>;
 export type MorphSpec = z.output<typeof morphSchema>;
 export type MorphDisplay = z.output<typeof morphDisplaySchema>;
 export type MorphScene = z.output<typeof morphSceneSchema>;
+export type FfdScene = z.output<typeof ffdSceneSchema>;
+export type FfdMeshSpec = z.output<typeof ffdMeshSchema>;
 export type Scene = z.output<typeof sceneSchema>;
 /** What a scene file may contain (defaults not yet applied). */
 export type SceneInput = z.input<typeof sceneSchema>;

@@ -1,0 +1,89 @@
+import { frameTimes, frameTiming } from "../animation/frameTiming.js";
+import { LatticeAnimation } from "../ffd/latticeAnimation.js";
+import type { TriangleMesh } from "../ffd/proceduralMeshes.js";
+import type { FfdScene } from "./schema.js";
+
+export interface FfdSampleFrame {
+  time: number;
+  controlPoints: number[];
+  /** Deformed vertices (flat xyz), or omitted in a summary. */
+  positions?: number[];
+  /** Bounding box of the deformed mesh, min and max. */
+  bounds: [number[], number[]];
+  /** Vertices where the Jacobian determinant is <= 0 (fold-over). */
+  foldedVertices: number;
+}
+
+export interface FfdSampleResult {
+  kind: "ffd";
+  title: string;
+  vertexCount: number;
+  triangleCount: number;
+  lattice: {
+    origin: readonly number[];
+    s: readonly number[];
+    t: readonly number[];
+    u: readonly number[];
+    l: number;
+    m: number;
+    n: number;
+  };
+  /** Local coordinates (s, t, u) of the first vertices (a table for the lab report). */
+  localCoordinates: number[][];
+  frames: FfdSampleFrame[];
+}
+
+/**
+ * Every frame of an FFD scene on the given mesh: the lattice state and the deformed vertices
+ * (or, with `summary`, only their bounds and fold-over count), for `animlab sample`.
+ */
+export function sampleFfdScene(
+  scene: FfdScene,
+  mesh: TriangleMesh,
+  options: { summary?: boolean; localCoordinateRows?: number } = {},
+): FfdSampleResult {
+  const animation = new LatticeAnimation(scene, mesh.positions);
+  const { ffd, lattice } = animation;
+  const binding = ffd.bind(mesh.positions);
+  const timing = frameTiming({ duration: scene.animation.duration, fps: scene.animation.fps });
+  const out = new Float64Array(mesh.positions.length);
+  const frames = Array.from(frameTimes(timing), (time) => {
+    animation.setTime(time);
+    ffd.deform(binding, out);
+    const lo = [Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY];
+    const hi = [Number.NEGATIVE_INFINITY, Number.NEGATIVE_INFINITY, Number.NEGATIVE_INFINITY];
+    for (let i = 0; i < out.length; i++) {
+      const a = i % 3;
+      if (out[i]! < lo[a]!) lo[a] = out[i]!;
+      if (out[i]! > hi[a]!) hi[a] = out[i]!;
+    }
+    const folded = Array.from(ffd.jacobianDeterminants(binding)).filter((d) => d <= 0).length;
+    return {
+      time,
+      controlPoints: Array.from(ffd.controlPoints),
+      ...(options.summary ? {} : { positions: Array.from(out) }),
+      bounds: [lo, hi] as [number[], number[]],
+      foldedVertices: folded,
+    };
+  });
+  const rows = Math.min(options.localCoordinateRows ?? 8, binding.count);
+  return {
+    kind: "ffd",
+    title: scene.title,
+    vertexCount: binding.count,
+    triangleCount: mesh.indices.length / 3,
+    lattice: {
+      origin: lattice.origin,
+      s: lattice.s,
+      t: lattice.t,
+      u: lattice.u,
+      l: lattice.l,
+      m: lattice.m,
+      n: lattice.n,
+    },
+    localCoordinates: Array.from({ length: rows }, (_, v) =>
+      Array.from(binding.local.subarray(3 * v, 3 * v + 3)),
+    ),
+    frames,
+  };
+}
