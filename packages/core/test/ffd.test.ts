@@ -386,3 +386,63 @@ describe("meshes", () => {
     expect(Array.from(ffd.bind(mesh.positions).influence).every((w) => w === 1)).toBe(true);
   });
 });
+
+describe("animated lattices (FFD scenes)", () => {
+  it("hold keyframe states at their times and ease deformers from `from` to `to`", async () => {
+    const { LatticeAnimation, parseScene } = await import("../src/index.js");
+    const mesh = cylinderMesh(0.5, 4, 8, 8);
+    const scene = parseScene({
+      version: 1,
+      kind: "ffd",
+      lattice: { divisions: [1, 2, 1] },
+      animation: {
+        duration: 2,
+        fps: 10,
+        timing: "linear",
+        keyframes: [
+          { time: 0, moves: [] },
+          { time: 2, moves: [{ point: [1, 2, 1], offset: [0, 1, 0] }] },
+        ],
+      },
+    });
+    if (scene.kind !== "ffd") throw new Error("expected an ffd scene");
+    const animation = new LatticeAnimation(scene, mesh.positions);
+    const rest = Float64Array.from(animation.ffd.restControlPoints);
+    expect(Array.from(animation.setTime(0))).toEqual(Array.from(rest));
+    const index = animation.ffd.index(1, 2, 1) * 3;
+    expect(animation.setTime(1)[index + 1]! - rest[index + 1]!).toBeCloseTo(0.5, 12);
+    expect(animation.setTime(2)[index + 1]! - rest[index + 1]!).toBeCloseTo(1, 12);
+    const twisted = parseScene({
+      version: 1,
+      kind: "ffd",
+      animation: { duration: 2, deformers: [{ type: "twist", to: 1 }] },
+    });
+    if (twisted.kind !== "ffd") throw new Error("expected an ffd scene");
+    const twist = new LatticeAnimation(twisted, mesh.positions);
+    const atStart = Array.from(twist.setTime(0));
+    expect(atStart).toEqual(Array.from(twist.ffd.restControlPoints));
+    const atEnd = twist.setTime(2);
+    const expected = applyDeformer(
+      twist.lattice,
+      { type: "twist", axis: "t", amount: 1 },
+      twist.ffd.restControlPoints,
+    );
+    for (let c = 0; c < expected.length; c++) expect(Math.abs(atEnd[c]! - expected[c]!)).toBeLessThan(1e-12);
+  });
+
+  it("reports a keyframe move to a control point the lattice does not have, with its JSON path", async () => {
+    const { validateScene } = await import("../src/index.js");
+    const issues = validateScene({
+      version: 1,
+      kind: "ffd",
+      lattice: { divisions: [1, 1, 1] },
+      animation: { keyframes: [{ time: 0, moves: [{ point: [2, 0, 0], offset: [0, 0, 0] }] }] },
+    });
+    expect(issues).toEqual([
+      {
+        path: "animation.keyframes[0].moves[0].point",
+        message: "no control point [2, 0, 0] in a 2 x 2 x 2 lattice",
+      },
+    ]);
+  });
+});
