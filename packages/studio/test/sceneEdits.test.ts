@@ -43,7 +43,7 @@ describe("scene edits", () => {
   });
 
   it("keep one Kochanek-Bartels key per point, new keys taking the curve's T, C, B", () => {
-    const inserted = parseScene(withPointInserted(base(), 1, [5, 5]));
+    const inserted = parseSceneOfKind(withPointInserted(base(), 1, [5, 5]), "path");
     expect(inserted.path.points).toEqual([
       [0, 0],
       [5, 5],
@@ -52,7 +52,7 @@ describe("scene edits", () => {
     ]);
     const curve = inserted.path.curve;
     expect(curve.type === "kochanek-bartels" && curve.keys?.map((k) => k.tension)).toEqual([1, 0.2, 0, -1]);
-    const deleted = parseScene(withPointDeleted(base(), 0));
+    const deleted = parseSceneOfKind(withPointDeleted(base(), 0), "path");
     const keys = deleted.path.curve.type === "kochanek-bartels" ? deleted.path.curve.keys : undefined;
     expect(keys?.map((k) => k.tension)).toEqual([0, -1]);
   });

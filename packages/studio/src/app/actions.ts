@@ -1,8 +1,8 @@
-import { drawingToSvg, type PathDrawing, type PathScene, pathSceneDrawing } from "@animlab/core";
+import { drawingToSvg, type PathDrawing, type ViewTransform } from "@animlab/core";
 import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
 import { svgToPng } from "../io/rasterize.js";
-import { readSceneFile } from "../io/readSceneFile.js";
+import type { EditableScene } from "../state/editableScene.js";
 import type { InteractionState } from "../state/interaction.js";
 import {
   minimumPointCount,
@@ -14,20 +14,31 @@ import type { ProposeOptions, SceneStore } from "../state/sceneStore.js";
 import { errorMessage, type StatusBar } from "../ui/statusBar.js";
 
 /**
- * Everything the user can do, in one place: toolbar, panels, views and keyboard shortcuts call
- * these. Each edit builds a candidate scene, which the store validates with core; a refusal is
- * shown in the status area and leaves the scene as it was.
+ * The picture of a lab's scene for export: core's drawing in `view`, or fitted when `view` is
+ * undefined (a 3D path, drawn in the scene's orthographic view).
  */
-export class StudioActions {
+export type ScenePicture<S extends EditableScene> = (
+  scene: S,
+  view: ViewTransform | undefined,
+) => PathDrawing;
+
+/**
+ * Everything the user can do to a lab's scene, in one place: toolbar, panels, views and
+ * keyboard shortcuts call these. Each edit builds a candidate scene, which the store validates
+ * with core; a refusal is shown in the status area and leaves the scene as it was. Every lab
+ * whose scenes have a path (Path lab, Motion lab) has one, over its own store.
+ */
+export class StudioActions<S extends EditableScene> {
   constructor(
-    readonly store: SceneStore,
+    readonly store: SceneStore<S>,
     readonly interaction: InteractionState,
     readonly status: StatusBar,
+    private readonly picture: ScenePicture<S>,
   ) {}
 
   /** Applies an edit; on refusal shows "`what`: <core's message>" and returns false. */
-  edit(what: string, make: (scene: PathScene) => PathScene, options: ProposeOptions = {}): boolean {
-    let candidate: PathScene;
+  edit(what: string, make: (scene: S) => S, options: ProposeOptions = {}): boolean {
+    let candidate: S;
     try {
       candidate = make(this.store.scene);
     } catch (error) {
@@ -43,8 +54,11 @@ export class StudioActions {
     return true;
   }
 
-  /** Replaces the scene (an example, an opened file): one undo step, view refitted. */
-  load(scene: PathScene, from: string): boolean {
+  /**
+   * Replaces the scene (an example, an opened file): one undo step, view refitted. Opening a
+   * file is the studio's (app/studioCommands.ts), which picks the lab by the scene's kind.
+   */
+  load(scene: S, from: string): boolean {
     const result = this.store.propose(scene, { refit: true });
     if (!result.ok) {
       this.status.error(`${from}: ${result.error.message}`);
@@ -106,15 +120,6 @@ export class StudioActions {
     this.store.fitView();
   }
 
-  async openFile(file: File): Promise<void> {
-    try {
-      const scene = await readSceneFile(file);
-      this.load(scene, file.name);
-    } catch (error) {
-      this.status.error(`Could not open ${file.name}: ${errorMessage(error)}`);
-    }
-  }
-
   save(): void {
     // A relative "$schema" (as in the repository's examples) would not resolve next to the
     // saved file, so it is left out; the format is identified by "version" and "kind".
@@ -130,7 +135,7 @@ export class StudioActions {
    */
   exportDrawing(): PathDrawing {
     const { scene, view } = this.store;
-    return scene.path.dimension === 2 ? pathSceneDrawing(scene, { view }) : pathSceneDrawing(scene);
+    return this.picture(scene, scene.path.dimension === 2 ? view : undefined);
   }
 
   exportSvg(): void {

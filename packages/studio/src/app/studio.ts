@@ -1,48 +1,25 @@
-import {
-  type PathScene,
-  parseSceneOfKind,
-  pathSceneDrawing,
-  sampleCount,
-  segmentCountFor,
-  type ViewTransform,
-} from "@animlab/core";
-import { DEFAULT_EXAMPLE_ID, loadExamples } from "../examples.js";
-import { Autosave, type Restored, restoreAutosave } from "../state/autosave.js";
-import { InteractionState } from "../state/interaction.js";
-import { fittedView, SceneStore } from "../state/sceneStore.js";
+import { loadExamples } from "../examples.js";
+import type { Lab } from "../labs/lab.js";
+import type { LabStartup } from "../labs/labContext.js";
+import { LAB_FACTORIES } from "../labs/registry.js";
+import { LAB_KINDS, type LabKind } from "../state/editableScene.js";
+import { readOpenLab } from "../state/openLabMemory.js";
 import { browserStorage } from "../state/storage.js";
 import { el } from "../ui/dom.js";
-import { ExplainPanel } from "../ui/explainPanel.js";
 import { installFileDrop } from "../ui/fileDrop.js";
-import { ParameterPanel } from "../ui/parameterPanel.js";
+import { LabSwitcher } from "../ui/labSwitcher.js";
 import { installShortcuts } from "../ui/shortcuts.js";
 import { errorMessage, StatusBar } from "../ui/statusBar.js";
 import { Toolbar } from "../ui/toolbar.js";
-import { PathView2d } from "../view2d/pathView2d.js";
-import type { PathView3d } from "../view3d/pathView3d.js";
-import { StudioActions } from "./actions.js";
+import { StudioCommands } from "./studioCommands.js";
 
-/** Above this many grain points the live SVG gets slow; the studio says so. */
-const MANY_SAMPLES = 5000;
+const WORKSPACE_ID = "lab-workspace";
 
-/** A two-point scene with core's defaults, should the bundled examples be unusable. */
-function minimalScene(): PathScene {
-  return parseSceneOfKind(
-    {
-      version: 1,
-      kind: "path",
-      path: {
-        points: [
-          [0, 0],
-          [100, 100],
-        ],
-      },
-    },
-    "path",
-  );
-}
-
-/** Builds the studio into `root` and starts it on the autosaved scene or the default example. */
+/**
+ * Builds the studio into `root`: the header (lab switcher, toolbar), the open lab's panels
+ * and the shared status line, and starts on the lab that was open last (or the Path lab), each
+ * lab on its autosaved scene or its default example.
+ */
 export function startStudio(root: HTMLElement): void {
   const status = new StatusBar();
   window.addEventListener("error", (event) => status.error(`Unexpected error: ${event.message}`));
@@ -51,113 +28,75 @@ export function startStudio(root: HTMLElement): void {
   );
 
   const { examples, errors } = loadExamples();
-  const fallback =
-    examples.find((e) => e.id === DEFAULT_EXAMPLE_ID)?.scene ?? examples[0]?.scene ?? minimalScene();
   const storage = browserStorage();
-  const restored: Restored = storage ? restoreAutosave(storage) : { kind: "none" };
-  let initial: { scene: PathScene; view: ViewTransform };
-  if (restored.kind === "restored") {
-    initial = { scene: restored.scene, view: restored.view ?? fittedView(restored.scene) };
-  } else {
-    initial = { scene: fallback, view: fittedView(fallback) };
-  }
+  const startups: LabStartup[] = LAB_FACTORIES.map((create) => create({ status, storage, examples }));
+  const labs = startups.map((startup) => startup.lab);
+  const initial: LabKind = (storage && readOpenLab(storage, LAB_KINDS)) || "path";
+  const commands = new StudioCommands(labs, initial, status, storage);
 
-  const store = new SceneStore(initial);
-  const interaction = new InteractionState();
-  const actions = new StudioActions(store, interaction, status);
-  if (storage) new Autosave(store, storage, (error) => status.error(error.message));
-
-  const toolbar = new Toolbar(actions, examples);
-  const parameters = new ParameterPanel(actions);
-  const explain = new ExplainPanel();
-  const view2d = new PathView2d(actions);
-  const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
-  let view3d: PathView3d | null = null;
-  let loading3d = false;
-
-  const layout = el("div", { className: "studio" }, [
-    toolbar.element,
-    el("div", { className: "workspace" }, [
-      el("aside", { className: "side-panel left", attrs: { "aria-label": "Parameters" } }, [
-        parameters.element,
-      ]),
-      el("main", { className: "stage" }, [viewHost, status.element]),
-      el("aside", { className: "side-panel right", attrs: { "aria-label": "Explain" } }, [explain.element]),
-    ]),
+  const titleOf = (kind: LabKind) => labs.find((lab) => lab.kind === kind)?.title ?? kind;
+  const switcher = new LabSwitcher(labs, WORKSPACE_ID, (kind) => commands.switchTo(kind));
+  const toolbar = new Toolbar(commands, examples, switcher.element, titleOf);
+  const left = el("aside", { className: "side-panel left", attrs: { "aria-label": "Parameters" } });
+  const stage = el("div", { className: "lab-stage" });
+  const right = el("aside", { className: "side-panel right", attrs: { "aria-label": "Explain" } });
+  const workspace = el("div", { className: "workspace", attrs: { id: WORKSPACE_ID, role: "tabpanel" } }, [
+    left,
+    el("main", { className: "stage" }, [stage, status.element]),
+    right,
   ]);
+  const layout = el("div", { className: "studio" }, [toolbar.element, workspace]);
   root.replaceChildren(layout);
-  installShortcuts(actions);
-  installFileDrop(document.body, actions);
+  installShortcuts(commands);
+  installFileDrop(document.body, commands);
 
-  // The three.js view is loaded on first use, so 2D sessions never create a WebGL context.
-  const ensure3d = (): PathView3d | null => {
-    if (view3d || loading3d) return view3d;
-    loading3d = true;
-    import("../view3d/pathView3d.js")
-      .then(({ PathView3d }) => {
-        view3d = new PathView3d(actions);
-        viewHost.append(view3d.element);
-        lastView = null; // frame the camera on first show
-        scheduleRender();
-      })
-      .catch((error: unknown) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`));
-    return null;
+  // Only the open lab's panels are in the document, so ids and test ids stay unique.
+  const show = (lab: Lab) => {
+    left.replaceChildren(lab.panels.parameters);
+    stage.replaceChildren(lab.panels.stage);
+    right.replaceChildren(lab.panels.explain);
+    switcher.show(lab.kind);
+    layout.dataset.lab = lab.kind;
+    workspace.setAttribute("aria-label", lab.title);
   };
 
-  let lastView: ViewTransform | null = null;
   let frame = 0;
   const render = () => {
     frame = 0;
-    const { scene, view } = store;
-    const segments = segmentCountFor(scene.path.points.length, scene.path.closed);
-    interaction.clampTo(scene.path.points.length, segments);
-    const { selected, hover } = interaction;
-    const is3d = scene.path.dimension === 3;
-    view2d.element.style.display = is3d ? "none" : "";
-    if (view3d) view3d.element.style.display = is3d ? "" : "none";
-    layout.dataset.dimension = String(scene.path.dimension);
-    if (is3d) {
-      const target = ensure3d();
-      if (target) {
-        target.update(scene, selected, hover?.segment ?? null, view !== lastView);
-        lastView = view;
-      }
-    } else {
-      const drawing = pathSceneDrawing(scene, {
-        view,
-        ...(hover ? { highlightSegment: hover.segment } : {}),
-        ...(selected !== null ? { selectedPoint: selected } : {}),
-      });
-      view2d.render(drawing);
-      lastView = view;
-    }
-    parameters.update(scene, selected);
-    explain.update(scene, hover);
-    toolbar.update(store.canUndo, store.canRedo);
-    document.title = `${scene.title} · animlab studio`;
-    const shown = sampleCount(segments, scene.path.grain, scene.path.closed);
-    if (scene.display.showSamples && shown > MANY_SAMPLES && status.kind === null) {
-      status.warning(`${shown} grain points are drawn; hide “Grain points” if the view gets slow.`);
-    }
-  };
-  const safeRender = () => {
+    const lab = commands.lab;
     try {
-      render();
+      lab.render();
     } catch (error) {
       status.error(`Could not draw the scene: ${errorMessage(error)}`);
     }
+    const { scene } = lab;
+    layout.dataset.dimension = "path" in scene ? String(scene.path.dimension) : "2";
+    toolbar.update(lab.commands.store.canUndo, lab.commands.store.canRedo);
+    document.title = `${scene.title} · ${lab.title} · animlab studio`;
   };
   const scheduleRender = () => {
-    if (frame === 0) frame = requestAnimationFrame(safeRender);
+    if (frame === 0) frame = requestAnimationFrame(render);
   };
-  store.changed.on(scheduleRender);
-  interaction.changed.on(scheduleRender);
+  for (const lab of labs) {
+    lab.changed.on(() => {
+      if (lab === commands.lab) scheduleRender();
+    });
+  }
+  commands.switched.on((lab) => {
+    show(lab);
+    scheduleRender();
+  });
 
-  safeRender();
-  if (restored.kind === "restored") status.info("Restored your last session (autosaved in this browser).");
-  if (restored.kind === "invalid") {
+  show(commands.lab);
+  commands.lab.setActive(true);
+  render();
+
+  const open = startups.find((startup) => startup.lab === commands.lab);
+  if (open?.restored === "restored") status.info("Restored your last session (autosaved in this browser).");
+  for (const startup of startups) {
+    if (startup.restored !== "invalid") continue;
     status.warning(
-      `The autosaved scene could not be restored (${restored.error.message}); showing the default example.`,
+      `The ${startup.lab.title}'s autosaved scene could not be restored (${startup.restoreError?.message}); it shows its default example.`,
     );
   }
   if (!storage)

@@ -1,13 +1,14 @@
-import { type PathScene, parseSceneOfKind } from "@animlab/core";
+import { parseScene, type Scene } from "@animlab/core";
 
 /** Scene files larger than this are refused before reading (a scene is a few kilobytes). */
 export const MAX_SCENE_FILE_BYTES = 5 * 1024 * 1024;
 
 /**
- * Reads and validates a scene file with core. Throws core's SceneValidationError (its message
- * names the JSON path of the problem and the value found) or an Error for unreadable files.
+ * Reads and validates a scene file of any kind with core (the studio then opens it in the lab
+ * of its kind, which may check more). Throws core's SceneValidationError (its message names the
+ * JSON path of the problem and the value found) or an Error for unreadable files.
  */
-export async function readSceneFile(file: File): Promise<PathScene> {
+export async function readSceneFile(file: File): Promise<Scene> {
   if (file.size > MAX_SCENE_FILE_BYTES) {
     throw new Error(
       `the file is ${file.size} bytes; scene files larger than ${MAX_SCENE_FILE_BYTES} bytes are refused`,
@@ -20,5 +21,5 @@ export async function readSceneFile(file: File): Promise<PathScene> {
   } catch (error) {
     throw new Error(`not valid JSON: ${(error as Error).message}`);
   }
-  return parseSceneOfKind(json, "path");
+  return parseScene(json);
 }

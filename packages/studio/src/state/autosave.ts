@@ -1,28 +1,37 @@
-import { type PathScene, parseSceneOfKind, type ViewTransform } from "@animlab/core";
+import type { Scene, ViewTransform } from "@animlab/core";
+import type { SceneModel } from "./sceneModel.js";
 import type { SceneStore, Snapshot } from "./sceneStore.js";
 
-/** localStorage key of the autosaved scene (core's scene format v1, as JSON). */
-export const SCENE_STORAGE_KEY = "animlab.scene.v1";
-/** The 2D view transform the scene was being edited in, so a reload looks the same. */
-export const VIEW_STORAGE_KEY = "animlab.studio.view.v1";
+/**
+ * localStorage key of a lab's autosaved scene (core's scene format v1, as JSON). The Path lab
+ * keeps the key the studio had before it had labs, so earlier autosaves still restore.
+ */
+export function sceneStorageKey(kind: Scene["kind"]): string {
+  return kind === "path" ? "animlab.scene.v1" : `animlab.scene.v1.${kind}`;
+}
 
-export type Restored =
+/** The 2D view transform a lab's scene was being edited in, so a reload looks the same. */
+export function viewStorageKey(kind: Scene["kind"]): string {
+  return kind === "path" ? "animlab.studio.view.v1" : `animlab.studio.view.v1.${kind}`;
+}
+
+export type Restored<S extends Scene> =
   | { kind: "none" }
-  | { kind: "restored"; scene: PathScene; view: ViewTransform | undefined }
+  | { kind: "restored"; scene: S; view: ViewTransform | undefined }
   | { kind: "invalid"; error: Error };
 
-/** The autosaved scene, if there is one and core accepts it. */
-export function restoreAutosave(storage: Storage): Restored {
+/** A lab's autosaved scene, if there is one and core accepts it. */
+export function restoreAutosave<S extends Scene>(storage: Storage, model: SceneModel<S>): Restored<S> {
   let text: string | null;
   try {
-    text = storage.getItem(SCENE_STORAGE_KEY);
+    text = storage.getItem(sceneStorageKey(model.kind));
   } catch (error) {
     return { kind: "invalid", error: asError(error) };
   }
   if (text === null) return { kind: "none" };
   try {
-    const scene = parseSceneOfKind(JSON.parse(text), "path", "autosaved scene");
-    return { kind: "restored", scene, view: readView(storage.getItem(VIEW_STORAGE_KEY)) };
+    const scene = model.parse(JSON.parse(text), "autosaved scene");
+    return { kind: "restored", scene, view: readView(storage.getItem(viewStorageKey(model.kind))) };
   } catch (error) {
     return { kind: "invalid", error: asError(error) };
   }
@@ -44,19 +53,23 @@ function readView(text: string | null): ViewTransform | undefined {
 }
 
 /**
- * Writes the scene to localStorage after every change, debounced, and at once when the page
- * is hidden or unloaded (so a reload never loses the last edit).
+ * Writes a lab's scene to localStorage after every change, debounced, and at once when the
+ * page is hidden or unloaded (so a reload never loses the last edit).
  */
-export class Autosave {
+export class Autosave<S extends Scene> {
   private timer: number | undefined;
-  private pending: Snapshot | undefined;
+  private pending: Snapshot<S> | undefined;
+  private readonly sceneKey: string;
+  private readonly viewKey: string;
 
   constructor(
-    store: SceneStore,
+    store: SceneStore<S>,
     private readonly storage: Storage,
     private readonly onError: (error: Error) => void,
     private readonly delayMs = 250,
   ) {
+    this.sceneKey = sceneStorageKey(store.model.kind);
+    this.viewKey = viewStorageKey(store.model.kind);
     store.changed.on((snapshot) => this.schedule(snapshot));
     const flush = () => this.flush();
     window.addEventListener("pagehide", flush);
@@ -66,7 +79,7 @@ export class Autosave {
     });
   }
 
-  private schedule(snapshot: Snapshot): void {
+  private schedule(snapshot: Snapshot<S>): void {
     this.pending = snapshot;
     if (this.timer !== undefined) return;
     this.timer = window.setTimeout(() => this.flush(), this.delayMs);
@@ -79,8 +92,8 @@ export class Autosave {
     this.pending = undefined;
     if (!snapshot) return;
     try {
-      this.storage.setItem(SCENE_STORAGE_KEY, JSON.stringify(snapshot.scene));
-      this.storage.setItem(VIEW_STORAGE_KEY, JSON.stringify(snapshot.view));
+      this.storage.setItem(this.sceneKey, JSON.stringify(snapshot.scene));
+      this.storage.setItem(this.viewKey, JSON.stringify(snapshot.view));
     } catch (error) {
       this.onError(new Error(`Autosave failed: ${asError(error).message}`));
     }

@@ -1,48 +1,50 @@
-import type { CurveSpec, PathDisplay, PathScene, PathSpec } from "@animlab/core";
+import type { CurveSpec, PathDisplay, PathSpec } from "@animlab/core";
+import type { EditableScene } from "./editableScene.js";
 
 /**
- * Scene edits. Each returns a new scene object (a candidate: the store validates it with core's
- * parseScene before it becomes the current scene) and never mutates its input. Per-key
- * Kochanek-Bartels values, when present, are kept one per control point.
+ * Edits of a scene's path and its path display, for every scene that has a path (a path
+ * scene, a motion scene's path). Each returns a new scene object of the same kind (a candidate:
+ * the store validates it with core before it becomes the current scene) and never mutates its
+ * input. Per-key Kochanek-Bartels values, when present, are kept one per control point.
  */
 
 type Point = number[];
 
-export function withPath(scene: PathScene, changes: Partial<PathSpec>): PathScene {
+export function withPath<S extends EditableScene>(scene: S, changes: Partial<PathSpec>): S {
   return { ...scene, path: { ...scene.path, ...changes } };
 }
 
-export function withDisplay(scene: PathScene, changes: Partial<PathDisplay>): PathScene {
+export function withDisplay<S extends EditableScene>(scene: S, changes: Partial<PathDisplay>): S {
   return { ...scene, display: { ...scene.display, ...changes } };
 }
 
-export function withCurve(scene: PathScene, curve: CurveSpec): PathScene {
+export function withCurve<S extends EditableScene>(scene: S, curve: CurveSpec): S {
   return withPath(scene, { curve });
 }
 
-export function withTitle(scene: PathScene, title: string): PathScene {
+export function withTitle<S extends EditableScene>(scene: S, title: string): S {
   return { ...scene, title };
 }
 
 /** Compare tensions on (the given tau values) or off (the field removed). */
-export function withCompareTensions(scene: PathScene, taus: number[] | null): PathScene {
+export function withCompareTensions<S extends EditableScene>(scene: S, taus: number[] | null): S {
   const { compareTensions: _removed, ...display } = scene.display;
   return { ...scene, display: taus ? { ...display, compareTensions: [...taus] } : display };
 }
 
-export function withPointMoved(scene: PathScene, index: number, point: Point): PathScene {
+export function withPointMoved<S extends EditableScene>(scene: S, index: number, point: Point): S {
   const points = scene.path.points.map((p, i) => (i === index ? [...point] : p));
   return withPath(scene, { points });
 }
 
 /** Inserts a control point before position `index` (index = count appends). */
-export function withPointInserted(scene: PathScene, index: number, point: Point): PathScene {
+export function withPointInserted<S extends EditableScene>(scene: S, index: number, point: Point): S {
   const points = [...scene.path.points];
   points.splice(index, 0, [...point]);
   return withPath(scene, { points, curve: keysSpliced(scene.path.curve, index, 0, true) });
 }
 
-export function withPointDeleted(scene: PathScene, index: number): PathScene {
+export function withPointDeleted<S extends EditableScene>(scene: S, index: number): S {
   const points = scene.path.points.filter((_, i) => i !== index);
   return withPath(scene, { points, curve: keysSpliced(scene.path.curve, index, 1, false) });
 }

@@ -1,45 +1,45 @@
-import { type PathScene, parseSceneOfKind, pathSceneDrawing, type ViewTransform } from "@animlab/core";
+import type { Scene, ViewTransform } from "@animlab/core";
 import { Emitter } from "./emitter.js";
 import { type CommitOptions, History } from "./history.js";
+import type { SceneModel } from "./sceneModel.js";
 
 /** What undo/redo restores: the scene and the 2D view transform it was edited in. */
-export interface Snapshot {
-  readonly scene: PathScene;
+export interface Snapshot<S extends Scene> {
+  readonly scene: S;
   /** Held fixed while editing (so points stay under the pointer); refitted on load / Fit view. */
   readonly view: ViewTransform;
 }
 
-export type ProposeResult = { ok: true; scene: PathScene } | { ok: false; error: Error };
+export type ProposeResult<S extends Scene> = { ok: true; scene: S } | { ok: false; error: Error };
 
 export interface ProposeOptions extends CommitOptions {
   /** Fit the view to the new scene (loading a scene) instead of keeping the current one. */
   refit?: boolean;
 }
 
-/** The view that fits the whole scene into its picture (core's fit, legend space included). */
-export function fittedView(scene: PathScene): ViewTransform {
-  return pathSceneDrawing(scene).view;
-}
-
 /**
- * The studio's single source of truth: the current scene (core's scene format v1) with
- * undo/redo. Every change is a new scene object that has passed core's `parseScene`; a
- * candidate that fails validation is refused and the current scene is kept.
+ * A lab's single source of truth: its current scene (core's scene format v1) with undo/redo.
+ * Every change is a new scene object that has passed the lab's core validation
+ * (`SceneModel.parse`); a candidate that fails is refused and the current scene is kept. Each
+ * lab has its own store, so undo and redo never cross from one lab into another.
  */
-export class SceneStore {
-  private readonly history: History<Snapshot>;
+export class SceneStore<S extends Scene> {
+  private readonly history: History<Snapshot<S>>;
   /** Fires after every change of the present snapshot (edit, undo, redo, view). */
-  readonly changed = new Emitter<Snapshot>();
+  readonly changed = new Emitter<Snapshot<S>>();
 
-  constructor(initial: Snapshot) {
+  constructor(
+    initial: Snapshot<S>,
+    readonly model: SceneModel<S>,
+  ) {
     this.history = new History(initial);
   }
 
-  get snapshot(): Snapshot {
+  get snapshot(): Snapshot<S> {
     return this.history.present;
   }
 
-  get scene(): PathScene {
+  get scene(): S {
     return this.history.present.scene;
   }
 
@@ -56,14 +56,14 @@ export class SceneStore {
   }
 
   /** Validates `candidate` with core and, if valid, makes it the current scene. */
-  propose(candidate: unknown, options: ProposeOptions = {}): ProposeResult {
-    let scene: PathScene;
+  propose(candidate: unknown, options: ProposeOptions = {}): ProposeResult<S> {
+    let scene: S;
     try {
-      scene = parseSceneOfKind(candidate, "path");
+      scene = this.model.parse(candidate);
     } catch (error) {
       return { ok: false, error: error instanceof Error ? error : new Error(String(error)) };
     }
-    const view = options.refit ? fittedView(scene) : this.view;
+    const view = options.refit ? this.model.fittedView(scene) : this.view;
     this.history.commit({ scene, view }, options);
     this.changed.emit(this.snapshot);
     return { ok: true, scene };
@@ -75,7 +75,7 @@ export class SceneStore {
   }
 
   fitView(): void {
-    this.history.replacePresent({ scene: this.scene, view: fittedView(this.scene) });
+    this.history.replacePresent({ scene: this.scene, view: this.model.fittedView(this.scene) });
     this.changed.emit(this.snapshot);
   }
 

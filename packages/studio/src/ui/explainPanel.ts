@@ -27,7 +27,8 @@ export class ExplainPanel {
   private readonly coefficientTable: HTMLTableElement;
   private readonly point: HTMLElement;
 
-  constructor() {
+  /** `title`: the panel's heading ("Explain"; the Motion lab shows it under its own numbers). */
+  constructor(title = "Explain") {
     this.tauCaption = el("caption", { text: "M(τ)" });
     const head = el("thead", {}, [
       el("tr", {}, [
@@ -66,7 +67,7 @@ export class ExplainPanel {
     this.detail = el("div", { className: "segment-detail" }, [geometry, this.point, this.coefficientTable]);
 
     this.element = el("div", { className: "explain-panel", testId: "explain" }, [
-      el("h2", { text: "Explain" }),
+      el("h2", { text: title }),
       el("section", { className: "panel-section" }, [
         el("h3", { text: "Cardinal matrix form" }),
         el("p", { className: "formula", testId: "explain-formula" }, [

@@ -1,7 +1,7 @@
-import type { StudioActions } from "../app/actions.js";
+import type { StudioCommands } from "../app/studioCommands.js";
 
 /** Dropping a .json file anywhere on the page opens it (validated by core, like Open…). */
-export function installFileDrop(target: HTMLElement, actions: StudioActions): void {
+export function installFileDrop(target: HTMLElement, actions: StudioCommands): void {
   const hasFiles = (event: DragEvent) => event.dataTransfer?.types.includes("Files") ?? false;
   target.addEventListener("dragover", (event) => {
     if (!hasFiles(event)) return;

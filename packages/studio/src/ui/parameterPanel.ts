@@ -1,13 +1,7 @@
-import {
-  type CurveSpec,
-  MAX_GRAIN,
-  type PathDisplay,
-  type PathScene,
-  sampleCount,
-  segmentCountFor,
-} from "@animlab/core";
+import { type CurveSpec, MAX_GRAIN, type PathDisplay, sampleCount, segmentCountFor } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
 import { CURVE_TYPES, type CurveType, convertCurve } from "../state/curveConversion.js";
+import type { EditableScene } from "../state/editableScene.js";
 import {
   withCompareTensions,
   withCurve,
@@ -43,10 +37,11 @@ function section(title: string, children: (Node | null)[]): HTMLElement {
 }
 
 /**
- * The parameter panel: every control edits the scene through the actions (validated by core)
- * live on `input` events; a slider gesture or a typed entry is one undo step.
+ * The parameter panel of a scene's path: every control edits the scene through the actions
+ * (validated by core) live on `input` events; a slider gesture or a typed entry is one undo
+ * step. The Path lab and the Motion lab (for a motion's path) each have one.
  */
-export class ParameterPanel {
+export class ParameterPanel<S extends EditableScene> {
   readonly element: HTMLElement;
   private readonly title: TextField;
   private readonly curveType: SelectField<CurveType>;
@@ -65,9 +60,9 @@ export class ParameterPanel {
   private readonly coordinates: NumberField[];
   private readonly deleteButton: HTMLButtonElement;
 
-  constructor(actions: StudioActions) {
+  constructor(actions: StudioActions<S>) {
     const end = () => actions.store.closeGroup();
-    const edit = (what: string, key: string, make: (scene: PathScene) => PathScene) =>
+    const edit = (what: string, key: string, make: (scene: S) => S) =>
       actions.edit(what, make, { mergeKey: key });
     const curveEdit = (what: string, key: string, change: (curve: CurveSpec) => CurveSpec) =>
       edit(what, key, (scene) => withCurve(scene, change(scene.path.curve)));
@@ -293,7 +288,7 @@ export class ParameterPanel {
   }
 
   /** Shows the scene's values (called after every change). */
-  update(scene: PathScene, selected: number | null): void {
+  update(scene: S, selected: number | null): void {
     const { path, display } = scene;
     const curve = path.curve;
     this.title.setValue(scene.title);

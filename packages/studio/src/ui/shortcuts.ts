@@ -1,4 +1,4 @@
-import type { StudioActions } from "../app/actions.js";
+import type { StudioCommands } from "../app/studioCommands.js";
 
 /** Whether keys typed here belong to a text or number box (which has its own undo). */
 function isTextEntry(target: EventTarget | null): boolean {
@@ -12,7 +12,7 @@ function isTextEntry(target: EventTarget | null): boolean {
  * Keyboard shortcuts: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z and Ctrl+Y redo, Delete/Backspace
  * deletes the selected point, Escape clears the selection.
  */
-export function installShortcuts(actions: StudioActions): void {
+export function installShortcuts(actions: StudioCommands): void {
   window.addEventListener("keydown", (event) => {
     if (isTextEntry(event.target)) return;
     const mod = event.ctrlKey || event.metaKey;

@@ -30,6 +30,11 @@ export class StatusBar {
     return this.currentKind;
   }
 
+  /** The message shown (empty when none). */
+  get text(): string {
+    return this.message.textContent ?? "";
+  }
+
   info(text: string): void {
     this.show("info", text);
   }

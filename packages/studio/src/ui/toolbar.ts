@@ -1,5 +1,6 @@
-import type { StudioActions } from "../app/actions.js";
+import type { StudioCommands } from "../app/studioCommands.js";
 import type { Example } from "../examples.js";
+import type { LabKind } from "../state/editableScene.js";
 import { el } from "./dom.js";
 import { errorMessage } from "./statusBar.js";
 
@@ -9,19 +10,36 @@ function button(testId: string, text: string, title: string, onClick: () => void
   return node;
 }
 
-/** The toolbar: Examples, Open…, Save, Undo, Redo, Export SVG, Export PNG, Fit view. */
+/**
+ * The toolbar: the lab switcher, then Examples (grouped by lab), Open…, Save, Undo, Redo,
+ * Export SVG, Export PNG, Fit view, acting on the open lab.
+ */
 export class Toolbar {
   readonly element: HTMLElement;
   private readonly undoButton: HTMLButtonElement;
   private readonly redoButton: HTMLButtonElement;
 
-  constructor(actions: StudioActions, examples: readonly Example[]) {
+  constructor(
+    actions: StudioCommands,
+    examples: readonly Example[],
+    labSwitcher: HTMLElement,
+    labTitle: (kind: LabKind) => string,
+  ) {
+    const kinds = [...new Set(examples.map((example) => example.kind))];
     const menu = el(
       "select",
       { testId: "examples", className: "menu", attrs: { "aria-label": "Load an example scene" } },
       [
         el("option", { text: "Examples…", attrs: { value: "" } }),
-        ...examples.map((example) => el("option", { text: example.title, attrs: { value: example.id } })),
+        ...kinds.map((kind) =>
+          el(
+            "optgroup",
+            { attrs: { label: labTitle(kind) } },
+            examples
+              .filter((example) => example.kind === kind)
+              .map((example) => el("option", { text: example.title, attrs: { value: example.id } })),
+          ),
+        ),
       ],
     );
     menu.addEventListener("change", () => {
@@ -55,10 +73,8 @@ export class Toolbar {
       "header",
       { className: "toolbar", attrs: { role: "toolbar", "aria-label": "Studio" } },
       [
-        el("div", { className: "brand" }, [
-          el("strong", { text: "animlab" }),
-          el("span", { text: "Path lab" }),
-        ]),
+        el("div", { className: "brand" }, [el("strong", { text: "animlab" })]),
+        labSwitcher,
         group("Scene", [
           menu,
           button("open", "Open…", "Open a scene file (.json); you can also drop one on the page", () =>

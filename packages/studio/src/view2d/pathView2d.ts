@@ -1,6 +1,7 @@
 import { buildPathCurve, closestPointOnCurve, type PathDrawing, toScene, toView } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
+import type { EditableScene } from "../state/editableScene.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "./pointerMapping.js";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
@@ -29,19 +30,20 @@ interface Press {
 let dragCounter = 0;
 
 /**
- * The 2D path view: core's drawing as live SVG, and the editing gestures on it. Click on empty
+ * The 2D path view: core's drawing as live SVG (a path scene's, or a motion scene's with its
+ * markers and moving object), and the editing gestures on the path. Click on empty
  * canvas appends a control point (Shift+click inserts it into the nearest segment), drag a
  * point to move it (one undo step per drag), click a point to select it, arrow keys nudge the
  * selected point. All geometry goes through core (toScene / toView with the fixed view,
  * closestPointOnCurve); the view transform is held still while editing.
  */
-export class PathView2d {
+export class PathView2d<S extends EditableScene> {
   readonly element: SVGSVGElement;
   private readonly renderer: SvgDrawingRenderer;
   private drag: Drag | null = null;
   private press: Press | null = null;
 
-  constructor(private readonly actions: StudioActions) {
+  constructor(private readonly actions: StudioActions<S>) {
     const svg = document.createElementNS(SVG_NS, "svg");
     svg.setAttribute("xmlns", SVG_NS);
     svg.setAttribute("class", "path-view");
@@ -76,7 +78,7 @@ export class PathView2d {
     return roundForView(point, this.view.scale);
   }
 
-  private get scene() {
+  private get scene(): S {
     return this.actions.store.scene;
   }
 

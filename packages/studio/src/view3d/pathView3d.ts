@@ -6,6 +6,7 @@ import {
   Color,
   DirectionalLight,
   GridHelper,
+  Group,
   Mesh,
   MeshStandardMaterial,
   PerspectiveCamera,
@@ -20,6 +21,7 @@ import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { TransformControls } from "three/addons/controls/TransformControls.js";
 import { CSS2DObject, CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
 import type { StudioActions } from "../app/actions.js";
+import type { EditableScene } from "../state/editableScene.js";
 import { el } from "../ui/dom.js";
 import { disposeTree } from "./dispose.js";
 import { buildPathObjects, type PathObjects } from "./pathObjects.js";
@@ -39,8 +41,9 @@ let dragCounter = 0;
  * The 3D path view (three.js): the curve as a wide line from core's tessellation, grain points,
  * control points as spheres. Click a sphere to select it; TransformControls then drag it in 3D
  * (one undo step per drag). OrbitControls orbit, pan and zoom. Renders on demand.
+ * A lab draws its own objects (the Motion lab's moving object and markers) into `overlay`.
  */
-export class PathView3d {
+export class PathView3d<S extends EditableScene> {
   readonly element: HTMLElement;
   readonly canvas: HTMLCanvasElement;
   private readonly renderer: WebGLRenderer;
@@ -60,12 +63,14 @@ export class PathView3d {
   private current: PathScene | null = null;
   private framedScene: PathScene | null = null;
   private size = 1;
+  /** Objects a lab adds to the picture; call requestRender() after changing them. */
+  readonly overlay = new Group();
   private frame = 0;
   private dragKey: string | null = null;
   private dragIndex: number | null = null;
   private press: { x: number; y: number; onGizmo: boolean } | null = null;
 
-  constructor(private readonly actions: StudioActions) {
+  constructor(private readonly actions: StudioActions<S>) {
     this.canvas = el("canvas", {
       testId: "path-canvas-3d",
       attrs: {
@@ -95,6 +100,8 @@ export class PathView3d {
     const sun = new DirectionalLight(0xffffff, 2.2);
     sun.position.set(3, 5, 4);
     this.scene.add(sun);
+    this.overlay.name = "overlay";
+    this.scene.add(this.overlay);
 
     this.orbit = new OrbitControls(this.camera, this.canvas);
     this.orbit.addEventListener("change", () => this.requestRender());
@@ -128,6 +135,11 @@ export class PathView3d {
     this.rebuild(scene, hoverSegment);
     this.syncHandles(scene, selected);
     this.requestRender();
+  }
+
+  /** Half the diagonal of the control points' bounding box: the length sizes are made from. */
+  get radius(): number {
+    return this.size;
   }
 
   /** Frames the whole path, looking from the scene's display.view angles. */

@@ -1,0 +1,23 @@
+import type { Scene } from "@animlab/core";
+import type { Example } from "../examples.js";
+import type { Restored } from "../state/autosave.js";
+import type { StatusBar } from "../ui/statusBar.js";
+import type { Lab } from "./lab.js";
+
+/** What the studio gives every lab it creates. */
+export interface LabContext {
+  readonly status: StatusBar;
+  /** localStorage, or null when the browser blocks it (no autosave then). */
+  readonly storage: Storage | null;
+  readonly examples: readonly Example[];
+}
+
+/** A new lab, and what became of its autosaved scene (the studio reports it). */
+export interface LabStartup {
+  readonly lab: Lab;
+  readonly restored: Restored<Scene>["kind"];
+  readonly restoreError?: Error;
+}
+
+/** Creates one lab; each lab module exports one (labs/registry.ts lists them). */
+export type LabFactory = (context: LabContext) => LabStartup;

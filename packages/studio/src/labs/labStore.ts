@@ -1,0 +1,53 @@
+import type { Scene } from "@animlab/core";
+import { defaultExample } from "../examples.js";
+import { Autosave, type Restored, restoreAutosave } from "../state/autosave.js";
+import type { LabKind } from "../state/editableScene.js";
+import type { SceneModel } from "../state/sceneModel.js";
+import { SceneStore } from "../state/sceneStore.js";
+import type { LabContext, LabStartup } from "./labContext.js";
+
+/**
+ * A lab's store on its starting scene: the autosaved one when core accepts it, else the lab's
+ * default example, else `minimal` (should the bundled examples be unusable). Autosave is on
+ * when the browser allows localStorage.
+ */
+export function createLabStore<S extends Scene & { kind: LabKind }>(
+  model: SceneModel<S>,
+  context: LabContext,
+  minimal: () => S,
+): { store: SceneStore<S>; restored: Pick<LabStartup, "restored" | "restoreError"> } {
+  const { storage, status, examples } = context;
+  const restored: Restored<S> = storage ? restoreAutosave(storage, model) : { kind: "none" };
+  let initial: { scene: S; view: ReturnType<SceneModel<S>["fittedView"]> };
+  if (restored.kind === "restored") {
+    initial = { scene: restored.scene, view: restored.view ?? model.fittedView(restored.scene) };
+  } else {
+    const scene = fallbackScene(model, defaultExample(examples, model.kind)?.scene, minimal, status);
+    initial = { scene, view: model.fittedView(scene) };
+  }
+  const store = new SceneStore(initial, model);
+  if (storage) new Autosave(store, storage, (error) => status.error(error.message));
+  return {
+    store,
+    restored:
+      restored.kind === "invalid"
+        ? { restored: "invalid", restoreError: restored.error }
+        : { restored: restored.kind },
+  };
+}
+
+function fallbackScene<S extends Scene>(
+  model: SceneModel<S>,
+  example: Scene | undefined,
+  minimal: () => S,
+  status: LabContext["status"],
+): S {
+  if (example) {
+    try {
+      return model.parse(example);
+    } catch (error) {
+      status.error(`The default example could not be opened: ${(error as Error).message}`);
+    }
+  }
+  return minimal();
+}

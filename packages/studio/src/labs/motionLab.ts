@@ -1,0 +1,170 @@
+import { type MotionScene, motionSceneDrawing, parseSceneOfKind, segmentCountFor } from "@animlab/core";
+import { StudioActions } from "../app/actions.js";
+import { MotionExplainPanel } from "../motion/motionExplainPanel.js";
+import { motionSceneModel } from "../motion/motionSceneModel.js";
+import { MotionSettingsPanel } from "../motion/motionSettingsPanel.js";
+import { pathSceneOf } from "../motion/pathSceneOf.js";
+import { PlaybackClock } from "../motion/playbackClock.js";
+import { SceneMotionCache } from "../motion/sceneMotionCache.js";
+import { SpeedPanel } from "../motion/speedPanel.js";
+import { Timeline } from "../motion/timeline.js";
+import { Emitter } from "../state/emitter.js";
+import { InteractionState } from "../state/interaction.js";
+import { el } from "../ui/dom.js";
+import { ExplainPanel } from "../ui/explainPanel.js";
+import { ParameterPanel } from "../ui/parameterPanel.js";
+import { errorMessage } from "../ui/statusBar.js";
+import { PathView2d } from "../view2d/pathView2d.js";
+import type { MotionView3d } from "../view3d/motionView3d.js";
+import type { Lab } from "./lab.js";
+import type { LabContext, LabStartup } from "./labContext.js";
+import { createLabStore } from "./labStore.js";
+import { LazyView } from "./lazyView.js";
+
+/** A straight two-point motion with core's defaults, should the bundled examples be unusable. */
+function minimalMotionScene(): MotionScene {
+  return parseSceneOfKind(
+    {
+      version: 1,
+      kind: "motion",
+      path: {
+        points: [
+          [0, 0],
+          [100, 100],
+        ],
+      },
+    },
+    "motion",
+  );
+}
+
+/**
+ * The Motion lab: an object moving along a path at a speed the user designs. The path is
+ * edited with the Path lab's components; the lab adds the speed-curve editor with live s(t),
+ * v(t), a(t) plots, a timeline (play, pause, scrub, loop), the markers of arc-length against
+ * uniform-u sampling, and the numbers of the motion at the current time. Everything drawn
+ * comes from core: motionSceneDrawing in 2D, the sampled motion frames in 3D.
+ */
+export function createMotionLab(context: LabContext): LabStartup {
+  const { status } = context;
+  const cache = new SceneMotionCache();
+  const { store, restored } = createLabStore(motionSceneModel(cache), context, minimalMotionScene);
+  const interaction = new InteractionState();
+  const clock = new PlaybackClock();
+  clock.setDuration(store.scene.motion.duration);
+  // Export SVG / PNG show the object where it is now.
+  const actions = new StudioActions(store, interaction, status, (scene, view) =>
+    motionSceneDrawing(scene, { ...(view ? { view } : {}), time: clock.time, built: cache.get(scene) }),
+  );
+  const changed = new Emitter<void>();
+  store.changed.on(() => changed.emit());
+  interaction.changed.on(() => changed.emit());
+  clock.changed.on(() => changed.emit());
+
+  const settings = new MotionSettingsPanel(actions);
+  const parameters = new ParameterPanel(actions);
+  const view2d = new PathView2d(actions);
+  const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
+  const timeline = new Timeline(clock, () => store.scene.motion.fps);
+  const speed = new SpeedPanel(actions);
+  const numbers = new MotionExplainPanel();
+  const pathExplain = new ExplainPanel("Path curve");
+
+  let refit3d = true;
+  const view3d = new LazyView<MotionView3d>(
+    async () => new (await import("../view3d/motionView3d.js")).MotionView3d(actions),
+    (view) => {
+      viewHost.append(view.element);
+      refit3d = true;
+      shown = null; // rebuild everything on first show
+      changed.emit();
+    },
+    (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
+  );
+
+  /** What was drawn last, so a playback frame only moves the object and the cursors. */
+  let shown: { scene: MotionScene; selected: number | null; hover: number | null; view: unknown } | null =
+    null;
+  const render = () => {
+    const { scene, view } = store;
+    const built = cache.get(scene);
+    clock.setDuration(scene.motion.duration);
+    const segments = segmentCountFor(scene.path.points.length, scene.path.closed);
+    interaction.clampTo(scene.path.points.length, segments);
+    const { selected, hover } = interaction;
+    const hoverSegment = hover?.segment ?? null;
+    const sceneChanged = shown?.scene !== scene;
+    const editChanged =
+      sceneChanged || shown?.selected !== selected || shown?.hover !== hoverSegment || shown?.view !== view;
+    const sample = built.motion.sampleAt(clock.time);
+
+    const is3d = scene.path.dimension === 3;
+    view2d.element.style.display = is3d ? "none" : "";
+    const loaded3d = view3d.loaded;
+    if (loaded3d) loaded3d.element.style.display = is3d ? "" : "none";
+    if (is3d) {
+      const target = view3d.get();
+      if (target) {
+        if (editChanged) target.update(scene, built, selected, hoverSegment, refit3d || shown?.view !== view);
+        refit3d = false;
+        target.place(sample);
+      }
+    } else {
+      view2d.render(
+        motionSceneDrawing(scene, {
+          view,
+          time: clock.time,
+          built,
+          ...(hover ? { highlightSegment: hover.segment } : {}),
+          ...(selected !== null ? { selectedPoint: selected } : {}),
+        }),
+      );
+    }
+    if (editChanged) {
+      parameters.update(scene, selected);
+      settings.update(scene, built);
+      pathExplain.update(pathSceneOf(scene), hover);
+    }
+    if (sceneChanged) speed.update(scene, built);
+    speed.setTime(clock.time, built.motion.duration);
+    timeline.update();
+    numbers.update(scene, built, sample);
+    shown = { scene, selected, hover: hoverSegment, view };
+  };
+
+  const lab: Lab = {
+    kind: "motion",
+    title: "Motion lab",
+    summary: "Arc-length parameterization, speed curves, an object moving along a path",
+    panels: {
+      parameters: el("div", { className: "lab-parameters" }, [settings.element, parameters.element]),
+      stage: el("div", { className: "motion-stage", testId: "motion-stage" }, [
+        viewHost,
+        timeline.element,
+        speed.element,
+      ]),
+      explain: el("div", { className: "lab-explain" }, [numbers.element, pathExplain.element]),
+    },
+    commands: actions,
+    get scene() {
+      return store.scene;
+    },
+    changed,
+    open(scene, from) {
+      if (scene.kind !== "motion") {
+        status.error(`${from}: kind: the Motion lab opens "motion" scenes, not "${scene.kind}"`);
+        return false;
+      }
+      if (!actions.load(scene, from)) return false;
+      clock.pause();
+      clock.seek(0);
+      return true;
+    },
+    render,
+    setActive(active) {
+      if (active) changed.emit();
+      else clock.pause();
+    },
+  };
+  return { lab, ...restored };
+}

@@ -1,0 +1,130 @@
+import {
+  type PathScene,
+  parseSceneOfKind,
+  pathSceneDrawing,
+  sampleCount,
+  segmentCountFor,
+} from "@animlab/core";
+import { StudioActions } from "../app/actions.js";
+import { Emitter } from "../state/emitter.js";
+import { InteractionState } from "../state/interaction.js";
+import { el } from "../ui/dom.js";
+import { ExplainPanel } from "../ui/explainPanel.js";
+import { ParameterPanel } from "../ui/parameterPanel.js";
+import { errorMessage } from "../ui/statusBar.js";
+import { PathView2d } from "../view2d/pathView2d.js";
+import type { PathView3d } from "../view3d/pathView3d.js";
+import type { Lab } from "./lab.js";
+import type { LabContext, LabStartup } from "./labContext.js";
+import { createLabStore } from "./labStore.js";
+import { LazyView } from "./lazyView.js";
+import { PATH_SCENE_MODEL } from "./pathSceneModel.js";
+
+/** Above this many grain points the live SVG gets slow; the studio says so. */
+const MANY_SAMPLES = 5000;
+
+/** A two-point scene with core's defaults, should the bundled examples be unusable. */
+function minimalPathScene(): PathScene {
+  return parseSceneOfKind(
+    {
+      version: 1,
+      kind: "path",
+      path: {
+        points: [
+          [0, 0],
+          [100, 100],
+        ],
+      },
+    },
+    "path",
+  );
+}
+
+/**
+ * The Path lab: Cardinal, Catmull-Rom and Kochanek-Bartels paths in 2D (live SVG of core's
+ * drawing) and 3D (three.js), the parameter panel, and the Explain panel with M(τ).
+ */
+export function createPathLab(context: LabContext): LabStartup {
+  const { status } = context;
+  const { store, restored } = createLabStore(PATH_SCENE_MODEL, context, minimalPathScene);
+  const interaction = new InteractionState();
+  const actions = new StudioActions(store, interaction, status, (scene, view) =>
+    pathSceneDrawing(scene, view ? { view } : {}),
+  );
+  const changed = new Emitter<void>();
+  store.changed.on(() => changed.emit());
+  interaction.changed.on(() => changed.emit());
+
+  const parameters = new ParameterPanel(actions);
+  const explain = new ExplainPanel();
+  const view2d = new PathView2d(actions);
+  const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
+  let refit3d = true;
+  const view3d = new LazyView<PathView3d<PathScene>>(
+    async () => new (await import("../view3d/pathView3d.js")).PathView3d(actions),
+    (view) => {
+      viewHost.append(view.element);
+      refit3d = true; // frame the camera on first show
+      changed.emit();
+    },
+    (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
+  );
+
+  let lastView = store.view;
+  const render = () => {
+    const { scene, view } = store;
+    const segments = segmentCountFor(scene.path.points.length, scene.path.closed);
+    interaction.clampTo(scene.path.points.length, segments);
+    const { selected, hover } = interaction;
+    const is3d = scene.path.dimension === 3;
+    view2d.element.style.display = is3d ? "none" : "";
+    const shown3d = view3d.loaded;
+    if (shown3d) shown3d.element.style.display = is3d ? "" : "none";
+    if (is3d) {
+      const target = view3d.get();
+      if (target) {
+        target.update(scene, selected, hover?.segment ?? null, refit3d || view !== lastView);
+        refit3d = false;
+        lastView = view;
+      }
+    } else {
+      const drawing = pathSceneDrawing(scene, {
+        view,
+        ...(hover ? { highlightSegment: hover.segment } : {}),
+        ...(selected !== null ? { selectedPoint: selected } : {}),
+      });
+      view2d.render(drawing);
+      lastView = view;
+    }
+    parameters.update(scene, selected);
+    explain.update(scene, hover);
+    const shown = sampleCount(segments, scene.path.grain, scene.path.closed);
+    if (scene.display.showSamples && shown > MANY_SAMPLES && status.kind === null) {
+      status.warning(`${shown} grain points are drawn; hide “Grain points” if the view gets slow.`);
+    }
+  };
+
+  const lab: Lab = {
+    kind: "path",
+    title: "Path lab",
+    summary: "Cardinal, Catmull-Rom and Kochanek-Bartels paths in 2D and 3D",
+    panels: { parameters: parameters.element, stage: viewHost, explain: explain.element },
+    commands: actions,
+    get scene() {
+      return store.scene;
+    },
+    changed,
+    open(scene, from) {
+      if (scene.kind !== "path") {
+        status.error(`${from}: kind: the Path lab opens "path" scenes, not "${scene.kind}"`);
+        return false;
+      }
+      return actions.load(scene, from);
+    },
+    render,
+    setActive(active) {
+      if (active) changed.emit();
+    },
+  };
+  return { lab, ...restored };
+}

@@ -1,0 +1,82 @@
+import type { MotionSample, MotionScene, SceneMotion } from "@animlab/core";
+import { el } from "../ui/dom.js";
+import { lengthRows, motionReadout, naiveRows, type ReadoutRow } from "./motionReadout.js";
+
+/** A definition list of readout rows, updated in place (each value has test id `motion-<id>`). */
+class Readout {
+  readonly element: HTMLDListElement;
+  private readonly values = new Map<string, HTMLElement>();
+
+  constructor(testId: string) {
+    this.element = el("dl", { className: "readout", testId });
+  }
+
+  show(rows: readonly ReadoutRow[]): void {
+    const ids = rows.map((row) => row.id).join(" ");
+    if (this.element.dataset.rows !== ids) {
+      this.values.clear();
+      this.element.replaceChildren(
+        ...rows.flatMap((row) => {
+          const value = el("span", { className: "value", testId: `motion-${row.id}` });
+          this.values.set(row.id, value);
+          return [el("dt", { text: row.label }), el("dd", {}, [value])];
+        }),
+      );
+      this.element.dataset.rows = ids;
+    }
+    for (const row of rows) {
+      const value = this.values.get(row.id);
+      if (!value) continue;
+      if (value.textContent !== row.text) value.textContent = row.text;
+      value.dataset.value = String(row.value);
+    }
+  }
+}
+
+/**
+ * The Motion lab's numbers ("Explain"): how the time becomes a point on the path, s(t) from
+ * the speed profile, u = A⁻¹(s) by arc-length inversion, Q(u); with the values at the current
+ * time, the path length, and where naive uniform-u sampling would be instead.
+ */
+export class MotionExplainPanel {
+  readonly element: HTMLElement;
+  private readonly now = new Readout("motion-readout");
+  private readonly length = new Readout("motion-length-readout");
+  private readonly naive = new Readout("motion-naive-readout");
+
+  constructor() {
+    this.element = el("div", { className: "explain-panel motion-explain", testId: "motion-explain" }, [
+      el("h2", { text: "Explain" }),
+      el("section", { className: "panel-section" }, [
+        el("h3", { text: "From time to position" }),
+        el("p", { className: "formula" }, [
+          el("span", { text: "s(t) = s₀ + D · f(t / T)" }),
+          el("span", { text: "u = A⁻¹(s),  A(u) = ∫ |Q′(v)| dv" }),
+          el("span", { text: "position = Q(u)" }),
+        ]),
+      ]),
+      el("section", { className: "panel-section" }, [
+        el("h3", { text: "At the current time" }),
+        this.now.element,
+      ]),
+      el("section", { className: "panel-section" }, [
+        el("h3", { text: "Arc length A(u)" }),
+        this.length.element,
+      ]),
+      el("section", { className: "panel-section" }, [
+        el("h3", { text: "Naive equal steps of u, same time" }),
+        el("p", {
+          className: "hint",
+          text: "Stepping u evenly is not stepping distance evenly: compare A there with s above.",
+        }),
+        this.naive.element,
+      ]),
+    ]);
+  }
+
+  update(scene: MotionScene, built: SceneMotion, sample: MotionSample): void {
+    this.now.show(motionReadout(scene, built, sample));
+    this.length.show(lengthRows(built));
+    this.naive.show(naiveRows(built, sample.time / built.motion.duration));
+  }
+}

@@ -1,0 +1,333 @@
+import {
+  cruiseSpeed,
+  type MotionScene,
+  type SceneMotion,
+  type SpeedProfileSpec,
+  VelocityCurve,
+} from "@animlab/core";
+import type { StudioActions } from "../app/actions.js";
+import { el } from "../ui/dom.js";
+import { NumberField, SelectField, SliderField } from "../ui/fields.js";
+import { formatNumber } from "../ui/format.js";
+import {
+  isEndKey,
+  velocityCurveOf,
+  withKeyDeleted,
+  withKeyInserted,
+  withKeyMoved,
+  withProfile,
+} from "./motionEdits.js";
+import { type EaseHandle, easeTimes, SpeedCurveEditor } from "./speedCurveEditor.js";
+import { SpeedPlots } from "./speedPlots.js";
+import { type ProfileType, presetOf, presetProfile, SPEED_PRESETS } from "./speedPresets.js";
+import { profileFunction, speedSeries } from "./speedSeries.js";
+
+type EasedType = "sine-cruise" | "accelerate-cruise-decelerate";
+
+/** The two ease-time fields of each eased profile: scene field (test id) and label. */
+const EASE_FIELDS: Record<EasedType, [[string, string], [string, string]]> = {
+  "sine-cruise": [
+    ["ease-in", "Ease in ends at t₁ (easeIn)"],
+    ["ease-out", "Ease out starts at t₂ (easeOut)"],
+  ],
+  "accelerate-cruise-decelerate": [
+    ["accelerate-until", "Acceleration ends at t₁ (accelerateUntil)"],
+    ["decelerate-from", "Deceleration starts at t₂ (decelerateFrom)"],
+  ],
+};
+
+/** The profile with ease time `handle` set to `t` (eased profiles only). */
+function withEase(profile: SpeedProfileSpec, handle: EaseHandle, t: number): SpeedProfileSpec {
+  if (profile.type === "sine-cruise")
+    return handle === 0 ? { ...profile, easeIn: t } : { ...profile, easeOut: t };
+  if (profile.type === "accelerate-cruise-decelerate")
+    return handle === 0 ? { ...profile, accelerateUntil: t } : { ...profile, decelerateFrom: t };
+  return profile;
+}
+
+/**
+ * The speed-curve panel: the profile preset, the (t, s) curve editor with its handles or keys,
+ * the values of the ease times or of the selected key, the cruise speed, a warning where a
+ * velocity curve runs backwards, and the live s(t), v(t), a(t) plots in real units.
+ */
+export class SpeedPanel {
+  readonly element: HTMLElement;
+  private readonly preset: SelectField<ProfileType>;
+  private readonly formula: HTMLElement;
+  private readonly editor: SpeedCurveEditor;
+  private readonly plots = new SpeedPlots();
+  private readonly ease: Record<EasedType, { fields: SliderField[]; group: HTMLElement }>;
+  private readonly velocityGroup: HTMLElement;
+  private readonly tension: SliderField;
+  private readonly keyT: NumberField;
+  private readonly keyS: NumberField;
+  private readonly keySummary: HTMLElement;
+  private readonly deleteKey: HTMLButtonElement;
+  private readonly cruise: HTMLElement;
+  private readonly warning: HTMLElement;
+  private readonly error: HTMLElement;
+  private selectedKey: number | null = null;
+  private scene: MotionScene | null = null;
+  private built: SceneMotion | null = null;
+  private refusedIn: MotionScene | null = null;
+
+  constructor(private readonly actions: StudioActions<MotionScene>) {
+    const end = () => actions.store.closeGroup();
+    const profileEdit = (
+      what: string,
+      make: (profile: SpeedProfileSpec) => SpeedProfileSpec,
+      mergeKey?: string,
+    ) => this.tryEdit(what, (scene) => withProfile(scene, make(scene.motion.profile)), mergeKey);
+
+    this.preset = new SelectField<ProfileType>({
+      testId: "speed-preset",
+      label: "Speed profile",
+      options: SPEED_PRESETS.map(({ type, label }) => ({ value: type, label })),
+      onChange: (type) => {
+        this.selectedKey = null;
+        profileEdit(`Speed profile: ${presetOf(type).label}`, (profile) => presetProfile(type, profile));
+      },
+    });
+    this.formula = el("p", { className: "hint formula-line", testId: "speed-formula" });
+
+    this.editor = new SpeedCurveEditor({
+      moveKey: (index, key, mergeKey) =>
+        this.tryEdit(`Move key ${index}`, (scene) => withKeyMoved(scene, index, key), mergeKey),
+      addKey: (key) => {
+        const inserted = this.tryEdit(`Add key at t = ${formatNumber(key.t, 3)}`, (scene) =>
+          withKeyInserted(scene, key),
+        );
+        if (inserted) {
+          const keys = velocityCurveOf(actions.store.scene)?.keys ?? [];
+          this.select(keys.findIndex((k) => k.t === key.t && k.s === key.s));
+        }
+      },
+      deleteKey: (index) => this.deleteKeyAt(index),
+      selectKey: (index) => this.select(index),
+      moveHandle: (handle, t, mergeKey) =>
+        profileEdit(
+          `Ease time t${handle + 1} = ${formatNumber(t)}`,
+          (profile) => withEase(profile, handle, t),
+          mergeKey,
+        ),
+      endGesture: end,
+    });
+
+    const easeGroup = (type: EasedType) => {
+      const fields = EASE_FIELDS[type].map(
+        ([testId, label], handle) =>
+          new SliderField({
+            testId,
+            label,
+            min: 0,
+            max: 1,
+            step: 0.01,
+            onInput: (value) =>
+              profileEdit(
+                `${label} = ${formatNumber(value)}`,
+                (profile) => withEase(profile, handle as EaseHandle, value),
+                testId,
+              ),
+            onEnd: end,
+          }),
+      );
+      return {
+        fields,
+        group: el(
+          "div",
+          { className: "speed-params" },
+          fields.map((f) => f.element),
+        ),
+      };
+    };
+    this.ease = {
+      "sine-cruise": easeGroup("sine-cruise"),
+      "accelerate-cruise-decelerate": easeGroup("accelerate-cruise-decelerate"),
+    };
+
+    this.tension = new SliderField({
+      testId: "velocity-tension",
+      label: "Tension τ of the (t, s) spline",
+      min: 0,
+      max: 1,
+      step: 0.01,
+      onInput: (value) =>
+        profileEdit(
+          `Velocity-curve tension τ = ${formatNumber(value)}`,
+          (profile) => (profile.type === "velocity-curve" ? { ...profile, tension: value } : profile),
+          "velocity-tension",
+        ),
+      onEnd: end,
+    });
+    const keyField = (axis: "t" | "s") =>
+      new NumberField({
+        testId: `key-${axis}`,
+        label: axis,
+        step: 0.01,
+        onInput: (value) => {
+          const index = this.selectedKey;
+          const key = index === null ? undefined : velocityCurveOf(actions.store.scene)?.keys[index];
+          if (index === null || !key) return true;
+          return this.tryEdit(
+            `Key ${index}: ${axis} = ${formatNumber(value, 3)}`,
+            (scene) => withKeyMoved(scene, index, { ...key, [axis]: value }),
+            `key-${index}-${axis}`,
+          );
+        },
+        onEnd: end,
+      });
+    this.keyT = keyField("t");
+    this.keyS = keyField("s");
+    this.keySummary = el("p", { className: "hint", testId: "speed-key-summary" });
+    this.deleteKey = el("button", {
+      className: "button danger small",
+      text: "Delete key",
+      testId: "delete-speed-key",
+      attrs: { type: "button", title: "Delete the selected key (Delete, with the graph focused)" },
+    });
+    this.deleteKey.addEventListener("click", () => {
+      if (this.selectedKey !== null) this.deleteKeyAt(this.selectedKey);
+    });
+    this.velocityGroup = el("div", { className: "speed-params", testId: "velocity-params" }, [
+      this.tension.element,
+      this.keySummary,
+      el("div", { className: "coordinates" }, [this.keyT.element, this.keyS.element, this.deleteKey]),
+    ]);
+
+    this.cruise = el("p", { className: "readout-line", testId: "cruise-speed" });
+    this.warning = el("p", {
+      className: "note warning-note",
+      testId: "speed-warning",
+      attrs: { role: "status" },
+    });
+    this.error = el("p", { className: "note error-note", testId: "speed-error", attrs: { role: "alert" } });
+    this.warning.hidden = true;
+    this.error.hidden = true;
+
+    this.element = el(
+      "section",
+      { className: "speed-panel", testId: "speed-panel", attrs: { "aria-label": "Speed curve" } },
+      [
+        el("div", { className: "speed-controls" }, [
+          el("h3", { text: "Speed curve" }),
+          this.preset.element,
+          this.formula,
+          this.ease["sine-cruise"].group,
+          this.ease["accelerate-cruise-decelerate"].group,
+          this.velocityGroup,
+          this.cruise,
+          this.warning,
+          this.error,
+        ]),
+        el("div", { className: "speed-graph" }, [this.editor.element]),
+        this.plots.element,
+      ],
+    );
+  }
+
+  /** An edit from this panel; a refusal is also shown beside the graph. */
+  private tryEdit(what: string, make: (scene: MotionScene) => MotionScene, mergeKey?: string): boolean {
+    const ok = this.actions.edit(what, make, mergeKey ? { mergeKey } : {});
+    if (ok) {
+      this.refusedIn = null;
+      this.error.hidden = true;
+    } else {
+      this.refusedIn = this.actions.store.scene;
+      this.error.textContent = this.actions.status.text;
+      this.error.hidden = false;
+    }
+    return ok;
+  }
+
+  private select(index: number | null): void {
+    const keys = velocityCurveOf(this.actions.store.scene)?.keys ?? [];
+    const next = index !== null && index >= 0 && index < keys.length ? index : null;
+    if (next === this.selectedKey) return;
+    this.selectedKey = next;
+    if (this.scene && this.built) this.update(this.scene, this.built, true);
+  }
+
+  private deleteKeyAt(index: number): void {
+    const keys = velocityCurveOf(this.actions.store.scene)?.keys ?? [];
+    if (isEndKey(keys, index)) {
+      this.actions.status.warning(
+        "The first and last keys hold the curve at t = 0 and t = 1; they cannot be deleted.",
+      );
+      return;
+    }
+    if (this.tryEdit(`Delete key ${index}`, (scene) => withKeyDeleted(scene, index))) this.selectedKey = null;
+  }
+
+  /** Shows the scene's profile (after every change of the scene). */
+  update(scene: MotionScene, built: SceneMotion, force = false): void {
+    if (!force && scene === this.scene && built === this.built) return;
+    this.scene = scene;
+    this.built = built;
+    if (this.refusedIn !== null && this.refusedIn !== scene) {
+      this.refusedIn = null;
+      this.error.hidden = true;
+    }
+    const { profile } = scene.motion;
+    const fn = profileFunction(profile);
+    const keys = profile.type === "velocity-curve" ? profile.keys : [];
+    if (this.selectedKey !== null && this.selectedKey >= keys.length) this.selectedKey = null;
+
+    this.preset.setValue(profile.type);
+    this.formula.textContent = presetOf(profile.type).formula;
+    this.editor.render({ profile, fn, selectedKey: this.selectedKey });
+    const series = speedSeries(profile, built);
+    this.plots.render(series);
+
+    const D = built.motion.toLength - built.motion.fromLength;
+    const T = built.motion.duration;
+    const ease = easeTimes(profile);
+    for (const [type, { fields, group }] of Object.entries(this.ease)) {
+      group.hidden = type !== profile.type;
+      if (ease && type === profile.type)
+        fields.forEach((field, handle) => {
+          field.setValue(ease[handle]!);
+        });
+    }
+    this.cruise.hidden = ease === null;
+    if (profile.type === "accelerate-cruise-decelerate") {
+      const v0 = cruiseSpeed(profile.accelerateUntil, profile.decelerateFrom);
+      this.cruise.textContent = `Cruise speed v₀ = 2 / (t₂ − t₁ + 1) = ${formatNumber(v0, 4)} · D/T = ${formatNumber((v0 * D) / T, 2)} units/s`;
+      this.cruise.dataset.value = String((v0 * D) / T);
+    } else if (profile.type === "sine-cruise") {
+      const v = fn.velocity((profile.easeIn + profile.easeOut) / 2);
+      this.cruise.textContent = `Cruise speed ${formatNumber(v, 4)} · D/T = ${formatNumber((v * D) / T, 2)} units/s`;
+      this.cruise.dataset.value = String((v * D) / T);
+    } else {
+      delete this.cruise.dataset.value;
+    }
+
+    this.velocityGroup.hidden = profile.type !== "velocity-curve";
+    if (profile.type === "velocity-curve") {
+      this.tension.setValue(profile.tension);
+      const index = this.selectedKey;
+      const key = index === null ? undefined : keys[index];
+      this.keyT.setValue(key?.t ?? Number.NaN);
+      this.keyS.setValue(key?.s ?? Number.NaN);
+      this.keyT.setDisabled(key === undefined || isEndKey(keys, index!));
+      this.keyS.setDisabled(key === undefined);
+      this.deleteKey.disabled = key === undefined || isEndKey(keys, index!);
+      this.keySummary.textContent =
+        key === undefined
+          ? `${keys.length} keys. Click the graph to add one; click a key to select it.`
+          : `Key ${index} of ${keys.length} selected${isEndKey(keys, index!) ? " (an end key: its time is fixed)" : ""}.`;
+    }
+
+    const backwards = fn instanceof VelocityCurve ? fn.backwardSegments() : [];
+    this.warning.hidden = backwards.length === 0;
+    this.warning.textContent =
+      backwards.length === 0
+        ? ""
+        : `The object moves backwards between ${backwards.map((i) => `keys ${i} and ${i + 1}`).join(", ")}: the spline's distance dips there. Move the keys further apart in time or lower the tension.`;
+  }
+
+  /** Moves the cursors to time `time` (seconds). */
+  setTime(time: number, duration: number): void {
+    this.editor.setTime(time / duration);
+    this.plots.setTime(time);
+  }
+}

@@ -1,0 +1,75 @@
+import { type SpeedProfileSpec, speedProfileFunction } from "@animlab/core";
+
+export type ProfileType = SpeedProfileSpec["type"];
+
+export interface SpeedPreset {
+  type: ProfileType;
+  label: string;
+  /** The normalised distance-time function, as the course writes it. */
+  formula: string;
+}
+
+/** The speed profiles of core's scene format, in the order the preset menu lists them. */
+export const SPEED_PRESETS: readonly SpeedPreset[] = [
+  { type: "constant", label: "Constant speed", formula: "s(t) = t" },
+  { type: "sine", label: "Sine ease in / out", formula: "s(t) = (1 − cos πt) / 2" },
+  {
+    type: "sine-cruise",
+    label: "Sine ease with cruise",
+    formula: "quarter sine up to t₁, constant speed, quarter sine down from t₂",
+  },
+  {
+    type: "accelerate-cruise-decelerate",
+    label: "Accelerate, cruise, decelerate",
+    formula: "constant acceleration to t₁, cruise at v₀ = 2 / (t₂ − t₁ + 1), constant deceleration from t₂",
+  },
+  {
+    type: "velocity-curve",
+    label: "Velocity curve (drawn keys)",
+    formula: "a Cardinal spline V(u) = (T(u), s(u)) through the keys",
+  },
+];
+
+/** Times at which a new velocity curve takes its keys from the previous profile. */
+const SEED_TIMES = [0, 0.25, 0.5, 0.75, 1];
+
+const round3 = (value: number) => Math.round(value * 1000) / 1000;
+
+/**
+ * The profile of `type` to switch to from `current`, so the motion changes as little as the
+ * new type allows: the two ease times carry over between the two eased profiles, and a new
+ * velocity curve gets keys on the current profile's distance-time curve (core's
+ * speedProfileFunction, sampled at t = 0, ¼, ½, ¾, 1).
+ */
+export function presetProfile(type: ProfileType, current: SpeedProfileSpec): SpeedProfileSpec {
+  if (type === current.type) return current;
+  const eased =
+    current.type === "sine-cruise"
+      ? { first: current.easeIn, second: current.easeOut }
+      : current.type === "accelerate-cruise-decelerate"
+        ? { first: current.accelerateUntil, second: current.decelerateFrom }
+        : undefined;
+  switch (type) {
+    case "constant":
+      return { type: "constant" };
+    case "sine":
+      return { type: "sine" };
+    case "sine-cruise":
+      return { type: "sine-cruise", easeIn: eased?.first ?? 0.2, easeOut: eased?.second ?? 0.8 };
+    case "accelerate-cruise-decelerate":
+      return {
+        type: "accelerate-cruise-decelerate",
+        accelerateUntil: eased?.first ?? 0.25,
+        decelerateFrom: eased?.second ?? 0.75,
+      };
+    case "velocity-curve": {
+      const f = speedProfileFunction(current);
+      const keys = SEED_TIMES.map((t) => ({ t, s: round3(Math.min(1, Math.max(0, f.distance(t)))) }));
+      return { type: "velocity-curve", keys, tension: 0.5 };
+    }
+  }
+}
+
+export function presetOf(type: ProfileType): SpeedPreset {
+  return SPEED_PRESETS.find((preset) => preset.type === type) ?? SPEED_PRESETS[0]!;
+}

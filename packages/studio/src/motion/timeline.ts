@@ -1,0 +1,122 @@
+import { el, uniqueId } from "../ui/dom.js";
+import { formatFixed } from "../ui/format.js";
+import type { PlaybackClock } from "./playbackClock.js";
+
+/**
+ * The timeline under the view: Play / Pause, a scrubber over [0, duration] (arrow keys step one
+ * frame, Shift+arrow one second, Home / End jump to the ends), the current time and frame, and
+ * a Loop toggle.
+ */
+export class Timeline {
+  readonly element: HTMLElement;
+  private readonly play: HTMLButtonElement;
+  private readonly scrubber: HTMLInputElement;
+  private readonly time: HTMLOutputElement;
+  private readonly frame: HTMLElement;
+  private readonly loop: HTMLInputElement;
+
+  constructor(
+    private readonly clock: PlaybackClock,
+    private readonly fps: () => number,
+  ) {
+    this.play = el("button", {
+      className: "button play-button",
+      testId: "play",
+      attrs: { type: "button", title: "Play / pause (Space, with the timeline focused)" },
+    });
+    this.play.addEventListener("click", () => clock.toggle());
+
+    const scrubberId = uniqueId("scrubber");
+    this.scrubber = el("input", {
+      className: "scrubber",
+      testId: "scrubber",
+      attrs: {
+        type: "range",
+        id: scrubberId,
+        min: "0",
+        max: "1",
+        step: "any",
+        value: "0",
+        "aria-label": "Time",
+      },
+    });
+    this.scrubber.addEventListener("input", () => clock.seek(this.scrubber.valueAsNumber));
+    this.scrubber.addEventListener("keydown", (event) => this.onKey(event));
+
+    this.time = el("output", {
+      className: "time-display",
+      testId: "time-display",
+      attrs: { for: scrubberId },
+    });
+    this.frame = el("span", { className: "frame-display", testId: "frame-display" });
+
+    const loopId = uniqueId("loop");
+    this.loop = el("input", { testId: "loop", attrs: { type: "checkbox", id: loopId } });
+    this.loop.addEventListener("change", () => {
+      clock.loop = this.loop.checked;
+    });
+
+    this.element = el(
+      "div",
+      { className: "timeline", testId: "timeline", attrs: { role: "group", "aria-label": "Timeline" } },
+      [
+        this.play,
+        this.scrubber,
+        el("div", { className: "time-readout" }, [this.time, this.frame]),
+        el("div", { className: "field checkbox-field loop-field" }, [
+          this.loop,
+          el("label", { text: "Loop", attrs: { for: loopId } }),
+        ]),
+      ],
+    );
+    this.element.addEventListener("keydown", (event) => {
+      if (
+        event.key === " " &&
+        event.target !== this.play &&
+        !(event.target instanceof HTMLInputElement && event.target.type === "checkbox")
+      ) {
+        event.preventDefault();
+        clock.toggle();
+      }
+    });
+  }
+
+  private onKey(event: KeyboardEvent): void {
+    const frame = 1 / this.fps();
+    const { clock } = this;
+    const steps: Record<string, number> = {
+      ArrowLeft: event.shiftKey ? -1 : -frame,
+      ArrowDown: event.shiftKey ? -1 : -frame,
+      ArrowRight: event.shiftKey ? 1 : frame,
+      ArrowUp: event.shiftKey ? 1 : frame,
+      PageDown: -1,
+      PageUp: 1,
+    };
+    if (event.key === "Home") clock.seek(0);
+    else if (event.key === "End") clock.seek(clock.duration);
+    else if (steps[event.key] !== undefined) clock.seek(clock.time + steps[event.key]!);
+    else return;
+    event.preventDefault();
+  }
+
+  /** Shows the clock (after every change of it). */
+  update(): void {
+    const { clock } = this;
+    const playing = clock.playing;
+    this.play.textContent = playing ? "❚❚ Pause" : "▶ Play";
+    this.play.setAttribute("aria-label", playing ? "Pause" : "Play");
+    this.play.setAttribute("aria-pressed", String(playing));
+    const max = String(clock.duration);
+    if (this.scrubber.max !== max) this.scrubber.max = max;
+    if (this.scrubber.valueAsNumber !== clock.time) this.scrubber.value = String(clock.time);
+    this.scrubber.setAttribute(
+      "aria-valuetext",
+      `${formatFixed(clock.time, 2)} seconds of ${formatFixed(clock.duration, 2)}`,
+    );
+    this.time.textContent = `${formatFixed(clock.time, 2)} s / ${formatFixed(clock.duration, 2)} s`;
+    this.time.dataset.value = String(clock.time);
+    const fps = this.fps();
+    this.frame.textContent = `frame ${Math.round(clock.time * fps)} of ${Math.round(clock.duration * fps)}`;
+    this.loop.checked = clock.loop;
+  }
+}

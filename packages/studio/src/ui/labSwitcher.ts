@@ -1,0 +1,57 @@
+import type { LabKind } from "../state/editableScene.js";
+import { el } from "./dom.js";
+
+export interface LabTab {
+  kind: LabKind;
+  title: string;
+  summary: string;
+}
+
+/**
+ * The lab switcher in the header: one tab per lab (ARIA tabs: arrow keys move between them,
+ * the selected one is in the tab order). Choosing a tab calls `onSelect`; `show` marks the
+ * open lab.
+ */
+export class LabSwitcher {
+  readonly element: HTMLElement;
+  private readonly tabs: Map<LabKind, HTMLButtonElement>;
+
+  constructor(labs: readonly LabTab[], panelId: string, onSelect: (kind: LabKind) => void) {
+    this.tabs = new Map(
+      labs.map((lab) => {
+        const tab = el("button", {
+          className: "lab-tab",
+          text: lab.title,
+          testId: `lab-${lab.kind}`,
+          attrs: { type: "button", role: "tab", title: lab.summary, "aria-controls": panelId },
+        });
+        tab.addEventListener("click", () => onSelect(lab.kind));
+        return [lab.kind, tab] as const;
+      }),
+    );
+    this.element = el(
+      "div",
+      { className: "lab-switcher", testId: "lab-switcher", attrs: { role: "tablist", "aria-label": "Labs" } },
+      [...this.tabs.values()],
+    );
+    this.element.addEventListener("keydown", (event) => {
+      const order = [...this.tabs.keys()];
+      const index = order.findIndex((kind) => this.tabs.get(kind) === document.activeElement);
+      if (index < 0) return;
+      const step = event.key === "ArrowRight" ? 1 : event.key === "ArrowLeft" ? -1 : 0;
+      if (step === 0) return;
+      event.preventDefault();
+      const next = order[(index + step + order.length) % order.length]!;
+      this.tabs.get(next)?.focus();
+      onSelect(next);
+    });
+  }
+
+  show(kind: LabKind): void {
+    for (const [tabKind, tab] of this.tabs) {
+      const selected = tabKind === kind;
+      tab.setAttribute("aria-selected", String(selected));
+      tab.tabIndex = selected ? 0 : -1;
+    }
+  }
+}
