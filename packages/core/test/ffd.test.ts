@@ -446,3 +446,36 @@ describe("animated lattices (FFD scenes)", () => {
     ]);
   });
 });
+
+describe("the 3 x 3 x 3 fast path (power-form Horner evaluation)", () => {
+  it("equals the Bernstein sum sum_ijk w b_i b_j b_k dP_ijk to 1e-12", () => {
+    fc.assert(
+      fc.property(
+        latticeArbitrary.map((l) => ({ ...l, l: 2, m: 2, n: 2 })),
+        fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: 81, maxLength: 81 }),
+        fc.array(fc.double({ min: -0.2, max: 1.2, noNaN: true }), { minLength: 30, maxLength: 30 }),
+        (lattice, offsets, coords) => {
+          const ffd = new FreeFormDeformation(lattice, { outside: "clamp" });
+          const points = Float64Array.from(ffd.restControlPoints);
+          for (let c = 0; c < 81; c++) points[c] = points[c]! + offsets[c]!;
+          ffd.setControlPoints(points);
+          const positions = new Float64Array(30);
+          for (let v = 0; v < 10; v++)
+            positions.set(point(lattice, coords[3 * v]!, coords[3 * v + 1]!, coords[3 * v + 2]!), 3 * v);
+          const binding = ffd.bind(positions);
+          const fast = ffd.deform(binding, new Float64Array(30));
+          for (let v = 0; v < 10; v++) {
+            const weights = ffd.vertexWeights(binding, v);
+            for (let a = 0; a < 3; a++) {
+              let sum = positions[3 * v + a]!;
+              for (let c = 0; c < 27; c++)
+                sum += weights[c]! * (points[3 * c + a]! - ffd.restControlPoints[3 * c + a]!);
+              expect(Math.abs(fast[3 * v + a]! - sum)).toBeLessThanOrEqual(1e-12 * (1 + Math.abs(sum)));
+            }
+          }
+        },
+      ),
+      { numRuns: 200 },
+    );
+  });
+});
