@@ -1,4 +1,5 @@
 import type { Scene } from "@animlab/core";
+import { openAnimationExport } from "../export/openAnimationExport.js";
 import { readSceneFile } from "../io/readSceneFile.js";
 import type { Lab } from "../labs/lab.js";
 import type { LabKind } from "../state/editableScene.js";
@@ -89,6 +90,13 @@ export class StudioCommands {
 
   exportPng(): Promise<void> {
     return this.current.commands.exportPng();
+  }
+
+  /** Opens "Export animation…" for the open lab's scene (its animations: core's registry). */
+  exportAnimation(): void {
+    openAnimationExport(this.current.scene, (message) => this.status.info(message)).catch((error: unknown) =>
+      this.status.error(`Export animation is unavailable: ${errorMessage(error)}`),
+    );
   }
 
   fitView(): void {

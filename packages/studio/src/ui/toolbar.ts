@@ -12,7 +12,7 @@ function button(testId: string, text: string, title: string, onClick: () => void
 
 /**
  * The toolbar: the lab switcher, then Examples (grouped by lab), Open…, Save, Undo, Redo,
- * Export SVG, Export PNG, Fit view, acting on the open lab.
+ * Export SVG, Export PNG, Export animation…, Fit view, acting on the open lab.
  */
 export class Toolbar {
   readonly element: HTMLElement;
@@ -89,6 +89,12 @@ export class Toolbar {
           button("export-png", "Export PNG", "Download the picture as PNG", () => {
             actions.exportPng().catch((error: unknown) => actions.status.error(errorMessage(error)));
           }),
+          button(
+            "export-animation",
+            "Export animation…",
+            "Export the scene's animation as GIF, WebM, MP4 or PNG frames",
+            () => actions.exportAnimation(),
+          ),
         ]),
         group("View", [
           button("fit-view", "Fit view", "Fit the view to the whole path", () => actions.fitView()),
