@@ -63,9 +63,18 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .addOption(
       new Option("--scale <factor>", "PNG pixels per SVG pixel").argParser(positiveNumber).default(1),
     )
-    .option("--animate <animation>", "animate the scene: tension (a path's Cardinal τ swept from 0 to 1)")
-    .option("--fps <number>", `animation: frames per second (default ${ANIMATION_DEFAULTS.fps})`)
-    .option("--duration <seconds>", `animation: length in seconds (default ${ANIMATION_DEFAULTS.duration})`)
+    .option(
+      "--animate <animation>",
+      "animate a path: tension (its Cardinal τ swept from 0 to 1); motion and morph scenes are animated by default",
+    )
+    .option(
+      "--fps <number>",
+      `animation: frames per second (default: the scene's own, else ${ANIMATION_DEFAULTS.fps})`,
+    )
+    .option(
+      "--duration <seconds>",
+      `animation: length in seconds (default: the scene's own, else ${ANIMATION_DEFAULTS.duration})`,
+    )
     .option("--frames <first:last>", "animation: output only these frames (indices from 0, inclusive)")
     .option("--size <WxH>", "animation: frame size in pixels (default the scene's display size)")
     .option("--loop", "animation: cyclic; the end frame is left out and a GIF repeats forever")
