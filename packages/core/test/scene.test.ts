@@ -4,6 +4,7 @@ import { describe, expect, it } from "vitest";
 import {
   drawingToSvg,
   parseScene,
+  parseSceneOfKind,
   parseSceneText,
   pathSceneDrawing,
   SceneValidationError,
@@ -25,6 +26,8 @@ function issuesOf(input: unknown) {
   throw new Error("expected the scene to be rejected");
 }
 
+const parsePath = (input: unknown) => parseSceneOfKind(input, "path");
+
 const minimal = {
   version: 1,
   kind: "path",
@@ -45,7 +48,7 @@ describe("scene format v1", () => {
   });
 
   it("applies documented defaults", () => {
-    const scene = parseScene(minimal);
+    const scene = parseSceneOfKind(minimal, "path");
     expect(scene.path.curve).toEqual({ type: "cardinal", tension: 0.5 });
     expect(scene.path.grain).toBe(16);
     expect(scene.path.closed).toBe(false);
@@ -159,7 +162,7 @@ describe("scene format v1", () => {
 
 describe("samplePathScene", () => {
   it("lists the emitted points and per-segment data, phantom indices included", () => {
-    const scene = parseScene({
+    const scene = parsePath({
       version: 1,
       kind: "path",
       path: {
@@ -190,7 +193,10 @@ describe("samplePathScene", () => {
 });
 
 describe("pathSceneDrawing", () => {
-  const scene = parseSceneText(readFileSync(join(root, "examples/path-reference.json"), "utf8"));
+  const scene = parseSceneOfKind(
+    JSON.parse(readFileSync(join(root, "examples/path-reference.json"), "utf8")),
+    "path",
+  );
 
   it("draws the curve through the control points, the grain points and the control points", () => {
     const drawing = pathSceneDrawing(scene);
@@ -218,7 +224,7 @@ describe("pathSceneDrawing", () => {
   });
 
   it("overlays one coloured curve per compared tension, with a legend", () => {
-    const sweep = parseScene({
+    const sweep = parsePath({
       ...scene,
       display: { ...scene.display, compareTensions: [0, 0.25, 0.5, 0.75, 1] },
     });
@@ -243,7 +249,7 @@ describe("pathSceneDrawing", () => {
 
   it("keeps a given view transform (the studio holds the view still while dragging)", () => {
     const first = pathSceneDrawing(scene);
-    const moved = parseScene({
+    const moved = parsePath({
       ...scene,
       path: { ...scene.path, points: scene.path.points.map((p, i) => (i === 0 ? [p[0]! - 500, p[1]!] : p)) },
     });
