@@ -221,7 +221,7 @@ describe("feature points and keyframes", () => {
     const keys = [0, 1, 2.5, 3].map((time, k) => ({ time, points: rotate(PENCIL, 0.4 * k * k) }));
     for (const timing of ["linear", "smooth"] as const) {
       const morph = new Morph(keys, { closed: true, method: "vector", timing });
-      keys.forEach((key) => expect(Array.from(morph.frameAt(key.time).points)).toEqual(key.points.flat()));
+      for (const key of keys) expect(Array.from(morph.frameAt(key.time).points)).toEqual(key.points.flat());
       expect(morph.frameAt(1.7).points.every(Number.isFinite)).toBe(true);
     }
     // Smooth timing has a continuous velocity at an interior key; linear has a kink.

@@ -35,9 +35,9 @@ export function countSelfIntersections(xy: ArrayLike<number>, closed: boolean): 
     for (let cx = x0; cx <= x1; cx++) {
       for (let cy = y0; cy <= y1; cy++) {
         const key = cx * side + cy;
-        let list = cells.get(key);
-        if (!list) cells.set(key, (list = []));
-        list.push(e);
+        const list = cells.get(key);
+        if (list) list.push(e);
+        else cells.set(key, [e]);
       }
     }
   }

@@ -111,7 +111,9 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
       if (keyframe !== null) outline(frames[f]!, colorOf(keyframe), 2.5, `keyframe ${keyframe}`);
     });
   } else {
-    scene.keyframes.forEach((_, k) => outline(morph.keys[k]!.xy, colorOf(k), 1, `keyframe ${k}`, "4 4"));
+    scene.keyframes.forEach((_, k) => {
+      outline(morph.keys[k]!.xy, colorOf(k), 1, `keyframe ${k}`, "4 4");
+    });
     outline(morph.frameAt(options.time).points, "#222222", 2.5, `t = ${round(options.time)}`);
   }
   if (display.showPoints) {
