@@ -2,10 +2,12 @@
 import { spawn } from "node:child_process";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
-import { ensureInstalled } from "./ensure-install.mjs";
+import { ensureInstalled, run } from "./ensure-install.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 ensureInstalled(root);
+// The studio reads core from source; the `animlab` command needs core and the CLI built.
+run(root, "npm", ["run", "build", "-w", "@animlab/core", "-w", "@animlab/cli"]);
 const port = process.env.PORT ?? "5173";
 console.log(`animlab studio: open http://localhost:${port}/ in your browser (Ctrl+C to stop)`);
 const child = spawn("npx", ["vite", "--port", port, "--strictPort", "--host", "127.0.0.1"], {
