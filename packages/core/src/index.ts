@@ -136,6 +136,7 @@ export {
   projectPoints,
   toScene,
   toView,
+  toViewFlat,
   type ViewTransform,
 } from "./render/viewTransform.js";
 export { buildSceneMorph, morphFrameTimes } from "./scene/morphBuild.js";

@@ -2,7 +2,7 @@ import type { Morph } from "../morph/morph.js";
 import { buildSceneMorph, morphFrameTimes } from "../scene/morphBuild.js";
 import type { MorphScene } from "../scene/schema.js";
 import type { Drawing, Shape } from "./drawing.js";
-import { fitView, toView, type ViewTransform } from "./viewTransform.js";
+import { fitView, toViewFlat as mapToView, type ViewTransform } from "./viewTransform.js";
 
 export interface MorphDrawingOptions {
   /** Draw only the shape at this time (an animation frame); default the onion skin of every frame. */
@@ -32,16 +32,8 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
     for (const f of frames) for (let i = 0; i < f.length; i++) all.push(f[i]!);
     view = fitView(all, display.width, display.height, options.padding ?? 40);
   }
-  const xy = [0, 0];
-  const toViewFlat = (points: ArrayLike<number>): number[] => {
-    const out = new Array<number>(points.length);
-    for (let i = 0; i < points.length; i += 2) {
-      toView(view, points[i]!, points[i + 1]!, xy);
-      out[i] = xy[0]!;
-      out[i + 1] = xy[1]!;
-    }
-    return out;
-  };
+  const fixedView = view;
+  const toViewFlat = (points: ArrayLike<number>): number[] => mapToView(fixedView, points);
   const shapes: Shape[] = [];
   const lastKey = scene.keyframes.length - 1;
   const colorOf = (keyframe: number | null) =>

@@ -14,7 +14,7 @@ import {
   seriesColor,
   TANGENT_COLOR,
 } from "./palette.js";
-import { fitView, projectPoints, toView, type ViewTransform } from "./viewTransform.js";
+import { fitView, toViewFlat as mapToView, projectPoints, type ViewTransform } from "./viewTransform.js";
 
 export interface PathDrawingOptions {
   /** Keep this transform (the studio holds the view still while points are dragged). */
@@ -68,16 +68,8 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
     view = fitView(all, width, height - legendSpace, options.padding ?? 40);
     view = { ...view, offsetY: view.offsetY + legendSpace };
   }
-  const xy = [0, 0];
-  const toViewFlat = (projected: Float64Array): number[] => {
-    const out = new Array<number>(projected.length);
-    for (let i = 0; i < projected.length; i += 2) {
-      toView(view, projected[i]!, projected[i + 1]!, xy);
-      out[i] = xy[0]!;
-      out[i + 1] = xy[1]!;
-    }
-    return out;
-  };
+  const fixedView = view;
+  const toViewFlat = (points: ArrayLike<number>): number[] => mapToView(fixedView, points);
 
   const shapes: Shape[] = [];
   const controlView = toViewFlat(projectedControls);

@@ -97,3 +97,13 @@ export function projectPoints(coords: ArrayLike<number>, dim: 2 | 3, view: Ortho
   }
   return out;
 }
+
+/** Flat 2D scene coordinates [x0, y0, x1, y1, ...] mapped to view coordinates (see toView). */
+export function toViewFlat(view: ViewTransform, points: ArrayLike<number>): number[] {
+  const out = new Array<number>(points.length);
+  for (let i = 0; i + 1 < points.length; i += 2) {
+    out[i] = view.offsetX + view.scale * points[i]!;
+    out[i + 1] = view.offsetY - view.scale * points[i + 1]!;
+  }
+  return out;
+}
