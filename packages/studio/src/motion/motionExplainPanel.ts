@@ -1,6 +1,8 @@
 import type { MotionSample, MotionScene, SceneMotion } from "@animlab/core";
 import { el } from "../ui/dom.js";
+import { formatNumber } from "../ui/format.js";
 import { lengthRows, motionReadout, naiveRows, type ReadoutRow } from "./motionReadout.js";
+import { presetOf } from "./speedPresets.js";
 
 /** A definition list of readout rows, updated in place (each value has test id `motion-<id>`). */
 class Readout {
@@ -43,8 +45,10 @@ export class MotionExplainPanel {
   private readonly now = new Readout("motion-readout");
   private readonly length = new Readout("motion-length-readout");
   private readonly naive = new Readout("motion-naive-readout");
+  private readonly profile: HTMLElement;
 
   constructor() {
+    this.profile = el("p", { className: "hint", testId: "motion-profile-formula" });
     this.element = el("div", { className: "explain-panel motion-explain", testId: "motion-explain" }, [
       el("h2", { text: "Explain" }),
       el("section", { className: "panel-section" }, [
@@ -54,6 +58,7 @@ export class MotionExplainPanel {
           el("span", { text: "u = A⁻¹(s),  A(u) = ∫ |Q′(v)| dv" }),
           el("span", { text: "position = Q(u)" }),
         ]),
+        this.profile,
       ]),
       el("section", { className: "panel-section" }, [
         el("h3", { text: "At the current time" }),
@@ -75,6 +80,8 @@ export class MotionExplainPanel {
   }
 
   update(scene: MotionScene, built: SceneMotion, sample: MotionSample): void {
+    const preset = presetOf(scene.motion.profile.type);
+    this.profile.textContent = `f: ${preset.label.toLowerCase()}, ${preset.formula}. D = ${formatNumber(built.motion.toLength - built.motion.fromLength, 3)}, T = ${formatNumber(built.motion.duration)} s.`;
     this.now.show(motionReadout(scene, built, sample));
     this.length.show(lengthRows(built));
     this.naive.show(naiveRows(built, sample.time / built.motion.duration));

@@ -39,7 +39,7 @@ export function motionReadout(scene: MotionScene, built: SceneMotion, sample: Mo
     {
       id: "s",
       label: "s (arc length)",
-      text: `${formatNumber(sample.s, 3)} of ${formatNumber(L, 3)} (${formatFixed(L > 0 ? (100 * sample.s) / L : 0, 1)} %)`,
+      text: `${formatNumber(sample.s, 2)} / ${formatNumber(L, 2)} (${formatFixed(L > 0 ? (100 * sample.s) / L : 0, 1)} %)`,
       value: sample.s,
     },
     { id: "segment", label: "segment i", text: segmentName(scene, sample.segment), value: sample.segment },

@@ -94,7 +94,7 @@ export class MotionSettingsPanel {
     });
     this.model = new SelectField<"car" | "arrow">({
       testId: "object-model",
-      label: "Object",
+      label: "Model",
       options: [
         { value: "car", label: "car" },
         { value: "arrow", label: "arrow" },

@@ -4,9 +4,9 @@ import { clientToDrawing, drawingUnitsPerPixel } from "../view2d/pointerMapping.
 import { LinearScale, polylinePoints } from "./plotScale.js";
 
 /** The editor's picture size (SVG user units; the element scales to its box). */
-const WIDTH = 300;
-const HEIGHT = 228;
-const PLOT = { left: 42, right: 290, top: 12, bottom: 190 };
+const WIDTH = 224;
+const HEIGHT = 172;
+const PLOT = { left: 34, right: 216, top: 8, bottom: 138 };
 const CURVE_SAMPLES = 201;
 const GRAB_RADIUS = 10;
 const CLICK_SLOP_PX = 4;
@@ -68,6 +68,11 @@ export class SpeedCurveEditor {
   private readonly cursorDot: SVGCircleElement;
   private state: SpeedCurveState | null = null;
   private drag: Drag | null = null;
+  /**
+   * The pointer mapping when the drag started: the gesture keeps it, so a change of layout
+   * during the drag (a message appearing) does not make the key jump.
+   */
+  private gestureMatrix: DOMMatrix | null = null;
   private press: { pointerId: number; clientX: number; clientY: number } | null = null;
 
   constructor(private readonly options: SpeedCurveEditorOptions) {
@@ -82,14 +87,14 @@ export class SpeedCurveEditor {
     const labels = svgEl("g", { class: "plot-labels" });
     for (const v of [0, 0.5, 1]) {
       labels.append(
-        svgText(String(v), { x: this.x.map(v), y: bottom + 14, "text-anchor": "middle" }),
-        svgText(String(v), { x: left - 6, y: this.y.map(v) + 4, "text-anchor": "end" }),
+        svgText(String(v), { x: this.x.map(v), y: bottom + 12, "text-anchor": "middle" }),
+        svgText(String(v), { x: left - 5, y: this.y.map(v) + 3.5, "text-anchor": "end" }),
       );
     }
     labels.append(
       svgText("t / T  (time)", {
         x: (left + right) / 2,
-        y: HEIGHT - 8,
+        y: HEIGHT - 6,
         "text-anchor": "middle",
         class: "axis-title",
       }),
@@ -98,7 +103,7 @@ export class SpeedCurveEditor {
         y: 0,
         "text-anchor": "middle",
         class: "axis-title",
-        transform: `translate(11 ${(top + bottom) / 2}) rotate(-90)`,
+        transform: `translate(9 ${(top + bottom) / 2}) rotate(-90)`,
       }),
     );
     const clipId = `speed-clip-${Math.random().toString(36).slice(2)}`;
@@ -188,7 +193,7 @@ export class SpeedCurveEditor {
           "data-s": key.s,
           cx: round(this.x.map(key.t), 2),
           cy: round(this.y.map(key.s), 2),
-          r: 5.5,
+          r: 5,
         }),
       ),
     );
@@ -278,14 +283,22 @@ export class SpeedCurveEditor {
         return;
       }
     }
+    this.gestureMatrix = this.element.getScreenCTM()?.inverse() ?? null;
     this.element.setPointerCapture(event.pointerId);
     this.element.classList.add("dragging");
+  }
+
+  /** The pointer in the graph's user units (with the gesture's mapping while dragging). */
+  private toGraph(event: PointerEvent): [number, number] | null {
+    if (!this.gestureMatrix) return clientToDrawing(this.element, event.clientX, event.clientY);
+    const point = new DOMPoint(event.clientX, event.clientY).matrixTransform(this.gestureMatrix);
+    return [point.x, point.y];
   }
 
   private onPointerMove(event: PointerEvent): void {
     const drag = this.drag;
     if (!drag || drag.pointerId !== event.pointerId) return;
-    const at = clientToDrawing(this.element, event.clientX, event.clientY);
+    const at = this.toGraph(event);
     if (!at) return;
     if (drag.kind === "key") {
       const keys = this.keys();
@@ -326,6 +339,7 @@ export class SpeedCurveEditor {
     if (this.drag) this.options.endGesture();
     this.drag = null;
     this.press = null;
+    this.gestureMatrix = null;
     this.element.classList.remove("dragging");
   }
 

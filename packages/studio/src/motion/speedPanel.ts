@@ -27,12 +27,12 @@ type EasedType = "sine-cruise" | "accelerate-cruise-decelerate";
 /** The two ease-time fields of each eased profile: scene field (test id) and label. */
 const EASE_FIELDS: Record<EasedType, [[string, string], [string, string]]> = {
   "sine-cruise": [
-    ["ease-in", "Ease in ends at t₁ (easeIn)"],
-    ["ease-out", "Ease out starts at t₂ (easeOut)"],
+    ["ease-in", "t₁: ease in ends"],
+    ["ease-out", "t₂: ease out starts"],
   ],
   "accelerate-cruise-decelerate": [
-    ["accelerate-until", "Acceleration ends at t₁ (accelerateUntil)"],
-    ["decelerate-from", "Deceleration starts at t₂ (decelerateFrom)"],
+    ["accelerate-until", "t₁: acceleration ends"],
+    ["decelerate-from", "t₂: deceleration starts"],
   ],
 };
 
@@ -53,7 +53,6 @@ function withEase(profile: SpeedProfileSpec, handle: EaseHandle, t: number): Spe
 export class SpeedPanel {
   readonly element: HTMLElement;
   private readonly preset: SelectField<ProfileType>;
-  private readonly formula: HTMLElement;
   private readonly editor: SpeedCurveEditor;
   private readonly plots = new SpeedPlots();
   private readonly ease: Record<EasedType, { fields: SliderField[]; group: HTMLElement }>;
@@ -88,7 +87,6 @@ export class SpeedPanel {
         profileEdit(`Speed profile: ${presetOf(type).label}`, (profile) => presetProfile(type, profile));
       },
     });
-    this.formula = el("p", { className: "hint formula-line", testId: "speed-formula" });
 
     this.editor = new SpeedCurveEditor({
       moveKey: (index, key, mergeKey) =>
@@ -209,13 +207,11 @@ export class SpeedPanel {
       { className: "speed-panel", testId: "speed-panel", attrs: { "aria-label": "Speed curve" } },
       [
         el("div", { className: "speed-controls" }, [
-          el("h3", { text: "Speed curve" }),
           this.preset.element,
-          this.formula,
+          this.cruise,
           this.ease["sine-cruise"].group,
           this.ease["accelerate-cruise-decelerate"].group,
           this.velocityGroup,
-          this.cruise,
           this.warning,
           this.error,
         ]),
@@ -273,7 +269,7 @@ export class SpeedPanel {
     if (this.selectedKey !== null && this.selectedKey >= keys.length) this.selectedKey = null;
 
     this.preset.setValue(profile.type);
-    this.formula.textContent = presetOf(profile.type).formula;
+    this.preset.select.title = presetOf(profile.type).formula;
     this.editor.render({ profile, fn, selectedKey: this.selectedKey });
     const series = speedSeries(profile, built);
     this.plots.render(series);
@@ -291,11 +287,13 @@ export class SpeedPanel {
     this.cruise.hidden = ease === null;
     if (profile.type === "accelerate-cruise-decelerate") {
       const v0 = cruiseSpeed(profile.accelerateUntil, profile.decelerateFrom);
-      this.cruise.textContent = `Cruise speed v₀ = 2 / (t₂ − t₁ + 1) = ${formatNumber(v0, 4)} · D/T = ${formatNumber((v0 * D) / T, 2)} units/s`;
+      this.cruise.textContent = `Cruise v₀ = ${formatNumber((v0 * D) / T, 2)} units/s`;
+      this.cruise.title = `v₀ = 2 / (t₂ − t₁ + 1) · D / T = ${formatNumber(v0, 4)} × ${formatNumber(D, 2)} / ${formatNumber(T)} s`;
       this.cruise.dataset.value = String((v0 * D) / T);
     } else if (profile.type === "sine-cruise") {
       const v = fn.velocity((profile.easeIn + profile.easeOut) / 2);
-      this.cruise.textContent = `Cruise speed ${formatNumber(v, 4)} · D/T = ${formatNumber((v * D) / T, 2)} units/s`;
+      this.cruise.textContent = `Cruise v = ${formatNumber((v * D) / T, 2)} units/s`;
+      this.cruise.title = `the speed between t₁ and t₂: ${formatNumber(v, 4)} · D / T`;
       this.cruise.dataset.value = String((v * D) / T);
     } else {
       delete this.cruise.dataset.value;

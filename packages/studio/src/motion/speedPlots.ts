@@ -3,9 +3,9 @@ import { setSvgAttributes, svgEl, svgText } from "../ui/svg.js";
 import { LinearScale, niceRange, polylinePoints, ticks } from "./plotScale.js";
 import type { SpeedSeries } from "./speedSeries.js";
 
-const WIDTH = 300;
-const HEIGHT = 76;
-const PLOT = { left: 46, right: 292, top: 8, bottom: 60 };
+const WIDTH = 224;
+const HEIGHT = 64;
+const PLOT = { left: 36, right: 218, top: 13, bottom: 50 };
 
 export type PlotName = "s" | "v" | "a";
 
@@ -35,7 +35,7 @@ class Plot {
     this.zero = svgEl("line", { class: "plot-zero", x1: PLOT.left, x2: PLOT.right });
     this.axis = svgEl("g", { class: "plot-labels" });
     this.cursor = svgEl("line", { class: "time-cursor", y1: PLOT.top, y2: PLOT.bottom });
-    this.caption = svgText(spec.title, { class: "plot-title", x: PLOT.left + 6, y: PLOT.top + 11 });
+    this.caption = svgText(spec.title, { class: "plot-title", x: PLOT.left, y: PLOT.top - 4 });
     this.element = svgEl(
       "svg",
       {
@@ -76,7 +76,7 @@ class Plot {
     const labels: SVGElement[] = [];
     for (const value of ticks(range.min, range.max, range.step)) {
       labels.push(
-        svgText(formatNumber(value, 3), { x: PLOT.left - 5, y: y.map(value) + 3.5, "text-anchor": "end" }),
+        svgText(formatNumber(value, 3), { x: PLOT.left - 4, y: y.map(value) + 3, "text-anchor": "end" }),
         svgEl("line", {
           class: "plot-tick",
           x1: PLOT.left - 3,
@@ -90,7 +90,7 @@ class Plot {
     for (const t of ticks(0, timeRange.max, timeRange.step)) {
       if (t > duration + 1e-9) break;
       labels.push(
-        svgText(`${formatNumber(t, 2)}`, { x: this.x.map(t), y: PLOT.bottom + 12, "text-anchor": "middle" }),
+        svgText(`${formatNumber(t, 2)}`, { x: this.x.map(t), y: PLOT.bottom + 11, "text-anchor": "middle" }),
       );
     }
     this.axis.replaceChildren(...labels);

@@ -16,17 +16,17 @@ export const SPEED_PRESETS: readonly SpeedPreset[] = [
   {
     type: "sine-cruise",
     label: "Sine ease with cruise",
-    formula: "quarter sine up to t₁, constant speed, quarter sine down from t₂",
+    formula: "sine ease in to t₁, cruise, sine ease out from t₂",
   },
   {
     type: "accelerate-cruise-decelerate",
     label: "Accelerate, cruise, decelerate",
-    formula: "constant acceleration to t₁, cruise at v₀ = 2 / (t₂ − t₁ + 1), constant deceleration from t₂",
+    formula: "constant acceleration to t₁, cruise at v₀, constant deceleration from t₂",
   },
   {
     type: "velocity-curve",
     label: "Velocity curve (drawn keys)",
-    formula: "a Cardinal spline V(u) = (T(u), s(u)) through the keys",
+    formula: "a Cardinal spline V(u) = (T(u), s(u)) through (t, s) keys",
   },
 ];
 

@@ -1,0 +1,42 @@
+import { readFile } from "node:fs/promises";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { decodeGif, distinctFrames } from "../../../scripts/test/media.js";
+import { expect, test } from "./fixtures.js";
+import { openMotionLab } from "./motionHelpers.js";
+
+test("Export animation… in the Motion lab offers the motion at the scene's timing and exports it as a GIF", async ({
+  studio: page,
+}) => {
+  await openMotionLab(page);
+  await page.getByTestId("export-animation").click();
+  await expect(page.getByTestId("animation-dialog")).toBeVisible();
+  await expect(page.getByTestId("animation-kind")).toHaveValue("motion");
+  // The scene's own duration, fps and display size are the defaults.
+  await expect(page.getByTestId("animation-duration")).toHaveValue("6");
+  await expect(page.getByTestId("animation-fps")).toHaveValue("30");
+  await expect(page.getByTestId("animation-width")).toHaveValue("800");
+  await expect(page.getByTestId("animation-height")).toHaveValue("600");
+  await expect(page.getByTestId("animation-summary")).toContainText("181 frames · 800 × 600 px");
+
+  // A small, fast version: the whole motion in 1 s at 8 fps.
+  await page.getByTestId("animation-format").selectOption("gif");
+  await page.getByTestId("animation-fps").fill("8");
+  await page.getByTestId("animation-duration").fill("1");
+  await page.getByTestId("animation-width").fill("240");
+  await page.getByTestId("animation-height").fill("180");
+  await expect(page.getByTestId("animation-summary")).toContainText("9 frames · 240 × 180 px");
+  const [download] = await Promise.all([
+    page.waitForEvent("download"),
+    page.getByTestId("animation-export").click(),
+  ]);
+  const path = join(tmpdir(), `animlab-e2e-${Date.now()}-${download.suggestedFilename()}`);
+  await download.saveAs(path);
+  await expect(page.getByTestId("animation-status")).toHaveAttribute("data-state", "done");
+  expect(download.suggestedFilename()).toMatch(/^a-car-on-a-winding-road.*\.gif$/);
+  const gif = decodeGif(await readFile(path));
+  expect([gif.width, gif.height]).toEqual([240, 180]);
+  expect(gif.frames.length).toBe(9);
+  // The car moves every frame (the path and markers stay): every frame differs.
+  expect(distinctFrames(gif.frames)).toBe(9);
+});
