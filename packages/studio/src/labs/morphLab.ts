@@ -1,0 +1,190 @@
+import { type MorphScene, morphSceneDrawing, parseSceneOfKind } from "@animlab/core";
+import "../morph/morph.css";
+import { MorphActions } from "../morph/morphActions.js";
+import { MorphExplainPanel } from "../morph/morphExplainPanel.js";
+import { morphSceneModel, SceneMorphCache } from "../morph/morphSceneModel.js";
+import { type CompareMethod, MORPH_METHODS, MorphSettingsPanel } from "../morph/morphSettingsPanel.js";
+import { MorphCompareView, MorphView } from "../morph/morphView.js";
+import { PlaybackClock } from "../motion/playbackClock.js";
+import { Timeline } from "../motion/timeline.js";
+import { Emitter } from "../state/emitter.js";
+import { InteractionState } from "../state/interaction.js";
+import { el, uniqueId } from "../ui/dom.js";
+import { errorMessage } from "../ui/statusBar.js";
+import type { Lab } from "./lab.js";
+import type { LabContext, LabStartup } from "./labContext.js";
+import { createLabStore } from "./labStore.js";
+
+/** A triangle turning into another, should the bundled examples be unusable. */
+function minimalMorphScene(): MorphScene {
+  return parseSceneOfKind(
+    {
+      version: 1,
+      kind: "morph",
+      keyframes: [
+        {
+          time: 0,
+          shape: {
+            points: [
+              [0, 0],
+              [100, 0],
+              [50, 80],
+            ],
+          },
+        },
+        {
+          time: 1,
+          shape: {
+            points: [
+              [200, 0],
+              [300, 0],
+              [250, -80],
+            ],
+          },
+        },
+      ],
+    },
+    "morph",
+  );
+}
+
+/**
+ * The Morph lab: 2D shape interpolation between keyframe outlines (the course's onion skin:
+ * start pink, in-betweens grey, end blue). The keyframes are edited in the view; the method,
+ * M and the options in the parameters; a timeline plays the morph (the view then shows the
+ * single in-between at that time); the Explain panel gives the in-between's quality figures;
+ * a second pane draws the same morph with another method. Everything drawn comes from core's
+ * morphSceneDrawing, every number from core's Morph.
+ */
+export function createMorphLab(context: LabContext): LabStartup {
+  const { status } = context;
+  const cache = new SceneMorphCache();
+  const model = morphSceneModel(cache);
+  const { store, restored } = createLabStore(model, context, minimalMorphScene);
+  const interaction = new InteractionState();
+  const clock = new PlaybackClock();
+  const range = (scene: MorphScene) => {
+    const t0 = scene.keyframes[0]!.time;
+    return { t0, t1: scene.keyframes[scene.keyframes.length - 1]!.time };
+  };
+  const syncDuration = () => {
+    const { t0, t1 } = range(store.scene);
+    clock.setDuration(t1 - t0);
+  };
+  syncDuration();
+  const actions = new MorphActions(store, interaction, status, () =>
+    morphSceneDrawing(store.scene, { view: store.view, built: cache.get(store.scene) }),
+  );
+  const changed = new Emitter<void>();
+  store.changed.on(() => changed.emit());
+  interaction.changed.on(() => changed.emit());
+  actions.keyChanged.on(() => changed.emit());
+
+  /** The view shows the single in-between at the clock's time (else the onion skin). */
+  let atTime = false;
+  const atTimeId = uniqueId("morph-at-time");
+  const atTimeBox = el("input", { testId: "morph-at-time", attrs: { type: "checkbox", id: atTimeId } });
+  atTimeBox.addEventListener("change", () => {
+    atTime = atTimeBox.checked;
+    changed.emit();
+  });
+  clock.changed.on(() => {
+    // Scrubbing or playing shows the in-between at that time.
+    if (clock.playing || clock.time > 0) atTime = true;
+    changed.emit();
+  });
+
+  let compare: CompareMethod = "none";
+  const settings = new MorphSettingsPanel(actions, (method) => {
+    compare = method;
+    changed.emit();
+  });
+  const view = new MorphView(actions);
+  const compareView = new MorphCompareView();
+  const compareTitle = el("div", { className: "morph-pane-title", testId: "morph-compare-title" });
+  const mainTitle = el("div", { className: "morph-pane-title", testId: "morph-main-title" });
+  const comparePane = el("div", { className: "morph-pane", testId: "morph-compare-pane" }, [
+    compareTitle,
+    compareView.element,
+  ]);
+  const panes = el("div", { className: "view-host morph-panes", testId: "view-host" }, [
+    el("div", { className: "morph-pane" }, [mainTitle, view.element]),
+    comparePane,
+  ]);
+  const timeline = new Timeline(clock, () => store.scene.morph.fps);
+  const explain = new MorphExplainPanel();
+  const labelOf = (method: string) => MORPH_METHODS.find((m) => m.value === method)?.label ?? method;
+
+  const render = () => {
+    const scene = store.scene;
+    syncDuration();
+    const built = cache.get(scene);
+    const key = actions.activeKey;
+    interaction.clampTo(scene.keyframes[key]!.shape.points.length, scene.keyframes[key]!.shape.points.length);
+    const time = range(scene).t0 + clock.time;
+    const options = { view: store.view, ...(atTime ? { time } : {}) };
+    view.render(morphSceneDrawing(scene, { ...options, built }));
+    mainTitle.textContent = labelOf(scene.morph.method);
+    comparePane.hidden = compare === "none";
+    if (compare !== "none") {
+      try {
+        const other = model.parse({ ...scene, morph: { ...scene.morph, method: compare } });
+        compareView.render(
+          morphSceneDrawing(other, { ...options, built: cache.get(other) }),
+          labelOf(compare),
+        );
+        compareTitle.textContent = labelOf(compare);
+      } catch (error) {
+        compareTitle.textContent = `${labelOf(compare)}: ${errorMessage(error)}`;
+      }
+    }
+    atTimeBox.checked = atTime;
+    settings.update(scene);
+    settings.compare.setValue(compare);
+    timeline.update();
+    explain.update(scene, built, time);
+  };
+
+  const lab: Lab = {
+    kind: "morph",
+    title: "Morph lab",
+    summary: "Shape interpolation between keyframe outlines: linear, vector, intrinsic",
+    panels: {
+      parameters: el("div", { className: "lab-parameters" }, [settings.element]),
+      stage: el("div", { className: "morph-stage", testId: "morph-stage" }, [
+        panes,
+        timeline.element,
+        el("div", { className: "field checkbox-field morph-at-time-field" }, [
+          atTimeBox,
+          el("label", {
+            text: "Show the in-between at the timeline's time (else the onion skin)",
+            attrs: { for: atTimeId },
+          }),
+        ]),
+      ]),
+      explain: el("div", { className: "lab-explain" }, [explain.element]),
+    },
+    commands: actions,
+    get scene() {
+      return store.scene;
+    },
+    changed,
+    open(scene, from) {
+      if (scene.kind !== "morph") {
+        status.error(`${from}: kind: the Morph lab opens "morph" scenes, not "${scene.kind}"`);
+        return false;
+      }
+      if (!actions.load(scene, from)) return false;
+      clock.pause();
+      clock.seek(0);
+      atTime = false;
+      return true;
+    },
+    render,
+    setActive(active) {
+      if (active) changed.emit();
+      else clock.pause();
+    },
+  };
+  return { lab, ...restored };
+}

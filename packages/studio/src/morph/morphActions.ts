@@ -1,0 +1,180 @@
+import { type Drawing, drawingToSvg, type MorphScene } from "@animlab/core";
+import { downloadBlob } from "../io/download.js";
+import { fileStem } from "../io/fileName.js";
+import { svgToPng } from "../io/rasterize.js";
+import type { LabCommands } from "../labs/lab.js";
+import { Emitter } from "../state/emitter.js";
+import type { InteractionState } from "../state/interaction.js";
+import type { ProposeOptions, SceneStore } from "../state/sceneStore.js";
+import { errorMessage, type StatusBar } from "../ui/statusBar.js";
+import {
+  minimumMorphPoints,
+  withKeyPointDeleted,
+  withKeyPointInserted,
+  withKeyPointMoved,
+} from "./morphEdits.js";
+
+type Point = [number, number];
+
+/**
+ * Everything the user can do to the Morph lab's scene: the toolbar, panels and the view call
+ * these. Each edit is a candidate scene that core validates (the store's parseSceneOfKind); a
+ * refusal shows core's message and keeps the scene. The keyframe being edited is lab state (not
+ * in the scene, not undoable); the selected point is a point of that keyframe.
+ */
+export class MorphActions implements LabCommands {
+  private key = 0;
+  /** Fires when the edited keyframe changes. */
+  readonly keyChanged = new Emitter<void>();
+
+  constructor(
+    readonly store: SceneStore<MorphScene>,
+    readonly interaction: InteractionState,
+    readonly status: StatusBar,
+    /** The onion skin to export (no edit handles). */
+    private readonly picture: () => Drawing,
+  ) {}
+
+  /** The keyframe being edited (clamped to the scene's keyframes). */
+  get activeKey(): number {
+    return Math.min(this.key, this.store.scene.keyframes.length - 1);
+  }
+
+  setActiveKey(key: number): void {
+    if (key === this.key) return;
+    this.key = key;
+    this.interaction.select(null);
+    this.keyChanged.emit();
+  }
+
+  edit(what: string, make: (scene: MorphScene) => MorphScene, options: ProposeOptions = {}): boolean {
+    let candidate: MorphScene;
+    try {
+      candidate = make(this.store.scene);
+    } catch (error) {
+      this.status.error(`${what}: ${errorMessage(error)}`);
+      return false;
+    }
+    const result = this.store.propose(candidate, options);
+    if (!result.ok) {
+      this.status.error(`${what} refused: ${result.error.message}`);
+      return false;
+    }
+    this.status.clear("error");
+    return true;
+  }
+
+  load(scene: MorphScene, from: string): boolean {
+    const result = this.store.propose(scene, { refit: true });
+    if (!result.ok) {
+      this.status.error(`${from}: ${result.error.message}`);
+      return false;
+    }
+    this.key = 0;
+    this.interaction.select(null);
+    this.interaction.setHover(null);
+    this.keyChanged.emit();
+    this.status.info(`Loaded ${from}`);
+    return true;
+  }
+
+  private get pointCount(): number {
+    return this.store.scene.keyframes[this.activeKey]!.shape.points.length;
+  }
+
+  private get everyKeyNote(): string {
+    return this.store.scene.morph.correspondence.mode === "index"
+      ? " (in every keyframe: index correspondence)"
+      : "";
+  }
+
+  movePoint(index: number, point: Point, mergeKey?: string): void {
+    const key = this.activeKey;
+    this.edit(
+      `Move point ${index} of keyframe ${key}`,
+      (scene) => withKeyPointMoved(scene, key, index, point),
+      mergeKey ? { mergeKey } : {},
+    );
+  }
+
+  /** Inserts `point` at `index` of the edited keyframe (index = count appends). */
+  insertPoint(index: number, point: Point): void {
+    const key = this.activeKey;
+    const appended = index >= this.pointCount;
+    const what = `${appended ? "Add" : "Insert"} point ${index}${this.everyKeyNote}`;
+    if (this.edit(what, (scene) => withKeyPointInserted(scene, key, index, point))) {
+      this.interaction.select(index);
+      this.status.info(`${what}.`);
+    }
+  }
+
+  appendPoint(point: Point): void {
+    this.insertPoint(this.pointCount, point);
+  }
+
+  deletePoint(index: number): void {
+    const scene = this.store.scene;
+    const key = this.activeKey;
+    const minimum = minimumMorphPoints(scene);
+    const counts =
+      scene.morph.correspondence.mode === "index"
+        ? scene.keyframes.map((k) => k.shape.points.length)
+        : [this.pointCount];
+    if (Math.min(...counts) <= minimum) {
+      const kind = scene.closed ? "A closed outline" : "An open outline";
+      this.status.warning(`Cannot delete point ${index}: ${kind} needs at least ${minimum} points.`);
+      return;
+    }
+    if (this.edit(`Delete point ${index}${this.everyKeyNote}`, (s) => withKeyPointDeleted(s, key, index)))
+      this.interaction.select(null);
+  }
+
+  deleteSelected(): void {
+    const index = this.interaction.selected;
+    if (index === null) {
+      this.status.info("Select a point first (click it), then delete it.");
+      return;
+    }
+    this.deletePoint(index);
+  }
+
+  undo(): void {
+    if (!this.store.undo()) this.status.info("Nothing to undo.");
+  }
+
+  redo(): void {
+    if (!this.store.redo()) this.status.info("Nothing to redo.");
+  }
+
+  fitView(): void {
+    this.store.fitView();
+  }
+
+  save(): void {
+    const { $schema: _relativeSchema, ...scene } = this.store.scene;
+    const name = `${fileStem(scene.title)}.json`;
+    downloadBlob(new Blob([`${JSON.stringify(scene, null, 2)}\n`], { type: "application/json" }), name);
+    this.status.info(`Saved ${name}`);
+  }
+
+  exportSvg(): void {
+    const { scene } = this.store;
+    const svg = drawingToSvg(this.picture(), scene.title);
+    const name = `${fileStem(scene.title)}.svg`;
+    downloadBlob(new Blob([svg], { type: "image/svg+xml" }), name);
+    this.status.info(`Exported ${name}`);
+  }
+
+  async exportPng(): Promise<void> {
+    const { scene } = this.store;
+    const drawing = this.picture();
+    const name = `${fileStem(scene.title)}.png`;
+    try {
+      const png = await svgToPng(drawingToSvg(drawing, scene.title), drawing.width, drawing.height);
+      downloadBlob(png, name);
+      this.status.info(`Exported ${name} (${drawing.width} × ${drawing.height} px)`);
+    } catch (error) {
+      this.status.error(`PNG export failed: ${errorMessage(error)}`);
+    }
+  }
+}

@@ -1,0 +1,99 @@
+import type { MorphScene } from "@animlab/core";
+
+/**
+ * Pure edits of a morph scene's keyframe shapes; each returns a new candidate scene for core to
+ * validate. With correspondence "index" (point i matches point i) every keyframe must keep the
+ * same number of points, so adding or deleting a point does the same at the same index in every
+ * keyframe: the other keyframes get the midpoint of their matching edge (or, appending to an
+ * open shape, a point continuing the last edge). With correspondence "auto" only the edited
+ * keyframe changes. Feature indices are renumbered to follow their points.
+ */
+
+type Point = [number, number];
+type Keyframe = MorphScene["keyframes"][number];
+
+function withShape(key: Keyframe, points: Point[], features: number[] | undefined): Keyframe {
+  const { features: _old, ...shape } = key.shape;
+  return { ...key, shape: { ...shape, points, ...(features ? { features } : {}) } };
+}
+
+export function withKeyPointMoved(scene: MorphScene, key: number, index: number, point: Point): MorphScene {
+  return {
+    ...scene,
+    keyframes: scene.keyframes.map((k, i) =>
+      i === key
+        ? withShape(
+            k,
+            k.shape.points.map((p, j) => (j === index ? point : p)),
+            k.shape.features,
+          )
+        : k,
+    ),
+  };
+}
+
+/** The point a keyframe that was not edited gets at `index` (the midpoint of its matching edge). */
+function companionPoint(points: readonly Point[], index: number, closed: boolean): Point {
+  const n = points.length;
+  if (index > 0 && index < n) {
+    const a = points[index - 1]!;
+    const b = points[index]!;
+    return [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+  }
+  if (closed || n < 2) {
+    const a = points[n - 1]!;
+    const b = points[0]!;
+    return [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+  }
+  // Open shape, index at an end: continue the end edge by half its length.
+  const [a, b] = index === 0 ? [points[1]!, points[0]!] : [points[n - 2]!, points[n - 1]!];
+  return [b[0] + (b[0] - a[0]) / 2, b[1] + (b[1] - a[1]) / 2];
+}
+
+/** Inserts `point` at `index` of keyframe `key` (index = count appends). */
+export function withKeyPointInserted(
+  scene: MorphScene,
+  key: number,
+  index: number,
+  point: Point,
+): MorphScene {
+  const everyKey = scene.morph.correspondence.mode === "index";
+  return {
+    ...scene,
+    keyframes: scene.keyframes.map((k, i) => {
+      if (i !== key && !everyKey) return k;
+      const points = [...k.shape.points] as Point[];
+      const at = Math.min(index, points.length);
+      points.splice(at, 0, i === key ? point : companionPoint(k.shape.points as Point[], at, scene.closed));
+      const features = k.shape.features?.map((f) => (f >= at ? f + 1 : f));
+      return withShape(k, points, features);
+    }),
+  };
+}
+
+export function withKeyPointDeleted(scene: MorphScene, key: number, index: number): MorphScene {
+  const everyKey = scene.morph.correspondence.mode === "index";
+  return {
+    ...scene,
+    keyframes: scene.keyframes.map((k, i) => {
+      if (i !== key && !everyKey) return k;
+      const points = k.shape.points.filter((_, j) => j !== index) as Point[];
+      const features = k.shape.features?.filter((f) => f !== index).map((f) => (f > index ? f - 1 : f));
+      return withShape(k, points, features);
+    }),
+  };
+}
+
+/** The fewest points a keyframe of this scene may have. */
+export function minimumMorphPoints(scene: MorphScene): number {
+  return scene.closed ? 3 : 2;
+}
+
+/** The scene with `morph` settings changed. */
+export function withMorph(scene: MorphScene, change: Partial<MorphScene["morph"]>): MorphScene {
+  return { ...scene, morph: { ...scene.morph, ...change } };
+}
+
+export function withDisplay(scene: MorphScene, change: Partial<MorphScene["display"]>): MorphScene {
+  return { ...scene, display: { ...scene.display, ...change } };
+}

@@ -1,0 +1,49 @@
+import {
+  AnimlabInputError,
+  buildSceneMorph,
+  type Morph,
+  type MorphScene,
+  morphSceneDrawing,
+  parseSceneOfKind,
+  SceneValidationError,
+} from "@animlab/core";
+import type { SceneModel } from "../state/sceneModel.js";
+
+/**
+ * core's buildSceneMorph for recent scenes (scenes are immutable, so identity is the key). A
+ * few entries are kept: the lab draws the scene and, side by side, the same scene with another
+ * method.
+ */
+export class SceneMorphCache {
+  private entries: { scene: MorphScene; built: Morph }[] = [];
+
+  get(scene: MorphScene): Morph {
+    const hit = this.entries.find((entry) => entry.scene === scene);
+    if (hit) return hit.built;
+    const built = buildSceneMorph(scene);
+    this.entries.unshift({ scene, built });
+    if (this.entries.length > 4) this.entries.length = 4;
+    return built;
+  }
+}
+
+/**
+ * Morph scenes: core's schema (parseSceneOfKind), then core's build of the morph, whose
+ * refusals are reported like schema errors.
+ */
+export function morphSceneModel(cache: SceneMorphCache): SceneModel<MorphScene> {
+  return {
+    kind: "morph",
+    parse(candidate, source) {
+      const scene = parseSceneOfKind(candidate, "morph", source);
+      try {
+        cache.get(scene);
+      } catch (error) {
+        if (!(error instanceof AnimlabInputError)) throw error;
+        throw new SceneValidationError([{ path: error.field, message: `must be ${error.allowed}` }], source);
+      }
+      return scene;
+    },
+    fittedView: (scene) => morphSceneDrawing(scene, { built: cache.get(scene) }).view,
+  };
+}

@@ -1,0 +1,169 @@
+import type { MorphMethodName, MorphScene } from "@animlab/core";
+import { el, uniqueId } from "../ui/dom.js";
+import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
+import type { MorphActions } from "./morphActions.js";
+import { withDisplay, withMorph } from "./morphEdits.js";
+
+export const MORPH_METHODS: readonly { value: MorphMethodName; label: string }[] = [
+  { value: "linear", label: "Linear (points on chords)" },
+  { value: "vector", label: "Vector (edge lengths and angles)" },
+  { value: "intrinsic", label: "Intrinsic (closed by least squares)" },
+  { value: "feature-spline", label: "Feature points + spline" },
+];
+
+export type CompareMethod = MorphMethodName | "none";
+
+/**
+ * The Morph lab's parameters: the keyframe being edited, the method and its options, M, the
+ * display toggles and the method to compare with. Each control is one edit (validated by core);
+ * the M slider is one undo step per gesture.
+ */
+export class MorphSettingsPanel {
+  readonly element: HTMLElement;
+  private readonly keyframe: HTMLSelectElement;
+  private readonly method: SelectField<MorphMethodName>;
+  private readonly inbetweens: SliderField;
+  private readonly anchor: SelectField<"first" | "centroid">;
+  private readonly turn: SelectField<"auto" | "flip">;
+  private readonly correspondence: SelectField<"index" | "auto">;
+  private readonly timing: SelectField<"linear" | "smooth">;
+  private readonly showPoints: CheckboxField;
+  private readonly showCorrespondence: CheckboxField;
+  private readonly showVertexPaths: CheckboxField;
+  readonly compare: SelectField<CompareMethod>;
+
+  constructor(
+    private readonly actions: MorphActions,
+    onCompare: (method: CompareMethod) => void,
+  ) {
+    const keyId = uniqueId("morph-keyframe");
+    this.keyframe = el("select", { testId: "morph-keyframe", className: "control", attrs: { id: keyId } });
+    this.keyframe.addEventListener("change", () => actions.setActiveKey(Number(this.keyframe.value)));
+    this.method = new SelectField({
+      testId: "morph-method",
+      label: "Method",
+      options: MORPH_METHODS,
+      onChange: (method) => actions.edit("Method", (s) => withMorph(s, { method })),
+    });
+    this.inbetweens = new SliderField({
+      testId: "morph-inbetweens",
+      label: "In-betweens M",
+      min: 0,
+      max: 30,
+      step: 1,
+      numberMax: 200,
+      onInput: (inbetweens) =>
+        actions.edit("In-betweens", (s) => withMorph(s, { inbetweens }), { mergeKey: "morph-inbetweens" }),
+      onEnd: () => actions.store.closeGroup(),
+    });
+    this.anchor = new SelectField({
+      testId: "morph-anchor",
+      label: "Anchor",
+      options: [
+        { value: "first", label: "First point" },
+        { value: "centroid", label: "Centroid" },
+      ],
+      onChange: (anchor) => actions.edit("Anchor", (s) => withMorph(s, { anchor })),
+    });
+    this.turn = new SelectField({
+      testId: "morph-turn",
+      label: "Turn",
+      options: [
+        { value: "auto", label: "Auto (shortest)" },
+        { value: "flip", label: "Flip (the other way round)" },
+      ],
+      onChange: (turn) => actions.edit("Turn", (s) => withMorph(s, { turn })),
+    });
+    this.correspondence = new SelectField({
+      testId: "morph-correspondence",
+      label: "Correspondence",
+      options: [
+        { value: "index", label: "Index (point i ↔ point i)" },
+        { value: "auto", label: "Automatic (resampled)" },
+      ],
+      onChange: (mode) =>
+        actions.edit("Correspondence", (s) =>
+          withMorph(s, { correspondence: { ...s.morph.correspondence, mode } }),
+        ),
+    });
+    this.timing = new SelectField({
+      testId: "morph-timing",
+      label: "Timing",
+      options: [
+        { value: "linear", label: "Linear" },
+        { value: "smooth", label: "Smooth (C1 through the keys)" },
+      ],
+      onChange: (timing) => actions.edit("Timing", (s) => withMorph(s, { timing })),
+    });
+    const toggle = (
+      testId: string,
+      label: string,
+      field: "showPoints" | "showCorrespondence" | "showVertexPaths",
+    ) =>
+      new CheckboxField({
+        testId,
+        label,
+        onChange: (checked) => actions.edit(label, (s) => withDisplay(s, { [field]: checked })),
+      });
+    this.showPoints = toggle("morph-show-points", "Points", "showPoints");
+    this.showCorrespondence = toggle(
+      "morph-show-correspondence",
+      "Correspondence lines",
+      "showCorrespondence",
+    );
+    this.showVertexPaths = toggle("morph-show-vertex-paths", "Vertex paths", "showVertexPaths");
+    this.compare = new SelectField<CompareMethod>({
+      testId: "morph-compare",
+      label: "Compare with",
+      options: [{ value: "none", label: "— none —" }, ...MORPH_METHODS],
+      onChange: onCompare,
+    });
+    this.element = el("section", { className: "panel morph-settings", testId: "morph-settings" }, [
+      el("h2", { text: "Morph" }),
+      el("div", { className: "field select-field" }, [
+        el("label", { text: "Edit keyframe", attrs: { for: keyId } }),
+        this.keyframe,
+      ]),
+      el("p", {
+        className: "hint",
+        text: "Drag a point of the edited keyframe; click to add a point, Shift+click to insert one into the nearest edge, Delete removes the selected point. With index correspondence a point is added or removed at the same index in every keyframe.",
+      }),
+      this.method.element,
+      this.inbetweens.element,
+      this.anchor.element,
+      this.turn.element,
+      this.correspondence.element,
+      this.timing.element,
+      el("h3", { text: "Show" }),
+      this.showPoints.element,
+      this.showCorrespondence.element,
+      this.showVertexPaths.element,
+      this.compare.element,
+    ]);
+  }
+
+  update(scene: MorphScene): void {
+    const key = this.actions.activeKey;
+    const labels = scene.keyframes.map(
+      (k, i) => `Keyframe ${i + 1} (t = ${k.time}${k.shape.name ? `, ${k.shape.name}` : ""})`,
+    );
+    const current = [...this.keyframe.options].map((o) => o.textContent);
+    if (current.join("\n") !== labels.join("\n")) {
+      this.keyframe.replaceChildren(
+        ...labels.map((text, i) => el("option", { text, attrs: { value: String(i) } })),
+      );
+    }
+    this.keyframe.value = String(key);
+    const { morph, display } = scene;
+    this.method.setValue(morph.method);
+    this.inbetweens.setValue(morph.inbetweens);
+    this.anchor.setValue(typeof morph.anchor === "number" ? "first" : morph.anchor);
+    this.turn.setValue(morph.turn);
+    this.correspondence.setValue(morph.correspondence.mode);
+    this.timing.setValue(morph.timing);
+    this.timing.setDisabled(scene.keyframes.length < 3);
+    this.showPoints.setChecked(display.showPoints);
+    this.showCorrespondence.setChecked(display.showCorrespondence);
+    this.showVertexPaths.setChecked(display.showVertexPaths);
+  }
+}

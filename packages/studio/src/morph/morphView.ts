@@ -1,0 +1,219 @@
+import { type Drawing, type Shape, toScene, toView } from "@animlab/core";
+import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
+import { clientToDrawing, drawingUnitsPerPixel } from "../view2d/pointerMapping.js";
+import type { MorphActions } from "./morphActions.js";
+
+const SVG_NS = "http://www.w3.org/2000/svg";
+const CLICK_SLOP_PX = 4;
+const GRAB_RADIUS_PX = 10;
+
+type Point = [number, number];
+
+interface Drag {
+  pointerId: number;
+  index: number;
+  offset: [number, number];
+  mergeKey: string;
+}
+
+let dragCounter = 0;
+
+/**
+ * The Morph lab's editing view: core's morph drawing as live SVG, with the edited keyframe's
+ * points on top as handles (circle.control-point). Drag a handle to move the point (one undo
+ * step per drag), click empty canvas to append a point, Shift+click to insert one into the
+ * nearest edge of the edited keyframe. The view transform is held still while editing.
+ */
+export class MorphView {
+  readonly element: SVGSVGElement;
+  private readonly renderer: SvgDrawingRenderer;
+  private drag: Drag | null = null;
+  private press: { pointerId: number; clientX: number; clientY: number; shift: boolean } | null = null;
+
+  constructor(private readonly actions: MorphActions) {
+    const svg = document.createElementNS(SVG_NS, "svg");
+    svg.setAttribute("xmlns", SVG_NS);
+    svg.setAttribute("class", "path-view morph-view");
+    svg.dataset.testid = "morph-view";
+    svg.setAttribute("role", "application");
+    svg.setAttribute("tabindex", "0");
+    svg.setAttribute(
+      "aria-label",
+      "Morph view. Drag a point of the edited keyframe to move it, click to add a point, Shift+click to insert one into the nearest edge.",
+    );
+    this.element = svg;
+    this.renderer = new SvgDrawingRenderer(svg);
+    svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
+    svg.addEventListener("pointermove", (event) => this.onPointerMove(event));
+    svg.addEventListener("pointerup", (event) => this.onPointerUp(event));
+    svg.addEventListener("pointercancel", (event) => {
+      if (this.drag?.pointerId === event.pointerId) this.endDrag(event.pointerId);
+      this.press = null;
+    });
+  }
+
+  private get points(): readonly Point[] {
+    const { scene } = this.actions.store;
+    return scene.keyframes[this.actions.activeKey]!.shape.points as Point[];
+  }
+
+  private get view() {
+    return this.actions.store.view;
+  }
+
+  /** Draws `drawing` with the edited keyframe's handles on top. */
+  render(drawing: Drawing): void {
+    const { scene } = this.actions.store;
+    const key = this.actions.activeKey;
+    const last = scene.keyframes.length - 1;
+    const color =
+      key === 0
+        ? scene.display.startColor
+        : key === last
+          ? scene.display.endColor
+          : scene.display.inbetweenColor;
+    const selected = this.actions.interaction.selected;
+    const handles: Shape[] = this.points.map((p, index) => {
+      const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
+      return {
+        type: "circle",
+        role: "control-point",
+        cx,
+        cy,
+        r: index === selected ? 6 : 4.5,
+        fill: index === selected ? "#ffcc00" : "#ffffff",
+        stroke: color,
+        strokeWidth: 2,
+        index,
+      };
+    });
+    this.renderer.render({ ...drawing, shapes: [...drawing.shapes, ...handles] });
+    this.element.dataset.keyframe = String(key);
+  }
+
+  private pointAt(x: number, y: number): number | null {
+    const radius = GRAB_RADIUS_PX * Math.max(1, drawingUnitsPerPixel(this.element));
+    let best: number | null = null;
+    let bestDistance = radius;
+    this.points.forEach((p, index) => {
+      const [vx, vy] = toView(this.view, p[0], p[1]) as [number, number];
+      const distance = Math.hypot(vx - x, vy - y);
+      if (distance <= bestDistance) {
+        bestDistance = distance;
+        best = index;
+      }
+    });
+    return best;
+  }
+
+  private round(point: number[]): Point {
+    const decimals = Math.max(0, Math.min(6, Math.ceil(Math.log10(Math.max(1, this.view.scale))) + 1));
+    const f = 10 ** decimals;
+    return [Math.round(point[0]! * f) / f, Math.round(point[1]! * f) / f];
+  }
+
+  private onPointerDown(event: PointerEvent): void {
+    if (event.button !== 0) return;
+    const at = clientToDrawing(this.element, event.clientX, event.clientY);
+    if (!at) return;
+    this.element.focus({ preventScroll: true });
+    const index = this.pointAt(at[0], at[1]);
+    if (index !== null) {
+      const p = this.points[index]!;
+      const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
+      dragCounter += 1;
+      this.drag = {
+        pointerId: event.pointerId,
+        index,
+        offset: [at[0] - cx, at[1] - cy],
+        mergeKey: `morph-drag:${dragCounter}`,
+      };
+      this.element.setPointerCapture(event.pointerId);
+      this.actions.interaction.select(index);
+    } else {
+      this.press = {
+        pointerId: event.pointerId,
+        clientX: event.clientX,
+        clientY: event.clientY,
+        shift: event.shiftKey,
+      };
+    }
+    event.preventDefault();
+  }
+
+  private onPointerMove(event: PointerEvent): void {
+    const { drag } = this;
+    if (!drag || drag.pointerId !== event.pointerId) return;
+    const at = clientToDrawing(this.element, event.clientX, event.clientY);
+    if (!at) return;
+    const point = toScene(this.view, at[0] - drag.offset[0], at[1] - drag.offset[1]);
+    this.actions.movePoint(drag.index, this.round(point), drag.mergeKey);
+  }
+
+  private onPointerUp(event: PointerEvent): void {
+    if (this.drag?.pointerId === event.pointerId) {
+      this.endDrag(event.pointerId);
+      return;
+    }
+    const press = this.press;
+    this.press = null;
+    if (!press || press.pointerId !== event.pointerId) return;
+    if (Math.hypot(event.clientX - press.clientX, event.clientY - press.clientY) > CLICK_SLOP_PX) return;
+    const at = clientToDrawing(this.element, event.clientX, event.clientY);
+    if (!at) return;
+    const point = this.round(toScene(this.view, at[0], at[1]));
+    if (press.shift) this.actions.insertPoint(this.nearestEdge(point) + 1, point);
+    else this.actions.appendPoint(point);
+  }
+
+  private endDrag(pointerId: number): void {
+    if (this.element.hasPointerCapture(pointerId)) this.element.releasePointerCapture(pointerId);
+    this.drag = null;
+    this.actions.store.closeGroup();
+  }
+
+  /** The edge (i, i + 1) of the edited keyframe nearest to `p` (scene units). */
+  private nearestEdge(p: Point): number {
+    const points = this.points;
+    const closed = this.actions.store.scene.closed;
+    const edges = closed ? points.length : points.length - 1;
+    let best = 0;
+    let bestDistance = Number.POSITIVE_INFINITY;
+    for (let i = 0; i < edges; i++) {
+      const a = points[i]!;
+      const b = points[(i + 1) % points.length]!;
+      const dx = b[0] - a[0];
+      const dy = b[1] - a[1];
+      const length2 = dx * dx + dy * dy;
+      const u =
+        length2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2)) : 0;
+      const d = Math.hypot(a[0] + u * dx - p[0], a[1] + u * dy - p[1]);
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = i;
+      }
+    }
+    return best;
+  }
+}
+
+/** A second, read-only view (the compare pane). */
+export class MorphCompareView {
+  readonly element: SVGSVGElement;
+  private readonly renderer: SvgDrawingRenderer;
+
+  constructor() {
+    const svg = document.createElementNS(SVG_NS, "svg");
+    svg.setAttribute("xmlns", SVG_NS);
+    svg.setAttribute("class", "path-view morph-view morph-compare-view");
+    svg.dataset.testid = "morph-compare-view";
+    svg.setAttribute("role", "img");
+    this.element = svg;
+    this.renderer = new SvgDrawingRenderer(svg);
+  }
+
+  render(drawing: Drawing, label: string): void {
+    this.renderer.render(drawing);
+    this.element.setAttribute("aria-label", label);
+  }
+}
