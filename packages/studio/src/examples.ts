@@ -15,6 +15,7 @@ export interface Example {
 export const DEFAULT_EXAMPLE_IDS: Readonly<Record<LabKind, string>> = {
   path: "path-reference",
   motion: "motion-car-road",
+  ffd: "ffd-twisting-rod",
   morph: "morph-pencil-flipped",
 };
 

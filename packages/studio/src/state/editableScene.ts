@@ -4,7 +4,7 @@ import type { MotionScene, PathScene, Scene } from "@animlab/core";
  * The kinds of scene the studio has a lab for, in the order the labs are listed. A lab is named
  * after the kind of scene it opens; core may know kinds no lab opens yet.
  */
-export const LAB_KINDS = ["path", "motion", "morph"] as const satisfies readonly Scene["kind"][];
+export const LAB_KINDS = ["path", "motion", "morph", "ffd"] as const satisfies readonly Scene["kind"][];
 
 export type LabKind = (typeof LAB_KINDS)[number];
 

@@ -1,0 +1,142 @@
+import { readFileSync } from "node:fs";
+import type { Page } from "@playwright/test";
+import { expect, test } from "./fixtures.js";
+
+/** The FFD canvas read back (toDataURL): pixels off the background, and mesh-blue pixels. */
+async function pixels(page: Page): Promise<{ ink: number; blue: number; url: string }> {
+  return page.getByTestId("ffd-canvas").evaluate(async (node) => {
+    const canvas = node as HTMLCanvasElement;
+    const url = canvas.toDataURL("image/png");
+    const image = new Image();
+    image.src = url;
+    await image.decode();
+    const copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext("2d")!;
+    context.drawImage(image, 0, 0);
+    const data = context.getImageData(0, 0, copy.width, copy.height).data;
+    let ink = 0;
+    let blue = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
+      if (Math.abs(r - 0xf4) + Math.abs(g - 0xf5) + Math.abs(b - 0xf7) > 30) ink++;
+      if (b > r + 25 && b > 120 && g > r) blue++; // the lit mesh colour #8fb3d9
+    }
+    return { ink, blue, url };
+  });
+}
+
+/** Page coordinates of control point `index` (the view publishes them on the canvas). */
+async function controlPoint(page: Page, index: number): Promise<[number, number]> {
+  const canvas = page.getByTestId("ffd-canvas");
+  const box = (await canvas.boundingBox())!;
+  const points = JSON.parse((await canvas.getAttribute("data-control-points")) ?? "[]") as [number, number][];
+  const [x, y] = points[index]!;
+  return [box.x + x, box.y + y];
+}
+
+async function openRod(page: Page): Promise<void> {
+  await page.getByTestId("examples").selectOption("ffd-twisting-rod");
+  await expect(page.getByTestId("ffd-canvas")).toBeVisible();
+  await expect.poll(async () => (await pixels(page)).blue).toBeGreaterThan(1000);
+}
+
+test("the FFD lab opens the twisting rod: the mesh is drawn inside its 3 x 5 x 3 lattice", async ({
+  studio: page,
+}) => {
+  await openRod(page);
+  await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 5 x 3 = 45 control points");
+  const points = JSON.parse(
+    (await page.getByTestId("ffd-canvas").getAttribute("data-control-points")) ?? "[]",
+  );
+  expect(points).toHaveLength(45);
+  const shot = await pixels(page);
+  expect(shot.ink).toBeGreaterThan(5000);
+  expect(shot.blue).toBeGreaterThan(1000);
+  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("vertices");
+  await expect(page.getByTestId("ffd-deform-time")).toContainText(/deform: [\d.]+ ms/);
+});
+
+test("scrubbing to the end of the twisting rod changes the picture and the mesh's bounds", async ({
+  studio: page,
+}) => {
+  await openRod(page);
+  const before = await pixels(page);
+  const bounds = await page.getByTestId("ffd-bounds").textContent();
+  await page.getByTestId("ffd-time").fill("4");
+  await expect(page.getByTestId("ffd-time-readout")).toContainText("t = 4.00 s");
+  await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(bounds);
+  await expect.poll(async () => (await pixels(page)).url).not.toBe(before.url);
+  // Play moves the time on.
+  await page.getByTestId("ffd-time").fill("0");
+  await page.getByTestId("ffd-play").click();
+  await expect
+    .poll(async () => page.getByTestId("ffd-time-readout").textContent())
+    .not.toContain("t = 0.00 s");
+  await page.getByTestId("ffd-play").click();
+  await expect(page.getByTestId("ffd-play")).toHaveText("Play");
+});
+
+test("dragging a control point with the gizmo moves the mesh; undo restores it", async ({ studio: page }) => {
+  await openRod(page);
+  // Explain a vertex: point at the middle of the rod.
+  const box = (await page.getByTestId("ffd-canvas").boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.getByTestId("ffd-vertex-local")).toContainText("(s, t, u)");
+  const position = await page.getByTestId("ffd-vertex-position").textContent();
+  const picture = (await pixels(page)).url;
+
+  // P(1, 4, 1): the top centre control point (flat index (1 * 5 + 4) * 3 + 1 = 28).
+  const [x, y] = await controlPoint(page, 28);
+  await page.mouse.click(x, y);
+  await expect(page.getByTestId("ffd-selection")).toContainText("Selected: P");
+  await page.waitForTimeout(100); // the gizmo is drawn
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 60, y - 10, { steps: 8 });
+  await page.mouse.up();
+  await expect.poll(async () => page.getByTestId("ffd-vertex-position").textContent()).not.toBe(position);
+  await expect.poll(async () => (await pixels(page)).url).not.toBe(picture);
+  await expect(page.getByTestId("ffd-deform-time")).toContainText("drag update");
+
+  await page.getByTestId("undo").click();
+  await expect(page.getByTestId("ffd-vertex-position")).toHaveText(position!);
+});
+
+test("Export OBJ has one v line per vertex; Export GLB is binary glTF", async ({ studio: page }) => {
+  await openRod(page);
+  const stats = await page.getByTestId("ffd-mesh-stats").textContent();
+  const vertices = Number(/(\d+) vertices/.exec(stats ?? "")![1]);
+  expect(vertices).toBeGreaterThan(1000);
+
+  const [obj] = await Promise.all([
+    page.waitForEvent("download"),
+    page.getByTestId("ffd-export-obj").click(),
+  ]);
+  expect(obj.suggestedFilename()).toMatch(/\.obj$/);
+  const text = readFileSync((await obj.path())!, "utf8");
+  expect(text.split("\n").filter((line) => line.startsWith("v ")).length).toBe(vertices);
+
+  const [glb] = await Promise.all([
+    page.waitForEvent("download"),
+    page.getByTestId("ffd-export-glb").click(),
+  ]);
+  expect(glb.suggestedFilename()).toMatch(/\.glb$/);
+  const bytes = readFileSync((await glb.path())!);
+  expect(bytes.subarray(0, 4).toString("latin1")).toBe("glTF");
+});
+
+test("the deform step is measured in the browser (teapot, bunny, 200k-vertex plane)", async ({
+  studio: page,
+}, testInfo) => {
+  test.setTimeout(60_000);
+  await openRod(page);
+  await page.getByTestId("ffd-measure").click();
+  await expect(page.getByTestId("ffd-measure-result")).toContainText("plane", { timeout: 45_000 });
+  const result = `${await page.getByTestId("ffd-deform-time").textContent()} (twisting rod)\n${await page
+    .getByTestId("ffd-measure-result")
+    .textContent()}`;
+  console.log(result);
+  await testInfo.attach("ffd-deform-timings", { body: result, contentType: "text/plain" });
+});

@@ -1,0 +1,91 @@
+import { type FfdScene, LatticeAnimation } from "@animlab/core";
+
+/** Keyframe times closer than this are the same keyframe (seconds). */
+const SAME_TIME = 1e-6;
+
+type Move = FfdScene["animation"]["keyframes"][number]["moves"][number];
+
+/**
+ * Where a control-point drag is stored (the FFD lab's rule):
+ * - a scene without keyframes gets one keyframe at t = 0 holding the offset (a single keyframe
+ *   holds its state at all times: a static deformation);
+ * - otherwise, at a keyframe's time (within 1e-6 s) the offset is added to that keyframe's move of
+ *   the point; between keyframes a new keyframe is inserted at the current time holding the
+ *   interpolated offsets of every control point there (so the rest of the animation is kept),
+ *   plus the offset.
+ * Offsets are applied before the scene's deformers (core's LatticeAnimation), so where a deformer
+ * is not the identity the point moves with it.
+ */
+export function withControlPointMoved(
+  scene: FfdScene,
+  positions: ArrayLike<number>,
+  time: number,
+  point: readonly [number, number, number],
+  delta: readonly [number, number, number],
+): FfdScene {
+  const keys = scene.animation.keyframes;
+  const add = (moves: readonly Move[]): Move[] => {
+    const found = moves.findIndex((m) => m.point.every((c, a) => c === point[a]));
+    if (found < 0) return [...moves, { point: [...point], offset: [...delta] }];
+    return moves.map((m, i) =>
+      i === found
+        ? { point: m.point, offset: m.offset.map((c, a) => round(c + delta[a]!)) as Move["offset"] }
+        : m,
+    );
+  };
+  let keyframes: FfdScene["animation"]["keyframes"];
+  if (keys.length === 0) keyframes = [{ time: 0, moves: add([]) }];
+  else {
+    const at = keys.findIndex((k) => Math.abs(k.time - time) < SAME_TIME);
+    if (at >= 0) keyframes = keys.map((k, i) => (i === at ? { time: k.time, moves: add(k.moves) } : k));
+    else {
+      const state = interpolatedMoves(scene, positions, time);
+      const inserted = { time, moves: add(state) };
+      keyframes = [...keys.filter((k) => k.time < time), inserted, ...keys.filter((k) => k.time > time)];
+    }
+  }
+  return { ...scene, animation: { ...scene.animation, keyframes } };
+}
+
+/** Every control point's keyframed offset at `time` (core's interpolation, without the deformers). */
+function interpolatedMoves(scene: FfdScene, positions: ArrayLike<number>, time: number): Move[] {
+  const bare = new LatticeAnimation(
+    { ...scene, animation: { ...scene.animation, deformers: [] } },
+    positions,
+  );
+  const points = bare.setTime(time);
+  const rest = bare.ffd.restControlPoints;
+  const { l, m, n } = bare.lattice;
+  const moves: Move[] = [];
+  for (let i = 0; i <= l; i++)
+    for (let j = 0; j <= m; j++)
+      for (let k = 0; k <= n; k++) {
+        const c = bare.ffd.index(i, j, k) * 3;
+        const offset = [0, 1, 2].map((a) => round(points[c + a]! - rest[c + a]!)) as Move["offset"];
+        if (offset.some((v) => v !== 0)) moves.push({ point: [i, j, k], offset });
+      }
+  return moves;
+}
+
+/** New lattice divisions; moves of points that no longer exist are dropped. */
+export function withDivisions(scene: FfdScene, divisions: [number, number, number]): FfdScene {
+  const [l, m, n] = divisions;
+  const keyframes = scene.animation.keyframes.map((k) => ({
+    time: k.time,
+    moves: k.moves.filter((mv) => mv.point[0] <= l && mv.point[1] <= m && mv.point[2] <= n),
+  }));
+  return {
+    ...scene,
+    lattice: { ...scene.lattice, divisions },
+    animation: { ...scene.animation, keyframes },
+  };
+}
+
+/** Reset lattice: no keyframes and no deformers (the rest lattice). */
+export function withLatticeReset(scene: FfdScene): FfdScene {
+  return { ...scene, animation: { ...scene.animation, keyframes: [], deformers: [] } };
+}
+
+function round(value: number): number {
+  return Math.round(value * 1e6) / 1e6;
+}

@@ -1,0 +1,604 @@
+import {
+  type FfdBinding,
+  type FfdScene,
+  LatticeAnimation,
+  planeMesh,
+  type TriangleMesh,
+  vertexNormals,
+} from "@animlab/core";
+import {
+  AmbientLight,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  DirectionalLight,
+  DoubleSide,
+  GridHelper,
+  LineBasicMaterial,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  MeshStandardMaterial,
+  PerspectiveCamera,
+  Raycaster,
+  Scene,
+  SphereGeometry,
+  Vector2,
+  Vector3,
+  WebGLRenderer,
+} from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { TransformControls } from "three/addons/controls/TransformControls.js";
+import { GLTFExporter } from "three/addons/exporters/GLTFExporter.js";
+import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
+import { el } from "../ui/dom.js";
+import { THEME_3D } from "../view3d/theme.js";
+import { ffdMesh } from "./ffdMeshes.js";
+
+const FOV_DEGREES = 40;
+const CLICK_SLOP_PX = 4;
+const FOLD_COLOR = new Color("#e00000");
+
+/** What the view tells the lab. */
+export interface FfdViewEvents {
+  /** Control points (flat indices) were dragged together by `delta` (one gesture, on release). */
+  moved(indices: readonly number[], delta: [number, number, number]): void;
+  /** The selection changed (click, shift+click). */
+  selected(indices: readonly number[]): void;
+  /** The vertex under the pointer (or null). */
+  hovered(vertex: number | null): void;
+  /** A mesh or lattice could not be built. */
+  error(message: string): void;
+}
+
+/** The Explain panel's numbers for one vertex. */
+export interface VertexInfo {
+  vertex: number;
+  position: [number, number, number];
+  local: [number, number, number];
+  /** Non-zero weights w b_i b_j b_k, largest first. */
+  weights: { point: [number, number, number]; weight: number }[];
+  weightSum: number;
+}
+
+export interface DeformStats {
+  vertices: number;
+  triangles: number;
+  /** Milliseconds of the last full deform (core's deform, without normals). */
+  deformMs: number;
+  /** Milliseconds of the last incremental drag update (applyControlPointMove), if any. */
+  dragMs: number | null;
+  folded: number;
+  bounds: [number[], number[]];
+  lattice: [number, number, number];
+}
+
+interface Built {
+  meshKey: string;
+  bindKey: string;
+  mesh: TriangleMesh;
+  animationOf: FfdScene["animation"] | null;
+  animation: LatticeAnimation;
+  binding: FfdBinding;
+}
+
+/**
+ * The FFD lab's three.js view: the lit mesh, deformed by core's FreeFormDeformation, inside its
+ * lattice (control points as spheres drawn on top, edges between neighbours). Click a sphere to
+ * select it (shift+click adds), drag it with TransformControls: during the drag the mesh follows
+ * through core's incremental applyControlPointMove on the binding computed once per mesh and
+ * lattice; on release the lab stores the move in the scene (one undo step).
+ */
+export class FfdView {
+  readonly element: HTMLElement;
+  readonly canvas: HTMLCanvasElement;
+  private readonly renderer: WebGLRenderer;
+  private readonly scene3 = new Scene();
+  private readonly camera = new PerspectiveCamera(FOV_DEGREES, 1, 0.01, 1000);
+  private readonly orbit: OrbitControls;
+  private readonly transform: TransformControls;
+  private readonly raycaster = new Raycaster();
+  private readonly geometry = new BufferGeometry();
+  private readonly material = new MeshStandardMaterial({
+    vertexColors: true,
+    roughness: 0.55,
+    metalness: 0.05,
+    side: DoubleSide,
+  });
+  private readonly mesh = new Mesh(this.geometry, this.material);
+  private readonly edges: LineSegments<BufferGeometry, LineBasicMaterial>;
+  private readonly sphereGeometry = new SphereGeometry(1, 16, 12);
+  private spheres: Mesh<SphereGeometry, MeshBasicMaterial>[] = [];
+  private grid: GridHelper | null = null;
+  private built: Built | null = null;
+  private shownScene: FfdScene | null = null;
+  private shownTime = Number.NaN;
+  private selection: number[] = [];
+  private drag: { start: Vector3; last: Vector3; indices: number[] } | null = null;
+  private press: { x: number; y: number; onGizmo: boolean } | null = null;
+  private frame = 0;
+  private pointSize = 0.05;
+  private normals = new Float32Array(0);
+  private colors = new Float32Array(0);
+  stats: DeformStats | null = null;
+
+  constructor(private readonly events: FfdViewEvents) {
+    this.canvas = el("canvas", {
+      testId: "ffd-canvas",
+      attrs: { "aria-label": "FFD view: drag to orbit, scroll to zoom, click a control point to move it" },
+    });
+    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.element = el("div", { className: "path-view-3d ffd-view", testId: "ffd-view" }, [
+      this.canvas,
+      el("p", {
+        className: "overlay-hint",
+        text: "Drag to orbit · scroll to zoom · click a control point (shift+click for more), then drag its arrows",
+      }),
+    ]);
+    this.scene3.add(new AmbientLight(0xffffff, 1.2));
+    const sun = new DirectionalLight(0xffffff, 2.4);
+    sun.position.set(3, 5, 4);
+    this.scene3.add(sun);
+    const fill = new DirectionalLight(0xffffff, 0.8);
+    fill.position.set(-4, -2, -3);
+    this.scene3.add(fill);
+    this.mesh.name = "ffd-mesh";
+    this.scene3.add(this.mesh);
+    this.edges = new LineSegments(
+      new BufferGeometry(),
+      new LineBasicMaterial({ depthTest: false, transparent: true, opacity: 0.8 }),
+    );
+    this.edges.renderOrder = 1;
+    this.scene3.add(this.edges);
+
+    this.orbit = new OrbitControls(this.camera, this.canvas);
+    this.orbit.addEventListener("change", () => this.requestRender());
+    this.transform = new TransformControls(this.camera, this.canvas);
+    this.transform.setSize(0.8);
+    this.scene3.add(this.transform.getHelper());
+    this.transform.addEventListener("change", () => this.requestRender());
+    this.transform.addEventListener("dragging-changed", (event) => this.onDragging(event.value === true));
+    this.transform.addEventListener("objectChange", () => this.onObjectChange());
+
+    this.canvas.addEventListener("pointerdown", (event) => {
+      this.press = { x: event.clientX, y: event.clientY, onGizmo: this.transform.axis !== null };
+    });
+    this.canvas.addEventListener("pointerup", (event) => this.onPointerUp(event));
+    this.canvas.addEventListener("pointermove", (event) => {
+      if (event.buttons === 0 && !this.drag) this.updateHover(event);
+    });
+    new ResizeObserver(() => this.resize()).observe(this.element);
+  }
+
+  /** The undeformed mesh positions (for the lab's edits, which fit the lattice to them). */
+  get restPositions(): Float32Array {
+    return this.built?.mesh.positions ?? new Float32Array(0);
+  }
+
+  get dragging(): boolean {
+    return this.drag !== null;
+  }
+
+  /** Shows `scene` at `time`; rebuilds the mesh, binding and animation only when they changed. */
+  show(scene: FfdScene, time: number, selection: readonly number[], refit: boolean): void {
+    const rebuilt = this.ensure(scene);
+    if (!this.built) return;
+    this.selection = [...selection];
+    if (rebuilt.lattice || scene !== this.shownScene || time !== this.shownTime) {
+      if (!this.drag) this.deformAll(scene, time);
+    }
+    if (rebuilt.mesh || refit) this.frameCamera(scene);
+    this.shownScene = scene;
+    this.shownTime = time;
+    this.syncLattice(scene);
+    this.requestRender();
+  }
+
+  private ensure(scene: FfdScene): { mesh: boolean; lattice: boolean } {
+    const meshKey = JSON.stringify(scene.mesh);
+    const bindKey = `${meshKey}|${JSON.stringify(scene.lattice)}`;
+    const old = this.built;
+    if (old && old.bindKey === bindKey && old.animationOf === scene.animation)
+      return { mesh: false, lattice: false };
+    let mesh = old?.mesh;
+    const meshChanged = !old || old.meshKey !== meshKey;
+    try {
+      if (meshChanged) mesh = ffdMesh(scene.mesh);
+      const animation = new LatticeAnimation(scene, mesh!.positions);
+      const latticeChanged = meshChanged || old.bindKey !== bindKey;
+      const binding = latticeChanged ? animation.ffd.bind(mesh!.positions) : old.binding;
+      this.built = { meshKey, bindKey, mesh: mesh!, animationOf: scene.animation, animation, binding };
+      if (meshChanged) this.setMeshGeometry(mesh!);
+      if (latticeChanged) this.buildSpheres();
+      return { mesh: meshChanged, lattice: latticeChanged };
+    } catch (error) {
+      this.events.error(error instanceof Error ? error.message : String(error));
+      return { mesh: false, lattice: false };
+    }
+  }
+
+  private setMeshGeometry(mesh: TriangleMesh): void {
+    const count = mesh.positions.length;
+    this.geometry.setAttribute("position", new BufferAttribute(new Float32Array(count), 3));
+    this.normals = new Float32Array(count);
+    this.colors = new Float32Array(count);
+    this.geometry.setAttribute("normal", new BufferAttribute(this.normals, 3));
+    this.geometry.setAttribute("color", new BufferAttribute(this.colors, 3));
+    this.geometry.setIndex(new BufferAttribute(mesh.indices, 1));
+    this.transform.detach();
+    this.stats = null;
+  }
+
+  private get positions(): Float32Array {
+    return this.geometry.getAttribute("position").array as Float32Array;
+  }
+
+  /** The full evaluation: LatticeAnimation.setTime, then core's deform of every vertex. */
+  private deformAll(scene: FfdScene, time: number): void {
+    const built = this.built!;
+    built.animation.setTime(time);
+    const started = performance.now();
+    built.animation.ffd.deform(built.binding, this.positions);
+    const deformMs = performance.now() - started;
+    this.afterPositions(scene, deformMs, null);
+  }
+
+  /** Normals, fold-over colours, bounds, GPU upload after the positions changed. */
+  private afterPositions(scene: FfdScene, deformMs: number, dragMs: number | null): void {
+    const built = this.built!;
+    const positions = this.positions;
+    vertexNormals(positions, built.mesh.indices, this.normals);
+    const base = new Color(scene.display.meshColor);
+    let folded = 0;
+    const dets = scene.display.showFoldOver ? built.animation.ffd.jacobianDeterminants(built.binding) : null;
+    for (let v = 0; v < built.binding.count; v++) {
+      const bad = dets !== null && dets[v]! <= 0;
+      if (bad) folded++;
+      const c = bad ? FOLD_COLOR : base;
+      this.colors[3 * v] = c.r;
+      this.colors[3 * v + 1] = c.g;
+      this.colors[3 * v + 2] = c.b;
+    }
+    const lo = [Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY];
+    const hi = [Number.NEGATIVE_INFINITY, Number.NEGATIVE_INFINITY, Number.NEGATIVE_INFINITY];
+    for (let i = 0; i < positions.length; i++) {
+      const a = i % 3;
+      const p = positions[i]!;
+      if (p < lo[a]!) lo[a] = p;
+      if (p > hi[a]!) hi[a] = p;
+    }
+    for (const name of ["position", "normal", "color"]) this.geometry.getAttribute(name).needsUpdate = true;
+    this.geometry.computeBoundingSphere();
+    this.geometry.computeBoundingBox();
+    const { l, m, n } = built.animation.lattice;
+    this.stats = {
+      vertices: built.binding.count,
+      triangles: built.mesh.indices.length / 3,
+      deformMs: dragMs === null ? deformMs : (this.stats?.deformMs ?? deformMs),
+      dragMs: dragMs ?? this.stats?.dragMs ?? null,
+      folded,
+      bounds: [lo, hi],
+      lattice: [l + 1, m + 1, n + 1],
+    };
+  }
+
+  private buildSpheres(): void {
+    for (const sphere of this.spheres) {
+      this.scene3.remove(sphere);
+      sphere.material.dispose();
+    }
+    this.transform.detach();
+    const { ffd, lattice } = this.built!.animation;
+    const size = Math.hypot(...[0, 1, 2].map((a) => lattice.s[a]! + lattice.t[a]! + lattice.u[a]!));
+    this.pointSize = size * 0.018;
+    this.spheres = Array.from({ length: ffd.controlPointCount }, (_, index) => {
+      const sphere = new Mesh(this.sphereGeometry, new MeshBasicMaterial({ depthTest: false }));
+      sphere.renderOrder = 2;
+      sphere.userData.index = index;
+      this.scene3.add(sphere);
+      return sphere;
+    });
+    const segments: number[] = [];
+    const { l, m, n } = lattice;
+    for (let i = 0; i <= l; i++)
+      for (let j = 0; j <= m; j++)
+        for (let k = 0; k <= n; k++) {
+          const c = ffd.index(i, j, k);
+          if (i < l) segments.push(c, ffd.index(i + 1, j, k));
+          if (j < m) segments.push(c, ffd.index(i, j + 1, k));
+          if (k < n) segments.push(c, ffd.index(i, j, k + 1));
+        }
+    const geometry = new BufferGeometry();
+    geometry.setAttribute("position", new BufferAttribute(new Float32Array(ffd.controlPoints.length), 3));
+    geometry.setIndex(segments);
+    this.edges.geometry.dispose();
+    this.edges.geometry = geometry;
+  }
+
+  /** Spheres and edges at the current control points; selection colours; the gizmo. */
+  private syncLattice(scene: FfdScene): void {
+    const { ffd } = this.built!.animation;
+    const points = ffd.controlPoints;
+    const latticeColor = new Color(scene.display.latticeColor);
+    const show = scene.display.showLattice;
+    this.spheres.forEach((sphere, index) => {
+      if (!this.drag?.indices.includes(index))
+        sphere.position.set(points[3 * index]!, points[3 * index + 1]!, points[3 * index + 2]!);
+      const selected = this.selection.includes(index);
+      sphere.scale.setScalar(selected ? this.pointSize * 1.5 : this.pointSize);
+      sphere.material.color.set(selected ? THEME_3D.selectedPoint : latticeColor);
+      sphere.visible = show;
+    });
+    const edgePositions = this.edges.geometry.getAttribute("position");
+    (edgePositions.array as Float32Array).set(points);
+    edgePositions.needsUpdate = true;
+    this.edges.geometry.computeBoundingSphere();
+    this.edges.material.color.copy(latticeColor);
+    this.edges.visible = show;
+    this.scene3.background = new Color(scene.display.background);
+    const primary = this.selection.at(-1);
+    const target = primary === undefined ? undefined : this.spheres[primary];
+    if (target && show) {
+      if (this.transform.object !== target) this.transform.attach(target);
+    } else if (this.transform.object) this.transform.detach();
+    this.publishScreenPoints();
+  }
+
+  /** The control points' canvas coordinates (CSS px) in data-control-points, for tests and tools. */
+  private publishScreenPoints(): void {
+    const rect = this.canvas.getBoundingClientRect();
+    const v = new Vector3();
+    const screen = this.spheres.map((sphere) => {
+      v.copy(sphere.position).project(this.camera);
+      return [Math.round(((v.x + 1) / 2) * rect.width), Math.round(((1 - v.y) / 2) * rect.height)];
+    });
+    this.canvas.dataset.controlPoints = JSON.stringify(screen);
+  }
+
+  private frameCamera(scene: FfdScene): void {
+    const { lattice } = this.built!.animation;
+    const centre = new Vector3(...lattice.origin).addScaledVector(
+      new Vector3(...lattice.s).add(new Vector3(...lattice.t)).add(new Vector3(...lattice.u)),
+      0.5,
+    );
+    const size = new Vector3(...lattice.s)
+      .add(new Vector3(...lattice.t))
+      .add(new Vector3(...lattice.u))
+      .length();
+    const { azimuth, elevation, distance } = scene.display.camera;
+    const theta = (azimuth * Math.PI) / 180;
+    const phi = (elevation * Math.PI) / 180;
+    const direction = new Vector3(
+      Math.cos(phi) * Math.sin(theta),
+      Math.sin(phi),
+      Math.cos(phi) * Math.cos(theta),
+    );
+    const far = distance * size;
+    this.camera.position.copy(centre).addScaledVector(direction, far);
+    this.camera.near = far / 100;
+    this.camera.far = far * 100;
+    this.camera.updateProjectionMatrix();
+    this.orbit.target.copy(centre);
+    this.orbit.update();
+    if (this.grid) {
+      this.scene3.remove(this.grid);
+      this.grid.dispose();
+    }
+    const low = Math.min(lattice.origin[1], this.geometry.boundingBox?.min.y ?? lattice.origin[1]);
+    this.grid = new GridHelper(size * 2, 12, THEME_3D.gridCentre, THEME_3D.grid);
+    this.grid.position.set(centre.x, low - size * 0.02, centre.z);
+    this.scene3.add(this.grid);
+  }
+
+  private onDragging(dragging: boolean): void {
+    this.orbit.enabled = !dragging;
+    const object = this.transform.object;
+    if (dragging && object) {
+      const indices = this.selection.includes(object.userData.index as number)
+        ? [...this.selection]
+        : [object.userData.index as number];
+      this.drag = { start: object.position.clone(), last: object.position.clone(), indices };
+      return;
+    }
+    const drag = this.drag;
+    this.drag = null;
+    if (!drag || !object) return;
+    const delta = object.position.clone().sub(drag.start);
+    if (delta.lengthSq() === 0) return;
+    this.events.moved(drag.indices, [delta.x, delta.y, delta.z]);
+  }
+
+  /** During a drag: core's incremental update of the mesh for each moved control point. */
+  private onObjectChange(): void {
+    const drag = this.drag;
+    const object = this.transform.object;
+    if (!drag || !object || !this.built || !this.shownScene) return;
+    const d = object.position.clone().sub(drag.last);
+    drag.last.copy(object.position);
+    const { ffd } = this.built.animation;
+    const positions = this.positions;
+    const started = performance.now();
+    for (const index of drag.indices) {
+      ffd.moveControlPoint(index, d.x, d.y, d.z);
+      ffd.applyControlPointMove(this.built.binding, index, d.x, d.y, d.z, positions);
+      const sphere = this.spheres[index]!;
+      if (sphere !== object) sphere.position.add(d);
+    }
+    const dragMs = performance.now() - started;
+    this.afterPositions(this.shownScene, 0, dragMs);
+    this.syncLattice(this.shownScene);
+    this.requestRender();
+  }
+
+  private pointer(event: PointerEvent): Vector2 {
+    const rect = this.canvas.getBoundingClientRect();
+    return new Vector2(
+      ((event.clientX - rect.left) / rect.width) * 2 - 1,
+      -((event.clientY - rect.top) / rect.height) * 2 + 1,
+    );
+  }
+
+  private onPointerUp(event: PointerEvent): void {
+    const press = this.press;
+    this.press = null;
+    if (!press || press.onGizmo || event.button !== 0) return;
+    if (Math.hypot(event.clientX - press.x, event.clientY - press.y) > CLICK_SLOP_PX) return;
+    this.raycaster.setFromCamera(this.pointer(event), this.camera);
+    const hit = this.raycaster.intersectObjects(
+      this.spheres.filter((s) => s.visible),
+      false,
+    )[0];
+    const index = hit?.object.userData.index as number | undefined;
+    let next: number[];
+    if (index === undefined) next = event.shiftKey ? this.selection : [];
+    else if (event.shiftKey)
+      next = this.selection.includes(index)
+        ? this.selection.filter((i) => i !== index)
+        : [...this.selection, index];
+    else next = [index];
+    this.events.selected(next);
+  }
+
+  private updateHover(event: PointerEvent): void {
+    if (!this.built) return;
+    this.raycaster.setFromCamera(this.pointer(event), this.camera);
+    const hit = this.raycaster.intersectObject(this.mesh, false)[0];
+    if (!hit?.face) {
+      this.events.hovered(null);
+      return;
+    }
+    const p = this.positions;
+    let best = hit.face.a;
+    let bestDistance = Number.POSITIVE_INFINITY;
+    for (const v of [hit.face.a, hit.face.b, hit.face.c]) {
+      const d = hit.point.distanceToSquared(new Vector3(p[3 * v], p[3 * v + 1], p[3 * v + 2]));
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = v;
+      }
+    }
+    this.events.hovered(best);
+  }
+
+  /** The Explain panel's numbers for `vertex`: (s, t, u), the control points' weights. */
+  vertexInfo(vertex: number): VertexInfo | null {
+    const built = this.built;
+    if (!built || vertex >= built.binding.count) return null;
+    const { ffd } = built.animation;
+    const raw = ffd.vertexWeights(built.binding, vertex);
+    const { l, m, n } = built.animation.lattice;
+    const weights: VertexInfo["weights"] = [];
+    let weightSum = 0;
+    for (let i = 0; i <= l; i++)
+      for (let j = 0; j <= m; j++)
+        for (let k = 0; k <= n; k++) {
+          const weight = raw[ffd.index(i, j, k)]!;
+          weightSum += weight;
+          if (weight > 0) weights.push({ point: [i, j, k], weight });
+        }
+    weights.sort((a, b) => b.weight - a.weight);
+    const p = this.positions;
+    const local = built.binding.local;
+    return {
+      vertex,
+      position: [p[3 * vertex]!, p[3 * vertex + 1]!, p[3 * vertex + 2]!],
+      local: [local[3 * vertex]!, local[3 * vertex + 1]!, local[3 * vertex + 2]!],
+      weights,
+      weightSum,
+    };
+  }
+
+  /** [i, j, k] of a flat control-point index. */
+  pointIndex(index: number): [number, number, number] {
+    const { m, n } = this.built!.animation.lattice;
+    return [Math.floor(index / ((n + 1) * (m + 1))), Math.floor(index / (n + 1)) % (m + 1), index % (n + 1)];
+  }
+
+  /** The deformed mesh as OBJ text (three's OBJExporter), without the fold-over colours. */
+  exportObj(): string {
+    return new OBJExporter().parse(this.exportMesh());
+  }
+
+  /** The deformed mesh as binary glTF (three's GLTFExporter). */
+  async exportGlb(): Promise<ArrayBuffer> {
+    const result = await new GLTFExporter().parseAsync(this.exportMesh(), { binary: true });
+    return result as ArrayBuffer;
+  }
+
+  private exportMesh(): Mesh {
+    const geometry = new BufferGeometry();
+    geometry.setAttribute("position", new BufferAttribute(this.positions.slice(), 3));
+    geometry.setAttribute("normal", new BufferAttribute(this.normals.slice(), 3));
+    geometry.setIndex(new BufferAttribute(this.built!.mesh.indices.slice(), 1));
+    const color = new Color(this.shownScene?.display.meshColor ?? "#8fb3d9");
+    const mesh = new Mesh(geometry, new MeshStandardMaterial({ color }));
+    mesh.name = this.shownScene?.title ?? "ffd";
+    return mesh;
+  }
+
+  /**
+   * Times core's deform on the teapot, the bunny and a 200k-vertex plane (planeMesh(4, 447)) in
+   * the scene's lattice at `time`: the median of 5 runs after 2 warm-ups (binding excluded).
+   */
+  measure(scene: FfdScene, time: number): { mesh: string; vertices: number; deformMs: number }[] {
+    const cases: [string, () => TriangleMesh][] = [
+      ["teapot", () => ffdMesh({ type: "builtin", name: "teapot", resolution: 48 })],
+      ["bunny", () => ffdMesh({ type: "builtin", name: "bunny", resolution: 48 })],
+      ["plane 448²", () => planeMesh(4, 447)],
+    ];
+    return cases.map(([name, make]) => {
+      const mesh = make();
+      const animation = new LatticeAnimation(scene, mesh.positions);
+      const binding = animation.ffd.bind(mesh.positions);
+      animation.setTime(time);
+      const out = new Float32Array(mesh.positions.length);
+      const runs: number[] = [];
+      for (let r = 0; r < 7; r++) {
+        const started = performance.now();
+        animation.ffd.deform(binding, out);
+        if (r >= 2) runs.push(performance.now() - started);
+      }
+      runs.sort((a, b) => a - b);
+      return { mesh: name, vertices: binding.count, deformMs: runs[2]! };
+    });
+  }
+
+  /** The canvas as PNG. */
+  png(): Promise<Blob> {
+    this.renderNow();
+    return new Promise((resolve, reject) =>
+      this.canvas.toBlob(
+        (blob) => (blob ? resolve(blob) : reject(new Error("no PNG from the canvas"))),
+        "image/png",
+      ),
+    );
+  }
+
+  fit(): void {
+    if (this.shownScene && this.built) this.frameCamera(this.shownScene);
+    this.requestRender();
+  }
+
+  private resize(): void {
+    const width = Math.max(1, this.element.clientWidth);
+    const height = Math.max(1, this.element.clientHeight);
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.requestRender();
+  }
+
+  requestRender(): void {
+    if (this.frame !== 0) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.renderNow();
+    });
+  }
+
+  renderNow(): void {
+    this.renderer.render(this.scene3, this.camera);
+    this.publishScreenPoints();
+  }
+}

@@ -1,0 +1,277 @@
+import { type FfdScene, parseSceneOfKind } from "@animlab/core";
+import "../ffd/ffd.css";
+import { withControlPointMoved, withDivisions, withLatticeReset } from "../ffd/ffdEdits.js";
+import { FfdExplainPanel, type FfdPanelActions, FfdSettingsPanel, FfdTimeline } from "../ffd/ffdPanels.js";
+import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
+import type { FfdView } from "../ffd/ffdView.js";
+import { downloadBlob } from "../io/download.js";
+import { fileStem } from "../io/fileName.js";
+import { Emitter } from "../state/emitter.js";
+import { InteractionState } from "../state/interaction.js";
+import type { ProposeOptions } from "../state/sceneStore.js";
+import { el } from "../ui/dom.js";
+import { errorMessage } from "../ui/statusBar.js";
+import type { Lab, LabCommands } from "./lab.js";
+import type { LabContext, LabStartup } from "./labContext.js";
+import { createLabStore } from "./labStore.js";
+import { LazyView } from "./lazyView.js";
+
+function minimalFfdScene(): FfdScene {
+  return parseSceneOfKind({ version: 1, kind: "ffd" }, "ffd");
+}
+
+/**
+ * The FFD lab (free-form deformation, Sederberg and Parry 1986): a mesh inside a lattice of
+ * control points. Drag control points (TransformControls) and the mesh follows; play the
+ * scene's lattice animation; fold-over in red; the Explain panel shows a vertex's (s, t, u) and
+ * its weights. All the math is core's (FreeFormDeformation, LatticeAnimation); edits are
+ * validated by core's parseSceneOfKind(…, "ffd"), one undo step each.
+ */
+export function createFfdLab(context: LabContext): LabStartup {
+  const { status } = context;
+  const { store, restored } = createLabStore(FFD_SCENE_MODEL, context, minimalFfdScene);
+  const interaction = new InteractionState();
+  const changed = new Emitter<void>();
+  store.changed.on(() => changed.emit());
+
+  let time = 0;
+  let playing = false;
+  let playFrom = 0;
+  let playClock = 0;
+  let selection: number[] = [];
+  let hovered: number | null = null;
+  let refit = true;
+
+  const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean => {
+    let candidate: FfdScene;
+    try {
+      candidate = make(store.scene);
+    } catch (error) {
+      status.error(`${what}: ${errorMessage(error)}`);
+      return false;
+    }
+    const result = store.propose(candidate, options);
+    if (!result.ok) {
+      status.error(`${what} refused: ${result.error.message}`);
+      return false;
+    }
+    status.clear("error");
+    return true;
+  };
+
+  const tick = (now: number) => {
+    if (!playing) return;
+    const duration = store.scene.animation.duration;
+    time = (playFrom + (now - playClock) / 1000) % duration;
+    changed.emit();
+    requestAnimationFrame(tick);
+  };
+
+  const view = new LazyView<FfdView>(
+    async () =>
+      new (await import("../ffd/ffdView.js")).FfdView({
+        moved(indices, delta) {
+          const target = view.loaded!;
+          const points = indices.map((i) => target.pointIndex(i));
+          edit(`Move ${points.map((p) => `P${p.join("")}`).join(", ")}`, (scene) =>
+            points.reduce(
+              (next, point) => withControlPointMoved(next, target.restPositions, time, point, delta),
+              scene,
+            ),
+          );
+        },
+        selected(indices) {
+          selection = [...indices];
+          changed.emit();
+        },
+        hovered(vertex) {
+          if (vertex === null || vertex === hovered) return;
+          hovered = vertex; // the last vertex pointed at stays explained
+          changed.emit();
+        },
+        error(message) {
+          status.error(message);
+        },
+      }),
+    (loaded) => {
+      viewHost.append(loaded.element);
+      refit = true;
+      changed.emit();
+    },
+    (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
+  );
+
+  const download = (blob: Blob, extension: string) => {
+    const name = `${fileStem(store.scene.title)}.${extension}`;
+    downloadBlob(blob, name);
+    status.info(`Exported ${name}`);
+  };
+
+  const panelActions: FfdPanelActions = {
+    setDivision(axis, value) {
+      const divisions = [...store.scene.lattice.divisions] as [number, number, number];
+      divisions[axis] = value;
+      if (edit("Lattice divisions", (scene) => withDivisions(scene, divisions))) selection = [];
+    },
+    setLattice(field, value) {
+      edit(`Lattice ${field}`, (scene) => ({ ...scene, lattice: { ...scene.lattice, [field]: value } }));
+    },
+    setMesh(name) {
+      const resolution = store.scene.mesh.type === "builtin" ? store.scene.mesh.resolution : 48;
+      if (edit("Mesh", (scene) => ({ ...scene, mesh: { type: "builtin", name, resolution } }) as FfdScene)) {
+        selection = [];
+        hovered = null;
+        refit = true;
+      }
+    },
+    setDisplay(field, value) {
+      edit(`Display ${field}`, (scene) => ({ ...scene, display: { ...scene.display, [field]: value } }));
+    },
+    resetLattice() {
+      edit("Reset lattice", withLatticeReset);
+    },
+    exportObj() {
+      const target = view.loaded;
+      if (!target) return;
+      download(new Blob([target.exportObj()], { type: "model/obj" }), "obj");
+    },
+    exportGlb() {
+      const target = view.loaded;
+      if (!target) return;
+      target
+        .exportGlb()
+        .then((buffer) => download(new Blob([buffer], { type: "model/gltf-binary" }), "glb"))
+        .catch((error: unknown) => status.error(`GLB export failed: ${errorMessage(error)}`));
+    },
+    measure() {
+      const target = view.loaded;
+      if (!target) return;
+      settings.showMeasured("measuring…");
+      setTimeout(() => {
+        const results = target.measure(store.scene, time);
+        const [l, m, n] = store.scene.lattice.divisions;
+        settings.showMeasured(
+          [
+            `lattice ${l + 1} x ${m + 1} x ${n + 1}, ${store.scene.lattice.basis}`,
+            ...results.map((r) => `${r.mesh} (${r.vertices} vertices): deform ${r.deformMs.toFixed(1)} ms`),
+          ].join("\n"),
+        );
+      }, 0);
+    },
+    togglePlay() {
+      playing = !playing;
+      if (playing) {
+        playFrom = time >= store.scene.animation.duration ? 0 : time;
+        playClock = performance.now();
+        requestAnimationFrame(tick);
+      }
+      changed.emit();
+    },
+    seek(t) {
+      playing = false;
+      time = Math.min(Math.max(0, t), store.scene.animation.duration);
+      changed.emit();
+    },
+  };
+
+  const settings = new FfdSettingsPanel(panelActions);
+  const timeline = new FfdTimeline(panelActions);
+  const explain = new FfdExplainPanel();
+  const viewHost = el("div", { className: "view-host", testId: "ffd-view-host" });
+
+  const commands: LabCommands = {
+    interaction,
+    store,
+    undo() {
+      if (!store.undo()) status.info("Nothing to undo.");
+    },
+    redo() {
+      if (!store.redo()) status.info("Nothing to redo.");
+    },
+    save() {
+      const { $schema: _relativeSchema, ...scene } = store.scene;
+      const name = `${fileStem(scene.title)}.json`;
+      downloadBlob(new Blob([`${JSON.stringify(scene, null, 2)}\n`], { type: "application/json" }), name);
+      status.info(`Saved ${name}`);
+    },
+    exportSvg() {
+      status.info(
+        "The FFD lab exports its picture as PNG and its mesh as OBJ or GLB (left panel); SVG is 2D only.",
+      );
+    },
+    async exportPng() {
+      const target = view.loaded;
+      if (!target) return;
+      try {
+        download(await target.png(), "png");
+      } catch (error) {
+        status.error(`PNG export failed: ${errorMessage(error)}`);
+      }
+    },
+    fitView() {
+      view.loaded?.fit();
+    },
+    deleteSelected() {
+      status.info("Control points of a lattice cannot be deleted; change the divisions instead.");
+    },
+  };
+
+  const selectionText = (target: FfdView) =>
+    selection.length === 0
+      ? "No control point selected (click one; shift+click adds)"
+      : `Selected: ${selection.map((i) => `P${target.pointIndex(i).join("")}`).join(", ")}`;
+
+  const render = () => {
+    const scene = store.scene;
+    const duration = scene.animation.duration;
+    if (time > duration) time = duration;
+    settings.update(scene);
+    timeline.update(time, duration, playing);
+    const target = view.get();
+    if (!target) return;
+    target.show(scene, time, selection, refit);
+    refit = false;
+    settings.showStats(target.stats, selectionText(target));
+    explain.update(hovered === null ? null : target.vertexInfo(hovered), target.stats);
+  };
+
+  const lab: Lab = {
+    kind: "ffd",
+    title: "FFD lab",
+    summary: "Free-form deformation: a mesh in a lattice of control points, animated",
+    panels: {
+      parameters: el("div", { className: "lab-parameters" }, [settings.element]),
+      stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),
+      explain: el("div", { className: "lab-explain" }, [explain.element]),
+    },
+    commands,
+    get scene() {
+      return store.scene;
+    },
+    changed,
+    open(scene, from) {
+      if (scene.kind !== "ffd") {
+        status.error(`${from}: kind: the FFD lab opens "ffd" scenes, not "${scene.kind}"`);
+        return false;
+      }
+      const result = store.propose(scene, { refit: true });
+      if (!result.ok) {
+        status.error(`${from}: ${result.error.message}`);
+        return false;
+      }
+      playing = false;
+      time = 0;
+      selection = [];
+      hovered = null;
+      refit = true;
+      status.info(`Loaded ${from}`);
+      return true;
+    },
+    render,
+    setActive(active) {
+      if (active) changed.emit();
+      else playing = false;
+    },
+  };
+  return { lab, ...restored };
+}
