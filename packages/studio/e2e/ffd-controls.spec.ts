@@ -1,0 +1,134 @@
+import { readFileSync } from "node:fs";
+import type { Page } from "@playwright/test";
+import { expect, test } from "./fixtures.js";
+
+/** Pixels of the FFD canvas: mesh-blue, fold-over red, and the PNG data URL. */
+async function pixels(page: Page): Promise<{ blue: number; red: number; url: string }> {
+  return page.getByTestId("ffd-canvas").evaluate(async (node) => {
+    const canvas = node as HTMLCanvasElement;
+    const url = canvas.toDataURL("image/png");
+    const image = new Image();
+    image.src = url;
+    await image.decode();
+    const copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext("2d")!;
+    context.drawImage(image, 0, 0);
+    const data = context.getImageData(0, 0, copy.width, copy.height).data;
+    let blue = 0;
+    let red = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
+      if (b > r + 25 && b > 120 && g > r) blue++;
+      if (r > 120 && g < 60 && b < 60) red++;
+    }
+    return { blue, red, url };
+  });
+}
+
+async function controlPoint(page: Page, index: number): Promise<[number, number]> {
+  const canvas = page.getByTestId("ffd-canvas");
+  const box = (await canvas.boundingBox())!;
+  const points = JSON.parse((await canvas.getAttribute("data-control-points")) ?? "[]") as [number, number][];
+  const [x, y] = points[index]!;
+  return [box.x + x, box.y + y];
+}
+
+async function openExample(page: Page, id: string): Promise<void> {
+  await page.getByTestId("examples").selectOption(id);
+  await expect(page.getByTestId("ffd-canvas")).toBeVisible();
+  await expect.poll(async () => (await pixels(page)).blue).toBeGreaterThan(500);
+}
+
+async function savedScene(page: Page): Promise<Record<string, unknown>> {
+  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
+  return JSON.parse(readFileSync((await download.path())!, "utf8")) as Record<string, unknown>;
+}
+
+test("a drag of a scene without keyframes is stored as one keyframe at t = 0", async ({ studio: page }) => {
+  await openExample(page, "ffd-twisting-rod");
+  const [x, y] = await controlPoint(page, 28);
+  await page.mouse.click(x, y);
+  await expect(page.getByTestId("ffd-selection")).toContainText("Selected: P");
+  await page.waitForTimeout(100);
+  const bounds = await page.getByTestId("ffd-bounds").textContent();
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 50, y, { steps: 6 });
+  await page.mouse.up();
+  await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(bounds);
+  const scene = (await savedScene(page)) as {
+    animation: { keyframes: { time: number; moves: unknown[] }[] };
+  };
+  expect(scene.animation.keyframes).toHaveLength(1);
+  expect(scene.animation.keyframes[0]!.time).toBe(0);
+  expect(scene.animation.keyframes[0]!.moves).toHaveLength(1);
+  // One undo step for the whole drag.
+  await page.getByTestId("undo").click();
+  await expect(page.getByTestId("ffd-bounds")).toHaveText(bounds!);
+});
+
+test("lattice controls go through core: divisions, basis; a refused value keeps the scene", async ({
+  studio: page,
+}) => {
+  await openExample(page, "ffd-twisting-rod");
+  await page.getByTestId("ffd-div-m").fill("2");
+  await page.getByTestId("ffd-div-m").press("Enter");
+  await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 3 x 3 = 27 control points");
+  await expect
+    .poll(async () =>
+      JSON.parse((await page.getByTestId("ffd-canvas").getAttribute("data-control-points")) ?? "[]"),
+    )
+    .toHaveLength(27);
+  await page.getByTestId("ffd-basis").selectOption("bspline");
+  await page.getByTestId("ffd-outside").selectOption("clamp");
+  await page.getByTestId("ffd-div-l").fill("0");
+  await page.getByTestId("ffd-div-l").press("Enter");
+  const status = page.getByTestId("status");
+  await expect(status).toHaveAttribute("data-kind", "error");
+  await expect(status).toContainText("lattice.divisions");
+  await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 3 x 3 = 27 control points");
+  const scene = (await savedScene(page)) as {
+    lattice: { divisions: number[]; basis: string; outside: string };
+  };
+  expect(scene.lattice).toMatchObject({ divisions: [2, 2, 2], basis: "bspline", outside: "clamp" });
+});
+
+test("the squashing teapot plays; the bunny and the plane load", async ({ studio: page }) => {
+  await openExample(page, "ffd-teapot-squash");
+  await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 3 x 3 = 27 control points");
+  const bounds = await page.getByTestId("ffd-bounds").textContent();
+  await page.getByTestId("ffd-time").fill("1");
+  await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(bounds);
+  await page.getByTestId("ffd-mesh").selectOption("bunny");
+  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("1839 vertices");
+  await expect.poll(async () => (await pixels(page)).blue).toBeGreaterThan(500);
+  await page.getByTestId("ffd-mesh").selectOption("plane");
+  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("vertices");
+  await expect(page.getByTestId("ffd-mesh-stats")).not.toContainText("1839 vertices");
+});
+
+test("a lattice folded over itself colours the inverted vertices red", async ({ studio: page }) => {
+  const moves = [0, 1, 2].flatMap((i) => [0, 1, 2].map((k) => ({ point: [i, 4, k], offset: [0, -7, 0] })));
+  const scene = {
+    version: 1,
+    kind: "ffd",
+    title: "Folded rod",
+    mesh: { type: "builtin", name: "cylinder", resolution: 24 },
+    lattice: { divisions: [2, 4, 2] },
+    animation: { keyframes: [{ time: 0, moves }] },
+    display: { showFoldOver: true, showLattice: false },
+  };
+  await page.getByTestId("lab-ffd").click();
+  await page.getByTestId("open-file").setInputFiles({
+    name: "folded.json",
+    mimeType: "application/json",
+    buffer: Buffer.from(JSON.stringify(scene)),
+  });
+  await expect(page.getByTestId("ffd-mesh-stats")).not.toContainText(" 0 folded");
+  await expect.poll(async () => (await pixels(page)).red).toBeGreaterThan(200);
+  await page.getByTestId("ffd-show-foldover").uncheck();
+  await expect(page.getByTestId("ffd-mesh-stats")).toContainText(" 0 folded");
+  await expect.poll(async () => (await pixels(page)).red).toBeLessThan(50);
+});
