@@ -1,6 +1,7 @@
-// Takes the README screenshot of the studio (docs/images/studio-path-lab.png): the built studio
-// on its default scene at 1280 x 800, with the pointer on segment 2 so the Explain panel and the
-// highlighted segment show. Run `npm run build -w @animlab/studio` first, then
+// Takes the README screenshots of the studio at 1280 x 800: docs/images/studio-path-lab.png, the
+// Path lab on its default scene with the pointer on segment 2 (so the Explain panel and the
+// highlighted segment show), and docs/images/studio-motion-lab.png, the Motion lab on the car
+// road (motion-car-road) mid-animation. Run `npm run build -w @animlab/studio` first, then
 // `npm run screenshot -w @animlab/studio`.
 import { mkdirSync } from "node:fs";
 import { dirname, join } from "node:path";
@@ -10,6 +11,9 @@ import { preview } from "vite";
 
 const studio = join(dirname(fileURLToPath(import.meta.url)), "..");
 const output = join(studio, "../../docs/images/studio-path-lab.png");
+const motionOutput = join(studio, "../../docs/images/studio-motion-lab.png");
+/** The Motion lab's picture is taken at this time of the car's 6 s drive (cruising). */
+const MOTION_TIME = 2.6;
 const port = Number(process.env.PORT ?? 4179);
 
 const server = await preview({ root: studio, preview: { port, strictPort: true, host: "127.0.0.1" } });
@@ -34,6 +38,21 @@ try {
   mkdirSync(dirname(output), { recursive: true });
   await page.screenshot({ path: output });
   console.log(`wrote ${output}`);
+
+  // The Motion lab opens on the car road; the scrubber puts the car mid-way.
+  await page.mouse.move(0, 0);
+  await page.locator('[data-testid="lab-motion"]').click();
+  await page.locator("circle.arc-length-marker").nth(24).waitFor();
+  await page.locator('[data-testid="scrubber"]').evaluate((input, time) => {
+    input.value = String(time);
+    input.dispatchEvent(new Event("input", { bubbles: true }));
+  }, MOTION_TIME);
+  await page
+    .locator('[data-testid="time-display"]')
+    .filter({ hasText: `${MOTION_TIME.toFixed(2)} s` })
+    .waitFor();
+  await page.screenshot({ path: motionOutput });
+  console.log(`wrote ${motionOutput}`);
 } finally {
   await browser?.close();
   await server.close();

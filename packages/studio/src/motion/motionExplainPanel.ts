@@ -81,7 +81,7 @@ export class MotionExplainPanel {
 
   update(scene: MotionScene, built: SceneMotion, sample: MotionSample): void {
     const preset = presetOf(scene.motion.profile.type);
-    this.profile.textContent = `f: ${preset.label.toLowerCase()}, ${preset.formula}. D = ${formatNumber(built.motion.toLength - built.motion.fromLength, 3)}, T = ${formatNumber(built.motion.duration)} s.`;
+    this.profile.textContent = `Profile f (${preset.label.toLowerCase()}): ${preset.formula}. D = ${formatNumber(built.motion.toLength - built.motion.fromLength, 2)}, T = ${formatNumber(built.motion.duration)} s.`;
     this.now.show(motionReadout(scene, built, sample));
     this.length.show(lengthRows(built));
     this.naive.show(naiveRows(built, sample.time / built.motion.duration));

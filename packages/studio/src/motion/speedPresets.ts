@@ -15,17 +15,17 @@ export const SPEED_PRESETS: readonly SpeedPreset[] = [
   { type: "sine", label: "Sine ease in / out", formula: "s(t) = (1 − cos πt) / 2" },
   {
     type: "sine-cruise",
-    label: "Sine ease with cruise",
+    label: "Sine ease + cruise",
     formula: "sine ease in to t₁, cruise, sine ease out from t₂",
   },
   {
     type: "accelerate-cruise-decelerate",
-    label: "Accelerate, cruise, decelerate",
+    label: "Accel – cruise – decel",
     formula: "constant acceleration to t₁, cruise at v₀, constant deceleration from t₂",
   },
   {
     type: "velocity-curve",
-    label: "Velocity curve (drawn keys)",
+    label: "Velocity curve (keys)",
     formula: "a Cardinal spline V(u) = (T(u), s(u)) through (t, s) keys",
   },
 ];

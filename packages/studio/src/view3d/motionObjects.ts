@@ -9,7 +9,10 @@ import {
 } from "@animlab/core";
 import {
   BoxGeometry,
+  BufferGeometry,
   ConeGeometry,
+  DoubleSide,
+  Float32BufferAttribute,
   Group,
   InstancedMesh,
   Matrix4,
@@ -22,6 +25,20 @@ import {
 import { disposeTree } from "./dispose.js";
 
 const COCKPIT_COLOR = "#cfe3f2";
+/**
+ * The object's length when the scene gives none, in units of the control points' bounding
+ * radius: 0.26 r is 13% of their extent (core's 2D default is 6%; in perspective, among the
+ * control points and markers, the object needs more to be seen).
+ */
+const DEFAULT_LENGTH = 0.26;
+
+/** A flat triangle (both sides drawn) from three points of the model's frame. */
+function triangle(a: number[], b: number[], c: number[], material: MeshStandardMaterial): Mesh {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute("position", new Float32BufferAttribute([...a, ...b, ...c], 3));
+  geometry.computeVertexNormals();
+  return new Mesh(geometry, material);
+}
 
 /**
  * The object's model in its own frame: nose along +x (the tangent), up along +y (the normal),
@@ -29,8 +46,13 @@ const COCKPIT_COLOR = "#cfe3f2";
  */
 function buildModel(model: "car" | "arrow"): Group {
   const group = new Group();
-  const body = new MeshStandardMaterial({ color: OBJECT_COLOR, roughness: 0.5, metalness: 0.1 });
-  const glass = new MeshStandardMaterial({ color: COCKPIT_COLOR, roughness: 0.2 });
+  const body = new MeshStandardMaterial({
+    color: OBJECT_COLOR,
+    roughness: 0.5,
+    metalness: 0.1,
+    side: DoubleSide,
+  });
+  const glass = new MeshStandardMaterial({ color: COCKPIT_COLOR, roughness: 0.2, side: DoubleSide });
   if (model === "car") {
     const chassis = new Mesh(new BoxGeometry(1, 0.22, 0.5), body);
     chassis.position.y = 0.11;
@@ -38,13 +60,12 @@ function buildModel(model: "car" | "arrow"): Group {
     cabin.position.set(-0.02, 0.31, 0);
     group.add(chassis, cabin);
   } else {
-    // A dart: a cone along +x, swept wings along z and a fin along +y, so roll is visible.
-    const nose = new Mesh(new ConeGeometry(0.12, 1, 20), body);
+    // A dart: a cone along +x, delta wings in the (x, z) plane and a fin along +y (the
+    // normal), so the roll of the frame shows.
+    const nose = new Mesh(new ConeGeometry(0.13, 1, 20), body);
     nose.rotation.z = -Math.PI / 2;
-    const wings = new Mesh(new BoxGeometry(0.32, 0.03, 0.9), body);
-    wings.position.x = -0.18;
-    const fin = new Mesh(new BoxGeometry(0.22, 0.28, 0.03), glass);
-    fin.position.set(-0.36, 0.14, 0);
+    const wings = triangle([0.2, 0, 0], [-0.5, 0, 0.5], [-0.5, 0, -0.5], body);
+    const fin = triangle([-0.1, 0, 0], [-0.5, 0, 0], [-0.5, 0.34, 0], glass);
     group.add(nose, wings, fin);
   }
   return group;
@@ -82,8 +103,7 @@ export class MotionObjects {
       this.group.add(this.object);
       this.model = model;
     }
-    // The same default as the 2D drawing: 6% of the control points' extent (2 × radius).
-    this.object?.scale.setScalar(size > 0 ? size : 0.12 * radius);
+    this.object?.scale.setScalar(size > 0 ? size : DEFAULT_LENGTH * radius);
 
     this.group.remove(this.markers);
     disposeTree(this.markers);
@@ -95,11 +115,11 @@ export class MotionObjects {
       const positions: number[][] = [];
       for (let i = 0; i < count; i++)
         positions.push(built.motion.sampleAt((i / (count - 1)) * built.motion.duration).position);
-      this.markers.add(spheres(positions, radius * 0.022, ARC_LENGTH_MARKER_COLOR, "arc-length-markers"));
+      this.markers.add(spheres(positions, radius * 0.018, ARC_LENGTH_MARKER_COLOR, "arc-length-markers"));
     }
     if (display.showUniformMarkers) {
       const positions = uniformParameterPositions(built.curve, count);
-      this.markers.add(spheres(positions, radius * 0.034, UNIFORM_MARKER_COLOR, "uniform-markers", 0.55));
+      this.markers.add(spheres(positions, radius * 0.024, UNIFORM_MARKER_COLOR, "uniform-markers", 0.6));
     }
     this.group.add(this.markers);
   }
