@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import { decodeGif, distinctFrames } from "../../../scripts/test/media.js";
-import { expect, type Point, parsePoints, setRange, test } from "./fixtures.js";
+import { exampleScene, expect, type Point, parsePoints, setRange, test } from "./fixtures.js";
 
 // The Morph lab on morph-pencil-flipped (its default example): the onion skin, linear against
 // vector interpolation at mid-time, editing with undo and autosave, and the GIF export.
@@ -59,7 +59,16 @@ test("linear collapses the flipped pencil at mid-time, vector keeps its area; th
   await setRange(page.getByTestId("scrubber"), [0.5]);
   await expect(page.getByTestId("morph-at-time")).toBeChecked();
 
+  // Each reading waits for the render of the method (the Explain text is drawn with the view).
+  await page.getByTestId("morph-method").selectOption("linear");
+  await expect(page.getByTestId("morph-why")).toContainText("Linear");
+  const linearArea = shoelace(await outline(page, "t = 0.5"));
+  expect(linearArea).toBeLessThan(pencilArea * 0.001);
+  await expect(page.getByTestId("morph-area")).toHaveText("0.0");
+  expect(Number(await page.getByTestId("morph-area").getAttribute("data-value"))).toBeLessThan(1e-6);
+
   await page.getByTestId("morph-method").selectOption("vector");
+  await expect(page.getByTestId("morph-why")).toContainText("Vector");
   const vectorArea = shoelace(await outline(page, "t = 0.5"));
   expect(Math.abs(vectorArea - pencilArea) / pencilArea).toBeLessThan(0.01);
   await expect(page.getByTestId("morph-time")).toHaveAttribute("data-value", "0.5");
@@ -67,13 +76,12 @@ test("linear collapses the flipped pencil at mid-time, vector keeps its area; th
   const interpolated = Number(await page.getByTestId("morph-interpolated-area").getAttribute("data-value"));
   expect(interpolated).toBeGreaterThan(0);
   expect(Math.abs(vectorMetric - interpolated) / interpolated).toBeLessThan(0.01);
-  await expect(page.getByTestId("morph-why")).toContainText("Vector");
+  // The panel's area is in scene units: the pencil's own area (from the example file).
+  const sceneKeys = exampleScene("morph-pencil-flipped").keyframes as { shape: { points: Point[] } }[];
+  const sceneArea = shoelace(sceneKeys[0]!.shape.points);
+  expect(Math.abs(vectorMetric - sceneArea) / sceneArea).toBeLessThan(0.01);
 
   await page.getByTestId("morph-method").selectOption("linear");
-  const linearArea = shoelace(await outline(page, "t = 0.5"));
-  expect(linearArea).toBeLessThan(pencilArea * 0.001);
-  await expect(page.getByTestId("morph-area")).toHaveText("0.0");
-  expect(Number(await page.getByTestId("morph-area").getAttribute("data-value"))).toBeLessThan(1e-6);
   await expect(page.getByTestId("morph-why")).toContainText("Linear");
 
   // Side by side: vector next to linear, at the same time.
@@ -101,20 +109,21 @@ test("dragging a keyframe point redraws the outline, one undo restores it, a rel
   await page.mouse.down();
   for (let i = 1; i <= 5; i++) await page.mouse.move(x + 8 * i, y + 6 * i);
   await page.mouse.up();
+  await expect.poll(async () => (await outline(page, "keyframe 0"))[5]).not.toEqual(before[5]);
   const after = await outline(page, "keyframe 0");
   expect(after[5]).not.toEqual(before[5]);
   expect(Math.hypot(after[5]![0] - before[5]![0], after[5]![1] - before[5]![1])).toBeGreaterThan(30);
   expect(after.filter((_p, i) => i !== 5)).toEqual(before.filter((_, i) => i !== 5));
 
   await page.getByTestId("undo").click();
-  expect(await outline(page, "keyframe 0")).toEqual(before);
+  await expect.poll(() => outline(page, "keyframe 0")).toEqual(before);
   await page.getByTestId("redo").click();
-  expect(await outline(page, "keyframe 0")).toEqual(after);
+  await expect.poll(() => outline(page, "keyframe 0")).toEqual(after);
 
   await page.reload();
   await expect(page.getByTestId("lab-morph")).toHaveAttribute("aria-selected", "true");
   await expect(page.getByTestId("morph-stage")).toBeVisible();
-  expect(await outline(page, "keyframe 0")).toEqual(after);
+  await expect.poll(() => outline(page, "keyframe 0")).toEqual(after);
 });
 
 test("adding a point with index correspondence adds it to every keyframe; deleting is refused at 3", async ({
@@ -166,4 +175,66 @@ test("exports the morph as a GIF through Export animation…", async ({ studio: 
   expect([gif.width, gif.height]).toEqual([240, 160]);
   expect(gif.frames.length).toBe(11);
   expect(distinctFrames(gif.frames)).toBeGreaterThan(5);
+});
+
+test("a refused edit shows core's message and keeps the scene; another keyframe can be edited", async ({
+  studio: page,
+}) => {
+  await openMorphLab(page);
+  const view = page.getByTestId("morph-view");
+  // Automatic correspondence: a point added to keyframe 2 only.
+  await page.getByTestId("morph-correspondence").selectOption("auto");
+  await page.getByTestId("morph-keyframe").selectOption("1");
+  await expect(view).toHaveAttribute("data-keyframe", "1");
+  await expect(view.locator("circle.control-point")).toHaveCount(11);
+  const box = await view.boundingBox();
+  if (!box) throw new Error("no view");
+  await page.mouse.click(box.x + box.width * 0.1, box.y + box.height * 0.1);
+  await expect(view.locator("circle.control-point")).toHaveCount(12);
+  // (The drawn outlines are core's resampled ones; the handles are the keyframe's own points.)
+  await page.getByTestId("morph-keyframe").selectOption("0");
+  await expect(view.locator("circle.control-point")).toHaveCount(11);
+  await page.getByTestId("morph-keyframe").selectOption("1");
+  await expect(view.locator("circle.control-point")).toHaveCount(12);
+  // Back to index correspondence: core refuses (11 against 12 points); nothing changes.
+  await page.getByTestId("morph-correspondence").selectOption("index");
+  await expect(page.getByTestId("status")).toContainText(
+    'with correspondence "index" every keyframe needs 11',
+  );
+  await expect(page.getByTestId("morph-correspondence")).toHaveValue("auto");
+  await expect(view.locator("circle.control-point")).toHaveCount(12);
+});
+
+test("Play runs the morph and Pause stops it; the view shows the single in-between", async ({
+  studio: page,
+}) => {
+  await openMorphLab(page);
+  await page.getByTestId("play").click();
+  await expect
+    .poll(async () => Number(await page.getByTestId("time-display").getAttribute("data-value")))
+    .toBeGreaterThan(0.2);
+  await page.getByTestId("play").click();
+  await expect(page.getByTestId("play")).toHaveAttribute("aria-pressed", "false");
+  const paused = await page.getByTestId("time-display").getAttribute("data-value");
+  await page.waitForTimeout(200);
+  await expect(page.getByTestId("time-display")).toHaveAttribute("data-value", paused ?? "");
+  const view = page.getByTestId("morph-view");
+  // One in-between (its time's tag) over the two faint keyframes.
+  await expect(view.locator('.curve[data-tag^="t = "]')).toHaveCount(1);
+  await expect(view.locator('.curve[data-tag^="keyframe "]')).toHaveCount(2);
+});
+
+test("Export SVG downloads the onion skin", async ({ studio: page }) => {
+  await openMorphLab(page);
+  const [download] = await Promise.all([
+    page.waitForEvent("download"),
+    page.getByTestId("export-svg").click(),
+  ]);
+  const { readFile } = await import("node:fs/promises");
+  const svg = await readFile(await download.path(), "utf8");
+  expect(download.suggestedFilename()).toMatch(/\.svg$/);
+  expect(svg).toContain('data-tag="keyframe 0"');
+  expect(svg).toContain('data-tag="keyframe 1"');
+  expect(svg.match(/<polygon class="curve"/g)).toHaveLength(10);
+  expect(svg).not.toContain('class="control-point"');
 });

@@ -43,7 +43,7 @@ export class MorphSettingsPanel {
       testId: "morph-method",
       label: "Method",
       options: MORPH_METHODS,
-      onChange: (method) => actions.edit("Method", (s) => withMorph(s, { method })),
+      onChange: (method) => this.apply("Method", (s) => withMorph(s, { method })),
     });
     this.inbetweens = new SliderField({
       testId: "morph-inbetweens",
@@ -63,7 +63,7 @@ export class MorphSettingsPanel {
         { value: "first", label: "First point" },
         { value: "centroid", label: "Centroid" },
       ],
-      onChange: (anchor) => actions.edit("Anchor", (s) => withMorph(s, { anchor })),
+      onChange: (anchor) => this.apply("Anchor", (s) => withMorph(s, { anchor })),
     });
     this.turn = new SelectField({
       testId: "morph-turn",
@@ -72,7 +72,7 @@ export class MorphSettingsPanel {
         { value: "auto", label: "Auto (shortest)" },
         { value: "flip", label: "Flip (the other way round)" },
       ],
-      onChange: (turn) => actions.edit("Turn", (s) => withMorph(s, { turn })),
+      onChange: (turn) => this.apply("Turn", (s) => withMorph(s, { turn })),
     });
     this.correspondence = new SelectField({
       testId: "morph-correspondence",
@@ -82,7 +82,7 @@ export class MorphSettingsPanel {
         { value: "auto", label: "Automatic (resampled)" },
       ],
       onChange: (mode) =>
-        actions.edit("Correspondence", (s) =>
+        this.apply("Correspondence", (s) =>
           withMorph(s, { correspondence: { ...s.morph.correspondence, mode } }),
         ),
     });
@@ -93,7 +93,7 @@ export class MorphSettingsPanel {
         { value: "linear", label: "Linear" },
         { value: "smooth", label: "Smooth (C1 through the keys)" },
       ],
-      onChange: (timing) => actions.edit("Timing", (s) => withMorph(s, { timing })),
+      onChange: (timing) => this.apply("Timing", (s) => withMorph(s, { timing })),
     });
     const toggle = (
       testId: string,
@@ -103,7 +103,7 @@ export class MorphSettingsPanel {
       new CheckboxField({
         testId,
         label,
-        onChange: (checked) => actions.edit(label, (s) => withDisplay(s, { [field]: checked })),
+        onChange: (checked) => this.apply(label, (s) => withDisplay(s, { [field]: checked })),
       });
     this.showPoints = toggle("morph-show-points", "Points", "showPoints");
     this.showCorrespondence = toggle(
@@ -140,6 +140,13 @@ export class MorphSettingsPanel {
       this.showVertexPaths.element,
       this.compare.element,
     ]);
+  }
+
+  /** One edit; a refused one shows the scene's values again (the control reverts). */
+  private apply(what: string, make: (scene: MorphScene) => MorphScene): boolean {
+    const ok = this.actions.edit(what, make);
+    if (!ok) this.update(this.actions.store.scene);
+    return ok;
   }
 
   update(scene: MorphScene): void {
