@@ -132,3 +132,43 @@ test("a lattice folded over itself colours the inverted vertices red", async ({ 
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText(" 0 folded");
   await expect.poll(async () => (await pixels(page)).red).toBeLessThan(50);
 });
+
+test("shift+click selects several control points; one drag moves them together", async ({ studio: page }) => {
+  await openExample(page, "ffd-twisting-rod");
+  // P(0, 4, 0) and P(2, 4, 2), diagonal corners of the top (not along a gizmo arrow): flat
+  // indices (0 * 5 + 4) * 3 + 0 = 12 and (2 * 5 + 4) * 3 + 2 = 44.
+  const [ax, ay] = await controlPoint(page, 12);
+  await page.mouse.click(ax, ay);
+  const [bx, by] = await controlPoint(page, 44);
+  await page.keyboard.down("Shift");
+  await page.mouse.click(bx, by);
+  await page.keyboard.up("Shift");
+  await expect(page.getByTestId("ffd-selection")).toContainText(",");
+  await page.waitForTimeout(100);
+  await page.mouse.move(bx, by);
+  await page.mouse.down();
+  await page.mouse.move(bx + 40, by + 20, { steps: 6 });
+  await page.mouse.up();
+  await expect(page.getByTestId("undo")).toBeEnabled();
+  const scene = (await savedScene(page)) as { animation: { keyframes: { moves: { offset: number[] }[] }[] } };
+  const moves = scene.animation.keyframes[0]!.moves;
+  expect(moves).toHaveLength(2);
+  expect(moves[0]!.offset).toEqual(moves[1]!.offset);
+});
+
+test("the Explain panel's weights of a vertex inside the lattice sum to 1; edits are autosaved", async ({
+  studio: page,
+}) => {
+  await openExample(page, "ffd-twisting-rod");
+  const box = (await page.getByTestId("ffd-canvas").boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.getByTestId("ffd-explain-body")).toContainText("Σ w = 1.0000");
+  await expect(page.getByTestId("ffd-weights").locator("tr")).toHaveCount(9); // header + 8 largest
+  await page.getByTestId("ffd-div-n").fill("3");
+  await page.getByTestId("ffd-div-n").press("Enter");
+  await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 5 x 4 = 60 control points");
+  await page.waitForTimeout(400); // the autosave's debounce
+  await page.reload();
+  await page.getByTestId("lab-ffd").click();
+  await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 5 x 4 = 60 control points");
+});

@@ -130,13 +130,20 @@ test("Export OBJ has one v line per vertex; Export GLB is binary glTF", async ({
 test("the deform step is measured in the browser (teapot, bunny, 200k-vertex plane)", async ({
   studio: page,
 }, testInfo) => {
-  test.setTimeout(60_000);
-  await openRod(page);
-  await page.getByTestId("ffd-measure").click();
-  await expect(page.getByTestId("ffd-measure-result")).toContainText("plane", { timeout: 45_000 });
-  const result = `${await page.getByTestId("ffd-deform-time").textContent()} (twisting rod)\n${await page
-    .getByTestId("ffd-measure-result")
-    .textContent()}`;
+  test.setTimeout(90_000);
+  const lines: string[] = [];
+  // The rod's 3 x 5 x 3 lattice (general sum) and the teapot's 3 x 3 x 3 (core's power-basis path).
+  for (const example of ["ffd-twisting-rod", "ffd-teapot-squash"]) {
+    await page.getByTestId("examples").selectOption(example);
+    await expect.poll(async () => (await pixels(page)).blue).toBeGreaterThan(500);
+    await page.getByTestId("ffd-measure").click();
+    await expect(page.getByTestId("ffd-measure-result")).toContainText("plane", { timeout: 40_000 });
+    lines.push(
+      `${example}: ${await page.getByTestId("ffd-deform-time").textContent()}`,
+      (await page.getByTestId("ffd-measure-result").textContent()) ?? "",
+    );
+  }
+  const result = lines.join("\n");
   console.log(result);
   await testInfo.attach("ffd-deform-timings", { body: result, contentType: "text/plain" });
 });

@@ -291,7 +291,7 @@ export class FfdView {
     this.transform.detach();
     const { ffd, lattice } = this.built!.animation;
     const size = Math.hypot(...[0, 1, 2].map((a) => lattice.s[a]! + lattice.t[a]! + lattice.u[a]!));
-    this.pointSize = size * 0.018;
+    this.pointSize = size * 0.013;
     this.spheres = Array.from({ length: ffd.controlPointCount }, (_, index) => {
       const sphere = new Mesh(this.sphereGeometry, new MeshBasicMaterial({ depthTest: false }));
       sphere.renderOrder = 2;
