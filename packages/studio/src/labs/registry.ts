@@ -8,4 +8,9 @@ import { createPathLab } from "./pathLab.js";
  * The studio's labs, in switcher order. A new lab (Morph, FFD) is one module exporting a
  * LabFactory, its kind in state/editableScene.ts, and a line here.
  */
-export const LAB_FACTORIES: readonly LabFactory[] = [createPathLab, createMotionLab, createMorphLab, createFfdLab];
+export const LAB_FACTORIES: readonly LabFactory[] = [
+  createPathLab,
+  createMotionLab,
+  createMorphLab,
+  createFfdLab,
+];
