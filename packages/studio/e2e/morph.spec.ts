@@ -238,3 +238,21 @@ test("Export SVG downloads the onion skin", async ({ studio: page }) => {
   expect(svg.match(/<polygon class="curve"/g)).toHaveLength(10);
   expect(svg).not.toContain('class="control-point"');
 });
+
+test("every morph example opens in the Morph lab with its keyframes drawn", async ({ studio: page }) => {
+  await openMorphLab(page);
+  const ids = await page
+    .locator('[data-testid="examples"] option')
+    .evaluateAll((options) =>
+      options.map((o) => (o as HTMLOptionElement).value).filter((v) => v.startsWith("morph-")),
+    );
+  expect(ids.length).toBeGreaterThanOrEqual(11);
+  const view = page.getByTestId("morph-view");
+  for (const id of ids) {
+    await page.getByTestId("examples").selectOption(id);
+    const keyframes = (exampleScene(id).keyframes as unknown[]).length;
+    await expect(page.getByTestId("morph-keyframe").locator("option"), id).toHaveCount(keyframes);
+    await expect(view.locator('.curve[data-tag^="keyframe "]'), id).toHaveCount(keyframes);
+    await expect(page.getByTestId("status")).not.toHaveAttribute("data-kind", "error");
+  }
+});
