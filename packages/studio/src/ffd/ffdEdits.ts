@@ -8,7 +8,8 @@ type Move = FfdScene["animation"]["keyframes"][number]["moves"][number];
 /**
  * Where a control-point drag is stored (the FFD lab's rule):
  * - a scene without keyframes gets one keyframe at t = 0 holding the offset (a single keyframe
- *   holds its state at all times: a static deformation);
+ *   holds its state at all times: a static deformation); a scene with a single keyframe adds the
+ *   offset to it, whatever the current time (it stays static);
  * - otherwise, at a keyframe's time (within 1e-6 s) the offset is added to that keyframe's move of
  *   the point; between keyframes a new keyframe is inserted at the current time holding the
  *   interpolated offsets of every control point there (so the rest of the animation is kept),
@@ -35,6 +36,7 @@ export function withControlPointMoved(
   };
   let keyframes: FfdScene["animation"]["keyframes"];
   if (keys.length === 0) keyframes = [{ time: 0, moves: add([]) }];
+  else if (keys.length === 1) keyframes = [{ time: keys[0]!.time, moves: add(keys[0]!.moves) }];
   else {
     const at = keys.findIndex((k) => Math.abs(k.time - time) < SAME_TIME);
     if (at >= 0) keyframes = keys.map((k, i) => (i === at ? { time: k.time, moves: add(k.moves) } : k));

@@ -115,7 +115,7 @@ export class FfdSettingsPanel {
       button("ffd-reset", "Reset lattice", () => actions.resetLattice()),
       el("p", {
         className: "hint",
-        text: "A drag is stored as a keyframe move at the current time (without keyframes: one keyframe at t = 0).",
+        text: "A drag is stored as a keyframe move at the current time (without keyframes, or with one: in that single, static keyframe).",
       }),
       this.selection,
       el("h2", { text: "Mesh" }),
