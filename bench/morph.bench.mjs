@@ -2,7 +2,7 @@
 // polygons of 1,000 and 10,000 points whose start points are shifted (so both must find the
 // correspondence). Measures building the interpolator and computing 1,000 frames (as arrays),
 // and the quality figures of both at t = 0.5. Run: npm run bench.
-import { Morph, countSelfIntersections, perimeter, signedArea } from "@animlab/core";
+import { countSelfIntersections, Morph, perimeter, signedArea } from "@animlab/core";
 import flubber from "flubber";
 
 const { interpolate } = flubber;
@@ -26,8 +26,13 @@ function time(fn) {
 function quality(points, a, b) {
   const xy = Float64Array.from(points.flat());
   const area = signedArea(xy, true);
-  const expected = 0.5 * signedArea(Float64Array.from(a.flat()), true) + 0.5 * signedArea(Float64Array.from(b.flat()), true);
-  return { areaRatio: area / expected, selfIntersections: countSelfIntersections(xy, true), perimeter: perimeter(xy, true) };
+  const expected =
+    0.5 * signedArea(Float64Array.from(a.flat()), true) + 0.5 * signedArea(Float64Array.from(b.flat()), true);
+  return {
+    areaRatio: area / expected,
+    selfIntersections: countSelfIntersections(xy, true),
+    perimeter: perimeter(xy, true),
+  };
 }
 
 const rows = {};
