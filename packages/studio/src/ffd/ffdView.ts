@@ -114,6 +114,12 @@ export class FfdView {
   private shownScene: FfdScene | null = null;
   private shownTime = Number.NaN;
   private selection: number[] = [];
+  /** The vertex the Explain panel explains, marked by a small dark sphere. */
+  private marked: number | null = null;
+  private readonly marker = new Mesh(
+    new SphereGeometry(1, 12, 8),
+    new MeshBasicMaterial({ color: "#1f2937", depthTest: false }),
+  );
   private drag: { start: Vector3; last: Vector3; indices: number[] } | null = null;
   private press: { x: number; y: number; onGizmo: boolean } | null = null;
   private frame = 0;
@@ -151,6 +157,9 @@ export class FfdView {
     );
     this.edges.renderOrder = 1;
     this.scene3.add(this.edges);
+    this.marker.renderOrder = 3;
+    this.marker.visible = false;
+    this.scene3.add(this.marker);
 
     this.orbit = new OrbitControls(this.camera, this.canvas);
     this.orbit.addEventListener("change", () => this.requestRender());
@@ -181,10 +190,17 @@ export class FfdView {
   }
 
   /** Shows `scene` at `time`; rebuilds the mesh, binding and animation only when they changed. */
-  show(scene: FfdScene, time: number, selection: readonly number[], refit: boolean): void {
+  show(
+    scene: FfdScene,
+    time: number,
+    selection: readonly number[],
+    refit: boolean,
+    marked: number | null = null,
+  ): void {
     const rebuilt = this.ensure(scene);
     if (!this.built) return;
     this.selection = [...selection];
+    this.marked = marked;
     if (rebuilt.lattice || scene !== this.shownScene || time !== this.shownTime) {
       if (!this.drag) this.deformAll(scene, time);
     }
@@ -342,7 +358,18 @@ export class FfdView {
     if (target && show) {
       if (this.transform.object !== target) this.transform.attach(target);
     } else if (this.transform.object) this.transform.detach();
+    this.placeMarker();
     this.publishScreenPoints();
+  }
+
+  private placeMarker(): void {
+    const v = this.marked;
+    const built = this.built;
+    this.marker.visible = v !== null && built !== null && v < built.binding.count;
+    if (!this.marker.visible || v === null) return;
+    const p = this.positions;
+    this.marker.position.set(p[3 * v]!, p[3 * v + 1]!, p[3 * v + 2]!);
+    this.marker.scale.setScalar(this.pointSize * 0.6);
   }
 
   /** The control points' canvas coordinates (CSS px) in data-control-points, for tests and tools. */

@@ -229,7 +229,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     timeline.update(time, duration, playing);
     const target = view.get();
     if (!target) return;
-    target.show(scene, time, selection, refit);
+    target.show(scene, time, selection, refit, hovered);
     refit = false;
     settings.showStats(target.stats, selectionText(target));
     explain.update(hovered === null ? null : target.vertexInfo(hovered), target.stats);
