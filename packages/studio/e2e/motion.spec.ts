@@ -151,7 +151,7 @@ test("marker toggles hide and show each kind of marker", async ({ studio: page }
   await expect(page.locator("circle.uniform-marker")).toHaveCount(10);
 });
 
-test("a reload restores the Motion lab and its scene; the Path lab keeps its own", async ({
+test("a reload restores the Motion lab, its scene and its time; the Path lab keeps its own", async ({
   studio: page,
 }) => {
   await openMotionLab(page);
@@ -159,6 +159,8 @@ test("a reload restores the Motion lab and its scene; the Path lab keeps its own
   await page.getByTestId("duration-number").press("Enter");
   await page.getByTestId("speed-preset").selectOption("sine");
   await expect(page.getByTestId("time-display")).toContainText("/ 8.00 s");
+  await scrubTo(page, 2.5);
+  const car = await carPose(page);
   await page.waitForFunction(() => localStorage.getItem("animlab.scene.v1.motion")?.includes('"sine"'));
   expect(await page.evaluate(() => localStorage.getItem("animlab.studio.lab.v1"))).toBe("motion");
   await page.reload();
@@ -167,6 +169,8 @@ test("a reload restores the Motion lab and its scene; the Path lab keeps its own
   await expect(page.getByTestId("duration-number")).toHaveValue("8");
   await expect(page.locator("circle.arc-length-marker")).toHaveCount(25);
   await expect(page.getByTestId("status")).toContainText("Restored");
+  await expect(page.getByTestId("time-display")).toHaveAttribute("data-value", "2.5");
+  expect((await carPose(page)).points).toEqual(car.points);
   await page.getByTestId("lab-path").click();
   await expect(page.locator("circle.control-point")).toHaveCount(8);
   await page.reload();

@@ -39,7 +39,7 @@ describe("speed presets", () => {
     if (curve.type !== "velocity-curve") return;
     const f = speedProfileFunction(acd);
     expect(curve.keys.map((k) => k.t)).toEqual([0, 0.25, 0.5, 0.75, 1]);
-    curve.keys.forEach((key) => expect(key.s).toBeCloseTo(f.distance(key.t), 3));
+    for (const key of curve.keys) expect(key.s).toBeCloseTo(f.distance(key.t), 3);
     expect(() => speedProfileFunction(curve)).not.toThrow();
   });
 });

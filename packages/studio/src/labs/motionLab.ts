@@ -1,4 +1,10 @@
-import { type MotionScene, motionSceneDrawing, parseSceneOfKind, segmentCountFor } from "@animlab/core";
+import {
+  type MotionScene,
+  motionSceneDrawing,
+  parseSceneOfKind,
+  segmentCountFor,
+  type ViewTransform,
+} from "@animlab/core";
 import { StudioActions } from "../app/actions.js";
 import { MotionExplainPanel } from "../motion/motionExplainPanel.js";
 import { motionSceneModel } from "../motion/motionSceneModel.js";
@@ -10,6 +16,7 @@ import { SpeedPanel } from "../motion/speedPanel.js";
 import { Timeline } from "../motion/timeline.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
+import { readSavedTime, writeSavedTime } from "../state/timeMemory.js";
 import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
 import { ParameterPanel } from "../ui/parameterPanel.js";
@@ -46,12 +53,22 @@ function minimalMotionScene(): MotionScene {
  * comes from core: motionSceneDrawing in 2D, the sampled motion frames in 3D.
  */
 export function createMotionLab(context: LabContext): LabStartup {
-  const { status } = context;
+  const { status, storage } = context;
   const cache = new SceneMotionCache();
   const { store, restored } = createLabStore(motionSceneModel(cache), context, minimalMotionScene);
   const interaction = new InteractionState();
   const clock = new PlaybackClock();
   clock.setDuration(store.scene.motion.duration);
+  // A reload shows the instant that was shown (the time is saved whenever playback is paused).
+  if (storage) {
+    const saved = restored.restored === "restored" ? readSavedTime(storage, "motion") : null;
+    if (saved !== null) clock.seek(saved);
+    const save = () => writeSavedTime(storage, "motion", clock.time);
+    clock.changed.on(() => {
+      if (!clock.playing) save();
+    });
+    window.addEventListener("pagehide", save);
+  }
   // Export SVG / PNG show the object where it is now.
   const actions = new StudioActions(store, interaction, status, (scene, view) =>
     motionSceneDrawing(scene, { ...(view ? { view } : {}), time: clock.time, built: cache.get(scene) }),
@@ -83,8 +100,12 @@ export function createMotionLab(context: LabContext): LabStartup {
   );
 
   /** What was drawn last, so a playback frame only moves the object and the cursors. */
-  let shown: { scene: MotionScene; selected: number | null; hover: number | null; view: unknown } | null =
-    null;
+  let shown: {
+    scene: MotionScene;
+    selected: number | null;
+    hover: number | null;
+    view: ViewTransform;
+  } | null = null;
   const render = () => {
     const { scene, view } = store;
     const built = cache.get(scene);
