@@ -2,7 +2,7 @@ import { defineConfig } from "@playwright/test";
 
 // Browser tests drive Debian's Chromium (never a downloaded browser) against the built studio
 // served by `vite preview`.
-const port = 4173;
+const port = Number(process.env.ANIMLAB_E2E_PORT ?? 4173);
 export default defineConfig({
   testDir: "packages/studio/e2e",
   timeout: 60_000,
