@@ -3,7 +3,7 @@ import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { decodeGif, distinctFrames } from "../../../scripts/test/media.js";
 import { expect, test } from "./fixtures.js";
-import { openMotionLab } from "./motionHelpers.js";
+import { openMotionLab, scrubTo } from "./motionHelpers.js";
 
 test("Export animation… in the Motion lab offers the motion at the scene's timing and exports it as a GIF", async ({
   studio: page,
@@ -39,4 +39,28 @@ test("Export animation… in the Motion lab offers the motion at the scene's tim
   expect(gif.frames.length).toBe(9);
   // The car moves every frame (the path and markers stay): every frame differs.
   expect(distinctFrames(gif.frames)).toBe(9);
+});
+
+test("Export SVG in the Motion lab is the picture on screen: the car where it is now, both kinds of markers", async ({
+  studio: page,
+}) => {
+  await openMotionLab(page);
+  await scrubTo(page, 2.5);
+  const [download] = await Promise.all([
+    page.waitForEvent("download"),
+    page.getByTestId("export-svg").click(),
+  ]);
+  expect(download.suggestedFilename()).toMatch(/^a-car-on-a-winding-road.*\.svg$/);
+  const svg = await readFile((await download.path())!, "utf8");
+  const exported = await page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, "image/svg+xml");
+    return {
+      arc: doc.querySelectorAll("circle.arc-length-marker").length,
+      uniform: doc.querySelectorAll("circle.uniform-marker").length,
+      car: doc.querySelector("polygon.object")?.getAttribute("points") ?? null,
+    };
+  }, svg);
+  expect(exported.arc).toBe(25);
+  expect(exported.uniform).toBe(25);
+  expect(exported.car).toBe(await page.locator("polygon.object").first().getAttribute("points"));
 });

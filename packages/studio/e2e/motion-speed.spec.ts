@@ -34,6 +34,7 @@ test("the speed preset changes v(t): accelerate-cruise-decelerate is flat in the
   await expect(page.locator(".speed-handle")).toHaveCount(0);
 
   await page.getByTestId("speed-preset").selectOption("sine");
+  await expect.poll(() => plotPoints(page, "v")).not.toEqual(constant);
   const sine = (await plotPoints(page, "v")).map(([, y]) => y);
   // A bell: the peak (smallest y) in the middle.
   const peak = sine.indexOf(Math.min(...sine));
@@ -91,6 +92,7 @@ test("a key dragged back past its neighbour in time is refused: the error shows 
 }) => {
   await openMotionLab(page);
   await page.getByTestId("examples").selectOption("motion-velocity-curve");
+  await expect(page.locator(".speed-key")).toHaveCount(5); // drawn
   const key = page.getByTestId("speed-key-2");
   const before = await plotPoints(page, "s");
   const curveBefore = await page.getByTestId("speed-curve").getAttribute("points");

@@ -1,11 +1,15 @@
 import type { Locator, Page } from "@playwright/test";
 import { expect, type Point, parsePoints, setRange } from "./fixtures.js";
 
-/** Opens the Motion lab with the lab switcher (it starts on motion-car-road). */
+/**
+ * Opens the Motion lab with the lab switcher (it starts on motion-car-road) and waits for its
+ * first drawing (the lab draws on the next animation frame; the time readout is written then).
+ */
 export async function openMotionLab(page: Page): Promise<void> {
   await page.getByTestId("lab-motion").click();
   await expect(page.getByTestId("lab-motion")).toHaveAttribute("aria-selected", "true");
   await expect(page.getByTestId("motion-stage")).toBeVisible();
+  await expect(page.getByTestId("time-display")).not.toBeEmpty();
 }
 
 /** Moves the timeline's scrubber to `time` seconds (input events, as a drag of it does). */
