@@ -87,6 +87,13 @@ export function createMotionLab(context: LabContext): LabStartup {
   const numbers = new MotionExplainPanel();
   const pathExplain = new ExplainPanel("Path curve");
 
+  /** What was drawn last, so a playback frame only moves the object and the cursors. */
+  let shown: {
+    scene: MotionScene;
+    selected: number | null;
+    hover: number | null;
+    view: ViewTransform;
+  } | null = null;
   let refit3d = true;
   const view3d = new LazyView<MotionView3d>(
     async () => new (await import("../view3d/motionView3d.js")).MotionView3d(actions),
@@ -99,13 +106,6 @@ export function createMotionLab(context: LabContext): LabStartup {
     (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
   );
 
-  /** What was drawn last, so a playback frame only moves the object and the cursors. */
-  let shown: {
-    scene: MotionScene;
-    selected: number | null;
-    hover: number | null;
-    view: ViewTransform;
-  } | null = null;
   const render = () => {
     const { scene, view } = store;
     const built = cache.get(scene);
