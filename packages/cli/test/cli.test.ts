@@ -11,7 +11,11 @@ const bin = join(root, "packages/cli/dist/bin.js");
 const example = (name: string) => join(root, "examples", name);
 
 function animlab(...args: string[]) {
-  const result = spawnSync(process.execPath, [bin, ...args], { encoding: "utf8", cwd: root, maxBuffer: 512 * 1024 * 1024 });
+  const result = spawnSync(process.execPath, [bin, ...args], {
+    encoding: "utf8",
+    cwd: root,
+    maxBuffer: 512 * 1024 * 1024,
+  });
   return { code: result.status, stdout: result.stdout, stderr: result.stderr };
 }
 
