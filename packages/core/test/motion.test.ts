@@ -291,3 +291,47 @@ describe("motionAnimation (the frames every output encodes)", () => {
     );
   });
 });
+
+describe("motion scene validation of velocity curves", () => {
+  it("reports keys whose spline runs back in time at the JSON path of the first key", () => {
+    const base = JSON.parse(readFileSync(join(root, "examples/motion-car-road.json"), "utf8"));
+    const scene = {
+      ...base,
+      motion: {
+        ...base.motion,
+        profile: {
+          type: "velocity-curve",
+          tension: 1,
+          keys: [
+            { t: 0, s: 0 },
+            { t: 0.45, s: 0 },
+            { t: 0.5, s: 1 },
+            { t: 1, s: 1 },
+          ],
+        },
+      },
+    };
+    let issues: { path: string; message: string }[] = [];
+    try {
+      parseScene(scene);
+    } catch (error) {
+      issues = (error as { issues: { path: string; message: string }[] }).issues;
+    }
+    expect(issues.length).toBe(1);
+    expect(issues[0]!.path).toMatch(/^motion\.profile\.keys\[\d\]$/);
+    expect(issues[0]!.message).toMatch(/runs back in time/);
+  });
+
+  it("updates a given arc-length parameterization instead of rebuilding it", async () => {
+    const { buildSceneMotion } = await import("../src/index.js");
+    const scene = example("motion-car-road.json");
+    const first = buildSceneMotion(scene);
+    const moved = parseScene({
+      ...scene,
+      path: { ...scene.path, points: scene.path.points.map((p, i) => (i === 4 ? [p[0]! + 5, p[1]!] : p)) },
+    }) as MotionScene;
+    const second = buildSceneMotion(moved, first.arc);
+    expect(second.arc).toBe(first.arc);
+    expect(first.arc.rebuiltSegments).toBe(4);
+  });
+});

@@ -36,12 +36,19 @@ export interface SceneMotion {
 }
 
 /**
- * Builds the path, its arc-length parameterization and the motion of a motion scene.
+ * Builds the path, its arc-length parameterization (updating `arc` when given) and the motion
+ * of a motion scene.
  * Absolute distances beyond the path's length are refused with the field named.
  */
 export function buildSceneMotion(scene: MotionScene, arc?: ArcLengthParameterization): SceneMotion {
   const curve = buildPathCurve(scene.path);
-  const parameterization = arc && arc.curve === curve ? arc : new ArcLengthParameterization(curve);
+  // A previous parameterization is updated in place: only the segments whose coefficients
+  // changed are integrated again (a dragged control point touches at most four).
+  let parameterization: ArcLengthParameterization;
+  if (arc) {
+    arc.update(curve);
+    parameterization = arc;
+  } else parameterization = new ArcLengthParameterization(curve);
   const L = parameterization.totalLength;
   const { distance } = scene.motion;
   let from = distance.from;

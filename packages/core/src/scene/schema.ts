@@ -1,5 +1,7 @@
 import { z } from "zod";
 import { MAX_GRAIN } from "../curves/sampling.js";
+import { AnimlabInputError } from "../errors.js";
+import { VelocityCurve } from "../timing/velocityCurve.js";
 
 /**
  * animlab scene format, version 1.
@@ -256,6 +258,24 @@ export const motionSchema = z
             input: keys[i]!.t,
           });
         }
+      }
+    }
+    if (profile.type === "velocity-curve" && context.issues.length === 0) {
+      // The spline through the keys must keep time increasing (VelocityCurve checks T'(u) > 0).
+      try {
+        new VelocityCurve(profile.keys, profile.tension);
+      } catch (error) {
+        if (error instanceof AnimlabInputError) {
+          const match = /^keys\[(\d+)\.\.(\d+)\]/.exec(error.field);
+          context.addIssue({
+            code: "custom",
+            path: match ? ["profile", "keys", Number(match[1])] : ["profile", "keys"],
+            message: match
+              ? `between keys ${match[1]} and ${match[2]} the distance-time spline runs back in time; move the keys apart in time or lower the tension`
+              : error.message,
+            input: profile.keys,
+          });
+        } else throw error;
       }
     }
     if (profile.type === "sine-cruise" && profile.easeIn > profile.easeOut) {
