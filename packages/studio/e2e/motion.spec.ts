@@ -200,7 +200,8 @@ test("opening a motion file switches to the Motion lab; a bad one names the JSON
   const status = page.getByTestId("status");
   await expect(status).toHaveAttribute("data-kind", "error");
   await expect(status).toContainText("time-goes-back.json");
-  await expect(status).toContainText("motion.profile.keys[1..2]");
+  await expect(status).toContainText("motion.profile.keys[1]");
+  await expect(status).toContainText("between keys 1 and 2");
   await expect(page.getByTestId("lab-path")).toHaveAttribute("aria-selected", "true");
   expect(await curvePoints(page)).toEqual(before);
 
