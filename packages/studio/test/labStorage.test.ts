@@ -65,18 +65,31 @@ describe("per-lab storage", () => {
       expect(wrongKind.error.message).toMatch(/kind: expected a "path" scene/);
   });
 
-  it("the Motion lab refuses what core's build refuses, with the JSON path", () => {
+  it("the Motion lab refuses what the schema and core's build refuse, with the JSON path", () => {
     const model = motionSceneModel(new SceneMotionCache());
+    // Keys whose spline runs back in time: the schema refuses them.
     const back = motion([
       { t: 0, s: 0 },
       { t: 0.45, s: 0.5 },
       { t: 0.5, s: 0.55 },
       { t: 1, s: 1 },
     ]);
-    expect(() => parseSceneOfKind(back, "motion")).not.toThrow(); // the schema lets it through
-    expect(() => model.parse(back, "bad.json")).toThrow(
-      /^bad\.json: invalid scene: motion\.profile\.keys\[1\.\.2\]: must be keys/,
+    expect(() => parseSceneOfKind(back, "motion")).toThrow(
+      /motion\.profile\.keys\[1\]: between keys 1 and 2/,
     );
+    expect(() => model.parse(back, "bad.json")).toThrow(
+      /^bad\.json: invalid scene: motion\.profile\.keys\[1\]/,
+    );
+    // An absolute distance beyond the path's length: the schema lets it through, the build refuses it.
+    const far = {
+      ...(motion([
+        { t: 0, s: 0 },
+        { t: 1, s: 1 },
+      ]) as object),
+      motion: { distance: { unit: "absolute", to: 1e9 } },
+    };
+    expect(() => parseSceneOfKind(far, "motion")).not.toThrow();
+    expect(() => model.parse(far, "far.json")).toThrow(/^far\.json: invalid scene: motion\.distance\.to/);
   });
 
   it("remembers the open lab, ignoring unknown values", () => {
