@@ -10,19 +10,9 @@
 import { ArcLengthParameterization, cardinalSpline } from "@animlab/core";
 import { CatmullRomCurve3, Vector3 } from "three";
 import { Bench } from "tinybench";
+import { UNEVEN_POINTS_3D } from "./testCurve.mjs";
 
-const points = [
-  [0, 0, 0],
-  [1, 2, 0.5],
-  [1.5, 2.2, 1],
-  [4, 1, 0.2],
-  [5, -1, -1],
-  [5.2, -1.1, -0.8],
-  [7, 0, 0],
-  [8, 3, 1],
-  [11, 2, 2],
-  [12, 0, 0],
-];
+const points = UNEVEN_POINTS_3D;
 const curve = cardinalSpline(points, { tension: 0.5, endpoints: "reflect" });
 const segments = curve.segmentCount;
 const truth = new ArcLengthParameterization(curve, { tolerance: 1e-13 });

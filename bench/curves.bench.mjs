@@ -5,20 +5,9 @@
 import { cardinalSpline, catmullRomSpline, sampleCurve } from "@animlab/core";
 import { CatmullRomCurve3, Vector3 } from "three";
 import { Bench } from "tinybench";
+import { UNEVEN_POINTS_3D } from "./testCurve.mjs";
 
-// Ten unevenly spaced 3D points (the ANCHORS.md test curve shape).
-const points = [
-  [0, 0, 0],
-  [1, 2, 0.5],
-  [1.5, 2.2, 1],
-  [4, 1, 0.2],
-  [5, -1, -1],
-  [5.2, -1.1, -0.8],
-  [7, 0, 0],
-  [8, 3, 1],
-  [11, 2, 2],
-  [12, 0, 0],
-];
+const points = UNEVEN_POINTS_3D;
 const vectors = points.map(([x, y, z]) => new Vector3(x, y, z));
 const threeUniform = new CatmullRomCurve3(vectors, false, "catmullrom", 0.5);
 const threeCentripetal = new CatmullRomCurve3(vectors, false, "centripetal");
