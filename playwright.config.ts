@@ -3,6 +3,9 @@ import { defineConfig } from "@playwright/test";
 // Browser tests drive Debian's Chromium (never a downloaded browser) against the built studio
 // served by `vite preview`.
 const port = Number(process.env.ANIMLAB_E2E_PORT ?? 4173);
+// A private build folder (ANIMLAB_STUDIO_OUTDIR, also read by vite.config.ts) lets two test runs
+// share one checkout; each then previews its own copy (hence --bypass-lock).
+const privateOutDir = process.env.ANIMLAB_STUDIO_OUTDIR;
 export default defineConfig({
   testDir: "packages/studio/e2e",
   timeout: 60_000,
@@ -29,7 +32,7 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `npx vite preview --port ${port} --strictPort --host 127.0.0.1`,
+    command: `npx vite preview --port ${port} --strictPort --host 127.0.0.1${privateOutDir ? " --bypass-lock" : ""}`,
     cwd: "packages/studio",
     url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: false,

@@ -20,7 +20,8 @@ export default defineConfig({
   },
   build: {
     target: "es2022",
-    outDir: "dist",
+    // ANIMLAB_STUDIO_OUTDIR lets parallel checkouts (or helpers) build and preview private copies.
+    outDir: process.env.ANIMLAB_STUDIO_OUTDIR ?? "dist",
     emptyOutDir: true,
     chunkSizeWarningLimit: 1000,
   },
