@@ -1,5 +1,6 @@
 import type { z } from "zod";
 import { describeValue } from "../errors.js";
+import { migrateSceneDocument } from "./migrations.js";
 import { type Scene, sceneSchema } from "./schema.js";
 
 /** One problem found in a scene: the JSON path of the field, and what is wrong. */
@@ -74,12 +75,16 @@ function toSceneIssues(error: z.ZodError, input: unknown): SceneIssue[] {
 }
 
 /**
- * Validates a parsed JSON value as a scene and applies defaults. Throws a
- * {@link SceneValidationError} listing every problem, each with its JSON path.
+ * Validates a parsed JSON value as a scene and applies defaults. A file of an older format
+ * version is first migrated to the current one (scene/migrations.ts); a newer version is refused
+ * at `version`. Throws a {@link SceneValidationError} listing every problem, each with its JSON
+ * path (of the migrated document).
  */
 export function parseScene(input: unknown, source?: string): Scene {
-  const result = sceneSchema.safeParse(input);
-  if (!result.success) throw new SceneValidationError(toSceneIssues(result.error, input), source);
+  const migrated = migrateSceneDocument(input);
+  if (!migrated.ok) throw new SceneValidationError([migrated.issue], source);
+  const result = sceneSchema.safeParse(migrated.document);
+  if (!result.success) throw new SceneValidationError(toSceneIssues(result.error, migrated.document), source);
   return result.data;
 }
 
@@ -99,8 +104,10 @@ export function parseSceneText(text: string, source?: string): Scene {
 
 /** Validates without throwing: the problems found, empty when the scene is valid. */
 export function validateScene(input: unknown): SceneIssue[] {
-  const result = sceneSchema.safeParse(input);
-  return result.success ? [] : toSceneIssues(result.error, input);
+  const migrated = migrateSceneDocument(input);
+  if (!migrated.ok) return [migrated.issue];
+  const result = sceneSchema.safeParse(migrated.document);
+  return result.success ? [] : toSceneIssues(result.error, migrated.document);
 }
 
 /**
