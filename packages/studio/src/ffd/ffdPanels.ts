@@ -8,6 +8,8 @@ export interface FfdPanelActions {
   setLattice(field: "basis" | "outside", value: string): void;
   setMesh(name: string): void;
   setDisplay(field: "showLattice" | "showFoldOver", value: boolean): void;
+  /** Drag points of the mesh (direct manipulation) instead of control points. */
+  setDirectMode(on: boolean): void;
   resetLattice(): void;
   exportObj(): void;
   exportGlb(): void;
@@ -57,6 +59,7 @@ export class FfdSettingsPanel {
   private readonly basis: HTMLSelectElement;
   private readonly outside: HTMLSelectElement;
   private readonly mesh: HTMLSelectElement;
+  private readonly dragMode: HTMLSelectElement;
   private readonly showLattice: HTMLInputElement;
   private readonly showFoldOver: HTMLInputElement;
   private readonly summary = el("p", { testId: "ffd-lattice-summary" });
@@ -102,6 +105,14 @@ export class FfdSettingsPanel {
       ],
       (v) => actions.setMesh(v),
     );
+    this.dragMode = select(
+      "ffd-drag-mode",
+      [
+        ["points", "control points (gizmo)"],
+        ["mesh", "points of the mesh (direct manipulation)"],
+      ],
+      (v) => actions.setDirectMode(v === "mesh"),
+    );
     this.showLattice = checkbox("ffd-show-lattice", (v) => actions.setDisplay("showLattice", v));
     this.showFoldOver = checkbox("ffd-show-foldover", (v) => actions.setDisplay("showFoldOver", v));
     this.element = el("section", { className: "panel ffd-settings", testId: "ffd-settings" }, [
@@ -113,6 +124,11 @@ export class FfdSettingsPanel {
       field("Outside the lattice", this.outside),
       this.summary,
       button("ffd-reset", "Reset lattice", () => actions.resetLattice()),
+      field("Drag", this.dragMode),
+      el("p", {
+        className: "hint",
+        text: "Dragging a point of the mesh (or Alt+drag in either mode) solves the smallest lattice change that moves it with the cursor: ΔP = B⁺ΔX (Hsu, Hughes, Kaufman 1992).",
+      }),
       el("p", {
         className: "hint",
         text: "A drag is stored as a keyframe move at the current time (without keyframes, or with one: in that single, static keyframe).",
@@ -137,7 +153,8 @@ export class FfdSettingsPanel {
     ]);
   }
 
-  update(scene: FfdScene): void {
+  update(scene: FfdScene, directMode: boolean): void {
+    this.dragMode.value = directMode ? "mesh" : "points";
     const { lattice, mesh, display } = scene;
     this.divisions.forEach((input, axis) => {
       if (document.activeElement !== input) input.value = String(lattice.divisions[axis]);

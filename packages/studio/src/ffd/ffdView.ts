@@ -20,6 +20,7 @@ import {
   MeshBasicMaterial,
   MeshStandardMaterial,
   PerspectiveCamera,
+  Plane,
   Raycaster,
   Scene,
   SphereGeometry,
@@ -43,6 +44,11 @@ const FOLD_COLOR = new Color("#e00000");
 export interface FfdViewEvents {
   /** Control points (flat indices) were dragged together by `delta` (one gesture, on release). */
   moved(indices: readonly number[], delta: [number, number, number]): void;
+  /**
+   * A point of the mesh was dragged (direct manipulation, one gesture, on release): the control
+   * points' changes (flat index, xyz delta) that moved `vertex` to `target`.
+   */
+  meshDragged(vertex: number, changes: readonly { index: number; delta: [number, number, number] }[]): void;
   /** The selection changed (click, shift+click). */
   selected(indices: readonly number[]): void;
   /** The vertex under the pointer (or null). */
@@ -71,6 +77,29 @@ export interface DeformStats {
   folded: number;
   bounds: [number[], number[]];
   lattice: [number, number, number];
+}
+
+/** The last direct-manipulation drag, published for tests and tools (data-direct-drag). */
+export interface DirectDragState {
+  vertex: number;
+  /** The vertex's deformed position when pressed, and where the cursor asked it to go. */
+  start: [number, number, number];
+  target: [number, number, number];
+  /** True while the button is down. */
+  active: boolean;
+}
+
+/** A press on the mesh in direct-manipulation mode (Hsu, Hughes, Kaufman 1992). */
+interface MeshDrag {
+  pointerId: number;
+  vertex: number;
+  /** The plane through the vertex facing the camera: the cursor moves the vertex in it. */
+  plane: Plane;
+  /** Where the press ray met the plane, and the vertex then. */
+  startHit: Vector3;
+  start: Vector3;
+  /** The control points at the press (the gesture's change is the difference on release). */
+  startPoints: Float64Array;
 }
 
 interface Built {
@@ -121,6 +150,10 @@ export class FfdView {
     new MeshBasicMaterial({ color: "#1f2937", depthTest: false }),
   );
   private drag: { start: Vector3; last: Vector3; indices: number[] } | null = null;
+  private meshDrag: MeshDrag | null = null;
+  private direct: DirectDragState | null = null;
+  /** Drag mode: false = control points with the gizmo, true = points of the mesh (also Alt+drag). */
+  private directMode = false;
   private press: { x: number; y: number; onGizmo: boolean } | null = null;
   private frame = 0;
   private pointSize = 0.05;
@@ -170,12 +203,18 @@ export class FfdView {
     this.transform.addEventListener("dragging-changed", (event) => this.onDragging(event.value === true));
     this.transform.addEventListener("objectChange", () => this.onObjectChange());
 
+    // Direct manipulation listens in the capture phase, so a press on the mesh in that mode
+    // reaches neither OrbitControls nor TransformControls (both listen in the bubble phase).
+    this.canvas.addEventListener("pointerdown", (event) => this.onMeshPress(event), { capture: true });
+    this.canvas.addEventListener("pointermove", (event) => this.onMeshMove(event), { capture: true });
+    this.canvas.addEventListener("pointerup", (event) => this.onMeshRelease(event), { capture: true });
+    this.canvas.addEventListener("pointercancel", (event) => this.onMeshRelease(event), { capture: true });
     this.canvas.addEventListener("pointerdown", (event) => {
       this.press = { x: event.clientX, y: event.clientY, onGizmo: this.transform.axis !== null };
     });
     this.canvas.addEventListener("pointerup", (event) => this.onPointerUp(event));
     this.canvas.addEventListener("pointermove", (event) => {
-      if (event.buttons === 0 && !this.drag) this.updateHover(event);
+      if (event.buttons === 0 && !this.drag && !this.meshDrag) this.updateHover(event);
     });
     new ResizeObserver(() => this.resize()).observe(this.element);
   }
@@ -186,7 +225,13 @@ export class FfdView {
   }
 
   get dragging(): boolean {
-    return this.drag !== null;
+    return this.drag !== null || this.meshDrag !== null;
+  }
+
+  /** Drag mode: true drags points of the mesh (direct manipulation), false control points. */
+  setDirectMode(on: boolean): void {
+    this.directMode = on;
+    this.canvas.classList.toggle("ffd-direct", on);
   }
 
   /** Shows `scene` at `time`; rebuilds the mesh, binding and animation only when they changed. */
@@ -202,8 +247,9 @@ export class FfdView {
     this.selection = [...selection];
     this.marked = marked;
     if (rebuilt.lattice || scene !== this.shownScene || time !== this.shownTime) {
-      if (!this.drag) this.deformAll(scene, time);
+      if (!this.dragging) this.deformAll(scene, time);
     }
+    if (rebuilt.mesh) this.direct = null;
     if (rebuilt.mesh || refit) this.frameCamera(scene);
     this.shownScene = scene;
     this.shownTime = time;
@@ -381,6 +427,29 @@ export class FfdView {
       return [Math.round(((v.x + 1) / 2) * rect.width), Math.round(((1 - v.y) / 2) * rect.height)];
     });
     this.canvas.dataset.controlPoints = JSON.stringify(screen);
+    const direct = this.direct;
+    if (!direct || !this.built || direct.vertex >= this.built.binding.count) {
+      delete this.canvas.dataset.directDrag;
+      return;
+    }
+    const p = this.positions;
+    const o = 3 * direct.vertex;
+    const position: [number, number, number] = [p[o]!, p[o + 1]!, p[o + 2]!];
+    const toScreen = (x: number, y: number, z: number) => {
+      v.set(x, y, z).project(this.camera);
+      return [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height];
+    };
+    // World units per CSS pixel at the vertex's depth (for pixel-derived tolerances).
+    const depth = v.set(...position).applyMatrix4(this.camera.matrixWorldInverse).z;
+    const worldPerPixel =
+      (2 * Math.abs(depth) * Math.tan((this.camera.fov * Math.PI) / 360)) / Math.max(1, rect.height);
+    this.canvas.dataset.directDrag = JSON.stringify({
+      ...direct,
+      position,
+      screen: toScreen(...position),
+      startScreen: toScreen(...direct.start),
+      worldPerPixel,
+    });
   }
 
   private frameCamera(scene: FfdScene): void {
@@ -458,6 +527,120 @@ export class FfdView {
     this.requestRender();
   }
 
+  /** The vertex of the mesh under the pointer: the hit triangle's corner nearest the hit point. */
+  private pickVertex(event: PointerEvent): number | null {
+    this.raycaster.setFromCamera(this.pointer(event), this.camera);
+    const hit = this.raycaster.intersectObject(this.mesh, false)[0];
+    if (!hit?.face) return null;
+    const p = this.positions;
+    let best = hit.face.a;
+    let bestDistance = Number.POSITIVE_INFINITY;
+    for (const v of [hit.face.a, hit.face.b, hit.face.c]) {
+      const d = hit.point.distanceToSquared(new Vector3(p[3 * v], p[3 * v + 1], p[3 * v + 2]));
+      if (d < bestDistance) {
+        bestDistance = d;
+        best = v;
+      }
+    }
+    return best;
+  }
+
+  /**
+   * Direct manipulation, press: in mesh-drag mode (or with Alt) a press on the mesh picks the
+   * vertex under the cursor; the cursor then moves it in the plane through it facing the camera.
+   */
+  private onMeshPress(event: PointerEvent): void {
+    if (!(this.directMode || event.altKey) || event.button !== 0 || this.transform.axis !== null) return;
+    const built = this.built;
+    if (!built || !this.shownScene || this.drag) return;
+    const vertex = this.pickVertex(event);
+    if (vertex === null) return; // off the mesh: orbit as usual
+    event.stopImmediatePropagation();
+    event.preventDefault();
+    if (built.binding.influence[vertex] === 0) {
+      this.events.error(
+        `Vertex ${vertex} is outside the lattice and not deformed (outside: "${built.animation.ffd.outside}"); drag a vertex inside it`,
+      );
+      return;
+    }
+    const p = this.positions;
+    const start = new Vector3(p[3 * vertex], p[3 * vertex + 1], p[3 * vertex + 2]);
+    const normal = this.camera.getWorldDirection(new Vector3());
+    const plane = new Plane().setFromNormalAndCoplanarPoint(normal, start);
+    const startHit = this.raycaster.ray.intersectPlane(plane, new Vector3());
+    if (!startHit) return;
+    this.canvas.setPointerCapture(event.pointerId);
+    this.orbit.enabled = false;
+    this.meshDrag = {
+      pointerId: event.pointerId,
+      vertex,
+      plane,
+      startHit,
+      start,
+      startPoints: Float64Array.from(built.animation.ffd.controlPoints),
+    };
+    this.direct = {
+      vertex,
+      start: [start.x, start.y, start.z],
+      target: [start.x, start.y, start.z],
+      active: true,
+    };
+    this.events.hovered(vertex);
+  }
+
+  /**
+   * Direct manipulation, move: the target is the vertex at the press plus the cursor's motion in
+   * the plane; core's directManipulation solves the smallest lattice change dP = B+ dX that moves
+   * the vertex there (Hsu, Hughes, Kaufman 1992), then the mesh is deformed anew.
+   */
+  private onMeshMove(event: PointerEvent): void {
+    const drag = this.meshDrag;
+    if (!drag || event.pointerId !== drag.pointerId || !this.built || !this.shownScene) return;
+    event.stopImmediatePropagation();
+    this.raycaster.setFromCamera(this.pointer(event), this.camera);
+    const hit = this.raycaster.ray.intersectPlane(drag.plane, new Vector3());
+    if (!hit) return;
+    const target = drag.start.clone().add(hit.sub(drag.startHit));
+    const p = this.positions;
+    const o = 3 * drag.vertex;
+    const delta = [target.x - p[o]!, target.y - p[o + 1]!, target.z - p[o + 2]!];
+    this.direct = { ...this.direct!, target: [target.x, target.y, target.z] };
+    if (delta.every((d) => d === 0)) return;
+    const { ffd } = this.built.animation;
+    const started = performance.now();
+    ffd.directManipulation(this.built.binding, [drag.vertex], delta);
+    ffd.deform(this.built.binding, p);
+    const dragMs = performance.now() - started;
+    this.afterPositions(this.shownScene, 0, dragMs);
+    this.syncLattice(this.shownScene);
+    this.requestRender();
+  }
+
+  /** Direct manipulation, release: the lattice's change goes to the lab (one undo step). */
+  private onMeshRelease(event: PointerEvent): void {
+    const drag = this.meshDrag;
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    event.stopImmediatePropagation();
+    this.meshDrag = null;
+    this.orbit.enabled = true;
+    if (this.canvas.hasPointerCapture(event.pointerId)) this.canvas.releasePointerCapture(event.pointerId);
+    if (this.direct) this.direct = { ...this.direct, active: false };
+    const built = this.built;
+    if (!built) return;
+    const points = built.animation.ffd.controlPoints;
+    const changes: { index: number; delta: [number, number, number] }[] = [];
+    for (let index = 0; index < points.length / 3; index++) {
+      const delta: [number, number, number] = [0, 1, 2].map(
+        (a) => points[3 * index + a]! - drag.startPoints[3 * index + a]!,
+      ) as [number, number, number];
+      if (delta.some((d) => d !== 0)) changes.push({ index, delta });
+    }
+    // The next show() evaluates the stored scene anew (also if the lab refuses the change).
+    this.shownTime = Number.NaN;
+    if (changes.length > 0) this.events.meshDragged(drag.vertex, changes);
+    this.requestRender();
+  }
+
   private pointer(event: PointerEvent): Vector2 {
     const rect = this.canvas.getBoundingClientRect();
     return new Vector2(
@@ -489,23 +672,7 @@ export class FfdView {
 
   private updateHover(event: PointerEvent): void {
     if (!this.built) return;
-    this.raycaster.setFromCamera(this.pointer(event), this.camera);
-    const hit = this.raycaster.intersectObject(this.mesh, false)[0];
-    if (!hit?.face) {
-      this.events.hovered(null);
-      return;
-    }
-    const p = this.positions;
-    let best = hit.face.a;
-    let bestDistance = Number.POSITIVE_INFINITY;
-    for (const v of [hit.face.a, hit.face.b, hit.face.c]) {
-      const d = hit.point.distanceToSquared(new Vector3(p[3 * v], p[3 * v + 1], p[3 * v + 2]));
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = v;
-      }
-    }
-    this.events.hovered(best);
+    this.events.hovered(this.pickVertex(event));
   }
 
   /** The Explain panel's numbers for `vertex`: (s, t, u), the control points' weights. */

@@ -41,6 +41,8 @@ export function createFfdLab(context: LabContext): LabStartup {
   let selection: number[] = [];
   let hovered: number | null = null;
   let refit = true;
+  /** Drag mode (not part of the scene): points of the mesh (direct manipulation) or control points. */
+  let directMode = false;
 
   const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean => {
     let candidate: FfdScene;
@@ -80,6 +82,17 @@ export function createFfdLab(context: LabContext): LabStartup {
             ),
           );
         },
+        meshDragged(vertex, changes) {
+          const target = view.loaded!;
+          edit(`Drag vertex ${vertex}`, (scene) =>
+            changes.reduce(
+              (next, { index, delta }) =>
+                withControlPointMoved(next, target.restPositions, time, target.pointIndex(index), delta),
+              scene,
+            ),
+          );
+          changed.emit(); // shows the stored scene (or the old one if the change was refused)
+        },
         selected(indices) {
           selection = [...indices];
           changed.emit();
@@ -94,6 +107,7 @@ export function createFfdLab(context: LabContext): LabStartup {
         },
       }),
     (loaded) => {
+      loaded.setDirectMode(directMode);
       viewHost.append(loaded.element);
       refit = true;
       changed.emit();
@@ -123,6 +137,11 @@ export function createFfdLab(context: LabContext): LabStartup {
         hovered = null;
         refit = true;
       }
+    },
+    setDirectMode(on) {
+      directMode = on;
+      view.loaded?.setDirectMode(on);
+      changed.emit();
     },
     setDisplay(field, value) {
       edit(`Display ${field}`, (scene) => ({ ...scene, display: { ...scene.display, [field]: value } }));
@@ -225,7 +244,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     const scene = store.scene;
     const duration = scene.animation.duration;
     if (time > duration) time = duration;
-    settings.update(scene);
+    settings.update(scene, directMode);
     timeline.update(time, duration, playing);
     const target = view.get();
     if (!target) return;
