@@ -96,6 +96,13 @@ export { countSelfIntersections } from "./morph/selfIntersections.js";
 export { Motion, type MotionOptions, type MotionSample, STANDARD_GRAVITY } from "./motion/motion.js";
 export { motionAnimation, motionAnimationSettings } from "./motion/motionAnimation.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
+export {
+  type FfdDrawing,
+  type FfdDrawingInput,
+  ffdDrawing,
+  ffdFitView,
+  meshWireTrails,
+} from "./render/ffdDrawing.js";
 export { type MorphDrawing, type MorphDrawingOptions, morphSceneDrawing } from "./render/morphDrawing.js";
 export {
   ARC_LENGTH_MARKER_COLOR,
@@ -114,6 +121,20 @@ export {
   seriesColor,
   TANGENT_COLOR,
 } from "./render/palette.js";
+export {
+  type AxisRange,
+  axisTicks,
+  niceRange,
+  niceStep,
+  type PlotDrawing,
+  type PlotLayout,
+  type PlotRect,
+  type PlotSeries,
+  type PlotSpec,
+  plotDrawing,
+  plotShapes,
+  tickLabel,
+} from "./render/plotDrawing.js";
 export {
   type PathDrawing,
   type PathDrawingOptions,
