@@ -12,11 +12,19 @@ export {
   type OutOfRangePolicy,
 } from "./arclength/arcLengthParameterization.js";
 export { GAUSS_LEGENDRE_8, gaussLegendreRule, type QuadratureRule } from "./arclength/gaussLegendre.js";
+export { arcLengthSamples } from "./arclength/arcLengthSamples.js";
 export { type IntegralEstimate, integrateSpeed } from "./arclength/integrateSpeed.js";
+export {
+  type InversionStep,
+  type InversionStepKind,
+  type InversionTrace,
+  traceInversion,
+} from "./arclength/inversionTrace.js";
 export { type CardinalOptions, cardinalSpline } from "./curves/cardinal.js";
 export { cardinalMatrix, cardinalTensionFromTau, tauFromCardinalTension } from "./curves/cardinalMatrix.js";
 export { type CatmullRomOptions, catmullRomSpline } from "./curves/catmullRom.js";
 export { type ClosestPoint, closestPointOnCurve } from "./curves/closestPoint.js";
+export { type ControlTangents, controlTangents } from "./curves/controlTangents.js";
 export type { SplineOptions } from "./curves/curveOptions.js";
 export {
   ENDPOINT_MODES,
@@ -30,6 +38,7 @@ export {
   type KochanekBartelsOptions,
   kochanekBartelsSpline,
 } from "./curves/kochanekBartels.js";
+export { curveWithoutPhantoms, type PhantomPoints, phantomPoints } from "./curves/phantomPoints.js";
 export { PiecewiseCubic } from "./curves/piecewiseCubic.js";
 export { MAX_GRAIN, MAX_SAMPLES, sampleCount, sampleCurve, tessellateCurve } from "./curves/sampling.js";
 export { tangentHandles } from "./curves/tangentHandles.js";
