@@ -11,8 +11,8 @@ export {
   type InversionMode,
   type OutOfRangePolicy,
 } from "./arclength/arcLengthParameterization.js";
-export { GAUSS_LEGENDRE_8, gaussLegendreRule, type QuadratureRule } from "./arclength/gaussLegendre.js";
 export { arcLengthSamples } from "./arclength/arcLengthSamples.js";
+export { GAUSS_LEGENDRE_8, gaussLegendreRule, type QuadratureRule } from "./arclength/gaussLegendre.js";
 export { type IntegralEstimate, integrateSpeed } from "./arclength/integrateSpeed.js";
 export {
   type InversionStep,
@@ -131,6 +131,12 @@ export {
   TANGENT_COLOR,
 } from "./render/palette.js";
 export {
+  type PathDrawing,
+  type PathDrawingOptions,
+  pathSceneCurves,
+  pathSceneDrawing,
+} from "./render/pathDrawing.js";
+export {
   type AxisRange,
   axisTicks,
   niceRange,
@@ -144,12 +150,6 @@ export {
   plotShapes,
   tickLabel,
 } from "./render/plotDrawing.js";
-export {
-  type PathDrawing,
-  type PathDrawingOptions,
-  pathSceneCurves,
-  pathSceneDrawing,
-} from "./render/pathDrawing.js";
 export {
   drawingToSvg,
   escapeXml,
