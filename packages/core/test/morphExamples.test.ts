@@ -1,6 +1,7 @@
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
+import { morphSceneDrawing } from "../src/render/morphDrawing.js";
 import { type MorphScene, morphSceneSchema } from "../src/scene/schema.js";
 
 /**
@@ -220,5 +221,18 @@ describe("examples/morph-*.json", () => {
     const walk = load("morph-walk-cycle.json");
     expect(walk.keyframes.map((k) => k.time)).toEqual([0, 0.5, 1, 1.5]);
     expect(walk.morph.timing).toBe("smooth");
+  });
+
+  it("draws the start keyframe pink, the middle ones violet and the end blue", () => {
+    const walk = load("morph-walk-cycle.json");
+    const strokes = morphSceneDrawing(walk).shapes.flatMap((shape) =>
+      shape.type === "polyline" && shape.tag?.startsWith("keyframe ") ? [[shape.tag, shape.stroke]] : [],
+    );
+    expect(strokes).toEqual([
+      ["keyframe 0", "#e377c2"],
+      ["keyframe 1", "#9467bd"],
+      ["keyframe 2", "#9467bd"],
+      ["keyframe 3", "#1f77b4"],
+    ]);
   });
 });

@@ -4,6 +4,7 @@ import { AnimlabInputError } from "../errors.js";
 import type { Anchor } from "./anchor.js";
 import { ChannelTrack } from "./channelTrack.js";
 import { applyAlignment, bestCyclicAlignment, type Outline, resampleOutline } from "./correspondence.js";
+import { resampleWithHints } from "./hintResample.js";
 import { intrinsicMethod, linearMethod, type MorphMethod, vectorMethod } from "./methods.js";
 import { type MorphQuality, morphQuality } from "./quality.js";
 
@@ -201,11 +202,13 @@ function toOutline(key: MorphKeyframeInput, k: number, closed: boolean): Outline
 
 /**
  * Makes the keyframes correspond point for point. `index`: as given (equal counts required);
- * `auto`: every key resampled along its length to the same count with its feature and hinted
- * points kept, then, for closed outlines, each key's start point and direction chosen to best
- * match the previous key (bestCyclicAlignment, O(n log n)). Hints [i, j] (point i of a key
- * matches point j of the next) override the choice: the first hint fixes the start, a second
- * the direction.
+ * `auto`: every key resampled along its length to the same count with its feature points kept,
+ * then, for closed outlines, each key's start point and direction chosen to best match the
+ * previous key (bestCyclicAlignment, O(n log n)). Hints [i, j] (point i of a key matches point j
+ * of the next), in either mode, are all forced: the arcs between hints are resampled separately
+ * so that every hinted pair lands on one output index (hintResample.ts); the count is
+ * `samples` (default the largest point count). With fewer than three hints on closed outlines
+ * the direction is the best alignment's (auto) or as given (index).
  */
 function matchOutlines(
   outlines: Outline[],
@@ -213,16 +216,26 @@ function matchOutlines(
   correspondence: NonNullable<MorphOptions["correspondence"]>,
 ): Outline[] {
   const hints = correspondence.hints ?? [];
-  hints.forEach(([i, j], h) => {
-    for (const [name, value] of [
-      ["0", i],
-      ["1", j],
-    ] as const) {
+  hints.forEach((hint, h) => {
+    if (!Array.isArray(hint) || hint.length !== 2)
+      throw new AnimlabInputError(`correspondence.hints[${h}]`, hint, "a pair [i, j] of point indices");
+    hint.forEach((value, side) => {
       if (!Number.isInteger(value) || value < 0)
-        throw new AnimlabInputError(`correspondence.hints[${h}][${name}]`, value, "a point index");
-    }
+        throw new AnimlabInputError(`correspondence.hints[${h}][${side}]`, value, "a point index");
+      // Point i is a point of every key but the last, j of every key but the first.
+      outlines.forEach((o, k) => {
+        if ((side === 0 && k === outlines.length - 1) || (side === 1 && k === 0)) return;
+        const count = o.xy.length / 2;
+        if (value >= count)
+          throw new AnimlabInputError(
+            `correspondence.hints[${h}][${side}]`,
+            value,
+            `a point index below ${count} (keyframe ${k} has ${count} points)`,
+          );
+      });
+    });
   });
-  let result = outlines;
+  const count = correspondence.samples ?? Math.max(...outlines.map((o) => o.xy.length / 2));
   if (correspondence.mode === "index") {
     const n = outlines[0]!.xy.length;
     outlines.forEach((o, k) => {
@@ -234,50 +247,21 @@ function matchOutlines(
         );
       }
     });
-  } else {
-    const count = correspondence.samples ?? Math.max(...outlines.map((o) => o.xy.length / 2));
-    // Hinted points are kept through resampling: remember them as features, then find them again.
-    const hinted = outlines.map((o, k) => {
-      const extra = hints.flatMap(([i, j]) => [
-        ...(k > 0 ? [j] : []),
-        ...(k < outlines.length - 1 ? [i] : []),
-      ]);
-      const n = o.xy.length / 2;
-      extra.forEach((index) => {
-        if (index >= n)
-          throw new AnimlabInputError(
-            "correspondence.hints",
-            index,
-            `point indices below ${n} (keyframe ${k} has ${n} points)`,
-          );
-      });
-      return { xy: o.xy, features: [...new Set([...o.features, ...extra])].sort((a, b) => a - b) };
-    });
-    const mapping = hinted.map((o) => o.features);
-    result = hinted.map((o) => resampleOutline(o, closed, count));
-    const remap = (k: number, original: number) => result[k]!.features[mapping[k]!.indexOf(original)]!;
-    if (closed) {
-      for (let k = 1; k < result.length; k++) {
-        let alignment = bestCyclicAlignment(result[k - 1]!.xy, result[k]!.xy);
-        if (hints.length > 0) {
-          const n = result[k]!.xy.length / 2;
-          const [i0, j0] = hints[0]!;
-          const a0 = remap(k - 1, i0);
-          const b0 = remap(k, j0);
-          let reversed = false;
-          if (hints.length > 1) {
-            const [i1, j1] = hints[1]!;
-            const da = (remap(k - 1, i1) - a0 + n) % n;
-            const db = (remap(k, j1) - b0 + n) % n;
-            reversed = Math.abs(db - da) > Math.abs(n - db - da);
-          }
-          alignment = { offset: reversed ? (b0 + a0) % n : (b0 - a0 + n) % n, reversed, cost: 0 };
-        }
-        result[k] = applyAlignment(result[k]!, alignment);
-      }
+    if (hints.length === 0) return outlines;
+    return resampleWithHints(outlines, closed, hints, correspondence.samples ?? n / 2, []);
+  }
+  const result = outlines.map((o) => resampleOutline(o, closed, count));
+  const reversed: boolean[] = [];
+  if (closed) {
+    for (let k = 1; k < result.length; k++) {
+      const alignment = bestCyclicAlignment(result[k - 1]!.xy, result[k]!.xy);
+      // With hints only the direction is used (between the keys as given: nothing is aligned yet).
+      reversed.push(alignment.reversed);
+      if (hints.length === 0) result[k] = applyAlignment(result[k]!, alignment);
     }
   }
-  return result;
+  if (hints.length === 0) return result;
+  return resampleWithHints(outlines, closed, hints, count, reversed);
 }
 
 /** The feature-spline method interpolates only the feature points (all points if none are marked). */

@@ -17,8 +17,8 @@ export interface MorphDrawing extends Drawing {
 }
 
 /**
- * The course's figure: start shape (pink), in-betweens (grey) and end shape (blue) in one
- * picture — or, with `time`, the single shape of an animation frame with the keyframes faint
+ * The course's figure: start shape (pink), in-betweens (grey), middle keyframes (violet) and end
+ * shape (blue) in one picture — or, with `time`, the single shape of an animation frame with the keyframes faint
  * behind it. Correspondence lines and vertex paths on request (display options).
  */
 export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOptions = {}): MorphDrawing {
@@ -43,7 +43,7 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
         ? display.endColor
         : keyframe === null
           ? display.inbetweenColor
-          : display.endColor;
+          : display.middleColor;
   const outline = (points: Float64Array, color: string, width: number, tag: string, dash?: string) => {
     shapes.push({
       type: "polyline",

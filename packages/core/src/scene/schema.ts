@@ -420,6 +420,9 @@ export const morphDisplaySchema = z.strictObject({
   background: color.default("#ffffff"),
   startColor: color.default("#e377c2").describe("The course draws the start shape pink."),
   endColor: color.default("#1f77b4").describe("... and the end shape blue."),
+  middleColor: color
+    .default("#9467bd")
+    .describe("Keyframes between the first and the last (violet, so they are not taken for the end)."),
   inbetweenColor: color.default("#8c8c8c"),
   showPoints: z.boolean().default(true),
   showCorrespondence: z.boolean().default(false).describe("Lines between matched points."),

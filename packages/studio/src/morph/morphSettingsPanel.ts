@@ -128,6 +128,11 @@ export class MorphSettingsPanel {
         className: "hint",
         text: "Drag a point of the edited keyframe; click to add a point, Shift+click to insert one into the nearest edge, Delete removes the selected point. With index correspondence a point is added or removed at the same index in every keyframe.",
       }),
+      el("p", {
+        className: "hint morph-legend",
+        testId: "morph-legend",
+        text: "Colours: start keyframe pink, middle keyframes violet, end keyframe blue, in-betweens grey.",
+      }),
       this.method.element,
       this.inbetweens.element,
       this.anchor.element,

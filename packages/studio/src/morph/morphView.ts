@@ -71,7 +71,7 @@ export class MorphView {
         ? scene.display.startColor
         : key === last
           ? scene.display.endColor
-          : scene.display.inbetweenColor;
+          : scene.display.middleColor;
     const selected = this.actions.interaction.selected;
     const handles: Shape[] = this.points.map((p, index) => {
       const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
