@@ -10,7 +10,13 @@ import {
   localFrame,
   validateLattice,
 } from "./lattice.js";
-import { powerCoefficients } from "./powerBasis.js";
+import {
+  type AxisPowerBasis,
+  bernsteinAxisPowerBasis,
+  bsplineAxisPowerBasis,
+  piecewisePowerCoefficients,
+  powerCoefficients,
+} from "./powerBasis.js";
 
 /**
  * What happens to a point outside the lattice (local coordinates outside [0, 1]):
@@ -49,6 +55,21 @@ export interface FfdBinding {
 const FACE_TOLERANCE = 1e-9;
 
 /**
+ * Highest Bernstein degree per axis evaluated in power form. The power form of b_i^d on one span
+ * [0, 1] has coefficients C(d, i) C(d − i, k − i) whose row sums grow like 3^d, and its rounding
+ * error with them (4.6e-12 at d = 5 against the direct sum, measured); on K = ceil(d / 2) spans
+ * they grow like (1 + 1/K)^d and the error stays near 1e-14 up to d = 16 (test/ffdPowerForm.test.ts).
+ * Higher degrees use the direct sum.
+ */
+export const MAX_POWER_FORM_DEGREE = 16;
+/** Spans of a Bernstein axis of degree d in power form (see bernsteinAxisPowerBasis). */
+function bernsteinSpans(d: number): number {
+  return d <= 2 ? 1 : Math.ceil(d / 2);
+}
+/** Largest piecewise power table (doubles) kept per deformation; finer lattices use the direct sum. */
+const MAX_POWER_TABLE = 1 << 20;
+
+/**
  * Free-form deformation (Sederberg and Parry 1986; the course's lab 3): a point with local
  * coordinates (s, t, u) in the lattice moves to
  *
@@ -71,6 +92,10 @@ export class FreeFormDeformation {
   readonly controlPoints: Float64Array;
   private readonly displacement: Float64Array;
   private readonly power: Float64Array;
+  /** Per-axis piecewise power bases, or null when the direct sum is used (see deform). */
+  private readonly powerBases: readonly [AxisPowerBasis, AxisPowerBasis, AxisPowerBasis] | null;
+  private readonly powerTable: Float64Array;
+  private readonly powerScratch: Float64Array;
 
   constructor(lattice: Lattice, options: FfdOptions = {}) {
     this.lattice = validateLattice(lattice);
@@ -89,6 +114,36 @@ export class FreeFormDeformation {
     this.controlPoints = Float64Array.from(this.restControlPoints);
     this.displacement = new Float64Array(this.controlPoints.length);
     this.power = new Float64Array(this.controlPoints.length);
+    const { l, m, n } = this.lattice;
+    const axis = (d: number): AxisPowerBasis | null =>
+      this.basis === "bspline"
+        ? bsplineAxisPowerBasis(d, Math.min(3, d))
+        : d <= MAX_POWER_FORM_DEGREE
+          ? bernsteinAxisPowerBasis(d, bernsteinSpans(d))
+          : null;
+    const bases = [axis(l), axis(m), axis(n)] as const;
+    const blocks = bases.reduce((p, b) => p * (b ? b.spans : 0), 1);
+    const block = bases.reduce((p, b) => p * (b ? b.degree + 1 : 0), 3);
+    if (bases[0] && bases[1] && bases[2] && blocks * block <= MAX_POWER_TABLE) {
+      this.powerBases = [bases[0], bases[1], bases[2]];
+      this.powerTable = new Float64Array(blocks * block);
+      this.powerScratch = new Float64Array(2 * block);
+    } else {
+      this.powerBases = null;
+      this.powerTable = new Float64Array(0);
+      this.powerScratch = new Float64Array(0);
+    }
+  }
+
+  /**
+   * How `deform` evaluates this lattice: `quadratic` (3 x 3 x 3 Bernstein, written-out Horner),
+   * `power` (piecewise power form, nested Horner, any size and basis within MAX_POWER_FORM_DEGREE
+   * and the table limit) or `direct` (the weighted sum over the control points).
+   */
+  get evaluation(): "quadratic" | "power" | "direct" {
+    const { l, m, n } = this.lattice;
+    if (this.basis === "bernstein" && l === 2 && m === 2 && n === 2) return "quadratic";
+    return this.powerBases ? "power" : "direct";
   }
 
   get controlPointCount(): number {
@@ -191,9 +246,27 @@ export class FreeFormDeformation {
     first = 0,
     last = binding.count,
   ): T {
+    switch (this.evaluation) {
+      case "quadratic":
+        return this.deformQuadratic(binding, out, first, last);
+      case "power":
+        return this.deformPower(binding, out, first, last);
+      case "direct":
+        return this.deformDirect(binding, out, first, last);
+    }
+  }
+
+  /**
+   * The direct evaluation X' = X + w sum_ijk b_i(s) b_j(t) b_k(u) dP_ijk from the bound weights
+   * (the reference the power forms are tested against): 7 flops per control point per vertex.
+   */
+  deformDirect<T extends Float32Array | Float64Array>(
+    binding: FfdBinding,
+    out: T,
+    first = 0,
+    last = binding.count,
+  ): T {
     const { l, m, n } = this.lattice;
-    if (this.basis === "bernstein" && l === 2 && m === 2 && n === 2)
-      return this.deformQuadratic(binding, out, first, last);
     const ls = l + 1;
     const ms = m + 1;
     const ns = n + 1;
@@ -371,6 +444,99 @@ export class FreeFormDeformation {
       out[o] = rest[o]! + w * (x0 + s * (x1 + s * x2));
       out[o + 1] = rest[o + 1]! + w * (y0 + s * (y1 + s * y2));
       out[o + 2] = rest[o + 2]! + w * (z0 + s * (z1 + s * z2));
+    }
+    return out;
+  }
+
+  /**
+   * Any lattice in piecewise power form (piecewisePowerCoefficients, once per call): per vertex
+   * the span of each local coordinate, y = K x − σ, and the nested Horner evaluation
+   *   D = sum_a ys^a (sum_b yt^b (sum_c yu^c C_abc))
+   * of the span cell's (ps+1)(pt+1)(pu+1) coefficient vectors: 6 flops per coefficient and no
+   * per-vertex weights read. Equal to the direct sum up to rounding (tested to 1e-12).
+   */
+  private deformPower<T extends Float32Array | Float64Array>(
+    binding: FfdBinding,
+    out: T,
+    first: number,
+    last: number,
+  ): T {
+    const bases = this.powerBases!;
+    const { l, m, n } = this.lattice;
+    const c = piecewisePowerCoefficients(
+      this.displacement,
+      [l, m, n],
+      bases,
+      this.powerTable,
+      this.powerScratch,
+    );
+    const [bs, bt, bu] = bases;
+    const ks = bs.spans;
+    const kt = bt.spans;
+    const ku = bu.spans;
+    const ps = bs.degree;
+    const pt = bt.degree;
+    const pu = bu.degree;
+    const rowU = 3 * (pu + 1);
+    const rowT = rowU * (pt + 1);
+    const block = rowT * (ps + 1);
+    const { rest, local, influence } = binding;
+    for (let v = first; v < last; v++) {
+      const o = 3 * v;
+      const w = influence[v]!;
+      if (w === 0) {
+        out[o] = rest[o]!;
+        out[o + 1] = rest[o + 1]!;
+        out[o + 2] = rest[o + 2]!;
+        continue;
+      }
+      const s = local[o]! * ks;
+      const t = local[o + 1]! * kt;
+      const u = local[o + 2]! * ku;
+      // Span and local coordinate per axis, the coordinate clamped to the lattice.
+      const sigma = s <= 0 ? 0 : s >= ks ? ks - 1 : Math.floor(s);
+      const tau = t <= 0 ? 0 : t >= kt ? kt - 1 : Math.floor(t);
+      const ups = u <= 0 ? 0 : u >= ku ? ku - 1 : Math.floor(u);
+      const ys = s <= 0 ? 0 : s >= ks ? 1 : s - sigma;
+      const yt = t <= 0 ? 0 : t >= kt ? 1 : t - tau;
+      const yu = u <= 0 ? 0 : u >= ku ? 1 : u - ups;
+      const base = ((sigma * kt + tau) * ku + ups) * block;
+      const yu2 = yu * yu;
+      let x = 0;
+      let y = 0;
+      let z = 0;
+      for (let a = ps; a >= 0; a--) {
+        let xa = 0;
+        let ya = 0;
+        let za = 0;
+        for (let b = pt; b >= 0; b--) {
+          // Horner along u from the highest power, two steps per iteration.
+          let p = base + a * rowT + b * rowU + 3 * pu;
+          let xb = c[p]!;
+          let yb = c[p + 1]!;
+          let zb = c[p + 2]!;
+          let k = pu;
+          for (; k >= 2; k -= 2, p -= 6) {
+            xb = xb * yu2 + (c[p - 3]! * yu + c[p - 6]!);
+            yb = yb * yu2 + (c[p - 2]! * yu + c[p - 5]!);
+            zb = zb * yu2 + (c[p - 1]! * yu + c[p - 4]!);
+          }
+          if (k === 1) {
+            xb = xb * yu + c[p - 3]!;
+            yb = yb * yu + c[p - 2]!;
+            zb = zb * yu + c[p - 1]!;
+          }
+          xa = xa * yt + xb;
+          ya = ya * yt + yb;
+          za = za * yt + zb;
+        }
+        x = x * ys + xa;
+        y = y * ys + ya;
+        z = z * ys + za;
+      }
+      out[o] = rest[o]! + w * x;
+      out[o + 1] = rest[o + 1]! + w * y;
+      out[o + 2] = rest[o + 2]! + w * z;
     }
     return out;
   }
