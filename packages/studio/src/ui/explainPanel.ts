@@ -1,5 +1,6 @@
 import { cardinalMatrix, type PathScene } from "@animlab/core";
 import { explainMatrix, geometryRows, sampleOf } from "../explain/explainModel.js";
+import { PhantomFigure, TangentFigure } from "../explain/pathFigures.js";
 import type { Hover } from "../state/interaction.js";
 import { el } from "./dom.js";
 import { formatFixed, formatNumber, formatPoint } from "./format.js";
@@ -11,7 +12,8 @@ const AXES = ["x", "y", "z"];
 /**
  * The Explain panel: the Cardinal basis matrix M(tau) with the matrix form of the segment,
  * and, for the segment under the pointer, its index i, the local parameter u, the four control
- * points it uses (phantom points marked) and its power-form coefficients.
+ * points it uses (phantom points marked) and its power-form coefficients; the tangents at the
+ * control points (what τ does to them) and the curve with and without the phantom points.
  */
 export class ExplainPanel {
   readonly element: HTMLElement;
@@ -26,6 +28,10 @@ export class ExplainPanel {
   private readonly geometryBody: HTMLTableSectionElement;
   private readonly coefficientTable: HTMLTableElement;
   private readonly point: HTMLElement;
+  private readonly phantoms = new PhantomFigure();
+  private readonly tangents = new TangentFigure();
+  /** The scene the figures were last drawn for (hovering alone does not redraw them). */
+  private drawn: PathScene | null = null;
 
   /** `title`: the panel's heading ("Explain"; the Motion lab shows it under its own numbers). */
   constructor(title = "Explain") {
@@ -88,12 +94,19 @@ export class ExplainPanel {
         this.hint,
         this.detail,
       ]),
+      this.tangents.element,
+      this.phantoms.element,
     ]);
   }
 
   update(scene: PathScene, hover: Hover | null): void {
     this.updateMatrix(scene);
     this.updateSegment(scene, hover);
+    if (this.drawn !== scene) {
+      this.drawn = scene;
+      this.tangents.update(scene);
+      this.phantoms.update(scene);
+    }
   }
 
   private updateMatrix(scene: PathScene): void {

@@ -1,0 +1,141 @@
+import type { Page } from "@playwright/test";
+import {
+  circleCentre,
+  controlPoints,
+  dragInDrawing,
+  exampleScene,
+  expect,
+  type Point,
+  parsePoints,
+  test,
+} from "./fixtures.js";
+
+/**
+ * The explain panels follow the live scene: each test reads the panel's numbers and figures,
+ * edits the scene as a user does (real mouse drag, typed values, the timeline), and checks the
+ * new numbers against values computed here from the scene's new coordinates.
+ */
+
+type Vec = number[];
+const sub = (a: Vec, b: Vec): Vec => a.map((v, i) => v - b[i]!);
+const norm = (a: Vec): number => Math.hypot(...a);
+
+/** The scene the Path lab autosaved (written after every edit). */
+async function savedPathPoints(page: Page): Promise<Vec[]> {
+  return page.evaluate(() => JSON.parse(localStorage.getItem("animlab.scene.v1") ?? "null")?.path.points);
+}
+
+async function tangentLength(page: Page, i: number): Promise<number> {
+  return Number(await page.getByTestId(`explain-tangent-length-${i}`).getAttribute("data-value"));
+}
+
+/** Cardinal tangent lengths τ |P(i+1) − P(i−1)| with duplicated phantom points. */
+function cardinalLengths(points: Vec[], tau: number): number[] {
+  const n = points.length;
+  const at = (i: number) => points[Math.min(n - 1, Math.max(0, i))]!;
+  return points.map((_, i) => tau * norm(sub(at(i + 1), at(i - 1))));
+}
+
+async function expectTangentLengths(page: Page, expected: number[]): Promise<void> {
+  for (let i = 0; i < expected.length; i++) {
+    await expect.poll(() => tangentLength(page, i)).toBeCloseTo(expected[i]!, 9);
+    // The arrow in the figure carries the same length, and runs from P(i) in the vector's direction.
+    const arrow = page.locator(`[data-testid="explain-tangent-figure"] g.fig-tangent[data-index="${i}"]`);
+    expect(Number(await arrow.getAttribute("data-length"))).toBeCloseTo(expected[i]!, 9);
+  }
+}
+
+async function figurePoint(page: Page, figure: string, index: number): Promise<Point> {
+  return circleCentre(page.locator(`[data-testid="${figure}"] circle.fig-point[data-index="${index}"]`));
+}
+
+test.describe("Path lab", () => {
+  const reference = (exampleScene("path-reference") as { path: { points: Vec[] } }).path.points;
+
+  test("tangents are τ·|P(i+1) − P(i−1)|, follow τ and a dragged control point", async ({ studio: page }) => {
+    await expect(page.getByTestId("explain-tangent-formula")).toHaveAttribute("data-tau", "0.5");
+    await expectTangentLengths(page, cardinalLengths(reference, 0.5));
+    await expect(page.locator('[data-testid="explain-tangent-figure"] g.fig-tangent')).toHaveCount(8);
+
+    // τ = 0.8: every tangent is 0.8 / 0.5 as long.
+    await page.getByTestId("tau-number").fill("0.8");
+    await page.getByTestId("tau-number").press("Enter");
+    await expect(page.getByTestId("explain-tangent-formula")).toHaveAttribute("data-tau", "0.8");
+    await expect(page.getByTestId("explain-tangent-formula")).toContainText("τ = 0.8");
+    await expectTangentLengths(page, cardinalLengths(reference, 0.8));
+
+    // Drag P3 with the mouse: the tangents at P2 and P4 (its neighbours) change.
+    const before = [await tangentLength(page, 2), await tangentLength(page, 4)];
+    const p3 = await circleCentre(page.locator('circle.control-point[data-index="3"]'));
+    await dragInDrawing(page, p3, [p3[0] + 60, p3[1] - 45]);
+    await expect.poll(async () => (await savedPathPoints(page))?.[3]).not.toEqual(reference[3]);
+    const moved = await savedPathPoints(page);
+    expect(moved[3]![0]).toBeGreaterThan(reference[3]![0]! + 20);
+    await expectTangentLengths(page, cardinalLengths(moved, 0.8));
+    expect(await tangentLength(page, 2)).not.toBeCloseTo(before[0]!, 3);
+    expect(await tangentLength(page, 4)).not.toBeCloseTo(before[1]!, 3);
+
+    // In the figure the arrow at P2 points along P3 − P1 (the figure is a uniform scale, y flipped).
+    const arrow = page.locator('[data-testid="explain-tangent-figure"] g.fig-tangent[data-index="2"] line');
+    const [x1, y1, x2, y2] = await Promise.all(["x1", "y1", "x2", "y2"].map((a) => arrow.getAttribute(a)));
+    const drawn = [Number(x2) - Number(x1), -(Number(y2) - Number(y1))];
+    const chord = sub(moved[3]!, moved[1]!);
+    const cos = (drawn[0]! * chord[0]! + drawn[1]! * chord[1]!) / (norm(drawn) * norm(chord));
+    expect(cos).toBeGreaterThan(0.9999);
+  });
+
+  test("the phantom figure: the curve without phantoms runs P1 … P(n−2); P(−1), P(n) where core puts them", async ({
+    studio: page,
+  }) => {
+    const n = reference.length;
+    const figure = page.getByTestId("explain-phantom-figure");
+    const phantom = (which: string) => figure.locator(`polygon.fig-phantom[data-which="${which}"]`);
+    // Duplicated: P(−1) = P0 and P(n) = P(n−1), drawn on them.
+    expect(JSON.parse((await phantom("first").getAttribute("data-coords"))!)).toEqual(reference[0]);
+    expect(JSON.parse((await phantom("last").getAttribute("data-coords"))!)).toEqual(reference[n - 1]);
+    const p0 = await figurePoint(page, "explain-phantom-figure", 0);
+    const p1 = await figurePoint(page, "explain-phantom-figure", 1);
+    expect(Number(await phantom("first").getAttribute("data-cx"))).toBeCloseTo(p0[0], 1);
+    expect(Number(await phantom("first").getAttribute("data-cy"))).toBeCloseTo(p0[1], 1);
+
+    // Without phantom points: from P1 to P(n−2). The end segments: P0→P1 and P(n−2)→P(n−1).
+    const inner = parsePoints(await figure.locator("polyline.fig-inner-curve").getAttribute("points"));
+    const pn2 = await figurePoint(page, "explain-phantom-figure", n - 2);
+    const pn1 = await figurePoint(page, "explain-phantom-figure", n - 1);
+    expect(inner[0]![0]).toBeCloseTo(p1[0], 1);
+    expect(inner[0]![1]).toBeCloseTo(p1[1], 1);
+    expect(inner.at(-1)![0]).toBeCloseTo(pn2[0], 1);
+    const ends = figure.locator("polyline.fig-end-segment");
+    await expect(ends).toHaveCount(2);
+    const first = parsePoints(await ends.first().getAttribute("points"));
+    const last = parsePoints(await ends.last().getAttribute("points"));
+    expect(first[0]![0]).toBeCloseTo(p0[0], 1);
+    expect(first.at(-1)![0]).toBeCloseTo(p1[0], 1);
+    expect(last[0]![0]).toBeCloseTo(pn2[0], 1);
+    expect(last.at(-1)![1]).toBeCloseTo(pn1[1], 1);
+
+    // Reflected: P(−1) = 2 P0 − P1, drawn at 2 p0 − p1 in the figure (the map is affine).
+    await page.getByTestId("endpoints").selectOption("reflect");
+    const reflected = reference[0]!.map((v, a) => 2 * v - reference[1]![a]!);
+    await expect
+      .poll(async () => JSON.parse((await phantom("first").getAttribute("data-coords"))!))
+      .toEqual(reflected);
+    expect(JSON.parse((await page.getByTestId("explain-phantom-first").getAttribute("data-value"))!)).toEqual(
+      reflected,
+    );
+    const q0 = await figurePoint(page, "explain-phantom-figure", 0);
+    const q1 = await figurePoint(page, "explain-phantom-figure", 1);
+    expect(Number(await phantom("first").getAttribute("data-cx"))).toBeCloseTo(2 * q0[0] - q1[0], 0);
+    expect(Number(await phantom("first").getAttribute("data-cy"))).toBeCloseTo(2 * q0[1] - q1[1], 0);
+    await expect(page.getByTestId("explain-phantom-note")).toContainText("2·P0 − P1");
+
+    // Drag P0: the reflected phantom follows it (2 P0' − P1).
+    const c0 = (await controlPoints(page))[0]!;
+    await dragInDrawing(page, c0, [c0[0] - 30, c0[1] + 25]);
+    await expect.poll(async () => (await savedPathPoints(page))?.[0]).not.toEqual(reference[0]);
+    const moved = await savedPathPoints(page);
+    await expect
+      .poll(async () => JSON.parse((await phantom("first").getAttribute("data-coords"))!))
+      .toEqual(moved[0]!.map((v, a) => 2 * v - moved[1]![a]!));
+  });
+});

@@ -1,0 +1,218 @@
+import {
+  buildPathCurve,
+  controlTangents,
+  curveWithoutPhantoms,
+  type PathScene,
+  phantomPoints,
+  projectPoints,
+  tessellateCurve,
+} from "@animlab/core";
+import { cardinalEquivalentTau } from "../state/curveConversion.js";
+import { el } from "../ui/dom.js";
+import { formatIndex, formatNumber, formatPoint } from "../ui/format.js";
+import { ExplainFigure } from "./figure.js";
+
+/** Chords per segment in the panel figures. */
+const STEPS = 24;
+
+function concat(...parts: ArrayLike<number>[]): number[] {
+  const out: number[] = [];
+  for (const part of parts) for (let i = 0; i < part.length; i++) out.push(part[i]!);
+  return out;
+}
+
+/**
+ * "Why are the first and last control points duplicated?": the curve without the phantom
+ * points (core's curveWithoutPhantoms: segments 1 … n−3, from P1 to P(n−2)) against the end
+ * segments the phantom points P(−1) and P(n) add (core's phantomPoints), in one figure.
+ */
+export class PhantomFigure {
+  readonly element: HTMLElement;
+  private readonly figure = new ExplainFigure(
+    "explain-phantom-figure",
+    "The curve with and without phantom points",
+  );
+  private readonly note: HTMLElement;
+  private readonly first: HTMLElement;
+  private readonly last: HTMLElement;
+
+  constructor() {
+    this.note = el("p", { className: "hint", testId: "explain-phantom-note" });
+    this.first = el("span", { className: "value", testId: "explain-phantom-first" });
+    this.last = el("span", { className: "value", testId: "explain-phantom-last" });
+    this.element = el("section", { className: "panel-section", testId: "explain-phantoms" }, [
+      el("h3", { text: "Why the end points are duplicated" }),
+      el("p", { className: "hint" }, [
+        "Segment i needs P(i−1) … P(i+2). ",
+        el("span", { className: "legend-swatch inner" }),
+        " without phantom points the curve runs from P1 to P(n−2) only; ",
+        el("span", { className: "legend-swatch ends" }),
+        " the phantom points ◇ P(−1) and P(n) give the first and last segments.",
+      ]),
+      this.figure.element,
+      el("dl", { className: "readout" }, [
+        el("dt", { text: "P(−1)" }),
+        el("dd", {}, [this.first]),
+        el("dt", { text: "P(n)" }),
+        el("dd", {}, [this.last]),
+      ]),
+      this.note,
+    ]);
+  }
+
+  update(scene: PathScene): void {
+    const { path, display } = scene;
+    const dim = path.dimension;
+    const n = path.points.length;
+    const project = (coords: ArrayLike<number>) => projectPoints(coords, dim, display.view);
+    const phantoms = phantomPoints(path.points, { closed: path.closed, endpoints: path.endpoints });
+    this.figure.element.style.display = phantoms === null ? "none" : "";
+    if (!phantoms) {
+      this.first.textContent = "—";
+      this.last.textContent = "—";
+      delete this.first.dataset.value;
+      delete this.last.dataset.value;
+      this.note.textContent =
+        "A closed path has no phantom points: its indices wrap around (P(−1) = P(n−1), P(n) = P0), so every segment has its four points.";
+      return;
+    }
+    this.first.textContent = formatPoint(phantoms.first);
+    this.first.dataset.value = JSON.stringify(Array.from(phantoms.first));
+    this.last.textContent = formatPoint(phantoms.last);
+    this.last.dataset.value = JSON.stringify(Array.from(phantoms.last));
+    const reflect = path.endpoints === "reflect";
+    this.note.textContent = reflect
+      ? `Reflected: P(−1) = 2·P0 − P1 and P(${n}) = 2·P${n - 1} − P${n - 2}, so the end tangents are 2τ(P1 − P0) and 2τ(P${n - 1} − P${n - 2}).`
+      : `Duplicated (the course's jd[0] = x[0], jd[np+1] = x[np−1]): P(−1) = P0 and P(${n}) = P${n - 1}, so the curve starts along P0→P1 with tangent τ(P1 − P0).`;
+
+    const curve = buildPathCurve(path);
+    const full = project(tessellateCurve(curve, STEPS).coords);
+    const inner = curveWithoutPhantoms(curve);
+    const innerLine = inner ? project(tessellateCurve(inner, STEPS).coords) : new Float64Array(0);
+    const controls = project(new Float64Array(path.points.flat()));
+    const first = project(phantoms.first);
+    const last = project(phantoms.last);
+    const f = this.figure;
+    f.begin(concat(full, controls, first, last));
+    // The end segments (segment 0 and n−2 of the curve with phantoms).
+    const segments = curve.segmentCount;
+    f.polyline(full.subarray(0, (STEPS + 1) * 2), "fig-end-segment", { segment: 0 });
+    if (segments > 1) {
+      f.polyline(full.subarray((segments - 1) * STEPS * 2), "fig-end-segment", { segment: segments - 1 });
+    }
+    if (inner) f.polyline(innerLine, "fig-inner-curve", { segments: inner.segmentCount });
+    // The phantom points and their reach to the neighbour they stand in for.
+    f.polyline(concat(first, controls.subarray(0, 2)), "fig-phantom-link");
+    f.polyline(concat(controls.subarray((n - 1) * 2, n * 2), last), "fig-phantom-link");
+    for (let i = 0; i < n; i++) {
+      f.circle(controls[2 * i]!, controls[2 * i + 1]!, 3, "fig-point", { index: i });
+      if (i <= 1 || i >= n - 2) f.text(controls[2 * i]!, controls[2 * i + 1]!, `P${i}`, "fig-label");
+    }
+    for (const [which, at, source, label] of [
+      ["first", first, phantoms.first, "P(−1)"],
+      ["last", last, phantoms.last, `P(${n})`],
+    ] as const) {
+      const marker = f.diamond(at[0]!, at[1]!, 7, "fig-phantom", {
+        which,
+        coords: JSON.stringify(Array.from(source)),
+      });
+      marker.dataset.label = label;
+      f.text(at[0]!, at[1]!, label, "fig-label fig-phantom-label", which === "first" ? 8 : -34, 16);
+    }
+    if (!inner) {
+      this.note.textContent += ` With ${n} points there is no segment whose four points all exist: without phantom points there would be no curve at all.`;
+    }
+  }
+}
+
+/**
+ * "What does τ do to the tangents?": the tangent P′(i) at every control point (core's
+ * controlTangents), drawn at full length from P(i), with its length; for a Cardinal spline
+ * P′(i) = τ (P(i+1) − P(i−1)).
+ */
+export class TangentFigure {
+  readonly element: HTMLElement;
+  private readonly figure = new ExplainFigure("explain-tangent-figure", "Tangents at the control points");
+  private readonly formula: HTMLElement;
+  private readonly body: HTMLTableSectionElement;
+
+  constructor() {
+    this.formula = el("p", { className: "hint", testId: "explain-tangent-formula" });
+    this.body = el("tbody");
+    this.element = el("section", { className: "panel-section", testId: "explain-tangents" }, [
+      el("h3", { text: "What τ does to the tangents" }),
+      this.formula,
+      this.figure.element,
+      el("table", { className: "tangents", testId: "explain-tangent-table" }, [
+        el("thead", {}, [
+          el("tr", {}, [
+            el("th", { text: "i", attrs: { scope: "col" } }),
+            el("th", { text: "P′(i)", attrs: { scope: "col" } }),
+            el("th", { text: "|P′(i)|", attrs: { scope: "col" } }),
+          ]),
+        ]),
+        this.body,
+      ]),
+      el("p", {
+        className: "hint",
+        text: "The arrows are the full tangents dP/du. The view's “Tangents” option draws the same lines a third as long on each side (the Bézier handles P ± P′/3).",
+      }),
+    ]);
+  }
+
+  update(scene: PathScene): void {
+    const { path, display } = scene;
+    const dim = path.dimension;
+    const curve = buildPathCurve(path);
+    const { vectors, lengths } = controlTangents(curve);
+    const tau = cardinalEquivalentTau(path.curve);
+    const ends = path.closed
+      ? "The path is closed: the indices wrap around."
+      : path.endpoints === "reflect"
+        ? "At the ends the reflected phantom points give 2τ(P1 − P0)."
+        : "At the ends the duplicated phantom points give τ(P1 − P0).";
+    this.formula.textContent =
+      tau === undefined
+        ? `The tangent dP/du leaving each control point (this curve type has no single τ: its tangents also depend on ${path.curve.type === "catmull-rom" ? "the distances between the points" : "continuity and bias"}).`
+        : `P′(i) = τ (P(i+1) − P(i−1)), τ = ${formatNumber(tau)}: a larger τ gives longer tangents and a rounder curve. ${ends}`;
+    this.formula.dataset.tau = tau === undefined ? "" : String(tau);
+
+    const count = lengths.length;
+    const controls = new Float64Array(count * dim);
+    const tips = new Float64Array(count * dim);
+    for (let i = 0; i < count; i++) {
+      for (let axis = 0; axis < dim; axis++) {
+        const p = path.points[i]![axis]!;
+        controls[i * dim + axis] = p;
+        tips[i * dim + axis] = p + vectors[i * dim + axis]!;
+      }
+    }
+    const project = (coords: ArrayLike<number>) => projectPoints(coords, dim, display.view);
+    const line = project(tessellateCurve(curve, STEPS).coords);
+    const base = project(controls);
+    const tip = project(tips);
+    const f = this.figure;
+    f.begin(concat(line, base, tip));
+    f.polyline(line, "fig-curve");
+    const rows: HTMLTableRowElement[] = [];
+    for (let i = 0; i < count; i++) {
+      const vector = Array.from(vectors.subarray(i * dim, i * dim + dim));
+      f.arrow(base[2 * i]!, base[2 * i + 1]!, tip[2 * i]!, tip[2 * i + 1]!, "fig-tangent", {
+        index: i,
+        length: lengths[i]!,
+        vector: JSON.stringify(vector),
+      });
+      f.circle(base[2 * i]!, base[2 * i + 1]!, 3, "fig-point", { index: i });
+      const length = el("td", { text: formatNumber(lengths[i]!, 3), testId: `explain-tangent-length-${i}` });
+      length.dataset.value = String(lengths[i]!);
+      rows.push(
+        el("tr", {}, [
+          el("th", { text: `P${formatIndex(i)}`, attrs: { scope: "row" } }),
+          el("td", { className: "coords", text: formatPoint(vector) }),
+          length,
+        ]),
+      );
+    }
+    this.body.replaceChildren(...rows);
+  }
+}
