@@ -91,3 +91,16 @@ export function withLatticeReset(scene: FfdScene): FfdScene {
 function round(value: number): number {
   return Math.round(value * 1e6) / 1e6;
 }
+
+/**
+ * The scene with an imported mesh file (its name as mesh.path): the lattice is fitted around it
+ * (an explicit frame is dropped; the fit's margin is kept, 0.05 by default); the animation is kept.
+ */
+export function withMeshFile(scene: FfdScene, path: string): FfdScene {
+  const { frame: _frame, ...lattice } = scene.lattice;
+  return {
+    ...scene,
+    mesh: { type: "file", path },
+    lattice: { ...lattice, fit: lattice.fit ?? { margin: 0.05 } },
+  };
+}

@@ -1,12 +1,15 @@
 import type { FfdScene } from "@animlab/core";
 import { el, uniqueId } from "../ui/dom.js";
 import type { DeformStats, VertexInfo } from "./ffdView.js";
+import { MESH_FILE_ACCEPT } from "./meshFileNames.js";
 
 /** What the FFD panels ask of the lab. */
 export interface FfdPanelActions {
   setDivision(axis: 0 | 1 | 2, value: number): void;
   setLattice(field: "basis" | "outside", value: string): void;
   setMesh(name: string): void;
+  /** Open mesh…: an OBJ, STL, PLY, glTF or GLB file as the lab's mesh. */
+  openMesh(file: File): void;
   setDisplay(field: "showLattice" | "showFoldOver", value: boolean): void;
   /** Drag points of the mesh (direct manipulation) instead of control points. */
   setDirectMode(on: boolean): void;
@@ -59,6 +62,9 @@ export class FfdSettingsPanel {
   private readonly basis: HTMLSelectElement;
   private readonly outside: HTMLSelectElement;
   private readonly mesh: HTMLSelectElement;
+  /** The mesh menu's entry for an imported file (shown only when the scene's mesh is a file). */
+  private readonly fileOption = el("option", { attrs: { value: "file", disabled: "" } });
+  private readonly meshInput: HTMLInputElement;
   private readonly dragMode: HTMLSelectElement;
   private readonly showLattice: HTMLInputElement;
   private readonly showFoldOver: HTMLInputElement;
@@ -113,6 +119,16 @@ export class FfdSettingsPanel {
       ],
       (v) => actions.setDirectMode(v === "mesh"),
     );
+    this.mesh.append(this.fileOption);
+    this.meshInput = el("input", {
+      testId: "ffd-open-mesh-input",
+      attrs: { type: "file", accept: MESH_FILE_ACCEPT, hidden: "" },
+    });
+    this.meshInput.addEventListener("change", () => {
+      const file = this.meshInput.files?.[0];
+      this.meshInput.value = ""; // the same file may be opened again
+      if (file) actions.openMesh(file);
+    });
     this.showLattice = checkbox("ffd-show-lattice", (v) => actions.setDisplay("showLattice", v));
     this.showFoldOver = checkbox("ffd-show-foldover", (v) => actions.setDisplay("showFoldOver", v));
     this.element = el("section", { className: "panel ffd-settings", testId: "ffd-settings" }, [
@@ -136,6 +152,14 @@ export class FfdSettingsPanel {
       this.selection,
       el("h2", { text: "Mesh" }),
       field("Mesh", this.mesh),
+      el("div", { className: "button-row" }, [
+        button("ffd-open-mesh", "Open mesh…", () => this.meshInput.click()),
+        this.meshInput,
+      ]),
+      el("p", {
+        className: "hint",
+        text: "OBJ, STL, PLY, glTF or GLB (or drop one on the view); kept in this browser for the scene.",
+      }),
       this.stats,
       this.bounds,
       this.deformTime,
@@ -161,7 +185,9 @@ export class FfdSettingsPanel {
     });
     this.basis.value = lattice.basis;
     this.outside.value = lattice.outside;
-    this.mesh.value = mesh.type === "builtin" ? mesh.name : "";
+    this.fileOption.hidden = mesh.type !== "file";
+    this.fileOption.textContent = mesh.type === "file" ? `file: ${mesh.path}` : "";
+    this.mesh.value = mesh.type === "builtin" ? mesh.name : "file";
     this.showLattice.checked = display.showLattice;
     this.showFoldOver.checked = display.showFoldOver;
     const [l, m, n] = lattice.divisions;

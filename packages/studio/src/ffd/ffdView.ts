@@ -34,7 +34,7 @@ import { GLTFExporter } from "three/addons/exporters/GLTFExporter.js";
 import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
 import { el } from "../ui/dom.js";
 import { THEME_3D } from "../view3d/theme.js";
-import { ffdMesh } from "./ffdMeshes.js";
+import { ffdMesh, ffdMeshKey } from "./ffdMeshes.js";
 
 const FOV_DEGREES = 40;
 const CLICK_SLOP_PX = 4;
@@ -172,7 +172,7 @@ export class FfdView {
       this.canvas,
       el("p", {
         className: "overlay-hint",
-        text: "Drag to orbit · scroll to zoom · click a control point (shift+click for more), then drag its arrows",
+        text: "Drag to orbit · scroll to zoom · click a control point (shift+click for more), then drag its arrows · Alt+drag the mesh to move a point of it",
       }),
     ]);
     this.scene3.add(new AmbientLight(0xffffff, 1.2));
@@ -258,7 +258,7 @@ export class FfdView {
   }
 
   private ensure(scene: FfdScene): { mesh: boolean; lattice: boolean } {
-    const meshKey = JSON.stringify(scene.mesh);
+    const meshKey = ffdMeshKey(scene.mesh);
     const bindKey = `${meshKey}|${JSON.stringify(scene.lattice)}`;
     const old = this.built;
     if (old && old.bindKey === bindKey && old.animationOf === scene.animation)
@@ -405,6 +405,8 @@ export class FfdView {
       if (this.transform.object !== target) this.transform.attach(target);
     } else if (this.transform.object) this.transform.detach();
     this.placeMarker();
+    const { origin, s, t, u } = this.built!.animation.lattice;
+    this.canvas.dataset.lattice = JSON.stringify({ origin, s, t, u });
     this.publishScreenPoints();
   }
 

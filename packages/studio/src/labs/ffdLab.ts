@@ -1,9 +1,11 @@
-import { type FfdScene, parseSceneOfKind } from "@animlab/core";
+import { type FfdScene, LatticeAnimation, parseSceneOfKind } from "@animlab/core";
 import "../ffd/ffd.css";
-import { withControlPointMoved, withDivisions, withLatticeReset } from "../ffd/ffdEdits.js";
+import { withControlPointMoved, withDivisions, withLatticeReset, withMeshFile } from "../ffd/ffdEdits.js";
 import { FfdExplainPanel, type FfdPanelActions, FfdSettingsPanel, FfdTimeline } from "../ffd/ffdPanels.js";
 import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
 import type { FfdView } from "../ffd/ffdView.js";
+import { meshFileFormat } from "../ffd/meshFileNames.js";
+import type { MeshStore } from "../ffd/meshStore.js";
 import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
 import { Emitter } from "../state/emitter.js";
@@ -43,6 +45,74 @@ export function createFfdLab(context: LabContext): LabStartup {
   let refit = true;
   /** Drag mode (not part of the scene): points of the mesh (direct manipulation) or control points. */
   let directMode = false;
+  /** The mesh store (loaded with the first mesh file); files being loaded or not found there. */
+  let meshes: MeshStore | null = null;
+  const meshFiles = new Map<string, "loading" | "missing" | "failed">();
+  const loadMeshStore = async () => {
+    meshes ??= (await import("../ffd/meshStore.js")).meshStore;
+    return meshes;
+  };
+
+  /**
+   * True when the scene's mesh can be shown now. A mesh file not in memory is loaded from this
+   * browser's store (IndexedDB) and the lab redrawn; one the store lacks is named in an error.
+   */
+  const meshReady = (scene: FfdScene): boolean => {
+    if (scene.mesh.type !== "file") return true;
+    const { path } = scene.mesh;
+    if (meshes?.resolved(path)) return true;
+    if (meshFiles.has(path)) return false;
+    meshFiles.set(path, "loading");
+    status.info(`Loading mesh ${path}…`);
+    loadMeshStore()
+      .then((store) => store.load(path))
+      .then((file) => {
+        if (file) {
+          meshFiles.delete(path);
+          status.clear();
+          refit = true;
+          changed.emit();
+        } else {
+          meshFiles.set(path, "missing");
+          status.error(
+            `mesh.path: "${path}" is not in this browser's mesh store; open the file with "Open mesh…"`,
+          );
+        }
+      })
+      .catch((error: unknown) => {
+        meshFiles.set(path, "failed");
+        status.error(`mesh.path: ${errorMessage(error)}`);
+      });
+    return false;
+  };
+
+  /**
+   * Open mesh… (or a dropped file): the file is read by three.js's loaders and checked (meshFiles)
+   * and kept in the mesh store before the scene names it, so a refused file changes nothing.
+   */
+  const importMesh = async (file: File): Promise<void> => {
+    try {
+      const { checkMeshFileSize, parseMeshFile } = await import("../ffd/meshFiles.js");
+      checkMeshFileSize(file.name, file.size);
+      const bytes = await file.arrayBuffer();
+      const mesh = await parseMeshFile(file.name, bytes);
+      // The scene and its fitted lattice must be valid for this mesh before anything is kept.
+      new LatticeAnimation(FFD_SCENE_MODEL.parse(withMeshFile(store.scene, file.name)), mesh.positions);
+      await (await loadMeshStore()).add(file.name, bytes, mesh);
+      meshFiles.delete(file.name);
+      if (edit(`Open mesh ${file.name}`, (scene) => withMeshFile(scene, file.name))) {
+        selection = [];
+        hovered = null;
+        refit = true;
+        status.info(
+          `Opened ${file.name}: ${mesh.positions.length / 3} vertices, ${mesh.indices.length / 3} triangles`,
+        );
+      }
+      changed.emit();
+    } catch (error) {
+      status.error(`Open mesh: ${errorMessage(error)}`);
+    }
+  };
 
   const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean => {
     let candidate: FfdScene;
@@ -143,6 +213,9 @@ export function createFfdLab(context: LabContext): LabStartup {
       view.loaded?.setDirectMode(on);
       changed.emit();
     },
+    openMesh(file) {
+      void importMesh(file);
+    },
     setDisplay(field, value) {
       edit(`Display ${field}`, (scene) => ({ ...scene, display: { ...scene.display, [field]: value } }));
     },
@@ -197,6 +270,15 @@ export function createFfdLab(context: LabContext): LabStartup {
   const timeline = new FfdTimeline(panelActions);
   const explain = new FfdExplainPanel();
   const viewHost = el("div", { className: "view-host", testId: "ffd-view-host" });
+  // A mesh file dropped on the view opens as the lab's mesh (other files go on to the page's drop).
+  viewHost.addEventListener("drop", (event) => {
+    const file = event.dataTransfer?.files[0];
+    if (!file || meshFileFormat(file.name) === null) return;
+    event.preventDefault();
+    event.stopPropagation();
+    document.body.classList.remove("drop-target");
+    void importMesh(file);
+  });
 
   const commands: LabCommands = {
     interaction,
@@ -246,6 +328,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     if (time > duration) time = duration;
     settings.update(scene, directMode);
     timeline.update(time, duration, playing);
+    if (!meshReady(scene)) return;
     const target = view.get();
     if (!target) return;
     target.show(scene, time, selection, refit, hovered);

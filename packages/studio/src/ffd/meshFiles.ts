@@ -1,0 +1,205 @@
+import type { TriangleMesh } from "@animlab/core";
+import { BufferAttribute, BufferGeometry, type Mesh, type Object3D, Vector3 } from "three";
+import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
+import { OBJLoader } from "three/addons/loaders/OBJLoader.js";
+import { PLYLoader } from "three/addons/loaders/PLYLoader.js";
+import { STLLoader } from "three/addons/loaders/STLLoader.js";
+import { mergeVertices } from "three/addons/utils/BufferGeometryUtils.js";
+import { type MeshFileFormat, meshFileFormat } from "./meshFileNames.js";
+
+/** Mesh files larger than this are refused before they are read (the studio keeps them in memory and IndexedDB). */
+export const MAX_MESH_FILE_BYTES = 64 * 1024 * 1024;
+/** Limits of an imported mesh, after welding: the studio deforms every vertex at every frame. */
+export const MAX_MESH_VERTICES = 1_000_000;
+export const MAX_MESH_TRIANGLES = 2_000_000;
+
+/** A mesh file that cannot be used: the message is one line naming the file and the reason. */
+export class MeshFileError extends Error {
+  constructor(
+    readonly file: string,
+    reason: string,
+  ) {
+    super(`${file}: ${reason}`);
+    this.name = "MeshFileError";
+  }
+}
+
+/** Refuses a file before reading it: unknown ending, empty, or over the size cap. */
+export function checkMeshFileSize(name: string, size: number): MeshFileFormat {
+  const format = meshFileFormat(name);
+  if (!format) throw new MeshFileError(name, "not a mesh file (.obj, .stl, .ply, .gltf or .glb)");
+  if (size === 0) throw new MeshFileError(name, "the file is empty");
+  if (size > MAX_MESH_FILE_BYTES)
+    throw new MeshFileError(
+      name,
+      `${(size / 2 ** 20).toFixed(1)} MiB is over the ${MAX_MESH_FILE_BYTES / 2 ** 20} MiB limit for mesh files`,
+    );
+  return format;
+}
+
+/**
+ * Reads a mesh file with three.js's loaders (OBJLoader, STLLoader, PLYLoader, GLTFLoader; a
+ * glTF scene's triangle meshes merged with their world transforms) into the indexed triangle
+ * mesh the FFD lab deforms: positions welded where they coincide (mergeVertices), as the
+ * built-in meshes and the CLI. Throws a MeshFileError naming the file and the reason: size,
+ * empty or truncated file, a loader's exception, no triangles, indices out of range, a
+ * coordinate that is not a finite number, too many vertices or triangles.
+ */
+export async function parseMeshFile(name: string, bytes: ArrayBuffer): Promise<TriangleMesh> {
+  const format = checkMeshFileSize(name, bytes.byteLength);
+  let geometry: BufferGeometry;
+  try {
+    geometry = await loadGeometry(name, format, bytes);
+  } catch (error) {
+    if (error instanceof MeshFileError) throw error;
+    const reason = error instanceof Error ? error.message : String(error);
+    throw new MeshFileError(name, `the ${format.toUpperCase()} loader failed: ${reason.split("\n")[0]}`);
+  }
+  return toTriangleMesh(name, geometry);
+}
+
+async function loadGeometry(
+  name: string,
+  format: MeshFileFormat,
+  bytes: ArrayBuffer,
+): Promise<BufferGeometry> {
+  switch (format) {
+    case "obj": {
+      const text = new TextDecoder().decode(bytes);
+      checkObjFaces(name, text);
+      return mergedGeometry(name, new OBJLoader().parse(text));
+    }
+    case "stl":
+      checkBinaryStl(name, bytes);
+      return new STLLoader().parse(bytes);
+    case "ply":
+      return new PLYLoader().parse(bytes);
+    case "gltf":
+    case "glb": {
+      const gltf = await new GLTFLoader().parseAsync(bytes, "");
+      return mergedGeometry(name, gltf.scene);
+    }
+  }
+}
+
+/**
+ * OBJ faces name vertices by 1-based (or negative, relative) indices; OBJLoader reads a wrong
+ * one as a missing coordinate, so faces are checked first: every index must name a `v` line
+ * before it.
+ */
+function checkObjFaces(name: string, text: string): void {
+  let vertices = 0;
+  let lineNumber = 0;
+  for (const line of text.split("\n")) {
+    lineNumber++;
+    const trimmed = line.trimStart();
+    if (trimmed.startsWith("v ") || trimmed.startsWith("v\t")) vertices++;
+    else if (trimmed.startsWith("f ") || trimmed.startsWith("f\t")) {
+      for (const token of trimmed.slice(2).trim().split(/\s+/)) {
+        const index = Number.parseInt(token.split("/")[0]!, 10);
+        const resolved = index < 0 ? vertices + index + 1 : index;
+        if (!Number.isInteger(index) || index === 0 || resolved < 1 || resolved > vertices)
+          throw new MeshFileError(
+            name,
+            `line ${lineNumber}: face index ${token.split("/")[0]} is out of range (${vertices} vertices so far)`,
+          );
+      }
+    }
+  }
+}
+
+/** A binary STL (not starting with "solid") must be 84 + 50 n bytes for the n triangles its header gives. */
+function checkBinaryStl(name: string, bytes: ArrayBuffer): void {
+  const head = new TextDecoder().decode(new Uint8Array(bytes, 0, Math.min(bytes.byteLength, 85)));
+  if (/^\s*solid/.test(head)) return; // ASCII STL: the loader reads its facets
+  if (bytes.byteLength < 84)
+    throw new MeshFileError(name, `truncated binary STL: ${bytes.byteLength} bytes, the header alone is 84`);
+  const triangles = new DataView(bytes).getUint32(80, true);
+  const expected = 84 + 50 * triangles;
+  if (bytes.byteLength !== expected)
+    throw new MeshFileError(
+      name,
+      `truncated binary STL: the header gives ${triangles} triangles (${expected} bytes), the file has ${bytes.byteLength} bytes`,
+    );
+}
+
+/** The triangle meshes under `root`, each in world coordinates, as one geometry (positions and indices). */
+function mergedGeometry(name: string, root: Object3D): BufferGeometry {
+  root.updateMatrixWorld(true);
+  const positions: number[] = [];
+  const indices: number[] = [];
+  const p = new Vector3();
+  root.traverse((object) => {
+    const mesh = object as Mesh;
+    // Triangle meshes only (GLTFLoader turns strips and fans into lists); points and lines are left out.
+    if (!mesh.isMesh || (object as { isPoints?: boolean }).isPoints) return;
+    const geometry = mesh.geometry as BufferGeometry;
+    const position = geometry.getAttribute("position");
+    if (!position) return;
+    const offset = positions.length / 3;
+    for (let v = 0; v < position.count; v++) {
+      p.fromBufferAttribute(position, v).applyMatrix4(mesh.matrixWorld);
+      positions.push(p.x, p.y, p.z);
+    }
+    const index = geometry.getIndex();
+    const count = index ? index.count : position.count;
+    for (let i = 0; i < count; i++) {
+      const v = index ? index.getX(i) : i;
+      if (!(v < position.count))
+        throw new MeshFileError(
+          name,
+          `mesh "${mesh.name || "unnamed"}": index ${v} is out of range (${position.count} vertices)`,
+        );
+      indices.push(offset + v);
+    }
+  });
+  const geometry = new BufferGeometry();
+  geometry.setAttribute("position", new BufferAttribute(Float32Array.from(positions), 3));
+  geometry.setIndex(new BufferAttribute(Uint32Array.from(indices), 1));
+  return geometry;
+}
+
+/** Checks the loaded geometry and welds it into the lab's indexed triangle mesh. */
+function toTriangleMesh(name: string, loaded: BufferGeometry): TriangleMesh {
+  const position = loaded.getAttribute("position");
+  if (!position || position.count === 0) throw new MeshFileError(name, "the file has no vertices");
+  const index = loaded.getIndex();
+  const corners = index ? index.count : position.count;
+  if (corners < 3) throw new MeshFileError(name, "the file has no triangles");
+  if (corners % 3 !== 0)
+    throw new MeshFileError(name, `${corners} triangle corners is not a whole number of triangles`);
+  if (corners / 3 > MAX_MESH_TRIANGLES)
+    throw new MeshFileError(name, `${corners / 3} triangles is over the limit of ${MAX_MESH_TRIANGLES}`);
+  if (index) {
+    for (let i = 0; i < index.count; i++) {
+      const v = index.getX(i);
+      if (!(v >= 0 && v < position.count))
+        throw new MeshFileError(name, `triangle index ${v} is out of range (${position.count} vertices)`);
+    }
+  }
+  for (let v = 0; v < position.count; v++) {
+    const x = position.getX(v);
+    const y = position.getY(v);
+    const z = position.getZ(v);
+    if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z))
+      throw new MeshFileError(
+        name,
+        `vertex ${v} has a coordinate that is not a finite number (${x}, ${y}, ${z})`,
+      );
+  }
+  const bare = new BufferGeometry();
+  bare.setAttribute("position", position);
+  if (index) bare.setIndex(index);
+  const welded = mergeVertices(bare);
+  const weldedPosition = welded.getAttribute("position");
+  const weldedIndex = welded.getIndex()!;
+  if (weldedPosition.count > MAX_MESH_VERTICES)
+    throw new MeshFileError(
+      name,
+      `${weldedPosition.count} vertices is over the limit of ${MAX_MESH_VERTICES}`,
+    );
+  return {
+    positions: Float32Array.from(weldedPosition.array as ArrayLike<number>),
+    indices: Uint32Array.from(weldedIndex.array as ArrayLike<number>),
+  };
+}
