@@ -5,6 +5,7 @@ import { MorphExplainPanel } from "../morph/morphExplainPanel.js";
 import { morphSceneModel, SceneMorphCache } from "../morph/morphSceneModel.js";
 import { type CompareMethod, MORPH_METHODS, MorphSettingsPanel } from "../morph/morphSettingsPanel.js";
 import { MorphCompareView, MorphView } from "../morph/morphView.js";
+import { isSvgFile } from "../morph/svgShapeImport.js";
 import { PlaybackClock } from "../motion/playbackClock.js";
 import { Timeline } from "../motion/timeline.js";
 import { Emitter } from "../state/emitter.js";
@@ -145,23 +146,45 @@ export function createMorphLab(context: LabContext): LabStartup {
     explain.update(scene, built, time);
   };
 
+  // An .svg file dropped on the stage is imported into the edited keyframe (other files go on
+  // to the page's drop handler, which opens scenes).
+  const stage = el("div", { className: "morph-stage", testId: "morph-stage" }, [
+    panes,
+    timeline.element,
+    el("div", { className: "field checkbox-field morph-at-time-field" }, [
+      atTimeBox,
+      el("label", {
+        text: "Show the in-between at the timeline's time (else the onion skin)",
+        attrs: { for: atTimeId },
+      }),
+    ]),
+  ]);
+  const draggingSvg = (event: DragEvent) =>
+    [...(event.dataTransfer?.items ?? [])].some(
+      (item) => item.kind === "file" && item.type === "image/svg+xml",
+    );
+  stage.addEventListener("dragover", (event) => {
+    if (!draggingSvg(event)) return;
+    event.preventDefault();
+    event.stopPropagation();
+    if (event.dataTransfer) event.dataTransfer.dropEffect = "copy";
+  });
+  stage.addEventListener("drop", (event) => {
+    const file = event.dataTransfer?.files[0];
+    if (!file || !isSvgFile(file)) return;
+    event.preventDefault();
+    event.stopPropagation();
+    document.body.classList.remove("drop-target");
+    void actions.importSvgShape(file);
+  });
+
   const lab: Lab = {
     kind: "morph",
     title: "Morph lab",
     summary: "Shape interpolation between keyframe outlines: linear, vector, intrinsic",
     panels: {
       parameters: el("div", { className: "lab-parameters" }, [settings.element]),
-      stage: el("div", { className: "morph-stage", testId: "morph-stage" }, [
-        panes,
-        timeline.element,
-        el("div", { className: "field checkbox-field morph-at-time-field" }, [
-          atTimeBox,
-          el("label", {
-            text: "Show the in-between at the timeline's time (else the onion skin)",
-            attrs: { for: atTimeId },
-          }),
-        ]),
-      ]),
+      stage,
       explain: el("div", { className: "lab-explain" }, [explain.element]),
     },
     commands: actions,

@@ -12,7 +12,10 @@ import {
   withKeyPointDeleted,
   withKeyPointInserted,
   withKeyPointMoved,
+  withKeyShapeImported,
 } from "./morphEdits.js";
+import { boundingBox, fitIntoBox } from "./svgShape.js";
+import { svgShapeFromFile } from "./svgShapeImport.js";
 
 type Point = [number, number];
 
@@ -136,6 +139,47 @@ export class MorphActions implements LabCommands {
       return;
     }
     this.deletePoint(index);
+  }
+
+  /**
+   * Replaces the edited keyframe's outline by the shape of an SVG file (svgShapeImport.ts),
+   * fitted into the keyframe's current bounding box with y mirrored (SVG's y points down). One
+   * undo step; a refusal names the file and the reason and leaves the scene as it was.
+   */
+  async importSvgShape(file: File): Promise<boolean> {
+    const key = this.activeKey;
+    let chosen: Awaited<ReturnType<typeof svgShapeFromFile>>;
+    try {
+      chosen = await svgShapeFromFile(file);
+    } catch (error) {
+      this.status.error(`${file.name}: ${errorMessage(error)}`);
+      return false;
+    }
+    const scene = this.store.scene;
+    const box = boundingBox(scene.keyframes[key]!.shape.points);
+    const points = fitIntoBox(chosen.outline.points, box);
+    const notes: string[] = [];
+    if (chosen.outline.closed && !scene.closed) notes.push("a closed outline, opened at its first point");
+    if (!chosen.outline.closed && scene.closed) notes.push("an open outline, closed by the scene");
+    const name = `${file.name} ${chosen.label}`.slice(0, 100);
+    const what = `Import ${chosen.label} from ${file.name}`;
+    const ok = this.edit(what, (s) => {
+      const result = withKeyShapeImported(s, key, points, chosen.outline.corners, name);
+      notes.push(...result.notes);
+      return result.scene;
+    });
+    if (!ok) return false;
+    const which =
+      chosen.of > 1
+        ? ` (the largest of ${chosen.of} shapes)`
+        : chosen.subpaths > 1
+          ? " (its largest subpath)"
+          : "";
+    this.interaction.select(null);
+    this.status.info(
+      `Imported ${chosen.label}${which} from ${file.name} into keyframe ${key + 1}: ${points.length} points${notes.length > 0 ? `; ${notes.join("; ")}` : ""}.`,
+    );
+    return true;
   }
 
   undo(): void {

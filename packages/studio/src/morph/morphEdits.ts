@@ -97,3 +97,38 @@ export function withMorph(scene: MorphScene, change: Partial<MorphScene["morph"]
 export function withDisplay(scene: MorphScene, change: Partial<MorphScene["display"]>): MorphScene {
   return { ...scene, display: { ...scene.display, ...change } };
 }
+
+/**
+ * Keyframe `key`'s outline replaced by imported points with their feature points (an SVG
+ * shape). With correspondence "index" and a new point count the scene switches to "auto"
+ * (resampled), the only way the counts can differ; hints are dropped, since their point indices
+ * refer to the old outline. `notes` says what else changed.
+ */
+export function withKeyShapeImported(
+  scene: MorphScene,
+  key: number,
+  points: Point[],
+  features: number[],
+  name: string,
+): { scene: MorphScene; notes: string[] } {
+  const notes: string[] = [];
+  let { correspondence } = scene.morph;
+  const counts = scene.keyframes.map((k, i) => (i === key ? points.length : k.shape.points.length));
+  if (correspondence.mode === "index" && counts.some((c) => c !== counts[0])) {
+    correspondence = { ...correspondence, mode: "auto" };
+    notes.push("correspondence switched to automatic (the keyframes now have different point counts)");
+  }
+  if (correspondence.hints.length > 0) {
+    correspondence = { ...correspondence, hints: [] };
+    notes.push("hints removed (they named points of the old outline)");
+  }
+  const keyframes = scene.keyframes.map((k, i) => {
+    if (i !== key) return k;
+    const { features: _old, name: _name, ...shape } = k.shape;
+    return {
+      ...k,
+      shape: { ...shape, name, points, ...(features.length > 0 ? { features } : {}) },
+    };
+  });
+  return { scene: { ...scene, keyframes, morph: { ...scene.morph, correspondence } }, notes };
+}

@@ -39,6 +39,31 @@ export class MorphSettingsPanel {
     const keyId = uniqueId("morph-keyframe");
     this.keyframe = el("select", { testId: "morph-keyframe", className: "control", attrs: { id: keyId } });
     this.keyframe.addEventListener("change", () => actions.setActiveKey(Number(this.keyframe.value)));
+    const svgInput = el("input", {
+      testId: "morph-import-svg-input",
+      className: "visually-hidden",
+      attrs: {
+        type: "file",
+        accept: ".svg,image/svg+xml",
+        "aria-label": "SVG file to import",
+        tabindex: "-1",
+      },
+    });
+    svgInput.addEventListener("change", () => {
+      const file = svgInput.files?.[0];
+      svgInput.value = "";
+      if (file) void actions.importSvgShape(file);
+    });
+    const importButton = el("button", {
+      testId: "morph-import-svg",
+      text: "Import SVG shape…",
+      attrs: {
+        type: "button",
+        title:
+          "Replace the edited keyframe's outline by a path, polygon or basic shape of an SVG file (the largest one), fitted into the keyframe's box; you can also drop an .svg file on the view",
+      },
+    });
+    importButton.addEventListener("click", () => svgInput.click());
     this.method = new SelectField({
       testId: "morph-method",
       label: "Method",
@@ -124,6 +149,7 @@ export class MorphSettingsPanel {
         el("label", { text: "Edit keyframe", attrs: { for: keyId } }),
         this.keyframe,
       ]),
+      el("div", { className: "field morph-import-field" }, [importButton, svgInput]),
       el("p", {
         className: "hint",
         text: "Drag a point of the edited keyframe; click to add a point, Shift+click to insert one into the nearest edge, Delete removes the selected point. With index correspondence a point is added or removed at the same index in every keyframe.",
