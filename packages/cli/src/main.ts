@@ -8,6 +8,7 @@ import { renderAnimationCommand } from "./animation/renderAnimation.js";
 import { renderCommand } from "./commands/render.js";
 import { sampleCommand } from "./commands/sample.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK, EXIT_RUNTIME } from "./exitCodes.js";
+import { figuresCommand } from "./figures/figuresCommand.js";
 import { sceneFileProblems } from "./sceneFile.js";
 
 function positiveNumber(value: string): number {
@@ -133,6 +134,20 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
       }
       if (problems > 0)
         throw new CliError(`${problems} problem${problems === 1 ? "" : "s"} found`, EXIT_BAD_INPUT);
+    });
+
+  program
+    .command("figures")
+    .description(
+      "Write every figure, animation and table of the lab report from the built-in examples (SVG + PNG pictures, GIF animations), with index.html and a Markdown report skeleton.",
+    )
+    .option("-o, --out <dir>", "output directory", "figures")
+    .option("-q, --quiet", "print no progress and no closing line", false)
+    .option("-f, --force", "write into an existing non-empty directory (replacing the set's files)", false)
+    .action(async (options: { out: string; quiet: boolean; force: boolean }) => {
+      const progress = progressMode(options.quiet, process.stderr.isTTY === true);
+      const done = await figuresCommand({ out: options.out, force: options.force, progress }, writeError);
+      if (!options.quiet) writeError(`wrote ${done.files.length} files to ${done.out} (open index.html)\n`);
     });
 
   program

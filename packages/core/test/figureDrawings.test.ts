@@ -243,10 +243,10 @@ describe("plotDrawing: axes from the data", () => {
       (shape) => shape.type === "polyline" && shape.role === "curve",
     ) as PolylineShape[];
     expect(lines).toHaveLength(3);
-    // Plot rectangle of panel 0: left 62, right 584, top 28, bottom 160. s(0) = 0 at the bottom left,
+    // Plot rectangle of panel 0: left 62, right 584, top 44, bottom 160. s(0) = 0 at the bottom left,
     // s(5) = 25 at the top right.
     expectClose(lines[0]!.points.slice(0, 2), [62, 160], 1e-12);
-    expectClose(lines[0]!.points.slice(-2), [584, 28], 1e-12);
+    expectClose(lines[0]!.points.slice(-2), [584, 44], 1e-12);
     // Panel 2 is offset by 400 px; a = −2 is the bottom of its range.
     expectClose(lines[2]!.points.slice(0, 2), [62, 560], 1e-12);
     const labels = drawing.shapes.filter((shape) => shape.type === "text").map((shape) => shape.text);

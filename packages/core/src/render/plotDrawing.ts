@@ -112,7 +112,7 @@ export interface PlotLayout {
   plot: { left: number; right: number; top: number; bottom: number };
 }
 
-const MARGIN = { left: 62, right: 16, top: 28, bottom: 40 };
+const MARGIN = { left: 62, right: 16, top: 44, bottom: 40 };
 const TEXT_COLOR = "#222222";
 const AXIS_COLOR = "#444444";
 
@@ -137,7 +137,7 @@ export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
     for (const s of spec.series) for (let i = 0; i < s[key].length; i++) values.push(s[key][i]!);
     return values;
   };
-  const xRange = spec.xRange ?? niceRange(all("x"), 5, false);
+  const xRange = spec.xRange ?? niceRange(all("x"), 6, false);
   const yRange = spec.yRange ?? niceRange(all("y"), 5, true);
   const plot = {
     left: rect.left + MARGIN.left,

@@ -1,0 +1,148 @@
+import { existsSync, mkdirSync, readdirSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
+import { basename, dirname, join, resolve } from "node:path";
+import { drawingToSvg } from "@animlab/core";
+import { gifWriter } from "../animation/gifWriter.js";
+import { type ProgressMode, progressReporter } from "../animation/progress.js";
+import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
+import { rasterizeSvg, svgToPng } from "../rasterize.js";
+import { arcLengthSection } from "./arcLengthFigures.js";
+import { examplesDirectory } from "./examples.js";
+import { ffdSection } from "./ffdFigures.js";
+import { type Figure, type FigureSection, figureFiles, figureWork } from "./figureSet.js";
+import { indexHtml } from "./indexHtml.js";
+import { morphSection } from "./morphFigures.js";
+import { pathSection } from "./pathFigures.js";
+import { reportMarkdown } from "./reportMarkdown.js";
+
+export interface FiguresOptions {
+  out: string;
+  force: boolean;
+  progress: ProgressMode;
+}
+
+export interface FiguresResult {
+  out: string;
+  files: string[];
+}
+
+/** Every section of the set, built from the examples in `examples` (nothing is rendered yet). */
+export function figureSections(examples: string): FigureSection[] {
+  return [pathSection(examples), morphSection(examples), ffdSection(examples), arcLengthSection(examples)];
+}
+
+/** Every file the set writes, relative to the output directory, in index order. */
+export function figureSetFiles(sections: FigureSection[]): string[] {
+  return [...sections.flatMap((s) => s.figures.flatMap(figureFiles)), "index.html", "report.md"];
+}
+
+/**
+ * `animlab figures [--out dir]`: every figure, animation and table of the lab report from the
+ * built-in examples, with index.html and report.md. The set is built in a hidden directory
+ * beside the output and moved into place when complete, so a failure or Ctrl-C leaves nothing
+ * half-written. An existing non-empty output directory is refused (exit 2) unless `force`,
+ * which writes the set's files into it (other files there are left alone).
+ */
+export async function figuresCommand(
+  options: FiguresOptions,
+  writeError: (text: string) => void,
+): Promise<FiguresResult> {
+  const out = resolve(options.out);
+  const existing = existsSync(out);
+  if (existing && !statSync(out).isDirectory()) {
+    throw new CliError(`--out ${options.out}: exists and is not a directory`, EXIT_BAD_INPUT);
+  }
+  const empty = !existing || readdirSync(out).length === 0;
+  if (!empty && !options.force) {
+    throw new CliError(
+      `--out ${options.out}: the directory is not empty; pass --force to write the figures into it`,
+      EXIT_BAD_INPUT,
+    );
+  }
+  const sections = figureSections(examplesDirectory());
+  const files = figureSetFiles(sections);
+  const figures = sections.flatMap((s) => s.figures);
+
+  const temporary = join(dirname(out), `.${basename(out)}.${process.pid}.figures.tmp`);
+  let interrupted: NodeJS.Signals | null = null;
+  const onSignal = (signal: NodeJS.Signals) => {
+    interrupted = signal;
+  };
+  process.once("SIGINT", onSignal);
+  process.once("SIGTERM", onSignal);
+  const progress = progressReporter(options.progress, writeError, `writing ${options.out}`);
+  const checkInterrupt = async () => {
+    await new Promise<void>((done) => setImmediate(done));
+    if (interrupted) throw new CliError(`interrupted (${interrupted}); nothing was written`, EXIT_RUNTIME);
+  };
+  let done = 0;
+  progress.start(figures.reduce((sum, f) => sum + figureWork(f), 0));
+  try {
+    mkdirSync(temporary, { recursive: true });
+    for (const figure of figures) {
+      await writeFigure(figure, temporary, async () => {
+        await checkInterrupt();
+        progress.update(++done);
+      });
+    }
+    writeFileSync(join(temporary, "index.html"), indexHtml(sections, files));
+    writeFileSync(join(temporary, "report.md"), reportMarkdown(sections));
+    await checkInterrupt();
+    commit(temporary, out, files, empty);
+  } catch (error) {
+    rmSync(temporary, { recursive: true, force: true });
+    if (error instanceof CliError) throw error;
+    throw new CliError(`figures: ${(error as Error).message}`, EXIT_RUNTIME);
+  } finally {
+    progress.stop();
+    process.off("SIGINT", onSignal);
+    process.off("SIGTERM", onSignal);
+  }
+  return { out: options.out, files };
+}
+
+/** Renders one figure into `directory`; `step` is called after each unit of work. */
+async function writeFigure(figure: Figure, directory: string, step: () => Promise<void>): Promise<void> {
+  const base = join(directory, figure.name);
+  mkdirSync(dirname(base), { recursive: true });
+  if (figure.kind === "picture") {
+    await step();
+    const svg = drawingToSvg(figure.draw(), figure.title);
+    writeFileSync(`${base}.svg`, svg);
+    writeFileSync(`${base}.png`, svgToPng(svg));
+    return;
+  }
+  const source = figure.source();
+  if (source.frameCount !== figure.frameCount) {
+    throw new Error(`${figure.name}: ${source.frameCount} frames, expected ${figure.frameCount}`);
+  }
+  const writer = gifWriter(`${base}.gif`, false, source);
+  try {
+    for (let index = 0; index < source.frameCount; index++) {
+      await step();
+      await writer.write(rasterizeSvg(source.frameSvg(index)), index);
+    }
+    await writer.commit();
+  } catch (error) {
+    await writer.abort();
+    throw error;
+  }
+}
+
+/** Moves the finished set into place: the whole directory, or (with --force) file by file. */
+function commit(temporary: string, out: string, files: string[], empty: boolean): void {
+  try {
+    if (empty) {
+      if (existsSync(out)) rmSync(out, { recursive: true });
+      mkdirSync(dirname(out), { recursive: true });
+      renameSync(temporary, out);
+      return;
+    }
+    for (const file of files) {
+      mkdirSync(dirname(join(out, file)), { recursive: true });
+      renameSync(join(temporary, file), join(out, file));
+    }
+    rmSync(temporary, { recursive: true, force: true });
+  } catch (error) {
+    throw new CliError(`--out ${out}: cannot write the figures: ${(error as Error).message}`, EXIT_RUNTIME);
+  }
+}
