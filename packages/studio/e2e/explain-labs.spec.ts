@@ -9,6 +9,7 @@ import {
   parsePoints,
   test,
 } from "./fixtures.js";
+import { openMotionLab, scrubTo } from "./motionHelpers.js";
 
 /**
  * The explain panels follow the live scene: each test reads the panel's numbers and figures,
@@ -137,5 +138,113 @@ test.describe("Path lab", () => {
     await expect
       .poll(async () => JSON.parse((await phantom("first").getAttribute("data-coords"))!))
       .toEqual(moved[0]!.map((v, a) => 2 * v - moved[1]![a]!));
+  });
+});
+
+test.describe("Motion lab", () => {
+  const value = async (page: Page, id: string) =>
+    Number(await page.getByTestId(id).getAttribute("data-value"));
+  const final = (page: Page) => page.getByTestId("motion-trace-final");
+  const attr = async (page: Page, name: string) => Number(await final(page).getAttribute(`data-${name}`));
+
+  /** The trace ends on the frame's own u, its last step is that u, and |A(u) − s| ≤ tolerance. */
+  async function expectTraceOfFrame(page: Page): Promise<{ kinds: string[]; us: number[] }> {
+    const u = await page.getByTestId("motion-u").getAttribute("data-value");
+    await expect(final(page)).toHaveAttribute("data-u", u!);
+    await expect(final(page)).toHaveAttribute(
+      "data-segment",
+      (await page.getByTestId("motion-segment").getAttribute("data-value"))!,
+    );
+    expect(Math.abs(await attr(page, "residual"))).toBeLessThanOrEqual(await attr(page, "tolerance"));
+    const rows = page.locator('[data-testid="motion-trace"] tbody tr');
+    const kinds = await rows.evaluateAll((trs) => trs.map((tr) => (tr as HTMLElement).dataset.kind!));
+    const us = await rows.evaluateAll((trs) => trs.map((tr) => Number((tr as HTMLElement).dataset.u)));
+    expect(kinds.length).toBeGreaterThan(0);
+    expect(us.at(-1)).toBe(Number(u));
+    const lastResidual = Number(await rows.last().getAttribute("data-residual"));
+    expect(Math.abs(lastResidual)).toBeLessThanOrEqual(await attr(page, "tolerance"));
+    // The A(u) plot marks the frame at (U = i + u, s).
+    const marker = page.getByTestId("motion-au-current");
+    expect(Number(await marker.getAttribute("data-u"))).toBe(
+      (await value(page, "motion-segment")) + (await value(page, "motion-u")),
+    );
+    expect(Number(await marker.getAttribute("data-s"))).toBe(await value(page, "motion-s"));
+    return { kinds, us };
+  }
+
+  test("the inversion's steps follow the frame and the chosen method; the last step hits s", async ({
+    studio: page,
+  }) => {
+    await openMotionLab(page);
+    await scrubTo(page, 2.5);
+    const table = await expectTraceOfFrame(page);
+    expect(table.kinds).toEqual(["table", "correction"]);
+
+    await page.getByTestId("inversion").selectOption("bisection");
+    await expect(page.getByTestId("motion-trace-method")).toContainText("bisection");
+    const bisection = await expectTraceOfFrame(page);
+    expect(bisection.kinds.every((k) => k === "bisection")).toBe(true);
+    expect(bisection.us[0]).toBe(0.5);
+    expect(bisection.kinds.length).toBeGreaterThan(20);
+
+    await page.getByTestId("inversion").selectOption("newton");
+    await expect(page.getByTestId("motion-trace-method")).toContainText("Newton");
+    const newton = await expectTraceOfFrame(page);
+    expect(newton.kinds[0]).toBe("start");
+    expect(newton.kinds.length).toBeLessThan(10);
+
+    // Another time: another s, another trace.
+    const s = await value(page, "motion-s");
+    await scrubTo(page, 4);
+    await expect.poll(() => value(page, "motion-s")).not.toBe(s);
+    await expectTraceOfFrame(page);
+  });
+
+  test("A(u) ends at (n, L), equal-s markers are L/(M−1) apart, equal-u ones are not; all follow a drag", async ({
+    studio: page,
+  }) => {
+    await openMotionLab(page);
+    await scrubTo(page, 3);
+    const plot = page.getByTestId("motion-au-plot");
+    const check = async () => {
+      const L = await value(page, "motion-length");
+      const n = await value(page, "motion-segments");
+      const arc = await plot
+        .locator("circle.fig-arc")
+        .evaluateAll((cs) =>
+          cs.map((c) => [Number(c.getAttribute("data-u")), Number(c.getAttribute("data-s"))]),
+        );
+      const uniform = await plot
+        .locator("circle.fig-uniform")
+        .evaluateAll((cs) =>
+          cs.map((c) => [Number(c.getAttribute("data-u")), Number(c.getAttribute("data-s"))]),
+        );
+      const M = arc.length;
+      expect(M).toBeGreaterThan(2);
+      expect(uniform).toHaveLength(M);
+      expect(arc.at(-1)).toEqual([n, L]);
+      expect(uniform.at(-1)).toEqual([n, L]);
+      for (let k = 1; k < M; k++) {
+        expect(arc[k]![1]! - arc[k - 1]![1]!).toBeCloseTo(L / (M - 1), 6);
+        expect(uniform[k]![0]! - uniform[k - 1]![0]!).toBeCloseTo(n / (M - 1), 12);
+      }
+      const steps = uniform.slice(1).map((p, k) => p[1]! - uniform[k]![1]!);
+      const shortest = Math.min(...steps);
+      const longest = Math.max(...steps);
+      expect(longest / shortest).toBeGreaterThan(1.05);
+      const spacing = page.getByTestId("motion-marker-spacing");
+      expect(Number(await spacing.getAttribute("data-even"))).toBeCloseTo(L / (M - 1), 9);
+      expect(Number(await spacing.getAttribute("data-shortest"))).toBeCloseTo(shortest, 9);
+      return L;
+    };
+    const before = await check();
+
+    // Drag a control point with the mouse: the path gets longer, the plot and markers follow.
+    const p3 = await circleCentre(page.locator('circle.control-point[data-index="3"]'));
+    await dragInDrawing(page, p3, [p3[0] + 80, p3[1] + 80]);
+    await expect.poll(() => value(page, "motion-length")).not.toBe(before);
+    const after = await check();
+    expect(after).not.toBeCloseTo(before, 3);
+    await expectTraceOfFrame(page);
   });
 });

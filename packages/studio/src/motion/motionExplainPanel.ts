@@ -1,4 +1,6 @@
 import type { MotionSample, MotionScene, SceneMotion } from "@animlab/core";
+import { ArcLengthFigure } from "../explain/arcLengthFigure.js";
+import { InversionTraceTable } from "../explain/inversionTraceTable.js";
 import { el } from "../ui/dom.js";
 import { formatNumber } from "../ui/format.js";
 import { lengthRows, motionReadout, naiveRows, type ReadoutRow } from "./motionReadout.js";
@@ -38,7 +40,8 @@ class Readout {
 /**
  * The Motion lab's numbers ("Explain"): how the time becomes a point on the path, s(t) from
  * the speed profile, u = A⁻¹(s) by arc-length inversion, Q(u); with the values at the current
- * time, the path length, and where naive uniform-u sampling would be instead.
+ * time, the path length, where naive uniform-u sampling would be instead, the steps of this
+ * frame's inversion, and the plot of A(u) with equal-u against equal-s markers.
  */
 export class MotionExplainPanel {
   readonly element: HTMLElement;
@@ -46,6 +49,8 @@ export class MotionExplainPanel {
   private readonly length = new Readout("motion-length-readout");
   private readonly naive = new Readout("motion-naive-readout");
   private readonly profile: HTMLElement;
+  private readonly plot = new ArcLengthFigure();
+  private readonly trace = new InversionTraceTable();
 
   constructor() {
     this.profile = el("p", { className: "hint", testId: "motion-profile-formula" });
@@ -68,6 +73,8 @@ export class MotionExplainPanel {
         el("h3", { text: "Arc length A(u)" }),
         this.length.element,
       ]),
+      this.trace.element,
+      this.plot.element,
       el("section", { className: "panel-section" }, [
         el("h3", { text: "Naive equal steps of u, same time" }),
         el("p", {
@@ -85,5 +92,7 @@ export class MotionExplainPanel {
     this.now.show(motionReadout(scene, built, sample));
     this.length.show(lengthRows(built));
     this.naive.show(naiveRows(built, sample.time / built.motion.duration));
+    this.trace.update(built, sample);
+    this.plot.update(scene, built, sample);
   }
 }

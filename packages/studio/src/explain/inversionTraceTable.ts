@@ -1,0 +1,88 @@
+import { type InversionStepKind, type MotionSample, type SceneMotion, traceInversion } from "@animlab/core";
+import { el } from "../ui/dom.js";
+import { formatFixed, formatNumber } from "../ui/format.js";
+
+const KIND: Record<InversionStepKind, string> = {
+  start: "start (linear guess)",
+  newton: "Newton",
+  bisection: "bisection",
+  polish: "last Newton",
+  table: "table (Hermite)",
+  correction: "Newton correction",
+};
+
+const METHOD = {
+  newton:
+    "safeguarded Newton–bisection: u ← u − (A(u) − s) / |Q′(u)| while it stays in the bracket, else the midpoint",
+  bisection:
+    "bisection (the course's method): halve the bracket [lo, hi] until |A(u) − s| is within the tolerance",
+  table:
+    "real-time table: the cubic Hermite model of u(s) on the table interval holding s, then one Newton correction",
+} as const;
+
+/**
+ * The current frame's inversion u = A⁻¹(s), step by step (core's traceInversion, which repeats
+ * the parameterization's own solver): iterate k, u_k and A(u_k) − s, and the final residual
+ * against the tolerance.
+ */
+export class InversionTraceTable {
+  readonly element: HTMLElement;
+  private readonly method: HTMLElement;
+  private readonly body: HTMLTableSectionElement;
+  private readonly final: HTMLElement;
+  private readonly table: HTMLTableElement;
+
+  constructor() {
+    this.method = el("p", { className: "hint", testId: "motion-trace-method" });
+    this.body = el("tbody");
+    this.final = el("p", { className: "point", testId: "motion-trace-final" });
+    this.table = el("table", { className: "inversion-trace", testId: "motion-trace" }, [
+      el("thead", {}, [
+        el("tr", {}, [
+          el("th", { text: "k", attrs: { scope: "col" } }),
+          el("th", { text: "step", attrs: { scope: "col" } }),
+          el("th", { text: "u_k", attrs: { scope: "col" } }),
+          el("th", { text: "A(u_k) − s", attrs: { scope: "col" } }),
+        ]),
+      ]),
+      this.body,
+    ]);
+    this.element = el("section", { className: "panel-section", testId: "motion-inversion" }, [
+      el("h3", { text: "This frame's inversion u = A⁻¹(s)" }),
+      this.method,
+      this.table,
+      this.final,
+    ]);
+  }
+
+  update(built: SceneMotion, sample: MotionSample): void {
+    const mode = built.motion.inversion;
+    const trace = traceInversion(built.arc, sample.s, mode);
+    this.method.textContent = `${METHOD[mode]}. Segment ${trace.segment}, s = ${formatNumber(trace.s, 4)}.`;
+    this.body.replaceChildren(
+      ...trace.steps.map((step, k) => {
+        const row = el("tr", {}, [
+          el("td", { text: String(k) }),
+          el("td", { text: KIND[step.kind], attrs: { style: "text-align: left" } }),
+          el("td", { text: formatFixed(step.u, 9) }),
+          el("td", { text: step.residual.toExponential(2).replace("-", "−") }),
+        ]);
+        row.dataset.kind = step.kind;
+        row.dataset.u = String(step.u);
+        row.dataset.residual = String(step.residual);
+        return row;
+      }),
+    );
+    this.table.hidden = trace.steps.length === 0;
+    const ok = Math.abs(trace.finalResidual) <= trace.tolerance;
+    this.final.textContent =
+      trace.steps.length === 0
+        ? `s is at an end of the path: u = ${trace.u} exactly, no iteration.`
+        : `${trace.steps.length} steps: u = ${formatFixed(trace.u, 9)}, |A(u) − s| = ${Math.abs(trace.finalResidual).toExponential(2)} ${ok ? "≤" : ">"} tolerance ${trace.tolerance.toExponential(2)}.`;
+    this.final.dataset.u = String(trace.u);
+    this.final.dataset.segment = String(trace.segment);
+    this.final.dataset.residual = String(trace.finalResidual);
+    this.final.dataset.tolerance = String(trace.tolerance);
+    this.final.dataset.steps = String(trace.steps.length);
+  }
+}
