@@ -1,4 +1,4 @@
-import { spawnSync } from "node:child_process";
+import { spawn, spawnSync } from "node:child_process";
 import { existsSync, mkdtempSync, readdirSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, relative } from "node:path";
@@ -236,6 +236,24 @@ describe("animlab figures", () => {
       expect(readFileSync(join(docs, file), "utf8"), file).toBe(fresh);
     }
   });
+
+  it("stops on Ctrl-C (SIGINT) with exit code 1 and leaves nothing behind", async () => {
+    const dir = mkdtempSync(join(tmpdir(), "animlab-figures-int-"));
+    const child = spawn(process.execPath, [bin, "figures", "--out", join(dir, "set")], { cwd: root });
+    let stderr = "";
+    child.stderr.setEncoding("utf8");
+    const exited = new Promise<number | null>((resolve) => child.on("close", resolve));
+    await new Promise<void>((resolve) => {
+      child.stderr.on("data", (text: string) => {
+        stderr += text;
+        if (stderr.includes("frames (")) resolve(); // the first progress line: figures are being written
+      });
+    });
+    child.kill("SIGINT");
+    expect(await exited).toBe(1);
+    expect(stderr.trim().split("\n").pop()).toBe("animlab: interrupted (SIGINT); nothing was written");
+    expect(readdirSync(dir)).toEqual([]);
+  }, 120_000);
 
   it("refuses a non-empty output directory without --force (exit 2) and writes into it with --force", () => {
     const dir = mkdtempSync(join(tmpdir(), "animlab-figures-busy-"));
