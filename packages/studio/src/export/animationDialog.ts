@@ -3,9 +3,7 @@ import {
   ANIMATION_DEFAULTS,
   type AnimationSettings,
   describeTimeLeft,
-  type FrameSource,
   gifTimingWarning,
-  type SceneAnimation,
   sceneAnimations,
   validateAnimationSettings,
 } from "@animlab/core/animation";
@@ -14,11 +12,12 @@ import { fileStem } from "../io/fileName.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { errorMessage } from "../ui/statusBar.js";
 import "./animationDialog.css";
-import type { EncoderFactory } from "./animationEncoder.js";
+import type { EncoderFactory, ExportFrameSource } from "./animationEncoder.js";
 import { ANIMATION_FORMATS, type AnimationFormat, formatInfo } from "./animationFormats.js";
 import { exportAnimation, isAbort } from "./exportAnimation.js";
 import { createGifEncoder } from "./gifEncoder.js";
 import { pngZipEncoderFactory } from "./pngZipEncoder.js";
+import { type StudioAnimation, studioAnimations } from "./studioAnimations.js";
 import { videoEncoderFactory, videoSupport } from "./videoEncoder.js";
 
 type DialogState = "idle" | "running" | "done" | "cancelled" | "error";
@@ -28,7 +27,8 @@ type NumberFieldName = "fps" | "duration" | "width" | "height";
 
 /**
  * "Export animation…": picks one of the scene's animations (core's registry: the Path lab's τ
- * sweep; later labs add theirs there), a format (GIF, WebM, MP4, PNG sequence as a zip), fps,
+ * sweep, the motion, the morph; and a lab's own, drawn by the lab: the FFD lab's lattice
+ * animation, studioAnimations), a format (GIF, WebM, MP4, PNG sequence as a zip), fps,
  * duration, size and loop, and exports the animation's FrameSource with a progress bar and a
  * Cancel button. Settings are checked by core as they are typed; a video codec the browser
  * cannot encode is named and its export disabled. A cancelled or failed export downloads
@@ -37,7 +37,7 @@ type NumberFieldName = "fps" | "duration" | "width" | "height";
 export class AnimationDialog {
   readonly element: HTMLDialogElement;
   private scene: Scene | null = null;
-  private animations: readonly SceneAnimation[] = [];
+  private animations: readonly StudioAnimation[] = [];
   private readonly animationSelect: HTMLSelectElement;
   private readonly formatSelect: HTMLSelectElement;
   private readonly numbers: Record<NumberFieldName, HTMLInputElement>;
@@ -177,7 +177,9 @@ export class AnimationDialog {
   open(scene: Scene): void {
     if (this.running) return;
     this.scene = scene;
-    this.animations = sceneAnimations(scene);
+    // A lab's own animation replaces core's of the same id (its frames are the lab's picture).
+    const own = studioAnimations(scene);
+    this.animations = [...sceneAnimations(scene).filter((a) => !own.some((o) => o.id === a.id)), ...own];
     this.animationSelect.replaceChildren(
       ...this.animations.map((a) => el("option", { text: a.label, attrs: { value: a.id } })),
     );
@@ -219,7 +221,7 @@ export class AnimationDialog {
   }
 
   /** The frame source of the current settings, or the reason there is none (shown in the summary). */
-  private source(): { source: FrameSource } | { problem: string; field?: string } {
+  private source(): { source: ExportFrameSource } | { problem: string; field?: string } {
     const scene = this.scene;
     const animation = this.animations.find((a) => a.id === this.animationSelect.value);
     if (!scene || !animation)

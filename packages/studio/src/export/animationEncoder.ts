@@ -17,4 +17,18 @@ export interface AnimationEncoder {
   cancel(): Promise<void>;
 }
 
-export type EncoderFactory = (frame: FrameCanvas, source: FrameSource) => Promise<AnimationEncoder>;
+/**
+ * Frames a lab draws itself on the export canvas instead of core's SVG frames: the FFD lab's
+ * WebGL view renders each frame of its lattice animation. Same timing fields as FrameSource.
+ */
+export interface CanvasFrameSource extends Omit<FrameSource, "frameSvg"> {
+  /** Draws frame `index` on `context` (width × height pixels). */
+  drawFrame(context: CanvasRenderingContext2D, index: number): Promise<void>;
+  /** Releases what drawing needed; called once when the export ends (done, failed or cancelled). */
+  dispose?(): void;
+}
+
+/** What the export pipeline takes: core's SVG frames or frames drawn by a lab. */
+export type ExportFrameSource = FrameSource | CanvasFrameSource;
+
+export type EncoderFactory = (frame: FrameCanvas, source: ExportFrameSource) => Promise<AnimationEncoder>;

@@ -1,6 +1,6 @@
-import { estimateSecondsLeft, type FrameSource } from "@animlab/core/animation";
+import { estimateSecondsLeft } from "@animlab/core/animation";
 import { drawSvg } from "../io/rasterize.js";
-import type { AnimationEncoder, EncoderFactory, FrameCanvas } from "./animationEncoder.js";
+import type { AnimationEncoder, EncoderFactory, ExportFrameSource, FrameCanvas } from "./animationEncoder.js";
 
 export interface ExportProgress {
   done: number;
@@ -17,12 +17,25 @@ export interface ExportOptions {
 
 /**
  * Exports every frame of `source`: each frame's SVG (core's one picture pipeline) is drawn on
- * one canvas by the browser's SVG renderer and handed to the encoder. Between frames the signal
+ * one canvas by the browser's SVG renderer, or a lab draws the frame there itself (a
+ * CanvasFrameSource: the FFD lab's WebGL view), and handed to the encoder. Between frames the signal
  * is checked, so Cancel takes effect within a frame; the encoder is then cancelled and nothing
  * is returned.
  */
 export async function exportAnimation(
-  source: FrameSource,
+  source: ExportFrameSource,
+  createEncoder: EncoderFactory,
+  { signal, onProgress }: ExportOptions,
+): Promise<Blob> {
+  try {
+    return await exportFrames(source, createEncoder, { signal, onProgress });
+  } finally {
+    if ("drawFrame" in source) source.dispose?.();
+  }
+}
+
+async function exportFrames(
+  source: ExportFrameSource,
   createEncoder: EncoderFactory,
   { signal, onProgress }: ExportOptions,
 ): Promise<Blob> {
@@ -38,7 +51,8 @@ export async function exportAnimation(
       // tasks run between frames instead of waiting for the whole export.
       await nextTask();
       signal.throwIfAborted();
-      await drawSvg(frame.context, source.frameSvg(index), source.width, source.height);
+      if ("drawFrame" in source) await source.drawFrame(frame.context, index);
+      else await drawSvg(frame.context, source.frameSvg(index), source.width, source.height);
       signal.throwIfAborted();
       await encoder.addFrame(index);
       const done = index + 1;

@@ -1,4 +1,3 @@
-import type { FrameSource } from "@animlab/core/animation";
 import {
   BufferTarget,
   CanvasSource,
@@ -9,7 +8,7 @@ import {
   type VideoCodec,
   WebMOutputFormat,
 } from "mediabunny";
-import type { AnimationEncoder, FrameCanvas } from "./animationEncoder.js";
+import type { AnimationEncoder, ExportFrameSource, FrameCanvas } from "./animationEncoder.js";
 
 export type VideoFormat = "webm" | "mp4";
 
@@ -62,7 +61,7 @@ export async function videoSupport(
  * shown at i / fps (the constant rate of core's frame timing), the whole file in memory.
  */
 export function videoEncoderFactory(format: VideoFormat) {
-  return async ({ canvas }: FrameCanvas, source: FrameSource): Promise<AnimationEncoder> => {
+  return async ({ canvas }: FrameCanvas, source: ExportFrameSource): Promise<AnimationEncoder> => {
     const target = new BufferTarget();
     const output = new Output({
       format: format === "mp4" ? new Mp4OutputFormat({ fastStart: "in-memory" }) : new WebMOutputFormat(),

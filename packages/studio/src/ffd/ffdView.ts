@@ -760,6 +760,45 @@ export class FfdView {
     });
   }
 
+  /**
+   * Frames for "Export animation…": the view's picture of `scene` at a time (its mesh, lattice,
+   * lights and the camera as the user left it, at the export's aspect ratio), rendered by a
+   * second WebGLRenderer at the export size, without the gizmo and the explained-vertex marker,
+   * and copied onto the export canvas. The on-screen view follows the exported frames; the lab
+   * shows its own time again after dispose().
+   */
+  frameRenderer(
+    width: number,
+    height: number,
+  ): { draw(context: CanvasRenderingContext2D, scene: FfdScene, time: number): void; dispose(): void } {
+    const canvas = document.createElement("canvas");
+    canvas.width = width;
+    canvas.height = height;
+    const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(1);
+    renderer.setSize(width, height, false);
+    const camera = this.camera.clone();
+    camera.aspect = width / height;
+    camera.updateProjectionMatrix();
+    return {
+      draw: (context, scene, time) => {
+        this.show(scene, time, [], false, null);
+        if (!this.built) throw new Error("the FFD view has no mesh to draw");
+        const helper = this.transform.getHelper();
+        const shown = [helper.visible, this.marker.visible] as const;
+        helper.visible = false;
+        this.marker.visible = false;
+        renderer.render(this.scene3, camera);
+        [helper.visible, this.marker.visible] = shown;
+        context.drawImage(canvas, 0, 0, width, height);
+      },
+      dispose: () => {
+        renderer.dispose();
+        renderer.forceContextLoss();
+      },
+    };
+  }
+
   /** The canvas as PNG. */
   png(): Promise<Blob> {
     this.renderNow();

@@ -1,4 +1,13 @@
-import { type FfdScene, LatticeAnimation, parseSceneOfKind } from "@animlab/core";
+import {
+  AnimlabInputError,
+  type FfdScene,
+  LatticeAnimation,
+  parseSceneOfKind,
+  type Scene,
+} from "@animlab/core";
+import { validateAnimationSettings } from "@animlab/core/animation";
+import type { CanvasFrameSource } from "../export/animationEncoder.js";
+import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import "../ffd/ffd.css";
 import { withControlPointMoved, withDivisions, withLatticeReset, withMeshFile } from "../ffd/ffdEdits.js";
 import { FfdExplainPanel, type FfdPanelActions, FfdSettingsPanel, FfdTimeline } from "../ffd/ffdPanels.js";
@@ -184,6 +193,45 @@ export function createFfdLab(context: LabContext): LabStartup {
     },
     (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
   );
+
+  /**
+   * "Export animation…" of an FFD scene: its lattice animation (keyframes and deformers), each
+   * frame rendered by the lab's WebGL view at the frame's time (FfdView.frameRenderer).
+   */
+  const latticeAnimation: StudioAnimation = {
+    id: "ffd",
+    label: "The lattice animation (keyframes and deformers)",
+    description: "the mesh deformed by the lattice's keyframes and deformers over the duration",
+    defaults(scene) {
+      if (scene.kind !== "ffd") throw new AnimlabInputError("scene.kind", scene.kind, '"ffd"');
+      return { fps: scene.animation.fps, duration: scene.animation.duration, loop: false };
+    },
+    create(scene: Scene, settings): CanvasFrameSource {
+      if (scene.kind !== "ffd") throw new AnimlabInputError("scene.kind", scene.kind, '"ffd"');
+      const { width, height, timing } = validateAnimationSettings(settings);
+      let frames: ReturnType<FfdView["frameRenderer"]> | null = null;
+      return {
+        frameCount: timing.frameCount,
+        width,
+        height,
+        fps: timing.fps,
+        loop: timing.loop,
+        frameTime: (index) => timing.frameTime(index),
+        async drawFrame(context, index) {
+          const target = view.loaded;
+          if (!target) throw new Error("the FFD lab's 3D view is not loaded");
+          frames ??= target.frameRenderer(width, height);
+          frames.draw(context, scene, timing.frameTime(index));
+        },
+        dispose() {
+          frames?.dispose();
+          frames = null;
+          changed.emit(); // the view shows the lab's own time again
+        },
+      };
+    },
+  };
+  registerStudioAnimations("ffd", () => [latticeAnimation]);
 
   const download = (blob: Blob, extension: string) => {
     const name = `${fileStem(store.scene.title)}.${extension}`;
