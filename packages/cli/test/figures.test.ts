@@ -233,7 +233,10 @@ describe("animlab figures", () => {
       // docs/images/figures/<section>-<name>.svg is <section>/<name>.svg of the set.
       const [section, ...rest] = file.split("-");
       const fresh = readFileSync(join(first, section!, rest.join("-")), "utf8");
-      expect(readFileSync(join(docs, file), "utf8"), file).toBe(fresh);
+      expect(
+        readFileSync(join(docs, file), "utf8"),
+        `docs/images/figures/${file} is not what animlab figures draws now; copy ${section}/${rest.join("-")} from a fresh \`animlab figures\` run`,
+      ).toBe(fresh);
     }
   });
 
