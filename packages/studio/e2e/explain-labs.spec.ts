@@ -2,11 +2,14 @@ import type { Page } from "@playwright/test";
 import {
   circleCentre,
   controlPoints,
+  distance,
+  distanceToLine,
   dragInDrawing,
   exampleScene,
   expect,
   type Point,
   parsePoints,
+  setRange,
   test,
 } from "./fixtures.js";
 import { openMotionLab, scrubTo } from "./motionHelpers.js";
@@ -246,5 +249,121 @@ test.describe("Motion lab", () => {
     const after = await check();
     expect(after).not.toBeCloseTo(before, 3);
     await expectTraceOfFrame(page);
+  });
+});
+
+test.describe("Morph lab", () => {
+  async function openMorphExample(page: Page, id: string): Promise<void> {
+    await page.getByTestId("lab-morph").click();
+    await expect(page.getByTestId("morph-stage")).toBeVisible();
+    await page.getByTestId("examples").selectOption(id);
+    await expect(page.locator('[data-testid="morph-vertex-paths"] polyline.fig-key-a')).toHaveCount(1);
+  }
+
+  async function scrubMorph(page: Page, time: number): Promise<void> {
+    await setRange(page.getByTestId("scrubber"), [time]);
+    await expect(page.getByTestId("morph-time")).toHaveAttribute("data-value", String(time));
+  }
+
+  async function paths(page: Page, kind: "linear" | "vector"): Promise<Point[][]> {
+    return page.locator(`[data-testid="morph-vertex-paths"] polyline.fig-${kind}-path`).evaluateAll((lines) =>
+      lines.map((line) => {
+        const flat = JSON.parse((line as SVGElement).dataset.coords!) as number[];
+        const out: [number, number][] = [];
+        for (let i = 0; i < flat.length; i += 2) out.push([flat[i]!, flat[i + 1]!]);
+        return out;
+      }),
+    );
+  }
+
+  /** Largest distance of a path's points from the line through its ends (from its start if they meet). */
+  function bulge(path: Point[]): number {
+    const a = path[0]!;
+    const b = path.at(-1)!;
+    return Math.max(...path.map((p) => (distance(a, b) === 0 ? distance(p, a) : distanceToLine(p, a, b))));
+  }
+
+  test("the arm: linear vertex paths are straight chords, vector ones arcs about the elbow; they follow a drag", async ({
+    studio: page,
+  }) => {
+    const arm = exampleScene("morph-arm") as { keyframes: { shape: { points: Point[] } }[] };
+    const [start, end] = arm.keyframes.map((k) => k.shape.points) as [Point[], Point[]];
+    await openMorphExample(page, "morph-arm");
+    await scrubMorph(page, 0.5);
+    const linear = await paths(page, "linear");
+    const vector = await paths(page, "vector");
+    expect(linear).toHaveLength(4);
+    expect(vector).toHaveLength(4);
+    linear.forEach((path, i) => {
+      expect(path[0]).toEqual(start[i]);
+      expect(path.at(-1)).toEqual(end[i]);
+      expect(bulge(path)).toBeLessThan(1e-9);
+    });
+    // The wrist turns about the elbow at the forearm's length: an arc, far from the chord.
+    const elbow = start[1]!;
+    const radius = distance(start[2]!, elbow);
+    for (const p of vector[2]!) expect(Math.abs(distance(p, elbow) - radius)).toBeLessThan(1e-9 * radius);
+    expect(bulge(vector[2]!)).toBeGreaterThan(0.2 * radius);
+    await expect(page.getByTestId("morph-gap-explained")).toContainText("open outline has no closure gap");
+
+    // Drag the fingertip of keyframe 0 with the mouse: its chord now starts where it was dropped.
+    const handle = page.locator('[data-testid="morph-view"] circle.control-point[data-index="3"]');
+    const box = (await handle.boundingBox())!;
+    const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(x - 6 * i, y - 8 * i);
+    await page.mouse.up();
+    const saved = async () =>
+      page.evaluate(
+        () =>
+          JSON.parse(localStorage.getItem("animlab.scene.v1.morph") ?? "null")?.keyframes[0].shape.points[3],
+      );
+    await expect.poll(saved).not.toEqual(start[3]);
+    const moved = (await saved()) as Point;
+    await expect.poll(async () => (await paths(page, "linear"))[3]![0]).toEqual(moved);
+    const chord = (await paths(page, "linear"))[3]!;
+    expect(chord.at(-1)).toEqual(end[3]);
+    expect(bulge(chord)).toBeLessThan(1e-9);
+    expect((await paths(page, "vector"))[3]![0]).toEqual(moved);
+  });
+
+  test("the closure gap: the vector chain's end is drawn, |P_n − P0| is core's gap, and it follows the time", async ({
+    studio: page,
+  }) => {
+    await openMorphExample(page, "morph-apple-jar");
+    await page.getByTestId("morph-method").selectOption("vector");
+    await scrubMorph(page, 0.5);
+    const figure = page.getByTestId("morph-vertex-paths");
+    const gapLine = figure.locator("polyline.fig-gap");
+    await expect(gapLine).toHaveCount(1);
+    const read = async () => {
+      const gap = Number(await gapLine.getAttribute("data-gap"));
+      const from = JSON.parse((await gapLine.getAttribute("data-from"))!) as Point;
+      const to = JSON.parse((await gapLine.getAttribute("data-to"))!) as Point;
+      return { gap, from, to };
+    };
+    const mid = await read();
+    expect(Math.abs(distance(mid.from, mid.to) - mid.gap)).toBeLessThan(1e-9 * mid.gap);
+    expect(mid.gap).toBeGreaterThan(10);
+    await expect(page.getByTestId("morph-gap-explained")).toHaveAttribute("data-value", String(mid.gap));
+
+    // As a fraction of the in-between's perimeter it is the quality row's closure gap (core's qualityAt).
+    const scale = Number(await figure.getAttribute("data-scale"));
+    const frame = parsePoints(await figure.locator("polyline.fig-frame").first().getAttribute("points"));
+    let perimeter = 0;
+    for (let i = 0; i < frame.length; i++) perimeter += distance(frame[i]!, frame[(i + 1) % frame.length]!);
+    const fraction = Number(await page.getByTestId("morph-closure-gap").getAttribute("data-value"));
+    expect(fraction).toBeGreaterThan(0.05);
+    expect(Math.abs(mid.gap / (perimeter / scale) - fraction)).toBeLessThan(1e-3 * fraction);
+    // The gap runs to P0 of the drawn in-between.
+    const [x0, y0] = frame[0]!;
+    const [gx, gy] = parsePoints(await gapLine.getAttribute("points")).at(-1)!;
+    expect(Math.hypot(gx - x0, gy - y0)).toBeLessThan(0.02);
+
+    await scrubMorph(page, 0.25);
+    await expect.poll(async () => (await read()).gap).not.toBe(mid.gap);
+    const quarter = await read();
+    expect(Math.abs(distance(quarter.from, quarter.to) - quarter.gap)).toBeLessThan(1e-9 * quarter.gap);
   });
 });

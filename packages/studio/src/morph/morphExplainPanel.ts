@@ -1,4 +1,5 @@
 import type { Morph, MorphMethodName, MorphScene } from "@animlab/core";
+import { MorphPathFigure } from "../explain/morphPathFigure.js";
 import { el } from "../ui/dom.js";
 import { formatFixed } from "../ui/format.js";
 
@@ -20,12 +21,14 @@ interface Row {
 /**
  * The Morph lab's Explain panel: the quality of the in-between at the current time (core's
  * qualityAt: closure gap, edge-length deviation, area against interpolated area,
- * self-intersections) and why the method behaves as it does.
+ * self-intersections), why the method behaves as it does, and the vertex paths of linear
+ * against vector interpolation with the vector method's closure gap drawn.
  */
 export class MorphExplainPanel {
   readonly element: HTMLElement;
   private readonly rows: Record<string, Row> = {};
   private readonly why: HTMLElement;
+  private readonly paths = new MorphPathFigure();
 
   constructor() {
     const row = (id: string, label: string) => {
@@ -45,6 +48,7 @@ export class MorphExplainPanel {
         ...row("self-intersections", "Self-intersections"),
       ]),
       this.why,
+      this.paths.element,
     ]);
   }
 
@@ -63,5 +67,6 @@ export class MorphExplainPanel {
     this.set("interpolated-area", Math.abs(q.interpolatedArea), formatFixed(Math.abs(q.interpolatedArea), 1));
     this.set("self-intersections", q.selfIntersections, String(q.selfIntersections));
     this.why.textContent = WHY[scene.morph.method];
+    this.paths.update(scene, morph, time);
   }
 }

@@ -1,0 +1,156 @@
+import { type Morph, type MorphScene, perimeter } from "@animlab/core";
+import { el } from "../ui/dom.js";
+import { formatFixed, formatNumber } from "../ui/format.js";
+import { ExplainFigure } from "./figure.js";
+import {
+  keyPairAt,
+  morphWithMethod,
+  VectorChain,
+  type VertexPaths,
+  vertexPaths,
+} from "./morphVertexPaths.js";
+
+/** Times per vertex path. */
+const STEPS = 24;
+
+interface Built {
+  scene: MorphScene;
+  linear: Morph;
+  vector: Morph;
+  chain: VectorChain | null;
+  pair: number;
+  linearPaths: VertexPaths;
+  vectorPaths: VertexPaths;
+}
+
+function flat(paths: readonly Float64Array[], ...more: ArrayLike<number>[]): number[] {
+  const out: number[] = [];
+  for (const part of [...paths, ...more]) for (let i = 0; i < part.length; i++) out.push(part[i]!);
+  return out;
+}
+
+/**
+ * "Why does linear interpolation shrink a rotating shape?" and "what is the closure gap?": the
+ * vertex paths of the current keyframe pair — straight chords of the linear method against the
+ * vector method's paths, which follow the turning edges — and the vector in-between at the
+ * timeline's time with its chain of edges run one edge further, so that the gap between the
+ * chain's end and its start is drawn. All from core's Morph (explain/morphVertexPaths.ts).
+ */
+export class MorphPathFigure {
+  readonly element: HTMLElement;
+  private readonly figure = new ExplainFigure(
+    "morph-vertex-paths",
+    "Vertex paths: linear chords and vector arcs",
+    280,
+    200,
+  );
+  private readonly gap: HTMLElement;
+  private built: Built | null = null;
+  private drawn: Built | null = null;
+  /** What follows the time: the in-between, the chain's last edge and the gap. */
+  private dynamic: SVGElement[] = [];
+
+  constructor() {
+    this.gap = el("p", { className: "hint", testId: "morph-gap-explained" });
+    this.element = el("section", { className: "panel-section", testId: "morph-paths" }, [
+      el("h3", { text: "Vertex paths: why linear shrinks a turning shape" }),
+      el("p", { className: "hint" }, [
+        el("span", { className: "legend-swatch chord" }),
+        " linear: each vertex on the straight chord from start to end, so a turning edge is cut short in the middle; ",
+        el("span", { className: "legend-swatch" }),
+        " vector: edge lengths and angles interpolated, the vertices swing round on arcs and the edges keep their length.",
+      ]),
+      this.figure.element,
+      el("p", { className: "hint" }, [
+        el("span", { className: "legend-swatch gap" }),
+        " closure gap: the vector in-between (grey) chains its n edges from P0; for a closed outline the chain's end misses P0 by this much.",
+      ]),
+      this.gap,
+    ]);
+  }
+
+  update(scene: MorphScene, morph: Morph, time: number): void {
+    let built: Built;
+    try {
+      built = this.build(scene, morph, time);
+    } catch (error) {
+      // A scene valid for its own method that the linear or vector method refuses.
+      this.figure.element.style.display = "none";
+      this.gap.textContent = `No vertex paths: ${error instanceof Error ? error.message : String(error)}`;
+      return;
+    }
+    this.figure.element.style.display = "";
+    const f = this.figure;
+    const closeRing = (xy: Float64Array) => (scene.closed ? flat([xy], [xy[0]!, xy[1]!]) : xy);
+    if (this.drawn !== built) {
+      // The keyframes and vertex paths change with the scene or the keyframe pair only.
+      this.drawn = built;
+      this.dynamic = [];
+      f.begin(flat([...built.linearPaths.paths, ...built.vectorPaths.paths]));
+      f.polyline(closeRing(built.linear.keys[built.pair]!.xy), "fig-key-a");
+      f.polyline(closeRing(built.linear.keys[built.pair + 1]!.xy), "fig-key-b");
+      built.linearPaths.paths.forEach((path, vertex) => {
+        f.polyline(path, "fig-linear-path", { vertex, coords: JSON.stringify(Array.from(path)) });
+      });
+      built.vectorPaths.paths.forEach((path, vertex) => {
+        f.polyline(path, "fig-vector-path", { vertex, coords: JSON.stringify(Array.from(path)) });
+      });
+    }
+    for (const node of this.dynamic) node.remove();
+    this.dynamic = [];
+    const frame = built.chain ? built.chain.at(time) : null;
+    // With the chain drawn, the in-between is left open at P(n−1): its last edge goes to P_n.
+    const current = frame ? frame.points : closeRing(built.vector.frameAt(time).points);
+    this.dynamic.push(f.polyline(current, "fig-frame", { time }));
+    if (frame) {
+      // The chain's last edge P(n−1) → P_n, and the gap P_n → P0.
+      const n = frame.points.length / 2;
+      const last = [frame.points[2 * (n - 1)]!, frame.points[2 * (n - 1) + 1]!];
+      this.dynamic.push(
+        f.polyline([...last, ...frame.end], "fig-frame"),
+        f.polyline([...frame.end, ...frame.start], "fig-gap", {
+          gap: frame.gap,
+          from: JSON.stringify(frame.end),
+          to: JSON.stringify(frame.start),
+        }),
+        f.circle(frame.end[0], frame.end[1], 2.5, "fig-marker", { role: "chain-end" }),
+      );
+      const length = perimeter(frame.points, true);
+      this.gap.dataset.value = String(frame.gap);
+      this.gap.textContent = `Vector method at t = ${formatFixed(time, 3)}: the chain of ${n} edges ends ${formatNumber(frame.gap, 3)} from P0 (${formatFixed(length > 0 ? (100 * frame.gap) / length : 0, 2)} % of the perimeter). The intrinsic method removes it by adjusting the edge lengths; linear interpolation has none (its points are interpolated directly).`;
+    } else {
+      delete this.gap.dataset.value;
+      this.gap.textContent = scene.closed
+        ? ""
+        : "An open outline has no closure gap: nothing has to meet the start again.";
+    }
+  }
+
+  private build(scene: MorphScene, morph: Morph, time: number): Built {
+    const pair = keyPairAt(morph, time);
+    const previous = this.built;
+    if (previous && previous.scene === scene && previous.pair === pair) return previous;
+    const sameScene = previous?.scene === scene;
+    const linear = sameScene
+      ? previous!.linear
+      : scene.morph.method === "linear"
+        ? morph
+        : morphWithMethod(scene, "linear");
+    const vector = sameScene
+      ? previous!.vector
+      : scene.morph.method === "vector"
+        ? morph
+        : morphWithMethod(scene, "vector");
+    const chain = sameScene ? previous!.chain : scene.closed ? new VectorChain(vector, scene) : null;
+    this.built = {
+      scene,
+      linear,
+      vector,
+      chain,
+      pair,
+      linearPaths: vertexPaths(linear, pair, STEPS),
+      vectorPaths: vertexPaths(vector, pair, STEPS),
+    };
+    return this.built;
+  }
+}
