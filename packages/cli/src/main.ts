@@ -5,6 +5,7 @@ import { ANIMATION_ONLY_OPTIONS } from "./animation/animationOptions.js";
 import { ANIMATION_OUTPUTS, animationOutputKind } from "./animation/outputKind.js";
 import { progressMode } from "./animation/progress.js";
 import { renderAnimationCommand } from "./animation/renderAnimation.js";
+import { EXPORT_FORMATS, exportCommand } from "./commands/export.js";
 import { renderCommand } from "./commands/render.js";
 import { sampleCommand } from "./commands/sample.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK, EXIT_RUNTIME } from "./exitCodes.js";
@@ -116,8 +117,34 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .argument("<scene>", "scene file (.json)")
     .option("--pretty", "indent the JSON", false)
     .option("--summary", "FFD: per frame only the bounds and fold-over count, not every vertex", false)
-    .action((scene: string, options: { pretty: boolean; summary: boolean }) => {
-      write(sampleCommand(scene, options.pretty, options.summary));
+    .action(async (scene: string, options: { pretty: boolean; summary: boolean }) => {
+      write(await sampleCommand(scene, options.pretty, options.summary));
+    });
+
+  program
+    .command("export")
+    .description(
+      "Write an FFD scene's deformed mesh (OBJ, GLB or glTF, with normals) at one time, or its whole animation as a glTF with one morph target per frame.",
+    )
+    .argument("<scene>", "FFD scene file (.json)")
+    .requiredOption("-o, --output <file>", `output: ${EXPORT_FORMATS}`)
+    .option("--time <seconds>", "the deformed mesh at this time (default 0)")
+    .option("--frame <index>", "the deformed mesh at this frame (from 0, at the scene's fps or --fps)")
+    .option(
+      "--animation",
+      "every frame as a glTF animation (.glb or .gltf): morph targets shown one at a time by a STEP weights channel",
+      false,
+    )
+    .option("--fps <number>", "frames per second for --animation and --frame (default: the scene's)")
+    .option("--duration <seconds>", "length for --animation and --frame (default: the scene's)")
+    .option("-q, --quiet", "print no closing line", false)
+    .option("-f, --force", "overwrite an existing output file", false)
+    .action(async (scene: string, options: Parameters<typeof exportCommand>[1] & { quiet: boolean }) => {
+      const done = await exportCommand(scene, options);
+      if (!options.quiet) {
+        const what = done.frames > 1 ? `${done.frames} frames as morph targets` : "1 frame";
+        writeError(`wrote ${done.output} (${done.vertices} vertices, ${done.triangles} triangles, ${what})\n`);
+      }
     });
 
   program

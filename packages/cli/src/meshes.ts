@@ -8,7 +8,8 @@ import { OBJLoader } from "three/addons/loaders/OBJLoader.js";
 import { PLYLoader } from "three/addons/loaders/PLYLoader.js";
 import { STLLoader } from "three/addons/loaders/STLLoader.js";
 import { mergeVertices } from "three/addons/utils/BufferGeometryUtils.js";
-import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
+import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "./exitCodes.js";
+import { gltfGeometry } from "./gltfInput.js";
 
 const require = createRequire(import.meta.url);
 /** Mesh files larger than this are refused before reading. */
@@ -53,8 +54,55 @@ function bunnyMesh(): TriangleMesh {
 
 /**
  * Loads the mesh an FFD scene names: built-in cylinder and plane from core, the Utah teapot from
- * three.js (TeapotGeometry), the Stanford bunny (npm `bunny`), or an OBJ, STL or PLY file with
- * three.js's loaders (relative to the scene file). Bad files are a one-line CliError (exit 2).
+ * three.js (TeapotGeometry), the Stanford bunny (npm `bunny`), an OBJ, STL or PLY file with
+ * three.js's loaders, or a glTF/GLB file with glTF Transform (relative to the scene file). Bad
+ * files are a one-line CliError (exit 2).
+ */
+export async function loadFfdMeshAsync(spec: FfdMeshSpec, sceneFile: string): Promise<TriangleMesh> {
+  if (spec.type === "file" && isGltf(spec.path)) {
+    const file = meshFile(spec.path, sceneFile);
+    try {
+      return fromGeometry(await gltfGeometry(file), file);
+    } catch (error) {
+      throw readableError(error, file, extname(file));
+    }
+  }
+  return loadFfdMesh(spec, sceneFile);
+}
+
+function isGltf(path: string): boolean {
+  const extension = extname(path).toLowerCase();
+  return extension === ".gltf" || extension === ".glb";
+}
+
+/** The mesh file a scene names, resolved beside the scene and checked for size. */
+function meshFile(path: string, sceneFile: string): string {
+  const file = resolve(dirname(sceneFile), path);
+  let size: number;
+  try {
+    size = statSync(file).size;
+  } catch {
+    throw new CliError(`${sceneFile}: mesh.path: cannot read ${file}`, EXIT_BAD_INPUT);
+  }
+  if (size > MAX_MESH_BYTES)
+    throw new CliError(
+      `${file}: mesh file too large (${size} bytes, limit ${MAX_MESH_BYTES})`,
+      EXIT_BAD_INPUT,
+    );
+  return file;
+}
+
+function readableError(error: unknown, file: string, extension: string): CliError {
+  if (error instanceof CliError) return error;
+  const reason = ((error as Error).message ?? String(error)).split("\n")[0];
+  return new CliError(
+    `${file}: not a readable ${extension.slice(1).toUpperCase()} file: ${reason}`,
+    EXIT_BAD_INPUT,
+  );
+}
+
+/**
+ * {@link loadFfdMeshAsync} without glTF (whose reader is asynchronous), for synchronous callers.
  */
 export function loadFfdMesh(spec: FfdMeshSpec, sceneFile: string): TriangleMesh {
   if (spec.type === "builtin") {
@@ -69,18 +117,9 @@ export function loadFfdMesh(spec: FfdMeshSpec, sceneFile: string): TriangleMesh 
         return bunnyMesh();
     }
   }
-  const file = resolve(dirname(sceneFile), spec.path);
-  let size: number;
-  try {
-    size = statSync(file).size;
-  } catch {
-    throw new CliError(`${sceneFile}: mesh.path: cannot read ${file}`, EXIT_BAD_INPUT);
-  }
-  if (size > MAX_MESH_BYTES)
-    throw new CliError(
-      `${file}: mesh file too large (${size} bytes, limit ${MAX_MESH_BYTES})`,
-      EXIT_BAD_INPUT,
-    );
+  const file = meshFile(spec.path, sceneFile);
+  if (isGltf(file))
+    throw new CliError(`${file}: glTF meshes are read asynchronously (loadFfdMeshAsync)`, EXIT_RUNTIME);
   const bytes = readFileSync(file);
   const extension = extname(file).toLowerCase();
   try {
@@ -101,14 +140,10 @@ export function loadFfdMesh(spec: FfdMeshSpec, sceneFile: string): TriangleMesh 
     if (extension === ".stl") return fromGeometry(new STLLoader().parse(buffer), file);
     if (extension === ".ply") return fromGeometry(new PLYLoader().parse(buffer), file);
   } catch (error) {
-    if (error instanceof CliError) throw error;
-    throw new CliError(
-      `${file}: not a readable ${extension.slice(1).toUpperCase()} file: ${(error as Error).message}`,
-      EXIT_BAD_INPUT,
-    );
+    throw readableError(error, file, extension);
   }
   throw new CliError(
-    `${file}: unsupported mesh type "${extension || "(none)"}"; use .obj, .stl or .ply`,
+    `${file}: unsupported mesh type "${extension || "(none)"}"; use .obj, .stl, .ply, .gltf or .glb`,
     EXIT_BAD_INPUT,
   );
 }

@@ -1,5 +1,5 @@
 import { sampleFfdScene, sampleScene } from "@animlab/core";
-import { loadFfdMesh } from "../meshes.js";
+import { loadFfdMeshAsync } from "../meshes.js";
 import { readSceneFile } from "../sceneFile.js";
 
 /**
@@ -8,11 +8,11 @@ import { readSceneFile } from "../sceneFile.js";
  * every in-between with its quality figures; for an FFD the lattice and deformed vertices per
  * frame (only bounds and fold-over counts with `summary`).
  */
-export function sampleCommand(sceneFile: string, pretty: boolean, summary = false): string {
+export async function sampleCommand(sceneFile: string, pretty: boolean, summary = false): Promise<string> {
   const scene = readSceneFile(sceneFile);
   const sample =
     scene.kind === "ffd"
-      ? sampleFfdScene(scene, loadFfdMesh(scene.mesh, sceneFile), { summary })
+      ? sampleFfdScene(scene, await loadFfdMeshAsync(scene.mesh, sceneFile), { summary })
       : sampleScene(scene);
   return `${JSON.stringify(sample, null, pretty ? 2 : undefined)}\n`;
 }

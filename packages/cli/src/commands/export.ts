@@ -1,0 +1,153 @@
+import { existsSync } from "node:fs";
+import { extname } from "node:path";
+import { AnimlabInputError, type FfdScene } from "@animlab/core";
+import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
+import { type DeformedFrame, DeformedMesh, ffdTiming } from "../ffd/deformedFrames.js";
+import { ffdGltfDocument, gltfToGlb, gltfToJson } from "../ffd/gltfExport.js";
+import { meshToObj } from "../ffd/objExport.js";
+import { loadFfdMeshAsync } from "../meshes.js";
+import { writeFileAtomic } from "../output.js";
+import { readSceneFile } from "../sceneFile.js";
+
+export type ExportFormat = "obj" | "glb" | "gltf";
+
+export interface ExportOptions {
+  output: string;
+  force: boolean;
+  /** Seconds: the deformed mesh at this time (default 0). */
+  time?: string;
+  /** Frame number at the scene's (or --fps) frame rate. */
+  frame?: string;
+  /** Every frame as a glTF animation (morph targets). */
+  animation: boolean;
+  fps?: string;
+  duration?: string;
+}
+
+export interface ExportResult {
+  output: string;
+  format: ExportFormat;
+  frames: number;
+  vertices: number;
+  triangles: number;
+}
+
+export const EXPORT_FORMATS = ".obj, .glb or .gltf";
+
+function exportFormat(output: string): ExportFormat {
+  const extension = extname(output).toLowerCase();
+  if (extension === ".obj" || extension === ".glb" || extension === ".gltf")
+    return extension.slice(1) as ExportFormat;
+  throw new CliError(
+    `-o ${output}: unsupported export type "${extension || "(none)"}"; use ${EXPORT_FORMATS}`,
+    EXIT_BAD_INPUT,
+  );
+}
+
+/**
+ * `animlab export <ffd scene> -o mesh.obj|mesh.glb|mesh.gltf [--time t | --frame N]` writes the
+ * deformed mesh at one time (default 0); with `--animation` and .glb/.gltf, every frame of the
+ * animation as morph targets driven by a STEP `weights` animation (see ffdGltfDocument). Every
+ * option is checked before anything is computed (exit 2); the file is written atomically.
+ */
+export async function exportCommand(sceneFile: string, options: ExportOptions): Promise<ExportResult> {
+  const { output, force } = options;
+  const format = exportFormat(output);
+  if (options.time !== undefined && options.frame !== undefined)
+    throw new CliError("--time and --frame choose the same thing; give one of them", EXIT_BAD_INPUT);
+  if (options.animation) {
+    if (format === "obj")
+      throw new CliError(
+        `-o ${output}: OBJ holds one mesh, not an animation; write .glb or .gltf with --animation, or drop --animation`,
+        EXIT_BAD_INPUT,
+      );
+    if (options.time !== undefined || options.frame !== undefined)
+      throw new CliError("--animation exports every frame; --time and --frame pick one", EXIT_BAD_INPUT);
+  } else if (options.frame === undefined) {
+    for (const [name, value] of [
+      ["--fps", options.fps],
+      ["--duration", options.duration],
+    ] as const)
+      if (value !== undefined)
+        throw new CliError(`${name} applies to --animation or --frame only`, EXIT_BAD_INPUT);
+  }
+  const fps = optionalNumber("--fps", options.fps);
+  const duration = optionalNumber("--duration", options.duration);
+  const scene = readSceneFile(sceneFile);
+  if (scene.kind !== "ffd")
+    throw new CliError(
+      `${sceneFile}: a ${scene.kind} scene has no mesh to export; export works on FFD scenes (use render or sample)`,
+      EXIT_BAD_INPUT,
+    );
+  const times = exportTimes(scene, options, fps, duration);
+  if (existsSync(output) && !force)
+    throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+
+  const mesh = await loadFfdMeshAsync(scene.mesh, sceneFile);
+  const deformed = new DeformedMesh(scene, mesh);
+  const frames: DeformedFrame[] = Array.from(times, (time) => deformed.at(time));
+  const name = scene.title;
+  if (format === "obj") {
+    const frame = frames[0]!;
+    writeFileAtomic(output, meshToObj(frame.positions, frame.normals, mesh.indices, name), force);
+  } else {
+    const document = ffdGltfDocument({
+      name,
+      indices: mesh.indices,
+      frames,
+      color: scene.display.meshColor,
+    });
+    writeFileAtomic(output, format === "glb" ? await gltfToGlb(document) : await gltfToJson(document), force);
+  }
+  return {
+    output,
+    format,
+    frames: frames.length,
+    vertices: deformed.vertexCount,
+    triangles: mesh.indices.length / 3,
+  };
+}
+
+function exportTimes(
+  scene: FfdScene,
+  options: ExportOptions,
+  fps: number | undefined,
+  duration: number | undefined,
+): Float64Array {
+  try {
+    const timing = ffdTiming(scene, {
+      ...(fps !== undefined ? { fps } : {}),
+      ...(duration !== undefined ? { duration } : {}),
+    });
+    if (options.animation)
+      return Float64Array.from({ length: timing.frameCount }, (_, i) => timing.frameTime(i));
+    if (options.frame !== undefined) {
+      const frame = Number(options.frame);
+      if (!Number.isInteger(frame) || frame < 0 || frame >= timing.frameCount)
+        throw new CliError(
+          `--frame: expected a frame number in [0, ${timing.frameCount - 1}] (${timing.frameCount} frames at ${timing.fps} fps); got ${JSON.stringify(options.frame)}`,
+          EXIT_BAD_INPUT,
+        );
+      return Float64Array.of(timing.frameTime(frame));
+    }
+    const time = options.time === undefined ? 0 : Number(options.time);
+    if (options.time !== undefined && (options.time.trim() === "" || !Number.isFinite(time) || time < 0))
+      throw new CliError(
+        `--time: expected seconds >= 0; got ${JSON.stringify(options.time)}`,
+        EXIT_BAD_INPUT,
+      );
+    return Float64Array.of(time);
+  } catch (error) {
+    if (error instanceof AnimlabInputError)
+      throw new CliError(`--${error.field === "fps" ? "fps" : "duration"}: ${error.message}`, EXIT_BAD_INPUT);
+    throw error;
+  }
+}
+
+function optionalNumber(option: string, text: string | undefined): number | undefined {
+  if (text === undefined) return undefined;
+  const value = text.trim() === "" ? Number.NaN : Number(text);
+  if (!Number.isFinite(value))
+    throw new CliError(`${option}: expected a number; got ${JSON.stringify(text)}`, EXIT_BAD_INPUT);
+  return value;
+}

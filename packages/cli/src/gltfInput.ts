@@ -1,0 +1,130 @@
+import { type JSONDocument, NodeIO } from "@gltf-transform/core";
+import { BufferGeometry, Float32BufferAttribute } from "three";
+import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
+
+const TRIANGLES = 4;
+
+/**
+ * Every triangle primitive of a glTF or GLB file (read by glTF Transform's NodeIO: GLB chunks,
+ * external .bin files and data URIs), placed by its node's world matrix, in one non-indexed
+ * geometry. Morph targets, skins and materials are ignored; points and lines are refused.
+ * Accessors that claim more elements than their buffer holds are refused (glTF Transform would
+ * read past the buffer's end into zeros or fail deep inside).
+ */
+export async function gltfGeometry(file: string): Promise<BufferGeometry> {
+  const io = new NodeIO();
+  const json = await io.readAsJSON(file);
+  checkByteRanges(json, file);
+  const document = await io.readJSON(json);
+  const triangles: number[] = [];
+  for (const node of document.getRoot().listNodes()) {
+    const mesh = node.getMesh();
+    if (!mesh) continue;
+    const matrix = node.getWorldMatrix();
+    mesh.listPrimitives().forEach((primitive, p) => {
+      const where = `mesh "${mesh.getName() || "(unnamed)"}" primitive ${p}`;
+      if (primitive.getMode() !== TRIANGLES)
+        throw new CliError(
+          `${file}: ${where} is not made of triangles (mode ${primitive.getMode()})`,
+          EXIT_BAD_INPUT,
+        );
+      const position = primitive.getAttribute("POSITION");
+      if (!position) throw new CliError(`${file}: ${where} has no POSITION`, EXIT_BAD_INPUT);
+      const count = position.getCount();
+      const array = position.getArray();
+      if (!array || array.length < 3 * count || position.getElementSize() !== 3)
+        throw new CliError(
+          `${file}: ${where}: POSITION claims ${count} vertices but its buffer holds ${Math.floor((array?.length ?? 0) / 3)}`,
+          EXIT_BAD_INPUT,
+        );
+      const indices = primitive.getIndices();
+      const order: number[] = indices
+        ? Array.from(indices.getArray() ?? [], Number)
+        : Array.from({ length: count }, (_, i) => i);
+      if (indices && order.length < indices.getCount())
+        throw new CliError(
+          `${file}: ${where}: indices claim ${indices.getCount()} entries but the buffer holds ${order.length}`,
+          EXIT_BAD_INPUT,
+        );
+      const corners = order.slice(0, order.length - (order.length % 3));
+      for (const v of corners) {
+        if (!(v < count))
+          throw new CliError(
+            `${file}: ${where}: triangle index ${v} is out of range (${count} vertices)`,
+            EXIT_BAD_INPUT,
+          );
+      }
+      const point = [0, 0, 0];
+      for (const v of corners) {
+        position.getElement(v, point);
+        const [x, y, z] = point as [number, number, number];
+        // Column-major 4 x 4 world matrix.
+        triangles.push(
+          matrix[0] * x + matrix[4] * y + matrix[8] * z + matrix[12],
+          matrix[1] * x + matrix[5] * y + matrix[9] * z + matrix[13],
+          matrix[2] * x + matrix[6] * y + matrix[10] * z + matrix[14],
+        );
+      }
+    });
+  }
+  if (triangles.length === 0) throw new CliError(`${file}: no triangles in the glTF file`, EXIT_BAD_INPUT);
+  const geometry = new BufferGeometry();
+  geometry.setAttribute("position", new Float32BufferAttribute(triangles, 3));
+  return geometry;
+}
+
+const COMPONENT_BYTES: Record<number, number> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };
+const TYPE_SIZE: Record<string, number> = {
+  SCALAR: 1,
+  VEC2: 2,
+  VEC3: 3,
+  VEC4: 4,
+  MAT2: 4,
+  MAT3: 9,
+  MAT4: 16,
+};
+
+/**
+ * Refuses a file whose buffers, buffer views or accessors claim more bytes than are present
+ * (glTF 2.0 §3.6: a view lies within its buffer, an accessor's last element within its view),
+ * naming the first one that does, before any of it is read.
+ */
+function checkByteRanges({ json, resources }: JSONDocument, file: string): void {
+  const fail = (what: string): never => {
+    throw new CliError(`${file}: ${what}`, EXIT_BAD_INPUT);
+  };
+  const buffers = json.buffers ?? [];
+  buffers.forEach((buffer, b) => {
+    const uri = buffer.uri;
+    let present: number | undefined;
+    if (uri === undefined) present = resources["@glb.bin"]?.byteLength;
+    else if (uri.startsWith("data:")) {
+      const comma = uri.indexOf(",");
+      present = comma < 0 ? 0 : Buffer.from(uri.slice(comma + 1), "base64").byteLength;
+    } else present = resources[uri]?.byteLength;
+    if (present === undefined) fail(`buffers[${b}] has no data`);
+    else if (present < buffer.byteLength)
+      fail(`buffers[${b}] claims ${buffer.byteLength} bytes but holds ${present}`);
+  });
+  (json.bufferViews ?? []).forEach((view, v) => {
+    const buffer = buffers[view.buffer];
+    const end = (view.byteOffset ?? 0) + view.byteLength;
+    if (!buffer) fail(`bufferViews[${v}] names buffer ${view.buffer}, which does not exist`);
+    else if (end > buffer.byteLength)
+      fail(`bufferViews[${v}] ends at byte ${end}, beyond its buffer's ${buffer.byteLength} bytes`);
+  });
+  (json.accessors ?? []).forEach((accessor, a) => {
+    if (accessor.bufferView === undefined) return;
+    const view =
+      json.bufferViews?.[accessor.bufferView] ??
+      fail(`accessors[${a}] names bufferView ${accessor.bufferView}, which does not exist`);
+    const element = (COMPONENT_BYTES[accessor.componentType] ?? 4) * (TYPE_SIZE[accessor.type] ?? 1);
+    const stride = view.byteStride ?? element;
+    const end =
+      (accessor.byteOffset ?? 0) + (accessor.count > 0 ? (accessor.count - 1) * stride + element : 0);
+    if (end > view.byteLength)
+      fail(
+        `accessors[${a}] claims ${accessor.count} elements (${end} bytes) but its bufferView holds ${view.byteLength} bytes`,
+      );
+  });
+}
