@@ -237,6 +237,34 @@ describe("correspondence hints are forced (segment-wise resampling)", () => {
     expectHintsMatched(morph, [A, B], hints);
   });
 
+  it("grows the default count to hold every kept point (feature points of both keys and the hints)", () => {
+    const B = rotate(blob(40, 0.05), 2);
+    const features = [0, 4, 9, 15, 22, 30, 35];
+    const morph = new Morph(
+      [
+        { time: 0, points: A, features },
+        { time: 1, points: B, features },
+      ],
+      { closed: true, method: "vector", correspondence: { mode: "index", hints: [[0, 20]] } },
+    );
+    // Key 0's 7 features (point 0 among them, with the hint), key 1's 7 (point 20 is not one): 14 breakpoints.
+    expect(morph.pointCount).toBe(40);
+    expectHintsMatched(morph, [A, B], [[0, 20]]);
+    for (const [k, key] of [A, B].entries())
+      for (const f of features) expect(indicesOf(morph, k, key[f]!).length).toBe(1);
+    const few = Array.from({ length: 12 }, (_, i) => i);
+    const small = new Morph(
+      [
+        { time: 0, points: blob(12), features: few },
+        { time: 1, points: rotate(blob(12), 1), features: few },
+      ],
+      { closed: true, method: "linear", correspondence: { mode: "index", hints: [[0, 6]] } },
+    );
+    // Every point of both keys is kept, and only the hinted pair coincides: 12 + 12 - 1 samples.
+    expect(small.pointCount).toBe(23);
+    expectHintsMatched(small, [blob(12), rotate(blob(12), 1)], [[0, 6]]);
+  });
+
   it("property: every consistent set of hints lands pairwise on one index, positions exact", () => {
     fc.assert(
       fc.property(

@@ -17,8 +17,8 @@ import type { Outline } from "./correspondence.js";
  *
  * Every kept point (hinted points, feature points, point 0 of key 0 for a closed outline, the
  * ends of an open one) is carried to key 0's parameter u by the inverse maps and becomes a
- * breakpoint; a hinted pair is one breakpoint. Breakpoints are sorted by u, and the `count`
- * output samples are shared among the arcs between consecutive breakpoints: one for the
+ * breakpoint; a hinted pair is one breakpoint. Breakpoints are sorted by u, and the output
+ * samples (`requested`, by default the largest point count or the breakpoint count if larger) are shared among the arcs between consecutive breakpoints: one for the
  * breakpoint itself, the rest in proportion to the arc's normalised length averaged over the
  * keys (largest remainders first), placed at equal steps of the arc inside every key. A
  * breakpoint is written as the key's own point when it is one of the key's kept points (exact,
@@ -29,7 +29,8 @@ export function resampleWithHints(
   outlines: readonly Outline[],
   closed: boolean,
   hints: readonly (readonly [number, number])[],
-  count: number,
+  /** Output points; default the largest point count, or the count of breakpoints if that is more. */
+  requested: number | undefined,
   /** For closed outlines with fewer than three hints: whether key k + 1 runs the other way (per pair). */
   reversedGuess: readonly boolean[],
 ): Outline[] {
@@ -96,6 +97,7 @@ export function resampleWithHints(
   }
   const breakpoints = [...classes.values()].sort((a, b) => a.u - b.u);
   const b = breakpoints.length;
+  const count = requested ?? Math.max(b, ...outlines.map((o) => o.xy.length / 2));
   if (count < b) {
     throw new AnimlabInputError(
       "correspondence.samples",

@@ -207,7 +207,7 @@ function toOutline(key: MorphKeyframeInput, k: number, closed: boolean): Outline
  * previous key (bestCyclicAlignment, O(n log n)). Hints [i, j] (point i of a key matches point j
  * of the next), in either mode, are all forced: the arcs between hints are resampled separately
  * so that every hinted pair lands on one output index (hintResample.ts); the count is
- * `samples` (default the largest point count). With fewer than three hints on closed outlines
+ * `samples` (default the largest point count, or more if there are more kept points). With fewer than three hints on closed outlines
  * the direction is the best alignment's (auto) or as given (index).
  */
 function matchOutlines(
@@ -248,7 +248,7 @@ function matchOutlines(
       }
     });
     if (hints.length === 0) return outlines;
-    return resampleWithHints(outlines, closed, hints, correspondence.samples ?? n / 2, []);
+    return resampleWithHints(outlines, closed, hints, correspondence.samples, []);
   }
   const result = outlines.map((o) => resampleOutline(o, closed, count));
   const reversed: boolean[] = [];
@@ -261,7 +261,7 @@ function matchOutlines(
     }
   }
   if (hints.length === 0) return result;
-  return resampleWithHints(outlines, closed, hints, count, reversed);
+  return resampleWithHints(outlines, closed, hints, correspondence.samples, reversed);
 }
 
 /** The feature-spline method interpolates only the feature points (all points if none are marked). */

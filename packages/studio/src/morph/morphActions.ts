@@ -8,7 +8,10 @@ import type { InteractionState } from "../state/interaction.js";
 import type { ProposeOptions, SceneStore } from "../state/sceneStore.js";
 import { errorMessage, type StatusBar } from "../ui/statusBar.js";
 import {
+  hintLetter,
   minimumMorphPoints,
+  withHintAdded,
+  withHintRemoved,
   withKeyPointDeleted,
   withKeyPointInserted,
   withKeyPointMoved,
@@ -27,6 +30,8 @@ type Point = [number, number];
  */
 export class MorphActions implements LabCommands {
   private key = 0;
+  /** "Place hint" mode, and the point of the first keyframe already clicked. */
+  private hint: { pending: number | null } | null = null;
   /** Fires when the edited keyframe changes. */
   readonly keyChanged = new Emitter<void>();
 
@@ -46,8 +51,69 @@ export class MorphActions implements LabCommands {
   setActiveKey(key: number): void {
     if (key === this.key) return;
     this.key = key;
+    if (this.hint) this.hint.pending = null;
     this.interaction.select(null);
     this.keyChanged.emit();
+  }
+
+  get hintMode(): boolean {
+    return this.hint !== null;
+  }
+
+  /** In hint mode, the point of the hint pair's first keyframe clicked so far. */
+  get pendingHint(): number | null {
+    return this.hint?.pending ?? null;
+  }
+
+  /** The pair of keyframes hints are placed between: the edited one and the next (the last two when the last is edited). */
+  get hintKeys(): [number, number] {
+    const a = Math.min(this.activeKey, this.store.scene.keyframes.length - 2);
+    return [a, a + 1];
+  }
+
+  setHintMode(on: boolean): void {
+    if (on === this.hintMode) return;
+    this.hint = on ? { pending: null } : null;
+    this.interaction.select(null);
+    if (on) {
+      const [a, b] = this.hintKeys;
+      this.status.info(
+        `Place hint: click a point of keyframe ${a + 1}, then the point of keyframe ${b + 1} it must match.`,
+      );
+    } else this.status.clear("info");
+    this.keyChanged.emit();
+  }
+
+  /** A click on point `index` of keyframe `key` in hint mode: the first or the second point of a hint. */
+  pickHintPoint(key: number, index: number): void {
+    if (!this.hint) return;
+    const [a, b] = this.hintKeys;
+    const pending = this.hint.pending;
+    if (key === a) {
+      this.hint.pending = index;
+      this.status.info(
+        `Hint: point ${index} of keyframe ${a + 1}; now click the matching point of keyframe ${b + 1}.`,
+      );
+      this.keyChanged.emit();
+      return;
+    }
+    if (key !== b || pending === null) {
+      this.status.info(`Click a point of keyframe ${a + 1} first.`);
+      return;
+    }
+    this.hint.pending = null;
+    const letter = hintLetter(this.store.scene.morph.correspondence.hints.length);
+    const what = `Hint ${letter} (point ${pending} of keyframe ${a + 1} ↔ point ${index} of keyframe ${b + 1})`;
+    if (this.edit(what, (scene) => withHintAdded(scene, [pending, index])))
+      this.status.info(`${what} placed.`);
+    this.keyChanged.emit();
+  }
+
+  removeHint(h: number): void {
+    const hint = this.store.scene.morph.correspondence.hints[h];
+    if (!hint) return;
+    const what = `Remove hint ${hintLetter(h)} [${hint[0]}, ${hint[1]}]`;
+    if (this.edit(what, (scene) => withHintRemoved(scene, h))) this.status.info(`${what}.`);
   }
 
   edit(what: string, make: (scene: MorphScene) => MorphScene, options: ProposeOptions = {}): boolean {
@@ -74,6 +140,7 @@ export class MorphActions implements LabCommands {
       return false;
     }
     this.key = 0;
+    if (this.hint) this.hint.pending = null;
     this.interaction.select(null);
     this.interaction.setHover(null);
     this.keyChanged.emit();

@@ -132,3 +132,22 @@ export function withKeyShapeImported(
   });
   return { scene: { ...scene, keyframes, morph: { ...scene.morph, correspondence } }, notes };
 }
+
+/** The letter a placed hint is shown with: a, b, ..., z, then a2, b2, ... */
+export function hintLetter(h: number): string {
+  const letter = String.fromCharCode(97 + (h % 26));
+  return h < 26 ? letter : `${letter}${Math.floor(h / 26) + 1}`;
+}
+
+/** The scene with hint [i, j] appended to correspondence.hints (core checks it against the outlines). */
+export function withHintAdded(scene: MorphScene, hint: [number, number]): MorphScene {
+  const { correspondence } = scene.morph;
+  return withMorph(scene, { correspondence: { ...correspondence, hints: [...correspondence.hints, hint] } });
+}
+
+export function withHintRemoved(scene: MorphScene, index: number): MorphScene {
+  const { correspondence } = scene.morph;
+  return withMorph(scene, {
+    correspondence: { ...correspondence, hints: correspondence.hints.filter((_, h) => h !== index) },
+  });
+}

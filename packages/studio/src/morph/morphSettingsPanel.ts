@@ -2,7 +2,7 @@ import type { MorphMethodName, MorphScene } from "@animlab/core";
 import { el, uniqueId } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
 import type { MorphActions } from "./morphActions.js";
-import { withDisplay, withMorph } from "./morphEdits.js";
+import { hintLetter, withDisplay, withMorph } from "./morphEdits.js";
 
 export const MORPH_METHODS: readonly { value: MorphMethodName; label: string }[] = [
   { value: "linear", label: "Linear (points on chords)" },
@@ -31,6 +31,8 @@ export class MorphSettingsPanel {
   private readonly showCorrespondence: CheckboxField;
   private readonly showVertexPaths: CheckboxField;
   readonly compare: SelectField<CompareMethod>;
+  private readonly placeHint: HTMLButtonElement;
+  private readonly hintList: HTMLElement;
 
   constructor(
     private readonly actions: MorphActions,
@@ -64,6 +66,18 @@ export class MorphSettingsPanel {
       },
     });
     importButton.addEventListener("click", () => svgInput.click());
+    this.placeHint = el("button", {
+      testId: "morph-place-hint",
+      text: "Place hint",
+      attrs: {
+        type: "button",
+        "aria-pressed": "false",
+        title:
+          "Correspondence hints (like shape hints): click a point of the edited keyframe, then the point of the next keyframe it must match",
+      },
+    });
+    this.placeHint.addEventListener("click", () => actions.setHintMode(!actions.hintMode));
+    this.hintList = el("ul", { className: "morph-hints", testId: "morph-hints" });
     this.method = new SelectField({
       testId: "morph-method",
       label: "Method",
@@ -165,6 +179,9 @@ export class MorphSettingsPanel {
       this.turn.element,
       this.correspondence.element,
       this.timing.element,
+      el("h3", { text: "Hints" }),
+      el("div", { className: "field morph-hint-field" }, [this.placeHint]),
+      this.hintList,
       el("h3", { text: "Show" }),
       this.showPoints.element,
       this.showCorrespondence.element,
@@ -200,6 +217,30 @@ export class MorphSettingsPanel {
     this.correspondence.setValue(morph.correspondence.mode);
     this.timing.setValue(morph.timing);
     this.timing.setDisabled(scene.keyframes.length < 3);
+    this.placeHint.setAttribute("aria-pressed", String(this.actions.hintMode));
+    this.placeHint.textContent = this.actions.hintMode ? "Placing hints (click to stop)" : "Place hint";
+    const [a, b] = this.actions.hintKeys;
+    const items = morph.correspondence.hints.map(([i, j], h) => `${hintLetter(h)}: ${i} ↔ ${j}`);
+    const shown = [...this.hintList.children].map((li) => li.firstChild?.textContent ?? "");
+    if (shown.join("\n") !== items.join("\n")) {
+      this.hintList.replaceChildren(
+        ...items.map((text, h) => {
+          const remove = el("button", {
+            testId: `morph-hint-remove-${h}`,
+            className: "morph-hint-remove",
+            text: "×",
+            attrs: {
+              type: "button",
+              "aria-label": `Remove hint ${hintLetter(h)}`,
+              title: "Remove this hint",
+            },
+          });
+          remove.addEventListener("click", () => this.actions.removeHint(h));
+          return el("li", { testId: `morph-hint-${h}` }, [el("span", { text }), remove]);
+        }),
+      );
+    }
+    this.hintList.title = `Point of keyframe ${a + 1} ↔ point of keyframe ${b + 1} (the same pair of indices for every pair of consecutive keyframes)`;
     this.showPoints.setChecked(display.showPoints);
     this.showCorrespondence.setChecked(display.showCorrespondence);
     this.showVertexPaths.setChecked(display.showVertexPaths);

@@ -2,6 +2,7 @@ import { type Drawing, type Shape, toScene, toView } from "@animlab/core";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "../view2d/pointerMapping.js";
 import type { MorphActions } from "./morphActions.js";
+import { hintLetter } from "./morphEdits.js";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 const CLICK_SLOP_PX = 4;
@@ -61,34 +62,113 @@ export class MorphView {
     return this.actions.store.view;
   }
 
-  /** Draws `drawing` with the edited keyframe's handles on top. */
+  private colorOf(key: number): string {
+    const { display, keyframes } = this.actions.store.scene;
+    return key === 0
+      ? display.startColor
+      : key === keyframes.length - 1
+        ? display.endColor
+        : display.middleColor;
+  }
+
+  /**
+   * Draws `drawing` with the edited keyframe's handles on top (circle.control-point). In hint
+   * mode the handles are the points of the hint pair's two keyframes instead (the first's
+   * circle.control-point, the second's circle.phantom-point). Hints are drawn as lettered
+   * markers (circle.highlight, text.label) on both keyframes of the pair.
+   */
   render(drawing: Drawing): void {
     const { scene } = this.actions.store;
     const key = this.actions.activeKey;
-    const last = scene.keyframes.length - 1;
-    const color =
-      key === 0
-        ? scene.display.startColor
-        : key === last
-          ? scene.display.endColor
-          : scene.display.middleColor;
     const selected = this.actions.interaction.selected;
-    const handles: Shape[] = this.points.map((p, index) => {
+    const handle = (
+      p: Point,
+      index: number,
+      role: "control-point" | "phantom-point",
+      color: string,
+      on: boolean,
+    ) => {
       const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
       return {
         type: "circle",
-        role: "control-point",
+        role,
         cx,
         cy,
-        r: index === selected ? 6 : 4.5,
-        fill: index === selected ? "#ffcc00" : "#ffffff",
+        r: on ? 6 : 4.5,
+        fill: on ? "#ffcc00" : "#ffffff",
         stroke: color,
         strokeWidth: 2,
         index,
-      };
+      } satisfies Shape;
+    };
+    const [a, b] = this.actions.hintKeys;
+    const pointsOf = (k: number) => scene.keyframes[k]!.shape.points as Point[];
+    const handles: Shape[] = this.actions.hintMode
+      ? [
+          ...pointsOf(a).map((p, i) =>
+            handle(p, i, "control-point", this.colorOf(a), i === this.actions.pendingHint),
+          ),
+          ...pointsOf(b).map((p, i) => handle(p, i, "phantom-point", this.colorOf(b), false)),
+        ]
+      : this.points.map((p, i) => handle(p, i, "control-point", this.colorOf(key), i === selected));
+    const markers: Shape[] = [];
+    scene.morph.correspondence.hints.forEach(([i, j], h) => {
+      for (const [k, index] of [
+        [a, i],
+        [b, j],
+      ] as const) {
+        const p = pointsOf(k)[index];
+        if (!p) continue;
+        const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
+        markers.push(
+          {
+            type: "circle",
+            role: "highlight",
+            cx,
+            cy,
+            r: 8,
+            fill: "none",
+            stroke: "#ff7f0e",
+            strokeWidth: 2,
+            index: h,
+          },
+          {
+            type: "text",
+            role: "label",
+            x: cx + 9,
+            y: cy - 9,
+            text: hintLetter(h),
+            size: 14,
+            fill: "#c85a00",
+          },
+        );
+      }
     });
-    this.renderer.render({ ...drawing, shapes: [...drawing.shapes, ...handles] });
+    this.renderer.render({ ...drawing, shapes: [...drawing.shapes, ...markers, ...handles] });
     this.element.dataset.keyframe = String(key);
+    this.element.dataset.mode = this.actions.hintMode ? "hint" : "edit";
+  }
+
+  /** In hint mode: the nearest point of the hint pair's keyframes within grab distance. */
+  private hintTargetAt(x: number, y: number): [number, number] | null {
+    const radius = GRAB_RADIUS_PX * Math.max(1, drawingUnitsPerPixel(this.element));
+    let best: [number, number] | null = null;
+    let bestDistance = radius;
+    const { scene } = this.actions.store;
+    for (const key of this.actions.hintKeys) {
+      (scene.keyframes[key]!.shape.points as Point[]).forEach((p, index) => {
+        const [vx, vy] = toView(this.view, p[0], p[1]) as [number, number];
+        const distance = Math.hypot(vx - x, vy - y);
+        // The second keyframe wins ties only once the first point is chosen.
+        const preferred =
+          distance < bestDistance || (distance === bestDistance && this.actions.pendingHint !== null);
+        if (preferred) {
+          bestDistance = distance;
+          best = [key, index];
+        }
+      });
+    }
+    return best;
   }
 
   private pointAt(x: number, y: number): number | null {
@@ -117,6 +197,12 @@ export class MorphView {
     const at = clientToDrawing(this.element, event.clientX, event.clientY);
     if (!at) return;
     this.element.focus({ preventScroll: true });
+    if (this.actions.hintMode) {
+      const target = this.hintTargetAt(at[0], at[1]);
+      if (target) this.actions.pickHintPoint(target[0], target[1]);
+      event.preventDefault();
+      return;
+    }
     const index = this.pointAt(at[0], at[1]);
     if (index !== null) {
       const p = this.points[index]!;
