@@ -48,6 +48,7 @@ const PICTURES = [
   "ffd/twisting-rod-before-after",
   "ffd/teapot-before-after",
   "arclength/uniform-vs-arclength",
+  "arclength/arc-length-function",
   ...PROFILES.map((p) => `arclength/speed-${p}`),
 ];
 // GIFs and their frame counts: morph 2 s at 8 fps, the rod 4 s and the teapot 3 s at 6 fps, the car 6 s at 8 fps (both ends shown).
@@ -118,6 +119,16 @@ describe("animlab figures", () => {
     // The rod's 3 × 5 × 3 lattice before and after; the teapot's 3 × 3 × 3.
     expect(count(svg("ffd/twisting-rod-before-after"), /<circle class="control-point"/g)).toBe(2 * 45);
     expect(count(svg("ffd/teapot-before-after"), /<circle class="control-point"/g)).toBe(2 * 27);
+    // A(U) rises monotonically (y in pixels falls) from 0 to L, beside the straight line of a uniform u.
+    const arcFunction = svg("arclength/arc-length-function");
+    const lines = [...arcFunction.matchAll(/<polyline class="curve" data-tag="([^"]+)" points="([^"]+)"/g)];
+    expect(lines.map((m) => m[1])).toEqual([
+      "A(U), adaptive Gauss–Legendre",
+      "L·U / n (if u were arc length)",
+    ]);
+    const ys = lines[0]![2]!.split(" ").map((p) => Number(p.split(",")[1]));
+    expect(ys.length).toBe(6 * 64 + 1);
+    for (let i = 1; i < ys.length; i++) expect(ys[i]!).toBeLessThanOrEqual(ys[i - 1]!);
     for (const profile of PROFILES) {
       const text = svg(`arclength/speed-${profile}`);
       expect(count(text, /<polyline class="curve"/g)).toBe(3);

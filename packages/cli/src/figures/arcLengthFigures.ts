@@ -1,5 +1,6 @@
 import {
   ArcLengthParameterization,
+  arcLengthSamples,
   buildPathCurve,
   buildSceneMotion,
   type CurveLocation,
@@ -75,6 +76,13 @@ export function arcLengthSection(examples: string): FigureSection {
         caption: `${uniform.title}: on the same path, ${uniform.display.markerCount} markers at equal steps of u (orange rings) and the object at ${uniform.display.markerCount} equal time steps at constant speed, which are equal arc-length steps (blue dots).`,
         draw: () => motionSceneDrawing(uniform),
       },
+      {
+        kind: "picture",
+        name: "arclength/arc-length-function",
+        title: "The arc length A(u) against the curve parameter u",
+        caption: `${uniform.title}: the arc length A(U) from the start against the global curve parameter U = i + u (segment i), from animlab's adaptive Gauss–Legendre integral, with the straight line A = L·U/n that equal steps of u would need. Where A is steeper than the line, a step of u covers more distance.`,
+        draw: () => arcLengthFunctionPlot(uniform),
+      },
       ...profiles.map(({ name, label, profile }) => ({
         kind: "picture" as const,
         name: `arclength/speed-${name}`,
@@ -125,6 +133,39 @@ function speedPlots(scene: MotionScene, label: string) {
       ),
     ],
     { width: 640, panelHeight: 190 },
+  );
+}
+
+/** A(U) against U = i + u for a motion's path, beside the line a uniform parameterization would be. */
+function arcLengthFunctionPlot(scene: MotionScene) {
+  const arc = new ArcLengthParameterization(buildPathCurve(scene.path));
+  const samples = arcLengthSamples(arc, 64);
+  const u: number[] = [];
+  const a: number[] = [];
+  for (let i = 0; i < samples.length; i += 2) {
+    u.push(samples[i]!);
+    a.push(samples[i + 1]!);
+  }
+  const n = arc.curve.segmentCount;
+  return plotDrawing(
+    [
+      {
+        title: "A(U): arc length against the curve parameter",
+        xLabel: `U = i + u (segment i of ${n})`,
+        yLabel: "A (units)",
+        series: [
+          { x: u, y: a, label: "A(U), adaptive Gauss–Legendre" },
+          {
+            x: [0, n],
+            y: [0, arc.totalLength],
+            label: "L·U / n (if u were arc length)",
+            dash: "6 4",
+            color: "#9a9a9a",
+          },
+        ],
+      },
+    ],
+    { width: 640, panelHeight: 380 },
   );
 }
 

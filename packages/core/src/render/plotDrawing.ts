@@ -119,7 +119,7 @@ const AXIS_COLOR = "#444444";
 /**
  * The shapes of one plot inside `rect` (several plots can share a Drawing): a frame, ticks with
  * labels on both axes, a light zero line, the series as polylines, the title, axis labels and a
- * legend when more than one series is labelled.
+ * legend (top left, inside the frame) when more than one series is labelled.
  */
 export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
   if (spec.series.length === 0) throw new AnimlabInputError("series", spec.series, "at least one series");
@@ -218,7 +218,7 @@ export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
       shapes.push({
         type: "polyline",
         role: "legend",
-        points: [plot.right - 150, y - 4, plot.right - 126, y - 4],
+        points: [plot.left + 10, y - 4, plot.left + 34, y - 4],
         closed: false,
         stroke: s.color ?? seriesColor(index),
         strokeWidth: 2.5,
@@ -228,7 +228,7 @@ export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
       shapes.push({
         type: "text",
         role: "legend",
-        x: plot.right - 120,
+        x: plot.left + 40,
         y,
         text: s.label,
         size: 11,
