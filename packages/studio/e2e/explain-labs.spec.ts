@@ -1,3 +1,4 @@
+import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import {
   circleCentre,
@@ -365,5 +366,103 @@ test.describe("Morph lab", () => {
     await expect.poll(async () => (await read()).gap).not.toBe(mid.gap);
     const quarter = await read();
     expect(Math.abs(distance(quarter.from, quarter.to) - quarter.gap)).toBeLessThan(1e-9 * quarter.gap);
+  });
+});
+
+test.describe("FFD lab", () => {
+  interface Explained {
+    vertex: string;
+    position: number[];
+    local: number[];
+    weights: Map<string, number>;
+  }
+
+  async function explained(page: Page): Promise<Explained> {
+    const numbers = async (id: string) =>
+      ((await page.getByTestId(id).textContent()) ?? "")
+        .replace(/^[^(]*\(/, "")
+        .replace(/\).*$/, "")
+        .split(",")
+        .map(Number);
+    const rows = await page
+      .getByTestId("ffd-weights")
+      .locator("tr")
+      .evaluateAll((trs) =>
+        trs
+          .slice(1)
+          .map((tr) => [tr.children[0]!.textContent!, Number(tr.children[1]!.textContent)] as const),
+      );
+    return {
+      vertex: (await page.getByTestId("ffd-vertex").textContent()) ?? "",
+      position: await numbers("ffd-vertex-position"),
+      local: await numbers("ffd-vertex-local"),
+      weights: new Map(rows),
+    };
+  }
+
+  test("the explained vertex follows a lattice edit: X′ moves by w·ΔP, (s, t, u) and the weights stay", async ({
+    studio: page,
+  }) => {
+    await page.getByTestId("lab-ffd").click();
+    await page.getByTestId("examples").selectOption("ffd-twisting-rod");
+    const canvas = page.getByTestId("ffd-canvas");
+    await expect(canvas).toBeVisible();
+    await expect
+      .poll(async () => JSON.parse((await canvas.getAttribute("data-control-points")) ?? "[]").length)
+      .toBe(45);
+    const box = (await canvas.boundingBox())!;
+    const centre: Point = [box.x + box.width / 2, box.y + box.height / 2];
+    await page.mouse.move(centre[0], centre[1]);
+    await expect(page.getByTestId("ffd-explain-body")).toContainText("Σ w = 1.0000");
+    const first = await explained(page);
+
+    // Drag the control point with the largest weight on that vertex (P i j k, flat index i·15 + j·3 + k).
+    const [name] = [...first.weights.entries()].sort((a, b) => b[1] - a[1])[0]!;
+    const [i, j, k] = name.slice(1).split("").map(Number) as [number, number, number];
+    const index = i * 15 + j * 3 + k;
+    const points = JSON.parse((await canvas.getAttribute("data-control-points"))!) as Point[];
+    const [px, py] = [box.x + points[index]![0], box.y + points[index]![1]];
+    await page.mouse.click(px, py);
+    await expect(page.getByTestId("ffd-selection")).toContainText(`P${i}${j}${k}`);
+    await page.mouse.move(px, py);
+    await page.mouse.down();
+    await page.mouse.move(px + 40, py - 30, { steps: 6 });
+    await page.mouse.up();
+    await expect(page.getByTestId("undo")).toBeEnabled();
+
+    // Explain the vertex now under the canvas centre, then undo the drag (the button is off the
+    // canvas: the same vertex stays explained).
+    await page.mouse.move(centre[0], centre[1]);
+    await page.mouse.move(centre[0] + 1, centre[1]);
+    const dragged = await explained(page);
+    await page.getByTestId("undo").click();
+    await expect.poll(async () => (await explained(page)).position).not.toEqual(dragged.position);
+    const undone = await explained(page);
+    expect(undone.vertex).toBe(dragged.vertex);
+    expect(undone.local).toEqual(dragged.local);
+    expect([...undone.weights]).toEqual([...dragged.weights]);
+
+    // X′ = X + Σ w ΔP: only P(i j k) moved, by ΔP (read from the saved scene after a redo).
+    await page.getByTestId("redo").click();
+    await expect.poll(async () => (await explained(page)).position).toEqual(dragged.position);
+    const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
+    const scene = JSON.parse(readFileSync((await download.path())!, "utf8")) as {
+      animation: { keyframes: { moves: { point: number[]; offset: number[] }[] }[] };
+    };
+    const move = scene.animation.keyframes[0]!.moves[0]!;
+    expect(move.point).toEqual([i, j, k]);
+    const w = dragged.weights.get(name);
+    expect(w).toBeGreaterThan(0.01);
+    for (let axis = 0; axis < 3; axis++) {
+      const change = dragged.position[axis]! - undone.position[axis]!;
+      // Four decimals are shown: the weight to ±5e-5, the positions to ±5e-5 each.
+      expect(Math.abs(change - w! * move.offset[axis]!)).toBeLessThan(
+        5e-5 * Math.abs(move.offset[axis]!) + 1.1e-4,
+      );
+    }
+    // The vertex really moved, well beyond the display's rounding.
+    const moved = Math.hypot(...dragged.position.map((v, axis) => v - undone.position[axis]!));
+    expect(moved).toBeGreaterThan(20 * 1.1e-4);
+    expect(moved).toBeCloseTo(w! * Math.hypot(...move.offset), 3);
   });
 });
