@@ -289,3 +289,14 @@ describe("animlab figures", () => {
     );
   }, 240_000);
 });
+
+describe("animlab figures: usage", () => {
+  it("has --help naming --out, --force and --quiet; unknown options and stray arguments exit 2", () => {
+    const help = animlab("figures", "--help");
+    expect(help.code).toBe(0);
+    expect(help.stdout).toMatch(/^Usage: animlab figures/);
+    for (const option of ["--out <dir>", "--force", "--quiet"]) expect(help.stdout).toContain(option);
+    expect(animlab("figures", "--bogus").code).toBe(2);
+    expect(animlab("figures", "stray.json").code).toBe(2);
+  });
+});
