@@ -173,6 +173,27 @@ describe("meshWireTrails", () => {
     expect(trails.length).toBeLessThan(unique.size / 4);
   });
 
+  it("property: any triangle soup — every unique edge appears in exactly one trail, once", () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 12 }).chain((vertices) =>
+          fc.tuple(
+            fc.constant(vertices),
+            fc
+              .array(fc.integer({ min: 0, max: vertices - 1 }), { maxLength: 60 })
+              .map((a) => a.slice(0, a.length - (a.length % 3))),
+          ),
+        ),
+        ([vertices, indices]) => {
+          const edges = trailEdges(meshWireTrails(indices, vertices));
+          const unique = edgeSet(indices);
+          expect(edges.length).toBe(unique.size);
+          expect(new Set(edges)).toEqual(unique);
+        },
+      ),
+    );
+  });
+
   it("degenerate input: no triangles gives no trails; collapsed triangles give no edges; bad indices are refused", () => {
     expect(meshWireTrails([], 0)).toEqual([]);
     expect(meshWireTrails([1, 1, 1], 2)).toEqual([]);
