@@ -73,7 +73,16 @@ test.describe("Path lab", () => {
     const before = [await tangentLength(page, 2), await tangentLength(page, 4)];
     const p3 = await circleCentre(page.locator('circle.control-point[data-index="3"]'));
     await dragInDrawing(page, p3, [p3[0] + 60, p3[1] - 45]);
-    await expect.poll(async () => (await savedPathPoints(page))?.[3]).not.toEqual(reference[3]);
+    // The autosave may catch the drag midway: wait until the saved scene is the one the panel shows.
+    await expect
+      .poll(async () => {
+        const points = await savedPathPoints(page);
+        const expected = points ? cardinalLengths(points, 0.8)[2]! : Number.NaN;
+        return (
+          points?.[3]?.[0] !== reference[3]![0] && Math.abs((await tangentLength(page, 2)) - expected) < 1e-9
+        );
+      })
+      .toBe(true);
     const moved = await savedPathPoints(page);
     expect(moved[3]![0]).toBeGreaterThan(reference[3]![0]! + 20);
     await expectTangentLengths(page, cardinalLengths(moved, 0.8));
@@ -137,11 +146,16 @@ test.describe("Path lab", () => {
     // Drag P0: the reflected phantom follows it (2 P0' − P1).
     const c0 = (await controlPoints(page))[0]!;
     await dragInDrawing(page, c0, [c0[0] - 30, c0[1] + 25]);
-    await expect.poll(async () => (await savedPathPoints(page))?.[0]).not.toEqual(reference[0]);
-    const moved = await savedPathPoints(page);
     await expect
-      .poll(async () => JSON.parse((await phantom("first").getAttribute("data-coords"))!))
-      .toEqual(moved[0]!.map((v, a) => 2 * v - moved[1]![a]!));
+      .poll(async () => {
+        const points = await savedPathPoints(page);
+        const drawn = JSON.parse((await phantom("first").getAttribute("data-coords"))!) as number[];
+        return (
+          points?.[0]?.[0] !== reference[0]![0] &&
+          JSON.stringify(drawn) === JSON.stringify(points[0]!.map((v, a) => 2 * v - points[1]![a]!))
+        );
+      })
+      .toBe(true);
   });
 });
 
@@ -247,9 +261,13 @@ test.describe("Motion lab", () => {
     const p3 = await circleCentre(page.locator('circle.control-point[data-index="3"]'));
     await dragInDrawing(page, p3, [p3[0] + 80, p3[1] + 80]);
     await expect.poll(() => value(page, "motion-length")).not.toBe(before);
-    const after = await check();
+    // Read once the last render of the drag is on screen (every number from the same picture).
+    let after = before;
+    await expect(async () => {
+      after = await check();
+      await expectTraceOfFrame(page);
+    }).toPass({ timeout: 5000 });
     expect(after).not.toBeCloseTo(before, 3);
-    await expectTraceOfFrame(page);
   });
 });
 
@@ -320,9 +338,18 @@ test.describe("Morph lab", () => {
         () =>
           JSON.parse(localStorage.getItem("animlab.scene.v1.morph") ?? "null")?.keyframes[0].shape.points[3],
       );
-    await expect.poll(saved).not.toEqual(start[3]);
+    // The autosave may catch the drag midway: wait until the saved scene is the one drawn.
+    await expect
+      .poll(async () => {
+        const point = await saved();
+        const drawn = (await paths(page, "linear"))[3]![0];
+        return (
+          JSON.stringify(point) !== JSON.stringify(start[3]) &&
+          JSON.stringify(drawn) === JSON.stringify(point)
+        );
+      })
+      .toBe(true);
     const moved = (await saved()) as Point;
-    await expect.poll(async () => (await paths(page, "linear"))[3]![0]).toEqual(moved);
     const chord = (await paths(page, "linear"))[3]!;
     expect(chord.at(-1)).toEqual(end[3]);
     expect(bulge(chord)).toBeLessThan(1e-9);
