@@ -23,18 +23,27 @@ export function vertexNormals(
     const nx = uy * vz - uz * vy;
     const ny = uz * vx - ux * vz;
     const nz = ux * vy - uy * vx;
-    for (const o of [a, b, c]) {
-      out[o] = out[o]! + nx;
-      out[o + 1] = out[o + 1]! + ny;
-      out[o + 2] = out[o + 2]! + nz;
-    }
+    // Written out for the three corners (no array per triangle: this runs every frame).
+    out[a] = out[a]! + nx;
+    out[a + 1] = out[a + 1]! + ny;
+    out[a + 2] = out[a + 2]! + nz;
+    out[b] = out[b]! + nx;
+    out[b + 1] = out[b + 1]! + ny;
+    out[b + 2] = out[b + 2]! + nz;
+    out[c] = out[c]! + nx;
+    out[c + 1] = out[c + 1]! + ny;
+    out[c + 2] = out[c + 2]! + nz;
   }
   for (let o = 0; o < out.length; o += 3) {
-    const length = Math.hypot(out[o]!, out[o + 1]!, out[o + 2]!);
-    if (length > 0) {
-      out[o] = out[o]! / length;
-      out[o + 1] = out[o + 1]! / length;
-      out[o + 2] = out[o + 2]! / length;
+    const x = out[o]!;
+    const y = out[o + 1]!;
+    const z = out[o + 2]!;
+    const squared = x * x + y * y + z * z;
+    if (squared > 0) {
+      const inverse = 1 / Math.sqrt(squared);
+      out[o] = x * inverse;
+      out[o + 1] = y * inverse;
+      out[o + 2] = z * inverse;
     }
   }
   return out;

@@ -71,6 +71,7 @@ export class FfdSettingsPanel {
   private readonly summary = el("p", { testId: "ffd-lattice-summary" });
   private readonly stats = el("p", { testId: "ffd-mesh-stats" });
   private readonly deformTime = el("p", { testId: "ffd-deform-time" });
+  private readonly stepTime = el("p", { testId: "ffd-step-time", className: "hint" });
   private readonly bounds = el("p", { testId: "ffd-bounds" });
   private readonly selection = el("p", { testId: "ffd-selection" });
   private readonly measured = el("pre", { testId: "ffd-measure-result", className: "ffd-measure" });
@@ -163,6 +164,7 @@ export class FfdSettingsPanel {
       this.stats,
       this.bounds,
       this.deformTime,
+      this.stepTime,
       el("h2", { text: "Display" }),
       field("Show lattice", this.showLattice),
       field("Show fold-over (det J ≤ 0 in red)", this.showFoldOver),
@@ -197,12 +199,14 @@ export class FfdSettingsPanel {
   showStats(stats: DeformStats | null, selection: string): void {
     this.selection.textContent = selection;
     if (!stats) return;
-    this.stats.textContent = `${stats.vertices} vertices, ${stats.triangles} triangles, ${stats.folded} folded`;
+    this.stats.textContent = `${stats.vertices} vertices, ${stats.triangles} triangles, ${stats.folded} folded${stats.foldOverDeferred ? " (checked when the mesh is still)" : ""}`;
     const [lo, hi] = stats.bounds;
     this.bounds.textContent = `bounds: [${lo.map((v) => fmt(v)).join(", ")}] – [${hi.map((v) => fmt(v)).join(", ")}]`;
     this.deformTime.textContent =
       `deform: ${stats.deformMs.toFixed(1)} ms` +
       (stats.dragMs === null ? "" : ` · last drag update: ${stats.dragMs.toFixed(1)} ms`);
+    const { step } = stats;
+    this.stepTime.textContent = `last step: ${step.total.toFixed(1)} ms = evaluate ${step.evaluate.toFixed(1)} + normals ${step.normals.toFixed(1)} + fold-over ${step.foldOver.toFixed(1)} + colours ${step.colors.toFixed(1)} + bounds ${step.bounds.toFixed(1)}`;
   }
 
   showMeasured(text: string): void {

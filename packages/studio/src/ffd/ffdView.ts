@@ -8,6 +8,7 @@ import {
 } from "@animlab/core";
 import {
   AmbientLight,
+  Box3,
   BufferAttribute,
   BufferGeometry,
   Color,
@@ -23,6 +24,7 @@ import {
   Plane,
   Raycaster,
   Scene,
+  Sphere,
   SphereGeometry,
   Vector2,
   Vector3,
@@ -39,6 +41,9 @@ import { ffdMesh, ffdMeshKey } from "./ffdMeshes.js";
 const FOV_DEGREES = 40;
 const CLICK_SLOP_PX = 4;
 const FOLD_COLOR = new Color("#e00000");
+/** A fold-over test cheaper than this (ms) runs in every step; a dearer one once the mesh is still. */
+const FOLD_INLINE_MS = 4;
+const FOLD_SETTLE_MS = 150;
 
 /** What the view tells the lab. */
 export interface FfdViewEvents {
@@ -53,6 +58,8 @@ export interface FfdViewEvents {
   selected(indices: readonly number[]): void;
   /** The vertex under the pointer (or null). */
   hovered(vertex: number | null): void;
+  /** The view updated its numbers by itself (a deferred fold-over test): redraw the panels. */
+  redrawn(): void;
   /** A mesh or lattice could not be built. */
   error(message: string): void;
 }
@@ -74,7 +81,23 @@ export interface DeformStats {
   deformMs: number;
   /** Milliseconds of the last incremental drag update (applyControlPointMove), if any. */
   dragMs: number | null;
+  /**
+   * Milliseconds of the last deformation step's parts: core's evaluation (deform, a drag
+   * update or a direct-manipulation solve), the vertex normals, the fold-over test (Jacobian
+   * determinants), the vertex colours, the bounds; total = their sum (the GPU upload happens
+   * at the next render and is not counted).
+   */
+  step: {
+    evaluate: number;
+    normals: number;
+    foldOver: number;
+    colors: number;
+    bounds: number;
+    total: number;
+  };
   folded: number;
+  /** True while the fold-over count waits for the mesh to be still (a large mesh). */
+  foldOverDeferred: boolean;
   bounds: [number[], number[]];
   lattice: [number, number, number];
 }
@@ -159,6 +182,16 @@ export class FfdView {
   private pointSize = 0.05;
   private normals = new Float32Array(0);
   private colors = new Float32Array(0);
+  /** Per vertex: 1 folded (red), 0 not, 2 colour not written yet. */
+  private foldFlags = new Uint8Array(0);
+  private determinants = new Float64Array(0);
+  private colorKey = "";
+  private foldedCount = 0;
+  /** The last fold-over test's milliseconds (0 before the first, which then runs in the step). */
+  private foldOverMs = 0;
+  private foldTimer = 0;
+  /** While an exported frame is drawn: every part of the step runs now (the frame must be complete). */
+  private exporting = false;
   stats: DeformStats | null = null;
 
   constructor(private readonly events: FfdViewEvents) {
@@ -285,6 +318,10 @@ export class FfdView {
     this.geometry.setAttribute("position", new BufferAttribute(new Float32Array(count), 3));
     this.normals = new Float32Array(count);
     this.colors = new Float32Array(count);
+    this.foldFlags = new Uint8Array(count / 3).fill(2);
+    this.determinants = new Float64Array(count / 3);
+    this.foldOverMs = 0;
+    this.foldedCount = 0;
     this.geometry.setAttribute("normal", new BufferAttribute(this.normals, 3));
     this.geometry.setAttribute("color", new BufferAttribute(this.colors, 3));
     this.geometry.setIndex(new BufferAttribute(mesh.indices, 1));
@@ -306,43 +343,124 @@ export class FfdView {
     this.afterPositions(scene, deformMs, null);
   }
 
-  /** Normals, fold-over colours, bounds, GPU upload after the positions changed. */
+  /**
+   * Normals, fold-over colours, bounds and GPU upload after the positions changed. The bounds
+   * are one pass that also gives three.js its bounding box and sphere (the sphere around the
+   * box: looser than computeBoundingSphere's, and no second and third pass over the vertices).
+   * The fold-over test (core's Jacobian determinants, several times the cost of the
+   * deformation itself) runs in the step while it is cheap (FOLD_INLINE_MS); for a larger mesh
+   * it runs once the mesh has been still for FOLD_SETTLE_MS, so drags and playback stay fluid.
+   */
   private afterPositions(scene: FfdScene, deformMs: number, dragMs: number | null): void {
     const built = this.built!;
     const positions = this.positions;
+    const t0 = performance.now();
     vertexNormals(positions, built.mesh.indices, this.normals);
-    const base = new Color(scene.display.meshColor);
-    let folded = 0;
-    const dets = scene.display.showFoldOver ? built.animation.ffd.jacobianDeterminants(built.binding) : null;
-    for (let v = 0; v < built.binding.count; v++) {
-      const bad = dets !== null && dets[v]! <= 0;
-      if (bad) folded++;
-      const c = bad ? FOLD_COLOR : base;
-      this.colors[3 * v] = c.r;
-      this.colors[3 * v + 1] = c.g;
-      this.colors[3 * v + 2] = c.b;
+    const t1 = performance.now();
+    let foldOver = 0;
+    let colors = 0;
+    clearTimeout(this.foldTimer);
+    const inline = this.exporting || this.foldOverMs <= FOLD_INLINE_MS;
+    if (!scene.display.showFoldOver || inline) {
+      [foldOver, colors] = this.updateFoldOver(scene);
+    } else {
+      this.foldTimer = window.setTimeout(() => {
+        if (!this.built || !this.shownScene || this.dragging) return;
+        this.updateFoldOver(this.shownScene);
+        this.events.redrawn();
+        this.requestRender();
+      }, FOLD_SETTLE_MS);
     }
-    const lo = [Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY, Number.POSITIVE_INFINITY];
-    const hi = [Number.NEGATIVE_INFINITY, Number.NEGATIVE_INFINITY, Number.NEGATIVE_INFINITY];
-    for (let i = 0; i < positions.length; i++) {
-      const a = i % 3;
-      const p = positions[i]!;
-      if (p < lo[a]!) lo[a] = p;
-      if (p > hi[a]!) hi[a] = p;
+    const t2 = performance.now();
+    let x0 = Number.POSITIVE_INFINITY;
+    let y0 = Number.POSITIVE_INFINITY;
+    let z0 = Number.POSITIVE_INFINITY;
+    let x1 = Number.NEGATIVE_INFINITY;
+    let y1 = Number.NEGATIVE_INFINITY;
+    let z1 = Number.NEGATIVE_INFINITY;
+    for (let o = 0; o < positions.length; o += 3) {
+      const x = positions[o]!;
+      const y = positions[o + 1]!;
+      const z = positions[o + 2]!;
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+      if (z < z0) z0 = z;
+      if (z > z1) z1 = z;
     }
-    for (const name of ["position", "normal", "color"]) this.geometry.getAttribute(name).needsUpdate = true;
-    this.geometry.computeBoundingSphere();
-    this.geometry.computeBoundingBox();
+    this.geometry.getAttribute("position").needsUpdate = true;
+    this.geometry.getAttribute("normal").needsUpdate = true;
+    this.geometry.boundingBox ??= new Box3();
+    this.geometry.boundingSphere ??= new Sphere();
+    this.geometry.boundingBox.min.set(x0, y0, z0);
+    this.geometry.boundingBox.max.set(x1, y1, z1);
+    this.geometry.boundingBox.getBoundingSphere(this.geometry.boundingSphere);
+    const t3 = performance.now();
+    const evaluate = dragMs ?? deformMs;
+    const step = {
+      evaluate,
+      normals: t1 - t0,
+      foldOver: foldOver,
+      colors,
+      bounds: t3 - t2,
+      total: evaluate + (t1 - t0) + foldOver + colors + (t3 - t2),
+    };
     const { l, m, n } = built.animation.lattice;
     this.stats = {
       vertices: built.binding.count,
       triangles: built.mesh.indices.length / 3,
       deformMs: dragMs === null ? deformMs : (this.stats?.deformMs ?? deformMs),
       dragMs: dragMs ?? this.stats?.dragMs ?? null,
-      folded,
-      bounds: [lo, hi],
+      step,
+      folded: this.foldedCount,
+      foldOverDeferred: scene.display.showFoldOver && !inline,
+      bounds: [
+        [x0, y0, z0],
+        [x1, y1, z1],
+      ],
       lattice: [l + 1, m + 1, n + 1],
     };
+  }
+
+  /**
+   * The fold-over test and the vertex colours: red where det J <= 0 (when shown), else the mesh
+   * colour; only the vertices whose colour changes are written and uploaded. Returns the
+   * milliseconds of the test and of the colours.
+   */
+  private updateFoldOver(scene: FfdScene): [number, number] {
+    const built = this.built!;
+    const count = built.binding.count;
+    const t0 = performance.now();
+    const dets = scene.display.showFoldOver
+      ? built.animation.ffd.jacobianDeterminants(built.binding, this.determinants)
+      : null;
+    const t1 = performance.now();
+    if (dets) this.foldOverMs = t1 - t0;
+    if (this.colorKey !== scene.display.meshColor) {
+      this.colorKey = scene.display.meshColor;
+      this.foldFlags.fill(2); // every vertex is written below
+    }
+    const base = new Color(scene.display.meshColor);
+    const flags = this.foldFlags;
+    const colors = this.colors;
+    let folded = 0;
+    let changed = false;
+    for (let v = 0; v < count; v++) {
+      const flag = dets !== null && dets[v]! <= 0 ? 1 : 0;
+      folded += flag;
+      if (flag === flags[v]) continue;
+      flags[v] = flag;
+      changed = true;
+      const c = flag === 1 ? FOLD_COLOR : base;
+      colors[3 * v] = c.r;
+      colors[3 * v + 1] = c.g;
+      colors[3 * v + 2] = c.b;
+    }
+    if (changed) this.geometry.getAttribute("color").needsUpdate = true;
+    this.foldedCount = folded;
+    if (this.stats) this.stats = { ...this.stats, folded, foldOverDeferred: false };
+    return [t1 - t0, performance.now() - t1];
   }
 
   private buildSpheres(): void {
@@ -782,7 +900,12 @@ export class FfdView {
     camera.updateProjectionMatrix();
     return {
       draw: (context, scene, time) => {
-        this.show(scene, time, [], false, null);
+        this.exporting = true;
+        try {
+          this.show(scene, time, [], false, null);
+        } finally {
+          this.exporting = false;
+        }
         if (!this.built) throw new Error("the FFD view has no mesh to draw");
         const helper = this.transform.getHelper();
         const shown = [helper.visible, this.marker.visible] as const;

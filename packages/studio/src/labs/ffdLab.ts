@@ -181,6 +181,9 @@ export function createFfdLab(context: LabContext): LabStartup {
           hovered = vertex; // the last vertex pointed at stays explained
           changed.emit();
         },
+        redrawn() {
+          changed.emit();
+        },
         error(message) {
           status.error(message);
         },

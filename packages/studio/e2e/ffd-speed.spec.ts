@@ -1,0 +1,83 @@
+import type { Page } from "@playwright/test";
+import { expect, setRange, test } from "./fixtures.js";
+
+// The browser's deformation step on a 200k-vertex mesh (issue 5's goal: under 10 ms with a
+// 3 x 3 x 3 lattice), split into its parts as the FFD lab reports them (ffd-step-time). The
+// numbers are logged and attached, not asserted: this machine's two cores are shared.
+
+/** A 448 x 448 plane (200,704 vertices) in a 3 x 3 x 3 lattice, bent over two seconds. */
+const PLANE_SCENE = {
+  version: 1,
+  kind: "ffd",
+  title: "200k plane",
+  mesh: { type: "builtin", name: "plane", resolution: 447 },
+  lattice: { divisions: [2, 2, 2] },
+  animation: {
+    duration: 2,
+    deformers: [{ type: "bend", axis: "s", from: 0, to: 1.2 }],
+  },
+};
+
+interface Step {
+  total: number;
+  evaluate: number;
+  normals: number;
+  foldOver: number;
+  colors: number;
+  bounds: number;
+}
+
+async function lastStep(page: Page): Promise<Step> {
+  const text = (await page.getByTestId("ffd-step-time").textContent()) ?? "";
+  const match =
+    /last step: ([\d.]+) ms = evaluate ([\d.]+) \+ normals ([\d.]+) \+ fold-over ([\d.]+) \+ colours ([\d.]+) \+ bounds ([\d.]+)/.exec(
+      text,
+    );
+  if (!match) throw new Error(`no step timings in "${text}"`);
+  const [total, evaluate, normals, foldOver, colors, bounds] = match.slice(1).map(Number) as number[];
+  return {
+    total: total!,
+    evaluate: evaluate!,
+    normals: normals!,
+    foldOver: foldOver!,
+    colors: colors!,
+    bounds: bounds!,
+  };
+}
+
+const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+
+test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by part", async ({
+  studio: page,
+}, testInfo) => {
+  test.setTimeout(120_000);
+  await page.getByTestId("lab-ffd").click();
+  await page.getByTestId("open-file").setInputFiles({
+    name: "plane.json",
+    mimeType: "application/json",
+    buffer: Buffer.from(JSON.stringify(PLANE_SCENE)),
+  });
+  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
+  const lines: string[] = [];
+  for (const showFoldOver of [true, false]) {
+    await page.getByTestId("ffd-show-foldover").setChecked(showFoldOver);
+    const steps: Step[] = [];
+    for (let frame = 1; frame <= 9; frame++) {
+      const before = await page.getByTestId("ffd-bounds").textContent();
+      await setRange(page.getByTestId("ffd-time"), [frame * 0.2]);
+      await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(before);
+      const step = await lastStep(page);
+      // The parts add up to the total (to the panel's rounding).
+      const sum = step.evaluate + step.normals + step.foldOver + step.colors + step.bounds;
+      expect(Math.abs(sum - step.total)).toBeLessThan(0.35);
+      steps.push(step);
+    }
+    const parts = (["total", "evaluate", "normals", "foldOver", "colors", "bounds"] as const)
+      .map((key) => `${key} ${median(steps.map((s) => s[key])).toFixed(1)}`)
+      .join(" · ");
+    lines.push(`fold-over ${showFoldOver ? "on" : "off"}, median of 9 frames (ms): ${parts}`);
+  }
+  const result = lines.join("\n");
+  console.log(result);
+  await testInfo.attach("ffd-step-timings", { body: result, contentType: "text/plain" });
+});
