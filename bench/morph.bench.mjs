@@ -64,10 +64,22 @@ for (const n of [1000, 10000]) {
       for (let j = 0; j < 1000; j++) sink += built.result.frameAt(j / 999).points.length;
       return sink;
     });
+    // The same frames written into one reused array (a playback loop: no allocation per frame).
+    const out = new Float64Array(2 * n);
+    const reused = time(() => {
+      let sink = 0;
+      for (let j = 0; j < 1000; j++) sink += built.result.frameAt(j / 999, out).points.length;
+      return sink;
+    });
     const mid = built.result.frameAt(0.5).points;
     const nested = [];
     for (let i = 0; i < mid.length; i += 2) nested.push([mid[i], mid[i + 1]]);
-    rows[`animlab ${method} ${n}`] = { build: built.ms, frames: frames.ms, ...quality(nested, a, b) };
+    rows[`animlab ${method} ${n}`] = {
+      build: built.ms,
+      frames: frames.ms,
+      reused: reused.ms,
+      ...quality(nested, a, b),
+    };
   }
 }
 console.table(
@@ -77,6 +89,7 @@ console.table(
       {
         "build (ms)": r.build.toFixed(1),
         "1000 frames (ms)": r.frames.toFixed(1),
+        "1000 frames, reused array (ms)": r.reused === undefined ? "" : r.reused.toFixed(1),
         "area / interpolated area at t=0.5": r.areaRatio.toFixed(4),
         "self-intersections": r.selfIntersections,
       },

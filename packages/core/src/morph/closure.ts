@@ -13,33 +13,49 @@
  *   [ sum w s c   sum w s^2 ] [l2] = [-F],   E = sum L_i cos alpha_i, F = sum L_i sin alpha_i.
  *
  * Guard: when no edge length changes between the keys (max_j |L_Aj - L_Bj| = 0) all w_i = 1. A
- * singular system (all edges parallel) leaves the lengths as they are. Adjusts `lengths` in
- * place; returns the remaining gap |sum of edges| (rounding level when solved).
+ * singular system (all edges parallel) leaves the lengths as they are.
  */
-export function closeByLengthCorrection(
-  lengths: Float64Array,
-  directions: Float64Array,
+
+/** The weights w_i = L_ABi^2 of a pair of keys (they depend only on the keys: computed once per pair). */
+export function closureWeights(
   lengthsA: ArrayLike<number>,
   lengthsB: ArrayLike<number>,
-): number {
-  const m = lengths.length;
+  out: Float64Array = new Float64Array(lengthsA.length),
+): Float64Array {
+  const m = out.length;
   let maxChange = 0;
   for (let i = 0; i < m; i++) maxChange = Math.max(maxChange, Math.abs(lengthsA[i]! - lengthsB[i]!));
   const floor = 1e-4 * maxChange;
+  for (let i = 0; i < m; i++) {
+    const lab = maxChange > 0 ? Math.max(Math.abs(lengthsA[i]! - lengthsB[i]!), floor) : 1;
+    out[i] = lab * lab;
+  }
+  return out;
+}
+
+/**
+ * Adjusts `lengths` in place so that the edges of directions (cos[i], sin[i]) close; returns the
+ * remaining gap |sum of edges| (rounding level when solved). No allocation, no trigonometry: the
+ * caller evaluates cos alpha_i and sin alpha_i once per frame and reuses them to chain the edges.
+ */
+export function closeByLengthCorrection(
+  lengths: Float64Array,
+  cos: Float64Array,
+  sin: Float64Array,
+  weights: Float64Array,
+): number {
+  const m = lengths.length;
   let e = 0;
   let f = 0;
   let scc = 0;
   let ssc = 0;
   let sss = 0;
-  const weights = new Float64Array(m);
   for (let i = 0; i < m; i++) {
-    const c = Math.cos(directions[i]!);
-    const s = Math.sin(directions[i]!);
+    const c = cos[i]!;
+    const s = sin[i]!;
+    const w = weights[i]!;
     e += lengths[i]! * c;
     f += lengths[i]! * s;
-    const lab = maxChange > 0 ? Math.max(Math.abs(lengthsA[i]! - lengthsB[i]!), floor) : 1;
-    const w = lab * lab;
-    weights[i] = w;
     scc += w * c * c;
     ssc += w * s * c;
     sss += w * s * s;
@@ -51,8 +67,8 @@ export function closeByLengthCorrection(
   let gx = 0;
   let gy = 0;
   for (let i = 0; i < m; i++) {
-    const c = Math.cos(directions[i]!);
-    const s = Math.sin(directions[i]!);
+    const c = cos[i]!;
+    const s = sin[i]!;
     lengths[i] = lengths[i]! + weights[i]! * (l1 * c + l2 * s);
     gx += lengths[i]! * c;
     gy += lengths[i]! * s;

@@ -1,5 +1,5 @@
 import { type Anchor, anchorPoint, moveAnchorTo } from "./anchor.js";
-import { closeByLengthCorrection } from "./closure.js";
+import { closeByLengthCorrection, closureWeights } from "./closure.js";
 import { edgeCount, edgePolar, wrapAngle } from "./polygon.js";
 import { meanRotation, unwrapTowards } from "./rotationRule.js";
 
@@ -100,6 +100,7 @@ export function vectorMethod(options: MethodOptions): MorphMethod {
  */
 export function intrinsicMethod(options: MethodOptions): MorphMethod {
   const { closed, anchor, flip } = options;
+  let scratch = intrinsicScratch(0);
   return {
     name: "intrinsic",
     channelCount: (n) => 3 + 2 * edgeCount(n, closed) - 1,
@@ -129,28 +130,59 @@ export function intrinsicMethod(options: MethodOptions): MorphMethod {
     decode(channels, out, bracket) {
       const n = out.length / 2;
       const m = edgeCount(n, closed);
-      const lengths = Float64Array.from(channels.subarray(3, 3 + m));
-      const directions = new Float64Array(m);
-      directions[0] = channels[2]!;
-      for (let i = 1; i < m; i++) directions[i] = directions[i - 1]! + channels[3 + m + i - 1]!;
+      if (scratch.lengths.length !== m) scratch = intrinsicScratch(m);
+      const { lengths, cos, sin } = scratch;
+      lengths.set(channels.subarray(3, 3 + m));
+      // alpha_i = alpha_0 + tau_1 + ... + tau_i; cos and sin once per edge, shared by the closure and the chain.
+      let alpha = channels[2]!;
+      for (let i = 0; i < m; i++) {
+        if (i > 0) alpha += channels[3 + m + i - 1]!;
+        cos[i] = Math.cos(alpha);
+        sin[i] = Math.sin(alpha);
+      }
       let gap = 0;
       if (closed) {
-        const lengthsA = bracket.a.subarray(3, 3 + m);
-        const lengthsB = bracket.b.subarray(3, 3 + m);
-        gap = closeByLengthCorrection(lengths, directions, lengthsA, lengthsB);
+        // The weights depend only on the bracketing keys: cached per pair.
+        if (scratch.pairA !== bracket.a || scratch.pairB !== bracket.b) {
+          closureWeights(bracket.a.subarray(3, 3 + m), bracket.b.subarray(3, 3 + m), scratch.weights);
+          scratch.pairA = bracket.a;
+          scratch.pairB = bracket.b;
+        }
+        gap = closeByLengthCorrection(lengths, cos, sin, scratch.weights);
       }
       let x = 0;
       let y = 0;
       out[0] = 0;
       out[1] = 0;
       for (let i = 0; i + 1 < n; i++) {
-        x += lengths[i]! * Math.cos(directions[i]!);
-        y += lengths[i]! * Math.sin(directions[i]!);
+        x += lengths[i]! * cos[i]!;
+        y += lengths[i]! * sin[i]!;
         out[2 * (i + 1)] = x;
         out[2 * (i + 1) + 1] = y;
       }
       moveAnchorTo(out, anchor, channels[0]!, channels[1]!);
       return gap;
     },
+  };
+}
+
+/** Per-frame work arrays of the intrinsic decoder (allocated once per point count). */
+interface IntrinsicScratch {
+  lengths: Float64Array;
+  cos: Float64Array;
+  sin: Float64Array;
+  weights: Float64Array;
+  pairA: Float64Array | null;
+  pairB: Float64Array | null;
+}
+
+function intrinsicScratch(m: number): IntrinsicScratch {
+  return {
+    lengths: new Float64Array(m),
+    cos: new Float64Array(m),
+    sin: new Float64Array(m),
+    weights: new Float64Array(m),
+    pairA: null,
+    pairB: null,
   };
 }

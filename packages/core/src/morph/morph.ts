@@ -111,17 +111,32 @@ export class Morph {
     return this.keys[0]!.xy.length / 2;
   }
 
-  /** The in-between at `time` (clamped to the keyframe times). */
-  frameAt(time: number): MorphFrame {
+  /**
+   * The in-between at `time` (clamped to the keyframe times). With `out` (2 * pointCount
+   * numbers; not for feature-spline, whose spline has its own length) the points are written
+   * there and returned in the frame: a playback loop then allocates nothing per frame.
+   */
+  frameAt(time: number, out?: Float64Array): MorphFrame {
+    const size = this.keys[0]!.xy.length;
+    if (out !== undefined && (out.length !== size || this.method === "feature-spline")) {
+      throw new AnimlabInputError(
+        "out",
+        out,
+        this.method === "feature-spline"
+          ? "omitted for the feature-spline method (its frames are spline samples)"
+          : `a Float64Array of ${size} numbers (2 * pointCount)`,
+      );
+    }
     const keyIndex = this.times.indexOf(time);
     let points: Float64Array;
     let chainGap = 0;
     if (keyIndex >= 0) {
-      points = Float64Array.from(this.keys[keyIndex]!.xy);
+      points = out ?? new Float64Array(size);
+      points.set(this.keys[keyIndex]!.xy);
     } else {
       const { key } = this.track.locate(time);
       this.track.valueAt(time, this.scratch);
-      points = new Float64Array(this.keys[0]!.xy.length);
+      points = out ?? new Float64Array(size);
       chainGap = this.codec.decode(this.scratch, points, {
         a: this.channels[key]!,
         b: this.channels[key + 1]!,
