@@ -257,6 +257,18 @@ test.describe("Motion lab", () => {
     };
     const before = await check();
 
+    // The panel's checkbox shows both kinds of markers in the view, as many as the plot has.
+    const M = await plot.locator("circle.fig-uniform").count();
+    const view = page.getByTestId("path-view");
+    await page.getByTestId("explain-show-markers").check();
+    await expect(view.locator("circle.uniform-marker")).toHaveCount(M);
+    await expect(view.locator("circle.arc-length-marker")).toHaveCount(M);
+    await expect(page.getByTestId("show-uniform-markers")).toBeChecked();
+    await page.getByTestId("explain-show-markers").uncheck();
+    await expect(view.locator("circle.uniform-marker")).toHaveCount(0);
+    await expect(view.locator("circle.arc-length-marker")).toHaveCount(0);
+    await page.getByTestId("explain-show-markers").check();
+
     // Drag a control point with the mouse: the path gets longer, the plot and markers follow.
     const p3 = await circleCentre(page.locator('circle.control-point[data-index="3"]'));
     await dragInDrawing(page, p3, [p3[0] + 80, p3[1] + 80]);

@@ -8,6 +8,7 @@ import {
 } from "@animlab/core";
 import { LinearScale } from "../motion/plotScale.js";
 import { el } from "../ui/dom.js";
+import { CheckboxField } from "../ui/fields.js";
 import { formatNumber } from "../ui/format.js";
 import { setSvgAttributes, svgEl, svgText } from "../ui/svg.js";
 
@@ -35,12 +36,21 @@ export class ArcLengthFigure {
   private readonly marker: SVGCircleElement;
   private readonly guide: SVGPolylineElement;
   private readonly spacing: HTMLElement;
+  private readonly showMarkers: CheckboxField | null;
   private drawn: SceneMotion | null = null;
   private drawnCount = 0;
   private x = new LinearScale(0, 1, LEFT, RIGHT);
   private y = new LinearScale(0, 1, BOTTOM, TOP);
 
-  constructor() {
+  /** `onShowMarkers`: shows or hides both kinds of markers in the lab's view (a scene edit). */
+  constructor(onShowMarkers?: (show: boolean) => void) {
+    this.showMarkers = onShowMarkers
+      ? new CheckboxField({
+          testId: "explain-show-markers",
+          label: "Show both kinds of markers in the view",
+          onChange: onShowMarkers,
+        })
+      : null;
     this.content = svgEl("g");
     this.guide = svgEl("polyline", {
       class: "fig-guide",
@@ -67,11 +77,17 @@ export class ArcLengthFigure {
       el("h3", { text: "A(u) against u, and why equal u steps are not equal distances" }),
       this.svg,
       this.spacing,
+      this.showMarkers?.element,
+      el("p", {
+        className: "hint",
+        text: "In the view the orange markers are these equal steps of u; the blue ones are the object at equal time steps, equal steps of s when the speed profile is constant.",
+      }),
     ]);
   }
 
   update(scene: MotionScene, built: SceneMotion, sample: MotionSample): void {
     const count = scene.display.markerCount;
+    this.showMarkers?.setChecked(scene.display.showUniformMarkers && scene.display.showArcLengthMarkers);
     if (this.drawn !== built || this.drawnCount !== count) {
       this.drawn = built;
       this.drawnCount = count;

@@ -84,7 +84,7 @@ export function createMotionLab(context: LabContext): LabStartup {
   const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
   const timeline = new Timeline(clock, () => store.scene.motion.fps);
   const speed = new SpeedPanel(actions);
-  const numbers = new MotionExplainPanel();
+  const numbers = new MotionExplainPanel(actions);
   const pathExplain = new ExplainPanel("Path curve");
 
   /** What was drawn last, so a playback frame only moves the object and the cursors. */

@@ -1,8 +1,10 @@
 import type { MotionSample, MotionScene, SceneMotion } from "@animlab/core";
+import type { StudioActions } from "../app/actions.js";
 import { ArcLengthFigure } from "../explain/arcLengthFigure.js";
 import { InversionTraceTable } from "../explain/inversionTraceTable.js";
 import { el } from "../ui/dom.js";
 import { formatNumber } from "../ui/format.js";
+import { withMotionDisplay } from "./motionEdits.js";
 import { lengthRows, motionReadout, naiveRows, type ReadoutRow } from "./motionReadout.js";
 import { presetOf } from "./speedPresets.js";
 
@@ -49,10 +51,19 @@ export class MotionExplainPanel {
   private readonly length = new Readout("motion-length-readout");
   private readonly naive = new Readout("motion-naive-readout");
   private readonly profile: HTMLElement;
-  private readonly plot = new ArcLengthFigure();
+  private readonly plot: ArcLengthFigure;
   private readonly trace = new InversionTraceTable();
 
-  constructor() {
+  /** With `actions`, the A(u) plot can show both kinds of markers in the view. */
+  constructor(actions?: StudioActions<MotionScene>) {
+    this.plot = new ArcLengthFigure(
+      actions
+        ? (show) =>
+            actions.edit(show ? "Show markers" : "Hide markers", (scene) =>
+              withMotionDisplay(scene, { showUniformMarkers: show, showArcLengthMarkers: show }),
+            )
+        : undefined,
+    );
     this.profile = el("p", { className: "hint", testId: "motion-profile-formula" });
     this.element = el("div", { className: "explain-panel motion-explain", testId: "motion-explain" }, [
       el("h2", { text: "Explain" }),
