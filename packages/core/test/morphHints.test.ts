@@ -294,4 +294,31 @@ describe("correspondence hints are forced (segment-wise resampling)", () => {
       { numRuns: 200 },
     );
   });
+
+  it("property: open polylines, increasing hints land on one index, ends stay ends", () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 4, max: 50 }),
+        fc.integer({ min: 4, max: 50 }),
+        fc.uniqueArray(fc.integer({ min: 1, max: 1000 }), { minLength: 1, maxLength: 5 }),
+        fc.uniqueArray(fc.integer({ min: 1, max: 1000 }), { minLength: 5, maxLength: 5 }),
+        (na, nb, ra, rb) => {
+          const p: Points = Array.from({ length: na }, (_, i) => [7 * i, 10 * Math.sin(i)]);
+          const q: Points = Array.from({ length: nb }, (_, i) => [3 * i + 1, 40 + 5 * Math.cos(2 * i)]);
+          const is = [...new Set(ra.map((x) => 1 + (x % (na - 2))))].sort((x, y) => x - y);
+          const js = [...new Set(rb.map((x) => 1 + (x % (nb - 2))))]
+            .sort((x, y) => x - y)
+            .slice(0, is.length);
+          if (js.length < is.length) return;
+          const hints = is.map((i, h) => [i, js[h]!] as [number, number]);
+          const morph = build([p, q], { hints, closed: false });
+          expectHintsMatched(morph, [p, q], hints);
+          const last = morph.pointCount - 1;
+          expect(indicesOf(morph, 0, p[0]!)).toContain(0);
+          expect(indicesOf(morph, 1, q[nb - 1]!)).toContain(last);
+        },
+      ),
+      { numRuns: 200 },
+    );
+  });
 });
