@@ -85,7 +85,7 @@ export function ffdSection(examples: string): FigureSection {
       kind: "picture",
       name: `ffd/${name}-before-after`,
       title: `${label}: lattice and mesh before and after`,
-      caption: `${scene.title}: the ${lattice} ${scene.lattice.basis} lattice (red) and the mesh's wire edges (blue) at rest (t = 0) and deformed (t = ${end} s), orthographic view from azimuth ${camera.azimuth}°, elevation ${camera.elevation}°.`,
+      caption: `${scene.title}: the ${lattice} ${scene.lattice.basis === "bernstein" ? "Bernstein" : "B-spline"} lattice (red) and the mesh's wire edges (blue) at rest (t = 0) and deformed (t = ${end} s), orthographic view from azimuth ${camera.azimuth}°, elevation ${camera.elevation}°.`,
       draw: () => {
         const model = modelOf(file, scene);
         const states = [model.stateAt(0), model.stateAt(end)];

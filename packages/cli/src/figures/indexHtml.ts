@@ -33,7 +33,8 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; } ul.discuss { f
 
 function figureHtml(figure: Figure, number: number): string {
   const files = figureFiles(figure);
-  const shown = figure.kind === "picture" ? `${figure.name}.png` : `${figure.name}.gif`;
+  // Pictures are shown as SVG, so a PDF printed from the page keeps them as vectors.
+  const shown = figure.kind === "picture" ? `${figure.name}.svg` : `${figure.name}.gif`;
   const links = files
     .map((file) => `<a href="${escapeXml(file)}">${file.slice(file.lastIndexOf(".") + 1).toUpperCase()}</a>`)
     .join(" · ");
@@ -62,7 +63,7 @@ function tableHtml(table: FigureTable, number: number): string {
 }
 
 /**
- * index.html: every figure (the PNG or GIF shown, the SVG and PNG linked) with its caption, the
+ * index.html: every figure (the SVG or GIF shown, the SVG and PNG linked) with its caption, the
  * tables, and a list linking every file. Self-contained (no script, font or style from
  * elsewhere) and printable to PDF: A4 pages, one lab per page, figures not split.
  */
