@@ -10,6 +10,7 @@ import { renderCommand } from "./commands/render.js";
 import { sampleCommand } from "./commands/sample.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK, EXIT_RUNTIME } from "./exitCodes.js";
 import { figuresCommand } from "./figures/figuresCommand.js";
+import { renderIfFfd } from "./render3d/renderFfd.js";
 import { sceneFileProblems } from "./sceneFile.js";
 
 function positiveNumber(value: string): number {
@@ -55,7 +56,7 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
   program
     .command("render")
     .description(
-      "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM or PNG sequence.",
+      "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM or PNG sequence. FFD scenes are drawn in 3D by three.js in headless Chromium (CHROMIUM_PATH, default /usr/bin/chromium): .png (time 0) or an animation.",
     )
     .argument("<scene>", "scene file (.json)")
     .requiredOption(
@@ -84,6 +85,7 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .option("-q, --quiet", "print no progress and no closing line", false)
     .option("-f, --force", "overwrite an existing output file", false)
     .action(async (scene: string, options: RenderCommandOptions, command: Command) => {
+      if (await renderIfFfd(scene, options, command, writeError)) return;
       const kind = animationOutputKind(options.output);
       if (kind === null && options.animate === undefined) {
         rejectAnimationOptions(command);
@@ -143,7 +145,9 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
       const done = await exportCommand(scene, options);
       if (!options.quiet) {
         const what = done.frames > 1 ? `${done.frames} frames as morph targets` : "1 frame";
-        writeError(`wrote ${done.output} (${done.vertices} vertices, ${done.triangles} triangles, ${what})\n`);
+        writeError(
+          `wrote ${done.output} (${done.vertices} vertices, ${done.triangles} triangles, ${what})\n`,
+        );
       }
     });
 

@@ -352,13 +352,16 @@ describe("FFD scenes", () => {
     expect(sample.localCoordinates[0].every((c: number) => c >= 0 && c <= 1)).toBe(true);
   });
 
-  it("samples the teapot (three.js's TeapotGeometry) with every vertex, and refuses a 2D picture of a 3D scene", () => {
+  it("samples the teapot (three.js's TeapotGeometry) with every vertex, and refuses an SVG of a 3D scene", () => {
     const sample = JSON.parse(animlab("sample", example("ffd-teapot-squash.json")).stdout);
     expect(sample.vertexCount).toBeGreaterThan(1000);
     expect(sample.frames[0].positions).toHaveLength(3 * sample.vertexCount);
+    // FFD scenes render to PNG and animations in headless Chromium (test/ffd-render.test.ts); SVG is 2D only.
     const refused = animlab("render", example("ffd-teapot-squash.json"), "-o", join(scratch(), "x.svg"));
     expect(refused.code).toBe(2);
-    expect(refused.stderr).toMatch(/FFD scenes are drawn in 3D/);
+    expect(refused.stderr).toMatch(
+      /FFD scenes are drawn in 3D \(three\.js in headless Chromium\); write \.png or/,
+    );
   });
 
   it("loads OBJ, STL and PLY meshes and reports bad ones in one line", () => {

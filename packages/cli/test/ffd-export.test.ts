@@ -38,9 +38,7 @@ function ulp32(x: number): number {
   return 2 ** (Math.floor(Math.log2(f)) - 23);
 }
 
-function parseGltf(
-  bytes: Uint8Array,
-): Promise<{
+function parseGltf(bytes: Uint8Array): Promise<{
   scene: { traverse(f: (o: unknown) => void): void };
   animations: { tracks: { name: string; times: Float32Array; values: Float32Array }[] }[];
 }> {
@@ -66,7 +64,7 @@ beforeAll(() => {
   sample = JSON.parse(run.stdout);
 });
 
-describe("animlab export: OBJ", () => {
+describe("animlab export: OBJ", { timeout: 120_000 }, () => {
   it("writes every vertex of frame 48 (t = 2 s) exactly as core computes it, with normals and the triangles", () => {
     const out = join(scratch(), "rod.obj");
     const run = animlab("export", rod, "-o", out, "--frame", "48");
@@ -138,7 +136,7 @@ describe("animlab export: OBJ", () => {
   });
 });
 
-describe("animlab export: glTF", () => {
+describe("animlab export: glTF", { timeout: 120_000 }, () => {
   it("writes a GLB of one frame: positions are the float32 rounding of core's, read by glTF Transform and three.js", async () => {
     const out = join(scratch(), "rod.glb");
     expect(animlab("export", rod, "-o", out, "--time", "2").code).toBe(0);
@@ -240,7 +238,7 @@ async function tetrahedronGlb(positions: number[], indices: number[]): Promise<U
   return new NodeIO().writeBinary(document);
 }
 
-describe("glTF and GLB input meshes", () => {
+describe("glTF and GLB input meshes", { timeout: 120_000 }, () => {
   const tet = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1];
   const faces = [0, 1, 2, 0, 1, 3, 0, 2, 3, 1, 2, 3];
   const scene = (path: string) => ({

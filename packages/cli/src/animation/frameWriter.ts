@@ -1,5 +1,12 @@
 import { basename, dirname, join } from "node:path";
-import type { RenderedImage } from "@resvg/resvg-js";
+
+/** A rendered frame: RGBA rows from the top, and its PNG encoding (resvg's RenderedImage is one). */
+export interface FrameImage {
+  readonly width: number;
+  readonly height: number;
+  readonly pixels: Uint8Array;
+  asPng(): Uint8Array;
+}
 
 /**
  * Where the rendered frames of an animation go. Nothing appears at the output path until
@@ -8,8 +15,8 @@ import type { RenderedImage } from "@resvg/resvg-js";
  * leaves no partial output behind (and leaves a previous output intact).
  */
 export interface FrameWriter {
-  /** Takes frame `index` (0-based in the output), rendered by resvg at the animation's size. */
-  write(frame: RenderedImage, index: number): Promise<void>;
+  /** Takes frame `index` (0-based in the output), rendered at the animation's size. */
+  write(frame: FrameImage, index: number): Promise<void>;
   /** Completes the output and moves it to its path. */
   commit(): Promise<void>;
   /** Discards everything written so far. Safe to call after a failure and more than once. */

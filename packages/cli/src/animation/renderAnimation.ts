@@ -1,11 +1,11 @@
 import { existsSync } from "node:fs";
-import { type FrameSource, gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
+import { gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
 import { rasterizeSvg } from "../rasterize.js";
 import { readSceneFile } from "../sceneFile.js";
 import { type AnimationOptionText, buildSource, parseAnimationOptions } from "./animationOptions.js";
 import { selectAnimation } from "./animations.js";
-import type { FrameWriter } from "./frameWriter.js";
+import type { FrameImage, FrameWriter } from "./frameWriter.js";
 import { gifWriter } from "./gifWriter.js";
 import type { AnimationOutputKind } from "./outputKind.js";
 import { checkFramesDirectory, pngSequenceWriter } from "./pngSequenceWriter.js";
@@ -59,7 +59,12 @@ export async function renderAnimationCommand(
   }
 
   const writer = createWriter(kind, output, force, source, timing);
-  await renderFrames(source, writer, progressReporter(options.progress, writeError, `rendering ${output}`));
+  await renderFrames(
+    source.frameCount,
+    async (index) => rasterizeSvg(source.frameSvg(index)),
+    writer,
+    progressReporter(options.progress, writeError, `rendering ${output}`),
+  );
   return {
     output,
     frameCount: source.frameCount,
@@ -69,11 +74,12 @@ export async function renderAnimationCommand(
   };
 }
 
-function createWriter(
+/** The writer of an animated output kind (GIF, PNG sequence, MP4 or WebM). */
+export function createWriter(
   kind: AnimationOutputKind,
   output: string,
   force: boolean,
-  source: FrameSource,
+  source: { width: number; height: number; fps: number; frameCount: number; loop: boolean },
   timing: { firstFrame: number; totalFrames: number },
 ): FrameWriter {
   switch (kind) {
@@ -87,9 +93,13 @@ function createWriter(
   }
 }
 
-/** Renders and writes every frame, yielding between frames so that Ctrl-C is handled. */
-async function renderFrames(
-  source: FrameSource,
+/**
+ * Renders and writes every frame, yielding between frames so that Ctrl-C is handled; on any
+ * failure or interrupt the writer is aborted (no partial output).
+ */
+export async function renderFrames(
+  frameCount: number,
+  renderFrame: (index: number) => Promise<FrameImage>,
   writer: FrameWriter,
   progress: ReturnType<typeof progressReporter>,
 ): Promise<void> {
@@ -99,12 +109,12 @@ async function renderFrames(
   };
   process.once("SIGINT", onSignal);
   process.once("SIGTERM", onSignal);
-  progress.start(source.frameCount);
+  progress.start(frameCount);
   try {
-    for (let index = 0; index < source.frameCount; index++) {
+    for (let index = 0; index < frameCount; index++) {
       await new Promise<void>((resolve) => setImmediate(resolve));
       if (interrupted) throw new CliError(`interrupted (${interrupted}); nothing was written`, EXIT_RUNTIME);
-      const frame = rasterizeSvg(source.frameSvg(index));
+      const frame = await renderFrame(index);
       await writer.write(frame, index);
       progress.update(index + 1);
     }

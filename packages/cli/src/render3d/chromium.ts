@@ -1,0 +1,51 @@
+import { accessSync, constants, statSync } from "node:fs";
+import { type Browser, chromium } from "playwright-core";
+import { CliError, EXIT_RUNTIME } from "../exitCodes.js";
+
+/** Where Chromium is looked for when CHROMIUM_PATH is not set. */
+export const DEFAULT_CHROMIUM = "/usr/bin/chromium";
+
+/**
+ * Flags that give a working WebGL context in headless Chromium on a machine without a GPU
+ * (SwiftShader through ANGLE) and keep it offline and quiet: no sandbox (containers), no
+ * first-run, sync, component updates or background networking.
+ */
+export const CHROMIUM_FLAGS = [
+  "--no-sandbox",
+  "--disable-gpu",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--enable-unsafe-swiftshader",
+  "--use-angle=swiftshader",
+];
+
+/** The Chromium executable: $CHROMIUM_PATH, else /usr/bin/chromium; exit 1 saying how to get one. */
+export function findChromium(): string {
+  const configured = process.env.CHROMIUM_PATH;
+  const path = configured !== undefined && configured !== "" ? configured : DEFAULT_CHROMIUM;
+  try {
+    accessSync(path, constants.X_OK);
+    if (statSync(path).isFile()) return path;
+  } catch {
+    // reported below
+  }
+  const source = configured ? `CHROMIUM_PATH=${configured}` : DEFAULT_CHROMIUM;
+  throw new CliError(
+    `FFD scenes are rendered by three.js in headless Chromium, and there is no Chromium at ${source}: install it (apt-get install chromium, or npx playwright install chromium) and set CHROMIUM_PATH to its executable`,
+    EXIT_RUNTIME,
+  );
+}
+
+/** Launches headless Chromium (a fresh temporary profile, deleted on close). */
+export async function launchChromium(): Promise<Browser> {
+  const executablePath = findChromium();
+  try {
+    return await chromium.launch({ executablePath, headless: true, args: CHROMIUM_FLAGS });
+  } catch (error) {
+    const reason = ((error as Error).message ?? String(error)).split("\n")[0];
+    throw new CliError(`cannot start Chromium (${executablePath}): ${reason}`, EXIT_RUNTIME);
+  }
+}

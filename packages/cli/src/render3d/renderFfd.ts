@@ -1,0 +1,177 @@
+import { existsSync } from "node:fs";
+import { extname } from "node:path";
+import { AnimlabInputError, type FfdScene } from "@animlab/core";
+import { gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
+import type { Command } from "commander";
+import { type AnimationOptionText, parseAnimationOptions } from "../animation/animationOptions.js";
+import { ANIMATION_OUTPUTS, type AnimationOutputKind, animationOutputKind } from "../animation/outputKind.js";
+import { checkFramesDirectory } from "../animation/pngSequenceWriter.js";
+import { type ProgressMode, progressMode, progressReporter } from "../animation/progress.js";
+import { createWriter, renderFrames } from "../animation/renderAnimation.js";
+import { checkVideoSize } from "../animation/videoWriter.js";
+import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
+import { DeformedMesh } from "../ffd/deformedFrames.js";
+import { loadFfdMeshAsync } from "../meshes.js";
+import { writeFileAtomic } from "../output.js";
+import { readSceneFile } from "../sceneFile.js";
+import { findChromium } from "./chromium.js";
+import { FfdBrowserRenderer } from "./ffdBrowser.js";
+
+export interface RenderFfdOptions extends AnimationOptionText {
+  output: string;
+  force: boolean;
+  progress: ProgressMode;
+  animate?: string;
+  /** Whether an option was given on the command line (not a default). */
+  given: (option: "scale" | "fps" | "duration" | "frames" | "loop" | "animate") => boolean;
+}
+
+export interface RenderedFfd {
+  output: string;
+  /** Null for a still picture. */
+  kind: AnimationOutputKind | null;
+  frameCount: number;
+  width: number;
+  height: number;
+  fps: number;
+}
+
+export const FFD_OUTPUTS = `.png or ${ANIMATION_OUTPUTS}`;
+
+/**
+ * `animlab render <ffd scene> -o out.png|out.gif|out.mp4|out.webm|frames/`: the deformed mesh
+ * and its lattice drawn by three.js in headless Chromium (FfdBrowserRenderer), every frame's
+ * vertices computed by core in Node; a .png is the scene at time 0, an animation every frame of
+ * the lattice animation at the scene's fps and duration (or --fps, --duration, --frames, --size,
+ * --loop), through the same writers as the 2D scenes. Inputs are checked first (exit 2); no
+ * Chromium or a renderer failure is exit 1 and leaves no partial output.
+ */
+export async function renderFfdCommand(
+  sceneFile: string,
+  scene: FfdScene,
+  options: RenderFfdOptions,
+  writeError: (text: string) => void,
+): Promise<RenderedFfd> {
+  const { output, force } = options;
+  const kind = animationOutputKind(output);
+  if (kind === null && extname(output).toLowerCase() !== ".png") {
+    throw new CliError(
+      `-o ${output}: FFD scenes are drawn in 3D (three.js in headless Chromium); write ${FFD_OUTPUTS}`,
+      EXIT_BAD_INPUT,
+    );
+  }
+  if (options.given("animate"))
+    throw new CliError(
+      "--animate: an FFD scene is animated by its own lattice keyframes and deformers; leave --animate out",
+      EXIT_BAD_INPUT,
+    );
+  if (options.given("scale"))
+    throw new CliError("--scale applies to 2D pictures; use --size for an FFD picture", EXIT_BAD_INPUT);
+  if (kind === null) {
+    const given = (["fps", "duration", "frames", "loop"] as const).find((name) => options.given(name));
+    if (given)
+      throw new CliError(
+        `--${given} applies to an animated output (${ANIMATION_OUTPUTS}) only`,
+        EXIT_BAD_INPUT,
+      );
+  }
+  const settings = parseAnimationOptions(options, scene.display, {
+    fps: scene.animation.fps,
+    duration: scene.animation.duration,
+  });
+  let resolved: ReturnType<typeof validateAnimationSettings>;
+  try {
+    resolved = validateAnimationSettings(settings);
+  } catch (error) {
+    if (error instanceof AnimlabInputError) {
+      const option = { width: "--size", height: "--size", firstFrame: "--frames", lastFrame: "--frames" }[
+        error.field
+      ];
+      throw new CliError(`${option ?? `--${error.field}`}: ${error.message}`, EXIT_BAD_INPUT);
+    }
+    throw error;
+  }
+  const { width, height, timing } = resolved;
+  if (kind === "frames") checkFramesDirectory(output, force);
+  else if (existsSync(output) && !force)
+    throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+  if (kind === "mp4" || kind === "webm") checkVideoSize(kind, width, height);
+  if (kind === "gif") {
+    const warning = gifTimingWarning(timing.fps);
+    if (warning && options.progress !== "quiet") writeError(`animlab: warning: ${warning}\n`);
+  }
+  findChromium();
+
+  const mesh = await loadFfdMeshAsync(scene.mesh, sceneFile);
+  const deformed = new DeformedMesh(scene, mesh);
+  const { lattice } = deformed.animation;
+  const renderer = await FfdBrowserRenderer.open({
+    width,
+    height,
+    background: scene.display.background,
+    meshColor: scene.display.meshColor,
+    latticeColor: scene.display.latticeColor,
+    showLattice: scene.display.showLattice,
+    indices: mesh.indices,
+    vertexCount: deformed.vertexCount,
+    lattice: {
+      origin: [...lattice.origin],
+      s: [...lattice.s],
+      t: [...lattice.t],
+      u: [...lattice.u],
+      l: lattice.l,
+      m: lattice.m,
+      n: lattice.n,
+    },
+    camera: scene.display.camera,
+  });
+  try {
+    if (kind === null) {
+      const picture = await renderer.draw(deformed.at(0), true);
+      writeFileAtomic(output, picture.asPng(), force);
+      return { output, kind, frameCount: 1, width, height, fps: timing.fps };
+    }
+    const source = { width, height, fps: timing.fps, frameCount: timing.frameCount, loop: timing.loop };
+    const writer = createWriter(kind, output, force, source, timing);
+    await renderFrames(
+      timing.frameCount,
+      (index) => renderer.draw(deformed.at(timing.frameTime(index)), kind === "frames"),
+      writer,
+      progressReporter(options.progress, writeError, `rendering ${output}`),
+    );
+    return { output, kind, frameCount: timing.frameCount, width, height, fps: timing.fps };
+  } finally {
+    await renderer.close();
+  }
+}
+
+/**
+ * `animlab render` on an FFD scene: renders it (renderFfdCommand) and prints the closing line;
+ * returns false for every other kind of scene, which the 2D renderer draws.
+ */
+export async function renderIfFfd(
+  sceneFile: string,
+  options: AnimationOptionText & { output: string; force: boolean; quiet: boolean; animate?: string },
+  command: Command,
+  writeError: (text: string) => void,
+): Promise<boolean> {
+  const scene = readSceneFile(sceneFile);
+  if (scene.kind !== "ffd") return false;
+  const done = await renderFfdCommand(
+    sceneFile,
+    scene,
+    {
+      ...options,
+      progress: progressMode(options.quiet, process.stderr.isTTY === true),
+      given: (option) => command.getOptionValueSource(option) === "cli",
+    },
+    writeError,
+  );
+  if (!options.quiet)
+    writeError(
+      done.kind === null
+        ? `wrote ${done.output} (${done.width} × ${done.height} px)\n`
+        : `wrote ${done.output} (${done.frameCount} frames, ${done.width} × ${done.height} px, ${done.fps} fps)\n`,
+    );
+  return true;
+}
