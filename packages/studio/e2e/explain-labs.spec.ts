@@ -12,6 +12,7 @@ import {
   parsePoints,
   setRange,
   test,
+  toPage,
 } from "./fixtures.js";
 import { openMotionLab, scrubTo } from "./motionHelpers.js";
 
@@ -157,6 +158,41 @@ test.describe("Path lab", () => {
       })
       .toBe(true);
   });
+});
+
+test("degenerate paths: a closed path has no phantom points; with 3 points nothing is left without them", async ({
+  studio: page,
+}) => {
+  await page.getByTestId("closed").check();
+  await expect(page.getByTestId("explain-phantom-figure")).toBeHidden();
+  await expect(page.getByTestId("explain-phantom-note")).toContainText("closed path has no phantom points");
+  await expect(page.getByTestId("explain-phantom-first")).toHaveText("—");
+  // Closed: the tangent at P0 is τ (P1 − P(n−1)).
+  const reference = (exampleScene("path-reference") as { path: { points: Vec[] } }).path.points;
+  await expect
+    .poll(() => tangentLength(page, 0))
+    .toBeCloseTo(0.5 * norm(sub(reference[1]!, reference.at(-1)!)), 9);
+  await page.getByTestId("closed").uncheck();
+  await expect(page.getByTestId("explain-phantom-figure")).toBeVisible();
+
+  // Delete points down to 3: both segments use a phantom point, so no inner curve is drawn.
+  for (let remaining = 8; remaining > 3; remaining--) {
+    const circle = page.locator('circle.control-point[data-index="0"]');
+    const [cx, cy] = await toPage(page, await circleCentre(circle));
+    await page.mouse.click(cx, cy);
+    await page.getByTestId("delete-point").click();
+    await expect(page.locator("circle.control-point")).toHaveCount(remaining - 1);
+  }
+  const figure = page.getByTestId("explain-phantom-figure");
+  await expect(figure.locator("polyline.fig-inner-curve")).toHaveCount(0);
+  await expect(figure.locator("polyline.fig-end-segment")).toHaveCount(2);
+  await expect(page.getByTestId("explain-phantom-note")).toContainText("there would be no curve at all");
+  await expect.poll(async () => (await savedPathPoints(page))?.length).toBe(3); // the autosave is debounced
+  const points = await savedPathPoints(page);
+  expect(JSON.parse((await page.getByTestId("explain-phantom-last").getAttribute("data-value"))!)).toEqual(
+    points[2],
+  );
+  await expectTangentLengths(page, cardinalLengths(points, 0.5));
 });
 
 test.describe("Motion lab", () => {

@@ -14,6 +14,9 @@ import { ExplainFigure } from "./figure.js";
 
 /** Chords per segment in the panel figures. */
 const STEPS = 24;
+/** Most tangent arrows drawn and rows listed (a path may have thousands of points). */
+const MAX_ARROWS = 300;
+const MAX_ROWS = 60;
 
 function concat(...parts: ArrayLike<number>[]): number[] {
   const out: number[] = [];
@@ -195,7 +198,10 @@ export class TangentFigure {
     f.begin(concat(line, base, tip));
     f.polyline(line, "fig-curve");
     const rows: HTMLTableRowElement[] = [];
+    // Long paths: every control point's arrow up to MAX_ARROWS, then every k-th; the table lists the first rows.
+    const stride = Math.ceil(count / MAX_ARROWS);
     for (let i = 0; i < count; i++) {
+      if (i % stride !== 0 && i !== count - 1) continue;
       const vector = Array.from(vectors.subarray(i * dim, i * dim + dim));
       f.arrow(base[2 * i]!, base[2 * i + 1]!, tip[2 * i]!, tip[2 * i + 1]!, "fig-tangent", {
         index: i,
@@ -205,6 +211,7 @@ export class TangentFigure {
       f.circle(base[2 * i]!, base[2 * i + 1]!, 3, "fig-point", { index: i });
       const length = el("td", { text: formatNumber(lengths[i]!, 3), testId: `explain-tangent-length-${i}` });
       length.dataset.value = String(lengths[i]!);
+      if (rows.length >= MAX_ROWS) continue;
       rows.push(
         el("tr", {}, [
           el("th", { text: `P${formatIndex(i)}`, attrs: { scope: "row" } }),
@@ -212,6 +219,10 @@ export class TangentFigure {
           length,
         ]),
       );
+    }
+    if (count > rows.length) {
+      const listed = `${rows.length} of ${count} control points listed${stride > 1 ? ` (every ${stride}th)` : ""}`;
+      rows.push(el("tr", {}, [el("td", { text: listed, attrs: { colspan: "3" } })]));
     }
     this.body.replaceChildren(...rows);
   }
