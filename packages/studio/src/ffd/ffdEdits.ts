@@ -49,6 +49,23 @@ export function withControlPointMoved(
   return { ...scene, animation: { ...scene.animation, keyframes } };
 }
 
+/**
+ * A change of several control points in one edit (a direct-manipulation drag: core's
+ * ΔP = B⁺ΔX), each stored by withControlPointMoved's rule; between keyframes the first move
+ * inserts the keyframe and the others add to it.
+ */
+export function withLatticeChange(
+  scene: FfdScene,
+  positions: ArrayLike<number>,
+  time: number,
+  changes: readonly { point: readonly [number, number, number]; delta: readonly [number, number, number] }[],
+): FfdScene {
+  return changes.reduce(
+    (next, { point, delta }) => withControlPointMoved(next, positions, time, point, delta),
+    scene,
+  );
+}
+
 /** Every control point's keyframed offset at `time` (core's interpolation, without the deformers). */
 function interpolatedMoves(scene: FfdScene, positions: ArrayLike<number>, time: number): Move[] {
   const bare = new LatticeAnimation(

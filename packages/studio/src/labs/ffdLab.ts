@@ -9,7 +9,13 @@ import { validateAnimationSettings } from "@animlab/core/animation";
 import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import "../ffd/ffd.css";
-import { withControlPointMoved, withDivisions, withLatticeReset, withMeshFile } from "../ffd/ffdEdits.js";
+import {
+  withControlPointMoved,
+  withDivisions,
+  withLatticeChange,
+  withLatticeReset,
+  withMeshFile,
+} from "../ffd/ffdEdits.js";
 import { FfdExplainPanel, type FfdPanelActions, FfdSettingsPanel, FfdTimeline } from "../ffd/ffdPanels.js";
 import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
 import type { FfdView } from "../ffd/ffdView.js";
@@ -163,12 +169,9 @@ export function createFfdLab(context: LabContext): LabStartup {
         },
         meshDragged(vertex, changes) {
           const target = view.loaded!;
+          const moves = changes.map(({ index, delta }) => ({ point: target.pointIndex(index), delta }));
           edit(`Drag vertex ${vertex}`, (scene) =>
-            changes.reduce(
-              (next, { index, delta }) =>
-                withControlPointMoved(next, target.restPositions, time, target.pointIndex(index), delta),
-              scene,
-            ),
+            withLatticeChange(scene, target.restPositions, time, moves),
           );
           changed.emit(); // shows the stored scene (or the old one if the change was refused)
         },
