@@ -297,7 +297,7 @@ function pairMap(
     new AnimlabInputError(
       `correspondence.hints[${hints[h]![2]}]`,
       hints[h]!.slice(0, 2),
-      `in the same order along keyframes ${k} and ${k + 1} as the hints before it ([${hints[h]![0]}, ${hints[h]![1]}] crosses them; hints may not cross)`,
+      `in the same order along keyframes[${k}] and keyframes[${k + 1}] as the hints before it ([${hints[h]![0]}, ${hints[h]![1]}] crosses them; hints may not cross)`,
     );
   if (!closed) {
     const knots: [number, number, number][] = [
@@ -312,7 +312,7 @@ function pairMap(
         throw new AnimlabInputError(
           `correspondence.hints[${hints[h]![2]}]`,
           [i, j],
-          `an end of an open polyline matched to the same end of the next keyframe, or two inner points (ends stay ends; [${i}, ${j}] on keyframes ${k} and ${k + 1})`,
+          `an end of an open polyline matched to the same end of the next keyframe, or two inner points (ends stay ends; [${i}, ${j}] on keyframes[${k}] and keyframes[${k + 1}])`,
         );
       }
       if (isEnd(knot[0])) continue;
