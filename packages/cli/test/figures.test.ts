@@ -1,5 +1,13 @@
 import { spawn, spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync, readdirSync, readFileSync, statSync, writeFileSync } from "node:fs";
+import {
+  existsSync,
+  mkdirSync,
+  mkdtempSync,
+  readdirSync,
+  readFileSync,
+  statSync,
+  writeFileSync,
+} from "node:fs";
 import { tmpdir } from "node:os";
 import { join, relative } from "node:path";
 import { Resvg } from "@resvg/resvg-js";
@@ -279,6 +287,14 @@ describe("animlab figures", () => {
     const file = join(mkdtempSync(join(tmpdir(), "animlab-figures-file-")), "plain-file");
     writeFileSync(file, "x");
     expect(animlab("figures", "--out", file, "--quiet").code).toBe(2);
+    // Something in the way of one of the set's files: refused before any file is moved (exit 1).
+    const blocked = mkdtempSync(join(tmpdir(), "animlab-figures-blocked-"));
+    mkdirSync(join(blocked, "report.md"));
+    const refusedBlocked = animlab("figures", "--out", blocked, "--force", "--quiet");
+    expect(refusedBlocked.code).toBe(1);
+    expect(refusedBlocked.stderr).toMatch(/report\.md is in the way/);
+    expect(listFiles(blocked)).toEqual([]);
+    expect(readdirSync(join(blocked, ".."))).not.toContainEqual(expect.stringMatching(/figures\.tmp$/));
     const forced = animlab("figures", "--out", dir, "--force", "--quiet");
     expect(forced.code).toBe(0);
     expect(forced.stderr).toBe("");

@@ -1,5 +1,5 @@
 import { existsSync, mkdirSync, readdirSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
-import { basename, dirname, join, resolve } from "node:path";
+import { basename, dirname, join, relative, resolve } from "node:path";
 import { drawingToSvg } from "@animlab/core";
 import { gifWriter } from "../animation/gifWriter.js";
 import { type ProgressMode, progressReporter } from "../animation/progress.js";
@@ -61,6 +61,7 @@ export async function figuresCommand(
   const sections = figureSections(examplesDirectory());
   const files = figureSetFiles(sections);
   const figures = sections.flatMap((s) => s.figures);
+  if (!empty) checkTargets(out, files);
 
   const temporary = join(dirname(out), `.${basename(out)}.${process.pid}.figures.tmp`);
   let interrupted: NodeJS.Signals | null = null;
@@ -128,6 +129,24 @@ async function writeFigure(figure: Figure, directory: string, step: () => Promis
   }
 }
 
+/** Every file of the set can go into `out`: no directory where a file goes, no file where a directory goes. */
+function checkTargets(out: string, files: string[]): void {
+  for (const file of files) {
+    const target = join(out, file);
+    if (existsSync(target) && !statSync(target).isFile()) {
+      throw new CliError(`--out ${out}: ${file} is in the way (not a file)`, EXIT_RUNTIME);
+    }
+    for (let dir = dirname(target); dir.length > out.length; dir = dirname(dir)) {
+      if (existsSync(dir) && !statSync(dir).isDirectory()) {
+        throw new CliError(
+          `--out ${out}: ${relative(out, dir)} is in the way (not a directory)`,
+          EXIT_RUNTIME,
+        );
+      }
+    }
+  }
+}
+
 /** Moves the finished set into place: the whole directory, or (with --force) file by file. */
 function commit(temporary: string, out: string, files: string[], empty: boolean): void {
   try {
@@ -137,12 +156,15 @@ function commit(temporary: string, out: string, files: string[], empty: boolean)
       renameSync(temporary, out);
       return;
     }
+    // Checked again before anything moves: nothing is moved unless everything can be.
+    checkTargets(out, files);
     for (const file of files) {
       mkdirSync(dirname(join(out, file)), { recursive: true });
       renameSync(join(temporary, file), join(out, file));
     }
     rmSync(temporary, { recursive: true, force: true });
   } catch (error) {
+    if (error instanceof CliError) throw error;
     throw new CliError(`--out ${out}: cannot write the figures: ${(error as Error).message}`, EXIT_RUNTIME);
   }
 }
