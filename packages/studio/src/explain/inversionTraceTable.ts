@@ -65,7 +65,7 @@ export class InversionTraceTable {
           el("td", { text: String(k) }),
           el("td", { text: KIND[step.kind], attrs: { style: "text-align: left" } }),
           el("td", { text: formatFixed(step.u, 9) }),
-          el("td", { text: step.residual.toExponential(2).replace("-", "−") }),
+          el("td", { text: step.residual.toExponential(2).replace(/-/g, "−") }),
         ]);
         row.dataset.kind = step.kind;
         row.dataset.u = String(step.u);
