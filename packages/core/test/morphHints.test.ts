@@ -82,6 +82,43 @@ describe("correspondence hints are forced (segment-wise resampling)", () => {
     }
   });
 
+  it("shares the samples among the arcs between hints in proportion to their mean length, evenly inside each", () => {
+    const square: Points = [
+      [0, 0],
+      [100, 0],
+      [100, 100],
+      [0, 100],
+    ];
+    const tall: Points = [
+      [0, 0],
+      [100, 0],
+      [100, 300],
+      [0, 300],
+    ];
+    const hints: [number, number][] = [
+      [0, 0],
+      [1, 1],
+      [2, 2],
+    ];
+    const morph = build([square, tall], { hints, correspondence: { mode: "auto", samples: 40 } });
+    // Arcs 0-1, 1-2, 2-0 cover 1/4, 1/4, 1/2 of the square and 1/8, 3/8, 1/2 of the rectangle: mean
+    // 0.1875, 0.3125, 0.5; the 37 free samples get 6.94, 11.56, 18.5 -> 7, 12, 18 (largest remainders).
+    expect(indicesOf(morph, 0, square[1]!)).toEqual([8]);
+    expect(indicesOf(morph, 1, tall[1]!)).toEqual([8]);
+    expect(indicesOf(morph, 0, square[2]!)).toEqual([21]);
+    expect(indicesOf(morph, 1, tall[2]!)).toEqual([21]);
+    const a = morph.keys[0]!.xy;
+    const b = morph.keys[1]!.xy;
+    for (let o = 0; o <= 8; o++) {
+      expect(a[2 * o]).toBeCloseTo((100 * o) / 8, 12);
+      expect(b[2 * o]).toBeCloseTo((100 * o) / 8, 12);
+    }
+    for (let o = 8; o <= 21; o++) {
+      expect(a[2 * o + 1]).toBeCloseTo((100 * (o - 8)) / 13, 12);
+      expect(b[2 * o + 1]).toBeCloseTo((300 * (o - 8)) / 13, 12);
+    }
+  });
+
   it("follows a reversed copy when three hints run the other way round", () => {
     const B = [...rotate(blob(33, 0.2), -0.5)].reverse();
     // Point i of A sits near angle 2 pi i / 40; in the reversed B point j sits near -(2 pi (32 - j) / 33 + 0.2 - 0.5).
