@@ -501,30 +501,55 @@ export class FreeFormDeformation {
       const yt = t <= 0 ? 0 : t >= kt ? 1 : t - tau;
       const yu = u <= 0 ? 0 : u >= ku ? 1 : u - ups;
       const base = ((sigma * kt + tau) * ku + ups) * block;
-      const yu2 = yu * yu;
+      const u2 = yu * yu;
+      const u3 = u2 * yu;
+      const u4 = u2 * u2;
       let x = 0;
       let y = 0;
       let z = 0;
-      for (let a = ps; a >= 0; a--) {
+      for (let a = ps, pa = base + ps * rowT; a >= 0; a--, pa -= rowT) {
         let xa = 0;
         let ya = 0;
         let za = 0;
-        for (let b = pt; b >= 0; b--) {
-          // Horner along u from the highest power, two steps per iteration.
-          let p = base + a * rowT + b * rowU + 3 * pu;
-          let xb = c[p]!;
-          let yb = c[p + 1]!;
-          let zb = c[p + 2]!;
-          let k = pu;
-          for (; k >= 2; k -= 2, p -= 6) {
-            xb = xb * yu2 + (c[p - 3]! * yu + c[p - 6]!);
-            yb = yb * yu2 + (c[p - 2]! * yu + c[p - 5]!);
-            zb = zb * yu2 + (c[p - 1]! * yu + c[p - 4]!);
-          }
-          if (k === 1) {
-            xb = xb * yu + c[p - 3]!;
-            yb = yb * yu + c[p - 2]!;
-            zb = zb * yu + c[p - 1]!;
+        for (let b = pt, p = pa + pt * rowU; b >= 0; b--, p -= rowU) {
+          // sum_c yu^c C_abc: written out for degrees up to 4 along u (the common ones: cubic
+          // B-splines, Bernstein up to 5 planes; 2-3 times faster in V8 than a loop), Horner beyond.
+          let xb: number;
+          let yb: number;
+          let zb: number;
+          switch (pu) {
+            case 1:
+              xb = c[p]! + yu * c[p + 3]!;
+              yb = c[p + 1]! + yu * c[p + 4]!;
+              zb = c[p + 2]! + yu * c[p + 5]!;
+              break;
+            case 2:
+              xb = c[p]! + yu * c[p + 3]! + u2 * c[p + 6]!;
+              yb = c[p + 1]! + yu * c[p + 4]! + u2 * c[p + 7]!;
+              zb = c[p + 2]! + yu * c[p + 5]! + u2 * c[p + 8]!;
+              break;
+            case 3:
+              xb = c[p]! + yu * c[p + 3]! + u2 * c[p + 6]! + u3 * c[p + 9]!;
+              yb = c[p + 1]! + yu * c[p + 4]! + u2 * c[p + 7]! + u3 * c[p + 10]!;
+              zb = c[p + 2]! + yu * c[p + 5]! + u2 * c[p + 8]! + u3 * c[p + 11]!;
+              break;
+            case 4:
+              xb = c[p]! + yu * c[p + 3]! + u2 * c[p + 6]! + u3 * c[p + 9]! + u4 * c[p + 12]!;
+              yb = c[p + 1]! + yu * c[p + 4]! + u2 * c[p + 7]! + u3 * c[p + 10]! + u4 * c[p + 13]!;
+              zb = c[p + 2]! + yu * c[p + 5]! + u2 * c[p + 8]! + u3 * c[p + 11]! + u4 * c[p + 14]!;
+              break;
+            default: {
+              let q = p + 3 * pu;
+              xb = c[q]!;
+              yb = c[q + 1]!;
+              zb = c[q + 2]!;
+              for (let k = pu - 1; k >= 0; k--) {
+                q -= 3;
+                xb = xb * yu + c[q]!;
+                yb = yb * yu + c[q + 1]!;
+                zb = zb * yu + c[q + 2]!;
+              }
+            }
           }
           xa = xa * yt + xb;
           ya = ya * yt + yb;
