@@ -96,6 +96,49 @@ test("imports a path with a curve and transforms into the edited keyframe, fitte
   expect(undone.morph.correspondence.mode).toBe("index");
 });
 
+test("another shape of the file can be chosen instead, fitted into the same box; one more undo step", async ({
+  studio: page,
+}) => {
+  await openMorphLab(page);
+  const pencil = (exampleScene("morph-pencil-flipped") as unknown as Scene).keyframes[0]!.shape.points;
+  await importSvg(page, "drop.svg", CURVE_SVG);
+  const choice = page.getByTestId("morph-import-choice");
+  await expect(choice).toBeVisible();
+  await expect(choice.locator("option")).toHaveText([
+    /^<rect> #1 \(4 points\)$/,
+    /^<path id="drop"> \(\d+ points\)$/,
+  ]);
+  await expect(choice).toHaveValue("1");
+  await choice.selectOption("0");
+  await expect(page.getByTestId("status")).toContainText(
+    "Imported <rect> #1 (shape 1 of 2) from drop.svg into keyframe 1: 4 points",
+  );
+  // The 5 x 5 square fitted into the pencil's box: side = the box's smaller side, centred, y mirrored.
+  const xs = pencil.map((p) => p[0]);
+  const ys = pencil.map((p) => p[1]);
+  const [cx, cy] = [(Math.min(...xs) + Math.max(...xs)) / 2, (Math.min(...ys) + Math.max(...ys)) / 2];
+  const side = Math.min(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
+  const scene = await savedScene(page);
+  const expected: Point[] = [
+    [cx - side / 2, cy + side / 2],
+    [cx + side / 2, cy + side / 2],
+    [cx + side / 2, cy - side / 2],
+    [cx - side / 2, cy - side / 2],
+  ];
+  const points = scene.keyframes[0]!.shape.points;
+  expect(points).toHaveLength(4);
+  points.forEach((p, i) => {
+    expect(p[0]).toBeCloseTo(expected[i]![0], 9);
+    expect(p[1]).toBeCloseTo(expected[i]![1], 9);
+  });
+  // Undo goes back to the path, then to the pencil.
+  await page.getByTestId("undo").click();
+  await expect(page.locator('[data-testid="morph-view"] circle.control-point')).not.toHaveCount(4);
+  expect((await savedScene(page)).keyframes[0]!.shape.name).toBe('drop.svg <path id="drop">');
+  await page.getByTestId("undo").click();
+  expect((await savedScene(page)).keyframes[0]!.shape.points).toEqual(pencil);
+});
+
 test("an .svg file dropped on the view is imported into the edited keyframe", async ({ studio: page }) => {
   await openMorphLab(page);
   await page.getByTestId("morph-keyframe").selectOption("1");

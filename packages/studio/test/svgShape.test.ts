@@ -177,6 +177,12 @@ describe("elementOutlines: one shape element to flattened outlines", () => {
     ]);
     expect(chosen.label).toBe("<circle> #2");
     expect(chosen.of).toBe(3);
+    expect(chosen.index).toBe(1);
+    expect(chosen.candidates.map((c) => [c.label, c.outline.points.length])).toEqual([
+      ["<rect> #1", 4],
+      ["<circle> #2", chosen.outline.points.length],
+      ["<polygon> #3", 3],
+    ]);
   });
 
   it("refuses NaN and infinite coordinates, bad transforms, empty paths and too many points, naming the element", () => {

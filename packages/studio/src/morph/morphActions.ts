@@ -17,7 +17,7 @@ import {
   withKeyPointMoved,
   withKeyShapeImported,
 } from "./morphEdits.js";
-import { boundingBox, fitIntoBox } from "./svgShape.js";
+import { type Box, boundingBox, type ChosenShape, fitIntoBox, type ShapeCandidate } from "./svgShape.js";
 import { svgShapeFromFile } from "./svgShapeImport.js";
 
 type Point = [number, number];
@@ -32,6 +32,14 @@ export class MorphActions implements LabCommands {
   private key = 0;
   /** "Place hint" mode, and the point of the first keyframe already clicked. */
   private hint: { pending: number | null } | null = null;
+  /** The last SVG file imported: its shapes, which one is in the keyframe, and where it was fitted. */
+  private lastImport: {
+    fileName: string;
+    key: number;
+    box: Box;
+    candidates: ShapeCandidate[];
+    index: number;
+  } | null = null;
   /** Fires when the edited keyframe changes. */
   readonly keyChanged = new Emitter<void>();
 
@@ -140,6 +148,7 @@ export class MorphActions implements LabCommands {
       return false;
     }
     this.key = 0;
+    this.lastImport = null;
     if (this.hint) this.hint.pending = null;
     this.interaction.select(null);
     this.interaction.setHover(null);
@@ -215,36 +224,63 @@ export class MorphActions implements LabCommands {
    */
   async importSvgShape(file: File): Promise<boolean> {
     const key = this.activeKey;
-    let chosen: Awaited<ReturnType<typeof svgShapeFromFile>>;
+    let chosen: ChosenShape;
     try {
       chosen = await svgShapeFromFile(file);
     } catch (error) {
       this.status.error(`${file.name}: ${errorMessage(error)}`);
       return false;
     }
-    const scene = this.store.scene;
-    const box = boundingBox(scene.keyframes[key]!.shape.points);
-    const points = fitIntoBox(chosen.outline.points, box);
-    const notes: string[] = [];
-    if (chosen.outline.closed && !scene.closed) notes.push("a closed outline, opened at its first point");
-    if (!chosen.outline.closed && scene.closed) notes.push("an open outline, closed by the scene");
-    const name = `${file.name} ${chosen.label}`.slice(0, 100);
-    const what = `Import ${chosen.label} from ${file.name}`;
-    const ok = this.edit(what, (s) => {
-      const result = withKeyShapeImported(s, key, points, chosen.outline.corners, name);
-      notes.push(...result.notes);
-      return result.scene;
-    });
-    if (!ok) return false;
+    const box = boundingBox(this.store.scene.keyframes[key]!.shape.points);
     const which =
       chosen.of > 1
         ? ` (the largest of ${chosen.of} shapes)`
         : chosen.subpaths > 1
-          ? " (its largest subpath)"
+          ? ` (its largest of ${chosen.subpaths} subpaths)`
           : "";
+    if (!this.applyImported(file.name, key, box, chosen, which)) return false;
+    this.lastImport = { fileName: file.name, key, box, candidates: chosen.candidates, index: chosen.index };
+    this.keyChanged.emit();
+    return true;
+  }
+
+  /** The shapes of the last imported file (the user may pick another one of them), or null. */
+  get importedShapes(): Readonly<NonNullable<MorphActions["lastImport"]>> | null {
+    return this.lastImport;
+  }
+
+  /** Imports shape `index` of the last imported file instead, into the same keyframe and box (one more undo step). */
+  chooseImportedShape(index: number): void {
+    const last = this.lastImport;
+    const candidate = last?.candidates[index];
+    if (!last || !candidate || index === last.index) return;
+    const which = ` (shape ${index + 1} of ${last.candidates.length})`;
+    if (this.applyImported(last.fileName, last.key, last.box, candidate, which)) last.index = index;
+    this.keyChanged.emit();
+  }
+
+  private applyImported(
+    fileName: string,
+    key: number,
+    box: Box,
+    shape: ShapeCandidate,
+    which: string,
+  ): boolean {
+    const scene = this.store.scene;
+    const points = fitIntoBox(shape.outline.points, box);
+    const notes: string[] = [];
+    if (shape.outline.closed && !scene.closed) notes.push("a closed outline, opened at its first point");
+    if (!shape.outline.closed && scene.closed) notes.push("an open outline, closed by the scene");
+    const name = `${fileName} ${shape.label}`.slice(0, 100);
+    const ok = this.edit(`Import ${shape.label} from ${fileName}`, (s) => {
+      const result = withKeyShapeImported(s, key, points, shape.outline.corners, name);
+      notes.push(...result.notes);
+      return result.scene;
+    });
+    if (!ok) return false;
     this.interaction.select(null);
     this.status.info(
-      `Imported ${chosen.label}${which} from ${file.name} into keyframe ${key + 1}: ${points.length} points${notes.length > 0 ? `; ${notes.join("; ")}` : ""}.`,
+      `Imported ${shape.label}${which} from ${fileName} into keyframe ${key + 1}: ${points.length} points${notes.length > 0 ? `; ${notes.join("; ")}` : ""}.`,
     );
     return true;
   }

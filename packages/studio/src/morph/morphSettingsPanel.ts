@@ -32,6 +32,8 @@ export class MorphSettingsPanel {
   private readonly showVertexPaths: CheckboxField;
   readonly compare: SelectField<CompareMethod>;
   private readonly placeHint: HTMLButtonElement;
+  private readonly importChoice: HTMLSelectElement;
+  private readonly importChoiceField: HTMLElement;
   private readonly hintList: HTMLElement;
 
   constructor(
@@ -66,6 +68,19 @@ export class MorphSettingsPanel {
       },
     });
     importButton.addEventListener("click", () => svgInput.click());
+    const choiceId = uniqueId("morph-import-choice");
+    this.importChoice = el("select", {
+      testId: "morph-import-choice",
+      className: "control",
+      attrs: { id: choiceId },
+    });
+    this.importChoice.addEventListener("change", () =>
+      actions.chooseImportedShape(Number(this.importChoice.value)),
+    );
+    this.importChoiceField = el("div", { className: "field select-field" }, [
+      el("label", { text: "Imported shape", attrs: { for: choiceId } }),
+      this.importChoice,
+    ]);
     this.placeHint = el("button", {
       testId: "morph-place-hint",
       text: "Place hint",
@@ -164,6 +179,7 @@ export class MorphSettingsPanel {
         this.keyframe,
       ]),
       el("div", { className: "field morph-import-field" }, [importButton, svgInput]),
+      this.importChoiceField,
       el("p", {
         className: "hint",
         text: "Drag a point of the edited keyframe; click to add a point, Shift+click to insert one into the nearest edge, Delete removes the selected point. With index correspondence a point is added or removed at the same index in every keyframe.",
@@ -217,6 +233,17 @@ export class MorphSettingsPanel {
     this.correspondence.setValue(morph.correspondence.mode);
     this.timing.setValue(morph.timing);
     this.timing.setDisabled(scene.keyframes.length < 3);
+    const imported = this.actions.importedShapes;
+    this.importChoiceField.hidden = !imported || imported.candidates.length < 2;
+    if (imported) {
+      const labels = imported.candidates.map((c) => `${c.label} (${c.outline.points.length} points)`);
+      const current = [...this.importChoice.options].map((o) => o.textContent);
+      if (current.join("\n") !== labels.join("\n"))
+        this.importChoice.replaceChildren(
+          ...labels.map((text, i) => el("option", { text, attrs: { value: String(i) } })),
+        );
+      this.importChoice.value = String(imported.index);
+    }
     this.placeHint.setAttribute("aria-pressed", String(this.actions.hintMode));
     this.placeHint.textContent = this.actions.hintMode ? "Placing hints (click to stop)" : "Place hint";
     const [a, b] = this.actions.hintKeys;

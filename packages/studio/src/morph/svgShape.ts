@@ -386,13 +386,20 @@ export function mainOutline(outlines: readonly FlatOutline[]): FlatOutline {
   );
 }
 
-export interface ChosenShape {
+/** One shape element of a file, reduced to the outline it would import. */
+export interface ShapeCandidate {
   label: string;
   outline: FlatOutline;
+  /** Subpaths of the element. */
+  subpaths: number;
+}
+
+export interface ChosenShape extends ShapeCandidate {
   /** Shape elements in the file. */
   of: number;
-  /** Subpaths of the chosen element. */
-  subpaths: number;
+  /** Every shape element of the file in document order (the user may pick another), and the chosen one's index. */
+  candidates: ShapeCandidate[];
+  index: number;
 }
 
 /**
@@ -405,7 +412,8 @@ export function chooseShape(
 ): ChosenShape {
   if (elements.length === 0)
     throw new SvgImportError("no <path>, <polygon>, <polyline>, <rect>, <circle>, <ellipse> or <line> in it");
-  let best: ChosenShape | null = null;
+  const candidates: ShapeCandidate[] = [];
+  let index = 0;
   let bestExtent = -1;
   for (const element of elements) {
     let outlines: FlatOutline[];
@@ -419,10 +427,11 @@ export function chooseShape(
     const size = extent(boundingBox(outline.points));
     if (size > bestExtent) {
       bestExtent = size;
-      best = { label: element.label, outline, of: elements.length, subpaths: outlines.length };
+      index = candidates.length;
     }
+    candidates.push({ label: element.label, outline, subpaths: outlines.length });
   }
-  return best!;
+  return { ...candidates[index]!, of: elements.length, candidates, index };
 }
 
 /**
