@@ -90,6 +90,22 @@ test.describe("Path lab", () => {
     expect(await tangentLength(page, 2)).not.toBeCloseTo(before[0]!, 3);
     expect(await tangentLength(page, 4)).not.toBeCloseTo(before[1]!, 3);
 
+    // Drawn in the view too: the view's handles P ± P′/3 are in proportion to the panel's lengths.
+    await page.getByTestId("explain-show-tangents").check();
+    await expect(page.getByTestId("show-tangents")).toBeChecked();
+    const handles = page.locator('[data-testid="path-view"] polyline.tangent');
+    await expect(handles).toHaveCount(8);
+    const handleLength = async (i: number) => {
+      const [a, b] = parsePoints(await handles.nth(i).getAttribute("points"));
+      return distance(a!, b!);
+    };
+    const lengths = cardinalLengths(moved, 0.8);
+    for (const i of [0, 2, 4]) {
+      expect((await handleLength(i)) / (await handleLength(6))).toBeCloseTo(lengths[i]! / lengths[6]!, 2);
+    }
+    await page.getByTestId("explain-show-tangents").uncheck();
+    await expect(handles).toHaveCount(0);
+
     // In the figure the arrow at P2 points along P3 − P1 (the figure is a uniform scale, y flipped).
     const arrow = page.locator('[data-testid="explain-tangent-figure"] g.fig-tangent[data-index="2"] line');
     const [x1, y1, x2, y2] = await Promise.all(["x1", "y1", "x2", "y2"].map((a) => arrow.getAttribute(a)));

@@ -9,6 +9,7 @@ import {
 } from "@animlab/core";
 import { cardinalEquivalentTau } from "../state/curveConversion.js";
 import { el } from "../ui/dom.js";
+import { CheckboxField } from "../ui/fields.js";
 import { formatIndex, formatNumber, formatPoint } from "../ui/format.js";
 import { ExplainFigure } from "./figure.js";
 
@@ -138,8 +139,17 @@ export class TangentFigure {
   private readonly figure = new ExplainFigure("explain-tangent-figure", "Tangents at the control points");
   private readonly formula: HTMLElement;
   private readonly body: HTMLTableSectionElement;
+  private readonly showInView: CheckboxField | null;
 
-  constructor() {
+  /** `onShowInView`: draws or hides the tangents in the lab's view (a scene edit). */
+  constructor(onShowInView?: (show: boolean) => void) {
+    this.showInView = onShowInView
+      ? new CheckboxField({
+          testId: "explain-show-tangents",
+          label: "Draw the tangents in the view too",
+          onChange: onShowInView,
+        })
+      : null;
     this.formula = el("p", { className: "hint", testId: "explain-tangent-formula" });
     this.body = el("tbody");
     this.element = el("section", { className: "panel-section", testId: "explain-tangents" }, [
@@ -158,8 +168,9 @@ export class TangentFigure {
       ]),
       el("p", {
         className: "hint",
-        text: "The arrows are the full tangents dP/du. The view's “Tangents” option draws the same lines a third as long on each side (the Bézier handles P ± P′/3).",
+        text: "The arrows are the full tangents dP/du. In the view the same lines are drawn a third as long on each side (the Bézier handles P ± P′/3).",
       }),
+      this.showInView?.element,
     ]);
   }
 
@@ -168,6 +179,7 @@ export class TangentFigure {
     const dim = path.dimension;
     const curve = buildPathCurve(path);
     const { vectors, lengths } = controlTangents(curve);
+    this.showInView?.setChecked(display.showTangents);
     const tau = cardinalEquivalentTau(path.curve);
     const ends = path.closed
       ? "The path is closed: the indices wrap around."

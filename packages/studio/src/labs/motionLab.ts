@@ -16,6 +16,7 @@ import { SpeedPanel } from "../motion/speedPanel.js";
 import { Timeline } from "../motion/timeline.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
+import { withDisplay } from "../state/sceneEdits.js";
 import { readSavedTime, writeSavedTime } from "../state/timeMemory.js";
 import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
@@ -85,7 +86,11 @@ export function createMotionLab(context: LabContext): LabStartup {
   const timeline = new Timeline(clock, () => store.scene.motion.fps);
   const speed = new SpeedPanel(actions);
   const numbers = new MotionExplainPanel(actions);
-  const pathExplain = new ExplainPanel("Path curve");
+  const pathExplain = new ExplainPanel("Path curve", (show) =>
+    actions.edit(show ? "Show tangents" : "Hide tangents", (scene) =>
+      withDisplay(scene, { showTangents: show }),
+    ),
+  );
 
   /** What was drawn last, so a playback frame only moves the object and the cursors. */
   let shown: {

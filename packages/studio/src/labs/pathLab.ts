@@ -8,6 +8,7 @@ import {
 import { StudioActions } from "../app/actions.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
+import { withDisplay } from "../state/sceneEdits.js";
 import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
 import { ParameterPanel } from "../ui/parameterPanel.js";
@@ -56,7 +57,11 @@ export function createPathLab(context: LabContext): LabStartup {
   interaction.changed.on(() => changed.emit());
 
   const parameters = new ParameterPanel(actions);
-  const explain = new ExplainPanel();
+  const explain = new ExplainPanel("Explain", (show) =>
+    actions.edit(show ? "Show tangents" : "Hide tangents", (scene) =>
+      withDisplay(scene, { showTangents: show }),
+    ),
+  );
   const view2d = new PathView2d(actions);
   const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
   let refit3d = true;

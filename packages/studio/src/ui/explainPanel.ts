@@ -29,12 +29,16 @@ export class ExplainPanel {
   private readonly coefficientTable: HTMLTableElement;
   private readonly point: HTMLElement;
   private readonly phantoms = new PhantomFigure();
-  private readonly tangents = new TangentFigure();
+  private readonly tangents: TangentFigure;
   /** The scene the figures were last drawn for (hovering alone does not redraw them). */
   private drawn: PathScene | null = null;
 
-  /** `title`: the panel's heading ("Explain"; the Motion lab shows it under its own numbers). */
-  constructor(title = "Explain") {
+  /**
+   * `title`: the panel's heading ("Explain"; the Motion lab shows it under its own numbers).
+   * `onShowTangents`: lets the tangent section draw the tangents in the lab's view (a scene edit).
+   */
+  constructor(title = "Explain", onShowTangents?: (show: boolean) => void) {
+    this.tangents = new TangentFigure(onShowTangents);
     this.tauCaption = el("caption", { text: "M(τ)" });
     const head = el("thead", {}, [
       el("tr", {}, [
