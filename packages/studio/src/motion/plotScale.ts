@@ -1,3 +1,5 @@
+import { axisTicks } from "@animlab/core";
+
 /**
  * Axis scales for the speed graphs (presentation only: pixels from values and back).
  * `map` takes a value of [domainMin, domainMax] to a pixel of [rangeStart, rangeEnd];
@@ -24,40 +26,16 @@ export class LinearScale {
   }
 }
 
-/** A round step (1, 2 or 5 times a power of ten) giving about `count` intervals over `span`. */
-export function niceStep(span: number, count: number): number {
-  if (!(span > 0) || !Number.isFinite(span)) return 1;
-  const raw = span / Math.max(1, count);
-  const power = 10 ** Math.floor(Math.log10(raw));
-  const fraction = raw / power;
-  const nice = fraction <= 1 ? 1 : fraction <= 2 ? 2 : fraction <= 5 ? 5 : 10;
-  return nice * power;
-}
-
-/** The value range to plot `values` in: rounded out to whole ticks, always including 0. */
-export function niceRange(values: ArrayLike<number>, count = 4): { min: number; max: number; step: number } {
-  let min = 0;
-  let max = 0;
-  for (let i = 0; i < values.length; i++) {
-    const v = values[i]!;
-    if (!Number.isFinite(v)) continue;
-    if (v < min) min = v;
-    if (v > max) max = v;
-  }
-  if (max - min < 1e-12) max = min + 1;
-  const step = niceStep(max - min, count);
-  // A value within rounding of a tick (e.g. v = 1.0000000002) does not open a new interval.
-  const slack = step * 1e-9;
-  return { min: Math.floor((min + slack) / step) * step, max: Math.ceil((max - slack) / step) * step, step };
-}
+/**
+ * Round steps, ranges rounded out to whole ticks and the ticks themselves come from core's plot
+ * module (the figures `animlab figures` draws use the same), so the studio's graphs and the
+ * report's plots choose the same axes.
+ */
+export { niceRange, niceStep } from "@animlab/core";
 
 /** The ticks from min to max (inclusive) in steps of `step`, without rounding noise. */
 export function ticks(min: number, max: number, step: number): number[] {
-  const out: number[] = [];
-  const count = Math.round((max - min) / step);
-  const decimals = Math.max(0, -Math.floor(Math.log10(step)) + 1);
-  for (let i = 0; i <= count; i++) out.push(Number((min + i * step).toFixed(decimals)));
-  return out;
+  return axisTicks({ min, max, step });
 }
 
 /** "x0,y0 x1,y1 ..." for an SVG polyline, at 0.01 px. */
