@@ -139,7 +139,9 @@ test("another shape of the file can be chosen instead, fitted into the same box;
   expect((await savedScene(page)).keyframes[0]!.shape.points).toEqual(pencil);
 });
 
-test("an .svg file dropped on the view is imported into the edited keyframe", async ({ studio: page }) => {
+test("an .svg file dropped on the view is imported into the edited keyframe, and autosaved", async ({
+  studio: page,
+}) => {
   await openMorphLab(page);
   await page.getByTestId("morph-keyframe").selectOption("1");
   const dataTransfer = await page.evaluateHandle(() => {
@@ -153,6 +155,11 @@ test("an .svg file dropped on the view is imported into the edited keyframe", as
   await expect(page.getByTestId("status")).toContainText(
     "Imported <polygon> #1 from five.svg into keyframe 2: 5 points",
   );
+  await expect(page.locator('[data-testid="morph-view"] circle.control-point')).toHaveCount(5);
+  // Autosaved like any edit: a reload brings it back.
+  await page.reload();
+  await expect(page.getByTestId("morph-stage")).toBeVisible();
+  await page.getByTestId("morph-keyframe").selectOption("1");
   await expect(page.locator('[data-testid="morph-view"] circle.control-point')).toHaveCount(5);
 });
 
