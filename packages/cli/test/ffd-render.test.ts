@@ -1,5 +1,5 @@
 import { spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync, readdirSync, readFileSync } from "node:fs";
+import { existsSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { inflateSync } from "node:zlib";
@@ -129,6 +129,49 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
     const second = decodePng(readFileSync(join(out, "frame-0048.png")));
     expect([first.width, first.height]).toEqual([96, 64]);
     expect(Buffer.from(first.rgba).equals(Buffer.from(second.rgba))).toBe(false);
+  });
+
+  it("colours the vertices where the mesh folds over (Jacobian <= 0) red when display.showFoldOver is on", () => {
+    const dir = scratch();
+    // A 2 x 2 x 2 lattice whose two top corners are pulled down through the rod: the top folds.
+    const scene = (showFoldOver: boolean) => ({
+      version: 1,
+      kind: "ffd",
+      mesh: { type: "builtin", name: "cylinder", resolution: 24 },
+      lattice: { divisions: [1, 1, 1] },
+      animation: {
+        duration: 1,
+        fps: 1,
+        keyframes: [
+          {
+            time: 0,
+            moves: [
+              { point: [1, 1, 1], offset: [-2.5, -6, -2.5] },
+              { point: [1, 1, 0], offset: [-2.5, -6, 0] },
+            ],
+          },
+        ],
+      },
+      display: { showLattice: false, showFoldOver },
+    });
+    writeFileSync(join(dir, "fold.json"), JSON.stringify(scene(true)));
+    writeFileSync(join(dir, "plain.json"), JSON.stringify(scene(false)));
+    const summary = JSON.parse(animlab(["sample", join(dir, "fold.json"), "--summary"]).stdout);
+    expect(summary.frames[0].foldedVertices).toBeGreaterThan(100);
+    const red = (file: string) => {
+      const { rgba } = decodePng(readFileSync(file));
+      let count = 0;
+      for (let i = 0; i < rgba.length; i += 4)
+        if (rgba[i]! > 120 && rgba[i + 1]! < 60 && rgba[i + 2]! < 60) count++;
+      return count;
+    };
+    for (const name of ["fold", "plain"])
+      expect(
+        animlab(["render", join(dir, `${name}.json`), "-o", join(dir, `${name}.png`), "--size", "320x240"])
+          .code,
+      ).toBe(0);
+    expect(red(join(dir, "fold.png"))).toBeGreaterThan(300);
+    expect(red(join(dir, "plain.png"))).toBe(0);
   });
 
   it("exits 1 with how to install Chromium when there is none, and writes nothing", () => {

@@ -10,6 +10,8 @@ export interface DeformedFrame {
   normals: Float32Array;
   /** The lattice's control points at this time, flat xyz. */
   controlPoints: Float64Array;
+  /** Vertices where the Jacobian determinant is <= 0 (the mesh folds over), when asked for. */
+  folded: Uint32Array;
 }
 
 /**
@@ -33,10 +35,20 @@ export class DeformedMesh {
     return this.binding.count;
   }
 
-  at(time: number): DeformedFrame {
+  /** The mesh at `time`; with `foldOver`, also the folded vertices (core's jacobianDeterminants). */
+  at(time: number, foldOver = false): DeformedFrame {
+    const { ffd } = this.animation;
     const controlPoints = Float64Array.from(this.animation.setTime(time));
-    const positions = this.animation.ffd.deform(this.binding, new Float64Array(this.mesh.positions.length));
-    return { time, positions, normals: vertexNormals(positions, this.mesh.indices), controlPoints };
+    const positions = ffd.deform(this.binding, new Float64Array(this.mesh.positions.length));
+    const folded: number[] = [];
+    if (foldOver) ffd.jacobianDeterminants(this.binding).forEach((d, v) => d <= 0 && folded.push(v));
+    return {
+      time,
+      positions,
+      normals: vertexNormals(positions, this.mesh.indices),
+      controlPoints,
+      folded: Uint32Array.from(folded),
+    };
   }
 }
 

@@ -93,6 +93,7 @@ export class FfdBrowserRenderer {
       positions: toBase64(Float32Array.from(frame.positions)),
       normals: toBase64(frame.normals),
       controlPoints: Array.from(frame.controlPoints),
+      folded: Array.from(frame.folded),
     };
     const picture: FfdPagePicture = await this.page.evaluate(
       ([m, p]) => (window as unknown as PageApi).animlabFfd.draw(m, p),

@@ -41,11 +41,12 @@ export interface FfdPageSetup {
   camera: { azimuth: number; elevation: number; distance: number };
 }
 
-/** One frame: base64 float32 positions and normals, and the control points (flat xyz). */
+/** One frame: base64 float32 positions and normals, the control points (flat xyz), the folded vertices. */
 export interface FfdPageFrame {
   positions: string;
   normals: string;
   controlPoints: number[];
+  folded: number[];
 }
 
 /** What draw() returns: the picture as RGBA rows from the top (base64) and, if asked, a PNG data URL. */
@@ -54,8 +55,9 @@ export interface FfdPagePicture {
   png: string | null;
 }
 
-/** The studio FFD view's field of view (packages/studio/src/ffd/ffdView.ts). */
+/** The studio FFD view's field of view and fold-over colour (packages/studio/src/ffd/ffdView.ts). */
 const FOV_DEGREES = 40;
+const FOLD_COLOR = new Color("#e00000");
 
 function decode(base64: string): Uint8Array {
   const text = atob(base64);
@@ -76,6 +78,8 @@ let state: {
   scene: Scene;
   camera: PerspectiveCamera;
   geometry: BufferGeometry;
+  meshColor: Color;
+  shownFolded: number[];
   spheres: InstancedMeshType | null;
   edges: LineSegments | null;
   edgePositions: Float32Array;
@@ -103,10 +107,15 @@ function setup(config: FfdPageSetup): void {
   const geometry = new BufferGeometry();
   geometry.setAttribute("position", new BufferAttribute(new Float32Array(3 * config.vertexCount), 3));
   geometry.setAttribute("normal", new BufferAttribute(new Float32Array(3 * config.vertexCount), 3));
+  // Vertex colours (linear RGB): the mesh colour, and the fold-over colour where it folds.
+  const meshColor = new Color(config.meshColor);
+  const colors = new Float32Array(3 * config.vertexCount);
+  for (let v = 0; v < config.vertexCount; v++) colors.set([meshColor.r, meshColor.g, meshColor.b], 3 * v);
+  geometry.setAttribute("color", new BufferAttribute(colors, 3));
   const indexBytes = decode(config.indices);
   geometry.setIndex(new BufferAttribute(new Uint32Array(indexBytes.buffer, 0, indexBytes.length / 4), 1));
   const material = new MeshStandardMaterial({
-    color: config.meshColor,
+    vertexColors: true,
     roughness: 0.55,
     metalness: 0.05,
     side: DoubleSide,
@@ -174,6 +183,8 @@ function setup(config: FfdPageSetup): void {
     scene,
     camera,
     geometry,
+    meshColor,
+    shownFolded: [],
     spheres,
     edges,
     edgePositions,
@@ -194,6 +205,14 @@ function draw(frame: FfdPageFrame, wantPng: boolean): FfdPagePicture {
   (normal.array as Float32Array).set(new Float32Array(normals.buffer, 0, normals.length / 4));
   position.needsUpdate = true;
   normal.needsUpdate = true;
+  if (frame.folded.length > 0 || state.shownFolded.length > 0) {
+    const color = geometry.getAttribute("color") as BufferAttribute;
+    const { meshColor } = state;
+    for (const v of state.shownFolded) color.setXYZ(v, meshColor.r, meshColor.g, meshColor.b);
+    for (const v of frame.folded) color.setXYZ(v, FOLD_COLOR.r, FOLD_COLOR.g, FOLD_COLOR.b);
+    color.needsUpdate = true;
+    state.shownFolded = frame.folded;
+  }
   const cp = frame.controlPoints;
   if (state.spheres) {
     const matrix = new Matrix4();

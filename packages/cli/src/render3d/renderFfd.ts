@@ -125,9 +125,10 @@ export async function renderFfdCommand(
     },
     camera: scene.display.camera,
   });
+  const foldOver = scene.display.showFoldOver;
   try {
     if (kind === null) {
-      const picture = await renderer.draw(deformed.at(0), true);
+      const picture = await renderer.draw(deformed.at(0, foldOver), true);
       writeFileAtomic(output, picture.asPng(), force);
       return { output, kind, frameCount: 1, width, height, fps: timing.fps };
     }
@@ -135,7 +136,7 @@ export async function renderFfdCommand(
     const writer = createWriter(kind, output, force, source, timing);
     await renderFrames(
       timing.frameCount,
-      (index) => renderer.draw(deformed.at(timing.frameTime(index)), kind === "frames"),
+      (index) => renderer.draw(deformed.at(timing.frameTime(index), foldOver), kind === "frames"),
       writer,
       progressReporter(options.progress, writeError, `rendering ${output}`),
     );
