@@ -130,6 +130,21 @@ describe("animlab export: OBJ", { timeout: 120_000 }, () => {
     const path = animlab("export", join(root, "examples", "path-reference.json"), "-o", join(dir, "x.obj"));
     expect(path.code).toBe(2);
     expect(path.stderr).toMatch(/a path scene has no mesh to export/);
+    const huge = animlab(
+      "export",
+      rod,
+      "-o",
+      join(dir, "x.glb"),
+      "--animation",
+      "--fps",
+      "240",
+      "--duration",
+      "100",
+    );
+    expect(huge.code).toBe(2);
+    expect(huge.stderr).toBe(
+      "animlab: --animation: 24001 frames of 2354 vertices make about 3491 MiB (limit 1024 MiB); lower --fps or --duration\n",
+    );
     const type = animlab("export", rod, "-o", join(dir, "x.stl"));
     expect(type.code).toBe(2);
     expect(type.stderr).toMatch(/unsupported export type "\.stl"; use \.obj, \.glb or \.gltf/);

@@ -34,6 +34,9 @@ export interface ExportResult {
 
 export const EXPORT_FORMATS = ".obj, .glb or .gltf";
 
+/** Largest export written: 1 GiB (positions and normals of every frame, and the weights). */
+export const MAX_EXPORT_BYTES = 2 ** 30;
+
 function exportFormat(output: string): ExportFormat {
   const extension = extname(output).toLowerCase();
   if (extension === ".obj" || extension === ".glb" || extension === ".gltf")
@@ -85,6 +88,13 @@ export async function exportCommand(sceneFile: string, options: ExportOptions): 
 
   const mesh = await loadFfdMeshAsync(scene.mesh, sceneFile);
   const deformed = new DeformedMesh(scene, mesh);
+  // float32 positions and normals per frame, and frames x frames weights for the animation.
+  const bytes = times.length * deformed.vertexCount * 24 + (times.length > 1 ? times.length ** 2 * 4 : 0);
+  if (bytes > MAX_EXPORT_BYTES)
+    throw new CliError(
+      `--animation: ${times.length} frames of ${deformed.vertexCount} vertices make about ${Math.ceil(bytes / 2 ** 20)} MiB (limit ${MAX_EXPORT_BYTES / 2 ** 20} MiB); lower --fps or --duration`,
+      EXIT_BAD_INPUT,
+    );
   const frames: DeformedFrame[] = Array.from(times, (time) => deformed.at(time));
   const name = scene.title;
   if (format === "obj") {
