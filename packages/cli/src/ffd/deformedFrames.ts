@@ -41,7 +41,10 @@ export class DeformedMesh {
     const controlPoints = Float64Array.from(this.animation.setTime(time));
     const positions = ffd.deform(this.binding, new Float64Array(this.mesh.positions.length));
     const folded: number[] = [];
-    if (foldOver) ffd.jacobianDeterminants(this.binding).forEach((d, v) => d <= 0 && folded.push(v));
+    if (foldOver) {
+      const determinants = ffd.jacobianDeterminants(this.binding);
+      for (let v = 0; v < determinants.length; v++) if (determinants[v]! <= 0) folded.push(v);
+    }
     return {
       time,
       positions,
