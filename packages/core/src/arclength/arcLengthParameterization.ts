@@ -1,6 +1,7 @@
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../errors.js";
 import { gaussSpeedIntegral, integrateSpeed, shortSpeedIntegral } from "./integrateSpeed.js";
+import type { InversionStep } from "./inversionTrace.js";
 import { derivativeCoefficients, speedFromCoefficients } from "./segmentSpeed.js";
 import { speedMinima } from "./speedMinima.js";
 
@@ -44,6 +45,11 @@ const MAX_TABLE_DEPTH = 24;
 const MAX_INTERVALS_PER_SEGMENT = 4096;
 /** Narrowest table interval in u; below it an interval is a leaf solved exactly. */
 const MIN_TABLE_INTERVAL = 2 ** -30;
+/**
+ * Shortest segment measured; shorter ones have length 0. Below it the squared speed is
+ * subnormal (2.2e-308 is the smallest normal double): see docs/reliability.md.
+ */
+const MIN_SEGMENT_LENGTH = 1e-150;
 /** Newton/bisection iteration cap (each halves the bracket at worst: 2^-64 < 1 ulp of u). */
 const MAX_ITERATIONS = 64;
 
@@ -174,13 +180,16 @@ export class ArcLengthParameterization {
   /**
    * u = A^-1(s): the (segment, u) at arc length s from the start, by the chosen mode. The
    * result satisfies |A(segment, u) - s| <= tolerance (newton, bisection) or about 1e-3 of it
-   * (table; see docs/math/arclength.md).
+   * (table; see docs/math/arclength.md). With `steps`, each iterate u_k and its residual
+   * A(u_k) − s is appended to it as the solver goes (the Explain panel's trace; see
+   * inversionTrace.ts): the same code path, so the trace is exactly the real inversion.
    */
   parameterAtLength(
     s: number,
     out: CurveLocation = { segment: 0, u: 0 },
     mode: InversionMode = "newton",
     outOfRange: OutOfRangePolicy = "clamp",
+    steps?: InversionStep[],
   ): CurveLocation {
     const length = this.totalLength;
     let target = s;
@@ -203,7 +212,7 @@ export class ArcLengthParameterization {
       out.u = 1;
       return out;
     }
-    if (mode === "table") return this.invertByTable(target, out);
+    if (mode === "table") return this.invertByTable(target, out, steps);
     if (mode !== "newton" && mode !== "bisection") {
       throw new AnimlabInputError("mode", mode, `one of ${INVERSION_MODES.map((m) => `"${m}"`).join(", ")}`);
     }
@@ -213,8 +222,8 @@ export class ArcLengthParameterization {
     out.segment = segment;
     out.u =
       mode === "newton"
-        ? this.solveNewtonBisection(segment, local, 0, 1, 0, this.segmentLengths[segment]!)
-        : this.solveBisection(segment, local);
+        ? this.solveNewtonBisection(segment, local, 0, 1, 0, this.segmentLengths[segment]!, steps)
+        : this.solveBisection(segment, local, steps);
     return out;
   }
 
@@ -310,7 +319,7 @@ export class ArcLengthParameterization {
    * A_i(hi) = sHi (Press et al., Numerical Recipes, "rtsafe"): a Newton step
    * u <- u - (A(u) - target) / |Q'(u)| is taken when it stays inside the bracket, a bisection
    * otherwise, and the bracket shrinks every iteration. A at each new iterate is the previous
-   * value plus the integral between the two iterates.
+   * value plus the integral between the two iterates. `steps`, if given, records each iterate.
    */
   private solveNewtonBisection(
     segment: number,
@@ -319,10 +328,15 @@ export class ArcLengthParameterization {
     hi: number,
     sLo: number,
     sHi: number,
+    steps?: InversionStep[],
   ): number {
-    if (sHi - sLo <= 0) return lo;
+    if (sHi - sLo <= 0) {
+      steps?.push({ kind: "start", u: lo, residual: sLo - target });
+      return lo;
+    }
     let u = lo + ((target - sLo) / (sHi - sLo)) * (hi - lo);
     let a = sLo + this.integrate(segment, lo, u);
+    steps?.push({ kind: "start", u, residual: a - target });
     const stop = this.tolerance / 8;
     for (let iteration = 0; iteration < MAX_ITERATIONS; iteration++) {
       const f = a - target;
@@ -333,22 +347,35 @@ export class ArcLengthParameterization {
         // Taken only when the step is tiny (near a zero of the speed f / v is no longer a
         // good step).
         const step = v > 0 ? f / v : 0;
-        if (Math.abs(step) <= 1e-6 && u - step >= lo && u - step <= hi) u -= step;
+        if (Math.abs(step) <= 1e-6 && u - step >= lo && u - step <= hi) {
+          const polished = u - step;
+          if (steps !== undefined) {
+            // Not part of the solve: A at the polished u, for the trace's last line.
+            const aPolished =
+              polished > u
+                ? a + this.integrate(segment, u, polished)
+                : a - this.integrate(segment, polished, u);
+            steps.push({ kind: "polish", u: polished, residual: aPolished - target });
+          }
+          u = polished;
+        }
         break;
       }
       if (f < 0) lo = u;
       else hi = u;
       if (hi - lo <= Number.EPSILON * 4) break;
       let next = v > 0 ? u - f / v : Number.NaN;
-      if (!(next > lo && next < hi)) next = (lo + hi) / 2;
+      const newtonInside = next > lo && next < hi;
+      if (!newtonInside) next = (lo + hi) / 2;
       a += next > u ? this.integrate(segment, u, next) : -this.integrate(segment, next, u);
       u = next;
+      steps?.push({ kind: newtonInside ? "newton" : "bisection", u, residual: a - target });
     }
     return u;
   }
 
   /** The course's bisection: halve [lo, hi] until |A(u) - s| <= tolerance. */
-  private solveBisection(segment: number, target: number): number {
+  private solveBisection(segment: number, target: number, steps?: InversionStep[]): number {
     let lo = 0;
     let hi = 1;
     let aLo = 0;
@@ -359,6 +386,7 @@ export class ArcLengthParameterization {
       u = (lo + hi) / 2;
       const a = aLo + this.integrate(segment, lo, u);
       const f = a - target;
+      steps?.push({ kind: "bisection", u, residual: f });
       if (Math.abs(f) <= stop || hi - lo <= Number.EPSILON * 4) break;
       if (f < 0) {
         lo = u;
@@ -368,7 +396,7 @@ export class ArcLengthParameterization {
     return u;
   }
 
-  private invertByTable(s: number, out: CurveLocation): CurveLocation {
+  private invertByTable(s: number, out: CurveLocation, steps?: InversionStep[]): CurveLocation {
     const starts = this.tableStarts;
     let lo = 0;
     let hi = starts.length - 1;
@@ -387,12 +415,13 @@ export class ArcLengthParameterization {
     out.segment = segment;
     const h = s1 - s0;
     if (!(h > 0)) {
+      steps?.push({ kind: "table", u: u0, residual: s0 - s });
       out.u = u0;
       return out;
     }
     if (this.tableExact[lo] === 1) {
       const base = this.cumulativeLengths[segment]!;
-      out.u = this.solveNewtonBisection(segment, s - base, u0, u1, s0 - base, s1 - base);
+      out.u = this.solveNewtonBisection(segment, s - base, u0, u1, s0 - base, s1 - base, steps);
       return out;
     }
     // Cubic Hermite interpolation of u(s) on [s0, s1] with slopes du/ds = 1/|Q'(u)|.
@@ -409,11 +438,17 @@ export class ArcLengthParameterization {
     // One Newton correction: u <- u - (A(u) - s) / |Q'(u)|, A(u) = s0 + G4(u0, u).
     const { dim } = this.curve;
     const f = s0 + shortSpeedIntegral(this.derivatives, dim, segment, u0, u) - s;
+    steps?.push({ kind: "table", u, residual: f });
     const v = speedFromCoefficients(this.derivatives, dim, segment, u);
     if (v > 0) {
       u -= f / v;
       if (u < u0) u = u0;
       else if (u > u1) u = u1;
+      steps?.push({
+        kind: "correction",
+        u,
+        residual: s0 + shortSpeedIntegral(this.derivatives, dim, segment, u0, u) - s,
+      });
     }
     out.u = u;
     return out;
@@ -425,7 +460,11 @@ export class ArcLengthParameterization {
     const breaks = [0, ...minima, 1];
     let length = 0;
     let error = 0;
-    for (let k = 0; k + 1 < breaks.length; k++) {
+    // A segment shorter than MIN_SEGMENT_LENGTH is a point (length 0): its squared speeds are
+    // subnormal, with too few significant bits for adaptive quadrature to converge.
+    const resolvable =
+      gaussSpeedIntegral(this.derivatives, this.curve.dim, segment, 0, 1) >= MIN_SEGMENT_LENGTH;
+    for (let k = 0; resolvable && k + 1 < breaks.length; k++) {
       const piece = integrateSpeed(
         this.derivatives,
         this.curve.dim,
@@ -436,6 +475,14 @@ export class ArcLengthParameterization {
       );
       length += piece.value;
       error += piece.error;
+    }
+    if (!Number.isFinite(length)) {
+      // Coordinates or tangents so large (or knots so close) that the speed overflows.
+      throw new AnimlabInputError(
+        `curve segment ${segment}`,
+        length,
+        "of finite length (its speed overflows double precision: coordinates or tangents too large)",
+      );
     }
     this.segmentLengths[segment] = length;
     this.segmentErrors[segment] = error;
