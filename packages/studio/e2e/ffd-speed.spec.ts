@@ -2,8 +2,10 @@ import type { Page } from "@playwright/test";
 import { expect, setRange, test } from "./fixtures.js";
 
 // The browser's deformation step on a 200k-vertex mesh (issue 5's goal: under 10 ms with a
-// 3 x 3 x 3 lattice), split into its parts as the FFD lab reports them (ffd-step-time). The
-// numbers are logged and attached, not asserted: this machine's two cores are shared.
+// 3 x 3 x 3 lattice), split into its parts as the FFD lab reports them (ffd-step-time): on
+// the main thread the evaluation, the copy of the positions for the normals worker, the
+// fold-over test (deferred for a mesh this large), colours and bounds; the worker's normals
+// apart. The numbers are logged and attached, not asserted: this machine's two cores are shared.
 
 /** A 448 x 448 plane (200,704 vertices) in a 3 x 3 x 3 lattice, bent over two seconds. */
 const PLANE_SCENE = {
@@ -20,6 +22,8 @@ const PLANE_SCENE = {
 
 interface Step {
   total: number;
+  /** Normals computed in a worker (off the main thread), ms. */
+  worker: number;
   evaluate: number;
   normals: number;
   foldOver: number;
@@ -35,8 +39,10 @@ async function lastStep(page: Page): Promise<Step> {
     );
   if (!match) throw new Error(`no step timings in "${text}"`);
   const [total, evaluate, normals, foldOver, colors, bounds] = match.slice(1).map(Number) as number[];
+  const worker = /normals in a worker: ([\d.]+) ms/.exec(text);
   return {
     total: total!,
+    worker: worker ? Number(worker[1]) : 0,
     evaluate: evaluate!,
     normals: normals!,
     foldOver: foldOver!,
@@ -66,17 +72,38 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
       const before = await page.getByTestId("ffd-bounds").textContent();
       await setRange(page.getByTestId("ffd-time"), [frame * 0.2]);
       await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(before);
+      // A mesh this large gets its normals from a worker, shortly after the step.
+      await expect(page.getByTestId("ffd-canvas")).toHaveAttribute("data-normals-pending", "false");
+      await expect(page.getByTestId("ffd-step-time")).toContainText("normals in a worker");
       const step = await lastStep(page);
       // The parts add up to the total (to the panel's rounding).
       const sum = step.evaluate + step.normals + step.foldOver + step.colors + step.bounds;
       expect(Math.abs(sum - step.total)).toBeLessThan(0.35);
       steps.push(step);
     }
-    const parts = (["total", "evaluate", "normals", "foldOver", "colors", "bounds"] as const)
+    const parts = (["total", "evaluate", "normals", "foldOver", "colors", "bounds", "worker"] as const)
       .map((key) => `${key} ${median(steps.map((s) => s[key])).toFixed(1)}`)
       .join(" · ");
     lines.push(`fold-over ${showFoldOver ? "on" : "off"}, median of 9 frames (ms): ${parts}`);
   }
+  // The worker's normals light the mesh: the bent plane shows in shades of its blue.
+  const shades = await page.getByTestId("ffd-canvas").evaluate(async (node) => {
+    const image = new Image();
+    image.src = (node as HTMLCanvasElement).toDataURL("image/png");
+    await image.decode();
+    const copy = document.createElement("canvas");
+    copy.width = image.width;
+    copy.height = image.height;
+    const context = copy.getContext("2d")!;
+    context.drawImage(image, 0, 0);
+    const data = context.getImageData(0, 0, copy.width, copy.height).data;
+    const blues = new Set<number>();
+    for (let i = 0; i < data.length; i += 4)
+      if (data[i + 2]! > data[i]! + 25 && data[i + 2]! > 120) blues.add(data[i + 2]!);
+    return blues.size;
+  });
+  expect(shades).toBeGreaterThan(20);
+  await page.getByTestId("ffd-canvas").screenshot({ path: testInfo.outputPath("plane.png") });
   const result = lines.join("\n");
   console.log(result);
   await testInfo.attach("ffd-step-timings", { body: result, contentType: "text/plain" });

@@ -206,7 +206,9 @@ export class FfdSettingsPanel {
       `deform: ${stats.deformMs.toFixed(1)} ms` +
       (stats.dragMs === null ? "" : ` · last drag update: ${stats.dragMs.toFixed(1)} ms`);
     const { step } = stats;
-    this.stepTime.textContent = `last step: ${step.total.toFixed(1)} ms = evaluate ${step.evaluate.toFixed(1)} + normals ${step.normals.toFixed(1)} + fold-over ${step.foldOver.toFixed(1)} + colours ${step.colors.toFixed(1)} + bounds ${step.bounds.toFixed(1)}`;
+    this.stepTime.textContent =
+      `last step: ${step.total.toFixed(1)} ms = evaluate ${step.evaluate.toFixed(1)} + normals ${step.normals.toFixed(1)} + fold-over ${step.foldOver.toFixed(1)} + colours ${step.colors.toFixed(1)} + bounds ${step.bounds.toFixed(1)}` +
+      (step.normalsWorker === null ? "" : ` · normals in a worker: ${step.normalsWorker.toFixed(1)} ms`);
   }
 
   showMeasured(text: string): void {

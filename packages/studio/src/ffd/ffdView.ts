@@ -4,7 +4,6 @@ import {
   LatticeAnimation,
   planeMesh,
   type TriangleMesh,
-  vertexNormals,
 } from "@animlab/core";
 import {
   AmbientLight,
@@ -37,6 +36,7 @@ import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
 import { el } from "../ui/dom.js";
 import { THEME_3D } from "../view3d/theme.js";
 import { ffdMesh, ffdMeshKey } from "./ffdMeshes.js";
+import { NormalsPipeline } from "./normalsPipeline.js";
 
 const FOV_DEGREES = 40;
 const CLICK_SLOP_PX = 4;
@@ -89,7 +89,10 @@ export interface DeformStats {
    */
   step: {
     evaluate: number;
+    /** In the step: the normals, or for a large mesh the copy of the positions for the worker. */
     normals: number;
+    /** The worker's last normals computation (off the main thread), or null. */
+    normalsWorker: number | null;
     foldOver: number;
     colors: number;
     bounds: number;
@@ -192,6 +195,17 @@ export class FfdView {
   private foldTimer = 0;
   /** While an exported frame is drawn: every part of the step runs now (the frame must be complete). */
   private exporting = false;
+  /** The deformed mesh's normals: in the step for a small mesh, in a worker for a large one. */
+  private readonly normalsPipeline = new NormalsPipeline(() => {
+    this.geometry.getAttribute("normal").needsUpdate = true;
+    if (this.stats)
+      this.stats = {
+        ...this.stats,
+        step: { ...this.stats.step, normalsWorker: this.normalsPipeline.workerMs },
+      };
+    this.events.redrawn();
+    this.requestRender();
+  });
   stats: DeformStats | null = null;
 
   constructor(private readonly events: FfdViewEvents) {
@@ -323,6 +337,7 @@ export class FfdView {
     this.foldOverMs = 0;
     this.foldedCount = 0;
     this.geometry.setAttribute("normal", new BufferAttribute(this.normals, 3));
+    this.normalsPipeline.setMesh(mesh.indices, this.normals);
     this.geometry.setAttribute("color", new BufferAttribute(this.colors, 3));
     this.geometry.setIndex(new BufferAttribute(mesh.indices, 1));
     this.transform.detach();
@@ -355,7 +370,8 @@ export class FfdView {
     const built = this.built!;
     const positions = this.positions;
     const t0 = performance.now();
-    vertexNormals(positions, built.mesh.indices, this.normals);
+    const normalsNow = this.normalsPipeline.update(positions, this.exporting);
+    if (normalsNow) this.geometry.getAttribute("normal").needsUpdate = true;
     const t1 = performance.now();
     let foldOver = 0;
     let colors = 0;
@@ -390,7 +406,6 @@ export class FfdView {
       if (z > z1) z1 = z;
     }
     this.geometry.getAttribute("position").needsUpdate = true;
-    this.geometry.getAttribute("normal").needsUpdate = true;
     this.geometry.boundingBox ??= new Box3();
     this.geometry.boundingSphere ??= new Sphere();
     this.geometry.boundingBox.min.set(x0, y0, z0);
@@ -401,6 +416,7 @@ export class FfdView {
     const step = {
       evaluate,
       normals: t1 - t0,
+      normalsWorker: normalsNow ? null : this.normalsPipeline.workerMs,
       foldOver: foldOver,
       colors,
       bounds: t3 - t2,
@@ -547,6 +563,7 @@ export class FfdView {
       return [Math.round(((v.x + 1) / 2) * rect.width), Math.round(((1 - v.y) / 2) * rect.height)];
     });
     this.canvas.dataset.controlPoints = JSON.stringify(screen);
+    this.canvas.dataset.normalsPending = String(this.normalsPipeline.waiting);
     const direct = this.direct;
     if (!direct || !this.built || direct.vertex >= this.built.binding.count) {
       delete this.canvas.dataset.directDrag;
@@ -831,11 +848,13 @@ export class FfdView {
 
   /** The deformed mesh as OBJ text (three's OBJExporter), without the fold-over colours. */
   exportObj(): string {
+    this.normalsPipeline.update(this.positions, true);
     return new OBJExporter().parse(this.exportMesh());
   }
 
   /** The deformed mesh as binary glTF (three's GLTFExporter). */
   async exportGlb(): Promise<ArrayBuffer> {
+    this.normalsPipeline.update(this.positions, true);
     const result = await new GLTFExporter().parseAsync(this.exportMesh(), { binary: true });
     return result as ArrayBuffer;
   }
