@@ -106,8 +106,13 @@ test("a crossing hint is refused with core's message naming it; the hints before
   await expect(status).toContainText("correspondence.hints[3]");
   await expect(status).toContainText("[9, 9] crosses them");
   await expect(page.getByTestId("morph-hints").locator("li")).toHaveCount(3);
-  // Leaving the mode gives the edit handles back.
-  await page.getByTestId("morph-place-hint").click();
+  // Escape forgets a first click, a second Escape leaves the mode (the edit handles come back).
+  await view(page).locator('circle.control-point[data-index="2"]').click();
+  await expect(view(page).locator('circle.control-point[data-index="2"]')).toHaveAttribute("fill", "#ffcc00");
+  await page.keyboard.press("Escape");
+  await expect(view(page).locator('circle.control-point[data-index="2"]')).toHaveAttribute("fill", "#ffffff");
+  await expect(view(page)).toHaveAttribute("data-mode", "hint");
+  await page.keyboard.press("Escape");
   await expect(view(page)).toHaveAttribute("data-mode", "edit");
   await expect(view(page).locator("circle.phantom-point")).toHaveCount(0);
 });

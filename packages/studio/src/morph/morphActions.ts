@@ -117,6 +117,16 @@ export class MorphActions implements LabCommands {
     this.keyChanged.emit();
   }
 
+  /** Escape in hint mode: forgets the first point clicked, or leaves the mode. */
+  cancelHint(): void {
+    if (!this.hint) return;
+    if (this.hint.pending !== null) {
+      this.hint.pending = null;
+      this.status.info("Hint cancelled.");
+      this.keyChanged.emit();
+    } else this.setHintMode(false);
+  }
+
   removeHint(h: number): void {
     const hint = this.store.scene.morph.correspondence.hints[h];
     if (!hint) return;

@@ -47,6 +47,13 @@ export class MorphView {
     svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
     svg.addEventListener("pointermove", (event) => this.onPointerMove(event));
     svg.addEventListener("pointerup", (event) => this.onPointerUp(event));
+    svg.addEventListener("keydown", (event) => {
+      if (event.key === "Escape" && this.actions.hintMode) {
+        this.actions.cancelHint();
+        event.preventDefault();
+        event.stopPropagation();
+      }
+    });
     svg.addEventListener("pointercancel", (event) => {
       if (this.drag?.pointerId === event.pointerId) this.endDrag(event.pointerId);
       this.press = null;
