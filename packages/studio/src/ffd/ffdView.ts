@@ -142,7 +142,12 @@ interface Built {
  * lattice (control points as spheres drawn on top, edges between neighbours). Click a sphere to
  * select it (shift+click adds), drag it with TransformControls: during the drag the mesh follows
  * through core's incremental applyControlPointMove on the binding computed once per mesh and
- * lattice; on release the lab stores the move in the scene (one undo step).
+ * lattice; on release the lab stores the move in the scene (one undo step). In direct-
+ * manipulation mode (or with Alt) a press on the mesh picks the vertex under the cursor and
+ * the drag moves it in the plane facing the camera: core's directManipulation (ΔP = B⁺ΔX,
+ * Hsu, Hughes, Kaufman 1992) changes the lattice live, and the release stores the change.
+ * Tests and tools read data-control-points, data-direct-drag, data-lattice and
+ * data-normals-pending on the canvas.
  */
 export class FfdView {
   readonly element: HTMLElement;

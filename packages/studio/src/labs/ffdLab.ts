@@ -41,7 +41,9 @@ function minimalFfdScene(): FfdScene {
  * The FFD lab (free-form deformation, Sederberg and Parry 1986): a mesh inside a lattice of
  * control points. Drag control points (TransformControls) and the mesh follows; play the
  * scene's lattice animation; fold-over in red; the Explain panel shows a vertex's (s, t, u) and
- * its weights. All the math is core's (FreeFormDeformation, LatticeAnimation); edits are
+ * its weights. Drag a point of the mesh itself (direct manipulation); open OBJ, STL, PLY and
+ * glTF/GLB meshes (kept in IndexedDB for reloads); export the animation through the shared
+ * "Export animation…" dialog (frames rendered by the 3D view). All the math is core's (FreeFormDeformation, LatticeAnimation); edits are
  * validated by core's parseSceneOfKind(…, "ffd"), one undo step each.
  */
 export function createFfdLab(context: LabContext): LabStartup {
