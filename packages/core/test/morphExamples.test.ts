@@ -2,6 +2,7 @@ import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
 import { morphSceneDrawing } from "../src/render/morphDrawing.js";
+import { buildSceneMorph } from "../src/scene/morphBuild.js";
 import { type MorphScene, morphSceneSchema } from "../src/scene/schema.js";
 
 /**
@@ -124,7 +125,7 @@ describe("the segment test", () => {
 });
 
 describe("examples/morph-*.json", () => {
-  it("has the lab's eleven example scenes", () => {
+  it("has the lab's twelve example scenes", () => {
     expect(files).toEqual(
       [
         "morph-apple-jar.json",
@@ -133,6 +134,7 @@ describe("examples/morph-*.json", () => {
         "morph-convex-concave.json",
         "morph-elephant.json",
         "morph-horse.json",
+        "morph-house-star.json",
         "morph-pencil-flipped.json",
         "morph-pencil.json",
         "morph-rectangles.json",
@@ -234,5 +236,23 @@ describe("examples/morph-*.json", () => {
       ["keyframe 2", "#9467bd"],
       ["keyframe 3", "#1f77b4"],
     ]);
+  });
+
+  it("turns the house into the star with every hint met: corner and tip on one in-between point", () => {
+    const scene = load("morph-house-star.json");
+    const [house, star] = scene.keyframes.map((k) => k.shape.points as Point[]);
+    expect([house!.length, star!.length]).toEqual([5, 10]);
+    const morph = buildSceneMorph(scene);
+    const at = (k: number, p: Point) => {
+      const xy = morph.keys[k]!.xy;
+      for (let o = 0; o < xy.length / 2; o++) if (xy[2 * o] === p[0] && xy[2 * o + 1] === p[1]) return o;
+      return -1;
+    };
+    const hints = scene.morph.correspondence.hints;
+    expect(hints).toHaveLength(5);
+    for (const [i, j] of hints) {
+      expect(at(0, house![i]!)).toBeGreaterThanOrEqual(0);
+      expect(at(0, house![i]!)).toBe(at(1, star![j]!));
+    }
   });
 });

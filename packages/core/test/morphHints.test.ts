@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { AnimlabInputError, Morph, type MorphOptions } from "../src/index.js";
+import { AnimlabInputError, Morph, type MorphMethodName, type MorphOptions } from "../src/index.js";
 
 type Points = [number, number][];
 
@@ -357,5 +357,49 @@ describe("correspondence hints are forced (segment-wise resampling)", () => {
       ),
       { numRuns: 200 },
     );
+  });
+
+  it("property: any hints on any outlines (repeated points too) give a clear error or matched, finite frames", () => {
+    const coordinate = fc.integer({ min: -5, max: 5 }).map((v) => v * 10);
+    const outline = fc.array(fc.tuple(coordinate, coordinate), { minLength: 3, maxLength: 12 });
+    let accepted = 0;
+    let refused = 0;
+    fc.assert(
+      fc.property(
+        fc.array(outline, { minLength: 2, maxLength: 3 }),
+        fc.array(fc.tuple(fc.nat(1000), fc.nat(1000)), { minLength: 1, maxLength: 4 }),
+        fc.boolean(),
+        fc.constantFrom("index", "auto"),
+        fc.constantFrom<MorphMethodName>("linear", "vector", "intrinsic"),
+        (outlines, raw, closed, mode, method) => {
+          // Indices within the smallest outline (out-of-range ones are tested above); with index
+          // correspondence every outline cut to that count.
+          const n = Math.min(...outlines.map((k) => k.length));
+          const keys = mode === "index" ? outlines.map((k) => k.slice(0, n)) : outlines;
+          const hints = raw.map(([i, j]) => [i % n, j % n] as [number, number]);
+          let morph: Morph;
+          try {
+            morph = new Morph(
+              keys.map((points, k) => ({ time: k, points })),
+              { closed, method, correspondence: { mode, hints } },
+            );
+          } catch (error) {
+            expect(error).toBeInstanceOf(AnimlabInputError);
+            refused++;
+            return;
+          }
+          for (const t of [0.5, keys.length - 1.5]) {
+            for (const v of morph.frameAt(t).points) expect(Number.isFinite(v)).toBe(true);
+          }
+          const unique = hints.filter(([i, j], h) => hints.findIndex(([p, q]) => p === i && q === j) === h);
+          expectHintsMatched(morph, keys as Points[], unique);
+          accepted++;
+        },
+      ),
+      { numRuns: 400 },
+    );
+    // Both outcomes are exercised (about 150 and 250 of the 400).
+    expect(accepted).toBeGreaterThan(40);
+    expect(refused).toBeGreaterThan(40);
   });
 });
