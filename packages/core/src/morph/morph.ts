@@ -265,17 +265,22 @@ function matchOutlines(
     if (hints.length === 0) return outlines;
     return resampleWithHints(outlines, closed, hints, correspondence.samples, []);
   }
-  const result = outlines.map((o) => resampleOutline(o, closed, count));
-  const reversed: boolean[] = [];
-  if (closed) {
-    for (let k = 1; k < result.length; k++) {
-      const alignment = bestCyclicAlignment(result[k - 1]!.xy, result[k]!.xy);
-      // With hints only the direction is used (between the keys as given: nothing is aligned yet).
-      reversed.push(alignment.reversed);
-      if (hints.length === 0) result[k] = applyAlignment(result[k]!, alignment);
+  if (hints.length === 0) {
+    const result = outlines.map((o) => resampleOutline(o, closed, count));
+    if (closed) {
+      for (let k = 1; k < result.length; k++)
+        result[k] = applyAlignment(result[k]!, bestCyclicAlignment(result[k - 1]!.xy, result[k]!.xy));
     }
+    return result;
   }
-  if (hints.length === 0) return result;
+  // One or two hints leave a closed outline's direction open: take the best alignment's
+  // (between the keys as given, resampled to the same count).
+  const reversed: boolean[] = [];
+  if (closed && new Set(hints.map(([i, j]) => `${i},${j}`)).size < 3) {
+    const plain = outlines.map((o) => resampleOutline(o, closed, count));
+    for (let k = 1; k < plain.length; k++)
+      reversed.push(bestCyclicAlignment(plain[k - 1]!.xy, plain[k]!.xy).reversed);
+  }
   return resampleWithHints(outlines, closed, hints, correspondence.samples, reversed);
 }
 
