@@ -1,7 +1,8 @@
 // Free-form deformation throughput: vertices per second for 100k and 1M points with 3x3x3 and
 // 5x5x5 Bernstein lattices (l = m = n = 2 and 4): a full evaluation (binding + deformation), a
 // frame after binding, and a one-control-point drag update; on one thread and on two workers
-// (worker_threads, the binding shared). Run: npm run bench.
+// (worker_threads, the binding shared); the frame by the direct sum beside the power form that
+// `deform` uses. Run: npm run bench.
 import { availableParallelism } from "node:os";
 import { Worker } from "node:worker_threads";
 import { FreeFormDeformation, fitLattice } from "@animlab/core";
@@ -107,17 +108,42 @@ for (const count of [100_000, 1_000_000]) {
       ffd.deform(binding, out);
     });
     const frame = best(() => ffd.deform(binding, out));
+    // The same frame by the direct tensor-product sum over the stored weights (the reference),
+    // measured in the same run so that the ratio holds whatever else the machine is doing.
+    const direct = best(() => ffd.deformDirect(binding, out));
     const drag = best(() => ffd.applyControlPointMove(binding, ffd.index(1, 0, 1), 0.01, 0, 0, out));
     const workers = await twoWorkerFrame(lattice, ffd, binding, out);
     const rate = (ms) => `${(((count / ms) * 1e3) / 1e6).toFixed(1)} M/s`;
     rows[`${count / 1000}k points, ${d + 1}x${d + 1}x${d + 1}`] = {
       "full (bind + deform)": rate(full),
       "frame after binding": rate(frame),
+      "frame, direct sum": rate(direct),
       "drag update": rate(drag),
       "frame, 2 workers": rate(workers),
       "frame ms": frame.toFixed(1),
+      path: ffd.evaluation,
     };
   }
+}
+// A fine B-spline lattice (7 x 7 x 7, cubic, local control): the piecewise power form evaluates
+// only the 4 x 4 x 4 coefficients of each vertex's cell; the direct sum visits all 343 points.
+{
+  const count = 100_000;
+  const positions = randomCloud(count, 2);
+  const ffd = new FreeFormDeformation(fitLattice(positions, [6, 6, 6], 0.01), { basis: "bspline" });
+  ffd.moveControlPoint(ffd.index(3, 3, 3), 0.1, 0.2, -0.1);
+  const binding = ffd.bind(positions);
+  const out = new Float32Array(positions.length);
+  ffd.deform(binding, out);
+  const frame = best(() => ffd.deform(binding, out));
+  const direct = best(() => ffd.deformDirect(binding, out));
+  const rate = (ms) => `${(((count / ms) * 1e3) / 1e6).toFixed(1)} M/s`;
+  rows["100k points, 7x7x7 B-spline"] = {
+    "frame after binding": rate(frame),
+    "frame, direct sum": rate(direct),
+    "frame ms": frame.toFixed(1),
+    path: ffd.evaluation,
+  };
 }
 console.table(rows);
 console.log(`cores: ${availableParallelism()}`);
