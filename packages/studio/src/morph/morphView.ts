@@ -1,4 +1,4 @@
-import { type Drawing, type Shape, toScene, toView } from "@animlab/core";
+import { type Drawing, HIGHLIGHT_COLOR, type Shape, toScene, toView } from "@animlab/core";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "../view2d/pointerMapping.js";
 import type { MorphActions } from "./morphActions.js";
@@ -135,7 +135,7 @@ export class MorphView {
             cy,
             r: 8,
             fill: "none",
-            stroke: "#ff7f0e",
+            stroke: HIGHLIGHT_COLOR,
             strokeWidth: 2,
             index: h,
           },
