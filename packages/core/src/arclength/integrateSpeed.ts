@@ -28,6 +28,13 @@ export interface IntegralEstimate {
 
 /** Deepest bisection of an interval (2^-40 of the segment's parameter range). */
 const MAX_DEPTH = 40;
+/**
+ * Most intervals split in one call. A smooth speed needs tens; speeds whose square is
+ * subnormal (coordinates near 1e-154 and below) carry only a few significant bits, the halves
+ * never agree to rounding level, and without this budget the bisection tree grows to 2^40
+ * leaves. Past the budget every pending interval is accepted as it is.
+ */
+const MAX_SPLITS = 1 << 12;
 
 // Explicit stack of pending intervals (u0, u1, coarse estimate, tolerance, depth), reused.
 let stack = new Float64Array(5 * 64);
@@ -56,6 +63,7 @@ export function integrateSpeed(
   let value = 0;
   let error = 0;
   let top = 0;
+  let splits = 0;
   const push = (a: number, b: number, coarse: number, tol: number, depth: number) => {
     if (top + 5 > stack.length) {
       const grown = new Float64Array(stack.length * 2);
@@ -85,10 +93,19 @@ export function integrateSpeed(
     // Nothing is gained below rounding level: accept once the halves agree to 16 ulp of the
     // value, whatever the tolerance (a tolerance that underflows, for tiny coordinates,
     // would otherwise split every interval to the depth limit).
-    if (difference <= tol || difference <= 16 * Number.EPSILON * Math.abs(refined) || depth >= MAX_DEPTH) {
+    // A speed that overflows (refined not finite) cannot be refined either: stop, and let the
+    // caller refuse the infinite length (splitting NaN differences would run to 2^40 intervals).
+    if (
+      difference <= tol ||
+      difference <= 16 * Number.EPSILON * Math.abs(refined) ||
+      depth >= MAX_DEPTH ||
+      !Number.isFinite(refined) ||
+      splits >= MAX_SPLITS
+    ) {
       value += refined;
       error += difference;
     } else {
+      splits++;
       push(a, m, left, tol / 2, depth + 1);
       push(m, b, right, tol / 2, depth + 1);
     }

@@ -1,6 +1,7 @@
 import { z } from "zod";
 import { MAX_GRAIN } from "../curves/sampling.js";
 import { AnimlabInputError } from "../errors.js";
+import { MIN_PHASE } from "../timing/profiles.js";
 import { VelocityCurve } from "../timing/velocityCurve.js";
 
 /**
@@ -12,7 +13,20 @@ import { VelocityCurve } from "../timing/velocityCurve.js";
  */
 export const SCENE_FORMAT_VERSION = 1;
 
+// No code generation: zod's JIT compiles object parsers with `new Function`, which a strict
+// Content-Security-Policy (the studio's: script-src 'self') refuses and reports as a violation.
+// Scenes are small, so the interpreted parser costs nothing noticeable.
+z.config({ jitless: true });
+
 const finite = z.number().refine(Number.isFinite, { message: "expected a finite number" });
+/**
+ * Largest coordinate magnitude in a scene. Spline coefficients, speeds (squared) and curvatures
+ * (cubed speeds) of larger coordinates overflow double precision (docs/reliability.md).
+ */
+export const MAX_COORDINATE = 1e12;
+const coordinate = finite
+  .min(-MAX_COORDINATE, { message: "expected a coordinate in [-1e12, 1e12]" })
+  .max(MAX_COORDINATE, { message: "expected a coordinate in [-1e12, 1e12]" });
 const unit = (description: string) => finite.min(0).max(1).describe(description);
 const signedUnit = (description: string) => finite.min(-1).max(1).describe(description);
 const color = z
@@ -50,7 +64,7 @@ export const curveSchema = z.discriminatedUnion("type", [
   kochanekBartelsCurveSchema,
 ]);
 
-const pointSchema = z.array(finite).min(2).max(3).describe("A point [x, y] or [x, y, z].");
+const pointSchema = z.array(coordinate).min(2).max(3).describe("A point [x, y] or [x, y, z].");
 
 export const pathSchema = z
   .strictObject({
@@ -120,7 +134,7 @@ export const pathDisplaySchema = z.strictObject({
     .describe("Overlay Cardinal curves at these tau values, with a legend."),
   view: z
     .strictObject({
-      azimuth: finite.default(35).describe("Degrees about the vertical (y) axis."),
+      azimuth: finite.min(-1e6).max(1e6).default(35).describe("Degrees about the vertical (y) axis."),
       elevation: finite.min(-90).max(90).default(25).describe("Degrees above the horizontal plane."),
     })
     .default({ azimuth: 35, elevation: 25 })
@@ -230,7 +244,8 @@ export const motionSchema = z
         }
       }
     }
-    if (profile.type === "velocity-curve") {
+    // Refinements run even when an inner check failed: keys may be shorter than min(2) here.
+    if (profile.type === "velocity-curve" && profile.keys.length >= 2) {
       const { keys } = profile;
       if (keys[0]!.t !== 0) {
         context.addIssue({
@@ -278,6 +293,28 @@ export const motionSchema = z
         } else throw error;
       }
     }
+    const phases: [string, number, number][] =
+      profile.type === "sine-cruise"
+        ? [
+            ["easeIn", profile.easeIn, profile.easeIn],
+            ["easeOut", profile.easeOut, 1 - profile.easeOut],
+          ]
+        : profile.type === "accelerate-cruise-decelerate"
+          ? [
+              ["accelerateUntil", profile.accelerateUntil, profile.accelerateUntil],
+              ["decelerateFrom", profile.decelerateFrom, 1 - profile.decelerateFrom],
+            ]
+          : [];
+    for (const [key, value, length] of phases) {
+      if (length > 0 && length < MIN_PHASE) {
+        context.addIssue({
+          code: "custom",
+          path: ["profile", key],
+          message: `an ease phase must last 0 or at least ${MIN_PHASE} of the duration (its accelerations would overflow), got ${value}`,
+          input: value,
+        });
+      }
+    }
     if (profile.type === "sine-cruise" && profile.easeIn > profile.easeOut) {
       context.addIssue({
         code: "custom",
@@ -320,7 +357,10 @@ export const motionSceneSchema = z.strictObject({
   display: motionDisplaySchema.default(motionDisplaySchema.parse({})),
 });
 
-const point2 = z.tuple([finite, finite]).describe("A point [x, y].");
+/** Smallest time between two keyframes (rates of change divide by it; docs/reliability.md). */
+export const MIN_KEYFRAME_GAP = 1e-9;
+
+const point2 = z.tuple([coordinate, coordinate]).describe("A point [x, y].");
 
 export const morphShapeSchema = z
   .strictObject({
@@ -450,6 +490,13 @@ export const morphSceneSchema = z
           message: `times must increase: ${key.time} follows ${scene.keyframes[i - 1]!.time}`,
           input: key.time,
         });
+      } else if (i > 0 && key.time - scene.keyframes[i - 1]!.time < MIN_KEYFRAME_GAP) {
+        context.addIssue({
+          code: "custom",
+          path: ["keyframes", i, "time"],
+          message: `keyframes must be at least ${MIN_KEYFRAME_GAP} apart (the timing spline divides by the gap): ${key.time} follows ${scene.keyframes[i - 1]!.time}`,
+          input: key.time,
+        });
       }
       if (scene.closed && key.shape.points.length < 3) {
         context.addIssue({
@@ -460,7 +507,7 @@ export const morphSceneSchema = z
         });
       }
     });
-    if (scene.morph.correspondence.mode === "index") {
+    if (scene.morph.correspondence.mode === "index" && scene.keyframes.length > 0) {
       const count = scene.keyframes[0]!.shape.points.length;
       scene.keyframes.forEach((key, i) => {
         if (key.shape.points.length !== count) {
@@ -486,7 +533,7 @@ export const morphSceneSchema = z
     }
   });
 
-const vector3 = z.tuple([finite, finite, finite]);
+const vector3 = z.tuple([coordinate, coordinate, coordinate]);
 
 export const ffdMeshSchema = z.discriminatedUnion("type", [
   z.strictObject({
@@ -587,7 +634,7 @@ export const ffdDisplaySchema = z.strictObject({
     .describe("Highlight vertices where the Jacobian determinant is <= 0."),
   camera: z
     .strictObject({
-      azimuth: finite.default(35),
+      azimuth: finite.min(-1e6).max(1e6).default(35),
       elevation: finite.min(-89).max(89).default(20),
       distance: finite.gt(0).default(2.2).describe("In units of the lattice's size."),
     })
@@ -615,6 +662,13 @@ export const ffdSceneSchema = z
           code: "custom",
           path: ["animation", "keyframes", k, "time"],
           message: `times must increase: ${key.time} follows ${previous.time}`,
+          input: key.time,
+        });
+      } else if (previous && key.time - previous.time < MIN_KEYFRAME_GAP) {
+        context.addIssue({
+          code: "custom",
+          path: ["animation", "keyframes", k, "time"],
+          message: `keyframes must be at least ${MIN_KEYFRAME_GAP} apart (the timing spline divides by the gap): ${key.time} follows ${previous.time}`,
           input: key.time,
         });
       }

@@ -25,6 +25,15 @@ export function sineEase(): DistanceTimeFunction {
 }
 
 /**
+ * Shortest ease phase, as a fraction of the duration. A phase of length p has accelerations of
+ * order 1/p; below this (1e-320, say) they overflow to infinity, and no frame could show such a
+ * phase anyway (3600 s at 240 fps is 1.2e-6 of the duration per frame). Scene files refuse
+ * shorter phases (scene/schema.ts); these functions accept them, with accelerations that may
+ * overflow to infinity.
+ */
+export const MIN_PHASE = 1e-9;
+
+/**
  * Sine ease with a constant-speed middle (Parent eqs. 3.23-3.24): a quarter sine wave of
  * acceleration on [0, k1], constant speed on [k1, k2], a quarter sine wave of deceleration on
  * [k2, 1], normalised by the total distance f = 2 k1 / pi + (k2 - k1) + 2 (1 - k2) / pi:

@@ -143,6 +143,9 @@ export class VelocityCurve implements DistanceTimeFunction {
     const tp = d1[0]!;
     const sp = d1[1]!;
     const d2 = this.curve.secondDerivativeAt(segment, u, this.scratch);
-    return (d2[1]! * tp - sp * d2[0]!) / (tp * tp * tp);
+    const acceleration = (d2[1]! * tp - sp * d2[0]!) / (tp * tp * tp);
+    // Where T'(u) is so small (a tension near 5e-324) that T'^3 underflows, 0/0 or x/0: the
+    // acceleration is 0 by convention there, like curvature at zero speed (docs/reliability.md).
+    return Number.isFinite(acceleration) ? acceleration : 0;
   }
 }
