@@ -1,10 +1,49 @@
 import { fileURLToPath } from "node:url";
-import { defineConfig } from "vite";
+import { defineConfig, type Plugin } from "vite";
+
+/**
+ * The built page's Content-Security-Policy: scripts, styles, workers and fetches from the page's
+ * own origin only; pictures also from data: and blob: URLs (SVG export, PNG rasterising); no
+ * plugins, no <base>, no form posts. Inline style attributes are allowed (style-src-attr), inline
+ * scripts and styles are not. Injected at build only: the dev server's HMR needs inline scripts.
+ */
+export const CONTENT_SECURITY_POLICY = [
+  "default-src 'self'",
+  "script-src 'self'",
+  "style-src 'self'",
+  "style-src-attr 'unsafe-inline'",
+  "img-src 'self' data: blob:",
+  "font-src 'self' data:",
+  "connect-src 'self' data: blob:",
+  "worker-src 'self' blob:",
+  "media-src 'self' data: blob:",
+  "object-src 'none'",
+  "base-uri 'none'",
+  "form-action 'none'",
+].join("; ");
+
+function contentSecurityPolicy(): Plugin {
+  return {
+    name: "animlab-content-security-policy",
+    apply: "build",
+    transformIndexHtml: {
+      order: "post",
+      handler: () => [
+        {
+          tag: "meta",
+          attrs: { "http-equiv": "Content-Security-Policy", content: CONTENT_SECURITY_POLICY },
+          injectTo: "head-prepend",
+        },
+      ],
+    },
+  };
+}
 
 // The studio consumes @animlab/core from source, so no core build is needed first. The build is
 // a static site with relative asset paths (base "./"): it can be opened from any folder.
 export default defineConfig({
   base: "./",
+  plugins: [contentSecurityPolicy()],
   resolve: {
     // Exact matches: "@animlab/core" must not also rewrite "@animlab/core/animation".
     alias: [

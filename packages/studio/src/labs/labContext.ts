@@ -7,7 +7,7 @@ import type { Lab } from "./lab.js";
 /** What the studio gives every lab it creates. */
 export interface LabContext {
   readonly status: StatusBar;
-  /** localStorage, or null when the browser blocks it (no autosave then). */
+  /** The studio's storage (IndexedDB with a localStorage mirror, or localStorage alone), or null when the browser blocks both (no autosave then). */
   readonly storage: Storage | null;
   readonly examples: readonly Example[];
 }

@@ -9,7 +9,7 @@ import type { LabContext, LabStartup } from "./labContext.js";
 /**
  * A lab's store on its starting scene: the autosaved one when core accepts it, else the lab's
  * default example, else `minimal` (should the bundled examples be unusable). Autosave is on
- * when the browser allows localStorage.
+ * when the browser allows IndexedDB or localStorage (state/storage.ts).
  */
 export function createLabStore<S extends Scene & { kind: LabKind }>(
   model: SceneModel<S>,

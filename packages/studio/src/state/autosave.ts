@@ -1,9 +1,10 @@
 import type { Scene, ViewTransform } from "@animlab/core";
+import { IndexedDbStorage } from "./indexedDbStorage.js";
 import type { SceneModel } from "./sceneModel.js";
 import type { SceneStore, Snapshot } from "./sceneStore.js";
 
 /**
- * localStorage key of a lab's autosaved scene (core's scene format v1, as JSON). The Path lab
+ * Storage key of a lab's autosaved scene (core's scene format v1, as JSON). The Path lab
  * keeps the key the studio had before it had labs, so earlier autosaves still restore.
  */
 export function sceneStorageKey(kind: Scene["kind"]): string {
@@ -29,8 +30,17 @@ export function restoreAutosave<S extends Scene>(storage: Storage, model: SceneM
     return { kind: "invalid", error: asError(error) };
   }
   if (text === null) return { kind: "none" };
+  let json: unknown;
   try {
-    const scene = model.parse(JSON.parse(text), "autosaved scene");
+    json = JSON.parse(text);
+  } catch (error) {
+    return {
+      kind: "invalid",
+      error: new Error(`the autosaved scene is not valid JSON: ${asError(error).message}`),
+    };
+  }
+  try {
+    const scene = model.parse(json, "autosaved scene");
     return { kind: "restored", scene, view: readView(storage.getItem(viewStorageKey(model.kind))) };
   } catch (error) {
     return { kind: "invalid", error: asError(error) };
@@ -53,8 +63,9 @@ function readView(text: string | null): ViewTransform | undefined {
 }
 
 /**
- * Writes a lab's scene to localStorage after every change, debounced, and at once when the
- * page is hidden or unloaded (so a reload never loses the last edit).
+ * Writes a lab's scene to the studio's storage (IndexedDB with a localStorage mirror, see
+ * state/indexedDbStorage.ts) after every change, debounced by 250 ms, and at once when the page
+ * is hidden or unloaded: a reload loses nothing, a crash at most the last 250 ms.
  */
 export class Autosave<S extends Scene> {
   private timer: number | undefined;
@@ -71,6 +82,8 @@ export class Autosave<S extends Scene> {
     this.sceneKey = sceneStorageKey(store.model.kind);
     this.viewKey = viewStorageKey(store.model.kind);
     store.changed.on((snapshot) => this.schedule(snapshot));
+    if (storage instanceof IndexedDbStorage)
+      storage.failed.on((error) => this.onError(new Error(`Autosave failed: ${error.message}`)));
     const flush = () => this.flush();
     window.addEventListener("pagehide", flush);
     window.addEventListener("beforeunload", flush);

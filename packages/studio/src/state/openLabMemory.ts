@@ -1,6 +1,6 @@
 import type { LabKind } from "./editableScene.js";
 
-/** localStorage key of the lab that was open, so a reload reopens it. */
+/** Storage key of the lab that was open, so a reload reopens it. */
 export const OPEN_LAB_STORAGE_KEY = "animlab.studio.lab.v1";
 
 /** The lab that was open last, if it is one of `known`. */

@@ -1,6 +1,6 @@
 import type { LabKind } from "./editableScene.js";
 
-/** localStorage key of a lab's playback time, so a reload shows the same instant. */
+/** Storage key of a lab's playback time, so a reload shows the same instant. */
 export function timeStorageKey(kind: LabKind): string {
   return `animlab.studio.time.v1.${kind}`;
 }

@@ -1,0 +1,169 @@
+import { createStore, delMany, entries, setMany, type UseStore } from "idb-keyval";
+import { Emitter } from "./emitter.js";
+
+/** The studio's IndexedDB database and object store (idb-keyval): one record per key. */
+export const STUDIO_DB_NAME = "animlab";
+export const STUDIO_DB_STORE = "studio";
+/** Set in IndexedDB once the localStorage autosaves of an earlier studio were copied over. */
+export const MIGRATED_MARKER = "animlab.migrated-from-localStorage.v1";
+/** Keys the studio persists (scenes, views, open lab, playback times) all start with this. */
+const STUDIO_PREFIX = "animlab.";
+/** How long start-up waits for IndexedDB before it falls back to localStorage. */
+const OPEN_TIMEOUT_MS = 3000;
+
+/**
+ * A synchronous Storage whose store of record is IndexedDB.
+ *
+ * The labs keep their synchronous Storage API (autosave, views, open lab, time): reads come
+ * from a map loaded from IndexedDB before any lab is created, writes update the map at once and
+ * are written to IndexedDB in the order they were made (idb-keyval, one transaction each).
+ *
+ * localStorage, when the browser allows it, keeps a mirror of every value that fits: it is
+ * written synchronously, so a reload straight after an edit (whose IndexedDB transaction the
+ * unload may abort) loses nothing. A mirror write that fails (quota) removes the mirror's copy,
+ * so the mirror is never older than IndexedDB; at start-up a mirrored value wins, else the
+ * IndexedDB one. A scene too large for localStorage is kept by IndexedDB alone.
+ */
+export class IndexedDbStorage implements Storage {
+  /** An IndexedDB write failed (the studio reports it; the value stays in memory). */
+  readonly failed = new Emitter<Error>();
+  private queue: Promise<void> = Promise.resolve();
+  private pendingWrites = 0;
+
+  constructor(
+    private readonly store: UseStore,
+    private readonly items: Map<string, string>,
+    private readonly mirror: Storage | null,
+  ) {}
+
+  get length(): number {
+    return this.items.size;
+  }
+
+  key(index: number): string | null {
+    return [...this.items.keys()][index] ?? null;
+  }
+
+  getItem(key: string): string | null {
+    return this.items.get(key) ?? null;
+  }
+
+  setItem(key: string, value: string): void {
+    const text = String(value);
+    this.items.set(key, text);
+    this.writeMirror(key, text);
+    this.enqueue(() => setMany([[key, text]], this.store));
+  }
+
+  removeItem(key: string): void {
+    this.items.delete(key);
+    this.writeMirror(key, null);
+    this.enqueue(() => delMany([key], this.store));
+  }
+
+  clear(): void {
+    const keys = [...this.items.keys()];
+    for (const key of keys) this.removeItem(key);
+  }
+
+  /** Resolves when every write made so far is committed to IndexedDB. */
+  committed(): Promise<void> {
+    return this.queue;
+  }
+
+  /** Writes not yet committed to IndexedDB. */
+  get pending(): number {
+    return this.pendingWrites;
+  }
+
+  private enqueue(write: () => Promise<void>): void {
+    this.pendingWrites++;
+    this.queue = this.queue
+      .then(write)
+      .catch((error: unknown) => {
+        this.failed.emit(new Error(`IndexedDB write failed: ${asError(error).message}`));
+      })
+      .finally(() => {
+        this.pendingWrites--;
+      });
+  }
+
+  private writeMirror(key: string, value: string | null): void {
+    if (!this.mirror) return;
+    try {
+      if (value === null) this.mirror.removeItem(key);
+      else this.mirror.setItem(key, value);
+    } catch {
+      try {
+        this.mirror.removeItem(key); // never leave an older copy that would win at start-up
+      } catch {
+        // the mirror is unusable: IndexedDB still has the value
+      }
+    }
+  }
+}
+
+function asError(error: unknown): Error {
+  return error instanceof Error ? error : new Error(String(error));
+}
+
+function timeout(ms: number): Promise<never> {
+  return new Promise((_, reject) =>
+    setTimeout(() => reject(new Error(`IndexedDB did not open within ${ms} ms`)), ms),
+  );
+}
+
+/** The studio keys of a localStorage (or none when it cannot be read). */
+function studioEntries(storage: Storage | null): [string, string][] {
+  if (!storage) return [];
+  const out: [string, string][] = [];
+  try {
+    for (let i = 0; i < storage.length; i++) {
+      const key = storage.key(i);
+      if (key === null || !key.startsWith(STUDIO_PREFIX)) continue;
+      const value = storage.getItem(key);
+      if (value !== null) out.push([key, value]);
+    }
+  } catch {
+    return [];
+  }
+  return out;
+}
+
+/**
+ * Opens the studio's IndexedDB store and loads it, or resolves null when IndexedDB is missing,
+ * fails or does not answer in time (the studio then uses localStorage alone). The first time,
+ * the autosaves an earlier studio kept in localStorage are copied to IndexedDB (the migration);
+ * on every start a localStorage mirror value newer than IndexedDB's is written back to it.
+ */
+export async function openIndexedDbStorage(
+  mirror: Storage | null,
+  idb: IDBFactory | undefined = globalThis.indexedDB,
+): Promise<IndexedDbStorage | null> {
+  if (!idb) return null;
+  try {
+    const store = createStore(STUDIO_DB_NAME, STUDIO_DB_STORE);
+    const stored = await Promise.race([entries<IDBValidKey, unknown>(store), timeout(OPEN_TIMEOUT_MS)]);
+    const items = new Map<string, string>();
+    let migrated = false;
+    for (const [key, value] of stored) {
+      if (key === MIGRATED_MARKER) migrated = true;
+      else if (typeof key === "string")
+        // A value that is not text (written by something else) is kept as text, so that the
+        // lab's restore reports it as an unreadable scene instead of the studio failing here.
+        items.set(key, typeof value === "string" ? value : String(value));
+    }
+    const newer: [IDBValidKey, string][] = [];
+    for (const [key, value] of studioEntries(mirror)) {
+      if (items.get(key) !== value) {
+        items.set(key, value);
+        newer.push([key, value]);
+      }
+    }
+    if (!migrated) newer.push([MIGRATED_MARKER, new Date().toISOString()]);
+    if (newer.length > 0) await setMany(newer, store);
+    return new IndexedDbStorage(store, items, mirror);
+  } catch {
+    return null;
+  }
+}
