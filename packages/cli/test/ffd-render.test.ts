@@ -1,4 +1,4 @@
-import { spawnSync } from "node:child_process";
+import { spawn, spawnSync } from "node:child_process";
 import { existsSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
@@ -172,6 +172,48 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
       ).toBe(0);
     expect(red(join(dir, "fold.png"))).toBeGreaterThan(300);
     expect(red(join(dir, "plain.png"))).toBe(0);
+  });
+
+  it("stops on Ctrl-C (SIGINT) with exit 1, leaves no partial output and no Chromium running", async () => {
+    const dir = scratch();
+    const out = join(dir, "long.gif");
+    const child = spawn(
+      process.execPath,
+      [bin, "render", rod, "-o", out, "--size", "96x64", "--duration", "60"],
+      {
+        cwd: root,
+      },
+    );
+    let stderr = "";
+    child.stderr.setEncoding("utf8");
+    const exited = new Promise<number | null>((resolve) => child.on("close", resolve));
+    await new Promise<void>((resolve) => {
+      child.stderr.on("data", (text: string) => {
+        stderr += text;
+        if (stderr.includes("frames (")) resolve(); // frames are being drawn in Chromium
+      });
+    });
+    // Chromium, started by the CLI (playwright-core), is its child while frames are drawn.
+    const browsers = spawnSync("ps", ["-o", "pid=,comm=", "--ppid", String(child.pid)], { encoding: "utf8" })
+      .stdout.trim()
+      .split("\n")
+      .filter((line) => /chrom/i.test(line))
+      .map((line) => Number(line.trim().split(/\s+/)[0]));
+    expect(browsers.length).toBeGreaterThan(0);
+    child.kill("SIGINT");
+    expect(await exited).toBe(1);
+    expect(stderr.trim().split("\n").pop()).toBe("animlab: interrupted (SIGINT); nothing was written");
+    expect(readdirSync(dir)).toEqual([]);
+    // The CLI closed the browser before exiting.
+    const alive = (pid: number) => {
+      try {
+        process.kill(pid, 0);
+        return true;
+      } catch {
+        return false;
+      }
+    };
+    expect(browsers.filter(alive)).toEqual([]);
   });
 
   it("exits 1 with how to install Chromium when there is none, and writes nothing", () => {

@@ -39,11 +39,20 @@ export function findChromium(): string {
   );
 }
 
-/** Launches headless Chromium (a fresh temporary profile, deleted on close). */
+/** Launches headless Chromium (a fresh temporary profile, deleted on close). Close it in a finally. */
 export async function launchChromium(): Promise<Browser> {
   const executablePath = findChromium();
   try {
-    return await chromium.launch({ executablePath, headless: true, args: CHROMIUM_FLAGS });
+    // Signals are the CLI's: on Ctrl-C the frame loop stops after the current frame, discards
+    // the output and closes the browser itself (renderFrames, renderFfdCommand).
+    return await chromium.launch({
+      executablePath,
+      headless: true,
+      args: CHROMIUM_FLAGS,
+      handleSIGINT: false,
+      handleSIGTERM: false,
+      handleSIGHUP: false,
+    });
   } catch (error) {
     const reason = ((error as Error).message ?? String(error)).split("\n")[0];
     throw new CliError(`cannot start Chromium (${executablePath}): ${reason}`, EXIT_RUNTIME);
