@@ -182,6 +182,21 @@ test("hostile SVG files are refused with the file and the reason; nothing in the
       <image href="missing.png" onerror="window.__ran = 'onerror'"/>
       <path d="M 0 0 L NaN 10 L 5 5 Z"/>
     </svg>`,
+    /has an event handler \(onload\); active content is not imported/,
+  );
+  await refused(
+    "script.svg",
+    '<svg xmlns="http://www.w3.org/2000/svg"><script>window.__ran = "script"</script><path d="M0 0 L9 0 L9 9 Z"/></svg>',
+    /contains a <script> element/,
+  );
+  await refused(
+    "handler.svg",
+    '<svg xmlns="http://www.w3.org/2000/svg"><image href="missing.png" onerror="window.__ran = 1"/><path d="M0 0 L9 0 L9 9 Z"/></svg>',
+    /<image> has an event handler \(onerror\)/,
+  );
+  await refused(
+    "nan-path.svg",
+    '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 L NaN 10 L 5 5 Z"/></svg>',
     /<path> #1: path data/,
   );
   await refused(

@@ -224,6 +224,23 @@ describe("checkSvgText: size and nesting caps before parsing", () => {
   });
 });
 
+describe("checkSvgText: active content is refused before parsing", () => {
+  it("refuses <script> and on… handlers anywhere, but not the same words inside values or comments", () => {
+    const refused = (text: string, message: RegExp) =>
+      expect(() => checkSvgText(text, text.length)).toThrow(message);
+    refused("<svg><script>alert(1)</script></svg>", /contains a <script> element/);
+    refused('<svg><svg:script xlink:href="x.js"/></svg>', /contains a <script> element/);
+    refused('<svg onload="x()"><path d="M0 0"/></svg>', /<svg> has an event handler \(onload\)/);
+    refused(
+      '<svg>\n<image href="a.png"\n  ONERROR = "x()"/></svg>',
+      /<image> has an event handler \(ONERROR\)/,
+    );
+    refused('<svg><g id="a"onclick="x()"/></svg>', /\(onclick\)/);
+    const inert = `<svg><!-- <script> onload="x" --><path id="onion" d="M0 0 L1 1" data-note=' onclick=no'/><desc>the onload= text</desc></svg>`;
+    expect(() => checkSvgText(inert, inert.length)).not.toThrow();
+  });
+});
+
 describe("fitIntoBox: SVG (y down) into the keyframe's box (y up)", () => {
   it("scales uniformly to fit, centres and mirrors y", () => {
     const out = fitIntoBox(

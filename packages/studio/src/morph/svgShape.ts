@@ -55,8 +55,9 @@ export interface FlatOutline {
 export const SHAPE_TAGS = ["path", "polygon", "polyline", "rect", "circle", "ellipse", "line"] as const;
 
 /**
- * The nesting depth of the file's elements, by a scan of its tags (comments, CDATA, processing
- * instructions and declarations skipped), refused beyond `maxDepth` before any XML parser sees it.
+ * The file's size, its element count and nesting depth, by a scan of its tags (comments, CDATA,
+ * processing instructions and declarations skipped), and active content (scripts, event
+ * handlers): refused before any XML parser sees the text.
  */
 export function checkSvgText(text: string, bytes: number, limits: SvgImportLimits = SVG_IMPORT_LIMITS): void {
   if (bytes > limits.maxBytes)
@@ -69,6 +70,7 @@ export function checkSvgText(text: string, bytes: number, limits: SvgImportLimit
     if (match[1] === undefined) continue; // comment, CDATA, <?...?>, <!...>
     if (match[1] === "/") depth--;
     else {
+      refuseActiveContent(match[0]);
       elements++;
       if (elements > limits.maxElements) throw new SvgImportError(`more than ${limits.maxElements} elements`);
       if (match[2] !== "/") {
@@ -78,6 +80,24 @@ export function checkSvgText(text: string, bytes: number, limits: SvgImportLimit
       }
     }
   }
+}
+
+/**
+ * A start tag that could run code if the document were ever scripted: <script>, or an on…
+ * event-handler attribute (outside quoted values). Refused outright — the import only reads
+ * geometry, and refusing before parsing means no parser (nor a Content Security Policy report)
+ * ever sees a handler.
+ */
+function refuseActiveContent(tag: string): void {
+  const name = /^<([^\s/>]+)/.exec(tag)?.[1] ?? "";
+  if (/^(?:[\w.-]+:)?script$/i.test(name))
+    throw new SvgImportError("it contains a <script> element (active content is not imported)");
+  const outsideQuotes = tag.replace(/"[^"]*"|'[^']*'/g, '""');
+  const handler = /[\s"']((?:[\w.-]+:)?on[a-z]+)\s*=/i.exec(outsideQuotes);
+  if (handler)
+    throw new SvgImportError(
+      `<${name.slice(0, 40)}> has an event handler (${handler[1]}); active content is not imported`,
+    );
 }
 
 const number = (attributes: SvgShapeElement["attributes"], name: string, fallback?: number): number => {
