@@ -52,6 +52,7 @@ export {
   bernsteinWeights,
   bsplineWeights,
 } from "./ffd/basis.js";
+export { controlPointsBeforeDeformers, deformersAt } from "./ffd/deformerInverse.js";
 export { applyDeformer, type DeformerKind, type DeformerSpec, type LatticeAxis } from "./ffd/deformers.js";
 export {
   type FfdBinding,

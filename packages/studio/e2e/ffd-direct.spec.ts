@@ -157,3 +157,30 @@ test("off the mesh a press orbits; Alt+drag moves a mesh point in control-point 
   await expect.poll(async () => controlPoints(page)).not.toEqual(pointsBefore);
   await expect(page.getByTestId("ffd-bounds")).toHaveText(bounds!);
 });
+
+test("mid-animation, where the twist and bend act, the dragged point stays where it was dropped", async ({
+  studio: page,
+}) => {
+  await page.getByTestId("examples").selectOption("ffd-twisting-rod");
+  await expect.poll(async () => (await meshPixels(page)).blue).toBeGreaterThan(500);
+  const bounds = await page.getByTestId("ffd-bounds").textContent();
+  await page.getByTestId("ffd-time").fill("2");
+  await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(bounds);
+  await page.getByTestId("ffd-drag-mode").selectOption("mesh");
+  const before = await meshPixels(page);
+  const box = (await page.getByTestId("ffd-canvas").boundingBox())!;
+  const [x, y] = [box.x + before.cx, box.y + before.cy];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 30, y + 20, { steps: 6 });
+  await page.mouse.up();
+  await expect(page.getByTestId("undo")).toBeEnabled();
+  await expect.poll(async () => (await directDrag(page))?.active).toBe(false);
+  // After the store round trip (offsets before the deformers, solved by core) the vertex is on
+  // its target: within a tenth of a pixel, and moved on screen by the cursor's motion.
+  const drag = (await directDrag(page))!;
+  expect(distance3(drag.position, drag.target)).toBeLessThan(0.1 * drag.worldPerPixel);
+  expect(Math.abs(drag.screen[0] - (drag.startScreen[0] + 30))).toBeLessThan(1);
+  expect(Math.abs(drag.screen[1] - (drag.startScreen[1] + 20))).toBeLessThan(1);
+  await expect(page.getByTestId("ffd-time-readout")).toContainText("t = 2.00 s");
+});

@@ -1,11 +1,11 @@
 import { cylinderMesh, type FfdScene, LatticeAnimation, parseSceneOfKind } from "@animlab/core";
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { withLatticeChange } from "../src/ffd/ffdEdits.js";
+import { withShownLatticeChange } from "../src/ffd/ffdEdits.js";
 
 // The FFD lab's direct manipulation as it stores a drag: core's ΔP = B⁺ΔX for the dragged
 // vertex at the current time, then every control point's change stored in the scene
-// (withLatticeChange). Evaluating the stored scene again must put the vertex on its target.
+// (withShownLatticeChange). Evaluating the stored scene again must put the vertex on its target.
 
 const mesh = cylinderMesh(0.5, 4, 12, 12);
 const count = mesh.positions.length / 3;
@@ -57,7 +57,7 @@ function dragged(s: FfdScene, time: number, vertex: number, target: number[]): F
     ] as [number, number, number];
     if (delta.some((d) => d !== 0)) changes.push({ point, delta });
   }
-  return parseSceneOfKind(withLatticeChange(s, mesh.positions, time, changes), "ffd");
+  return parseSceneOfKind(withShownLatticeChange(s, mesh.positions, time, changes), "ffd");
 }
 
 describe("direct manipulation stored in the scene", () => {
@@ -97,9 +97,9 @@ describe("direct manipulation stored in the scene", () => {
       fc.property(
         fc.integer({ min: 0, max: count - 1 }),
         fc.tuple(
-          fc.double({ min: -1, max: 1 }),
-          fc.double({ min: -1, max: 1 }),
-          fc.double({ min: -1, max: 1 }),
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: -1, max: 1, noNaN: true }),
+          fc.double({ min: -1, max: 1, noNaN: true }),
         ),
         (vertex, delta) => {
           const start = scene({});
@@ -111,5 +111,38 @@ describe("direct manipulation stored in the scene", () => {
       ),
       { numRuns: 40 },
     );
+  });
+
+  it("where deformers act (a twisting, bending rod at t = 2 s), the vertex still reaches its target", () => {
+    const start = scene({
+      duration: 4,
+      deformers: [
+        { type: "twist", axis: "t", from: 0, to: Math.PI },
+        { type: "bend", axis: "t", from: 0, to: 1.0471975511965976 },
+      ],
+    });
+    const from = deformedAt(start, 2, 100);
+    const target = [from[0]! + 0.3, from[1]! - 0.2, from[2]! + 0.25];
+    const next = dragged(start, 2, 100, target);
+    const reached = deformedAt(next, 2, 100);
+    // Offsets kept in the scene are rounded to 1e-6 (ffdEdits), hence the tolerance.
+    for (let a = 0; a < 3; a++) expect(Math.abs(reached[a]! - target[a]!)).toBeLessThan(1e-5);
+  });
+
+  it("a gizmo move under deformers leaves the control point where it was dropped", () => {
+    const start = scene({ duration: 4, deformers: [{ type: "twist", axis: "t", from: 0, to: 2 }] });
+    const shown = Float64Array.from(new LatticeAnimation(start, mesh.positions).setTime(3));
+    const animation = new LatticeAnimation(start, mesh.positions);
+    const c = animation.ffd.index(2, 3, 0) * 3;
+    const next = parseSceneOfKind(
+      withShownLatticeChange(start, mesh.positions, 3, [{ point: [2, 3, 0], delta: [0.5, 0.1, -0.2] }]),
+      "ffd",
+    );
+    const after = new LatticeAnimation(next, mesh.positions).setTime(3);
+    const expected = [shown[c]! + 0.5, shown[c + 1]! + 0.1, shown[c + 2]! - 0.2];
+    for (let a = 0; a < 3; a++) expect(Math.abs(after[c + a]! - expected[a]!)).toBeLessThan(1e-5);
+    // The other control points stay where they were shown.
+    for (let k = 0; k < shown.length; k++)
+      if (k < c || k >= c + 3) expect(Math.abs(after[k]! - shown[k]!)).toBeLessThan(1e-12);
   });
 });

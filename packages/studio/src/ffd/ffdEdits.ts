@@ -1,4 +1,4 @@
-import { type FfdScene, LatticeAnimation } from "@animlab/core";
+import { controlPointsBeforeDeformers, deformersAt, type FfdScene, LatticeAnimation } from "@animlab/core";
 
 /** Keyframe times closer than this are the same keyframe (seconds). */
 const SAME_TIME = 1e-6;
@@ -64,6 +64,54 @@ export function withLatticeChange(
     (next, { point, delta }) => withControlPointMoved(next, positions, time, point, delta),
     scene,
   );
+}
+
+/**
+ * A change made on the lattice as shown at `time` (after the scene's deformers: a gizmo drag,
+ * a direct-manipulation solve), stored so that the scene shows exactly that lattice there:
+ * where deformers act at `time`, each moved point's offset before the deformers is solved by
+ * core (controlPointsBeforeDeformers: D_t(rest + offset) = the dragged point), then stored by
+ * withLatticeChange. Without deformers this is withLatticeChange itself.
+ */
+export function withShownLatticeChange(
+  scene: FfdScene,
+  positions: ArrayLike<number>,
+  time: number,
+  changes: readonly { point: readonly [number, number, number]; delta: readonly [number, number, number] }[],
+): FfdScene {
+  // Deformers at their identity amount (twist and bend 0, taper and squash 1: at t = 0 in the
+  // examples) leave the shown lattice as it is: the change is stored as it was made.
+  const deformers = deformersAt(scene.animation, time).filter((d) =>
+    d.type === "twist" || d.type === "bend" ? d.amount !== 0 : d.amount !== 1,
+  );
+  if (deformers.length === 0 || changes.length === 0)
+    return withLatticeChange(scene, positions, time, changes);
+  const bare = new LatticeAnimation(
+    { ...scene, animation: { ...scene.animation, deformers: [] } },
+    positions,
+  );
+  const before = Float64Array.from(bare.setTime(time));
+  const shown = Float64Array.from(new LatticeAnimation(scene, positions).setTime(time));
+  const index = (point: readonly [number, number, number]) =>
+    bare.ffd.index(point[0], point[1], point[2]) * 3;
+  const target = Float64Array.from(shown);
+  for (const { point, delta } of changes) {
+    const c = index(point);
+    for (let a = 0; a < 3; a++) target[c + a] = target[c + a]! + delta[a]!;
+  }
+  // Only the moved points are solved; the others keep their offsets.
+  const moved = changes.map(({ point }) => index(point));
+  const solved = controlPointsBeforeDeformers(
+    bare.lattice,
+    deformers,
+    moved.flatMap((c) => [target[c]!, target[c + 1]!, target[c + 2]!]),
+    moved.flatMap((c) => [before[c]!, before[c + 1]!, before[c + 2]!]),
+  );
+  const preChanges = changes.map(({ point }, r) => ({
+    point,
+    delta: [0, 1, 2].map((a) => solved[3 * r + a]! - before[moved[r]! + a]!) as [number, number, number],
+  }));
+  return withLatticeChange(scene, positions, time, preChanges);
 }
 
 /** Every control point's keyframed offset at `time` (core's interpolation, without the deformers). */

@@ -9,13 +9,7 @@ import { validateAnimationSettings } from "@animlab/core/animation";
 import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import "../ffd/ffd.css";
-import {
-  withControlPointMoved,
-  withDivisions,
-  withLatticeChange,
-  withLatticeReset,
-  withMeshFile,
-} from "../ffd/ffdEdits.js";
+import { withDivisions, withLatticeReset, withMeshFile, withShownLatticeChange } from "../ffd/ffdEdits.js";
 import { FfdExplainPanel, type FfdPanelActions, FfdSettingsPanel, FfdTimeline } from "../ffd/ffdPanels.js";
 import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
 import type { FfdView } from "../ffd/ffdView.js";
@@ -163,9 +157,11 @@ export function createFfdLab(context: LabContext): LabStartup {
           const target = view.loaded!;
           const points = indices.map((i) => target.pointIndex(i));
           edit(`Move ${points.map((p) => `P${p.join("")}`).join(", ")}`, (scene) =>
-            points.reduce(
-              (next, point) => withControlPointMoved(next, target.restPositions, time, point, delta),
+            withShownLatticeChange(
               scene,
+              target.restPositions,
+              time,
+              points.map((point) => ({ point, delta })),
             ),
           );
         },
@@ -173,7 +169,7 @@ export function createFfdLab(context: LabContext): LabStartup {
           const target = view.loaded!;
           const moves = changes.map(({ index, delta }) => ({ point: target.pointIndex(index), delta }));
           edit(`Drag vertex ${vertex}`, (scene) =>
-            withLatticeChange(scene, target.restPositions, time, moves),
+            withShownLatticeChange(scene, target.restPositions, time, moves),
           );
           changed.emit(); // shows the stored scene (or the old one if the change was refused)
         },
