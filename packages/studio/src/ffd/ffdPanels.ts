@@ -148,7 +148,7 @@ export class FfdSettingsPanel {
       }),
       el("p", {
         className: "hint",
-        text: "A drag is stored as a keyframe move at the current time (without keyframes, or with one: in that single, static keyframe).",
+        text: "A drag is stored as a keyframe move at the current time (without keyframes, or with one: in that single, static keyframe); where deformers act, as the move before them that gives the dragged lattice.",
       }),
       this.selection,
       el("h2", { text: "Mesh" }),
