@@ -1,6 +1,13 @@
 import { type MorphScene, parseSceneOfKind } from "@animlab/core";
 import { describe, expect, it } from "vitest";
-import { hintLetter, withHintAdded, withHintRemoved, withKeyShapeImported } from "../src/morph/morphEdits.js";
+import {
+  hintLetter,
+  withHintAdded,
+  withHintRemoved,
+  withKeyPointDeleted,
+  withKeyPointInserted,
+  withKeyShapeImported,
+} from "../src/morph/morphEdits.js";
 
 const square = [
   [0, 0],
@@ -67,5 +74,50 @@ describe("withKeyShapeImported", () => {
     expect(same.notes).toEqual([]);
     expect(same.scene.morph.correspondence.mode).toBe("index");
     expect(same.scene.keyframes[1]!.shape.features).toBeUndefined();
+  });
+});
+
+describe("hints follow their points through inserts and deletes", () => {
+  const hinted = (mode: "index" | "auto") =>
+    parseSceneOfKind(
+      {
+        ...scene([
+          [1, 2],
+          [3, 0],
+        ]),
+        morph: {
+          ...scene().morph,
+          correspondence: {
+            mode,
+            hints: [
+              [1, 2],
+              [3, 0],
+            ],
+          },
+        },
+      },
+      "morph",
+    );
+
+  it("with index correspondence, both sides of every hint are renumbered; a deleted point's hints go", () => {
+    expect(withKeyPointInserted(hinted("index"), 0, 2, [5, 5]).morph.correspondence.hints).toEqual([
+      [1, 3],
+      [4, 0],
+    ]);
+    expect(withKeyPointDeleted(hinted("index"), 1, 0).morph.correspondence.hints).toEqual([[0, 1]]);
+  });
+
+  it("with automatic correspondence and two keyframes, only the edited keyframe's side moves", () => {
+    expect(withKeyPointInserted(hinted("auto"), 0, 0, [5, 5]).morph.correspondence.hints).toEqual([
+      [2, 2],
+      [4, 0],
+    ]);
+    expect(withKeyPointInserted(hinted("auto"), 1, 1, [5, 5]).morph.correspondence.hints).toEqual([
+      [1, 3],
+      [3, 0],
+    ]);
+    const deleted = withKeyPointDeleted(hinted("auto"), 0, 1);
+    expect(deleted.morph.correspondence.hints).toEqual([[2, 0]]);
+    expect(() => parseSceneOfKind(deleted, "morph")).not.toThrow();
   });
 });

@@ -58,30 +58,68 @@ export function withKeyPointInserted(
   point: Point,
 ): MorphScene {
   const everyKey = scene.morph.correspondence.mode === "index";
-  return {
-    ...scene,
-    keyframes: scene.keyframes.map((k, i) => {
-      if (i !== key && !everyKey) return k;
-      const points = [...k.shape.points] as Point[];
-      const at = Math.min(index, points.length);
-      points.splice(at, 0, i === key ? point : companionPoint(k.shape.points as Point[], at, scene.closed));
-      const features = k.shape.features?.map((f) => (f >= at ? f + 1 : f));
-      return withShape(k, points, features);
-    }),
-  };
+  const at = Math.min(index, scene.keyframes[key]!.shape.points.length);
+  return withHintsRenumbered(
+    {
+      ...scene,
+      keyframes: scene.keyframes.map((k, i) => {
+        if (i !== key && !everyKey) return k;
+        const points = [...k.shape.points] as Point[];
+        const here = Math.min(index, points.length);
+        points.splice(
+          here,
+          0,
+          i === key ? point : companionPoint(k.shape.points as Point[], here, scene.closed),
+        );
+        const features = k.shape.features?.map((f) => (f >= here ? f + 1 : f));
+        return withShape(k, points, features);
+      }),
+    },
+    key,
+    (p) => (p >= at ? p + 1 : p),
+  );
 }
 
 export function withKeyPointDeleted(scene: MorphScene, key: number, index: number): MorphScene {
   const everyKey = scene.morph.correspondence.mode === "index";
-  return {
-    ...scene,
-    keyframes: scene.keyframes.map((k, i) => {
-      if (i !== key && !everyKey) return k;
-      const points = k.shape.points.filter((_, j) => j !== index) as Point[];
-      const features = k.shape.features?.filter((f) => f !== index).map((f) => (f > index ? f - 1 : f));
-      return withShape(k, points, features);
-    }),
-  };
+  return withHintsRenumbered(
+    {
+      ...scene,
+      keyframes: scene.keyframes.map((k, i) => {
+        if (i !== key && !everyKey) return k;
+        const points = k.shape.points.filter((_, j) => j !== index) as Point[];
+        const features = k.shape.features?.filter((f) => f !== index).map((f) => (f > index ? f - 1 : f));
+        return withShape(k, points, features);
+      }),
+    },
+    key,
+    (p) => (p === index ? null : p > index ? p - 1 : p),
+  );
+}
+
+/**
+ * Hints [i, j] follow their points when keyframe `key`'s points are renumbered (`map`, null for
+ * a deleted point, whose hints go). Point i of a hint is a point of every keyframe but the last,
+ * j of every keyframe but the first: with index correspondence every keyframe is renumbered alike
+ * (both sides follow); with two keyframes, editing the first renumbers i and the second j. With
+ * automatic correspondence and more keyframes one side names points of several keyframes, only
+ * one of which changed, so the hints stay as they are.
+ */
+function withHintsRenumbered(scene: MorphScene, key: number, map: (p: number) => number | null): MorphScene {
+  const { correspondence } = scene.morph;
+  if (correspondence.hints.length === 0) return scene;
+  const everyKey = correspondence.mode === "index";
+  const two = scene.keyframes.length === 2;
+  if (!everyKey && !two) return scene;
+  const first = everyKey || key === 0;
+  const second = everyKey || key === 1;
+  const hints: [number, number][] = [];
+  for (const [i, j] of correspondence.hints) {
+    const ni = first ? map(i) : i;
+    const nj = second ? map(j) : j;
+    if (ni !== null && nj !== null) hints.push([ni, nj]);
+  }
+  return withMorph(scene, { correspondence: { ...correspondence, hints } });
 }
 
 /** The fewest points a keyframe of this scene may have. */
