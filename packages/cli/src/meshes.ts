@@ -10,6 +10,7 @@ import { STLLoader } from "three/addons/loaders/STLLoader.js";
 import { mergeVertices } from "three/addons/utils/BufferGeometryUtils.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "./exitCodes.js";
 import { gltfGeometry } from "./gltfInput.js";
+import { checkObjText, checkPlyBytes, checkStlBytes, quietly } from "./meshFileChecks.js";
 
 const require = createRequire(import.meta.url);
 /** Mesh files larger than this are refused before reading. */
@@ -17,6 +18,18 @@ export const MAX_MESH_BYTES = 256 * 1024 * 1024;
 
 /** An indexed triangle mesh from a three.js geometry (positions welded where they coincide). */
 function fromGeometry(geometry: BufferGeometry, source: string): TriangleMesh {
+  // Indices are checked before welding, which would read past the positions (NaN).
+  const given = geometry.getIndex();
+  const count = geometry.getAttribute("position")?.count ?? 0;
+  if (given) {
+    for (let i = 0; i < given.count; i++) {
+      if (given.getX(i) >= count)
+        throw new CliError(
+          `${source}: triangle index ${given.getX(i)} is out of range (${count} vertices)`,
+          EXIT_BAD_INPUT,
+        );
+    }
+  }
   const welded = mergeVertices(geometry.deleteAttribute("normal").deleteAttribute("uv"));
   const position = welded.getAttribute("position");
   if (!position || position.count === 0)
@@ -124,7 +137,9 @@ export function loadFfdMesh(spec: FfdMeshSpec, sceneFile: string): TriangleMesh 
   const extension = extname(file).toLowerCase();
   try {
     if (extension === ".obj") {
-      const group = new OBJLoader().parse(bytes.toString("utf8"));
+      const text = bytes.toString("utf8");
+      checkObjText(text, file);
+      const group = quietly(() => new OBJLoader().parse(text)).result;
       const parts: BufferGeometry[] = [];
       group.traverse((object) => {
         const geometry = (object as { geometry?: BufferGeometry }).geometry;
@@ -137,8 +152,14 @@ export function loadFfdMesh(spec: FfdMeshSpec, sceneFile: string): TriangleMesh 
       return fromGeometry(merged, file);
     }
     const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
-    if (extension === ".stl") return fromGeometry(new STLLoader().parse(buffer), file);
-    if (extension === ".ply") return fromGeometry(new PLYLoader().parse(buffer), file);
+    if (extension === ".stl") {
+      checkStlBytes(bytes, file);
+      return fromGeometry(quietly(() => new STLLoader().parse(buffer)).result, file);
+    }
+    if (extension === ".ply") {
+      checkPlyBytes(bytes, file);
+      return fromGeometry(quietly(() => new PLYLoader().parse(buffer)).result, file);
+    }
   } catch (error) {
     throw readableError(error, file, extension);
   }
