@@ -56,7 +56,7 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
   program
     .command("render")
     .description(
-      "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM or PNG sequence. FFD scenes are drawn in 3D by three.js in headless Chromium (CHROMIUM_PATH, default /usr/bin/chromium): .png (time 0) or an animation.",
+      "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM or PNG sequence. FFD scenes are drawn in 3D by three.js in headless Chromium (CHROMIUM_PATH, default /usr/bin/chromium): .png (time 0, or --frames N) or an animation.",
     )
     .argument("<scene>", "scene file (.json)")
     .requiredOption(

@@ -106,6 +106,22 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
     expect(Array.from(rgba.subarray(0, 3))).toEqual([0xf4, 0xf5, 0xf7]);
   });
 
+  it("writes a PNG of one frame with --frames N: the bent rod at t = 4 s differs from t = 0", () => {
+    const dir = scratch();
+    const start = join(dir, "start.png");
+    const end = join(dir, "end.png");
+    expect(animlab(["render", rod, "-o", start, "--size", "160x120", "-q"]).code).toBe(0);
+    expect(animlab(["render", rod, "-o", end, "--size", "160x120", "--frames", "96", "-q"]).code).toBe(0);
+    const a = decodePng(readFileSync(start));
+    const b = decodePng(readFileSync(end));
+    expect([b.width, b.height]).toEqual([160, 120]);
+    let differing = 0;
+    for (let i = 0; i < a.rgba.length; i += 4)
+      if (a.rgba[i] !== b.rgba[i] || a.rgba[i + 2] !== b.rgba[i + 2]) differing++;
+    expect(differing).toBeGreaterThan(500);
+    expect(meshAndLattice(b.rgba).mesh).toBeGreaterThan(150);
+  });
+
   it("writes a GIF with every frame at the scene's timing (or --fps); the teapot squashes, so frames differ", () => {
     const out = join(scratch(), "teapot.gif");
     const run = animlab(["render", teapot, "-o", out, "--size", "160x120", "--fps", "2", "-q"]);
@@ -238,7 +254,18 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
         /--animate: an FFD scene is animated by its own lattice/,
       ],
       [["-o", join(dir, "x.png"), "--scale", "2"], /--scale applies to 2D pictures; use --size/],
-      [["-o", join(dir, "x.png"), "--fps", "5"], /--fps applies to an animated output/],
+      [
+        ["-o", join(dir, "x.png"), "--fps", "5"],
+        /--fps applies to an animated output .* or to a \.png with --frames N only/,
+      ],
+      [
+        ["-o", join(dir, "x.png"), "--frames", "0:3"],
+        /--frames 0:3: a \.png is one frame; give one frame number/,
+      ],
+      [
+        ["-o", join(dir, "x.png"), "--frames", "97"],
+        /--frames: firstFrame must be an integer in \[0, 96\]; got 97/,
+      ],
       [
         ["-o", join(dir, "x.mp4"), "--size", "321x240"],
         /MP4 \(H\.264, 4:2:0\) needs an even width and height/,

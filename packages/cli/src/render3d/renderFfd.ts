@@ -41,7 +41,8 @@ export const FFD_OUTPUTS = `.png or ${ANIMATION_OUTPUTS}`;
 /**
  * `animlab render <ffd scene> -o out.png|out.gif|out.mp4|out.webm|frames/`: the deformed mesh
  * and its lattice drawn by three.js in headless Chromium (FfdBrowserRenderer), every frame's
- * vertices computed by core in Node; a .png is the scene at time 0, an animation every frame of
+ * vertices computed by core in Node; a .png is the scene at time 0 (or at frame N with
+ * --frames N), an animation every frame of
  * the lattice animation at the scene's fps and duration (or --fps, --duration, --frames, --size,
  * --loop), through the same writers as the 2D scenes. Inputs are checked first (exit 2); no
  * Chromium or a renderer failure is exit 1 and leaves no partial output.
@@ -68,10 +69,17 @@ export async function renderFfdCommand(
   if (options.given("scale"))
     throw new CliError("--scale applies to 2D pictures; use --size for an FFD picture", EXIT_BAD_INPUT);
   if (kind === null) {
-    const given = (["fps", "duration", "frames", "loop"] as const).find((name) => options.given(name));
-    if (given)
+    // A picture is frame 0, or the one frame `--frames N` names (at the scene's or --fps rate).
+    const single = options.frames !== undefined && /^\s*\d+\s*$/.test(options.frames);
+    if (options.frames !== undefined && !single)
       throw new CliError(
-        `--${given} applies to an animated output (${ANIMATION_OUTPUTS}) only`,
+        `--frames ${options.frames}: a .png is one frame; give one frame number (or write ${ANIMATION_OUTPUTS})`,
+        EXIT_BAD_INPUT,
+      );
+    const given = (["fps", "duration", "loop"] as const).find((name) => options.given(name));
+    if (given && (!single || given === "loop"))
+      throw new CliError(
+        `--${given} applies to an animated output (${ANIMATION_OUTPUTS}) or to a .png with --frames N only`,
         EXIT_BAD_INPUT,
       );
   }
@@ -128,7 +136,7 @@ export async function renderFfdCommand(
   const foldOver = scene.display.showFoldOver;
   try {
     if (kind === null) {
-      const picture = await renderer.draw(deformed.at(0, foldOver), true);
+      const picture = await renderer.draw(deformed.at(timing.frameTime(0), foldOver), true);
       writeFileAtomic(output, picture.asPng(), force);
       return { output, kind, frameCount: 1, width, height, fps: timing.fps };
     }
