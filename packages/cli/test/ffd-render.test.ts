@@ -278,6 +278,17 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
       expect(run.code, args.join(" ")).toBe(2);
       expect(run.stderr).toMatch(message);
     }
-    expect(readdirSync(dir)).toEqual([]);
+    // A bad mesh file is bad input (exit 2) even without Chromium.
+    writeFileSync(join(dir, "bad.obj"), "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    writeFileSync(
+      join(dir, "bad.json"),
+      JSON.stringify({ version: 1, kind: "ffd", mesh: { type: "file", path: "bad.obj" } }),
+    );
+    const bad = animlab(["render", join(dir, "bad.json"), "-o", join(dir, "bad.png")], {
+      CHROMIUM_PATH: "/nonexistent",
+    });
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/bad\.obj: .*not a finite number/);
+    expect(readdirSync(dir).sort()).toEqual(["bad.json", "bad.obj"]);
   });
 });

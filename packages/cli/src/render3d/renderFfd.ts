@@ -108,10 +108,10 @@ export async function renderFfdCommand(
     const warning = gifTimingWarning(timing.fps);
     if (warning && options.progress !== "quiet") writeError(`animlab: warning: ${warning}\n`);
   }
-  findChromium();
-
   const mesh = await loadFfdMeshAsync(scene.mesh, sceneFile);
   const deformed = new DeformedMesh(scene, mesh);
+  // Every input is good (exit 2 otherwise); now the renderer (exit 1 without Chromium).
+  findChromium();
   const { lattice } = deformed.animation;
   const renderer = await FfdBrowserRenderer.open({
     width,
