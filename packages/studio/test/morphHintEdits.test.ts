@@ -9,7 +9,7 @@ import {
   withKeyShapeImported,
 } from "../src/morph/morphEdits.js";
 
-const square = [
+const square: [number, number][] = [
   [0, 0],
   [10, 0],
   [10, 10],
