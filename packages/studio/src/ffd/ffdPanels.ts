@@ -208,7 +208,10 @@ export class FfdSettingsPanel {
     const { step } = stats;
     this.stepTime.textContent =
       `last step: ${step.total.toFixed(1)} ms = evaluate ${step.evaluate.toFixed(1)} + normals ${step.normals.toFixed(1)} + fold-over ${step.foldOver.toFixed(1)} + colours ${step.colors.toFixed(1)} + bounds ${step.bounds.toFixed(1)}` +
-      (step.normalsWorker === null ? "" : ` · normals in a worker: ${step.normalsWorker.toFixed(1)} ms`);
+      (step.normalsWorker === null ? "" : ` · normals in a worker: ${step.normalsWorker.toFixed(1)} ms`) +
+      (step.split === null
+        ? ""
+        : ` · split: ${step.split.mainVertices} vertices here + ${step.split.workerVertices} in a worker (${step.split.workerEvaluate.toFixed(1)} ms there), complete after ${step.split.latency.toFixed(1)} ms`);
   }
 
   showMeasured(text: string): void {

@@ -35,6 +35,8 @@ import { GLTFExporter } from "three/addons/exporters/GLTFExporter.js";
 import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
 import { el } from "../ui/dom.js";
 import { THEME_3D } from "../view3d/theme.js";
+import { DeformPipeline, type SplitStep } from "./deformPipeline.js";
+import { emptyBounds, rangeBounds } from "./deformSplit.js";
 import { ffdMesh, ffdMeshKey } from "./ffdMeshes.js";
 import { NormalsPipeline } from "./normalsPipeline.js";
 
@@ -93,6 +95,18 @@ export interface DeformStats {
     normals: number;
     /** The worker's last normals computation (off the main thread), or null. */
     normalsWorker: number | null;
+    /**
+     * A large mesh's evaluation split with a worker (deformPipeline.ts), or null when the step
+     * was synchronous: `evaluate` and `bounds` are then the main thread's share only.
+     */
+    split: {
+      mainVertices: number;
+      workerVertices: number;
+      /** The worker's evaluation (and bounds) of its range, off the main thread. */
+      workerEvaluate: number;
+      /** From the step's start to its positions being complete, both threads (wall clock). */
+      latency: number;
+    } | null;
     foldOver: number;
     colors: number;
     bounds: number;
@@ -103,6 +117,22 @@ export interface DeformStats {
   foldOverDeferred: boolean;
   bounds: [number[], number[]];
   lattice: [number, number, number];
+}
+
+/** The canvas's ffdTestHooks (for tests and tools; see FfdView.testHooks). */
+export interface FfdTestHooks {
+  /** True while a split deformation step is out (the shown positions are about to change). */
+  pending(): boolean;
+  /** The shown positions against a synchronous core evaluation, bit for bit. */
+  compareWithSynchronous(): {
+    vertices: number;
+    /** Vertices whose shown position differs in any bit from the synchronous evaluation's. */
+    mismatches: number;
+    firstMismatch: number | null;
+    /** Vertices the synchronous evaluation moves away from the rest mesh. */
+    moved: number;
+    time: number;
+  };
 }
 
 /** The last direct-manipulation drag, published for tests and tools (data-direct-drag). */
@@ -126,6 +156,8 @@ interface MeshDrag {
   start: Vector3;
   /** The control points at the press (the gesture's change is the difference on release). */
   startPoints: Float64Array;
+  /** Room for core's deform of the dragged vertex alone (3 (vertex + 1) numbers). */
+  probe: Float32Array;
 }
 
 interface Built {
@@ -189,6 +221,7 @@ export class FfdView {
   private frame = 0;
   private pointSize = 0.05;
   private normals = new Float32Array(0);
+  private readonly box = new Float64Array(6);
   private colors = new Float32Array(0);
   /** Per vertex: 1 folded (red), 0 not, 2 colour not written yet. */
   private foldFlags = new Uint8Array(0);
@@ -211,6 +244,11 @@ export class FfdView {
     this.events.redrawn();
     this.requestRender();
   });
+  /** A large mesh's full evaluation, split between the main thread and a worker. */
+  private readonly deformPipeline = new DeformPipeline(
+    (step) => this.onSplitLanded(step),
+    () => this.settle(true),
+  );
   stats: DeformStats | null = null;
 
   constructor(private readonly events: FfdViewEvents) {
@@ -269,6 +307,47 @@ export class FfdView {
       if (event.buttons === 0 && !this.drag && !this.meshDrag) this.updateHover(event);
     });
     new ResizeObserver(() => this.resize()).observe(this.element);
+    Object.defineProperty(this.canvas, "ffdTestHooks", { value: this.testHooks() });
+  }
+
+  /**
+   * For tests and tools (the canvas's ffdTestHooks): whether a split step is still out, and
+   * the shown positions against a synchronous core evaluation of the shown scene at the shown
+   * time (a new LatticeAnimation, bind and deform on the main thread), compared bit for bit.
+   */
+  private testHooks(): FfdTestHooks {
+    return {
+      pending: () => this.deformPipeline.busy,
+      compareWithSynchronous: () => {
+        const built = this.built;
+        const scene = this.shownScene;
+        if (!built || !scene) throw new Error("the FFD view shows no mesh");
+        const animation = new LatticeAnimation(scene, built.mesh.positions);
+        animation.setTime(this.shownTime);
+        const binding = animation.ffd.bind(built.mesh.positions);
+        const expected = animation.ffd.deform(binding, new Float32Array(built.mesh.positions.length));
+        const shown = new Uint32Array(
+          this.positions.buffer,
+          this.positions.byteOffset,
+          this.positions.length,
+        );
+        const bits = new Uint32Array(expected.buffer);
+        const rest = built.mesh.positions;
+        let mismatches = 0;
+        let firstMismatch: number | null = null;
+        let moved = 0;
+        for (let v = 0; v < binding.count; v++) {
+          const o = 3 * v;
+          if (shown[o] !== bits[o] || shown[o + 1] !== bits[o + 1] || shown[o + 2] !== bits[o + 2]) {
+            mismatches++;
+            firstMismatch ??= v;
+          }
+          if (expected[o] !== rest[o] || expected[o + 1] !== rest[o + 1] || expected[o + 2] !== rest[o + 2])
+            moved++;
+        }
+        return { vertices: binding.count, mismatches, firstMismatch, moved, time: this.shownTime };
+      },
+    };
   }
 
   /** The undeformed mesh positions (for the lab's edits, which fit the lattice to them). */
@@ -324,7 +403,10 @@ export class FfdView {
       const binding = latticeChanged ? animation.ffd.bind(mesh!.positions) : old.binding;
       this.built = { meshKey, bindKey, mesh: mesh!, animationOf: scene.animation, animation, binding };
       if (meshChanged) this.setMeshGeometry(mesh!);
-      if (latticeChanged) this.buildSpheres();
+      if (latticeChanged) {
+        this.buildSpheres();
+        this.deformPipeline.setBinding(animation.ffd, binding, mesh!.positions, this.positions);
+      }
       return { mesh: meshChanged, lattice: latticeChanged };
     } catch (error) {
       this.events.error(error instanceof Error ? error.message : String(error));
@@ -353,14 +435,49 @@ export class FfdView {
     return this.geometry.getAttribute("position").array as Float32Array;
   }
 
-  /** The full evaluation: LatticeAnimation.setTime, then core's deform of every vertex. */
+  /**
+   * The full evaluation: LatticeAnimation.setTime, then core's deform of every vertex, split
+   * with a worker for a large mesh (the positions land a moment later, onSplitLanded), on the
+   * main thread for a small one and for an exported frame (which must be complete now).
+   */
   private deformAll(scene: FfdScene, time: number): void {
     const built = this.built!;
     built.animation.setTime(time);
+    if (!this.exporting && this.deformPipeline.request(built.animation.ffd, built.binding)) {
+      this.canvas.dataset.deformPending = "true";
+      return;
+    }
+    this.deformPipeline.cancel();
     const started = performance.now();
     built.animation.ffd.deform(built.binding, this.positions);
     const deformMs = performance.now() - started;
     this.afterPositions(scene, deformMs, null);
+  }
+
+  /** A split step's positions are in the mesh: the rest of the step, and a redraw. */
+  private onSplitLanded(step: SplitStep): void {
+    this.canvas.dataset.deformPending = String(this.deformPipeline.busy);
+    if (!this.built || !this.shownScene) return;
+    this.afterPositions(this.shownScene, step.evaluateMs, null, step);
+    this.canvas.dataset.normalsPending = String(this.normalsPipeline.waiting);
+    this.events.redrawn();
+    this.requestRender();
+  }
+
+  /**
+   * Before the positions are read or written in place (a gizmo or mesh drag starts, an
+   * export): a split step still out is dropped and the current lattice evaluated now, on the
+   * main thread (`always`: also when none is out, after the worker failed).
+   */
+  private settle(always = false): void {
+    if (!this.built || !this.shownScene || !(always || this.deformPipeline.busy)) return;
+    this.deformPipeline.cancel();
+    this.canvas.dataset.deformPending = "false";
+    const started = performance.now();
+    this.built.animation.ffd.deform(this.built.binding, this.positions);
+    this.afterPositions(this.shownScene, performance.now() - started, null);
+    this.events.redrawn();
+    this.requestRender();
   }
 
   /**
@@ -371,7 +488,12 @@ export class FfdView {
    * deformation itself) runs in the step while it is cheap (FOLD_INLINE_MS); for a larger mesh
    * it runs once the mesh has been still for FOLD_SETTLE_MS, so drags and playback stay fluid.
    */
-  private afterPositions(scene: FfdScene, deformMs: number, dragMs: number | null): void {
+  private afterPositions(
+    scene: FfdScene,
+    deformMs: number,
+    dragMs: number | null,
+    split: SplitStep | null = null,
+  ): void {
     const built = this.built!;
     const positions = this.positions;
     const t0 = performance.now();
@@ -393,23 +515,9 @@ export class FfdView {
       }, FOLD_SETTLE_MS);
     }
     const t2 = performance.now();
-    let x0 = Number.POSITIVE_INFINITY;
-    let y0 = Number.POSITIVE_INFINITY;
-    let z0 = Number.POSITIVE_INFINITY;
-    let x1 = Number.NEGATIVE_INFINITY;
-    let y1 = Number.NEGATIVE_INFINITY;
-    let z1 = Number.NEGATIVE_INFINITY;
-    for (let o = 0; o < positions.length; o += 3) {
-      const x = positions[o]!;
-      const y = positions[o + 1]!;
-      const z = positions[o + 2]!;
-      if (x < x0) x0 = x;
-      if (x > x1) x1 = x;
-      if (y < y0) y0 = y;
-      if (y > y1) y1 = y;
-      if (z < z0) z0 = z;
-      if (z > z1) z1 = z;
-    }
+    // A split step's bounds come with it (each thread bounded its own range).
+    const box = split ? split.bounds : rangeBounds(positions, 0, positions.length / 3, emptyBounds(this.box));
+    const [x0, y0, z0, x1, y1, z1] = [box[0]!, box[1]!, box[2]!, box[3]!, box[4]!, box[5]!];
     this.geometry.getAttribute("position").needsUpdate = true;
     this.geometry.boundingBox ??= new Box3();
     this.geometry.boundingSphere ??= new Sphere();
@@ -418,14 +526,21 @@ export class FfdView {
     this.geometry.boundingBox.getBoundingSphere(this.geometry.boundingSphere);
     const t3 = performance.now();
     const evaluate = dragMs ?? deformMs;
+    const bounds = t3 - t2 + (split?.boundsMs ?? 0);
     const step = {
       evaluate,
       normals: t1 - t0,
       normalsWorker: normalsNow ? null : this.normalsPipeline.workerMs,
+      split: split && {
+        mainVertices: split.mainVertices,
+        workerVertices: split.workerVertices,
+        workerEvaluate: split.workerMs,
+        latency: split.latencyMs + (t3 - t0),
+      },
       foldOver: foldOver,
       colors,
-      bounds: t3 - t2,
-      total: evaluate + (t1 - t0) + foldOver + colors + (t3 - t2),
+      bounds,
+      total: evaluate + (t1 - t0) + foldOver + colors + bounds,
     };
     const { l, m, n } = built.animation.lattice;
     this.stats = {
@@ -633,6 +748,8 @@ export class FfdView {
     this.orbit.enabled = !dragging;
     const object = this.transform.object;
     if (dragging && object) {
+      // The incremental update adds to the positions: they must be the lattice's now.
+      this.settle();
       const indices = this.selection.includes(object.userData.index as number)
         ? [...this.selection]
         : [object.userData.index as number];
@@ -699,6 +816,7 @@ export class FfdView {
     if (vertex === null) return; // off the mesh: orbit as usual
     event.stopImmediatePropagation();
     event.preventDefault();
+    this.settle();
     if (built.binding.influence[vertex] === 0) {
       this.events.error(
         `Vertex ${vertex} is outside the lattice and not deformed (outside: "${built.animation.ffd.outside}"); drag a vertex inside it`,
@@ -720,6 +838,7 @@ export class FfdView {
       startHit,
       start,
       startPoints: Float64Array.from(built.animation.ffd.controlPoints),
+      probe: new Float32Array(3 * (vertex + 1)),
     };
     this.direct = {
       vertex,
@@ -743,15 +862,23 @@ export class FfdView {
     const hit = this.raycaster.ray.intersectPlane(drag.plane, new Vector3());
     if (!hit) return;
     const target = drag.start.clone().add(hit.sub(drag.startHit));
-    const p = this.positions;
+    const { ffd } = this.built.animation;
+    // The vertex where the current lattice puts it (core's deform of that one vertex: the
+    // shown positions may still wait for a split step).
+    const p = ffd.deform(this.built.binding, drag.probe, drag.vertex, drag.vertex + 1);
     const o = 3 * drag.vertex;
     const delta = [target.x - p[o]!, target.y - p[o + 1]!, target.z - p[o + 2]!];
     this.direct = { ...this.direct!, target: [target.x, target.y, target.z] };
     if (delta.every((d) => d === 0)) return;
-    const { ffd } = this.built.animation;
     const started = performance.now();
     ffd.directManipulation(this.built.binding, [drag.vertex], delta);
-    ffd.deform(this.built.binding, p);
+    if (this.deformPipeline.request(ffd, this.built.binding)) {
+      this.canvas.dataset.deformPending = "true";
+      this.syncLattice(this.shownScene);
+      this.requestRender();
+      return;
+    }
+    ffd.deform(this.built.binding, this.positions);
     const dragMs = performance.now() - started;
     this.afterPositions(this.shownScene, 0, dragMs);
     this.syncLattice(this.shownScene);
@@ -853,12 +980,14 @@ export class FfdView {
 
   /** The deformed mesh as OBJ text (three's OBJExporter), without the fold-over colours. */
   exportObj(): string {
+    this.settle();
     this.normalsPipeline.update(this.positions, true);
     return new OBJExporter().parse(this.exportMesh());
   }
 
   /** The deformed mesh as binary glTF (three's GLTFExporter). */
   async exportGlb(): Promise<ArrayBuffer> {
+    this.settle();
     this.normalsPipeline.update(this.positions, true);
     const result = await new GLTFExporter().parseAsync(this.exportMesh(), { binary: true });
     return result as ArrayBuffer;
