@@ -3,9 +3,12 @@ import { expect, setRange, test } from "./fixtures.js";
 
 // The browser's deformation step on a 200k-vertex mesh (issue 5's goal: under 10 ms with a
 // 3 x 3 x 3 lattice), split into its parts as the FFD lab reports them (ffd-step-time): on
-// the main thread the evaluation, the copy of the positions for the normals worker, the
-// fold-over test (deferred for a mesh this large), colours and bounds; the worker's normals
-// apart. The numbers are logged and attached, not asserted: this machine's two cores are shared.
+// the main thread the evaluation (core's deform of its half of the vertices, the other half in
+// a worker, deformPipeline.ts, and the copy of both halves into the mesh), the copy of the
+// positions for the normals worker, the fold-over test (deferred for a mesh this large),
+// colours and bounds; apart, the worker's half of the evaluation, the time from the step's
+// start until its positions are complete (both threads), and the worker's normals. The
+// numbers are logged and attached, not asserted: this machine's two cores are shared.
 
 /** A 448 x 448 plane (200,704 vertices) in a 3 x 3 x 3 lattice, bent over two seconds. */
 const PLANE_SCENE = {
@@ -29,6 +32,13 @@ interface Step {
   foldOver: number;
   colors: number;
   bounds: number;
+  /** The deformation worker's half of the evaluation, ms (0 if the step was not split). */
+  splitWorker: number;
+  /** From the step's start until its positions are complete, ms (0 if not split). */
+  complete: number;
+  /** Of it: until the worker started; from the worker's end until the main thread took the reply. */
+  toWorker: number;
+  back: number;
 }
 
 async function lastStep(page: Page): Promise<Step> {
@@ -40,6 +50,10 @@ async function lastStep(page: Page): Promise<Step> {
   if (!match) throw new Error(`no step timings in "${text}"`);
   const [total, evaluate, normals, foldOver, colors, bounds] = match.slice(1).map(Number) as number[];
   const worker = /normals in a worker: ([\d.]+) ms/.exec(text);
+  const split =
+    /in a worker \(([\d.]+) ms there\), complete after ([\d.]+) ms \(worker started after ([\d.-]+) ms, its reply waited ([\d.-]+) ms\)/.exec(
+      text,
+    );
   return {
     total: total!,
     worker: worker ? Number(worker[1]) : 0,
@@ -48,6 +62,10 @@ async function lastStep(page: Page): Promise<Step> {
     foldOver: foldOver!,
     colors: colors!,
     bounds: bounds!,
+    splitWorker: split ? Number(split[1]) : 0,
+    complete: split ? Number(split[2]) : 0,
+    toWorker: split ? Number(split[3]) : 0,
+    back: split ? Number(split[4]) : 0,
   };
 }
 
@@ -56,7 +74,7 @@ const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floo
 test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by part", async ({
   studio: page,
 }, testInfo) => {
-  test.setTimeout(120_000);
+  test.setTimeout(300_000);
   await page.getByTestId("lab-ffd").click();
   await page.getByTestId("open-file").setInputFiles({
     name: "plane.json",
@@ -65,12 +83,15 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
   });
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
   const lines: string[] = [];
-  for (const showFoldOver of [true, false]) {
+  for (const [showFoldOver, frames] of [
+    [true, 9],
+    [false, 31],
+  ] as const) {
     await page.getByTestId("ffd-show-foldover").setChecked(showFoldOver);
     const steps: Step[] = [];
-    for (let frame = 1; frame <= 9; frame++) {
+    for (let frame = 1; frame <= frames; frame++) {
       const before = await page.getByTestId("ffd-bounds").textContent();
-      await setRange(page.getByTestId("ffd-time"), [frame * 0.2]);
+      await setRange(page.getByTestId("ffd-time"), [(frame * 1.8) / frames]);
       await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(before);
       // A mesh this large gets its normals from a worker, shortly after the step.
       await expect(page.getByTestId("ffd-canvas")).toHaveAttribute("data-normals-pending", "false");
@@ -81,10 +102,24 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
       expect(Math.abs(sum - step.total)).toBeLessThan(0.35);
       steps.push(step);
     }
-    const parts = (["total", "evaluate", "normals", "foldOver", "colors", "bounds", "worker"] as const)
+    const parts = (
+      [
+        "total",
+        "evaluate",
+        "normals",
+        "foldOver",
+        "colors",
+        "bounds",
+        "splitWorker",
+        "complete",
+        "toWorker",
+        "back",
+        "worker",
+      ] as const
+    )
       .map((key) => `${key} ${median(steps.map((s) => s[key])).toFixed(1)}`)
       .join(" · ");
-    lines.push(`fold-over ${showFoldOver ? "on" : "off"}, median of 9 frames (ms): ${parts}`);
+    lines.push(`fold-over ${showFoldOver ? "on" : "off"}, median of ${frames} frames (ms): ${parts}`);
   }
   // The worker's normals light the mesh: the bent plane shows in shades of its blue.
   const shades = await page.getByTestId("ffd-canvas").evaluate(async (node) => {
@@ -104,6 +139,13 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
   });
   expect(shades).toBeGreaterThan(20);
   await page.getByTestId("ffd-canvas").screenshot({ path: testInfo.outputPath("plane.png") });
+  const load = await import("node:os").then((os) =>
+    os
+      .loadavg()
+      .map((v) => v.toFixed(2))
+      .join(" "),
+  );
+  lines.push(`load average (1, 5, 15 min): ${load}`);
   const result = lines.join("\n");
   console.log(result);
   await testInfo.attach("ffd-step-timings", { body: result, contentType: "text/plain" });

@@ -19,6 +19,10 @@ export interface SplitStep {
   workerMs: number;
   /** From the step's start to its positions being complete (wall clock, both threads). */
   latencyMs: number;
+  /** From posting the step until the worker started it (message and thread wake-up). */
+  toWorkerMs: number;
+  /** From the worker's end until the main thread took its reply (the main thread was busy). */
+  backMs: number;
   mainVertices: number;
   workerVertices: number;
   /** [x0, y0, z0, x1, y1, z1] of the whole mesh. */
@@ -146,6 +150,8 @@ export class DeformPipeline {
         return;
       }
       const t0 = performance.now();
+      const sentAt = performance.timeOrigin + this.started;
+      const takenAt = performance.timeOrigin + t0;
       this.target.set(this.staging);
       this.target.set(reply.out, 3 * this.split);
       const t1 = performance.now();
@@ -160,6 +166,8 @@ export class DeformPipeline {
         boundsMs: this.mainBoundsMs + (t2 - t1),
         workerMs: reply.ms,
         latencyMs: t2 - this.started,
+        toWorkerMs: reply.startedAt - sentAt,
+        backMs: takenAt - reply.endedAt,
         mainVertices: this.split,
         workerVertices: this.count - this.split,
         bounds: b,

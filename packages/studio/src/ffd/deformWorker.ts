@@ -23,6 +23,9 @@ export interface DeformReply {
   out: Float32Array<ArrayBuffer>;
   bounds: Float64Array | null;
   ms: number;
+  /** When the worker started and finished the step (performance.timeOrigin + now, ms). */
+  startedAt: number;
+  endedAt: number;
 }
 
 self.onmessage = (event: MessageEvent) => {
@@ -43,6 +46,8 @@ self.onmessage = (event: MessageEvent) => {
     out: message.out,
     bounds,
     ms: performance.now() - started,
+    startedAt: performance.timeOrigin + started,
+    endedAt: performance.timeOrigin + performance.now(),
   };
   (self as unknown as DedicatedWorkerGlobalScope).postMessage(reply, [message.out.buffer]);
 };

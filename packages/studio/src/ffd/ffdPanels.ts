@@ -211,7 +211,7 @@ export class FfdSettingsPanel {
       (step.normalsWorker === null ? "" : ` · normals in a worker: ${step.normalsWorker.toFixed(1)} ms`) +
       (step.split === null
         ? ""
-        : ` · split: ${step.split.mainVertices} vertices here + ${step.split.workerVertices} in a worker (${step.split.workerEvaluate.toFixed(1)} ms there), complete after ${step.split.latency.toFixed(1)} ms`);
+        : ` · split: ${step.split.mainVertices} vertices here + ${step.split.workerVertices} in a worker (${step.split.workerEvaluate.toFixed(1)} ms there), complete after ${step.split.latency.toFixed(1)} ms (worker started after ${step.split.toWorker.toFixed(1)} ms, its reply waited ${step.split.back.toFixed(1)} ms)`);
   }
 
   showMeasured(text: string): void {

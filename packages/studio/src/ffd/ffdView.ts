@@ -106,6 +106,9 @@ export interface DeformStats {
       workerEvaluate: number;
       /** From the step's start to its positions being complete, both threads (wall clock). */
       latency: number;
+      /** Of the latency: posting until the worker started; the worker's end until its reply was taken. */
+      toWorker: number;
+      back: number;
     } | null;
     foldOver: number;
     colors: number;
@@ -536,6 +539,8 @@ export class FfdView {
         workerVertices: split.workerVertices,
         workerEvaluate: split.workerMs,
         latency: split.latencyMs + (t3 - t0),
+        toWorker: split.toWorkerMs,
+        back: split.backMs,
       },
       foldOver: foldOver,
       colors,
