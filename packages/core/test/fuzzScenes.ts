@@ -272,7 +272,7 @@ const profile = fc.oneof(
     keys: fc.array(fc.record({ t: fraction, s: fraction }), { minLength: 0, maxLength: 5 }).map((keys) => {
       // Mostly a well-formed time axis (sorted, from 0 to 1); sometimes left as drawn.
       if (keys.length < 2 || keys[0]!.t === 0.5) return keys;
-      const sorted = keys.map((k) => ({ ...k })).sort((a, b) => a.t - b.t);
+      const sorted = keys.map((k) => ({ ...k })).sort((a, b) => (a.t as number) - (b.t as number));
       sorted[0]!.t = 0;
       sorted[sorted.length - 1]!.t = 1;
       return sorted;

@@ -77,12 +77,22 @@ export function localFrame(lattice: Lattice): LocalFrame {
   const ds = dot(tu, lattice.s);
   const dt = dot(su, lattice.t);
   const du = dot(st, lattice.u);
-  return {
+  const frame: LocalFrame = {
     origin: lattice.origin,
     sRow: [tu[0] / ds, tu[1] / ds, tu[2] / ds],
     tRow: [su[0] / dt, su[1] / dt, su[2] / dt],
     uRow: [st[0] / du, st[1] / du, st[2] / du],
   };
+  // Axes of wildly different sizes (5e-324 beside 1e12) pass the relative volume test but
+  // their inverse overflows: refused like a flat frame.
+  if (![...frame.sRow, ...frame.tRow, ...frame.uRow].every(Number.isFinite)) {
+    throw new AnimlabInputError(
+      "lattice.s/t/u",
+      [lattice.s, lattice.t, lattice.u],
+      "three axes that span space with an invertible frame (axis lengths too far apart)",
+    );
+  }
+  return frame;
 }
 
 /** (s, t, u) of point X. */

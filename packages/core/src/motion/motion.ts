@@ -132,6 +132,8 @@ export class Motion {
           let lateral = 0;
           for (let k = 0; k < 3; k++) lateral += ((d2[k]! - along * tangent[k]!) / speedU2) * b[k]!;
           bank = Math.atan((this.banking * speed * speed * lateral) / STANDARD_GRAVITY);
+          // A speed so small that the lateral curvature overflows (0 * infinity): no roll.
+          if (!Number.isFinite(bank)) bank = 0;
           const rolled = new Float64Array(normal);
           rotateAbout(rolled, 0, tangent, 0, bank);
           for (let k = 0; k < 3; k++) normal[k] = rolled[k]!;
@@ -153,6 +155,14 @@ export class Motion {
 
   /** The unit normal at arc length s: the frame table interpolated and made perpendicular to t. */
   private normalAt(s: number, tangent: number[]): number[] {
+    const normal = this.tableNormalAt(s, tangent);
+    if (normal.every(Number.isFinite)) return normal;
+    // A path that is a single point has no tangent and no frame: the up vector (or any
+    // vector perpendicular to what tangent there is) stands in, by convention.
+    return perpendicularPart(this.up, tangent) ?? perpendicularPart([1, 0, 0], tangent) ?? [0, 1, 0];
+  }
+
+  private tableNormalAt(s: number, tangent: number[]): number[] {
     if (this.orientation === "up") {
       const n = perpendicularPart(this.up, tangent);
       if (n) return n;
