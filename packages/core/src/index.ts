@@ -170,6 +170,14 @@ export {
   toViewFlat,
   type ViewTransform,
 } from "./render/viewTransform.js";
+export {
+  type MigrationResult,
+  migrateSceneDocument,
+  OLDEST_SCENE_FORMAT_VERSION,
+  SCENE_MIGRATIONS,
+  type SceneDocument,
+  type SceneMigration,
+} from "./scene/migrations.js";
 export { buildSceneMorph, morphFrameTimes } from "./scene/morphBuild.js";
 export { buildSceneMotion, type SceneMotion, speedProfileFunction } from "./scene/motionBuild.js";
 export {
@@ -197,6 +205,8 @@ export {
   type CurveSpec,
   type FfdMeshSpec,
   type FfdScene,
+  MAX_COORDINATE,
+  MIN_KEYFRAME_GAP,
   type MorphDisplay,
   type MorphScene,
   type MorphShapeSpec,
