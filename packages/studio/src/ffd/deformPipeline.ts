@@ -81,7 +81,10 @@ export class DeformPipeline {
     this.count = binding.count;
     this.spare = null;
     if (!this.splits) {
+      // A small mesh: no worker (nor the previous large mesh's binding in it).
       this.staging = new Float32Array(0);
+      this.worker?.terminate();
+      this.worker = null;
       return;
     }
     const [main] = splitRanges(this.count, 2);
