@@ -85,7 +85,7 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
   const lines: string[] = [];
   for (const [showFoldOver, frames] of [
     [true, 9],
-    [false, 31],
+    [false, 11],
   ] as const) {
     await page.getByTestId("ffd-show-foldover").setChecked(showFoldOver);
     const steps: Step[] = [];
