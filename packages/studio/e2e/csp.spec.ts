@@ -78,7 +78,7 @@ test("a scene whose title and file name carry script payloads runs nothing and s
   await expect(page.locator(".studio")).toHaveAttribute("data-lab", "morph");
   await expect.poll(() => page.title()).toContain(title);
   // The same names in a scene that is refused: the error names the file, as text.
-  const bad = { ...exampleScene("path-reference"), title };
+  const bad: Record<string, unknown> = { ...exampleScene("path-reference"), title };
   (bad.path as { curve: { tension: number } }).curve.tension = 7;
   await page.getByTestId("open-file").setInputFiles({
     name: fileName,

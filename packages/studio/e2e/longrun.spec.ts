@@ -2,10 +2,11 @@ import { readdirSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { expect, test } from "./fixtures.js";
 
-// Long running: every animated example (motion, morph, FFD) plays for 10,000 frames without
-// its heap growing. The page runs on Playwright's fake clock, so 10,000 animation frames
+// Long running: every animated example (motion, morph, FFD) plays without its heap growing
+// (10,000 frames for one example of each 2D code path, see framesFor). The page runs on Playwright's fake clock, so 10,000 animation frames
 // (16 ms each) pass in one call instead of 167 s; the heap is read after a forced full GC
-// (CDP HeapProfiler.collectGarbage, --expose-gc for window.gc) at frame 1,000 and at 10,000.
+// (CDP HeapProfiler.collectGarbage, --expose-gc for window.gc) after a tenth of the frames and
+// at the end.
 // Path scenes do not play (they have no timeline), so they are not in this list.
 
 /**
@@ -16,13 +17,17 @@ import { expect, test } from "./fixtures.js";
 const MAX_HEAP_GROWTH_BYTES = 512 * 1024;
 const FRAME_MS = 16; // the fake clock's animation-frame interval
 /**
- * Frames played per example. The FFD lab draws every frame with three.js in Chromium's software
- * WebGL (about 57 ms a frame on the test machine, against 2-4 ms for the 2D labs), so its two
- * examples play 2,000 frames (measured at 200 and 2,000) to keep the suite's wall time near 10
- * minutes; LONGRUN_FFD_FRAMES=10000 plays them the full 10,000.
+ * Frames played per example. Playing all 18 animated examples for 10,000 frames takes about
+ * 17 minutes here (the FFD lab draws every frame with three.js in Chromium's software WebGL,
+ * about 57 ms a frame; the 3D motion 22 ms; the 2D labs 2-4 ms), too long for every `npm test`.
+ * So by default one example of each 2D code path plays the full 10,000 frames (the car on its
+ * road: arc-length motion; the walk cycle: four keyframes, smooth timing; the apple and jar:
+ * intrinsic blending), and every other example plays 1,000 frames (heap read at 100 and
+ * 1,000), which still catches a leak of a kilobyte a frame but not a 100-byte one.
+ * LONGRUN_FULL=1 plays every example the full 10,000 frames.
  */
-const framesFor = (kind: string) =>
-  kind === "ffd" ? Number(process.env.LONGRUN_FFD_FRAMES ?? 2000) : 10_000;
+const FULL_RUN = new Set(["motion-car-road", "morph-walk-cycle", "morph-apple-jar"]);
+const framesFor = (id: string) => (process.env.LONGRUN_FULL === "1" || FULL_RUN.has(id) ? 10_000 : 1_000);
 
 test.use({
   launchOptions: {
@@ -73,7 +78,7 @@ test.beforeEach(async ({ page }) => {
 });
 
 for (const id of ANIMATED) {
-  test(`${id} plays ${framesFor(id.split("-")[0]!)} frames without heap growth`, async ({ studio: page }) => {
+  test(`${id} plays ${framesFor(id)} frames without heap growth`, async ({ studio: page }) => {
     await page.getByTestId("examples").selectOption(id);
     const kind = id.split("-")[0]!;
     await expect(page.locator(".studio")).toHaveAttribute("data-lab", kind);
@@ -98,7 +103,7 @@ for (const id of ANIMATED) {
     const readout = kind === "ffd" ? page.getByTestId("ffd-time-readout") : page.getByTestId("time-display");
     const before = await readout.textContent();
 
-    const total = framesFor(kind);
+    const total = framesFor(id);
     await playFrames(page, total / 10);
     const at1000 = await heapAfterGc(page);
     await playFrames(page, total - total / 10);
