@@ -4,14 +4,14 @@ import { defineConfig, type Plugin } from "vite";
 /**
  * The built page's Content-Security-Policy: scripts, styles, workers and fetches from the page's
  * own origin only; pictures also from data: and blob: URLs (SVG export, PNG rasterising); no
- * plugins, no <base>, no form posts. Inline style attributes are allowed (style-src-attr), inline
- * scripts and styles are not. Injected at build only: the dev server's HMR needs inline scripts.
+ * plugins, no <base>, no form posts, no inline scripts, styles or style attributes (the
+ * studio sets styles through classes and the CSSOM, which the policy allows). Injected at
+ * build only: the dev server's HMR needs inline scripts.
  */
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'self'",
   "script-src 'self'",
   "style-src 'self'",
-  "style-src-attr 'unsafe-inline'",
   "img-src 'self' data: blob:",
   "font-src 'self' data:",
   "connect-src 'self' data: blob:",

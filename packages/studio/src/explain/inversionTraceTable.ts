@@ -63,7 +63,7 @@ export class InversionTraceTable {
       ...trace.steps.map((step, k) => {
         const row = el("tr", {}, [
           el("td", { text: String(k) }),
-          el("td", { text: KIND[step.kind], attrs: { style: "text-align: left" } }),
+          el("td", { text: KIND[step.kind], className: "step-kind" }),
           el("td", { text: formatFixed(step.u, 9) }),
           el("td", { text: step.residual.toExponential(2).replace(/-/g, "−") }),
         ]);
