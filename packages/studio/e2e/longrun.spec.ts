@@ -71,7 +71,8 @@ async function playFrames(page: Page, frames: number): Promise<void> {
     await page.clock.runFor(Math.min(chunk, frames - done) * FRAME_MS);
 }
 
-test.describe.configure({ timeout: 600_000 });
+// A full run of an FFD example is 10,000 software-WebGL frames (about 10 minutes on its own).
+test.describe.configure({ timeout: process.env.LONGRUN_FULL === "1" ? 3_600_000 : 600_000 });
 
 test.beforeEach(async ({ page }) => {
   await page.clock.install();
