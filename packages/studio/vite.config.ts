@@ -4,14 +4,17 @@ import { defineConfig, type Plugin } from "vite";
 /**
  * The built page's Content-Security-Policy: scripts, styles, workers and fetches from the page's
  * own origin only; pictures also from data: and blob: URLs (SVG export, PNG rasterising); no
- * plugins, no <base>, no form posts, no inline scripts, styles or style attributes (the
- * studio sets styles through classes and the CSSOM, which the policy allows). Injected at
- * build only: the dev server's HMR needs inline scripts.
+ * plugins, no <base>, no form posts, no inline scripts or <style> elements. Style attributes
+ * are allowed (style-src-attr): the studio itself sets styles through classes and the CSSOM,
+ * but SVG files the Morph lab imports are parsed (DOMParser, never shown) and nearly every
+ * drawing program writes style="fill:…" attributes, which would otherwise log a blocked-style
+ * error per file. Injected at build only: the dev server's HMR needs inline scripts.
  */
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'self'",
   "script-src 'self'",
   "style-src 'self'",
+  "style-src-attr 'unsafe-inline'",
   "img-src 'self' data: blob:",
   "font-src 'self' data:",
   "connect-src 'self' data: blob:",
