@@ -6,6 +6,7 @@ import {
   type Scene,
 } from "@animlab/core";
 import { validateAnimationSettings } from "@animlab/core/animation";
+import { editScene, saveSceneFile } from "../app/sceneActions.js";
 import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import "../ffd/ffd.css";
@@ -125,22 +126,8 @@ export function createFfdLab(context: LabContext): LabStartup {
     }
   };
 
-  const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean => {
-    let candidate: FfdScene;
-    try {
-      candidate = make(store.scene);
-    } catch (error) {
-      status.error(`${what}: ${errorMessage(error)}`);
-      return false;
-    }
-    const result = store.propose(candidate, options);
-    if (!result.ok) {
-      status.error(`${what} refused: ${result.error.message}`);
-      return false;
-    }
-    status.clear("error");
-    return true;
-  };
+  const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean =>
+    editScene(store, status, what, make, options);
 
   const tick = (now: number) => {
     if (!playing) return;
@@ -342,10 +329,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       if (!store.redo()) status.info("Nothing to redo.");
     },
     save() {
-      const { $schema: _relativeSchema, ...scene } = store.scene;
-      const name = `${fileStem(scene.title)}.json`;
-      downloadBlob(new Blob([`${JSON.stringify(scene, null, 2)}\n`], { type: "application/json" }), name);
-      status.info(`Saved ${name}`);
+      saveSceneFile(store.scene, status);
     },
     exportSvg() {
       status.info(

@@ -1,11 +1,8 @@
-import { type Drawing, drawingToSvg, type MorphScene } from "@animlab/core";
-import { downloadBlob } from "../io/download.js";
-import { fileStem } from "../io/fileName.js";
-import { svgToPng } from "../io/rasterize.js";
-import type { LabCommands } from "../labs/lab.js";
+import type { Drawing, MorphScene } from "@animlab/core";
+import { SceneActions } from "../app/sceneActions.js";
 import { Emitter } from "../state/emitter.js";
 import type { InteractionState } from "../state/interaction.js";
-import type { ProposeOptions, SceneStore } from "../state/sceneStore.js";
+import type { SceneStore } from "../state/sceneStore.js";
 import { errorMessage, type StatusBar } from "../ui/statusBar.js";
 import {
   hintLetter,
@@ -28,7 +25,8 @@ type Point = [number, number];
  * refusal shows core's message and keeps the scene. The keyframe being edited is lab state (not
  * in the scene, not undoable); the selected point is a point of that keyframe.
  */
-export class MorphActions implements LabCommands {
+export class MorphActions extends SceneActions<MorphScene> {
+  protected readonly pointName = "point";
   private key = 0;
   /** "Place hint" mode, and the point of the first keyframe already clicked. */
   private hint: { pending: number | null } | null = null;
@@ -44,12 +42,14 @@ export class MorphActions implements LabCommands {
   readonly keyChanged = new Emitter<void>();
 
   constructor(
-    readonly store: SceneStore<MorphScene>,
-    readonly interaction: InteractionState,
-    readonly status: StatusBar,
+    store: SceneStore<MorphScene>,
+    interaction: InteractionState,
+    status: StatusBar,
     /** The onion skin to export (no edit handles). */
     private readonly picture: () => Drawing,
-  ) {}
+  ) {
+    super(store, interaction, status);
+  }
 
   /** The keyframe being edited (clamped to the scene's keyframes). */
   get activeKey(): number {
@@ -134,37 +134,12 @@ export class MorphActions implements LabCommands {
     if (this.edit(what, (scene) => withHintRemoved(scene, h))) this.status.info(`${what}.`);
   }
 
-  edit(what: string, make: (scene: MorphScene) => MorphScene, options: ProposeOptions = {}): boolean {
-    let candidate: MorphScene;
-    try {
-      candidate = make(this.store.scene);
-    } catch (error) {
-      this.status.error(`${what}: ${errorMessage(error)}`);
-      return false;
-    }
-    const result = this.store.propose(candidate, options);
-    if (!result.ok) {
-      this.status.error(`${what} refused: ${result.error.message}`);
-      return false;
-    }
-    this.status.clear("error");
-    return true;
-  }
-
-  load(scene: MorphScene, from: string): boolean {
-    const result = this.store.propose(scene, { refit: true });
-    if (!result.ok) {
-      this.status.error(`${from}: ${result.error.message}`);
-      return false;
-    }
+  /** A loaded scene is edited from its first keyframe, with no import or half-placed hint kept. */
+  protected override loaded(): void {
     this.key = 0;
     this.lastImport = null;
     if (this.hint) this.hint.pending = null;
-    this.interaction.select(null);
-    this.interaction.setHover(null);
     this.keyChanged.emit();
-    this.status.info(`Loaded ${from}`);
-    return true;
   }
 
   private get pointCount(): number {
@@ -216,15 +191,6 @@ export class MorphActions implements LabCommands {
     }
     if (this.edit(`Delete point ${index}${this.everyKeyNote}`, (s) => withKeyPointDeleted(s, key, index)))
       this.interaction.select(null);
-  }
-
-  deleteSelected(): void {
-    const index = this.interaction.selected;
-    if (index === null) {
-      this.status.info("Select a point first (click it), then delete it.");
-      return;
-    }
-    this.deletePoint(index);
   }
 
   /**
@@ -295,43 +261,7 @@ export class MorphActions implements LabCommands {
     return true;
   }
 
-  undo(): void {
-    if (!this.store.undo()) this.status.info("Nothing to undo.");
-  }
-
-  redo(): void {
-    if (!this.store.redo()) this.status.info("Nothing to redo.");
-  }
-
-  fitView(): void {
-    this.store.fitView();
-  }
-
-  save(): void {
-    const { $schema: _relativeSchema, ...scene } = this.store.scene;
-    const name = `${fileStem(scene.title)}.json`;
-    downloadBlob(new Blob([`${JSON.stringify(scene, null, 2)}\n`], { type: "application/json" }), name);
-    this.status.info(`Saved ${name}`);
-  }
-
-  exportSvg(): void {
-    const { scene } = this.store;
-    const svg = drawingToSvg(this.picture(), scene.title);
-    const name = `${fileStem(scene.title)}.svg`;
-    downloadBlob(new Blob([svg], { type: "image/svg+xml" }), name);
-    this.status.info(`Exported ${name}`);
-  }
-
-  async exportPng(): Promise<void> {
-    const { scene } = this.store;
-    const drawing = this.picture();
-    const name = `${fileStem(scene.title)}.png`;
-    try {
-      const png = await svgToPng(drawingToSvg(drawing, scene.title), drawing.width, drawing.height);
-      downloadBlob(png, name);
-      this.status.info(`Exported ${name} (${drawing.width} × ${drawing.height} px)`);
-    } catch (error) {
-      this.status.error(`PNG export failed: ${errorMessage(error)}`);
-    }
+  exportDrawing(): Drawing {
+    return this.picture();
   }
 }

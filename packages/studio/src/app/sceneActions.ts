@@ -1,0 +1,138 @@
+import { type Drawing, drawingToSvg, type Scene } from "@animlab/core";
+import { downloadBlob } from "../io/download.js";
+import { fileStem } from "../io/fileName.js";
+import { svgToPng } from "../io/rasterize.js";
+import type { LabCommands } from "../labs/lab.js";
+import type { InteractionState } from "../state/interaction.js";
+import type { ProposeOptions, SceneStore } from "../state/sceneStore.js";
+import { errorMessage, type StatusBar } from "../ui/statusBar.js";
+
+/**
+ * Applies an edit to `store`'s scene: `make` builds a candidate scene, which the store validates
+ * with core. On refusal shows "`what`: <core's message>" in the status area, leaves the scene as
+ * it was and returns false. Every lab's edits go through here.
+ */
+export function editScene<S extends Scene>(
+  store: SceneStore<S>,
+  status: StatusBar,
+  what: string,
+  make: (scene: S) => S,
+  options: ProposeOptions = {},
+): boolean {
+  let candidate: S;
+  try {
+    candidate = make(store.scene);
+  } catch (error) {
+    status.error(`${what}: ${errorMessage(error)}`);
+    return false;
+  }
+  const result = store.propose(candidate, options);
+  if (!result.ok) {
+    status.error(`${what} refused: ${result.error.message}`);
+    return false;
+  }
+  status.clear("error");
+  return true;
+}
+
+/** Downloads `scene` as "<title>.json" (Save). */
+export function saveSceneFile(scene: Scene, status: StatusBar): void {
+  // A relative "$schema" (as in the repository's examples) would not resolve next to the
+  // saved file, so it is left out; the format is identified by "version" and "kind".
+  const { $schema: _relativeSchema, ...saved } = scene;
+  const name = `${fileStem(saved.title)}.json`;
+  downloadBlob(new Blob([`${JSON.stringify(saved, null, 2)}\n`], { type: "application/json" }), name);
+  status.info(`Saved ${name}`);
+}
+
+/**
+ * The commands every 2D-drawn lab (Path, Motion, Morph) shares over its own store: edit, load,
+ * undo/redo, fit view, save, and SVG/PNG export of the lab's picture (`exportDrawing`).
+ */
+export abstract class SceneActions<S extends Scene> implements LabCommands {
+  constructor(
+    readonly store: SceneStore<S>,
+    readonly interaction: InteractionState,
+    readonly status: StatusBar,
+  ) {}
+
+  /** The picture to export: the on-screen drawing without selection or hover highlight. */
+  abstract exportDrawing(): Drawing;
+
+  abstract deletePoint(index: number): void;
+
+  /** What the lab calls the points the user selects and deletes ("control point", "point"). */
+  protected abstract readonly pointName: string;
+
+  /** Applies an edit; on refusal shows "`what`: <core's message>" and returns false. */
+  edit(what: string, make: (scene: S) => S, options: ProposeOptions = {}): boolean {
+    return editScene(this.store, this.status, what, make, options);
+  }
+
+  /**
+   * Replaces the scene (an example, an opened file): one undo step, view refitted, selection and
+   * hover cleared. Opening a file is the studio's (app/studioCommands.ts), which picks the lab by
+   * the scene's kind.
+   */
+  load(scene: S, from: string): boolean {
+    const result = this.store.propose(scene, { refit: true });
+    if (!result.ok) {
+      this.status.error(`${from}: ${result.error.message}`);
+      return false;
+    }
+    this.loaded();
+    this.interaction.select(null);
+    this.interaction.setHover(null);
+    this.status.info(`Loaded ${from}`);
+    return true;
+  }
+
+  /** A scene was loaded: the lab resets its own state (called before the selection is cleared). */
+  protected loaded(): void {}
+
+  deleteSelected(): void {
+    const index = this.interaction.selected;
+    if (index === null) {
+      this.status.info(`Select a ${this.pointName} first (click it), then delete it.`);
+      return;
+    }
+    this.deletePoint(index);
+  }
+
+  undo(): void {
+    if (!this.store.undo()) this.status.info("Nothing to undo.");
+  }
+
+  redo(): void {
+    if (!this.store.redo()) this.status.info("Nothing to redo.");
+  }
+
+  fitView(): void {
+    this.store.fitView();
+  }
+
+  save(): void {
+    saveSceneFile(this.store.scene, this.status);
+  }
+
+  exportSvg(): void {
+    const { scene } = this.store;
+    const svg = drawingToSvg(this.exportDrawing(), scene.title);
+    const name = `${fileStem(scene.title)}.svg`;
+    downloadBlob(new Blob([svg], { type: "image/svg+xml" }), name);
+    this.status.info(`Exported ${name}`);
+  }
+
+  async exportPng(): Promise<void> {
+    const { scene } = this.store;
+    const drawing = this.exportDrawing();
+    const name = `${fileStem(scene.title)}.png`;
+    try {
+      const png = await svgToPng(drawingToSvg(drawing, scene.title), drawing.width, drawing.height);
+      downloadBlob(png, name);
+      this.status.info(`Exported ${name} (${drawing.width} × ${drawing.height} px)`);
+    } catch (error) {
+      this.status.error(`PNG export failed: ${errorMessage(error)}`);
+    }
+  }
+}
