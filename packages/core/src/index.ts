@@ -12,6 +12,7 @@ export {
   type OutOfRangePolicy,
 } from "./arclength/arcLengthParameterization.js";
 export { arcLengthSamples } from "./arclength/arcLengthSamples.js";
+export { chordTableLength } from "./arclength/chordTableLength.js";
 export { GAUSS_LEGENDRE_8, gaussLegendreRule, type QuadratureRule } from "./arclength/gaussLegendre.js";
 export { type IntegralEstimate, integrateSpeed } from "./arclength/integrateSpeed.js";
 export {

@@ -4,13 +4,13 @@ import {
   buildPathCurve,
   buildSceneMotion,
   type CurveLocation,
+  chordTableLength,
   INVERSION_MODES,
   type MotionScene,
   motionSceneDrawing,
   type PlotSpec,
   plotDrawing,
   type SpeedProfileSpec,
-  tessellateCurve,
 } from "@animlab/core";
 import { type AnimationSettings, findSceneAnimation } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
@@ -169,17 +169,6 @@ function arcLengthFunctionPlot(scene: MotionScene) {
   );
 }
 
-/** Length of a polyline through `steps` + 1 points per segment (the chord-table length). */
-function chordLength(coords: Float64Array, dim: number): number {
-  let length = 0;
-  for (let i = dim; i < coords.length; i += dim) {
-    let sum = 0;
-    for (let a = 0; a < dim; a++) sum += (coords[i + a]! - coords[i - dim + a]!) ** 2;
-    length += Math.sqrt(sum);
-  }
-  return length;
-}
-
 /** Per path: L, its error estimate, chord tables against L, and max |A(u(s)) − s| per inversion mode. */
 function arcLengthErrorTable(scenes: MotionScene[]): FigureTable {
   const location: CurveLocation = { segment: 0, u: 0 };
@@ -188,7 +177,7 @@ function arcLengthErrorTable(scenes: MotionScene[]): FigureTable {
     const arc = new ArcLengthParameterization(curve);
     const L = arc.totalLength;
     const chords = CHORD_TABLES.map((steps) => {
-      const table = chordLength(tessellateCurve(curve, steps).coords, curve.dim);
+      const table = chordTableLength(curve, steps);
       return formatNumber((L - table) / L, 3);
     });
     const inversion = INVERSION_MODES.map((mode) => {
