@@ -1,53 +1,20 @@
-import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures.js";
+import { countPixels, readCanvas } from "./canvasPixels.js";
+import { controlPoint, controlPoints, meshBlue, openFfdExample } from "./ffdHelpers.js";
+import { expect, savedScene, test } from "./fixtures.js";
 
 /** Pixels of the FFD canvas: mesh-blue, fold-over red, and the PNG data URL. */
 async function pixels(page: Page): Promise<{ blue: number; red: number; url: string }> {
-  return page.getByTestId("ffd-canvas").evaluate(async (node) => {
-    const canvas = node as HTMLCanvasElement;
-    const url = canvas.toDataURL("image/png");
-    const image = new Image();
-    image.src = url;
-    await image.decode();
-    const copy = document.createElement("canvas");
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, copy.width, copy.height).data;
-    let blue = 0;
-    let red = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
-      if (b > r + 25 && b > 120 && g > r) blue++;
-      if (r > 120 && g < 60 && b < 60) red++;
-    }
-    return { blue, red, url };
-  });
-}
-
-async function controlPoint(page: Page, index: number): Promise<[number, number]> {
-  const canvas = page.getByTestId("ffd-canvas");
-  const box = (await canvas.boundingBox())!;
-  const points = JSON.parse((await canvas.getAttribute("data-control-points")) ?? "[]") as [number, number][];
-  const [x, y] = points[index]!;
-  return [box.x + x, box.y + y];
-}
-
-async function openExample(page: Page, id: string): Promise<void> {
-  await page.getByTestId("examples").selectOption(id);
-  await expect(page.getByTestId("ffd-canvas")).toBeVisible();
-  await expect.poll(async () => (await pixels(page)).blue).toBeGreaterThan(500);
-}
-
-async function savedScene(page: Page): Promise<Record<string, unknown>> {
-  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
-  return JSON.parse(readFileSync((await download.path())!, "utf8")) as Record<string, unknown>;
+  const { rgba, url } = await readCanvas(page.getByTestId("ffd-canvas"));
+  return {
+    blue: countPixels(rgba, meshBlue),
+    red: countPixels(rgba, (r, g, b) => r > 120 && g < 60 && b < 60),
+    url,
+  };
 }
 
 test("a drag of a scene without keyframes is stored as one keyframe at t = 0", async ({ studio: page }) => {
-  await openExample(page, "ffd-twisting-rod");
+  await openFfdExample(page, "ffd-twisting-rod");
   const [x, y] = await controlPoint(page, 28);
   await page.mouse.click(x, y);
   await expect(page.getByTestId("ffd-selection")).toContainText("Selected: P");
@@ -72,15 +39,11 @@ test("a drag of a scene without keyframes is stored as one keyframe at t = 0", a
 test("lattice controls go through core: divisions, basis; a refused value keeps the scene", async ({
   studio: page,
 }) => {
-  await openExample(page, "ffd-twisting-rod");
+  await openFfdExample(page, "ffd-twisting-rod");
   await page.getByTestId("ffd-div-m").fill("2");
   await page.getByTestId("ffd-div-m").press("Enter");
   await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 3 x 3 = 27 control points");
-  await expect
-    .poll(async () =>
-      JSON.parse((await page.getByTestId("ffd-canvas").getAttribute("data-control-points")) ?? "[]"),
-    )
-    .toHaveLength(27);
+  await expect.poll(async () => controlPoints(page)).toHaveLength(27);
   await page.getByTestId("ffd-basis").selectOption("bspline");
   await page.getByTestId("ffd-outside").selectOption("clamp");
   await page.getByTestId("ffd-div-l").fill("0");
@@ -96,7 +59,7 @@ test("lattice controls go through core: divisions, basis; a refused value keeps 
 });
 
 test("the squashing teapot plays; the bunny and the plane load", async ({ studio: page }) => {
-  await openExample(page, "ffd-teapot-squash");
+  await openFfdExample(page, "ffd-teapot-squash");
   await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 3 x 3 = 27 control points");
   const bounds = await page.getByTestId("ffd-bounds").textContent();
   await page.getByTestId("ffd-time").fill("1");
@@ -134,7 +97,7 @@ test("a lattice folded over itself colours the inverted vertices red", async ({ 
 });
 
 test("shift+click selects several control points; one drag moves them together", async ({ studio: page }) => {
-  await openExample(page, "ffd-twisting-rod");
+  await openFfdExample(page, "ffd-twisting-rod");
   // P(0, 4, 0) and P(2, 4, 2), diagonal corners of the top (not along a gizmo arrow): flat
   // indices (0 * 5 + 4) * 3 + 0 = 12 and (2 * 5 + 4) * 3 + 2 = 44.
   const [ax, ay] = await controlPoint(page, 12);
@@ -159,7 +122,7 @@ test("shift+click selects several control points; one drag moves them together",
 test("the Explain panel's weights of a vertex inside the lattice sum to 1; edits are autosaved", async ({
   studio: page,
 }) => {
-  await openExample(page, "ffd-twisting-rod");
+  await openFfdExample(page, "ffd-twisting-rod");
   const box = (await page.getByTestId("ffd-canvas").boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await expect(page.getByTestId("ffd-explain-body")).toContainText("Σ w = 1.0000");

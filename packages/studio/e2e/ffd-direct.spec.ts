@@ -1,6 +1,7 @@
-import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures.js";
+import { pixelCentroid, readCanvas } from "./canvasPixels.js";
+import { controlPoints, meshBlue, openFfdExample } from "./ffdHelpers.js";
+import { expect, savedScene, test } from "./fixtures.js";
 
 type Vec3 = [number, number, number];
 
@@ -16,39 +17,11 @@ interface DirectDrag {
   worldPerPixel: number;
 }
 
-/** The mesh's pixels (blue) on the FFD canvas: their count, centroid and the PNG data URL. */
+/** The mesh's pixels (blue) on the FFD canvas: their count, centroid (CSS pixels) and the PNG data URL. */
 async function meshPixels(page: Page): Promise<{ blue: number; cx: number; cy: number; url: string }> {
-  return page.getByTestId("ffd-canvas").evaluate(async (node) => {
-    const canvas = node as HTMLCanvasElement;
-    const url = canvas.toDataURL("image/png");
-    const image = new Image();
-    image.src = url;
-    await image.decode();
-    const copy = document.createElement("canvas");
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, copy.width, copy.height).data;
-    let blue = 0;
-    let sx = 0;
-    let sy = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
-      if (b > r + 25 && b > 120 && g > r) {
-        blue++;
-        sx += (i / 4) % copy.width;
-        sy += Math.floor(i / 4 / copy.width);
-      }
-    }
-    // Device pixels to CSS pixels.
-    const scale = canvas.getBoundingClientRect().width / canvas.width;
-    return { blue, cx: (sx / blue) * scale, cy: (sy / blue) * scale, url };
-  });
-}
-
-async function controlPoints(page: Page): Promise<[number, number][]> {
-  return JSON.parse((await page.getByTestId("ffd-canvas").getAttribute("data-control-points")) ?? "[]");
+  const { rgba, width, url, cssPerPixel } = await readCanvas(page.getByTestId("ffd-canvas"));
+  const { count, cx, cy } = pixelCentroid(rgba, width, meshBlue);
+  return { blue: count, cx: cx * cssPerPixel, cy: cy * cssPerPixel, url };
 }
 
 async function directDrag(page: Page): Promise<DirectDrag | null> {
@@ -56,18 +29,12 @@ async function directDrag(page: Page): Promise<DirectDrag | null> {
   return text ? (JSON.parse(text) as DirectDrag) : null;
 }
 
-async function savedScene(page: Page): Promise<Record<string, unknown>> {
-  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
-  return JSON.parse(readFileSync((await download.path())!, "utf8")) as Record<string, unknown>;
-}
-
 const distance3 = (a: Vec3, b: Vec3) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 test("dragging a point of the mesh moves it with the cursor through the lattice (ΔP = B⁺ΔX); undo restores", async ({
   studio: page,
 }) => {
-  await page.getByTestId("examples").selectOption("ffd-twisting-rod");
-  await expect.poll(async () => (await meshPixels(page)).blue).toBeGreaterThan(500);
+  await openFfdExample(page, "ffd-twisting-rod");
   await page.getByTestId("ffd-drag-mode").selectOption("mesh");
   const before = await meshPixels(page);
   const pointsBefore = await controlPoints(page);
@@ -130,8 +97,7 @@ test("dragging a point of the mesh moves it with the cursor through the lattice 
 test("off the mesh a press orbits; Alt+drag moves a mesh point in control-point mode", async ({
   studio: page,
 }) => {
-  await page.getByTestId("examples").selectOption("ffd-twisting-rod");
-  await expect.poll(async () => (await meshPixels(page)).blue).toBeGreaterThan(500);
+  await openFfdExample(page, "ffd-twisting-rod");
   const before = await meshPixels(page);
   const pointsBefore = await controlPoints(page);
   const box = (await page.getByTestId("ffd-canvas").boundingBox())!;
@@ -161,8 +127,7 @@ test("off the mesh a press orbits; Alt+drag moves a mesh point in control-point 
 test("mid-animation, where the twist and bend act, the dragged point stays where it was dropped", async ({
   studio: page,
 }) => {
-  await page.getByTestId("examples").selectOption("ffd-twisting-rod");
-  await expect.poll(async () => (await meshPixels(page)).blue).toBeGreaterThan(500);
+  await openFfdExample(page, "ffd-twisting-rod");
   const bounds = await page.getByTestId("ffd-bounds").textContent();
   await page.getByTestId("ffd-time").fill("2");
   await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(bounds);

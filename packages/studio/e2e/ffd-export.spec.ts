@@ -4,6 +4,8 @@ import { join } from "node:path";
 import type { Page } from "@playwright/test";
 import { unzipSync } from "fflate";
 import { containerOf, decodeGif, distinctFrames, pngSize, probeVideo } from "../../../scripts/test/media.js";
+import { pixelCentroid } from "./canvasPixels.js";
+import { meshBlue } from "./ffdHelpers.js";
 import { expect, test } from "./fixtures.js";
 
 // "Export animation…" in the FFD lab: the twisting rod's lattice animation, each frame rendered
@@ -36,22 +38,6 @@ async function exportFile(page: Page): Promise<{ name: string; bytes: Buffer; pa
   return { name: download.suggestedFilename(), bytes: await readFile(path), path };
 }
 
-/** The mesh's pixels (blue) of an RGBA frame: count and centroid. */
-function meshPixels(rgba: Uint8Array, width: number): { count: number; cx: number; cy: number } {
-  let count = 0;
-  let sx = 0;
-  let sy = 0;
-  for (let i = 0; i < rgba.length; i += 4) {
-    const [r, g, b] = [rgba[i]!, rgba[i + 1]!, rgba[i + 2]!];
-    if (b > r + 25 && b > 120 && g > r) {
-      count++;
-      sx += (i / 4) % width;
-      sy += Math.floor(i / 4 / width);
-    }
-  }
-  return { count, cx: sx / count, cy: sy / count };
-}
-
 test("exports the twisting rod as a GIF: the expected frames and size, the rod in each, frames that differ", async ({
   studio: page,
 }) => {
@@ -70,9 +56,9 @@ test("exports the twisting rod as a GIF: the expected frames and size, the rod i
   expect(distinctFrames(gif.frames)).toBeGreaterThan(20);
   await expect(page.getByTestId("animation-progress-text")).toHaveText("25 / 25 frames");
   // Every frame shows the rod (the lit blue mesh), and it moves: the bend carries it sideways.
-  const first = meshPixels(gif.frames[0]!, 200);
-  const last = meshPixels(gif.frames[24]!, 200);
-  for (const frame of gif.frames) expect(meshPixels(frame, 200).count).toBeGreaterThan(200);
+  const first = pixelCentroid(gif.frames[0]!, 200, meshBlue);
+  const last = pixelCentroid(gif.frames[24]!, 200, meshBlue);
+  for (const frame of gif.frames) expect(pixelCentroid(frame, 200, meshBlue).count).toBeGreaterThan(200);
   expect(Math.hypot(last.cx - first.cx, last.cy - first.cy)).toBeGreaterThan(3);
   let changed = 0;
   for (let i = 0; i < gif.frames[0]!.length; i += 4) if (gif.frames[0]![i] !== gif.frames[24]![i]) changed++;

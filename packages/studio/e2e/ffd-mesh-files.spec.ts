@@ -1,7 +1,6 @@
-import { readFileSync } from "node:fs";
 import { Document, NodeIO } from "@gltf-transform/core";
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures.js";
+import { expect, savedScene, test } from "./fixtures.js";
 
 /** A unit cube as OBJ text, written by hand: 8 vertices, 6 quads (12 triangles). */
 const CUBE_OBJ = `# unit cube
@@ -81,10 +80,7 @@ async function lattice(page: Page): Promise<{ origin: number[]; s: number[]; t: 
   return JSON.parse((await page.getByTestId("ffd-canvas").getAttribute("data-lattice")) ?? "null");
 }
 
-async function savedScene(page: Page): Promise<{ mesh: unknown; lattice: Record<string, unknown> }> {
-  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
-  return JSON.parse(readFileSync((await download.path())!, "utf8"));
-}
+type FfdScene = { mesh: unknown; lattice: Record<string, unknown> };
 
 function expectClose(actual: number[], expected: number[]): void {
   expect(actual).toHaveLength(expected.length);
@@ -110,7 +106,7 @@ test("an OBJ opens as the lab's mesh with a fitted lattice, and a reload keeps i
   expectClose(fitted.u, [0, 0, 1.1]);
   await expect(page.getByTestId("ffd-mesh")).toHaveValue("file");
   await expect(page.getByTestId("ffd-mesh").locator("option:checked")).toHaveText("file: cube.obj");
-  expect((await savedScene(page)).mesh).toEqual({ type: "file", path: "cube.obj" });
+  expect((await savedScene<FfdScene>(page)).mesh).toEqual({ type: "file", path: "cube.obj" });
 
   await page.waitForTimeout(400); // the autosave's debounce
   await page.reload();
@@ -155,7 +151,7 @@ test("truncated, NaN and out-of-range files show the error and leave the scene a
   await page.getByTestId("lab-ffd").click();
   await openMesh(page, "box.glb", await boxGlb());
   await expect(page.getByTestId("ffd-mesh-stats")).toHaveText("11 vertices, 13 triangles, 0 folded");
-  const scene = await savedScene(page);
+  const scene = await savedScene<FfdScene>(page);
   const bounds = await page.getByTestId("ffd-bounds").textContent();
   const status = page.getByTestId("status");
   const glb = await boxGlb();
@@ -176,7 +172,7 @@ test("truncated, NaN and out-of-range files show the error and leave the scene a
     expect(await status.textContent()).not.toContain("\n");
     await expect(page.getByTestId("ffd-mesh-stats")).toHaveText("11 vertices, 13 triangles, 0 folded");
     await expect(page.getByTestId("ffd-bounds")).toHaveText(bounds!);
-    expect(await savedScene(page)).toEqual(scene);
+    expect(await savedScene<FfdScene>(page)).toEqual(scene);
   }
 });
 

@@ -1,56 +1,27 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
+import { countPixels, readCanvas } from "./canvasPixels.js";
+import { controlPoint, controlPoints, meshBlue, openFfdExample } from "./ffdHelpers.js";
 import { expect, test } from "./fixtures.js";
 
-/** The FFD canvas read back (toDataURL): pixels off the background, and mesh-blue pixels. */
+/** The FFD canvas read back: pixels off the background (#f4f5f7), and mesh-blue pixels. */
 async function pixels(page: Page): Promise<{ ink: number; blue: number; url: string }> {
-  return page.getByTestId("ffd-canvas").evaluate(async (node) => {
-    const canvas = node as HTMLCanvasElement;
-    const url = canvas.toDataURL("image/png");
-    const image = new Image();
-    image.src = url;
-    await image.decode();
-    const copy = document.createElement("canvas");
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, copy.width, copy.height).data;
-    let ink = 0;
-    let blue = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
-      if (Math.abs(r - 0xf4) + Math.abs(g - 0xf5) + Math.abs(b - 0xf7) > 30) ink++;
-      if (b > r + 25 && b > 120 && g > r) blue++; // the lit mesh colour #8fb3d9
-    }
-    return { ink, blue, url };
-  });
+  const { rgba, url } = await readCanvas(page.getByTestId("ffd-canvas"));
+  const ink = countPixels(
+    rgba,
+    (r, g, b) => Math.abs(r - 0xf4) + Math.abs(g - 0xf5) + Math.abs(b - 0xf7) > 30,
+  );
+  return { ink, blue: countPixels(rgba, meshBlue), url };
 }
 
-/** Page coordinates of control point `index` (the view publishes them on the canvas). */
-async function controlPoint(page: Page, index: number): Promise<[number, number]> {
-  const canvas = page.getByTestId("ffd-canvas");
-  const box = (await canvas.boundingBox())!;
-  const points = JSON.parse((await canvas.getAttribute("data-control-points")) ?? "[]") as [number, number][];
-  const [x, y] = points[index]!;
-  return [box.x + x, box.y + y];
-}
-
-async function openRod(page: Page): Promise<void> {
-  await page.getByTestId("examples").selectOption("ffd-twisting-rod");
-  await expect(page.getByTestId("ffd-canvas")).toBeVisible();
-  await expect.poll(async () => (await pixels(page)).blue).toBeGreaterThan(1000);
-}
+const openRod = (page: Page) => openFfdExample(page, "ffd-twisting-rod", 1000);
 
 test("the FFD lab opens the twisting rod: the mesh is drawn inside its 3 x 5 x 3 lattice", async ({
   studio: page,
 }) => {
   await openRod(page);
   await expect(page.getByTestId("ffd-lattice-summary")).toHaveText("3 x 5 x 3 = 45 control points");
-  const points = JSON.parse(
-    (await page.getByTestId("ffd-canvas").getAttribute("data-control-points")) ?? "[]",
-  );
-  expect(points).toHaveLength(45);
+  expect(await controlPoints(page)).toHaveLength(45);
   const shot = await pixels(page);
   expect(shot.ink).toBeGreaterThan(5000);
   expect(shot.blue).toBeGreaterThan(1000);

@@ -1,4 +1,5 @@
 import { readFile } from "node:fs/promises";
+import { countPixels, decodeImage } from "./canvasPixels.js";
 import { curvePoints, exampleScene, expect, test } from "./fixtures.js";
 
 /** The shapes of an SVG document as (tag, class, geometry) rows, for comparing pictures. */
@@ -62,27 +63,12 @@ test("Export PNG downloads a PNG of the drawing's size with the picture in it", 
   expect(png.subarray(12, 16).toString("ascii")).toBe("IHDR");
   expect([png.readUInt32BE(16), png.readUInt32BE(20)]).toEqual([800, 600]);
 
-  const pixels = await page.evaluate(async (base64) => {
-    const image = new Image();
-    image.src = `data:image/png;base64,${base64}`;
-    await image.decode();
-    const canvas = document.createElement("canvas");
-    canvas.width = image.width;
-    canvas.height = image.height;
-    const context = canvas.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, canvas.width, canvas.height).data;
-    let ink = 0;
-    let red = 0;
-    let blue = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
-      if (r < 240 || g < 240 || b < 240) ink++;
-      if (r > 180 && g < 80 && b < 80) red++; // control points #d62728
-      if (b > 120 && r < 60 && g < 110) blue++; // curve #1f4e9c
-    }
-    return { ink, red, blue };
-  }, png.toString("base64"));
+  const { rgba } = await decodeImage(page, `data:image/png;base64,${png.toString("base64")}`);
+  const pixels = {
+    ink: countPixels(rgba, (r, g, b) => r < 240 || g < 240 || b < 240),
+    red: countPixels(rgba, (r, g, b) => r > 180 && g < 80 && b < 80), // control points #d62728
+    blue: countPixels(rgba, (r, g, b) => b > 120 && r < 60 && g < 110), // curve #1f4e9c
+  };
   expect(pixels.ink).toBeGreaterThan(2000);
   expect(pixels.red).toBeGreaterThan(200);
   expect(pixels.blue).toBeGreaterThan(300);

@@ -106,6 +106,12 @@ export async function setRange(locator: Locator, values: number[]): Promise<void
   }, values);
 }
 
+/** Clicks Save and returns the downloaded scene file, parsed (of the type the caller names). */
+export async function savedScene<T = Record<string, unknown>>(page: Page): Promise<T> {
+  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
+  return JSON.parse(readFileSync(await download.path(), "utf8")) as T;
+}
+
 /** An example scene of the repository (examples/<id>.json), as parsed JSON. */
 export function exampleScene(id: string): Record<string, unknown> {
   const url = new URL(`../../../examples/${id}.json`, import.meta.url);

@@ -1,6 +1,5 @@
-import { readFile } from "node:fs/promises";
 import type { Page } from "@playwright/test";
-import { exampleScene, expect, type Point, test } from "./fixtures.js";
+import { exampleScene, expect, type Point, savedScene, test } from "./fixtures.js";
 
 // Importing a keyframe's outline from an SVG file into the Morph lab (default example: the
 // flipped pencil, keyframe 1 edited): a path with a cubic curve under nested transforms, checked
@@ -15,11 +14,6 @@ type Scene = {
 async function openMorphLab(page: Page): Promise<void> {
   await page.getByTestId("lab-morph").click();
   await expect(page.getByTestId("morph-stage")).toBeVisible();
-}
-
-async function savedScene(page: Page): Promise<Scene> {
-  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
-  return JSON.parse(await readFile(await download.path(), "utf8")) as Scene;
 }
 
 async function importSvg(page: Page, name: string, svg: string): Promise<void> {
@@ -48,7 +42,7 @@ test("imports a path with a curve and transforms into the edited keyframe, fitte
     'Imported <path id="drop"> (the largest of 2 shapes) from drop.svg into keyframe 1',
   );
   await expect(status).toContainText("correspondence switched to automatic");
-  const scene = await savedScene(page);
+  const scene = await savedScene<Scene>(page);
   expect(scene.morph.correspondence.mode).toBe("auto");
   const { points, features } = scene.keyframes[0]!.shape;
 
@@ -91,7 +85,7 @@ test("imports a path with a curve and transforms into the edited keyframe, fitte
   // One undo step restores the pencil and index correspondence.
   await page.getByTestId("undo").click();
   await expect(page.locator('[data-testid="morph-view"] circle.control-point')).toHaveCount(pencil.length);
-  const undone = await savedScene(page);
+  const undone = await savedScene<Scene>(page);
   expect(undone.keyframes[0]!.shape.points).toEqual(pencil);
   expect(undone.morph.correspondence.mode).toBe("index");
 });
@@ -118,7 +112,7 @@ test("another shape of the file can be chosen instead, fitted into the same box;
   const ys = pencil.map((p) => p[1]);
   const [cx, cy] = [(Math.min(...xs) + Math.max(...xs)) / 2, (Math.min(...ys) + Math.max(...ys)) / 2];
   const side = Math.min(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys));
-  const scene = await savedScene(page);
+  const scene = await savedScene<Scene>(page);
   const expected: Point[] = [
     [cx - side / 2, cy + side / 2],
     [cx + side / 2, cy + side / 2],
@@ -134,9 +128,9 @@ test("another shape of the file can be chosen instead, fitted into the same box;
   // Undo goes back to the path, then to the pencil.
   await page.getByTestId("undo").click();
   await expect(page.locator('[data-testid="morph-view"] circle.control-point')).not.toHaveCount(4);
-  expect((await savedScene(page)).keyframes[0]!.shape.name).toBe('drop.svg <path id="drop">');
+  expect((await savedScene<Scene>(page)).keyframes[0]!.shape.name).toBe('drop.svg <path id="drop">');
   await page.getByTestId("undo").click();
-  expect((await savedScene(page)).keyframes[0]!.shape.points).toEqual(pencil);
+  expect((await savedScene<Scene>(page)).keyframes[0]!.shape.points).toEqual(pencil);
 });
 
 test("an .svg file dropped on the view is imported into the edited keyframe, and autosaved", async ({
@@ -167,7 +161,7 @@ test("hostile SVG files are refused with the file and the reason; nothing in the
   studio: page,
 }) => {
   await openMorphLab(page);
-  const before = await savedScene(page);
+  const before = await savedScene<Scene>(page);
   const status = page.getByTestId("status");
   const refused = async (name: string, svg: string, reason: RegExp) => {
     await importSvg(page, name, svg);
@@ -219,5 +213,5 @@ test("hostile SVG files are refused with the file and the reason; nothing in the
   // Give any handler time to have fired, then check none did.
   await page.waitForTimeout(200);
   expect(await page.evaluate(() => (window as { __ran?: string }).__ran)).toBeUndefined();
-  expect(await savedScene(page)).toEqual(before);
+  expect(await savedScene<Scene>(page)).toEqual(before);
 });

@@ -1,4 +1,5 @@
 import type { Locator, Page } from "@playwright/test";
+import { countPixels, readCanvas, unlikeWhite } from "./canvasPixels.js";
 import { expect, type Point, parsePoints, setRange } from "./fixtures.js";
 
 /**
@@ -113,22 +114,6 @@ export async function dragOnPage(page: Page, from: Point, to: Point, steps = 6):
 
 /** The 3D canvas as a data URL and its count of pixels unlike the (white) background. */
 export async function canvasPixels(page: Page): Promise<{ ink: number; url: string }> {
-  return page.getByTestId("path-canvas-3d").evaluate(async (node) => {
-    const canvas = node as HTMLCanvasElement;
-    const url = canvas.toDataURL("image/png");
-    const image = new Image();
-    image.src = url;
-    await image.decode();
-    const copy = document.createElement("canvas");
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, copy.width, copy.height).data;
-    let ink = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i]! < 235 || data[i + 1]! < 235 || data[i + 2]! < 235) ink++;
-    }
-    return { ink, url };
-  });
+  const { rgba, url } = await readCanvas(page.getByTestId("path-canvas-3d"));
+  return { ink: countPixels(rgba, unlikeWhite), url };
 }

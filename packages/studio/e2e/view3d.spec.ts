@@ -1,28 +1,12 @@
 import type { Page } from "@playwright/test";
+import { countPixels, readCanvas, unlikeWhite } from "./canvasPixels.js";
 import { expect, test } from "./fixtures.js";
 
 /** Pixels of the WebGL canvas (read back through toDataURL) that differ from the background. */
 async function inkedPixels(page: Page): Promise<{ ink: number; red: number; width: number; height: number }> {
-  return page.getByTestId("path-canvas-3d").evaluate(async (node) => {
-    const canvas = node as HTMLCanvasElement;
-    const image = new Image();
-    image.src = canvas.toDataURL("image/png");
-    await image.decode();
-    const copy = document.createElement("canvas");
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, copy.width, copy.height).data;
-    let ink = 0;
-    let red = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
-      if (r < 235 || g < 235 || b < 235) ink++;
-      if (r > 150 && g < 70 && b < 70) red++;
-    }
-    return { ink, red, width: copy.width, height: copy.height };
-  });
+  const { rgba, width, height } = await readCanvas(page.getByTestId("path-canvas-3d"));
+  const red = countPixels(rgba, (r, g, b) => r > 150 && g < 70 && b < 70);
+  return { ink: countPixels(rgba, unlikeWhite), red, width, height };
 }
 
 /** Screen position of control point `index`, from its CSS2D label (placed at the sphere). */
