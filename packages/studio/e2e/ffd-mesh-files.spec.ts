@@ -1,74 +1,6 @@
-import { Document, NodeIO } from "@gltf-transform/core";
 import type { Page } from "@playwright/test";
+import { boxGlb, CUBE_OBJ } from "../test/meshFixtures.js";
 import { expect, savedScene, test } from "./fixtures.js";
-
-/** A unit cube as OBJ text, written by hand: 8 vertices, 6 quads (12 triangles). */
-const CUBE_OBJ = `# unit cube
-v 0 0 0
-v 1 0 0
-v 1 1 0
-v 0 1 0
-v 0 0 1
-v 1 0 1
-v 1 1 1
-v 0 1 1
-f 1 4 3 2
-f 5 6 7 8
-f 1 2 6 5
-f 2 3 7 6
-f 3 4 8 7
-f 5 8 4 1
-`;
-
-/**
- * A GLB made here with glTF-Transform: a box of 24 corners (4 per face, as exporters write
- * boxes with flat normals) under a node translated by (2, 0, 0) and scaled by (1, 2, 1), and a
- * second mesh (one triangle) under a node at (0, 0, 3): the studio merges both in world space.
- */
-async function boxGlb(): Promise<Buffer> {
-  const doc = new Document();
-  const buffer = doc.createBuffer();
-  const corners = [
-    [0, 0, 0],
-    [1, 0, 0],
-    [1, 1, 0],
-    [0, 1, 0],
-    [0, 0, 1],
-    [1, 0, 1],
-    [1, 1, 1],
-    [0, 1, 1],
-  ];
-  const faces = [
-    [0, 3, 2, 1],
-    [4, 5, 6, 7],
-    [0, 1, 5, 4],
-    [1, 2, 6, 5],
-    [2, 3, 7, 6],
-    [4, 7, 3, 0],
-  ];
-  const positions = faces.flatMap((face) => face.flatMap((c) => corners[c]!));
-  const indices = faces.flatMap((_, f) => [4 * f, 4 * f + 1, 4 * f + 2, 4 * f, 4 * f + 2, 4 * f + 3]);
-  const accessor = (type: "VEC3" | "SCALAR", array: Float32Array | Uint16Array) =>
-    doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
-  const box = doc.createMesh("box").addPrimitive(
-    doc
-      .createPrimitive()
-      .setAttribute("POSITION", accessor("VEC3", new Float32Array(positions)))
-      .setIndices(accessor("SCALAR", new Uint16Array(indices))),
-  );
-  const triangle = doc
-    .createMesh("triangle")
-    .addPrimitive(
-      doc
-        .createPrimitive()
-        .setAttribute("POSITION", accessor("VEC3", new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]))),
-    );
-  doc
-    .createScene("scene")
-    .addChild(doc.createNode("box").setMesh(box).setTranslation([2, 0, 0]).setScale([1, 2, 1]))
-    .addChild(doc.createNode("triangle").setMesh(triangle).setTranslation([0, 0, 3]));
-  return Buffer.from(await new NodeIO().writeBinary(doc));
-}
 
 async function openMesh(page: Page, name: string, buffer: Buffer): Promise<void> {
   await page
@@ -122,7 +54,7 @@ test("a GLB's meshes are merged with their node transforms; a dropped file opens
   studio: page,
 }) => {
   await page.getByTestId("lab-ffd").click();
-  await openMesh(page, "box.glb", await boxGlb());
+  await openMesh(page, "box.glb", Buffer.from(await boxGlb()));
   // 24 box corners weld to 8, plus the triangle's 3; 12 + 1 triangles.
   await expect(page.getByTestId("ffd-mesh-stats")).toHaveText("11 vertices, 13 triangles, 0 folded");
   await expect(page.getByTestId("ffd-bounds")).toHaveText(
@@ -149,12 +81,12 @@ test("truncated, NaN and out-of-range files show the error and leave the scene a
   studio: page,
 }) => {
   await page.getByTestId("lab-ffd").click();
-  await openMesh(page, "box.glb", await boxGlb());
+  await openMesh(page, "box.glb", Buffer.from(await boxGlb()));
   await expect(page.getByTestId("ffd-mesh-stats")).toHaveText("11 vertices, 13 triangles, 0 folded");
   const scene = await savedScene<FfdScene>(page);
   const bounds = await page.getByTestId("ffd-bounds").textContent();
   const status = page.getByTestId("status");
-  const glb = await boxGlb();
+  const glb = Buffer.from(await boxGlb());
   const bad: [string, Buffer, string][] = [
     ["cut.glb", glb.subarray(0, glb.length - 40), "Open mesh: cut.glb: the GLB loader failed"],
     ["nan.obj", Buffer.from(CUBE_OBJ.replace("v 1 1 1", "v 1 NaN 1")), "Open mesh: nan.obj: vertex"],

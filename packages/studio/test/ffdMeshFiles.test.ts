@@ -1,5 +1,4 @@
 import { parseSceneOfKind } from "@animlab/core";
-import { Document, NodeIO } from "@gltf-transform/core";
 import { describe, expect, it } from "vitest";
 import { withMeshFile } from "../src/ffd/ffdEdits.js";
 import {
@@ -8,50 +7,9 @@ import {
   MeshFileError,
   parseMeshFile,
 } from "../src/ffd/meshFiles.js";
+import { CUBE_OBJ, twoNodeGlb } from "./meshFixtures.js";
 
 const text = (s: string) => new TextEncoder().encode(s).buffer as ArrayBuffer;
-
-/** A unit cube as OBJ text: 8 vertices, 6 quads (12 triangles). */
-const CUBE_OBJ = `# cube
-v 0 0 0
-v 1 0 0
-v 1 1 0
-v 0 1 0
-v 0 0 1
-v 1 0 1
-v 1 1 1
-v 0 1 1
-f 1 2 3 4
-f 5 8 7 6
-f 1 5 6 2
-f 2 6 7 3
-f 3 7 8 4
-f 5 1 4 8
-`;
-
-/** A glTF binary with two nodes sharing one triangle mesh: one translated by (10, 0, 0), one scaled by 2. */
-async function twoNodeGlb(): Promise<ArrayBuffer> {
-  const doc = new Document();
-  const buffer = doc.createBuffer();
-  const position = doc
-    .createAccessor()
-    .setType("VEC3")
-    .setArray(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]))
-    .setBuffer(buffer);
-  const indices = doc
-    .createAccessor()
-    .setType("SCALAR")
-    .setArray(new Uint16Array([0, 1, 2]))
-    .setBuffer(buffer);
-  const mesh = doc
-    .createMesh("tri")
-    .addPrimitive(doc.createPrimitive().setAttribute("POSITION", position).setIndices(indices));
-  const a = doc.createNode("a").setMesh(mesh).setTranslation([10, 0, 0]);
-  const b = doc.createNode("b").setMesh(mesh).setScale([2, 2, 2]);
-  doc.createScene("scene").addChild(a).addChild(b);
-  const bytes = await new NodeIO().writeBinary(doc);
-  return bytes.slice().buffer;
-}
 
 /** A binary STL of `triangles` facets (normal, 3 vertices, attribute). */
 function binaryStl(triangles: number[][][]): ArrayBuffer {
