@@ -13,35 +13,27 @@ import {
   Color,
   DirectionalLight,
   DoubleSide,
-  GridHelper,
   LineBasicMaterial,
   LineSegments,
   Mesh,
   MeshBasicMaterial,
   MeshStandardMaterial,
-  PerspectiveCamera,
   Plane,
-  Raycaster,
-  Scene,
   Sphere,
   SphereGeometry,
-  Vector2,
   Vector3,
   WebGLRenderer,
 } from "three";
-import { OrbitControls } from "three/addons/controls/OrbitControls.js";
-import { TransformControls } from "three/addons/controls/TransformControls.js";
 import { GLTFExporter } from "three/addons/exporters/GLTFExporter.js";
 import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
 import { el } from "../ui/dom.js";
 import { THEME_3D } from "../view3d/theme.js";
+import { ThreeStage } from "../view3d/threeStage.js";
 import { DeformPipeline, type SplitStep } from "./deformPipeline.js";
 import { emptyBounds, rangeBounds } from "./deformSplit.js";
 import { ffdMesh, ffdMeshKey } from "./ffdMeshes.js";
 import { NormalsPipeline } from "./normalsPipeline.js";
 
-const FOV_DEGREES = 40;
-const CLICK_SLOP_PX = 4;
 const FOLD_COLOR = new Color("#e00000");
 /** A fold-over test cheaper than this (ms) runs in every step; a dearer one once the mesh is still. */
 const FOLD_INLINE_MS = 4;
@@ -187,12 +179,7 @@ interface Built {
 export class FfdView {
   readonly element: HTMLElement;
   readonly canvas: HTMLCanvasElement;
-  private readonly renderer: WebGLRenderer;
-  private readonly scene3 = new Scene();
-  private readonly camera = new PerspectiveCamera(FOV_DEGREES, 1, 0.01, 1000);
-  private readonly orbit: OrbitControls;
-  private readonly transform: TransformControls;
-  private readonly raycaster = new Raycaster();
+  private readonly stage: ThreeStage;
   private readonly geometry = new BufferGeometry();
   private readonly material = new MeshStandardMaterial({
     vertexColors: true,
@@ -204,7 +191,6 @@ export class FfdView {
   private readonly edges: LineSegments<BufferGeometry, LineBasicMaterial>;
   private readonly sphereGeometry = new SphereGeometry(1, 16, 12);
   private spheres: Mesh<SphereGeometry, MeshBasicMaterial>[] = [];
-  private grid: GridHelper | null = null;
   private built: Built | null = null;
   private shownScene: FfdScene | null = null;
   private shownTime = Number.NaN;
@@ -220,8 +206,6 @@ export class FfdView {
   private direct: DirectDragState | null = null;
   /** Drag mode: false = control points with the gizmo, true = points of the mesh (also Alt+drag). */
   private directMode = false;
-  private press: { x: number; y: number; onGizmo: boolean } | null = null;
-  private frame = 0;
   private pointSize = 0.05;
   private normals = new Float32Array(0);
   private readonly box = new Float64Array(6);
@@ -259,8 +243,6 @@ export class FfdView {
       testId: "ffd-canvas",
       attrs: { "aria-label": "FFD view: drag to orbit, scroll to zoom, click a control point to move it" },
     });
-    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.element = el("div", { className: "path-view-3d ffd-view", testId: "ffd-view" }, [
       this.canvas,
       el("p", {
@@ -268,33 +250,30 @@ export class FfdView {
         text: "Drag to orbit · scroll to zoom · click a control point (shift+click for more), then drag its arrows · Alt+drag the mesh to move a point of it",
       }),
     ]);
-    this.scene3.add(new AmbientLight(0xffffff, 1.2));
+    this.stage = new ThreeStage(this.canvas, this.element, {
+      render: () => this.renderNow(),
+      dragging: (dragging) => this.onDragging(dragging),
+      objectChange: () => this.onObjectChange(),
+      click: (event) => this.onClick(event),
+    });
+    this.stage.scene.add(new AmbientLight(0xffffff, 1.2));
     const sun = new DirectionalLight(0xffffff, 2.4);
     sun.position.set(3, 5, 4);
-    this.scene3.add(sun);
+    this.stage.scene.add(sun);
     const fill = new DirectionalLight(0xffffff, 0.8);
     fill.position.set(-4, -2, -3);
-    this.scene3.add(fill);
+    this.stage.scene.add(fill);
     this.mesh.name = "ffd-mesh";
-    this.scene3.add(this.mesh);
+    this.stage.scene.add(this.mesh);
     this.edges = new LineSegments(
       new BufferGeometry(),
       new LineBasicMaterial({ depthTest: false, transparent: true, opacity: 0.8 }),
     );
     this.edges.renderOrder = 1;
-    this.scene3.add(this.edges);
+    this.stage.scene.add(this.edges);
     this.marker.renderOrder = 3;
     this.marker.visible = false;
-    this.scene3.add(this.marker);
-
-    this.orbit = new OrbitControls(this.camera, this.canvas);
-    this.orbit.addEventListener("change", () => this.requestRender());
-    this.transform = new TransformControls(this.camera, this.canvas);
-    this.transform.setSize(0.8);
-    this.scene3.add(this.transform.getHelper());
-    this.transform.addEventListener("change", () => this.requestRender());
-    this.transform.addEventListener("dragging-changed", (event) => this.onDragging(event.value === true));
-    this.transform.addEventListener("objectChange", () => this.onObjectChange());
+    this.stage.scene.add(this.marker);
 
     // Direct manipulation listens in the capture phase, so a press on the mesh in that mode
     // reaches neither OrbitControls nor TransformControls (both listen in the bubble phase).
@@ -302,14 +281,9 @@ export class FfdView {
     this.canvas.addEventListener("pointermove", (event) => this.onMeshMove(event), { capture: true });
     this.canvas.addEventListener("pointerup", (event) => this.onMeshRelease(event), { capture: true });
     this.canvas.addEventListener("pointercancel", (event) => this.onMeshRelease(event), { capture: true });
-    this.canvas.addEventListener("pointerdown", (event) => {
-      this.press = { x: event.clientX, y: event.clientY, onGizmo: this.transform.axis !== null };
-    });
-    this.canvas.addEventListener("pointerup", (event) => this.onPointerUp(event));
     this.canvas.addEventListener("pointermove", (event) => {
       if (event.buttons === 0 && !this.drag && !this.meshDrag) this.updateHover(event);
     });
-    new ResizeObserver(() => this.resize()).observe(this.element);
     Object.defineProperty(this.canvas, "ffdTestHooks", { value: this.testHooks() });
   }
 
@@ -430,7 +404,7 @@ export class FfdView {
     this.normalsPipeline.setMesh(mesh.indices, this.normals);
     this.geometry.setAttribute("color", new BufferAttribute(this.colors, 3));
     this.geometry.setIndex(new BufferAttribute(mesh.indices, 1));
-    this.transform.detach();
+    this.stage.transform.detach();
     this.stats = null;
   }
 
@@ -606,10 +580,10 @@ export class FfdView {
 
   private buildSpheres(): void {
     for (const sphere of this.spheres) {
-      this.scene3.remove(sphere);
+      this.stage.scene.remove(sphere);
       sphere.material.dispose();
     }
-    this.transform.detach();
+    this.stage.transform.detach();
     const { ffd, lattice } = this.built!.animation;
     const size = Math.hypot(...[0, 1, 2].map((a) => lattice.s[a]! + lattice.t[a]! + lattice.u[a]!));
     this.pointSize = size * 0.013;
@@ -617,7 +591,7 @@ export class FfdView {
       const sphere = new Mesh(this.sphereGeometry, new MeshBasicMaterial({ depthTest: false }));
       sphere.renderOrder = 2;
       sphere.userData.index = index;
-      this.scene3.add(sphere);
+      this.stage.scene.add(sphere);
       return sphere;
     });
     const segments: number[] = [];
@@ -657,12 +631,12 @@ export class FfdView {
     this.edges.geometry.computeBoundingSphere();
     this.edges.material.color.copy(latticeColor);
     this.edges.visible = show;
-    this.scene3.background = new Color(scene.display.background);
+    this.stage.scene.background = new Color(scene.display.background);
     const primary = this.selection.at(-1);
     const target = primary === undefined ? undefined : this.spheres[primary];
     if (target && show) {
-      if (this.transform.object !== target) this.transform.attach(target);
-    } else if (this.transform.object) this.transform.detach();
+      if (this.stage.transform.object !== target) this.stage.transform.attach(target);
+    } else if (this.stage.transform.object) this.stage.transform.detach();
     this.placeMarker();
     const { origin, s, t, u } = this.built!.animation.lattice;
     this.canvas.dataset.lattice = JSON.stringify({ origin, s, t, u });
@@ -684,7 +658,7 @@ export class FfdView {
     const rect = this.canvas.getBoundingClientRect();
     const v = new Vector3();
     const screen = this.spheres.map((sphere) => {
-      v.copy(sphere.position).project(this.camera);
+      v.copy(sphere.position).project(this.stage.camera);
       return [Math.round(((v.x + 1) / 2) * rect.width), Math.round(((1 - v.y) / 2) * rect.height)];
     });
     this.canvas.dataset.controlPoints = JSON.stringify(screen);
@@ -698,13 +672,13 @@ export class FfdView {
     const o = 3 * direct.vertex;
     const position: [number, number, number] = [p[o]!, p[o + 1]!, p[o + 2]!];
     const toScreen = (x: number, y: number, z: number) => {
-      v.set(x, y, z).project(this.camera);
+      v.set(x, y, z).project(this.stage.camera);
       return [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height];
     };
     // World units per CSS pixel at the vertex's depth (for pixel-derived tolerances).
-    const depth = v.set(...position).applyMatrix4(this.camera.matrixWorldInverse).z;
+    const depth = v.set(...position).applyMatrix4(this.stage.camera.matrixWorldInverse).z;
     const worldPerPixel =
-      (2 * Math.abs(depth) * Math.tan((this.camera.fov * Math.PI) / 360)) / Math.max(1, rect.height);
+      (2 * Math.abs(depth) * Math.tan((this.stage.camera.fov * Math.PI) / 360)) / Math.max(1, rect.height);
     this.canvas.dataset.directDrag = JSON.stringify({
       ...direct,
       position,
@@ -725,33 +699,14 @@ export class FfdView {
       .add(new Vector3(...lattice.u))
       .length();
     const { azimuth, elevation, distance } = scene.display.camera;
-    const theta = (azimuth * Math.PI) / 180;
-    const phi = (elevation * Math.PI) / 180;
-    const direction = new Vector3(
-      Math.cos(phi) * Math.sin(theta),
-      Math.sin(phi),
-      Math.cos(phi) * Math.cos(theta),
-    );
-    const far = distance * size;
-    this.camera.position.copy(centre).addScaledVector(direction, far);
-    this.camera.near = far / 100;
-    this.camera.far = far * 100;
-    this.camera.updateProjectionMatrix();
-    this.orbit.target.copy(centre);
-    this.orbit.update();
-    if (this.grid) {
-      this.scene3.remove(this.grid);
-      this.grid.dispose();
-    }
+    this.stage.aim(centre, azimuth, elevation, distance * size);
     const low = Math.min(lattice.origin[1], this.geometry.boundingBox?.min.y ?? lattice.origin[1]);
-    this.grid = new GridHelper(size * 2, 12, THEME_3D.gridCentre, THEME_3D.grid);
-    this.grid.position.set(centre.x, low - size * 0.02, centre.z);
-    this.scene3.add(this.grid);
+    this.stage.setGrid(size * 2, centre.x, low - size * 0.02, centre.z);
   }
 
   private onDragging(dragging: boolean): void {
-    this.orbit.enabled = !dragging;
-    const object = this.transform.object;
+    this.stage.orbit.enabled = !dragging;
+    const object = this.stage.transform.object;
     if (dragging && object) {
       // The incremental update adds to the positions: they must be the lattice's now.
       this.settle();
@@ -772,7 +727,7 @@ export class FfdView {
   /** During a drag: core's incremental update of the mesh for each moved control point. */
   private onObjectChange(): void {
     const drag = this.drag;
-    const object = this.transform.object;
+    const object = this.stage.transform.object;
     if (!drag || !object || !this.built || !this.shownScene) return;
     const d = object.position.clone().sub(drag.last);
     drag.last.copy(object.position);
@@ -793,8 +748,8 @@ export class FfdView {
 
   /** The vertex of the mesh under the pointer: the hit triangle's corner nearest the hit point. */
   private pickVertex(event: PointerEvent): number | null {
-    this.raycaster.setFromCamera(this.pointer(event), this.camera);
-    const hit = this.raycaster.intersectObject(this.mesh, false)[0];
+    this.stage.raycaster.setFromCamera(this.stage.pointer(event), this.stage.camera);
+    const hit = this.stage.raycaster.intersectObject(this.mesh, false)[0];
     if (!hit?.face) return null;
     const p = this.positions;
     let best = hit.face.a;
@@ -814,7 +769,8 @@ export class FfdView {
    * vertex under the cursor; the cursor then moves it in the plane through it facing the camera.
    */
   private onMeshPress(event: PointerEvent): void {
-    if (!(this.directMode || event.altKey) || event.button !== 0 || this.transform.axis !== null) return;
+    if (!(this.directMode || event.altKey) || event.button !== 0 || this.stage.transform.axis !== null)
+      return;
     const built = this.built;
     if (!built || !this.shownScene || this.drag) return;
     const vertex = this.pickVertex(event);
@@ -830,12 +786,12 @@ export class FfdView {
     }
     const p = this.positions;
     const start = new Vector3(p[3 * vertex], p[3 * vertex + 1], p[3 * vertex + 2]);
-    const normal = this.camera.getWorldDirection(new Vector3());
+    const normal = this.stage.camera.getWorldDirection(new Vector3());
     const plane = new Plane().setFromNormalAndCoplanarPoint(normal, start);
-    const startHit = this.raycaster.ray.intersectPlane(plane, new Vector3());
+    const startHit = this.stage.raycaster.ray.intersectPlane(plane, new Vector3());
     if (!startHit) return;
     this.canvas.setPointerCapture(event.pointerId);
-    this.orbit.enabled = false;
+    this.stage.orbit.enabled = false;
     this.meshDrag = {
       pointerId: event.pointerId,
       vertex,
@@ -863,8 +819,8 @@ export class FfdView {
     const drag = this.meshDrag;
     if (!drag || event.pointerId !== drag.pointerId || !this.built || !this.shownScene) return;
     event.stopImmediatePropagation();
-    this.raycaster.setFromCamera(this.pointer(event), this.camera);
-    const hit = this.raycaster.ray.intersectPlane(drag.plane, new Vector3());
+    this.stage.raycaster.setFromCamera(this.stage.pointer(event), this.stage.camera);
+    const hit = this.stage.raycaster.ray.intersectPlane(drag.plane, new Vector3());
     if (!hit) return;
     const target = drag.start.clone().add(hit.sub(drag.startHit));
     const { ffd } = this.built.animation;
@@ -896,7 +852,7 @@ export class FfdView {
     if (!drag || event.pointerId !== drag.pointerId) return;
     event.stopImmediatePropagation();
     this.meshDrag = null;
-    this.orbit.enabled = true;
+    this.stage.orbit.enabled = true;
     if (this.canvas.hasPointerCapture(event.pointerId)) this.canvas.releasePointerCapture(event.pointerId);
     if (this.direct) this.direct = { ...this.direct, active: false };
     const built = this.built;
@@ -915,21 +871,9 @@ export class FfdView {
     this.requestRender();
   }
 
-  private pointer(event: PointerEvent): Vector2 {
-    const rect = this.canvas.getBoundingClientRect();
-    return new Vector2(
-      ((event.clientX - rect.left) / rect.width) * 2 - 1,
-      -((event.clientY - rect.top) / rect.height) * 2 + 1,
-    );
-  }
-
-  private onPointerUp(event: PointerEvent): void {
-    const press = this.press;
-    this.press = null;
-    if (!press || press.onGizmo || event.button !== 0) return;
-    if (Math.hypot(event.clientX - press.x, event.clientY - press.y) > CLICK_SLOP_PX) return;
-    this.raycaster.setFromCamera(this.pointer(event), this.camera);
-    const hit = this.raycaster.intersectObjects(
+  /** A click selects the control point under it (shift+click adds or removes it). */
+  private onClick(event: PointerEvent): void {
+    const hit = this.stage.raycaster.intersectObjects(
       this.spheres.filter((s) => s.visible),
       false,
     )[0];
@@ -1053,7 +997,7 @@ export class FfdView {
     const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
     renderer.setPixelRatio(1);
     renderer.setSize(width, height, false);
-    const camera = this.camera.clone();
+    const camera = this.stage.camera.clone();
     camera.aspect = width / height;
     camera.updateProjectionMatrix();
     return {
@@ -1065,11 +1009,11 @@ export class FfdView {
           this.exporting = false;
         }
         if (!this.built) throw new Error("the FFD view has no mesh to draw");
-        const helper = this.transform.getHelper();
+        const helper = this.stage.transform.getHelper();
         const shown = [helper.visible, this.marker.visible] as const;
         helper.visible = false;
         this.marker.visible = false;
-        renderer.render(this.scene3, camera);
+        renderer.render(this.stage.scene, camera);
         [helper.visible, this.marker.visible] = shown;
         context.drawImage(canvas, 0, 0, width, height);
       },
@@ -1096,25 +1040,12 @@ export class FfdView {
     this.requestRender();
   }
 
-  private resize(): void {
-    const width = Math.max(1, this.element.clientWidth);
-    const height = Math.max(1, this.element.clientHeight);
-    this.renderer.setSize(width, height, false);
-    this.camera.aspect = width / height;
-    this.camera.updateProjectionMatrix();
-    this.requestRender();
-  }
-
   requestRender(): void {
-    if (this.frame !== 0) return;
-    this.frame = requestAnimationFrame(() => {
-      this.frame = 0;
-      this.renderNow();
-    });
+    this.stage.requestRender();
   }
 
   renderNow(): void {
-    this.renderer.render(this.scene3, this.camera);
+    this.stage.renderer.render(this.stage.scene, this.stage.camera);
     this.publishScreenPoints();
   }
 }

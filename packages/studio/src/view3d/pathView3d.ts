@@ -5,20 +5,13 @@ import {
   Box3,
   Color,
   DirectionalLight,
-  GridHelper,
   Group,
   Mesh,
   MeshStandardMaterial,
-  PerspectiveCamera,
-  Raycaster,
-  Scene,
   SphereGeometry,
   Vector2,
   Vector3,
-  WebGLRenderer,
 } from "three";
-import { OrbitControls } from "three/addons/controls/OrbitControls.js";
-import { TransformControls } from "three/addons/controls/TransformControls.js";
 import { CSS2DObject, CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
 import type { StudioActions } from "../app/actions.js";
 import type { EditableScene } from "../state/editableScene.js";
@@ -26,9 +19,7 @@ import { el } from "../ui/dom.js";
 import { disposeTree } from "./dispose.js";
 import { buildPathObjects, type PathObjects } from "./pathObjects.js";
 import { THEME_3D } from "./theme.js";
-
-const CLICK_SLOP_PX = 4;
-const FOV_DEGREES = 40;
+import { FOV_DEGREES, ThreeStage } from "./threeStage.js";
 
 interface ControlHandle {
   mesh: Mesh<SphereGeometry, MeshStandardMaterial>;
@@ -46,16 +37,10 @@ let dragCounter = 0;
 export class PathView3d<S extends EditableScene> {
   readonly element: HTMLElement;
   readonly canvas: HTMLCanvasElement;
-  private readonly renderer: WebGLRenderer;
+  private readonly stage: ThreeStage;
   private readonly labels: CSS2DRenderer;
-  private readonly scene = new Scene();
-  private readonly camera = new PerspectiveCamera(FOV_DEGREES, 1, 0.01, 1000);
-  private readonly orbit: OrbitControls;
-  private readonly transform: TransformControls;
   private readonly resolution = new Vector2(1, 1);
-  private readonly raycaster = new Raycaster();
   private readonly legend: HTMLElement;
-  private grid: GridHelper | null = null;
   private axes: AxesHelper | null = null;
   private objects: PathObjects | null = null;
   private handles: ControlHandle[] = [];
@@ -65,10 +50,8 @@ export class PathView3d<S extends EditableScene> {
   private size = 1;
   /** Objects a lab adds to the picture; call requestRender() after changing them. */
   readonly overlay = new Group();
-  private frame = 0;
   private dragKey: string | null = null;
   private dragIndex: number | null = null;
-  private press: { x: number; y: number; onGizmo: boolean } | null = null;
 
   constructor(private readonly actions: StudioActions<S>) {
     this.canvas = el("canvas", {
@@ -77,8 +60,6 @@ export class PathView3d<S extends EditableScene> {
         "aria-label": "3D path view: drag to orbit, scroll to zoom, click a control point to move it",
       },
     });
-    this.renderer = new WebGLRenderer({ canvas: this.canvas, antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.labels = new CSS2DRenderer();
     this.labels.domElement.className = "labels-3d";
     this.legend = el("ul", {
@@ -95,27 +76,25 @@ export class PathView3d<S extends EditableScene> {
         text: "Drag to orbit · right-drag to pan · scroll to zoom · click a point, then drag its arrows",
       }),
     ]);
+    this.stage = new ThreeStage(this.canvas, this.element, {
+      render: () => this.renderNow(),
+      dragging: (dragging) => this.onDragging(dragging),
+      objectChange: () => this.onObjectChange(),
+      click: () => this.onClick(),
+      resized: (width, height) => {
+        this.labels.setSize(width, height);
+        this.resolution.set(width, height);
+      },
+    });
 
-    this.scene.add(new AmbientLight(0xffffff, 1.6));
+    const { scene } = this.stage;
+    scene.add(new AmbientLight(0xffffff, 1.6));
     const sun = new DirectionalLight(0xffffff, 2.2);
     sun.position.set(3, 5, 4);
-    this.scene.add(sun);
+    scene.add(sun);
     this.overlay.name = "overlay";
-    this.scene.add(this.overlay);
+    scene.add(this.overlay);
 
-    this.orbit = new OrbitControls(this.camera, this.canvas);
-    this.orbit.addEventListener("change", () => this.requestRender());
-    this.transform = new TransformControls(this.camera, this.canvas);
-    this.transform.setSize(0.8);
-    this.scene.add(this.transform.getHelper());
-    this.transform.addEventListener("change", () => this.requestRender());
-    this.transform.addEventListener("dragging-changed", (event) => this.onDragging(event.value === true));
-    this.transform.addEventListener("objectChange", () => this.onObjectChange());
-
-    this.canvas.addEventListener("pointerdown", (event) => {
-      this.press = { x: event.clientX, y: event.clientY, onGizmo: this.transform.axis !== null };
-    });
-    this.canvas.addEventListener("pointerup", (event) => this.onPointerUp(event));
     this.canvas.addEventListener("pointermove", (event) => {
       if (event.buttons === 0) this.updateHover(event);
     });
@@ -124,8 +103,6 @@ export class PathView3d<S extends EditableScene> {
       event.preventDefault();
       this.actions.status.error("The 3D view lost its WebGL context; reload the page to get it back.");
     });
-
-    new ResizeObserver(() => this.resize()).observe(this.element);
   }
 
   /** Shows the scene (call after every change); frames the camera when a new scene is loaded. */
@@ -155,43 +132,29 @@ export class PathView3d<S extends EditableScene> {
     const centre = box.getCenter(new Vector3());
     const radius = Math.max(box.getSize(new Vector3()).length() / 2, 1e-6);
     this.size = radius;
-    const theta = (scene.display.view.azimuth * Math.PI) / 180;
-    const phi = (scene.display.view.elevation * Math.PI) / 180;
-    const direction = new Vector3(
-      Math.cos(phi) * Math.sin(theta),
-      Math.sin(phi),
-      Math.cos(phi) * Math.cos(theta),
-    );
-    const distance = (radius / Math.sin((FOV_DEGREES * Math.PI) / 360)) * 1.1;
-    this.camera.position.copy(centre).addScaledVector(direction, distance);
-    this.camera.near = distance / 100;
-    this.camera.far = distance * 100;
-    this.camera.updateProjectionMatrix();
-    this.orbit.target.copy(centre);
-    this.orbit.update();
+    const { azimuth, elevation } = scene.display.view;
+    // The camera at which a sphere of `radius` about the centre just fits the field of view, plus 10 %.
+    this.stage.aim(centre, azimuth, elevation, (radius / Math.sin((FOV_DEGREES * Math.PI) / 360)) * 1.1);
 
-    for (const helper of [this.grid, this.axes]) {
-      if (helper) {
-        this.scene.remove(helper);
-        helper.dispose();
-      }
+    const floor = box.min.y - radius * 0.05;
+    this.stage.setGrid(niceSpan(radius * 2.4), centre.x, floor, centre.z);
+    if (this.axes) {
+      this.stage.scene.remove(this.axes);
+      this.axes.dispose();
     }
-    const span = niceSpan(radius * 2.4);
-    this.grid = new GridHelper(span, 12, THEME_3D.gridCentre, THEME_3D.grid);
-    this.grid.position.set(centre.x, box.min.y - radius * 0.05, centre.z);
     this.axes = new AxesHelper(radius * 0.5);
-    this.axes.position.set(centre.x, box.min.y - radius * 0.05, centre.z);
-    this.scene.add(this.grid, this.axes);
+    this.axes.position.set(centre.x, floor, centre.z);
+    this.stage.scene.add(this.axes);
   }
 
   private rebuild(scene: PathScene, hoverSegment: number | null): void {
     if (this.objects) {
-      this.scene.remove(this.objects.group);
+      this.stage.scene.remove(this.objects.group);
       disposeTree(this.objects.group);
     }
     this.objects = buildPathObjects(scene, this.resolution, hoverSegment, this.size);
-    this.scene.add(this.objects.group);
-    this.scene.background = new Color(scene.display.background);
+    this.stage.scene.add(this.objects.group);
+    this.stage.scene.background = new Color(scene.display.background);
     this.legend.replaceChildren(
       ...this.objects.legend.map((entry) => {
         const swatch = el("span", { className: "swatch" });
@@ -208,9 +171,9 @@ export class PathView3d<S extends EditableScene> {
     const { display } = scene;
     while (this.handles.length > points.length) {
       const handle = this.handles.pop()!;
-      if (this.transform.object === handle.mesh) this.transform.detach();
+      if (this.stage.transform.object === handle.mesh) this.stage.transform.detach();
       handle.label.element.remove();
-      this.scene.remove(handle.mesh);
+      this.stage.scene.remove(handle.mesh);
       handle.mesh.material.dispose();
     }
     while (this.handles.length < points.length) {
@@ -219,7 +182,7 @@ export class PathView3d<S extends EditableScene> {
       label.center.set(-0.3, 1.2);
       mesh.add(label);
       mesh.userData.index = this.handles.length;
-      this.scene.add(mesh);
+      this.stage.scene.add(mesh);
       this.handles.push({ mesh, label });
     }
     const radius = this.size * 0.035;
@@ -237,18 +200,18 @@ export class PathView3d<S extends EditableScene> {
     });
     const target = selected === null ? undefined : this.handles[selected];
     if (target && display.showControlPoints) {
-      if (this.transform.object !== target.mesh) this.transform.attach(target.mesh);
-    } else if (this.transform.object) {
-      this.transform.detach();
+      if (this.stage.transform.object !== target.mesh) this.stage.transform.attach(target.mesh);
+    } else if (this.stage.transform.object) {
+      this.stage.transform.detach();
     }
   }
 
   private onDragging(dragging: boolean): void {
-    this.orbit.enabled = !dragging;
+    this.stage.orbit.enabled = !dragging;
     if (dragging) {
       dragCounter += 1;
       this.dragKey = `drag3d:${dragCounter}`;
-      const object = this.transform.object;
+      const object = this.stage.transform.object;
       this.dragIndex = typeof object?.userData.index === "number" ? object.userData.index : null;
     } else {
       this.dragKey = null;
@@ -258,7 +221,7 @@ export class PathView3d<S extends EditableScene> {
   }
 
   private onObjectChange(): void {
-    const object = this.transform.object;
+    const object = this.stage.transform.object;
     const index = object?.userData.index;
     if (!object || typeof index !== "number") return;
     const decimals = Math.max(0, 4 - Math.floor(Math.log10(this.size)));
@@ -267,31 +230,20 @@ export class PathView3d<S extends EditableScene> {
     this.actions.movePoint(index, point, this.dragKey ?? undefined);
   }
 
-  private pointer(event: PointerEvent): Vector2 {
-    const rect = this.canvas.getBoundingClientRect();
-    return new Vector2(
-      ((event.clientX - rect.left) / rect.width) * 2 - 1,
-      -((event.clientY - rect.top) / rect.height) * 2 + 1,
-    );
-  }
-
-  private onPointerUp(event: PointerEvent): void {
-    const press = this.press;
-    this.press = null;
-    if (!press || press.onGizmo || event.button !== 0) return;
-    if (Math.hypot(event.clientX - press.x, event.clientY - press.y) > CLICK_SLOP_PX) return;
-    this.raycaster.setFromCamera(this.pointer(event), this.camera);
+  /** A click selects the control point under it (or nothing). */
+  private onClick(): void {
     const visible = this.handles.filter((h) => h.mesh.visible).map((h) => h.mesh);
-    const hit = this.raycaster.intersectObjects(visible, false)[0];
+    const hit = this.stage.raycaster.intersectObjects(visible, false)[0];
     const index = hit?.object.userData.index;
     this.actions.interaction.select(typeof index === "number" ? index : null);
   }
 
   private updateHover(event: PointerEvent): void {
     if (!this.objects || !this.current || this.dragKey) return;
-    this.raycaster.setFromCamera(this.pointer(event), this.camera);
-    this.raycaster.camera = this.camera;
-    const hit = this.raycaster.intersectObject(this.objects.mainLine, false)[0] as
+    const { raycaster, camera } = this.stage;
+    raycaster.setFromCamera(this.stage.pointer(event), camera);
+    raycaster.camera = camera;
+    const hit = raycaster.intersectObject(this.objects.mainLine, false)[0] as
       | { pointOnLine?: Vector3; point: Vector3 }
       | undefined;
     if (!hit) {
@@ -303,28 +255,14 @@ export class PathView3d<S extends EditableScene> {
     this.actions.interaction.setHover({ segment: closest.segment, u: closest.u, point: closest.point });
   }
 
-  private resize(): void {
-    const width = Math.max(1, this.element.clientWidth);
-    const height = Math.max(1, this.element.clientHeight);
-    this.renderer.setSize(width, height, false);
-    this.labels.setSize(width, height);
-    this.camera.aspect = width / height;
-    this.camera.updateProjectionMatrix();
-    this.resolution.set(width, height);
-    this.requestRender();
-  }
-
   requestRender(): void {
-    if (this.frame !== 0) return;
-    this.frame = requestAnimationFrame(() => {
-      this.frame = 0;
-      this.renderNow();
-    });
+    this.stage.requestRender();
   }
 
   renderNow(): void {
-    this.renderer.render(this.scene, this.camera);
-    this.labels.render(this.scene, this.camera);
+    const { scene, camera } = this.stage;
+    this.stage.renderer.render(scene, camera);
+    this.labels.render(scene, camera);
   }
 }
 

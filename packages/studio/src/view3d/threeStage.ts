@@ -1,0 +1,137 @@
+import { GridHelper, PerspectiveCamera, Raycaster, Scene, Vector2, Vector3, WebGLRenderer } from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { TransformControls } from "three/addons/controls/TransformControls.js";
+import { THEME_3D } from "./theme.js";
+
+/** Vertical field of view of the studio's 3D views. */
+export const FOV_DEGREES = 40;
+/** A press and release closer than this (CSS px) is a click, not an orbit. */
+const CLICK_SLOP_PX = 4;
+
+/** What a 3D view does when the stage's gizmo, pointer or size changes. */
+export interface StageEvents {
+  /** Draws the picture now (the stage calls it at most once per animation frame). */
+  render(): void;
+  /** The gizmo (TransformControls) started (true) or ended (false) a drag. */
+  dragging(dragging: boolean): void;
+  /** The gizmo moved its object. */
+  objectChange(): void;
+  /** A left click (not on the gizmo, not an orbit); the stage's raycaster is set to its ray. */
+  click(event: PointerEvent): void;
+  /** The canvas has a new size (CSS px), after the renderer and the camera took it. */
+  resized?(width: number, height: number): void;
+}
+
+/**
+ * The three.js set-up the studio's 3D views share (the Path/Motion labs' PathView3d and the FFD
+ * lab's FfdView): a WebGL renderer on the view's canvas, a perspective camera the user orbits,
+ * pans and zooms (OrbitControls), a TransformControls gizmo, rendering on demand, clicks told
+ * apart from orbit drags, the floor grid, and the size following the view's element.
+ */
+export class ThreeStage {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(FOV_DEGREES, 1, 0.01, 1000);
+  readonly orbit: OrbitControls;
+  readonly transform: TransformControls;
+  readonly raycaster = new Raycaster();
+  private grid: GridHelper | null = null;
+  private frame = 0;
+  private press: { x: number; y: number; onGizmo: boolean } | null = null;
+
+  /** Listens on `canvas` and follows the size of `element` (the view around it). */
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    element: HTMLElement,
+    private readonly events: StageEvents,
+  ) {
+    this.renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+
+    this.orbit = new OrbitControls(this.camera, canvas);
+    this.orbit.addEventListener("change", () => this.requestRender());
+    this.transform = new TransformControls(this.camera, canvas);
+    this.transform.setSize(0.8);
+    this.scene.add(this.transform.getHelper());
+    this.transform.addEventListener("change", () => this.requestRender());
+    this.transform.addEventListener("dragging-changed", (event) => events.dragging(event.value === true));
+    this.transform.addEventListener("objectChange", () => events.objectChange());
+
+    canvas.addEventListener("pointerdown", (event) => {
+      this.press = { x: event.clientX, y: event.clientY, onGizmo: this.transform.axis !== null };
+    });
+    canvas.addEventListener("pointerup", (event) => this.onPointerUp(event));
+
+    new ResizeObserver(() => this.resize(element)).observe(element);
+  }
+
+  /** Renders at the next animation frame (several requests in one frame draw once). */
+  requestRender(): void {
+    if (this.frame !== 0) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.events.render();
+    });
+  }
+
+  /** `event`'s position in normalised device coordinates (x, y in [-1, 1], y up). */
+  pointer(event: PointerEvent): Vector2 {
+    const rect = this.canvas.getBoundingClientRect();
+    return new Vector2(
+      ((event.clientX - rect.left) / rect.width) * 2 - 1,
+      -((event.clientY - rect.top) / rect.height) * 2 + 1,
+    );
+  }
+
+  /**
+   * Puts the camera `distance` from `centre`, looking at it from `azimuth` degrees about the
+   * y (up) axis and `elevation` degrees above the x-z plane: along the direction
+   * (cos phi sin theta, sin phi, cos phi cos theta) of core's OrthographicView
+   * (render/viewTransform.ts); orbiting turns about `centre`.
+   */
+  aim(centre: Vector3, azimuth: number, elevation: number, distance: number): void {
+    const theta = (azimuth * Math.PI) / 180;
+    const phi = (elevation * Math.PI) / 180;
+    const direction = new Vector3(
+      Math.cos(phi) * Math.sin(theta),
+      Math.sin(phi),
+      Math.cos(phi) * Math.cos(theta),
+    );
+    this.camera.position.copy(centre).addScaledVector(direction, distance);
+    this.camera.near = distance / 100;
+    this.camera.far = distance * 100;
+    this.camera.updateProjectionMatrix();
+    this.orbit.target.copy(centre);
+    this.orbit.update();
+  }
+
+  /** Replaces the floor grid by one `span` wide (12 divisions) centred at (x, y, z). */
+  setGrid(span: number, x: number, y: number, z: number): void {
+    if (this.grid) {
+      this.scene.remove(this.grid);
+      this.grid.dispose();
+    }
+    this.grid = new GridHelper(span, 12, THEME_3D.gridCentre, THEME_3D.grid);
+    this.grid.position.set(x, y, z);
+    this.scene.add(this.grid);
+  }
+
+  private onPointerUp(event: PointerEvent): void {
+    const press = this.press;
+    this.press = null;
+    if (!press || press.onGizmo || event.button !== 0) return;
+    if (Math.hypot(event.clientX - press.x, event.clientY - press.y) > CLICK_SLOP_PX) return;
+    this.raycaster.setFromCamera(this.pointer(event), this.camera);
+    this.events.click(event);
+  }
+
+  private resize(element: HTMLElement): void {
+    const width = Math.max(1, element.clientWidth);
+    const height = Math.max(1, element.clientHeight);
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.events.resized?.(width, height);
+    this.requestRender();
+  }
+}
