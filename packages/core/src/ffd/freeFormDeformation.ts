@@ -17,6 +17,7 @@ import {
   piecewisePowerCoefficients,
   powerCoefficients,
 } from "./powerBasis.js";
+import { QuadraticSimdBinding, quadraticSimdAvailable } from "./wasm/quadraticKernel.js";
 
 /**
  * What happens to a point outside the lattice (local coordinates outside [0, 1]):
@@ -35,6 +36,11 @@ export interface FfdOptions {
   outside?: OutsidePolicy;
   /** Falloff distance in local units for `falloff`; default 0.25. */
   falloff?: number;
+  /**
+   * Evaluate the 3 x 3 x 3 Bernstein lattice with the WebAssembly SIMD kernel where the engine
+   * has it (default true; bit for bit the JavaScript loop's result, see wasm/quadraticKernel.ts).
+   */
+  simd?: boolean;
 }
 
 /**
@@ -86,6 +92,8 @@ export class FreeFormDeformation {
   readonly basis: BasisKind;
   readonly outside: OutsidePolicy;
   readonly falloff: number;
+  /** Whether the 3 x 3 x 3 Bernstein lattice may use the WebAssembly SIMD kernel (FfdOptions.simd). */
+  readonly simd: boolean;
   readonly frame: LocalFrame;
   /** The undeformed control points (flat xyz) and the current ones. */
   readonly restControlPoints: Float64Array;
@@ -109,6 +117,7 @@ export class FreeFormDeformation {
     this.falloff = options.falloff ?? 0.25;
     if (!(this.falloff > 0) || !Number.isFinite(this.falloff))
       throw new AnimlabInputError("falloff", this.falloff, "a positive number");
+    this.simd = options.simd ?? true;
     this.frame = localFrame(lattice);
     this.restControlPoints = initialControlPoints(lattice, this.basis);
     this.controlPoints = Float64Array.from(this.restControlPoints);
@@ -144,6 +153,16 @@ export class FreeFormDeformation {
     const { l, m, n } = this.lattice;
     if (this.basis === "bernstein" && l === 2 && m === 2 && n === 2) return "quadratic";
     return this.powerBases ? "power" : "direct";
+  }
+
+  /**
+   * What runs the evaluation: `wasm-simd` (the quadratic case in WebAssembly SIMD, two vertices
+   * per instruction) or `javascript`.
+   */
+  get kernel(): "wasm-simd" | "javascript" {
+    return this.evaluation === "quadratic" && this.simd && quadraticSimdAvailable()
+      ? "wasm-simd"
+      : "javascript";
   }
 
   get controlPointCount(): number {
@@ -314,6 +333,8 @@ export class FreeFormDeformation {
     last: number,
   ): T {
     const c = powerCoefficients(this.displacement, 2, 2, 2, this.power);
+    const simd = this.simd ? QuadraticSimdBinding.of(binding) : null;
+    if (simd) return simd.deform(c, out, first, last);
     const x000 = c[0]!;
     const y000 = c[1]!;
     const z000 = c[2]!;
