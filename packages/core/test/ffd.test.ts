@@ -43,6 +43,20 @@ const latticeArbitrary = fc
 const point = (lattice: Lattice, s: number, t: number, u: number) =>
   [0, 1, 2].map((a) => lattice.origin[a]! + s * lattice.s[a]! + t * lattice.t[a]! + u * lattice.u[a]!);
 
+/** The unit cube [0, 1]^3 as a 1 x 1 x 1 lattice (8 control points). */
+const UNIT_CUBE: Lattice = { origin: [0, 0, 0], s: [1, 0, 0], t: [0, 1, 0], u: [0, 0, 1], l: 1, m: 1, n: 1 };
+
+/** Moves the four control points of a 1 x 1 x 1 lattice's face s = 1 (i = 1) by (dx, dy, dz). */
+function moveFarFace(ffd: FreeFormDeformation, dx: number, dy: number, dz: number): void {
+  for (const [j, k] of [
+    [0, 0],
+    [0, 1],
+    [1, 0],
+    [1, 1],
+  ] as const)
+    ffd.moveControlPoint(ffd.index(1, j, k), dx, dy, dz);
+}
+
 function binomial(n: number, k: number): number {
   let r = 1;
   for (let i = 1; i <= k; i++) r = (r * (n - k + i)) / i;
@@ -101,13 +115,13 @@ describe("lattice local coordinates (the course's formulas)", () => {
   });
 
   it("refuses coplanar and zero axes, naming the field", () => {
-    const flat: Lattice = { origin: [0, 0, 0], s: [1, 0, 0], t: [0, 1, 0], u: [1, 1, 0], l: 1, m: 1, n: 1 };
+    const flat: Lattice = { ...UNIT_CUBE, u: [1, 1, 0] };
     expect(() => new FreeFormDeformation(flat)).toThrow(AnimlabInputError);
     expect(() => new FreeFormDeformation(flat)).toThrow(
       /^lattice\.s\/t\/u must be three axes that span space/,
     );
     expect(() => new FreeFormDeformation({ ...flat, u: [0, 0, 0] })).toThrow(/span space/);
-    expect(() => new FreeFormDeformation({ ...flat, u: [0, 0, 1], l: 0 })).toThrow(
+    expect(() => new FreeFormDeformation({ ...UNIT_CUBE, l: 0 })).toThrow(
       /^lattice\.l must be an integer in \[1, 64\]; got 0/,
     );
   });
@@ -184,27 +198,12 @@ describe("free-form deformation", () => {
   });
 
   it("deforms points exactly on the faces, and follows the outside policy elsewhere", () => {
-    const lattice: Lattice = {
-      origin: [0, 0, 0],
-      s: [1, 0, 0],
-      t: [0, 1, 0],
-      u: [0, 0, 1],
-      l: 1,
-      m: 1,
-      n: 1,
-    };
     // A point on the face s = 1 computed with rounding (PyGeM#272), and one just outside.
     const onFace = [0.1 + 0.2 + 0.7, 0.5, 0.5];
     const outside = [1.5, 0.5, 0.5];
     const move = (policy: "unchanged" | "clamp" | "falloff") => {
-      const ffd = new FreeFormDeformation(lattice, { outside: policy, falloff: 1 });
-      for (const [j, k] of [
-        [0, 0],
-        [0, 1],
-        [1, 0],
-        [1, 1],
-      ] as const)
-        ffd.moveControlPoint(ffd.index(1, j, k), 0, 0, 0.5);
+      const ffd = new FreeFormDeformation(UNIT_CUBE, { outside: policy, falloff: 1 });
+      moveFarFace(ffd, 0, 0, 0.5);
       return ffd.deform(ffd.bind([...onFace, ...outside]), new Float64Array(6));
     };
     const unchanged = move("unchanged");
@@ -242,51 +241,22 @@ describe("free-form deformation", () => {
   });
 
   it("flags fold-over with the Jacobian determinant", () => {
-    const lattice: Lattice = {
-      origin: [0, 0, 0],
-      s: [1, 0, 0],
-      t: [0, 1, 0],
-      u: [0, 0, 1],
-      l: 1,
-      m: 1,
-      n: 1,
-    };
-    const ffd = new FreeFormDeformation(lattice);
+    const ffd = new FreeFormDeformation(UNIT_CUBE);
     const positions = [0.5, 0.5, 0.5, 0.9, 0.5, 0.5];
     const binding = ffd.bind(positions);
     expect(Array.from(ffd.jacobianDeterminants(binding)).map((d) => Math.round(d * 1e12) / 1e12)).toEqual([
       1, 1,
     ]);
     // Stretching along s doubles volumes: det 2.
-    for (const [j, k] of [
-      [0, 0],
-      [0, 1],
-      [1, 0],
-      [1, 1],
-    ] as const)
-      ffd.moveControlPoint(ffd.index(1, j, k), 1, 0, 0);
+    moveFarFace(ffd, 1, 0, 0);
     expect(ffd.jacobianDeterminants(binding)[0]).toBeCloseTo(2, 12);
     // Pushing the far face through the near one folds the lattice: det < 0.
-    for (const [j, k] of [
-      [0, 0],
-      [0, 1],
-      [1, 0],
-      [1, 1],
-    ] as const)
-      ffd.moveControlPoint(ffd.index(1, j, k), -3, 0, 0);
+    moveFarFace(ffd, -3, 0, 0);
     expect(ffd.jacobianDeterminants(binding)[0]).toBeLessThan(0);
   });
 
   it("gives a B-spline lattice local control", () => {
-    const lattice: Lattice = {
-      origin: [0, 0, 0],
-      s: [8, 0, 0],
-      t: [0, 1, 0],
-      u: [0, 0, 1],
-      l: 8,
-      m: 1,
-      n: 1,
-    };
+    const lattice: Lattice = { ...UNIT_CUBE, s: [8, 0, 0], l: 8 };
     const far = [7.5, 0.5, 0.5];
     const near = [0.5, 0.5, 0.5];
     for (const [basis, farMoves] of [
