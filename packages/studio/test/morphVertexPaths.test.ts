@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import { buildSceneMorph, type MorphScene, parseSceneOfKind, perimeter } from "@animlab/core";
 import { describe, expect, it } from "vitest";
-import { keyPairAt, morphWithMethod, VectorChain, vertexPaths } from "../src/explain/morphVertexPaths.js";
+import { keyPairAt, morphWithMethod, vertexPaths } from "../src/explain/morphVertexPaths.js";
 
 function example(id: string): MorphScene {
   const json = JSON.parse(readFileSync(new URL(`../../../examples/${id}.json`, import.meta.url), "utf8"));
@@ -62,7 +62,7 @@ describe("vertexPaths", () => {
   });
 });
 
-describe("VectorChain", () => {
+describe("the vector chain's end the closure-gap figure draws (core's MorphFrame.chainEnd)", () => {
   for (const id of [
     "morph-pencil-flipped",
     "morph-apple-jar",
@@ -70,18 +70,15 @@ describe("VectorChain", () => {
     "morph-rectangles",
     "morph-horse",
   ]) {
-    it(`ends the chain |P_n − P_0| = the closure gap core reports (${id})`, () => {
+    it(`|P_n − P_0| = the closure gap core reports (${id})`, () => {
       const scene = example(id);
       if (!scene.closed) return;
       const vector = morphWithMethod(scene, "vector");
-      const chain = new VectorChain(vector, scene);
       const t0 = vector.times[0]!;
       const t1 = vector.times[1]!;
       for (const x of [0, 0.1, 0.37, 0.5, 0.9, 1]) {
-        const time = t0 + x * (t1 - t0);
-        const { points, start, end, gap } = chain.at(time);
-        expect(Array.from(points)).toEqual(Array.from(vector.frameAt(time).points));
-        expect(Math.abs(Math.hypot(end[0] - start[0], end[1] - start[1]) - gap)).toBeLessThanOrEqual(
+        const { points, chainEnd: end, chainGap: gap } = vector.frameAt(t0 + x * (t1 - t0));
+        expect(Math.abs(Math.hypot(end[0] - points[0]!, end[1] - points[1]!) - gap)).toBeLessThanOrEqual(
           1e-9 * Math.max(1, gap),
         );
       }
@@ -91,21 +88,21 @@ describe("VectorChain", () => {
   it("measures a real gap where the edges turn unevenly, none on a rigid rotation", () => {
     const jar = example("morph-apple-jar");
     const vector = morphWithMethod(jar, "vector");
-    const chain = new VectorChain(vector, jar);
     const time = (jar.keyframes[0]!.time + jar.keyframes[1]!.time) / 2;
-    const mid = chain.at(time);
+    const mid = vector.frameAt(time);
     // 5.9 % of the perimeter, as core's qualityAt says.
     const fraction = vector.qualityAt(time).closureGap;
     expect(fraction).toBeGreaterThan(0.05);
     expect(
       Math.abs(
-        Math.hypot(mid.end[0] - mid.start[0], mid.end[1] - mid.start[1]) / perimeter(mid.points, true) -
+        Math.hypot(mid.chainEnd[0] - mid.points[0]!, mid.chainEnd[1] - mid.points[1]!) /
+          perimeter(mid.points, true) -
           fraction,
       ),
     ).toBeLessThan(1e-12);
     const rectangles = example("morph-rectangles");
-    const rigid = new VectorChain(morphWithMethod(rectangles, "vector"), rectangles);
-    const still = rigid.at(0.5 * (rectangles.keyframes[0]!.time + rectangles.keyframes[1]!.time));
-    expect(still.gap).toBeLessThan(1e-9);
+    const rigid = morphWithMethod(rectangles, "vector");
+    const still = rigid.frameAt(0.5 * (rectangles.keyframes[0]!.time + rectangles.keyframes[1]!.time));
+    expect(still.chainGap).toBeLessThan(1e-9);
   });
 });

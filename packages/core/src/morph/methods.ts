@@ -13,8 +13,17 @@ export interface MorphMethod {
   readonly name: "linear" | "vector" | "intrinsic";
   channelCount(points: number): number;
   encode(xy: Float64Array, previous?: { xy: Float64Array; channels: Float64Array }): Float64Array;
-  /** Writes the in-between into `out` (2n numbers) and returns its closure gap (0 if it closes). */
-  decode(channels: Float64Array, out: Float64Array, bracket: { a: Float64Array; b: Float64Array }): number;
+  /**
+   * Writes the in-between into `out` (2n numbers) and the end of its chain of edges into `end`
+   * (2 numbers: P_n for a closed outline, the last point for an open one), and returns the
+   * closure gap |P_n − P_0| (0 if it closes, and for an open outline).
+   */
+  decode(
+    channels: Float64Array,
+    out: Float64Array,
+    bracket: { a: Float64Array; b: Float64Array },
+    end: Float64Array,
+  ): number;
 }
 
 export interface MethodOptions {
@@ -24,13 +33,14 @@ export interface MethodOptions {
 }
 
 /** Linear interpolation of corresponding points: P_i(t) = (1 - t) P0_i + t P1_i. */
-export function linearMethod(): MorphMethod {
+export function linearMethod(closed: boolean): MorphMethod {
   return {
     name: "linear",
     channelCount: (n) => 2 * n,
     encode: (xy) => Float64Array.from(xy),
-    decode(channels, out) {
+    decode(channels, out, _bracket, end) {
       out.set(channels);
+      chainEndOfExact(out, closed, end);
       return 0;
     },
   };
@@ -42,7 +52,7 @@ export function linearMethod(): MorphMethod {
  * and the edges are chained head to tail from the anchor, itself interpolated linearly.
  * Channels: [anchor x, anchor y, r_0 .. r_(m-1), theta_0 .. theta_(m-1)], m edges (n for a
  * closed outline, n - 1 open). A closed outline is drawn from the first n chained points; the
- * closure gap is |P_n - P_0|, how far the chain of all n edges misses its start.
+ * chain of all n edges ends at P_n, and the closure gap is |P_n - P_0|, how far it misses its start.
  */
 export function vectorMethod(options: MethodOptions): MorphMethod {
   const { closed, anchor, flip } = options;
@@ -67,7 +77,7 @@ export function vectorMethod(options: MethodOptions): MorphMethod {
       }
       return channels;
     },
-    decode(channels, out) {
+    decode(channels, out, _bracket, end) {
       const n = out.length / 2;
       const m = edgeCount(n, closed);
       let x = 0;
@@ -84,6 +94,9 @@ export function vectorMethod(options: MethodOptions): MorphMethod {
       }
       const gap = closed ? Math.hypot(x, y) : 0;
       moveAnchorTo(out, anchor, channels[0]!, channels[1]!);
+      // The chain was built from P_0 = (0, 0): the anchor's translation is where P_0 went.
+      end[0] = x + out[0]!;
+      end[1] = y + out[1]!;
       return gap;
     },
   };
@@ -127,7 +140,7 @@ export function intrinsicMethod(options: MethodOptions): MorphMethod {
       channels[2] = alpha0;
       return channels;
     },
-    decode(channels, out, bracket) {
+    decode(channels, out, bracket, end) {
       const n = out.length / 2;
       const m = edgeCount(n, closed);
       if (scratch.lengths.length !== m) scratch = intrinsicScratch(m);
@@ -154,13 +167,17 @@ export function intrinsicMethod(options: MethodOptions): MorphMethod {
       let y = 0;
       out[0] = 0;
       out[1] = 0;
-      for (let i = 0; i + 1 < n; i++) {
+      for (let i = 0; i < m; i++) {
         x += lengths[i]! * cos[i]!;
         y += lengths[i]! * sin[i]!;
-        out[2 * (i + 1)] = x;
-        out[2 * (i + 1) + 1] = y;
+        if (i + 1 < n) {
+          out[2 * (i + 1)] = x;
+          out[2 * (i + 1) + 1] = y;
+        }
       }
       moveAnchorTo(out, anchor, channels[0]!, channels[1]!);
+      end[0] = x + out[0]!;
+      end[1] = y + out[1]!;
       return gap;
     },
   };
@@ -185,4 +202,14 @@ function intrinsicScratch(m: number): IntrinsicScratch {
     pairA: null,
     pairB: null,
   };
+}
+
+/**
+ * The chain end of an outline that closes exactly (a keyframe, a linear in-between): P_0 for a
+ * closed outline, the last point for an open one.
+ */
+export function chainEndOfExact(xy: Float64Array, closed: boolean, end: Float64Array): void {
+  const k = closed ? 0 : xy.length - 2;
+  end[0] = xy[k]!;
+  end[1] = xy[k + 1]!;
 }

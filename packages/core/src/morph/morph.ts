@@ -5,7 +5,7 @@ import type { Anchor } from "./anchor.js";
 import { ChannelTrack } from "./channelTrack.js";
 import { applyAlignment, bestCyclicAlignment, type Outline, resampleOutline } from "./correspondence.js";
 import { resampleWithHints } from "./hintResample.js";
-import { intrinsicMethod, linearMethod, type MorphMethod, vectorMethod } from "./methods.js";
+import { chainEndOfExact, intrinsicMethod, linearMethod, type MorphMethod, vectorMethod } from "./methods.js";
 import { type MorphQuality, morphQuality } from "./quality.js";
 
 export type MorphMethodName = "linear" | "vector" | "intrinsic" | "feature-spline";
@@ -37,6 +37,12 @@ export interface MorphFrame {
   points: Float64Array;
   /** |end of the chain of interpolated edges - its start| (0 for methods that close exactly). */
   chainGap: number;
+  /**
+   * The end of the chain of interpolated edges (of the feature polygon, for feature-spline): P_n
+   * for a closed outline, chainGap away from P_0 (P_0 itself at a keyframe and for the linear
+   * method); the last point for an open outline.
+   */
+  chainEnd: [number, number];
 }
 
 /**
@@ -57,6 +63,7 @@ export class Morph {
   private readonly encoded: Float64Array[];
   private readonly spline: { tension: number; grain: number };
   private readonly scratch: Float64Array;
+  private readonly end = new Float64Array(2);
 
   constructor(keyframes: readonly MorphKeyframeInput[], options: MorphOptions) {
     if (!Array.isArray(keyframes) || keyframes.length < 2) {
@@ -92,7 +99,7 @@ export class Morph {
     }
     this.codec =
       this.method === "linear"
-        ? linearMethod()
+        ? linearMethod(this.closed)
         : this.method === "intrinsic"
           ? intrinsicMethod(methodOptions)
           : vectorMethod(methodOptions);
@@ -133,17 +140,21 @@ export class Morph {
     if (keyIndex >= 0) {
       points = out ?? new Float64Array(size);
       points.set(this.keys[keyIndex]!.xy);
+      chainEndOfExact(points, this.closed, this.end);
     } else {
       const { key } = this.track.locate(time);
       this.track.valueAt(time, this.scratch);
       points = out ?? new Float64Array(size);
-      chainGap = this.codec.decode(this.scratch, points, {
-        a: this.channels[key]!,
-        b: this.channels[key + 1]!,
-      });
+      chainGap = this.codec.decode(
+        this.scratch,
+        points,
+        { a: this.channels[key]!, b: this.channels[key + 1]! },
+        this.end,
+      );
     }
+    const chainEnd: [number, number] = [this.end[0]!, this.end[1]!];
     if (this.method === "feature-spline") points = this.splineThrough(points);
-    return { points, chainGap };
+    return { points, chainGap, chainEnd };
   }
 
   /** Quality figures of the in-between at `time` against the bracketing keyframes. */
@@ -158,10 +169,12 @@ export class Morph {
       if (keyIndex >= 0) features.set(this.keys[keyIndex]!.xy);
       else {
         this.track.valueAt(time, this.scratch);
-        gap = this.codec.decode(this.scratch, features, {
-          a: this.channels[key]!,
-          b: this.channels[key + 1]!,
-        });
+        gap = this.codec.decode(
+          this.scratch,
+          features,
+          { a: this.channels[key]!, b: this.channels[key + 1]! },
+          this.end,
+        );
       }
       return morphQuality(features, this.keys[key]!.xy, this.keys[key + 1]!.xy, x, this.closed, gap);
     }

@@ -2,13 +2,7 @@ import { type Morph, type MorphScene, perimeter } from "@animlab/core";
 import { el } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
 import { ExplainFigure } from "./figure.js";
-import {
-  keyPairAt,
-  morphWithMethod,
-  VectorChain,
-  type VertexPaths,
-  vertexPaths,
-} from "./morphVertexPaths.js";
+import { keyPairAt, morphWithMethod, type VertexPaths, vertexPaths } from "./morphVertexPaths.js";
 
 /** Times per vertex path. */
 const STEPS = 24;
@@ -17,7 +11,6 @@ interface Built {
   scene: MorphScene;
   linear: Morph;
   vector: Morph;
-  chain: VectorChain | null;
   pair: number;
   linearPaths: VertexPaths;
   vectorPaths: VertexPaths;
@@ -34,7 +27,8 @@ function flat(paths: readonly Float64Array[], ...more: ArrayLike<number>[]): num
  * vertex paths of the current keyframe pair — straight chords of the linear method against the
  * vector method's paths, which follow the turning edges — and the vector in-between at the
  * timeline's time with its chain of edges run one edge further, so that the gap between the
- * chain's end and its start is drawn. All from core's Morph (explain/morphVertexPaths.ts).
+ * chain's end (core's MorphFrame.chainEnd) and its start is drawn. All from core's Morph
+ * (explain/morphVertexPaths.ts).
  */
 export class MorphPathFigure {
   readonly element: HTMLElement;
@@ -98,26 +92,27 @@ export class MorphPathFigure {
     }
     for (const node of this.dynamic) node.remove();
     this.dynamic = [];
-    const frame = built.chain ? built.chain.at(time) : null;
-    // With the chain drawn, the in-between is left open at P(n−1): its last edge goes to P_n.
-    const current = frame ? frame.points : closeRing(built.vector.frameAt(time).points);
-    this.dynamic.push(f.polyline(current, "fig-frame", { time }));
-    if (frame) {
+    const frame = built.vector.frameAt(time);
+    // Drawn open: for a closed outline the chain's last edge goes from P(n−1) to P_n, not to P0.
+    this.dynamic.push(f.polyline(frame.points, "fig-frame", { time }));
+    if (scene.closed) {
       // The chain's last edge P(n−1) → P_n, and the gap P_n → P0.
-      const n = frame.points.length / 2;
-      const last = [frame.points[2 * (n - 1)]!, frame.points[2 * (n - 1) + 1]!];
+      const { points, chainEnd: end, chainGap: gap } = frame;
+      const n = points.length / 2;
+      const start = [points[0]!, points[1]!];
+      const last = [points[2 * (n - 1)]!, points[2 * (n - 1) + 1]!];
       this.dynamic.push(
-        f.polyline([...last, ...frame.end], "fig-frame"),
-        f.polyline([...frame.end, ...frame.start], "fig-gap", {
-          gap: frame.gap,
-          from: JSON.stringify(frame.end),
-          to: JSON.stringify(frame.start),
+        f.polyline([...last, ...end], "fig-frame"),
+        f.polyline([...end, ...start], "fig-gap", {
+          gap,
+          from: JSON.stringify(end),
+          to: JSON.stringify(start),
         }),
-        f.circle(frame.end[0], frame.end[1], 2.5, "fig-marker", { role: "chain-end" }),
+        f.circle(end[0], end[1], 2.5, "fig-marker", { role: "chain-end" }),
       );
-      const length = perimeter(frame.points, true);
-      this.gap.dataset.value = String(frame.gap);
-      this.gap.textContent = `Vector method at t = ${formatFixed(time, 3)}: the chain of ${n} edges ends ${formatNumber(frame.gap, 3)} from P0 (${formatFixed(length > 0 ? (100 * frame.gap) / length : 0, 2)} % of the perimeter). The intrinsic method removes it by adjusting the edge lengths; linear interpolation has none (its points are interpolated directly).`;
+      const length = perimeter(points, true);
+      this.gap.dataset.value = String(gap);
+      this.gap.textContent = `Vector method at t = ${formatFixed(time, 3)}: the chain of ${n} edges ends ${formatNumber(gap, 3)} from P0 (${formatFixed(length > 0 ? (100 * gap) / length : 0, 2)} % of the perimeter). The intrinsic method removes it by adjusting the edge lengths; linear interpolation has none (its points are interpolated directly).`;
     } else {
       delete this.gap.dataset.value;
       this.gap.textContent = scene.closed
@@ -141,12 +136,10 @@ export class MorphPathFigure {
       : scene.morph.method === "vector"
         ? morph
         : morphWithMethod(scene, "vector");
-    const chain = sameScene ? previous!.chain : scene.closed ? new VectorChain(vector, scene) : null;
     this.built = {
       scene,
       linear,
       vector,
-      chain,
       pair,
       linearPaths: vertexPaths(linear, pair, STEPS),
       vectorPaths: vertexPaths(vector, pair, STEPS),
