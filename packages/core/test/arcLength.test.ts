@@ -11,29 +11,7 @@ import {
   PiecewiseCubic,
 } from "../src/index.js";
 import { pointsArbitrary } from "./helpers.js";
-
-const REFERENCE = [
-  [40, 120],
-  [110, 260],
-  [220, 300],
-  [300, 180],
-  [390, 110],
-  [480, 170],
-  [560, 300],
-  [660, 240],
-];
-const UNEVEN_3D = [
-  [0, 0, 0],
-  [1, 2, 0.5],
-  [1.5, 2.2, 1],
-  [4, 1, 0.2],
-  [5, -1, -1],
-  [5.2, -1.1, -0.8],
-  [7, 0, 0],
-  [8, 3, 1],
-  [11, 2, 2],
-  [12, 0, 0],
-];
+import { REFERENCE, UNEVEN_3D } from "./testCurves.js";
 
 /** A single-segment PiecewiseCubic from per-axis power-form coefficients [a, b, c, d]. */
 function cubic(axes: [number, number, number, number][]): PiecewiseCubic {

@@ -10,17 +10,7 @@ import {
 } from "../src/index.js";
 import { courseCubicSpline } from "./courseReference.js";
 import { allFinite, expectClose, pointsArbitrary } from "./helpers.js";
-
-const REFERENCE = [
-  [40, 120],
-  [110, 260],
-  [220, 300],
-  [300, 180],
-  [390, 110],
-  [480, 170],
-  [560, 300],
-  [660, 240],
-];
+import { REFERENCE } from "./testCurves.js";
 
 function point(curve: PiecewiseCubic, segment: number, u: number): number[] {
   return Array.from(curve.pointAt(segment, u, new Float64Array(curve.dim)));

@@ -9,17 +9,8 @@ import {
   INVERSION_MODES,
   traceInversion,
 } from "../src/index.js";
+import { REFERENCE, UNEVEN_3D } from "./testCurves.js";
 
-const REFERENCE = [
-  [40, 120],
-  [110, 260],
-  [220, 300],
-  [300, 180],
-  [390, 110],
-  [480, 170],
-  [560, 300],
-  [660, 240],
-];
 /** Coincident points and a cusp: zero-length segments and speed zeros inside a segment. */
 const DEGENERATE = [
   [0, 0],
@@ -32,18 +23,7 @@ const DEGENERATE = [
 
 const curves = {
   reference: new ArcLengthParameterization(cardinalSpline(REFERENCE, { tension: 0.5 })),
-  centripetal3d: new ArcLengthParameterization(
-    catmullRomSpline(
-      [
-        [0, 0, 0],
-        [1, 2, 0.5],
-        [1.5, 2.2, 1],
-        [4, 1, 0.2],
-        [5, -1, -1],
-      ],
-      { alpha: 0.5 },
-    ),
-  ),
+  centripetal3d: new ArcLengthParameterization(catmullRomSpline(UNEVEN_3D.slice(0, 5), { alpha: 0.5 })),
   degenerate: new ArcLengthParameterization(cardinalSpline(DEGENERATE, { tension: 1 })),
 };
 
