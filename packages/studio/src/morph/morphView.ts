@@ -1,23 +1,12 @@
 import { type Drawing, HIGHLIGHT_COLOR, type Shape, toScene, toView } from "@animlab/core";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
-import { clientToDrawing, drawingUnitsPerPixel } from "../view2d/pointerMapping.js";
+import { SVG_NS } from "../ui/svg.js";
+import { editorSvg, grabRadius, PointDragGesture, pointWithinGrab } from "../view2d/pointDrag.js";
+import { clientToDrawing } from "../view2d/pointerMapping.js";
 import type { MorphActions } from "./morphActions.js";
 import { hintLetter } from "./morphEdits.js";
 
-const SVG_NS = "http://www.w3.org/2000/svg";
-const CLICK_SLOP_PX = 4;
-const GRAB_RADIUS_PX = 10;
-
 type Point = [number, number];
-
-interface Drag {
-  pointerId: number;
-  index: number;
-  offset: [number, number];
-  mergeKey: string;
-}
-
-let dragCounter = 0;
 
 /**
  * The Morph lab's editing view: core's morph drawing as live SVG, with the edited keyframe's
@@ -28,25 +17,38 @@ let dragCounter = 0;
 export class MorphView {
   readonly element: SVGSVGElement;
   private readonly renderer: SvgDrawingRenderer;
-  private drag: Drag | null = null;
-  private press: { pointerId: number; clientX: number; clientY: number; shift: boolean } | null = null;
+  private readonly gesture: PointDragGesture;
 
   constructor(private readonly actions: MorphActions) {
-    const svg = document.createElementNS(SVG_NS, "svg");
-    svg.setAttribute("xmlns", SVG_NS);
-    svg.setAttribute("class", "path-view morph-view");
-    svg.dataset.testid = "morph-view";
-    svg.setAttribute("role", "application");
-    svg.setAttribute("tabindex", "0");
-    svg.setAttribute(
-      "aria-label",
+    const svg = editorSvg(
+      "path-view morph-view",
+      "morph-view",
       "Morph view. Drag a point of the edited keyframe to move it, click to add a point, Shift+click to insert one into the nearest edge.",
     );
     this.element = svg;
     this.renderer = new SvgDrawingRenderer(svg);
+    this.gesture = new PointDragGesture(svg, "morph-drag", {
+      pointAt: (x, y) =>
+        pointWithinGrab(this.element, this.points.length, (index) => this.centreOf(index), x, y),
+      centreOf: (index) => this.centreOf(index),
+      dragStarted: (index) => this.actions.interaction.select(index),
+      dragged: (index, centre, mergeKey) => {
+        const point = toScene(this.view, centre[0], centre[1]);
+        this.actions.movePoint(index, this.round(point), mergeKey);
+      },
+      dragEnded: () => this.actions.store.closeGroup(),
+      clicked: (at, shift) => {
+        const point = this.round(toScene(this.view, at[0], at[1]));
+        if (shift) this.actions.insertPoint(this.nearestEdge(point) + 1, point);
+        else this.actions.appendPoint(point);
+      },
+    });
     svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
-    svg.addEventListener("pointermove", (event) => this.onPointerMove(event));
-    svg.addEventListener("pointerup", (event) => this.onPointerUp(event));
+    svg.addEventListener("pointermove", (event) => {
+      const at = clientToDrawing(this.element, event.clientX, event.clientY);
+      if (at) this.gesture.move(event, at);
+    });
+    svg.addEventListener("pointerup", (event) => this.gesture.up(event));
     svg.addEventListener("keydown", (event) => {
       if (event.key === "Escape" && this.actions.hintMode) {
         this.actions.cancelHint();
@@ -54,10 +56,7 @@ export class MorphView {
         event.stopPropagation();
       }
     });
-    svg.addEventListener("pointercancel", (event) => {
-      if (this.drag?.pointerId === event.pointerId) this.endDrag(event.pointerId);
-      this.press = null;
-    });
+    svg.addEventListener("pointercancel", (event) => this.gesture.cancel(event));
   }
 
   private get points(): readonly Point[] {
@@ -67,6 +66,12 @@ export class MorphView {
 
   private get view() {
     return this.actions.store.view;
+  }
+
+  /** Point `index` of the edited keyframe: its centre in drawing coordinates. */
+  private centreOf(index: number): Point {
+    const p = this.points[index]!;
+    return toView(this.view, p[0], p[1]) as Point;
   }
 
   private colorOf(key: number): string {
@@ -158,9 +163,8 @@ export class MorphView {
 
   /** In hint mode: the nearest point of the hint pair's keyframes within grab distance. */
   private hintTargetAt(x: number, y: number): [number, number] | null {
-    const radius = GRAB_RADIUS_PX * Math.max(1, drawingUnitsPerPixel(this.element));
     let best: [number, number] | null = null;
-    let bestDistance = radius;
+    let bestDistance = grabRadius(this.element);
     const { scene } = this.actions.store;
     for (const key of this.actions.hintKeys) {
       (scene.keyframes[key]!.shape.points as Point[]).forEach((p, index) => {
@@ -175,21 +179,6 @@ export class MorphView {
         }
       });
     }
-    return best;
-  }
-
-  private pointAt(x: number, y: number): number | null {
-    const radius = GRAB_RADIUS_PX * Math.max(1, drawingUnitsPerPixel(this.element));
-    let best: number | null = null;
-    let bestDistance = radius;
-    this.points.forEach((p, index) => {
-      const [vx, vy] = toView(this.view, p[0], p[1]) as [number, number];
-      const distance = Math.hypot(vx - x, vy - y);
-      if (distance <= bestDistance) {
-        bestDistance = distance;
-        best = index;
-      }
-    });
     return best;
   }
 
@@ -210,59 +199,7 @@ export class MorphView {
       event.preventDefault();
       return;
     }
-    const index = this.pointAt(at[0], at[1]);
-    if (index !== null) {
-      const p = this.points[index]!;
-      const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
-      dragCounter += 1;
-      this.drag = {
-        pointerId: event.pointerId,
-        index,
-        offset: [at[0] - cx, at[1] - cy],
-        mergeKey: `morph-drag:${dragCounter}`,
-      };
-      this.element.setPointerCapture(event.pointerId);
-      this.actions.interaction.select(index);
-    } else {
-      this.press = {
-        pointerId: event.pointerId,
-        clientX: event.clientX,
-        clientY: event.clientY,
-        shift: event.shiftKey,
-      };
-    }
-    event.preventDefault();
-  }
-
-  private onPointerMove(event: PointerEvent): void {
-    const { drag } = this;
-    if (!drag || drag.pointerId !== event.pointerId) return;
-    const at = clientToDrawing(this.element, event.clientX, event.clientY);
-    if (!at) return;
-    const point = toScene(this.view, at[0] - drag.offset[0], at[1] - drag.offset[1]);
-    this.actions.movePoint(drag.index, this.round(point), drag.mergeKey);
-  }
-
-  private onPointerUp(event: PointerEvent): void {
-    if (this.drag?.pointerId === event.pointerId) {
-      this.endDrag(event.pointerId);
-      return;
-    }
-    const press = this.press;
-    this.press = null;
-    if (!press || press.pointerId !== event.pointerId) return;
-    if (Math.hypot(event.clientX - press.clientX, event.clientY - press.clientY) > CLICK_SLOP_PX) return;
-    const at = clientToDrawing(this.element, event.clientX, event.clientY);
-    if (!at) return;
-    const point = this.round(toScene(this.view, at[0], at[1]));
-    if (press.shift) this.actions.insertPoint(this.nearestEdge(point) + 1, point);
-    else this.actions.appendPoint(point);
-  }
-
-  private endDrag(pointerId: number): void {
-    if (this.element.hasPointerCapture(pointerId)) this.element.releasePointerCapture(pointerId);
-    this.drag = null;
-    this.actions.store.closeGroup();
+    this.gesture.down(event, at);
   }
 
   /** The edge (i, i + 1) of the edited keyframe nearest to `p` (scene units). */
