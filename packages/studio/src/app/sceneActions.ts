@@ -35,6 +35,28 @@ export function editScene<S extends Scene>(
   return true;
 }
 
+/**
+ * Replaces `store`'s scene by `scene` (an example, an opened file): one undo step, view
+ * refitted; then `reset` resets the lab's own state and the status says "Loaded `from`". A
+ * refusal shows "`from`: <core's message>", leaves the scene as it was and returns false.
+ */
+export function loadScene<S extends Scene>(
+  store: SceneStore<S>,
+  status: StatusBar,
+  scene: S,
+  from: string,
+  reset: () => void,
+): boolean {
+  const result = store.propose(scene, { refit: true });
+  if (!result.ok) {
+    status.error(`${from}: ${result.error.message}`);
+    return false;
+  }
+  reset();
+  status.info(`Loaded ${from}`);
+  return true;
+}
+
 /** Downloads `scene` as "<title>.json" (Save). */
 export function saveSceneFile(scene: Scene, status: StatusBar): void {
   // A relative "$schema" (as in the repository's examples) would not resolve next to the
@@ -75,16 +97,11 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
    * the scene's kind.
    */
   load(scene: S, from: string): boolean {
-    const result = this.store.propose(scene, { refit: true });
-    if (!result.ok) {
-      this.status.error(`${from}: ${result.error.message}`);
-      return false;
-    }
-    this.loaded();
-    this.interaction.select(null);
-    this.interaction.setHover(null);
-    this.status.info(`Loaded ${from}`);
-    return true;
+    return loadScene(this.store, this.status, scene, from, () => {
+      this.loaded();
+      this.interaction.select(null);
+      this.interaction.setHover(null);
+    });
   }
 
   /** A scene was loaded: the lab resets its own state (called before the selection is cleared). */

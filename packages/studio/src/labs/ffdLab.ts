@@ -6,7 +6,7 @@ import {
   type Scene,
 } from "@animlab/core";
 import { validateAnimationSettings } from "@animlab/core/animation";
-import { editScene, saveSceneFile } from "../app/sceneActions.js";
+import { editScene, loadScene, saveSceneFile } from "../app/sceneActions.js";
 import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import "../ffd/ffd.css";
@@ -23,7 +23,7 @@ import { InteractionState } from "../state/interaction.js";
 import type { ProposeOptions } from "../state/sceneStore.js";
 import { el } from "../ui/dom.js";
 import { errorMessage } from "../ui/statusBar.js";
-import type { Lab, LabCommands } from "./lab.js";
+import { type LabCommands, sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 import { LazyView } from "./lazyView.js";
@@ -373,43 +373,33 @@ export function createFfdLab(context: LabContext): LabStartup {
     explain.update(hovered === null ? null : target.vertexInfo(hovered), target.stats);
   };
 
-  const lab: Lab = {
-    kind: "ffd",
-    title: "FFD lab",
-    summary: "Free-form deformation: a mesh in a lattice of control points, animated",
-    panels: {
-      parameters: el("div", { className: "lab-parameters" }, [settings.element]),
-      stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),
-      explain: el("div", { className: "lab-explain" }, [explain.element]),
+  const lab = sceneLab(
+    {
+      kind: "ffd",
+      title: "FFD lab",
+      summary: "Free-form deformation: a mesh in a lattice of control points, animated",
+      panels: {
+        parameters: el("div", { className: "lab-parameters" }, [settings.element]),
+        stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),
+        explain: el("div", { className: "lab-explain" }, [explain.element]),
+      },
+      commands,
+      store,
+      changed,
+      render,
+      load: (scene, from) =>
+        loadScene(store, status, scene, from, () => {
+          playing = false;
+          time = 0;
+          selection = [];
+          hovered = null;
+          refit = true;
+        }),
+      hidden() {
+        playing = false;
+      },
     },
-    commands,
-    get scene() {
-      return store.scene;
-    },
-    changed,
-    open(scene, from) {
-      if (scene.kind !== "ffd") {
-        status.error(`${from}: kind: the FFD lab opens "ffd" scenes, not "${scene.kind}"`);
-        return false;
-      }
-      const result = store.propose(scene, { refit: true });
-      if (!result.ok) {
-        status.error(`${from}: ${result.error.message}`);
-        return false;
-      }
-      playing = false;
-      time = 0;
-      selection = [];
-      hovered = null;
-      refit = true;
-      status.info(`Loaded ${from}`);
-      return true;
-    },
-    render,
-    setActive(active) {
-      if (active) changed.emit();
-      else playing = false;
-    },
-  };
+    status,
+  );
   return { lab, ...restored };
 }

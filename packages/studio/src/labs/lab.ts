@@ -1,11 +1,12 @@
 import type { Scene } from "@animlab/core";
-import type { LabKind } from "../state/editableScene.js";
+import type { LabKind, SceneOf } from "../state/editableScene.js";
 import type { Emitter } from "../state/emitter.js";
 import type { InteractionState } from "../state/interaction.js";
+import type { StatusBar } from "../ui/statusBar.js";
 
 /**
- * What the studio's toolbar, shortcuts and file drop ask of the open lab. A lab's
- * StudioActions provides all of it.
+ * What the studio's toolbar, shortcuts and file drop ask of the open lab. The Path, Motion and
+ * Morph labs' actions (app/sceneActions.ts) provide all of it; the FFD lab has its own.
  */
 export interface LabCommands {
   readonly interaction: InteractionState;
@@ -55,4 +56,52 @@ export interface Lab {
   render(): void;
   /** The lab is shown (true) or hidden (false): e.g. the Motion lab pauses playback. */
   setActive(active: boolean): void;
+}
+
+/** What a lab module gives `sceneLab` to make its Lab. */
+export interface LabParts<K extends LabKind> {
+  readonly kind: K;
+  readonly title: string;
+  readonly summary: string;
+  readonly panels: LabPanels;
+  readonly commands: LabCommands;
+  /** The lab's store (the current scene). */
+  readonly store: { readonly scene: SceneOf<K> };
+  readonly changed: Emitter<void>;
+  readonly render: () => void;
+  /** Loads a scene of the lab's kind (one undo step) and resets the lab's state; false if refused. */
+  load(scene: SceneOf<K>, from: string): boolean;
+  /** The lab is hidden (e.g. its playback pauses). */
+  hidden?(): void;
+}
+
+/**
+ * A lab from its parts. `open` refuses a scene of another kind with "<from>: kind: the <title>
+ * opens "<kind>" scenes, not "<other>"" in the status area; showing the lab redraws it.
+ */
+export function sceneLab<K extends LabKind>(parts: LabParts<K>, status: StatusBar): Lab {
+  const { kind, title, store, changed } = parts;
+  return {
+    kind,
+    title,
+    summary: parts.summary,
+    panels: parts.panels,
+    commands: parts.commands,
+    get scene() {
+      return store.scene;
+    },
+    changed,
+    open(scene, from) {
+      if (scene.kind !== kind) {
+        status.error(`${from}: kind: the ${title} opens "${kind}" scenes, not "${scene.kind}"`);
+        return false;
+      }
+      return parts.load(scene as SceneOf<K>, from);
+    },
+    render: parts.render,
+    setActive(active) {
+      if (active) changed.emit();
+      else parts.hidden?.();
+    },
+  };
 }

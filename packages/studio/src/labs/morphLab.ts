@@ -12,7 +12,7 @@ import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { errorMessage } from "../ui/statusBar.js";
-import type { Lab } from "./lab.js";
+import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 
@@ -178,36 +178,30 @@ export function createMorphLab(context: LabContext): LabStartup {
     void actions.importSvgShape(file);
   });
 
-  const lab: Lab = {
-    kind: "morph",
-    title: "Morph lab",
-    summary: "Shape interpolation between keyframe outlines: linear, vector, intrinsic",
-    panels: {
-      parameters: el("div", { className: "lab-parameters" }, [settings.element]),
-      stage,
-      explain: el("div", { className: "lab-explain" }, [explain.element]),
+  const lab = sceneLab(
+    {
+      kind: "morph",
+      title: "Morph lab",
+      summary: "Shape interpolation between keyframe outlines: linear, vector, intrinsic",
+      panels: {
+        parameters: el("div", { className: "lab-parameters" }, [settings.element]),
+        stage,
+        explain: el("div", { className: "lab-explain" }, [explain.element]),
+      },
+      commands: actions,
+      store,
+      changed,
+      render,
+      load(scene, from) {
+        if (!actions.load(scene, from)) return false;
+        clock.pause();
+        clock.seek(0);
+        atTime = false;
+        return true;
+      },
+      hidden: () => clock.pause(),
     },
-    commands: actions,
-    get scene() {
-      return store.scene;
-    },
-    changed,
-    open(scene, from) {
-      if (scene.kind !== "morph") {
-        status.error(`${from}: kind: the Morph lab opens "morph" scenes, not "${scene.kind}"`);
-        return false;
-      }
-      if (!actions.load(scene, from)) return false;
-      clock.pause();
-      clock.seek(0);
-      atTime = false;
-      return true;
-    },
-    render,
-    setActive(active) {
-      if (active) changed.emit();
-      else clock.pause();
-    },
-  };
+    status,
+  );
   return { lab, ...restored };
 }

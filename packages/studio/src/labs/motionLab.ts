@@ -24,7 +24,7 @@ import { ParameterPanel } from "../ui/parameterPanel.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { PathView2d } from "../view2d/pathView2d.js";
 import type { MotionView3d } from "../view3d/motionView3d.js";
-import type { Lab } from "./lab.js";
+import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 import { LazyView } from "./lazyView.js";
@@ -158,39 +158,33 @@ export function createMotionLab(context: LabContext): LabStartup {
     shown = { scene, selected, hover: hoverSegment, view };
   };
 
-  const lab: Lab = {
-    kind: "motion",
-    title: "Motion lab",
-    summary: "Arc-length parameterization, speed curves, an object moving along a path",
-    panels: {
-      parameters: el("div", { className: "lab-parameters" }, [settings.element, parameters.element]),
-      stage: el("div", { className: "motion-stage", testId: "motion-stage" }, [
-        viewHost,
-        timeline.element,
-        speed.element,
-      ]),
-      explain: el("div", { className: "lab-explain" }, [numbers.element, pathExplain.element]),
+  const lab = sceneLab(
+    {
+      kind: "motion",
+      title: "Motion lab",
+      summary: "Arc-length parameterization, speed curves, an object moving along a path",
+      panels: {
+        parameters: el("div", { className: "lab-parameters" }, [settings.element, parameters.element]),
+        stage: el("div", { className: "motion-stage", testId: "motion-stage" }, [
+          viewHost,
+          timeline.element,
+          speed.element,
+        ]),
+        explain: el("div", { className: "lab-explain" }, [numbers.element, pathExplain.element]),
+      },
+      commands: actions,
+      store,
+      changed,
+      render,
+      load(scene, from) {
+        if (!actions.load(scene, from)) return false;
+        clock.pause();
+        clock.seek(0);
+        return true;
+      },
+      hidden: () => clock.pause(),
     },
-    commands: actions,
-    get scene() {
-      return store.scene;
-    },
-    changed,
-    open(scene, from) {
-      if (scene.kind !== "motion") {
-        status.error(`${from}: kind: the Motion lab opens "motion" scenes, not "${scene.kind}"`);
-        return false;
-      }
-      if (!actions.load(scene, from)) return false;
-      clock.pause();
-      clock.seek(0);
-      return true;
-    },
-    render,
-    setActive(active) {
-      if (active) changed.emit();
-      else clock.pause();
-    },
-  };
+    status,
+  );
   return { lab, ...restored };
 }

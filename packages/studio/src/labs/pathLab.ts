@@ -15,7 +15,7 @@ import { ParameterPanel } from "../ui/parameterPanel.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { PathView2d } from "../view2d/pathView2d.js";
 import type { PathView3d } from "../view3d/pathView3d.js";
-import type { Lab } from "./lab.js";
+import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 import { LazyView } from "./lazyView.js";
@@ -109,27 +109,19 @@ export function createPathLab(context: LabContext): LabStartup {
     }
   };
 
-  const lab: Lab = {
-    kind: "path",
-    title: "Path lab",
-    summary: "Cardinal, Catmull-Rom and Kochanek-Bartels paths in 2D and 3D",
-    panels: { parameters: parameters.element, stage: viewHost, explain: explain.element },
-    commands: actions,
-    get scene() {
-      return store.scene;
+  const lab = sceneLab(
+    {
+      kind: "path",
+      title: "Path lab",
+      summary: "Cardinal, Catmull-Rom and Kochanek-Bartels paths in 2D and 3D",
+      panels: { parameters: parameters.element, stage: viewHost, explain: explain.element },
+      commands: actions,
+      store,
+      changed,
+      render,
+      load: (scene, from) => actions.load(scene, from),
     },
-    changed,
-    open(scene, from) {
-      if (scene.kind !== "path") {
-        status.error(`${from}: kind: the Path lab opens "path" scenes, not "${scene.kind}"`);
-        return false;
-      }
-      return actions.load(scene, from);
-    },
-    render,
-    setActive(active) {
-      if (active) changed.emit();
-    },
-  };
+    status,
+  );
   return { lab, ...restored };
 }
