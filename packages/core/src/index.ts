@@ -104,9 +104,16 @@ export { edgePolar, perimeter, signedArea, vertexCentroid, wrapAngle } from "./m
 export { type MorphQuality, morphQuality } from "./morph/quality.js";
 export { meanRotation } from "./morph/rotationRule.js";
 export { countSelfIntersections } from "./morph/selfIntersections.js";
-export { Motion, type MotionOptions, type MotionSample, STANDARD_GRAVITY } from "./motion/motion.js";
+export {
+  Motion,
+  type MotionKinematics,
+  type MotionOptions,
+  type MotionSample,
+  STANDARD_GRAVITY,
+} from "./motion/motion.js";
 export { motionAnimation, motionAnimationSettings } from "./motion/motionAnimation.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
+export { MAX_SERIES_SAMPLES, type SpeedSeries, speedSeries } from "./motion/speedSeries.js";
 export {
   type FfdDrawing,
   type FfdDrawingInput,

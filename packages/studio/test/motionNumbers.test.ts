@@ -1,7 +1,12 @@
-import { buildSceneMotion, cruiseSpeed, type MotionScene, parseSceneOfKind } from "@animlab/core";
+import {
+  buildSceneMotion,
+  cruiseSpeed,
+  type MotionScene,
+  parseSceneOfKind,
+  speedSeries,
+} from "@animlab/core";
 import { describe, expect, it } from "vitest";
 import { lengthRows, motionReadout, naiveRows } from "../src/motion/motionReadout.js";
-import { speedSeries } from "../src/motion/speedSeries.js";
 
 const scene: MotionScene = parseSceneOfKind(
   {
@@ -27,7 +32,7 @@ const built = buildSceneMotion(scene);
 
 describe("speed series", () => {
   it("samples s, v, a in real units and agrees with core's motion", () => {
-    const series = speedSeries(scene.motion.profile, built, 41);
+    const series = speedSeries(built.motion, 41);
     const L = built.arc.totalLength;
     expect(series.times[40]).toBe(4);
     expect(series.distance[0]).toBe(0);

@@ -11,6 +11,7 @@ import {
   type PlotSpec,
   plotDrawing,
   type SpeedProfileSpec,
+  speedSeries,
 } from "@animlab/core";
 import { type AnimationSettings, findSceneAnimation } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
@@ -105,32 +106,18 @@ export function arcLengthSection(examples: string): FigureSection {
 
 /** s(t), v(t), a(t) of a motion, sampled from core's Motion (real units). */
 function speedPlots(scene: MotionScene, label: string) {
-  const { motion } = buildSceneMotion(scene);
-  const times = Array.from({ length: PLOT_SAMPLES }, (_, i) => (motion.duration * i) / (PLOT_SAMPLES - 1));
-  const samples = motion.sampleFrames(times);
-  const plot = (title: string, yLabel: string, values: number[]): PlotSpec => ({
+  const series = speedSeries(buildSceneMotion(scene).motion, PLOT_SAMPLES);
+  const plot = (title: string, yLabel: string, values: Float64Array): PlotSpec => ({
     title,
     xLabel: "t (s)",
     yLabel,
-    series: [{ x: times, y: values }],
+    series: [{ x: series.times, y: values }],
   });
   return plotDrawing(
     [
-      plot(
-        `s(t): distance along the path — ${label}`,
-        "s (units)",
-        samples.map((s) => s.s),
-      ),
-      plot(
-        "v(t): speed",
-        "v (units/s)",
-        samples.map((s) => s.speed),
-      ),
-      plot(
-        "a(t): acceleration",
-        "a (units/s²)",
-        samples.map((s) => s.acceleration),
-      ),
+      plot(`s(t): distance along the path — ${label}`, "s (units)", series.distance),
+      plot("v(t): speed", "v (units/s)", series.speed),
+      plot("a(t): acceleration", "a (units/s²)", series.acceleration),
     ],
     { width: 640, panelHeight: 190 },
   );

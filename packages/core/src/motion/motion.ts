@@ -25,19 +25,23 @@ export interface MotionOptions {
   banking?: number;
 }
 
-/** Where the moving object is at one instant. */
-export interface MotionSample {
+/** How far along the path the object is, and how fast it goes, at one instant. */
+export interface MotionKinematics {
   time: number;
   /** Arc length from the path's start. */
   s: number;
+  /** Speed along the path (length units per second) and its rate of change. */
+  speed: number;
+  acceleration: number;
+}
+
+/** Where the moving object is at one instant. */
+export interface MotionSample extends MotionKinematics {
   segment: number;
   u: number;
   position: number[];
   /** Unit tangent (direction of travel along the path). */
   tangent: number[];
-  /** Speed along the path (length units per second) and its rate of change. */
-  speed: number;
-  acceleration: number;
   /** 2D: heading angle of the tangent, radians from +x counter-clockwise. */
   heading?: number;
   /** 3D: the object's up (normal) and lateral (binormal = tangent x normal) axes. */
@@ -89,8 +93,13 @@ export class Motion {
     if (curve.dim === 3) this.buildFrameTable();
   }
 
-  /** The object at time t (clamped to [0, duration]). */
-  sampleAt(time: number): MotionSample {
+  /**
+   * Distance, speed and acceleration at time t (clamped to [0, duration]), in real units, from
+   * the normalised profile f over D = to − from: s = from + D f(t/T) (clamped to [0, L]; exactly
+   * `to` at t = T), v = D f′(t/T) / T, a = D f″(t/T) / T². No arc-length inversion: what the
+   * s(t), v(t), a(t) plots need.
+   */
+  kinematicsAt(time: number): MotionKinematics {
     const t = time <= 0 ? 0 : time >= this.duration ? this.duration : time;
     const x = t / this.duration;
     const span = this.toLength - this.fromLength;
@@ -99,12 +108,19 @@ export class Motion {
       x === 1
         ? this.toLength
         : clampLength(this.fromLength + span * this.profile.distance(x), this.arc.totalLength);
+    const speed = (span / this.duration) * this.profile.velocity(x);
+    const acceleration = (span / (this.duration * this.duration)) * this.profile.acceleration(x);
+    return { time: t, s, speed, acceleration };
+  }
+
+  /** The object at time t (clamped to [0, duration]). */
+  sampleAt(time: number): MotionSample {
+    const { time: t, s, speed, acceleration } = this.kinematicsAt(time);
+    const span = this.toLength - this.fromLength;
     const location = this.arc.parameterAtLength(s, { segment: 0, u: 0 }, this.inversion);
     const { dim } = this.curve;
     const position = Array.from(this.curve.pointAt(location.segment, location.u, new Float64Array(dim)));
     const tangent = Array.from(this.curve.unitTangentAt(location.segment, location.u, new Float64Array(dim)));
-    const speed = (span / this.duration) * this.profile.velocity(x);
-    const acceleration = (span / (this.duration * this.duration)) * this.profile.acceleration(x);
     const sample: MotionSample = {
       time: t,
       s,

@@ -3,6 +3,7 @@ import {
   type MotionScene,
   type SceneMotion,
   type SpeedProfileSpec,
+  speedSeries,
   VelocityCurve,
 } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
@@ -20,7 +21,7 @@ import {
 import { type EaseHandle, easeTimes, SpeedCurveEditor } from "./speedCurveEditor.js";
 import { SpeedPlots } from "./speedPlots.js";
 import { type ProfileType, presetOf, presetProfile, SPEED_PRESETS } from "./speedPresets.js";
-import { profileFunction, speedSeries } from "./speedSeries.js";
+import { profileFunction, SERIES_SAMPLES } from "./speedSeries.js";
 
 type EasedType = "sine-cruise" | "accelerate-cruise-decelerate";
 
@@ -271,7 +272,7 @@ export class SpeedPanel {
     this.preset.setValue(profile.type);
     this.preset.select.title = presetOf(profile.type).formula;
     this.editor.render({ profile, fn, selectedKey: this.selectedKey });
-    const series = speedSeries(profile, built);
+    const series = speedSeries(built.motion, SERIES_SAMPLES);
     this.plots.render(series);
 
     const D = built.motion.toLength - built.motion.fromLength;

@@ -1,7 +1,7 @@
+import type { SpeedSeries } from "@animlab/core";
 import { formatNumber } from "../ui/format.js";
 import { setSvgAttributes, svgEl, svgText } from "../ui/svg.js";
 import { LinearScale, niceRange, polylinePoints, ticks } from "./plotScale.js";
-import type { SpeedSeries } from "./speedSeries.js";
 
 const WIDTH = 224;
 const HEIGHT = 64;
@@ -104,7 +104,7 @@ class Plot {
 
 /**
  * Live plots of the motion's distance s(t), speed v(t) and acceleration a(t) in real units
- * (length units of the scene and seconds), from core's profile (see speedSeries.ts), with a
+ * (length units of the scene and seconds), from core's speedSeries of the built motion, with a
  * cursor at the current time.
  */
 export class SpeedPlots {
