@@ -1,6 +1,7 @@
 import type { MorphMethodName, MorphScene } from "@animlab/core";
 import { el, uniqueId } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
+import { hiddenFileInput } from "../ui/fileInput.js";
 import type { MorphActions } from "./morphActions.js";
 import { hintLetter, withDisplay, withMorph } from "./morphEdits.js";
 
@@ -43,21 +44,14 @@ export class MorphSettingsPanel {
     const keyId = uniqueId("morph-keyframe");
     this.keyframe = el("select", { testId: "morph-keyframe", className: "control", attrs: { id: keyId } });
     this.keyframe.addEventListener("change", () => actions.setActiveKey(Number(this.keyframe.value)));
-    const svgInput = el("input", {
-      testId: "morph-import-svg-input",
-      className: "visually-hidden",
-      attrs: {
-        type: "file",
-        accept: ".svg,image/svg+xml",
-        "aria-label": "SVG file to import",
-        tabindex: "-1",
+    const svgInput = hiddenFileInput(
+      "morph-import-svg-input",
+      ".svg,image/svg+xml",
+      "SVG file to import",
+      (file) => {
+        void actions.importSvgShape(file);
       },
-    });
-    svgInput.addEventListener("change", () => {
-      const file = svgInput.files?.[0];
-      svgInput.value = "";
-      if (file) void actions.importSvgShape(file);
-    });
+    );
     const importButton = el("button", {
       testId: "morph-import-svg",
       text: "Import SVG shape…",

@@ -2,6 +2,7 @@ import type { StudioCommands } from "../app/studioCommands.js";
 import type { Example } from "../examples.js";
 import type { LabKind } from "../state/editableScene.js";
 import { el } from "./dom.js";
+import { hiddenFileInput } from "./fileInput.js";
 import { errorMessage } from "./statusBar.js";
 
 function button(testId: string, text: string, title: string, onClick: () => void): HTMLButtonElement {
@@ -48,20 +49,8 @@ export class Toolbar {
       if (example) actions.load(example.scene, `example “${example.title}”`);
     });
 
-    const fileInput = el("input", {
-      testId: "open-file",
-      className: "visually-hidden",
-      attrs: {
-        type: "file",
-        accept: ".json,application/json",
-        "aria-label": "Scene file to open",
-        tabindex: "-1",
-      },
-    });
-    fileInput.addEventListener("change", () => {
-      const file = fileInput.files?.[0];
-      fileInput.value = "";
-      if (file) void actions.openFile(file);
+    const fileInput = hiddenFileInput("open-file", ".json,application/json", "Scene file to open", (file) => {
+      void actions.openFile(file);
     });
 
     this.undoButton = button("undo", "Undo", "Undo (Ctrl+Z)", () => actions.undo());
