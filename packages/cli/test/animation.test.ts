@@ -1,29 +1,19 @@
-import { spawn, spawnSync } from "node:child_process";
-import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
 import { containerOf, decodeGif, distinctFrames, pngSize, probeVideo } from "../../../scripts/test/media.js";
+import { animlab, root, scratch as scratchDir, startAnimlab } from "./runAnimlab.js";
 
 // `animlab render --animate`: the built executable run as a user would, on the repository's
 // examples. Small pictures (320 × 240) and 12 frames keep it fast.
-const root = join(__dirname, "../../..");
-const bin = join(root, "packages/cli/dist/bin.js");
 const reference = join(root, "examples", "path-reference.json");
 const small = ["--size", "320x240", "--fps", "11", "--duration", "1"]; // 12 frames, τ = 0, 1/11, …, 1
 
-function animlab(args: string[], env: NodeJS.ProcessEnv = {}) {
-  const result = spawnSync(process.execPath, [bin, ...args], {
-    encoding: "utf8",
-    cwd: root,
-    env: { ...process.env, ...env },
-  });
-  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
-}
+const scratch = () => scratchDir("anim");
 
-function scratch(): string {
-  return mkdtempSync(join(tmpdir(), "animlab-anim-"));
-}
+/** `animlab render <path-reference> --animate tension -o <out> ...options`: the tension sweep. */
+const sweep = (out: string, options: string[], env?: NodeJS.ProcessEnv) =>
+  animlab(["render", reference, "--animate", "tension", "-o", out, ...options], env);
 
 /** Pixels of the picture: ink (not near-white) and the control points' red #d62728. */
 function inkAndRed(rgba: Uint8Array): { ink: number; red: number } {
@@ -41,7 +31,7 @@ describe("animlab render --animate tension: GIF", () => {
   it("writes a GIF of the expected frames and size whose frames differ", () => {
     const dir = scratch();
     const out = join(dir, "sweep.gif");
-    const { code, stderr } = animlab(["render", reference, "--animate", "tension", "-o", out, ...small]);
+    const { code, stderr } = sweep(out, small);
     expect(code).toBe(0);
     expect(stderr.trim().split("\n").pop()).toBe(`wrote ${out} (12 frames, 320 × 240 px, 11 fps)`);
     const gif = decodeGif(readFileSync(out));
@@ -62,9 +52,7 @@ describe("animlab render --animate tension: GIF", () => {
 
   it("leaves the end frame out of a loop, which repeats forever", () => {
     const out = join(scratch(), "loop.gif");
-    expect(animlab(["render", reference, "--animate", "tension", "-o", out, ...small, "--loop"]).code).toBe(
-      0,
-    );
+    expect(sweep(out, [...small, "--loop"]).code).toBe(0);
     const gif = decodeGif(readFileSync(out));
     expect(gif.frames.length).toBe(11);
     expect(gif.loopCount).toBe(0);
@@ -73,26 +61,14 @@ describe("animlab render --animate tension: GIF", () => {
   it("gives the same bytes every time", () => {
     const dir = scratch();
     for (const name of ["a.gif", "b.gif"]) {
-      expect(
-        animlab(["render", reference, "--animate", "tension", "-o", join(dir, name), ...small]).code,
-      ).toBe(0);
+      expect(sweep(join(dir, name), small).code).toBe(0);
     }
     expect(readFileSync(join(dir, "a.gif")).equals(readFileSync(join(dir, "b.gif")))).toBe(true);
   });
 
   it("renders the scene's display size by default and a frame range on request", () => {
     const out = join(scratch(), "range.gif");
-    const result = animlab([
-      "render",
-      reference,
-      "--animate",
-      "tension",
-      "-o",
-      out,
-      "--frames",
-      "70:72",
-      "-q",
-    ]);
+    const result = sweep(out, ["--frames", "70:72", "-q"]);
     expect(result.code).toBe(0);
     expect(result.stderr).toBe("");
     const gif = decodeGif(readFileSync(out));
@@ -103,13 +79,11 @@ describe("animlab render --animate tension: GIF", () => {
     const dir = scratch();
     const out = join(dir, "keep.gif");
     writeFileSync(out, "precious");
-    const refused = animlab(["render", reference, "--animate", "tension", "-o", out, ...small]);
+    const refused = sweep(out, small);
     expect(refused.code).toBe(2);
     expect(refused.stderr).toBe(`animlab: ${out} exists; pass --force to overwrite it\n`);
     expect(readFileSync(out, "utf8")).toBe("precious");
-    expect(animlab(["render", reference, "--animate", "tension", "-o", out, ...small, "-f", "-q"]).code).toBe(
-      0,
-    );
+    expect(sweep(out, [...small, "-f", "-q"]).code).toBe(0);
     expect(decodeGif(readFileSync(out)).frames.length).toBe(12);
     expect(readdirSync(dir)).toEqual(["keep.gif"]);
   });
@@ -123,7 +97,7 @@ describe("animlab render --animate tension: video", () => {
     it(`writes ${format.toUpperCase()} (${codec}) with the expected frames and size`, () => {
       const dir = scratch();
       const out = join(dir, `sweep.${format}`);
-      const { code, stderr } = animlab(["render", reference, "--animate", "tension", "-o", out, ...small]);
+      const { code, stderr } = sweep(out, small);
       expect(code, stderr).toBe(0);
       expect(containerOf(readFileSync(out))).toBe(format);
       const probe = probeVideo(out);
@@ -135,16 +109,7 @@ describe("animlab render --animate tension: video", () => {
 
   it("refuses an odd size for MP4 before rendering", () => {
     const dir = scratch();
-    const result = animlab([
-      "render",
-      reference,
-      "--animate",
-      "tension",
-      "-o",
-      join(dir, "odd.mp4"),
-      "--size",
-      "321x240",
-    ]);
+    const result = sweep(join(dir, "odd.mp4"), ["--size", "321x240"]);
     expect(result.code).toBe(2);
     expect(result.stderr).toBe(
       "animlab: --size 321x240: MP4 (H.264, 4:2:0) needs an even width and height\n",
@@ -155,12 +120,12 @@ describe("animlab render --animate tension: video", () => {
   it("exits 1 and leaves nothing when ffmpeg fails or is missing", () => {
     const dir = scratch();
     const out = join(dir, "broken.mp4");
-    const failing = animlab(["render", reference, "--animate", "tension", "-o", out, ...small, "-q"], {
+    const failing = sweep(out, [...small, "-q"], {
       ANIMLAB_FFMPEG: "/bin/false",
     });
     expect(failing.code).toBe(1);
     expect(failing.stderr).toMatch(/^animlab: .*broken\.mp4: ffmpeg (stopped|exited with code 1)/);
-    const missing = animlab(["render", reference, "--animate", "tension", "-o", out, ...small], {
+    const missing = sweep(out, small, {
       ANIMLAB_FFMPEG: join(dir, "no-such-ffmpeg"),
     });
     expect(missing.code).toBe(1);
@@ -175,7 +140,7 @@ describe("animlab render --animate tension: PNG sequence", () => {
   it("writes frame-0000.png … of the right size into a new directory", () => {
     const dir = scratch();
     const out = join(dir, "frames");
-    const { code } = animlab(["render", reference, "--animate", "tension", "-o", `${out}/`, ...small, "-q"]);
+    const { code } = sweep(`${out}/`, [...small, "-q"]);
     expect(code).toBe(0);
     const files = readdirSync(out);
     expect(files).toEqual(Array.from({ length: 12 }, (_, i) => `frame-${String(i).padStart(4, "0")}.png`));
@@ -189,17 +154,14 @@ describe("animlab render --animate tension: PNG sequence", () => {
 
   it("numbers a range's files by their frame in the animation", () => {
     const out = join(scratch(), "part");
-    expect(
-      animlab(["render", reference, "--animate", "tension", "-o", `${out}/`, ...small, "--frames", "3:5"])
-        .code,
-    ).toBe(0);
+    expect(sweep(`${out}/`, [...small, "--frames", "3:5"]).code).toBe(0);
     expect(readdirSync(out)).toEqual(["frame-0003.png", "frame-0004.png", "frame-0005.png"]);
   });
 
   it("gives the same bytes every time", () => {
     const dir = scratch();
     for (const name of ["a", "b"]) {
-      animlab(["render", reference, "--animate", "tension", "-o", `${join(dir, name)}/`, ...small, "-q"]);
+      sweep(`${join(dir, name)}/`, [...small, "-q"]);
     }
     for (const file of readdirSync(join(dir, "a"))) {
       expect(readFileSync(join(dir, "a", file)).equals(readFileSync(join(dir, "b", file)))).toBe(true);
@@ -210,27 +172,12 @@ describe("animlab render --animate tension: PNG sequence", () => {
     const dir = scratch();
     const out = join(dir, "frames");
     mkdirSync(out);
-    expect(animlab(["render", reference, "--animate", "tension", "-o", out, ...small, "-q"]).code).toBe(0);
+    expect(sweep(out, [...small, "-q"]).code).toBe(0);
     expect(readdirSync(out).length).toBe(12);
-    const refused = animlab(["render", reference, "--animate", "tension", "-o", out, ...small]);
+    const refused = sweep(out, small);
     expect(refused.code).toBe(2);
     expect(refused.stderr).toBe(`animlab: ${out} is not empty; pass --force to replace its frames\n`);
-    const replaced = animlab([
-      "render",
-      reference,
-      "--animate",
-      "tension",
-      "-o",
-      out,
-      "--size",
-      "64x48",
-      "--fps",
-      "2",
-      "--duration",
-      "1",
-      "--force",
-      "-q",
-    ]);
+    const replaced = sweep(out, ["--size", "64x48", "--fps", "2", "--duration", "1", "--force", "-q"]);
     expect(replaced.code).toBe(0);
     expect(readdirSync(out)).toEqual(["frame-0000.png", "frame-0001.png", "frame-0002.png"]);
     expect(pngSize(readFileSync(join(out, "frame-0002.png")))).toEqual({ width: 64, height: 48 });
@@ -241,7 +188,7 @@ describe("animlab render --animate tension: PNG sequence", () => {
     const out = join(scratch(), "mine");
     mkdirSync(out);
     writeFileSync(join(out, "notes.txt"), "keep me");
-    const result = animlab(["render", reference, "--animate", "tension", "-o", out, ...small, "--force"]);
+    const result = sweep(out, [...small, "--force"]);
     expect(result.code).toBe(2);
     expect(result.stderr).toMatch(
       /holds "notes\.txt", not only frame-NNNN\.png files; it is not replaced even with --force/,
@@ -254,28 +201,15 @@ describe("animlab render --animate: progress and interruption", () => {
   it("prints one progress line per tenth when stderr is not a terminal, and nothing with --quiet", () => {
     const dir = scratch();
     const out = join(dir, "p.gif");
-    const args = [
-      "render",
-      reference,
-      "--animate",
-      "tension",
-      "-o",
-      out,
-      "--size",
-      "64x48",
-      "--fps",
-      "20",
-      "--duration",
-      "1.95",
-    ];
-    const { code, stderr } = animlab(args);
+    const options = ["--size", "64x48", "--fps", "20", "--duration", "1.95"];
+    const { code, stderr } = sweep(out, options);
     expect(code).toBe(0);
     const lines = stderr.trim().split("\n");
     expect(lines.length).toBe(11); // 40 frames: 4/40 … 40/40, then "wrote"
     expect(lines[0]).toMatch(new RegExp(`^rendering ${out}: 4/40 frames \\(10%\\)`));
     expect(lines[9]).toBe(`rendering ${out}: 40/40 frames (100%)`);
     expect(lines[10]).toBe(`wrote ${out} (40 frames, 64 × 48 px, 20 fps)`);
-    const quiet = animlab([...args, "--force", "--quiet"]);
+    const quiet = sweep(out, [...options, "--force", "--quiet"]);
     expect(quiet.code).toBe(0);
     expect(quiet.stderr).toBe("");
   });
@@ -283,24 +217,21 @@ describe("animlab render --animate: progress and interruption", () => {
   it("stops on Ctrl-C (SIGINT) with exit code 1 and leaves no partial output", async () => {
     const dir = scratch();
     const out = join(dir, "long.mp4");
-    const child = spawn(
-      process.execPath,
-      [bin, "render", reference, "--animate", "tension", "-o", out, "--duration", "60", "--size", "320x240"],
-      {
-        cwd: root,
-      },
-    );
-    let stderr = "";
-    child.stderr.setEncoding("utf8");
-    const exited = new Promise<number | null>((resolve) => child.on("close", resolve));
-    await new Promise<void>((resolve) => {
-      child.stderr.on("data", (text: string) => {
-        stderr += text;
-        if (stderr.includes("frames (")) resolve(); // the first progress line: frames are being encoded
-      });
-    });
-    child.kill("SIGINT");
-    expect(await exited).toBe(1);
+    // Interrupted at the first progress line: frames are being encoded.
+    const run = await startAnimlab([
+      "render",
+      reference,
+      "--animate",
+      "tension",
+      "-o",
+      out,
+      "--duration",
+      "60",
+      "--size",
+      "320x240",
+    ]);
+    const { code, stderr } = await run.interrupt();
+    expect(code).toBe(1);
     expect(stderr.trim().split("\n").pop()).toBe("animlab: interrupted (SIGINT); nothing was written");
     expect(readdirSync(dir)).toEqual([]);
   });

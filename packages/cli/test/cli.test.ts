@@ -1,27 +1,12 @@
-import { spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { existsSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { Resvg } from "@resvg/resvg-js";
 import { describe, expect, it } from "vitest";
+import { animlab, root, scratch as scratchDir } from "./runAnimlab.js";
 
 // These tests run the built `animlab` executable as a user would, on real files.
-const root = join(__dirname, "../../..");
-const bin = join(root, "packages/cli/dist/bin.js");
 const example = (name: string) => join(root, "examples", name);
-
-function animlab(...args: string[]) {
-  const result = spawnSync(process.execPath, [bin, ...args], {
-    encoding: "utf8",
-    cwd: root,
-    maxBuffer: 512 * 1024 * 1024,
-  });
-  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
-}
-
-function scratch(): string {
-  return mkdtempSync(join(tmpdir(), "animlab-cli-"));
-}
+const scratch = () => scratchDir("cli");
 
 function pngSize(bytes: Buffer): { width: number; height: number } {
   expect(bytes.subarray(0, 8)).toEqual(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
@@ -32,7 +17,7 @@ function pngSize(bytes: Buffer): { width: number; height: number } {
 describe("animlab render", () => {
   it("writes an SVG that a real SVG renderer accepts, with the curve and 8 control points", () => {
     const out = join(scratch(), "reference.svg");
-    const { code, stderr } = animlab("render", example("path-reference.json"), "-o", out);
+    const { code, stderr } = animlab(["render", example("path-reference.json"), "-o", out]);
     expect(code).toBe(0);
     expect(stderr).toContain(`wrote ${out}`);
     const svg = readFileSync(out, "utf8");
@@ -45,13 +30,13 @@ describe("animlab render", () => {
 
   it("writes a PNG of the scene's size with the curve's colour in it", () => {
     const out = join(scratch(), "reference.png");
-    expect(animlab("render", example("path-reference.json"), "-o", out).code).toBe(0);
+    expect(animlab(["render", example("path-reference.json"), "-o", out]).code).toBe(0);
     const bytes = readFileSync(out);
     expect(pngSize(bytes)).toEqual({ width: 800, height: 600 });
     // Decode with resvg's own PNG-in-SVG path is not available; check the picture by
     // re-rendering the SVG and counting curve-coloured pixels instead.
     const svgOut = join(scratch(), "reference.svg");
-    animlab("render", example("path-reference.json"), "-o", svgOut);
+    animlab(["render", example("path-reference.json"), "-o", svgOut]);
     const pixels = new Resvg(readFileSync(svgOut, "utf8")).render().pixels;
     let curvePixels = 0;
     for (let i = 0; i < pixels.length; i += 4) {
@@ -63,20 +48,20 @@ describe("animlab render", () => {
 
   it("scales PNG output with --scale", () => {
     const out = join(scratch(), "big.png");
-    expect(animlab("render", example("path-tension-sweep.json"), "-o", out, "--scale", "2").code).toBe(0);
+    expect(animlab(["render", example("path-tension-sweep.json"), "-o", out, "--scale", "2"]).code).toBe(0);
     expect(pngSize(readFileSync(out))).toEqual({ width: 1600, height: 1200 });
   });
 
   it("renders a 3D path through its orthographic view", () => {
     const out = join(scratch(), "loop.svg");
-    expect(animlab("render", example("path-closed-3d.json"), "-o", out).code).toBe(0);
+    expect(animlab(["render", example("path-closed-3d.json"), "-o", out]).code).toBe(0);
     expect(readFileSync(out, "utf8").match(/<circle class="control-point"/g)?.length).toBe(8);
   });
 
   it("gives the same bytes every time", () => {
     const dir = scratch();
-    animlab("render", example("path-tension-sweep.json"), "-o", join(dir, "a.png"));
-    animlab("render", example("path-tension-sweep.json"), "-o", join(dir, "b.png"));
+    animlab(["render", example("path-tension-sweep.json"), "-o", join(dir, "a.png")]);
+    animlab(["render", example("path-tension-sweep.json"), "-o", join(dir, "b.png")]);
     expect(readFileSync(join(dir, "a.png")).equals(readFileSync(join(dir, "b.png")))).toBe(true);
   });
 
@@ -84,32 +69,32 @@ describe("animlab render", () => {
     const dir = scratch();
     const out = join(dir, "keep.svg");
     writeFileSync(out, "precious");
-    const refused = animlab("render", example("path-reference.json"), "-o", out);
+    const refused = animlab(["render", example("path-reference.json"), "-o", out]);
     expect(refused.code).toBe(2);
     expect(refused.stderr).toBe(`animlab: ${out} exists; pass --force to overwrite it\n`);
     expect(readFileSync(out, "utf8")).toBe("precious");
-    expect(animlab("render", example("path-reference.json"), "-o", out, "--force").code).toBe(0);
+    expect(animlab(["render", example("path-reference.json"), "-o", out, "--force"]).code).toBe(0);
     expect(readFileSync(out, "utf8").startsWith("<svg")).toBe(true);
     expect(readdirSync(dir)).toEqual(["keep.svg"]); // no temporary files left behind
   });
 
   it("rejects an unknown output type, a missing -o and a bad --scale with exit code 2", () => {
     const dir = scratch();
-    const gif = animlab("render", example("path-reference.json"), "-o", join(dir, "x.bmp"));
+    const gif = animlab(["render", example("path-reference.json"), "-o", join(dir, "x.bmp")]);
     expect(gif.code).toBe(2);
     expect(gif.stderr).toMatch(/unsupported output type "\.bmp"; use \.svg or \.png/);
     expect(existsSync(join(dir, "x.bmp"))).toBe(false);
-    const missing = animlab("render", example("path-reference.json"));
+    const missing = animlab(["render", example("path-reference.json")]);
     expect(missing.code).toBe(2);
     expect(missing.stderr).toMatch(/required option '-o, --output <file>'/);
-    const scale = animlab(
+    const scale = animlab([
       "render",
       example("path-reference.json"),
       "-o",
       join(dir, "x.png"),
       "--scale",
       "zero",
-    );
+    ]);
     expect(scale.code).toBe(2);
     expect(scale.stderr).toMatch(/expected a number in \(0, 16\], got "zero"/);
   });
@@ -117,7 +102,7 @@ describe("animlab render", () => {
 
 describe("animlab sample", () => {
   it("prints the emitted points in order and per-segment data", () => {
-    const { code, stdout } = animlab("sample", example("path-reference.json"));
+    const { code, stdout } = animlab(["sample", example("path-reference.json")]);
     expect(code).toBe(0);
     const sample = JSON.parse(stdout);
     const scene = JSON.parse(readFileSync(example("path-reference.json"), "utf8"));
@@ -138,7 +123,7 @@ describe("animlab sample", () => {
   });
 
   it("samples a closed 3D path without repeating the first point", () => {
-    const sample = JSON.parse(animlab("sample", example("path-closed-3d.json"), "--pretty").stdout);
+    const sample = JSON.parse(animlab(["sample", example("path-closed-3d.json"), "--pretty"]).stdout);
     expect(sample.dimension).toBe(3);
     expect(sample.points.length).toBe(8 * 12);
     expect(sample.points[0].length).toBe(3);
@@ -149,7 +134,7 @@ describe("animlab sample", () => {
 describe("animlab validate", () => {
   it("accepts every example", () => {
     const files = readdirSync(join(root, "examples")).map((f) => example(f));
-    const { code, stdout } = animlab("validate", ...files);
+    const { code, stdout } = animlab(["validate", ...files]);
     expect(code).toBe(0);
     expect(stdout.trim().split("\n").length).toBe(files.length);
   });
@@ -171,7 +156,7 @@ describe("animlab validate", () => {
         },
       }),
     );
-    const { code, stderr } = animlab("validate", file);
+    const { code, stderr } = animlab(["validate", file]);
     expect(code).toBe(2);
     expect(stderr).toContain(
       `${file}: path.points[1][1]: Invalid input: expected number, received string (got "a")`,
@@ -183,37 +168,37 @@ describe("animlab validate", () => {
 
   it("reports unreadable and malformed files in one line each", () => {
     const dir = scratch();
-    const missing = animlab("sample", join(dir, "nope.json"));
+    const missing = animlab(["sample", join(dir, "nope.json")]);
     expect(missing.code).toBe(2);
     expect(missing.stderr).toBe(`animlab: ${join(dir, "nope.json")}: cannot read scene file: no such file\n`);
     const broken = join(dir, "broken.json");
     writeFileSync(broken, "{ not json");
-    const result = animlab("render", broken, "-o", join(dir, "x.svg"));
+    const result = animlab(["render", broken, "-o", join(dir, "x.svg")]);
     expect(result.code).toBe(2);
     expect(result.stderr).toMatch(/^animlab: .*broken\.json: invalid scene: not valid JSON/);
     expect(result.stderr.trim().split("\n").length).toBe(1);
-    expect(animlab("sample", dir).stderr).toMatch(/cannot read scene file: is a directory/);
+    expect(animlab(["sample", dir]).stderr).toMatch(/cannot read scene file: is a directory/);
   });
 });
 
 describe("animlab (program)", () => {
   it("has --help on every command and exits 0", () => {
     for (const command of [[], ["render"], ["sample"], ["validate"], ["schema"]]) {
-      const { code, stdout } = animlab(...command, "--help");
+      const { code, stdout } = animlab([...command, "--help"]);
       expect(code).toBe(0);
       expect(stdout).toMatch(/^Usage: animlab/);
     }
   });
 
   it("rejects unknown commands and options with exit code 2", () => {
-    expect(animlab("frobnicate").code).toBe(2);
-    const unknown = animlab("sample", example("path-reference.json"), "--bogus");
+    expect(animlab(["frobnicate"]).code).toBe(2);
+    const unknown = animlab(["sample", example("path-reference.json"), "--bogus"]);
     expect(unknown.code).toBe(2);
     expect(unknown.stderr).toMatch(/unknown option '--bogus'/);
   });
 
   it("prints the scene JSON Schema", () => {
-    const schema = JSON.parse(animlab("schema").stdout);
+    const schema = JSON.parse(animlab(["schema"]).stdout);
     expect(schema.$schema).toBe("https://json-schema.org/draft/2020-12/schema");
     expect(JSON.parse(readFileSync(join(root, "docs/scene.schema.json"), "utf8"))).toEqual(schema);
   });
@@ -221,7 +206,7 @@ describe("animlab (program)", () => {
 
 describe("motion and morph scenes", () => {
   it("samples a motion scene: one entry per frame, ending at the end of the path at the end time", () => {
-    const { code, stdout } = animlab("sample", example("motion-car-road.json"));
+    const { code, stdout } = animlab(["sample", example("motion-car-road.json")]);
     expect(code).toBe(0);
     const sample = JSON.parse(stdout);
     expect(sample.kind).toBe("motion");
@@ -239,7 +224,7 @@ describe("motion and morph scenes", () => {
 
   it("renders a motion scene's still picture with both kinds of markers and the car", () => {
     const out = join(scratch(), "road.svg");
-    expect(animlab("render", example("motion-car-road.json"), "-o", out).code).toBe(0);
+    expect(animlab(["render", example("motion-car-road.json"), "-o", out]).code).toBe(0);
     const svg = readFileSync(out, "utf8");
     expect(svg.match(/<circle class="arc-length-marker"/g)?.length).toBe(25);
     expect(svg.match(/<circle class="uniform-marker"/g)?.length).toBe(25);
@@ -272,7 +257,7 @@ describe("motion and morph scenes", () => {
         morph: { method: "vector", inbetweens: 3, anchor: "centroid" },
       }),
     );
-    const sample = JSON.parse(animlab("sample", file).stdout);
+    const sample = JSON.parse(animlab(["sample", file]).stdout);
     expect(sample.frames).toHaveLength(5);
     expect(sample.frames.map((f: { keyframe: number | null }) => f.keyframe)).toEqual([
       0,
@@ -287,7 +272,7 @@ describe("motion and morph scenes", () => {
       expect(frame.closureGap).toBeLessThan(1e-12);
     }
     const out = join(dir, "onion.svg");
-    expect(animlab("render", file, "-o", out).code).toBe(0);
+    expect(animlab(["render", file, "-o", out]).code).toBe(0);
     expect(readFileSync(out, "utf8").match(/<polygon class="curve"/g)?.length).toBe(5);
   });
 });
@@ -305,7 +290,7 @@ describe("animated motion and morph output", () => {
       };
     };
     const out = join(scratch(), "car.gif");
-    const { code } = animlab(
+    const { code } = animlab([
       "render",
       example("motion-car-road.json"),
       "-o",
@@ -313,7 +298,7 @@ describe("animated motion and morph output", () => {
       "--size",
       "160x120",
       "--quiet",
-    );
+    ]);
     expect(code).toBe(0);
     const gif = new GifReader(readFileSync(out));
     expect(gif.numFrames()).toBe(6 * 30 + 1);
@@ -334,7 +319,7 @@ describe("animated motion and morph output", () => {
 
 describe("FFD scenes", () => {
   it("samples the twisting rod: every frame's lattice, a summary of the deformed mesh, no fold-over", () => {
-    const { code, stdout } = animlab("sample", example("ffd-twisting-rod.json"), "--summary");
+    const { code, stdout } = animlab(["sample", example("ffd-twisting-rod.json"), "--summary"]);
     expect(code).toBe(0);
     const sample = JSON.parse(stdout);
     expect(sample.kind).toBe("ffd");
@@ -353,11 +338,11 @@ describe("FFD scenes", () => {
   });
 
   it("samples the teapot (three.js's TeapotGeometry) with every vertex, and refuses an SVG of a 3D scene", () => {
-    const sample = JSON.parse(animlab("sample", example("ffd-teapot-squash.json")).stdout);
+    const sample = JSON.parse(animlab(["sample", example("ffd-teapot-squash.json")]).stdout);
     expect(sample.vertexCount).toBeGreaterThan(1000);
     expect(sample.frames[0].positions).toHaveLength(3 * sample.vertexCount);
     // FFD scenes render to PNG and animations in headless Chromium (test/ffd-render.test.ts); SVG is 2D only.
-    const refused = animlab("render", example("ffd-teapot-squash.json"), "-o", join(scratch(), "x.svg"));
+    const refused = animlab(["render", example("ffd-teapot-squash.json"), "-o", join(scratch(), "x.svg")]);
     expect(refused.code).toBe(2);
     expect(refused.stderr).toMatch(
       /FFD scenes are drawn in 3D \(three\.js in headless Chromium\); write \.png or/,
@@ -375,15 +360,15 @@ describe("FFD scenes", () => {
       animation: { duration: 1, fps: 2 },
     });
     writeFileSync(join(dir, "tet.json"), JSON.stringify(scene("tet.obj")));
-    const ok = JSON.parse(animlab("sample", join(dir, "tet.json")).stdout);
+    const ok = JSON.parse(animlab(["sample", join(dir, "tet.json")]).stdout);
     expect(ok.vertexCount).toBe(4);
     expect(ok.triangleCount).toBe(4);
     writeFileSync(join(dir, "bad.obj"), "v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     writeFileSync(join(dir, "bad.json"), JSON.stringify(scene("bad.obj")));
-    const bad = animlab("sample", join(dir, "bad.json"));
+    const bad = animlab(["sample", join(dir, "bad.json")]);
     expect(bad.code).toBe(2);
     expect(bad.stderr).toMatch(/not a finite number/);
     writeFileSync(join(dir, "missing.json"), JSON.stringify(scene("nope.stl")));
-    expect(animlab("sample", join(dir, "missing.json")).stderr).toMatch(/mesh\.path: cannot read/);
+    expect(animlab(["sample", join(dir, "missing.json")]).stderr).toMatch(/mesh\.path: cannot read/);
   });
 });

@@ -1,29 +1,16 @@
-import { spawnSync } from "node:child_process";
-import { mkdtempSync, readFileSync, statSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { readFileSync, statSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { Document, NodeIO } from "@gltf-transform/core";
 import type { BufferGeometry, Mesh } from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { OBJLoader } from "three/addons/loaders/OBJLoader.js";
 import { beforeAll, describe, expect, it } from "vitest";
+import { animlab, root, scratch as scratchDir } from "./runAnimlab.js";
 
 // `animlab export`: the built executable on the repository's FFD examples. The reference values
 // are `animlab sample` (core's sampleFfdScene), printed as JSON (float64 round trip).
-const root = join(__dirname, "../../..");
-const bin = join(root, "packages/cli/dist/bin.js");
 const rod = join(root, "examples", "ffd-twisting-rod.json");
-
-function animlab(...args: string[]) {
-  const result = spawnSync(process.execPath, [bin, ...args], {
-    encoding: "utf8",
-    cwd: root,
-    maxBuffer: 512 * 1024 * 1024,
-  });
-  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
-}
-
-const scratch = () => mkdtempSync(join(tmpdir(), "animlab-ffd-export-"));
+const scratch = () => scratchDir("ffd-export");
 
 interface Sample {
   vertexCount: number;
@@ -59,7 +46,7 @@ function firstMesh(scene: { traverse(f: (o: unknown) => void): void }): Mesh {
 
 let sample: Sample;
 beforeAll(() => {
-  const run = animlab("sample", rod);
+  const run = animlab(["sample", rod]);
   expect(run.code).toBe(0);
   sample = JSON.parse(run.stdout);
 });
@@ -67,7 +54,7 @@ beforeAll(() => {
 describe("animlab export: OBJ", { timeout: 120_000 }, () => {
   it("writes every vertex of frame 48 (t = 2 s) exactly as core computes it, with normals and the triangles", () => {
     const out = join(scratch(), "rod.obj");
-    const run = animlab("export", rod, "-o", out, "--frame", "48");
+    const run = animlab(["export", rod, "-o", out, "--frame", "48"]);
     expect(run.code).toBe(0);
     expect(run.stderr).toBe(`wrote ${out} (2354 vertices, 4704 triangles, 1 frame)\n`);
     const text = readFileSync(out, "utf8");
@@ -105,32 +92,32 @@ describe("animlab export: OBJ", { timeout: 120_000 }, () => {
   it("refuses an animation in OBJ, an existing file without --force, a frame out of range, and a path scene", () => {
     const dir = scratch();
     const out = join(dir, "rod.obj");
-    const animation = animlab("export", rod, "-o", out, "--animation");
+    const animation = animlab(["export", rod, "-o", out, "--animation"]);
     expect(animation.code).toBe(2);
     expect(animation.stderr).toMatch(/OBJ holds one mesh, not an animation/);
     writeFileSync(out, "keep");
-    const exists = animlab("export", rod, "-o", out);
+    const exists = animlab(["export", rod, "-o", out]);
     expect(exists.code).toBe(2);
     expect(exists.stderr).toMatch(/exists; pass --force/);
     expect(readFileSync(out, "utf8")).toBe("keep");
-    expect(animlab("export", rod, "-o", out, "--force", "--time", "4").code).toBe(0);
+    expect(animlab(["export", rod, "-o", out, "--force", "--time", "4"]).code).toBe(0);
     expect(
       readFileSync(out, "utf8")
         .split("\n")
         .filter((l) => l.startsWith("v "))
         .flatMap((l) => l.slice(2).split(" ").map(Number)),
     ).toEqual(sample.frames.at(-1)!.positions);
-    const range = animlab("export", rod, "-o", join(dir, "x.obj"), "--frame", "97");
+    const range = animlab(["export", rod, "-o", join(dir, "x.obj"), "--frame", "97"]);
     expect(range.code).toBe(2);
     expect(range.stderr).toBe(
       'animlab: --frame: expected a frame number in [0, 96] (97 frames at 24 fps); got "97"\n',
     );
-    const both = animlab("export", rod, "-o", join(dir, "x.obj"), "--frame", "1", "--time", "1");
+    const both = animlab(["export", rod, "-o", join(dir, "x.obj"), "--frame", "1", "--time", "1"]);
     expect(both.code).toBe(2);
-    const path = animlab("export", join(root, "examples", "path-reference.json"), "-o", join(dir, "x.obj"));
+    const path = animlab(["export", join(root, "examples", "path-reference.json"), "-o", join(dir, "x.obj")]);
     expect(path.code).toBe(2);
     expect(path.stderr).toMatch(/a path scene has no mesh to export/);
-    const huge = animlab(
+    const huge = animlab([
       "export",
       rod,
       "-o",
@@ -140,12 +127,12 @@ describe("animlab export: OBJ", { timeout: 120_000 }, () => {
       "240",
       "--duration",
       "100",
-    );
+    ]);
     expect(huge.code).toBe(2);
     expect(huge.stderr).toBe(
       "animlab: --animation: 24001 frames of 2354 vertices make about 3491 MiB (limit 1024 MiB); lower --fps or --duration\n",
     );
-    const type = animlab("export", rod, "-o", join(dir, "x.stl"));
+    const type = animlab(["export", rod, "-o", join(dir, "x.stl")]);
     expect(type.code).toBe(2);
     expect(type.stderr).toMatch(/unsupported export type "\.stl"; use \.obj, \.glb or \.gltf/);
   });
@@ -154,7 +141,7 @@ describe("animlab export: OBJ", { timeout: 120_000 }, () => {
 describe("animlab export: glTF", { timeout: 120_000 }, () => {
   it("writes a GLB of one frame: positions are the float32 rounding of core's, read by glTF Transform and three.js", async () => {
     const out = join(scratch(), "rod.glb");
-    expect(animlab("export", rod, "-o", out, "--time", "2").code).toBe(0);
+    expect(animlab(["export", rod, "-o", out, "--time", "2"]).code).toBe(0);
     const expected = Float32Array.from(sample.frames[48]!.positions);
     const bytes = new Uint8Array(readFileSync(out));
     const document = await new NodeIO().readBinary(bytes);
@@ -176,7 +163,7 @@ describe("animlab export: glTF", { timeout: 120_000 }, () => {
 
   it("writes the animation as one morph target per frame, shown one at a time at the frame times", async () => {
     const out = join(scratch(), "rod-animation.glb");
-    const run = animlab("export", rod, "-o", out, "--animation");
+    const run = animlab(["export", rod, "-o", out, "--animation"]);
     expect(run.code).toBe(0);
     expect(run.stderr).toMatch(/97 frames as morph targets/);
     const frames = sample.frames;
@@ -220,7 +207,7 @@ describe("animlab export: glTF", { timeout: 120_000 }, () => {
 
   it("writes a self-contained .gltf (buffer as a data URI) with --fps and --duration", async () => {
     const out = join(scratch(), "rod.gltf");
-    expect(animlab("export", rod, "-o", out, "--animation", "--fps", "4", "--duration", "1").code).toBe(0);
+    expect(animlab(["export", rod, "-o", out, "--animation", "--fps", "4", "--duration", "1"]).code).toBe(0);
     const json = JSON.parse(readFileSync(out, "utf8"));
     expect(json.buffers).toHaveLength(1);
     expect(json.buffers[0].uri).toMatch(/^data:application\/octet-stream;base64,/);
@@ -264,7 +251,7 @@ describe("glTF and GLB input meshes", { timeout: 120_000 }, () => {
   });
   const sampleOf = (dir: string, file: string) => {
     writeFileSync(join(dir, `${file}.json`), JSON.stringify(scene(file)));
-    return animlab("sample", join(dir, `${file}.json`));
+    return animlab(["sample", join(dir, `${file}.json`)]);
   };
 
   it("loads a GLB's triangles placed by the node transform, and a .gltf with an external .bin", async () => {

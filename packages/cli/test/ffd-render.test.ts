@@ -1,28 +1,17 @@
-import { spawn, spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { spawnSync } from "node:child_process";
+import { existsSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { inflateSync } from "node:zlib";
 import { describe, expect, it } from "vitest";
 import { decodeGif, distinctFrames } from "../../../scripts/test/media.js";
+import { animlab, root, scratch as scratchDir, startAnimlab } from "./runAnimlab.js";
 
 // `animlab render` of FFD scenes: three.js in headless Chromium (/usr/bin/chromium here), run
 // through the built executable. Small pictures and few frames keep it fast.
-const root = join(__dirname, "../../..");
-const bin = join(root, "packages/cli/dist/bin.js");
 const rod = join(root, "examples", "ffd-twisting-rod.json");
 const teapot = join(root, "examples", "ffd-teapot-squash.json");
 
-function animlab(args: string[], env: NodeJS.ProcessEnv = {}) {
-  const result = spawnSync(process.execPath, [bin, ...args], {
-    encoding: "utf8",
-    cwd: root,
-    env: { ...process.env, ...env },
-  });
-  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
-}
-
-const scratch = () => mkdtempSync(join(tmpdir(), "animlab-ffd-render-"));
+const scratch = () => scratchDir("ffd-render");
 
 /**
  * A PNG decoder for 8-bit RGB or RGBA, non-interlaced (what Chromium writes): the IDAT chunks
@@ -193,31 +182,19 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
   it("stops on Ctrl-C (SIGINT) with exit 1, leaves no partial output and no Chromium running", async () => {
     const dir = scratch();
     const out = join(dir, "long.gif");
-    const child = spawn(
-      process.execPath,
-      [bin, "render", rod, "-o", out, "--size", "96x64", "--duration", "60"],
-      {
-        cwd: root,
-      },
-    );
-    let stderr = "";
-    child.stderr.setEncoding("utf8");
-    const exited = new Promise<number | null>((resolve) => child.on("close", resolve));
-    await new Promise<void>((resolve) => {
-      child.stderr.on("data", (text: string) => {
-        stderr += text;
-        if (stderr.includes("frames (")) resolve(); // frames are being drawn in Chromium
-      });
-    });
+    // Interrupted at the first progress line: frames are being drawn in Chromium.
+    const run = await startAnimlab(["render", rod, "-o", out, "--size", "96x64", "--duration", "60"]);
     // Chromium, started by the CLI (playwright-core), is its child while frames are drawn.
-    const browsers = spawnSync("ps", ["-o", "pid=,comm=", "--ppid", String(child.pid)], { encoding: "utf8" })
+    const browsers = spawnSync("ps", ["-o", "pid=,comm=", "--ppid", String(run.child.pid)], {
+      encoding: "utf8",
+    })
       .stdout.trim()
       .split("\n")
       .filter((line) => /chrom/i.test(line))
       .map((line) => Number(line.trim().split(/\s+/)[0]));
     expect(browsers.length).toBeGreaterThan(0);
-    child.kill("SIGINT");
-    expect(await exited).toBe(1);
+    const { code, stderr } = await run.interrupt();
+    expect(code).toBe(1);
     expect(stderr.trim().split("\n").pop()).toBe("animlab: interrupted (SIGINT); nothing was written");
     expect(readdirSync(dir)).toEqual([]);
     // The CLI closed the browser before exiting.

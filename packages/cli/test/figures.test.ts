@@ -1,4 +1,3 @@
-import { spawn, spawnSync } from "node:child_process";
 import {
   existsSync,
   mkdirSync,
@@ -12,15 +11,9 @@ import { tmpdir } from "node:os";
 import { join, relative } from "node:path";
 import { Resvg } from "@resvg/resvg-js";
 import { beforeAll, describe, expect, it } from "vitest";
+import { animlab, root, startAnimlab } from "./runAnimlab.js";
 
 // `animlab figures` run as a user would: the built executable, into fresh directories.
-const root = join(__dirname, "../../..");
-const bin = join(root, "packages/cli/dist/bin.js");
-
-function animlab(...args: string[]) {
-  const result = spawnSync(process.execPath, [bin, ...args], { encoding: "utf8", cwd: root });
-  return { code: result.status, stdout: result.stdout, stderr: result.stderr };
-}
 
 interface Gif {
   numFrames(): number;
@@ -82,8 +75,8 @@ beforeAll(async () => {
   const scratch = mkdtempSync(join(tmpdir(), "animlab-figures-"));
   first = join(scratch, "first");
   second = join(scratch, "nested", "second");
-  firstRun = animlab("figures", "--out", first);
-  expect(animlab("figures", "--out", second, "--quiet").code).toBe(0);
+  firstRun = animlab(["figures", "--out", first]);
+  expect(animlab(["figures", "--out", second, "--quiet"]).code).toBe(0);
 }, 240_000);
 
 describe("animlab figures", () => {
@@ -261,18 +254,10 @@ describe("animlab figures", () => {
 
   it("stops on Ctrl-C (SIGINT) with exit code 1 and leaves nothing behind", async () => {
     const dir = mkdtempSync(join(tmpdir(), "animlab-figures-int-"));
-    const child = spawn(process.execPath, [bin, "figures", "--out", join(dir, "set")], { cwd: root });
-    let stderr = "";
-    child.stderr.setEncoding("utf8");
-    const exited = new Promise<number | null>((resolve) => child.on("close", resolve));
-    await new Promise<void>((resolve) => {
-      child.stderr.on("data", (text: string) => {
-        stderr += text;
-        if (stderr.includes("frames (")) resolve(); // the first progress line: figures are being written
-      });
-    });
-    child.kill("SIGINT");
-    expect(await exited).toBe(1);
+    // Interrupted at the first progress line: figures are being written.
+    const run = await startAnimlab(["figures", "--out", join(dir, "set")]);
+    const { code, stderr } = await run.interrupt();
+    expect(code).toBe(1);
     expect(stderr.trim().split("\n").pop()).toBe("animlab: interrupted (SIGINT); nothing was written");
     expect(readdirSync(dir)).toEqual([]);
   }, 120_000);
@@ -280,22 +265,22 @@ describe("animlab figures", () => {
   it("refuses a non-empty output directory without --force (exit 2) and writes into it with --force", () => {
     const dir = mkdtempSync(join(tmpdir(), "animlab-figures-busy-"));
     writeFileSync(join(dir, "notes.txt"), "mine");
-    const refused = animlab("figures", "--out", dir, "--quiet");
+    const refused = animlab(["figures", "--out", dir, "--quiet"]);
     expect(refused.code).toBe(2);
     expect(refused.stderr).toContain("not empty; pass --force");
     expect(readdirSync(dir)).toEqual(["notes.txt"]);
     const file = join(mkdtempSync(join(tmpdir(), "animlab-figures-file-")), "plain-file");
     writeFileSync(file, "x");
-    expect(animlab("figures", "--out", file, "--quiet").code).toBe(2);
+    expect(animlab(["figures", "--out", file, "--quiet"]).code).toBe(2);
     // Something in the way of one of the set's files: refused before any file is moved (exit 1).
     const blocked = mkdtempSync(join(tmpdir(), "animlab-figures-blocked-"));
     mkdirSync(join(blocked, "report.md"));
-    const refusedBlocked = animlab("figures", "--out", blocked, "--force", "--quiet");
+    const refusedBlocked = animlab(["figures", "--out", blocked, "--force", "--quiet"]);
     expect(refusedBlocked.code).toBe(1);
     expect(refusedBlocked.stderr).toMatch(/report\.md is in the way/);
     expect(listFiles(blocked)).toEqual([]);
     expect(readdirSync(join(blocked, ".."))).not.toContainEqual(expect.stringMatching(/figures\.tmp$/));
-    const forced = animlab("figures", "--out", dir, "--force", "--quiet");
+    const forced = animlab(["figures", "--out", dir, "--force", "--quiet"]);
     expect(forced.code).toBe(0);
     expect(forced.stderr).toBe("");
     expect(listFiles(dir)).toEqual([...EXPECTED, "notes.txt"].sort());
@@ -308,11 +293,11 @@ describe("animlab figures", () => {
 
 describe("animlab figures: usage", () => {
   it("has --help naming --out, --force and --quiet; unknown options and stray arguments exit 2", () => {
-    const help = animlab("figures", "--help");
+    const help = animlab(["figures", "--help"]);
     expect(help.code).toBe(0);
     expect(help.stdout).toMatch(/^Usage: animlab figures/);
     for (const option of ["--out <dir>", "--force", "--quiet"]) expect(help.stdout).toContain(option);
-    expect(animlab("figures", "--bogus").code).toBe(2);
-    expect(animlab("figures", "stray.json").code).toBe(2);
+    expect(animlab(["figures", "--bogus"]).code).toBe(2);
+    expect(animlab(["figures", "stray.json"]).code).toBe(2);
   });
 });

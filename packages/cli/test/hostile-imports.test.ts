@@ -1,15 +1,13 @@
-import { spawnSync } from "node:child_process";
 import { mkdtempSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
 import { CliError, EXIT_BAD_INPUT } from "../src/exitCodes.js";
 import { loadFfdMesh } from "../src/meshes.js";
+import { animlab } from "./runAnimlab.js";
 
 // Malformed and hostile OBJ, STL and PLY meshes (what an FFD scene's mesh.path may name): each
 // is one clear line (exit code 2) in bounded memory; well-formed files of each flavour load.
-const root = join(__dirname, "../../..");
-const bin = join(root, "packages/cli/dist/bin.js");
 const dir = mkdtempSync(join(tmpdir(), "animlab-hostile-"));
 const scene = join(dir, "scene.json");
 
@@ -162,8 +160,8 @@ describe("hostile mesh imports", () => {
       scene,
       JSON.stringify({ version: 1, kind: "ffd", mesh: { type: "file", path: "billions-cli.stl" } }),
     );
-    const result = spawnSync(process.execPath, [bin, "sample", scene, "--summary"], { encoding: "utf8" });
-    expect(result.status).toBe(2);
+    const result = animlab(["sample", scene, "--summary"]);
+    expect(result.code).toBe(2);
     expect(result.stdout).toBe("");
     expect(result.stderr).toBe(
       `animlab: ${join(dir, "billions-cli.stl")}: binary STL header claims 4000000000 triangles (200000000084 bytes) but the file has 134 bytes\n`,
