@@ -22,6 +22,7 @@ import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
 import type { ProposeOptions } from "../state/sceneStore.js";
 import { el } from "../ui/dom.js";
+import { installLabFileDrop } from "../ui/fileDrop.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { type LabCommands, sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
@@ -310,14 +311,11 @@ export function createFfdLab(context: LabContext): LabStartup {
   const explain = new FfdExplainPanel();
   const viewHost = el("div", { className: "view-host", testId: "ffd-view-host" });
   // A mesh file dropped on the view opens as the lab's mesh (other files go on to the page's drop).
-  viewHost.addEventListener("drop", (event) => {
-    const file = event.dataTransfer?.files[0];
-    if (!file || meshFileFormat(file.name) === null) return;
-    event.preventDefault();
-    event.stopPropagation();
-    document.body.classList.remove("drop-target");
-    void importMesh(file);
-  });
+  installLabFileDrop(
+    viewHost,
+    (file) => meshFileFormat(file.name) !== null,
+    (file) => void importMesh(file),
+  );
 
   const commands: LabCommands = {
     interaction,

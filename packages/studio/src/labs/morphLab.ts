@@ -11,6 +11,7 @@ import { Timeline } from "../motion/timeline.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
 import { el, uniqueId } from "../ui/dom.js";
+import { installLabFileDrop } from "../ui/fileDrop.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
@@ -169,14 +170,7 @@ export function createMorphLab(context: LabContext): LabStartup {
     event.stopPropagation();
     if (event.dataTransfer) event.dataTransfer.dropEffect = "copy";
   });
-  stage.addEventListener("drop", (event) => {
-    const file = event.dataTransfer?.files[0];
-    if (!file || !isSvgFile(file)) return;
-    event.preventDefault();
-    event.stopPropagation();
-    document.body.classList.remove("drop-target");
-    void actions.importSvgShape(file);
-  });
+  installLabFileDrop(stage, isSvgFile, (file) => void actions.importSvgShape(file));
 
   const lab = sceneLab(
     {

@@ -20,3 +20,23 @@ export function installFileDrop(target: HTMLElement, actions: StudioCommands): v
     if (file) void actions.openFile(file);
   });
 }
+
+/**
+ * A lab's own drop target inside the page: a file `accepts` takes (an SVG shape, a mesh) dropped
+ * on `target` goes to `onFile` and not on to the page's drop (installFileDrop), whose drop
+ * highlight is cleared; other files go on to the page.
+ */
+export function installLabFileDrop(
+  target: HTMLElement,
+  accepts: (file: File) => boolean,
+  onFile: (file: File) => void,
+): void {
+  target.addEventListener("drop", (event) => {
+    const file = event.dataTransfer?.files[0];
+    if (!file || !accepts(file)) return;
+    event.preventDefault();
+    event.stopPropagation();
+    document.body.classList.remove("drop-target");
+    onFile(file);
+  });
+}
