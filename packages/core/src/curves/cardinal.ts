@@ -1,8 +1,8 @@
 import type { PointsInput } from "../geometry/pointList.js";
 import { cardinalMatrix } from "./cardinalMatrix.js";
 import { resolveSplineInput, type SplineOptions } from "./curveOptions.js";
-import { segmentControlPoints, segmentCountFor } from "./endpoints.js";
-import { PiecewiseCubic } from "./piecewiseCubic.js";
+import { localSpline } from "./localSpline.js";
+import type { PiecewiseCubic } from "./piecewiseCubic.js";
 
 export interface CardinalOptions extends SplineOptions {
   /** The course's tau in [0, 1]; default 0.5 (Catmull-Rom). 0 is exactly allowed (straight segments). */
@@ -21,20 +21,13 @@ export interface CardinalOptions extends SplineOptions {
  * segment instead of once per sample.
  *
  * Unlike the course's sample code, any number (>= 2) of points is accepted, the last segment
- * reads no memory past the end (phantom points come from {@link segmentControlPoints}), and the
- * curve can be closed.
+ * reads no memory past the end (phantom points, see {@link localSpline}), and the curve can be
+ * closed.
  */
 export function cardinalSpline(points: PointsInput, options: CardinalOptions = {}): PiecewiseCubic {
   const tau = options.tension ?? 0.5;
   const m = cardinalMatrix(tau); // validates tau in [0, 1]
-  const resolved = resolveSplineInput(points, options);
-  const { dim } = resolved.points;
-  const segmentCount = segmentCountFor(resolved.points.count, resolved.closed);
-  const coefficients = new Float64Array(segmentCount * dim * 4);
-  const ends = new Float64Array(segmentCount * dim);
-  const quad = new Float64Array(4 * dim);
-  for (let segment = 0; segment < segmentCount; segment++) {
-    segmentControlPoints(resolved.points, segment, resolved.closed, resolved.endpoints, quad);
+  return localSpline(resolveSplineInput(points, options), (quad, dim, segment, coefficients) => {
     for (let axis = 0; axis < dim; axis++) {
       const g0 = quad[axis]!;
       const g1 = quad[dim + axis]!;
@@ -45,8 +38,6 @@ export function cardinalSpline(points: PointsInput, options: CardinalOptions = {
         coefficients[o + row] =
           m[row * 4]! * g0 + m[row * 4 + 1]! * g1 + m[row * 4 + 2]! * g2 + m[row * 4 + 3]! * g3;
       }
-      ends[segment * dim + axis] = g2;
     }
-  }
-  return new PiecewiseCubic(dim, segmentCount, resolved.closed, coefficients, ends);
+  });
 }

@@ -1,9 +1,9 @@
 import { requireNumberInRange } from "../errors.js";
 import type { PointsInput } from "../geometry/pointList.js";
 import { resolveSplineInput, type SplineOptions } from "./curveOptions.js";
-import { segmentControlPoints, segmentCountFor } from "./endpoints.js";
 import { hermiteToPowerForm } from "./hermite.js";
-import { PiecewiseCubic } from "./piecewiseCubic.js";
+import { localSpline } from "./localSpline.js";
+import type { PiecewiseCubic } from "./piecewiseCubic.js";
 
 export interface CatmullRomOptions extends SplineOptions {
   /**
@@ -36,14 +36,7 @@ export interface CatmullRomOptions extends SplineOptions {
  */
 export function catmullRomSpline(points: PointsInput, options: CatmullRomOptions = {}): PiecewiseCubic {
   const alpha = requireNumberInRange("alpha", options.alpha ?? 0.5, 0, 1);
-  const resolved = resolveSplineInput(points, options);
-  const { dim } = resolved.points;
-  const segmentCount = segmentCountFor(resolved.points.count, resolved.closed);
-  const coefficients = new Float64Array(segmentCount * dim * 4);
-  const ends = new Float64Array(segmentCount * dim);
-  const quad = new Float64Array(4 * dim);
-  for (let segment = 0; segment < segmentCount; segment++) {
-    segmentControlPoints(resolved.points, segment, resolved.closed, resolved.endpoints, quad);
+  return localSpline(resolveSplineInput(points, options), (quad, dim, segment, coefficients) => {
     const d01 = distance(quad, 0, 1, dim);
     const d12 = distance(quad, 1, 2, dim);
     const d23 = distance(quad, 2, 3, dim);
@@ -66,10 +59,8 @@ export function catmullRomSpline(points: PointsInput, options: CatmullRomOptions
         m2 = dt1 * ((p2 - p1) / dt1 - (p3 - p1) / (dt1 + dt2) + (p3 - p2) / dt2);
       }
       hermiteToPowerForm(p1, p2, m1, m2, coefficients, (segment * dim + axis) * 4);
-      ends[segment * dim + axis] = p2;
     }
-  }
-  return new PiecewiseCubic(dim, segmentCount, resolved.closed, coefficients, ends);
+  });
 }
 
 /** |P(i) - P(j)| of two points in a point-major quad, by hypot (no overflow or underflow). */

@@ -1,9 +1,9 @@
 import { AnimlabInputError, requireNumberInRange } from "../errors.js";
 import type { PointsInput } from "../geometry/pointList.js";
 import { resolveSplineInput, type SplineOptions } from "./curveOptions.js";
-import { segmentControlPoints, segmentCountFor } from "./endpoints.js";
 import { hermiteToPowerForm } from "./hermite.js";
-import { PiecewiseCubic } from "./piecewiseCubic.js";
+import { localSpline } from "./localSpline.js";
+import type { PiecewiseCubic } from "./piecewiseCubic.js";
 
 /** Tension, continuity and bias of one key, each in [-1, 1]; 0, 0, 0 is Catmull-Rom. */
 export interface KochanekBartelsKey {
@@ -34,14 +34,9 @@ export function kochanekBartelsSpline(
   options: KochanekBartelsOptions = {},
 ): PiecewiseCubic {
   const resolved = resolveSplineInput(points, options);
-  const { dim, count } = resolved.points;
+  const { count } = resolved.points;
   const keyParameters = resolveKeys(options.keys, count);
-  const segmentCount = segmentCountFor(count, resolved.closed);
-  const coefficients = new Float64Array(segmentCount * dim * 4);
-  const ends = new Float64Array(segmentCount * dim);
-  const quad = new Float64Array(4 * dim);
-  for (let segment = 0; segment < segmentCount; segment++) {
-    segmentControlPoints(resolved.points, segment, resolved.closed, resolved.endpoints, quad);
+  return localSpline(resolved, (quad, dim, segment, coefficients) => {
     const start = segment;
     const end = (segment + 1) % count;
     const ts = keyParameters[start * 3]!;
@@ -63,10 +58,8 @@ export function kochanekBartelsSpline(
       const m1 = outgoingBack * (p1 - p0) + outgoingAhead * (p2 - p1);
       const m2 = incomingBack * (p2 - p1) + incomingAhead * (p3 - p2);
       hermiteToPowerForm(p1, p2, m1, m2, coefficients, (segment * dim + axis) * 4);
-      ends[segment * dim + axis] = p2;
     }
-  }
-  return new PiecewiseCubic(dim, segmentCount, resolved.closed, coefficients, ends);
+  });
 }
 
 /** Flattens keys to (T, C, B) triples per control point, validating each. */
