@@ -5,6 +5,12 @@ const SAME_TIME = 1e-6;
 
 type Move = FfdScene["animation"]["keyframes"][number]["moves"][number];
 
+/** Control point [i, j, k] moved by `delta` (scene units). */
+export interface LatticeChange {
+  readonly point: readonly [number, number, number];
+  readonly delta: readonly [number, number, number];
+}
+
 /**
  * Where a control-point drag is stored (the FFD lab's rule):
  * - a scene without keyframes gets one keyframe at t = 0 holding the offset (a single keyframe
@@ -58,7 +64,7 @@ export function withLatticeChange(
   scene: FfdScene,
   positions: ArrayLike<number>,
   time: number,
-  changes: readonly { point: readonly [number, number, number]; delta: readonly [number, number, number] }[],
+  changes: readonly LatticeChange[],
 ): FfdScene {
   return changes.reduce(
     (next, { point, delta }) => withControlPointMoved(next, positions, time, point, delta),
@@ -77,7 +83,7 @@ export function withShownLatticeChange(
   scene: FfdScene,
   positions: ArrayLike<number>,
   time: number,
-  changes: readonly { point: readonly [number, number, number]; delta: readonly [number, number, number] }[],
+  changes: readonly LatticeChange[],
 ): FfdScene {
   // Deformers at their identity amount (twist and bend 0, taper and squash 1: at t = 0 in the
   // examples) leave the shown lattice as it is: the change is stored as it was made.
