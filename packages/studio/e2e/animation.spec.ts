@@ -1,10 +1,7 @@
-import { readFile } from "node:fs/promises";
-import { tmpdir } from "node:os";
-import { join } from "node:path";
 import type { Page } from "@playwright/test";
 import { unzipSync } from "fflate";
 import { containerOf, decodeGif, distinctFrames, pngSize, probeVideo } from "../../../scripts/test/media.js";
-import { expect, test } from "./fixtures.js";
+import { expect, exportAnimation, test } from "./fixtures.js";
 
 // "Export animation…" in the Path lab: the τ-sweep animation (core's FrameSource) exported as
 // GIF, WebM, MP4 and a zipped PNG sequence, decoded here on the Node side. Small and short
@@ -29,23 +26,12 @@ async function openDialog(
   return dialog;
 }
 
-/** Exports with the dialog's current settings and returns the downloaded file. */
-async function exportFile(page: Page): Promise<{ name: string; bytes: Buffer; path: string }> {
-  const exportButton = page.getByTestId("animation-export");
-  await expect(exportButton).toBeEnabled();
-  const [download] = await Promise.all([page.waitForEvent("download"), exportButton.click()]);
-  const path = join(tmpdir(), `animlab-e2e-${Date.now()}-${download.suggestedFilename()}`);
-  await download.saveAs(path);
-  await expect(page.getByTestId("animation-status")).toHaveAttribute("data-state", "done");
-  return { name: download.suggestedFilename(), bytes: await readFile(path), path };
-}
-
 test("exports the τ sweep as a GIF with the expected frames and size, whose frames differ", async ({
   studio: page,
 }) => {
   await openDialog(page, { format: "gif", fps: 11, duration: 1 });
   await expect(page.getByTestId("animation-summary")).toHaveText("12 frames · 320 × 240 px · 1 s at 11 fps");
-  const { name, bytes } = await exportFile(page);
+  const { name, bytes } = await exportAnimation(page);
   expect(name).toBe("cardinal-spline-through-eight-control-points-tau-0-5-tension.gif");
   const gif = decodeGif(bytes);
   expect([gif.width, gif.height]).toEqual([320, 240]);
@@ -58,7 +44,7 @@ test("exports the τ sweep as a GIF with the expected frames and size, whose fra
   await expect(page.getByTestId("status")).toContainText(`Exported ${name}`);
 
   // The same settings give the same file (deterministic frames and encoder).
-  const again = await exportFile(page);
+  const again = await exportAnimation(page);
   expect(again.bytes.equals(bytes)).toBe(true);
 });
 
@@ -71,7 +57,7 @@ for (const [format, codec] of [
   }) => {
     await openDialog(page, { format, fps: 11, duration: 1 });
     await expect(page.getByTestId("animation-codec-note")).toBeHidden();
-    const { name, bytes, path } = await exportFile(page);
+    const { name, bytes, path } = await exportAnimation(page);
     expect(name.endsWith(`.${format}`)).toBe(true);
     expect(containerOf(bytes)).toBe(format);
     const probe = probeVideo(path);
@@ -83,7 +69,7 @@ for (const [format, codec] of [
 test("exports a zip of PNG frames named as the CLI names them", async ({ studio: page }) => {
   await openDialog(page, { format: "png-zip", fps: 11, duration: 1, loop: true });
   await expect(page.getByTestId("animation-summary")).toContainText("11 frames");
-  const { name, bytes } = await exportFile(page);
+  const { name, bytes } = await exportAnimation(page);
   expect(name.endsWith("-tension-frames.zip")).toBe(true);
   expect(containerOf(bytes)).toBe("zip");
   const files = unzipSync(new Uint8Array(bytes));
@@ -170,6 +156,6 @@ test("says clearly when the browser has no WebCodecs encoder, and still exports 
   await expect(page.getByTestId("animation-export")).toBeDisabled();
   await page.getByTestId("animation-format").selectOption("gif");
   await expect(note).toBeHidden();
-  const { bytes } = await exportFile(page);
+  const { bytes } = await exportAnimation(page);
   expect(decodeGif(bytes).frames.length).toBe(12);
 });

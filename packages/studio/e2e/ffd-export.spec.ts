@@ -1,12 +1,9 @@
-import { readFile } from "node:fs/promises";
-import { tmpdir } from "node:os";
-import { join } from "node:path";
 import type { Page } from "@playwright/test";
 import { unzipSync } from "fflate";
 import { containerOf, decodeGif, distinctFrames, pngSize, probeVideo } from "../../../scripts/test/media.js";
 import { pixelCentroid } from "./canvasPixels.js";
 import { meshBlue } from "./ffdHelpers.js";
-import { expect, test } from "./fixtures.js";
+import { expect, exportAnimation, test } from "./fixtures.js";
 
 // "Export animation…" in the FFD lab: the twisting rod's lattice animation, each frame rendered
 // by the lab's WebGL view, through the shared export module (same dialog, same encoders as the
@@ -28,16 +25,6 @@ async function openDialog(page: Page, settings: { format: string; fps: number; d
   await page.getByTestId("animation-height").fill("150");
 }
 
-async function exportFile(page: Page): Promise<{ name: string; bytes: Buffer; path: string }> {
-  const exportButton = page.getByTestId("animation-export");
-  await expect(exportButton).toBeEnabled();
-  const [download] = await Promise.all([page.waitForEvent("download"), exportButton.click()]);
-  const path = join(tmpdir(), `animlab-e2e-ffd-${Date.now()}-${download.suggestedFilename()}`);
-  await download.saveAs(path);
-  await expect(page.getByTestId("animation-status")).toHaveAttribute("data-state", "done");
-  return { name: download.suggestedFilename(), bytes: await readFile(path), path };
-}
-
 test("exports the twisting rod as a GIF: the expected frames and size, the rod in each, frames that differ", async ({
   studio: page,
 }) => {
@@ -48,7 +35,7 @@ test("exports the twisting rod as a GIF: the expected frames and size, the rod i
   })();
   await openDialog(page, { format: "gif", fps: 6, duration: 4 });
   await expect(page.getByTestId("animation-summary")).toHaveText("25 frames · 200 × 150 px · 4 s at 6 fps");
-  const { name, bytes } = await exportFile(page);
+  const { name, bytes } = await exportAnimation(page);
   expect(name).toMatch(/-ffd\.gif$/);
   const gif = decodeGif(bytes);
   expect([gif.width, gif.height]).toEqual([200, 150]);
@@ -73,7 +60,7 @@ test("exports the lattice animation as a PNG sequence (zip) with one picture per
 }) => {
   await openDialog(page, { format: "png-zip", fps: 4, duration: 1 });
   await expect(page.getByTestId("animation-summary")).toHaveText("5 frames · 200 × 150 px · 1 s at 4 fps");
-  const { name, bytes } = await exportFile(page);
+  const { name, bytes } = await exportAnimation(page);
   expect(name).toMatch(/-ffd-frames\.zip$/);
   expect(containerOf(bytes)).toBe("zip");
   const files = unzipSync(bytes);
@@ -84,7 +71,7 @@ test("exports the lattice animation as a PNG sequence (zip) with one picture per
 
 test("exports the lattice animation as WebM (VP9) that ffmpeg decodes", async ({ studio: page }) => {
   await openDialog(page, { format: "webm", fps: 6, duration: 1 });
-  const { path, bytes } = await exportFile(page);
+  const { path, bytes } = await exportAnimation(page);
   expect(containerOf(bytes)).toBe("webm");
   const probe = probeVideo(path);
   expect(probe).toMatchObject({ codec: "vp9", width: 200, height: 150, frameCount: 7 });

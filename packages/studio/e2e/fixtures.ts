@@ -1,4 +1,6 @@
 import { readFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
 import { test as base, expect, type Locator, type Page } from "@playwright/test";
 
 /**
@@ -110,6 +112,20 @@ export async function setRange(locator: Locator, values: number[]): Promise<void
 export async function savedScene<T = Record<string, unknown>>(page: Page): Promise<T> {
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
   return JSON.parse(readFileSync(await download.path(), "utf8")) as T;
+}
+
+/**
+ * Clicks Export in the "Export animation…" dialog with its current settings, waits until the
+ * dialog reports the export done, and returns the downloaded file (kept in the temporary directory).
+ */
+export async function exportAnimation(page: Page): Promise<{ name: string; bytes: Buffer; path: string }> {
+  const exportButton = page.getByTestId("animation-export");
+  await expect(exportButton).toBeEnabled();
+  const [download] = await Promise.all([page.waitForEvent("download"), exportButton.click()]);
+  const path = join(tmpdir(), `animlab-e2e-${Date.now()}-${download.suggestedFilename()}`);
+  await download.saveAs(path);
+  await expect(page.getByTestId("animation-status")).toHaveAttribute("data-state", "done");
+  return { name: download.suggestedFilename(), bytes: readFileSync(path), path };
 }
 
 /** An example scene of the repository (examples/<id>.json), as parsed JSON. */

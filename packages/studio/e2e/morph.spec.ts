@@ -1,6 +1,14 @@
 import type { Page } from "@playwright/test";
 import { decodeGif, distinctFrames } from "../../../scripts/test/media.js";
-import { exampleScene, expect, type Point, parsePoints, setRange, test } from "./fixtures.js";
+import {
+  exampleScene,
+  expect,
+  exportAnimation,
+  type Point,
+  parsePoints,
+  setRange,
+  test,
+} from "./fixtures.js";
 
 // The Morph lab on morph-pencil-flipped (its default example): the onion skin, linear against
 // vector interpolation at mid-time, editing with undo and autosave, and the GIF export.
@@ -164,14 +172,7 @@ test("exports the morph as a GIF through Export animation…", async ({ studio: 
   await page.getByTestId("animation-height").fill("160");
   await page.getByTestId("animation-loop").setChecked(false);
   await expect(page.getByTestId("animation-summary")).toHaveText("11 frames · 240 × 160 px · 1 s at 10 fps");
-  const [download] = await Promise.all([
-    page.waitForEvent("download"),
-    page.getByTestId("animation-export").click(),
-  ]);
-  await expect(page.getByTestId("animation-status")).toHaveAttribute("data-state", "done");
-  const path = await download.path();
-  const { readFile } = await import("node:fs/promises");
-  const gif = decodeGif(await readFile(path));
+  const gif = decodeGif((await exportAnimation(page)).bytes);
   expect([gif.width, gif.height]).toEqual([240, 160]);
   expect(gif.frames.length).toBe(11);
   expect(distinctFrames(gif.frames)).toBeGreaterThan(5);

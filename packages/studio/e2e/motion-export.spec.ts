@@ -1,8 +1,6 @@
 import { readFile } from "node:fs/promises";
-import { tmpdir } from "node:os";
-import { join } from "node:path";
 import { decodeGif, distinctFrames } from "../../../scripts/test/media.js";
-import { expect, test } from "./fixtures.js";
+import { expect, exportAnimation, test } from "./fixtures.js";
 import { openMotionLab, scrubTo } from "./motionHelpers.js";
 
 test("Export animation… in the Motion lab offers the motion at the scene's timing and exports it as a GIF", async ({
@@ -26,15 +24,9 @@ test("Export animation… in the Motion lab offers the motion at the scene's tim
   await page.getByTestId("animation-width").fill("240");
   await page.getByTestId("animation-height").fill("180");
   await expect(page.getByTestId("animation-summary")).toContainText("9 frames · 240 × 180 px");
-  const [download] = await Promise.all([
-    page.waitForEvent("download"),
-    page.getByTestId("animation-export").click(),
-  ]);
-  const path = join(tmpdir(), `animlab-e2e-${Date.now()}-${download.suggestedFilename()}`);
-  await download.saveAs(path);
-  await expect(page.getByTestId("animation-status")).toHaveAttribute("data-state", "done");
-  expect(download.suggestedFilename()).toMatch(/^a-car-on-a-winding-road.*\.gif$/);
-  const gif = decodeGif(await readFile(path));
+  const { name, bytes } = await exportAnimation(page);
+  expect(name).toMatch(/^a-car-on-a-winding-road.*\.gif$/);
+  const gif = decodeGif(bytes);
   expect([gif.width, gif.height]).toEqual([240, 180]);
   expect(gif.frames.length).toBe(9);
   // The car moves every frame (the path and markers stay): every frame differs.
