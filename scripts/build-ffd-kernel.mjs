@@ -25,6 +25,12 @@ const coefficient = (a, b, c, comp) => ((a * 3 + b) * 3 + c) * 3 + comp;
 
 /** Scratch bytes after the 81 coefficients: the nine D_a of a vertex pair (v128 each). */
 const SCRATCH = 688;
+/**
+ * Where a call leaves the bounds of the positions it wrote: six v128 (min x, y, z, max x, y, z;
+ * one per lane, even and odd vertices), grown as `v < min ? v : min` (f64x2.pmin), as the
+ * studio's JavaScript bounds pass grows them. Read by quadraticKernel.ts.
+ */
+const BOUNDS = 832;
 
 /** The expression of one lane type: f64x2 (two vertices) or f64 (one). */
 function expressions(type) {
@@ -97,10 +103,10 @@ function deformFunction(output) {
       ;; (x0 x1 0 0), (y0 y1 0 0), (z0 z1 0 0) as f32 -> x0 y0 z0 x1 | y1 z1
       (local.set $xy (i8x16.shuffle 0 1 2 3 16 17 18 19 4 5 6 7 20 21 22 23
         (f32x4.demote_f64x2_zero (local.get $x)) (f32x4.demote_f64x2_zero (local.get $y))))
-      (local.set $z (f32x4.demote_f64x2_zero (local.get $z)))
+      (local.set $zf (f32x4.demote_f64x2_zero (local.get $z)))
       (local.set $a ${outAt})
-      (v128.store (local.get $a) (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 8 9 10 11 (local.get $xy) (local.get $z)))
-      (v128.store64_lane offset=16 0 (local.get $a) (i8x16.shuffle 12 13 14 15 20 21 22 23 0 1 2 3 0 1 2 3 (local.get $xy) (local.get $z)))`
+      (v128.store (local.get $a) (i8x16.shuffle 0 1 2 3 4 5 6 7 16 17 18 19 8 9 10 11 (local.get $xy) (local.get $zf)))
+      (v128.store64_lane offset=16 0 (local.get $a) (i8x16.shuffle 12 13 14 15 20 21 22 23 0 1 2 3 0 1 2 3 (local.get $xy) (local.get $zf)))`
     : `
       ;; (x0 x1), (y0 y1), (z0 z1) -> x0 y0 z0 x1 y1 z1
       (local.set $a ${outAt})
@@ -123,8 +129,15 @@ function deformFunction(output) {
     (param $xBase i32) (param $yBase i32) (param $zBase i32) (param $out i32)
     (local $v i32) (local $a i32)
     (local $s v128) (local $t v128) (local $u v128) (local $w v128)
-    (local $x v128) (local $y v128) (local $z v128) (local $xy v128)
+    (local $x v128) (local $y v128) (local $z v128) (local $xy v128) (local $zf v128)
     (local $ss f64) (local $ts f64) (local $us f64) (local $ws f64)
+    (local $lo0 v128) (local $lo1 v128) (local $lo2 v128) (local $hi0 v128) (local $hi1 v128) (local $hi2 v128)
+    (local.set $lo0 (f64x2.splat (f64.const inf)))
+    (local.set $lo1 (f64x2.splat (f64.const inf)))
+    (local.set $lo2 (f64x2.splat (f64.const inf)))
+    (local.set $hi0 (f64x2.splat (f64.const -inf)))
+    (local.set $hi1 (f64x2.splat (f64.const -inf)))
+    (local.set $hi2 (f64x2.splat (f64.const -inf)))
     (local.set $v (local.get $first))
     (block $pairsDone
       (loop $pairs
@@ -136,7 +149,7 @@ function deformFunction(output) {
         ${[0, 1, 2].map((comp) => [0, 1, 2].map((a) => pair.stage(a, comp)).join("\n        ")).join("\n        ")}
         (local.set $x ${pair.stagedDisplaced(pairLoad("$xBase"), 0)})
         (local.set $y ${pair.stagedDisplaced(pairLoad("$yBase"), 1)})
-        (local.set $z ${pair.stagedDisplaced(pairLoad("$zBase"), 2)})${storePair}
+        (local.set $z ${pair.stagedDisplaced(pairLoad("$zBase"), 2)})${storePair}${GROW}
         (local.set $v (i32.add (local.get $v) (i32.const 2)))
         (br $pairs)))
     (if (i32.lt_s (local.get $v) (local.get $last))
@@ -146,10 +159,23 @@ function deformFunction(output) {
         (local.set $us ${singleLoad("$uBase")})
         (local.set $ws ${singleLoad("$wBase")})
         (local.set $a ${outAt})
-        ${storeSingle(0, scalarNames(single.displaced(singleLoad("$xBase"), 0)))}
-        ${storeSingle(1, scalarNames(single.displaced(singleLoad("$yBase"), 1)))}
-        ${storeSingle(2, scalarNames(single.displaced(singleLoad("$zBase"), 2)))})))`;
+        (local.set $x (f64x2.splat ${scalarNames(single.displaced(singleLoad("$xBase"), 0))}))
+        (local.set $y (f64x2.splat ${scalarNames(single.displaced(singleLoad("$yBase"), 1))}))
+        (local.set $z (f64x2.splat ${scalarNames(single.displaced(singleLoad("$zBase"), 2))}))
+        ${storeSingle(0, "(f64x2.extract_lane 0 (local.get $x))")}
+        ${storeSingle(1, "(f64x2.extract_lane 0 (local.get $y))")}
+        ${storeSingle(2, "(f64x2.extract_lane 0 (local.get $z))")}${GROW}))
+    ${["lo0", "lo1", "lo2", "hi0", "hi1", "hi2"].map((name, i) => `(v128.store offset=${BOUNDS + 16 * i} (i32.const 0) (local.get $${name}))`).join("\n    ")})`;
 }
+
+/** Grows the bounds by the pair (or the splatted single vertex) in $x, $y, $z. */
+const GROW = `
+        (local.set $lo0 (f64x2.pmin (local.get $lo0) (local.get $x)))
+        (local.set $lo1 (f64x2.pmin (local.get $lo1) (local.get $y)))
+        (local.set $lo2 (f64x2.pmin (local.get $lo2) (local.get $z)))
+        (local.set $hi0 (f64x2.pmax (local.get $hi0) (local.get $x)))
+        (local.set $hi1 (f64x2.pmax (local.get $hi1) (local.get $y)))
+        (local.set $hi2 (f64x2.pmax (local.get $hi2) (local.get $z)))`;
 
 /** The scalar tail reads the f64 locals $ss, $ts, $us, $ws. */
 function scalarNames(expression) {

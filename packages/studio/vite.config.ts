@@ -8,11 +8,13 @@ import { defineConfig, type Plugin } from "vite";
  * are allowed (style-src-attr): the studio itself sets styles through classes and the CSSOM,
  * but SVG files the Morph lab imports are parsed (DOMParser, never shown) and nearly every
  * drawing program writes style="fill:…" attributes, which would otherwise log a blocked-style
- * error per file. Injected at build only: the dev server's HMR needs inline scripts.
+ * error per file. 'wasm-unsafe-eval' lets the page compile WebAssembly (core's SIMD kernel of
+ * the FFD lattice, bytes shipped in the page's own script) and nothing else: eval and
+ * new Function stay blocked. Injected at build only: the dev server's HMR needs inline scripts.
  */
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'self'",
-  "script-src 'self'",
+  "script-src 'self' 'wasm-unsafe-eval'",
   "style-src 'self'",
   "style-src-attr 'unsafe-inline'",
   "img-src 'self' data: blob:",

@@ -75,6 +75,7 @@ export {
 } from "./ffd/lattice.js";
 export { LatticeAnimation } from "./ffd/latticeAnimation.js";
 export { vertexNormals } from "./ffd/meshNormals.js";
+export { emptyBounds, growBounds } from "./ffd/positionBounds.js";
 export { cylinderMesh, planeMesh, type TriangleMesh } from "./ffd/proceduralMeshes.js";
 export { angleAbout, rotateAbout, rotationMinimizingNormals } from "./frames/rotationMinimizingFrames.js";
 export {

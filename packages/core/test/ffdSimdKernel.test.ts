@@ -3,7 +3,13 @@ import { fileURLToPath } from "node:url";
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { quadraticSimdAvailable } from "../src/ffd/wasm/quadraticKernel.js";
-import { FreeFormDeformation, type Lattice, type OutsidePolicy } from "../src/index.js";
+import {
+  emptyBounds,
+  FreeFormDeformation,
+  growBounds,
+  type Lattice,
+  type OutsidePolicy,
+} from "../src/index.js";
 
 // The WebAssembly SIMD kernel of the 3 x 3 x 3 Bernstein lattice (src/ffd/wasm) against the
 // JavaScript loop it replaces: the same operations in the same order, so equal bit for bit.
@@ -113,9 +119,14 @@ describe("WebAssembly SIMD kernel of the 3 x 3 x 3 lattice", () => {
           for (const Out of [Float64Array, Float32Array]) {
             const a = new Out(3 * count).fill(Number.NaN);
             const b = new Out(3 * count).fill(Number.NaN);
-            simd.deform(binding, a, first, last);
-            scalar.deform(binding, b, first, last);
+            const boundsA = emptyBounds();
+            const boundsB = emptyBounds();
+            simd.deform(binding, a, first, last, boundsA);
+            scalar.deform(binding, b, first, last, boundsB);
             expect(differences(a, b)).toEqual([]);
+            // The kernel's bounds (same pass, f64 rounded once) are a pass over what it wrote.
+            expect(Array.from(boundsA)).toEqual(Array.from(growBounds(a, first, last, emptyBounds())));
+            expect(Array.from(boundsA)).toEqual(Array.from(boundsB));
             // Only [first, last) is written.
             for (let i = 0; i < 3 * count; i++) {
               if (i < 3 * first || i >= 3 * last) expect(a[i]).toBeNaN();

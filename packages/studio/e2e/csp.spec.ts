@@ -19,7 +19,7 @@ test("the built page has the strict policy, and no lab breaks it", async ({ page
   const policy = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute("content");
   for (const directive of [
     "default-src 'self'",
-    "script-src 'self'",
+    "script-src 'self' 'wasm-unsafe-eval'",
     "style-src 'self'",
     "object-src 'none'",
     "base-uri 'none'",
@@ -27,7 +27,7 @@ test("the built page has the strict policy, and no lab breaks it", async ({ page
   ]) {
     expect(policy).toContain(directive);
   }
-  expect(policy).not.toMatch(/script-src[^;]*(unsafe-inline|unsafe-eval)/);
+  expect(policy).not.toMatch(/script-src[^;]*('unsafe-inline'|'unsafe-eval')/);
   // Every lab draws (3D views, workers, SVG) without a violation.
   await expect(page.locator("circle.control-point")).toHaveCount(8);
   for (const lab of ["motion", "morph", "ffd", "path"]) {
@@ -60,6 +60,30 @@ test("the built page has the strict policy, and no lab breaks it", async ({ page
   expect(
     await page.evaluate(() => (window as unknown as { __inlineRan?: number }).__inlineRan),
   ).toBeUndefined();
+  // 'wasm-unsafe-eval' lets WebAssembly compile (core's FFD kernel) but not JavaScript strings.
+  const compiled = await page.evaluate(async () => {
+    // The smallest module: magic number and version.
+    const empty = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0]);
+    const wasm = await WebAssembly.compile(empty).then(
+      () => "compiled",
+      (error: Error) => error.message,
+    );
+    let evaluated = "ran";
+    try {
+      // biome-ignore lint/security/noGlobalEval: the policy must block it
+      globalThis.eval("1 + 1");
+    } catch (error) {
+      evaluated = (error as Error).name;
+    }
+    let constructed = "ran";
+    try {
+      new Function("return 1")();
+    } catch (error) {
+      constructed = (error as Error).name;
+    }
+    return { wasm, evaluated, constructed };
+  });
+  expect(compiled).toEqual({ wasm: "compiled", evaluated: "EvalError", constructed: "EvalError" });
 });
 
 test("a scene whose title and file name carry script payloads runs nothing and shows them as text", async ({

@@ -6,14 +6,16 @@ import { expect, setRange, test } from "./fixtures.js";
 // (src/ffd/deformPipeline.ts). What the user sees must not depend on it: after a drag, a fast
 // scrub and an undo, the shown positions equal a synchronous core evaluation of the stored
 // scene bit for bit (the canvas's ffdTestHooks), and the picture changes with the drag.
+// Steps are split where core evaluates in JavaScript: here a 3 x 3 x 3 B-spline lattice (a
+// Bernstein one runs core's WebAssembly kernel on the main thread, unsplit: ffd-speed.spec.ts).
 
-/** A 448 x 448 plane (200,704 vertices) in a 3 x 3 x 3 lattice, bent over two seconds. */
+/** A 448 x 448 plane (200,704 vertices) in a 3 x 3 x 3 B-spline lattice, bent over two seconds. */
 const PLANE_SCENE = {
   version: 1,
   kind: "ffd",
   title: "200k plane",
   mesh: { type: "builtin", name: "plane", resolution: 447 },
-  lattice: { divisions: [2, 2, 2] },
+  lattice: { divisions: [2, 2, 2], basis: "bspline" },
   animation: { duration: 2, deformers: [{ type: "bend", axis: "s", from: 0, to: 1.2 }] },
 };
 

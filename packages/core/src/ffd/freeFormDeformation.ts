@@ -10,6 +10,7 @@ import {
   localFrame,
   validateLattice,
 } from "./lattice.js";
+import { growBounds } from "./positionBounds.js";
 import {
   type AxisPowerBasis,
   bernsteinAxisPowerBasis,
@@ -257,22 +258,40 @@ export class FreeFormDeformation {
 
   /**
    * Deformed positions of a bound point set into `out` (flat xyz, Float32Array or Float64Array),
-   * vertices [first, last) (for splitting the work between workers).
+   * vertices [first, last) (for splitting the work between workers). `bounds`, if given
+   * ([x0, y0, z0, x1, y1, z1], see positionBounds.ts), is grown by the positions written: in
+   * the same pass by the WebAssembly kernel, by a pass over `out` otherwise.
    */
   deform<T extends Float32Array | Float64Array>(
     binding: FfdBinding,
     out: T,
     first = 0,
     last = binding.count,
+    bounds?: Float64Array,
   ): T {
     switch (this.evaluation) {
-      case "quadratic":
-        return this.deformQuadratic(binding, out, first, last);
+      case "quadratic": {
+        const simd = this.simd ? QuadraticSimdBinding.of(binding) : null;
+        if (simd)
+          return simd.deform(
+            powerCoefficients(this.displacement, 2, 2, 2, this.power),
+            out,
+            first,
+            last,
+            bounds,
+          );
+        this.deformQuadratic(binding, out, first, last);
+        break;
+      }
       case "power":
-        return this.deformPower(binding, out, first, last);
+        this.deformPower(binding, out, first, last);
+        break;
       case "direct":
-        return this.deformDirect(binding, out, first, last);
+        this.deformDirect(binding, out, first, last);
+        break;
     }
+    if (bounds) growBounds(out, first, last, bounds);
+    return out;
   }
 
   /**
@@ -324,7 +343,9 @@ export class FreeFormDeformation {
    * vectors are computed once per call (powerCoefficients), and each vertex is a nested Horner
    * evaluation D = sum_a s^a (sum_b t^b (c_ab0 + u (c_ab1 + u c_ab2))), written out: 78
    * multiply-adds and no per-vertex weights read (only s, t, u and the outside weight). Equal
-   * to the Bernstein sum up to rounding (tested to 1e-12).
+   * to the Bernstein sum up to rounding (tested to 1e-12). `deform` runs the same expression in
+   * WebAssembly SIMD where it can (wasm/quadraticKernel.ts); this loop is the fallback and the
+   * kernel's bit-for-bit reference.
    */
   private deformQuadratic<T extends Float32Array | Float64Array>(
     binding: FfdBinding,
@@ -333,8 +354,6 @@ export class FreeFormDeformation {
     last: number,
   ): T {
     const c = powerCoefficients(this.displacement, 2, 2, 2, this.power);
-    const simd = this.simd ? QuadraticSimdBinding.of(binding) : null;
-    if (simd) return simd.deform(c, out, first, last);
     const x000 = c[0]!;
     const y000 = c[1]!;
     const z000 = c[2]!;

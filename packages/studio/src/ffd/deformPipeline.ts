@@ -102,8 +102,19 @@ export class DeformPipeline {
     this.worker.postMessage({ bind: this.bindId, spec }, [spec.rest.buffer]);
   }
 
+  /**
+   * Whether steps are split: a large mesh, a worker available, and core evaluating in
+   * JavaScript. With core's WebAssembly SIMD kernel (3 x 3 x 3 Bernstein lattices) the whole
+   * step on the main thread is sooner than half of it plus the worker's reply, which waited
+   * 10-15 ms for the main thread in the measurements (docs/performance.md).
+   */
   private get splits(): boolean {
-    return !this.failed && this.count > SPLIT_DEFORM_VERTICES && typeof Worker !== "undefined";
+    return (
+      !this.failed &&
+      this.count > SPLIT_DEFORM_VERTICES &&
+      typeof Worker !== "undefined" &&
+      this.ffd?.kernel === "javascript"
+    );
   }
 
   /**

@@ -29,49 +29,11 @@ export function splitRanges(count: number, parts: number): [number, number][] {
   return ranges;
 }
 
-/** [x0, y0, z0, x1, y1, z1] of nothing: +∞ minima and −∞ maxima (ready for rangeBounds). */
-export function emptyBounds(out = new Float64Array(6)): Float64Array {
-  out.fill(Number.POSITIVE_INFINITY, 0, 3);
-  out.fill(Number.NEGATIVE_INFINITY, 3, 6);
-  return out;
-}
-
 /**
- * Grows `bounds` ([x0, y0, z0, x1, y1, z1]) by the vertices [first, last) of flat xyz
- * `positions`: one pass, no allocation. Bounds of two ranges grown into one array are the
- * bounds of their union, so each thread bounds its own range.
+ * Bounds of vertex ranges ([x0, y0, z0, x1, y1, z1]): core's, grown range by range, so each
+ * thread bounds its own range and the union is merged (positionBounds.ts in core).
  */
-export function rangeBounds(
-  positions: ArrayLike<number>,
-  first: number,
-  last: number,
-  bounds: Float64Array,
-): Float64Array {
-  let x0 = bounds[0]!;
-  let y0 = bounds[1]!;
-  let z0 = bounds[2]!;
-  let x1 = bounds[3]!;
-  let y1 = bounds[4]!;
-  let z1 = bounds[5]!;
-  for (let o = 3 * first, end = 3 * last; o < end; o += 3) {
-    const x = positions[o]!;
-    const y = positions[o + 1]!;
-    const z = positions[o + 2]!;
-    if (x < x0) x0 = x;
-    if (x > x1) x1 = x;
-    if (y < y0) y0 = y;
-    if (y > y1) y1 = y;
-    if (z < z0) z0 = z;
-    if (z > z1) z1 = z;
-  }
-  bounds[0] = x0;
-  bounds[1] = y0;
-  bounds[2] = z0;
-  bounds[3] = x1;
-  bounds[4] = y1;
-  bounds[5] = z1;
-  return bounds;
-}
+export { emptyBounds, growBounds as rangeBounds } from "@animlab/core";
 
 /**
  * The order of split steps. At most one step is out (sent to the worker, its main-thread part

@@ -426,9 +426,11 @@ export class FfdView {
     }
     this.deformPipeline.cancel();
     const started = performance.now();
-    built.animation.ffd.deform(built.binding, this.positions);
+    // Core grows the bounds while it evaluates (in the same pass with its WebAssembly kernel).
+    const box = emptyBounds(this.box);
+    built.animation.ffd.deform(built.binding, this.positions, 0, built.binding.count, box);
     const deformMs = performance.now() - started;
-    this.afterPositions(scene, deformMs, null);
+    this.afterPositions(scene, deformMs, null, null, box);
   }
 
   /** A split step's positions are in the mesh: the rest of the step, and a redraw. */
@@ -451,8 +453,9 @@ export class FfdView {
     this.deformPipeline.cancel();
     this.canvas.dataset.deformPending = "false";
     const started = performance.now();
-    this.built.animation.ffd.deform(this.built.binding, this.positions);
-    this.afterPositions(this.shownScene, performance.now() - started, null);
+    const box = emptyBounds(this.box);
+    this.built.animation.ffd.deform(this.built.binding, this.positions, 0, this.built.binding.count, box);
+    this.afterPositions(this.shownScene, performance.now() - started, null, null, box);
     this.events.redrawn();
     this.requestRender();
   }
@@ -470,6 +473,7 @@ export class FfdView {
     deformMs: number,
     dragMs: number | null,
     split: SplitStep | null = null,
+    evaluatedBounds: Float64Array | null = null,
   ): void {
     const built = this.built!;
     const positions = this.positions;
@@ -492,8 +496,12 @@ export class FfdView {
       }, FOLD_SETTLE_MS);
     }
     const t2 = performance.now();
-    // A split step's bounds come with it (each thread bounded its own range).
-    const box = split ? split.bounds : rangeBounds(positions, 0, positions.length / 3, emptyBounds(this.box));
+    // A split step's bounds come with it (each thread bounded its own range), and so do those
+    // of an evaluation that grew them (`evaluatedBounds`); after a drag's in-place update, a pass.
+    const box =
+      split?.bounds ??
+      evaluatedBounds ??
+      rangeBounds(positions, 0, positions.length / 3, emptyBounds(this.box));
     const [x0, y0, z0, x1, y1, z1] = [box[0]!, box[1]!, box[2]!, box[3]!, box[4]!, box[5]!];
     this.geometry.getAttribute("position").needsUpdate = true;
     this.geometry.boundingBox ??= new Box3();

@@ -35,8 +35,10 @@ interface KernelExports {
   deform_f32(first: number, last: number, ...columnsAndOut: number[]): void;
 }
 
-/** Bytes of the coefficient block at address 0 (81 doubles, rounded up). */
+/** Bytes of the coefficient block at address 0 (81 doubles, scratch and bounds, rounded up). */
 const COEFFICIENT_BYTES = 1024;
+/** Where a call leaves the bounds of what it wrote: min x, y, z, max x, y, z, two lanes each. */
+const BOUNDS_ADDRESS = 832;
 const PAGE_BYTES = 65536;
 
 let compiled: object | null | undefined;
@@ -122,13 +124,17 @@ export class QuadraticSimdBinding {
 
   /**
    * Deformed positions of vertices [first, last) into `out` (flat xyz) from the 81 power-form
-   * coefficients (powerCoefficients of the displacement, l = m = n = 2).
+   * coefficients (powerCoefficients of the displacement, l = m = n = 2). `bounds`, if given
+   * ([x0, y0, z0, x1, y1, z1]), is grown by the written positions, computed in the same pass:
+   * the same values as growBounds over `out` (rounding to float32 keeps the order of values,
+   * so the bounds of the rounded positions are the rounded bounds).
    */
   deform<T extends Float32Array | Float64Array>(
     coefficients: Float64Array,
     out: T,
     first: number,
     last: number,
+    bounds?: Float64Array,
   ): T {
     if (last <= first) return out;
     const buffer = this.memory.buffer;
@@ -140,6 +146,18 @@ export class QuadraticSimdBinding {
     } else {
       this.exports.deform_f64(first, last, s, t, u, w, x, y, z, this.outAddress);
       out.set(new Float64Array(buffer, this.outAddress + 24 * first, 3 * (last - first)), 3 * first);
+    }
+    if (bounds) {
+      const lanes = new Float64Array(buffer, BOUNDS_ADDRESS, 12);
+      const round = out instanceof Float32Array ? Math.fround : (value: number) => value;
+      for (let a = 0; a < 3; a++) {
+        for (const lane of [0, 1]) {
+          const low = round(lanes[2 * a + lane]!);
+          const high = round(lanes[6 + 2 * a + lane]!);
+          if (low < bounds[a]!) bounds[a] = low;
+          if (high > bounds[3 + a]!) bounds[3 + a] = high;
+        }
+      }
     }
     return out;
   }
