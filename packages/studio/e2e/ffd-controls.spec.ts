@@ -1,7 +1,7 @@
 import type { Page } from "@playwright/test";
 import { countPixels, readCanvas } from "./canvasPixels.js";
 import { controlPoint, controlPoints, meshBlue, openFfdExample } from "./ffdHelpers.js";
-import { expect, savedScene, test } from "./fixtures.js";
+import { expect, openSceneFile, savedScene, test } from "./fixtures.js";
 
 /** Pixels of the FFD canvas: mesh-blue, fold-over red, and the PNG data URL. */
 async function pixels(page: Page): Promise<{ blue: number; red: number; url: string }> {
@@ -84,11 +84,7 @@ test("a lattice folded over itself colours the inverted vertices red", async ({ 
     display: { showFoldOver: true, showLattice: false },
   };
   await page.getByTestId("lab-ffd").click();
-  await page.getByTestId("open-file").setInputFiles({
-    name: "folded.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify(scene)),
-  });
+  await openSceneFile(page, "folded.json", scene);
   await expect(page.getByTestId("ffd-mesh-stats")).not.toContainText(" 0 folded");
   await expect.poll(async () => (await pixels(page)).red).toBeGreaterThan(200);
   await page.getByTestId("ffd-show-foldover").uncheck();

@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import { boxGlb, CUBE_OBJ } from "../test/meshFixtures.js";
-import { expect, savedScene, test } from "./fixtures.js";
+import { expect, openSceneFile, savedScene, test } from "./fixtures.js";
 
 async function openMesh(page: Page, name: string, buffer: Buffer): Promise<void> {
   await page
@@ -110,12 +110,10 @@ test("truncated, NaN and out-of-range files show the error and leave the scene a
 
 test("a scene naming a mesh file this browser does not have says so", async ({ studio: page }) => {
   await page.getByTestId("lab-ffd").click();
-  await page.getByTestId("open-file").setInputFiles({
-    name: "elsewhere.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(
-      JSON.stringify({ version: 1, kind: "ffd", mesh: { type: "file", path: "statue.stl" } }),
-    ),
+  await openSceneFile(page, "elsewhere.json", {
+    version: 1,
+    kind: "ffd",
+    mesh: { type: "file", path: "statue.stl" },
   });
   const status = page.getByTestId("status");
   await expect(status).toHaveAttribute("data-kind", "error");

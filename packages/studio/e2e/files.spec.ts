@@ -1,6 +1,6 @@
 import { readFile } from "node:fs/promises";
 import { countPixels, decodeImage } from "./canvasPixels.js";
-import { curvePoints, exampleScene, expect, test } from "./fixtures.js";
+import { curvePoints, exampleScene, expect, openSceneFile, test } from "./fixtures.js";
 
 /** The shapes of an SVG document as (tag, class, geometry) rows, for comparing pictures. */
 const shapeRows = (root: Element) =>
@@ -96,11 +96,7 @@ test("opening an invalid scene shows the error and leaves the scene untouched", 
   const before = await page.locator("polyline.curve").getAttribute("points");
   const bad = exampleScene("path-reference");
   (bad.path as { curve: { tension: number } }).curve.tension = 7;
-  await page.getByTestId("open-file").setInputFiles({
-    name: "tension-seven.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify(bad)),
-  });
+  await openSceneFile(page, "tension-seven.json", bad);
   const status = page.getByTestId("status");
   await expect(status).toHaveAttribute("data-kind", "error");
   await expect(status).toContainText("tension-seven.json");
@@ -110,11 +106,7 @@ test("opening an invalid scene shows the error and leaves the scene untouched", 
   await expect(page.getByTestId("tau-number")).toHaveValue("0.5");
   await expect(page.getByTestId("undo")).toBeDisabled();
 
-  await page.getByTestId("open-file").setInputFiles({
-    name: "broken.json",
-    mimeType: "application/json",
-    buffer: Buffer.from('{"version": 1, "kind": '),
-  });
+  await openSceneFile(page, "broken.json", '{"version": 1, "kind": ');
   await expect(status).toContainText("broken.json");
   await expect(status).toContainText("not valid JSON");
   expect(await page.locator("polyline.curve").getAttribute("points")).toBe(before);
@@ -123,19 +115,11 @@ test("opening an invalid scene shows the error and leaves the scene untouched", 
 test("file names and titles are never injected as HTML", async ({ studio: page }) => {
   const evil = "<img src=x onerror=window.__pwned=1>";
   const scene = { ...exampleScene("path-reference"), title: evil };
-  await page.getByTestId("open-file").setInputFiles({
-    name: `${evil}.json`,
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify(scene)),
-  });
+  await openSceneFile(page, `${evil}.json`, scene);
   await expect(page.getByTestId("title")).toHaveValue(evil);
   await expect(page.getByTestId("status")).toContainText(evil);
   // And a file with that name that fails validation.
-  await page.getByTestId("open-file").setInputFiles({
-    name: `${evil}.json`,
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify({ ...scene, version: 2 })),
-  });
+  await openSceneFile(page, `${evil}.json`, { ...scene, version: 2 });
   await expect(page.getByTestId("status")).toHaveAttribute("data-kind", "error");
   await expect(page.getByTestId("status")).toContainText(evil);
   const [download] = await Promise.all([

@@ -108,6 +108,14 @@ export async function setRange(locator: Locator, values: number[]): Promise<void
   }, values);
 }
 
+/** Opens a scene file with the Open button: `scene` as JSON, or a string as the file's text. */
+export async function openSceneFile(page: Page, name: string, scene: unknown): Promise<void> {
+  const text = typeof scene === "string" ? scene : JSON.stringify(scene);
+  await page
+    .getByTestId("open-file")
+    .setInputFiles({ name, mimeType: "application/json", buffer: Buffer.from(text) });
+}
+
 /** Clicks Save and returns the downloaded scene file, parsed (of the type the caller names). */
 export async function savedScene<T = Record<string, unknown>>(page: Page): Promise<T> {
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);

@@ -1,4 +1,12 @@
-import { controlPoints, curvePoints, exampleScene, expect, type Point, test } from "./fixtures.js";
+import {
+  controlPoints,
+  curvePoints,
+  exampleScene,
+  expect,
+  openSceneFile,
+  type Point,
+  test,
+} from "./fixtures.js";
 import {
   angleBetween,
   carPose,
@@ -192,11 +200,7 @@ test("opening a motion file switches to the Motion lab; a bad one names the JSON
     { t: 1, s: 1 },
   ];
   profile.tension = 0.5;
-  await page.getByTestId("open-file").setInputFiles({
-    name: "time-goes-back.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify(bad)),
-  });
+  await openSceneFile(page, "time-goes-back.json", bad);
   const status = page.getByTestId("status");
   await expect(status).toHaveAttribute("data-kind", "error");
   await expect(status).toContainText("time-goes-back.json");
@@ -205,11 +209,7 @@ test("opening a motion file switches to the Motion lab; a bad one names the JSON
   await expect(page.getByTestId("lab-path")).toHaveAttribute("aria-selected", "true");
   expect(await curvePoints(page)).toEqual(before);
 
-  await page.getByTestId("open-file").setInputFiles({
-    name: "velocity.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify(exampleScene("motion-velocity-curve"))),
-  });
+  await openSceneFile(page, "velocity.json", exampleScene("motion-velocity-curve"));
   await expect(page.getByTestId("lab-motion")).toHaveAttribute("aria-selected", "true");
   await expect(page.getByTestId("speed-preset")).toHaveValue("velocity-curve");
   await expect(page.locator("circle.control-point")).toHaveCount(6);
