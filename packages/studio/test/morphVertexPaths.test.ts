@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
-import { buildSceneMorph, type MorphScene, parseSceneOfKind, perimeter } from "@animlab/core";
+import { type MorphScene, parseSceneOfKind, perimeter } from "@animlab/core";
 import { describe, expect, it } from "vitest";
-import { keyPairAt, morphWithMethod, vertexPaths } from "../src/explain/morphVertexPaths.js";
+import { morphWithMethod, vertexPaths } from "../src/explain/morphVertexPaths.js";
 
 function example(id: string): MorphScene {
   const json = JSON.parse(readFileSync(new URL(`../../../examples/${id}.json`, import.meta.url), "utf8"));
@@ -51,14 +51,6 @@ describe("vertexPaths", () => {
       expect([linear.paths[i]![0], linear.paths[i]![1]]).toEqual(p);
       expect([linear.paths[i]![20], linear.paths[i]![21]]).toEqual(arm.keyframes[1]!.shape.points[i]);
     });
-  });
-
-  it("keyPairAt finds the interval holding a time", () => {
-    const walk = buildSceneMorph(example("morph-walk-cycle"));
-    const times = Array.from(walk.times);
-    expect(keyPairAt(walk, times[0]! - 1)).toBe(0);
-    expect(keyPairAt(walk, (times[1]! + times[2]!) / 2)).toBe(1);
-    expect(keyPairAt(walk, times.at(-1)!)).toBe(times.length - 2);
   });
 });
 

@@ -113,6 +113,14 @@ export class Morph {
     this.scratch = new Float64Array(this.channels[0]!.length);
   }
 
+  /**
+   * The keyframe pair (key, key + 1) whose interval holds `time` (clamped to the keyframe times)
+   * and the local x = (time − t_key) / (t_(key+1) − t_key) in [0, 1].
+   */
+  keyIntervalAt(time: number): { key: number; x: number } {
+    return this.track.locate(time);
+  }
+
   /** Points per in-between outline (before the feature-spline's spline sampling). */
   get pointCount(): number {
     return this.keys[0]!.xy.length / 2;

@@ -2,7 +2,7 @@ import { type Morph, type MorphScene, perimeter } from "@animlab/core";
 import { el } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
 import { ExplainFigure } from "./figure.js";
-import { keyPairAt, morphWithMethod, type VertexPaths, vertexPaths } from "./morphVertexPaths.js";
+import { morphWithMethod, type VertexPaths, vertexPaths } from "./morphVertexPaths.js";
 
 /** Times per vertex path. */
 const STEPS = 24;
@@ -122,7 +122,7 @@ export class MorphPathFigure {
   }
 
   private build(scene: MorphScene, morph: Morph, time: number): Built {
-    const pair = keyPairAt(morph, time);
+    const pair = morph.keyIntervalAt(time).key;
     const previous = this.built;
     if (previous && previous.scene === scene && previous.pair === pair) return previous;
     const sameScene = previous?.scene === scene;

@@ -11,14 +11,6 @@ export function morphWithMethod(scene: MorphScene, method: MorphMethodName): Mor
   return buildSceneMorph({ ...scene, morph: { ...scene.morph, method } });
 }
 
-/** The keyframe pair (k, k + 1) whose interval holds `time` (clamped to the keyframe range). */
-export function keyPairAt(morph: Morph, time: number): number {
-  const { times } = morph;
-  let k = 0;
-  while (k + 2 < times.length && time >= times[k + 1]!) k++;
-  return k;
-}
-
 /**
  * Where every vertex goes between keyframes `pair` and `pair + 1`: core's in-betweens
  * (Morph.frameAt) at `steps + 1` equally spaced times, vertex by vertex. For the linear method
