@@ -3,12 +3,12 @@ import { expect, setRange, test } from "./fixtures.js";
 
 // The browser's deformation step on a 200k-vertex mesh (issue 5's goal: under 10 ms with a
 // 3 x 3 x 3 lattice), split into its parts as the FFD lab reports them (ffd-step-time): on
-// the main thread the evaluation (core's deform of its half of the vertices, the other half in
-// a worker, deformPipeline.ts, and the copy of both halves into the mesh), the copy of the
-// positions for the normals worker, the fold-over test (deferred for a mesh this large),
-// colours and bounds; apart, the worker's half of the evaluation, the time from the step's
-// start until its positions are complete (both threads), and the worker's normals. The
-// numbers are logged and attached, not asserted: this machine's two cores are shared.
+// the main thread core's evaluation (its WebAssembly SIMD kernel, which also grows the bounds
+// in the same pass), the copy of the positions for the normals worker, the fold-over test
+// (deferred for a mesh this large), colours and bounds; apart, the worker's normals. (With a
+// JavaScript kernel the step is split with a worker: ffd-split.spec.ts; the split columns are
+// then filled.) The numbers are logged and attached, not asserted: this machine's two cores
+// are shared.
 
 /** A 448 x 448 plane (200,704 vertices) in a 3 x 3 x 3 lattice, bent over two seconds. */
 const PLANE_SCENE = {
@@ -82,6 +82,8 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
     buffer: Buffer.from(JSON.stringify(PLANE_SCENE)),
   });
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
+  // Core's WebAssembly SIMD kernel runs in the built page (its policy allows 'wasm-unsafe-eval').
+  await expect(page.getByTestId("ffd-deform-time")).toContainText("(WebAssembly SIMD)");
   const lines: string[] = [];
   for (const [showFoldOver, frames] of [
     [true, 9],

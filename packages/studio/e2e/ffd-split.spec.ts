@@ -76,6 +76,7 @@ test("a 200k-vertex plane's split steps show exactly core's synchronous evaluati
     buffer: Buffer.from(JSON.stringify(PLANE_SCENE)),
   });
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
+  await expect(page.getByTestId("ffd-deform-time")).toContainText("(JavaScript)");
   // Hidden fold-over keeps the deferred Jacobian test from repainting while the test reads pixels.
   await page.getByTestId("ffd-show-foldover").setChecked(false);
 

@@ -203,7 +203,7 @@ export class FfdSettingsPanel {
     const [lo, hi] = stats.bounds;
     this.bounds.textContent = `bounds: [${lo.map((v) => fmt(v)).join(", ")}] – [${hi.map((v) => fmt(v)).join(", ")}]`;
     this.deformTime.textContent =
-      `deform: ${stats.deformMs.toFixed(1)} ms` +
+      `deform: ${stats.deformMs.toFixed(1)} ms (${stats.kernel === "wasm-simd" ? "WebAssembly SIMD" : "JavaScript"})` +
       (stats.dragMs === null ? "" : ` · last drag update: ${stats.dragMs.toFixed(1)} ms`);
     const { step } = stats;
     this.stepTime.textContent =

@@ -71,6 +71,8 @@ export interface VertexInfo {
 export interface DeformStats {
   vertices: number;
   triangles: number;
+  /** What runs core's evaluation: its WebAssembly SIMD kernel or JavaScript (FreeFormDeformation.kernel). */
+  kernel: "wasm-simd" | "javascript";
   /** Milliseconds of the last full deform (core's deform, without normals). */
   deformMs: number;
   /** Milliseconds of the last incremental drag update (applyControlPointMove), if any. */
@@ -532,6 +534,7 @@ export class FfdView {
     const { l, m, n } = built.animation.lattice;
     this.stats = {
       vertices: built.binding.count,
+      kernel: built.animation.ffd.kernel,
       triangles: built.mesh.indices.length / 3,
       deformMs: dragMs === null ? deformMs : (this.stats?.deformMs ?? deformMs),
       dragMs: dragMs ?? this.stats?.dragMs ?? null,
