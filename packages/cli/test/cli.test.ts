@@ -2,17 +2,12 @@ import { existsSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { Resvg } from "@resvg/resvg-js";
 import { describe, expect, it } from "vitest";
+import { pngSize } from "../../../scripts/test/media.js";
 import { animlab, root, scratch as scratchDir } from "./runAnimlab.js";
 
 // These tests run the built `animlab` executable as a user would, on real files.
 const example = (name: string) => join(root, "examples", name);
 const scratch = () => scratchDir("cli");
-
-function pngSize(bytes: Buffer): { width: number; height: number } {
-  expect(bytes.subarray(0, 8)).toEqual(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
-  expect(bytes.subarray(12, 16).toString("ascii")).toBe("IHDR");
-  return { width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) };
-}
 
 describe("animlab render", () => {
   it("writes an SVG that a real SVG renderer accepts, with the curve and 8 control points", () => {
