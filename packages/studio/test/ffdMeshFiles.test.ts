@@ -24,6 +24,10 @@ function binaryStl(triangles: number[][][]): ArrayBuffer {
   return out.buffer;
 }
 
+/** An ASCII PLY of the triangle (0, 0, 0), (2, 0, 0), (0, 3, 0) with one face line. */
+const trianglePly = (face: string) =>
+  `ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n2 0 0\n0 3 0\n${face}\n`;
+
 describe("mesh files (three.js loaders, welded into the lab's indexed mesh)", () => {
   it("reads an OBJ cube as 8 welded vertices and 12 triangles with its coordinates", async () => {
     const mesh = await parseMeshFile("cube.obj", text(CUBE_OBJ));
@@ -67,8 +71,7 @@ describe("mesh files (three.js loaders, welded into the lab's indexed mesh)", ()
     const fromStl = await parseMeshFile("quad.stl", stl);
     expect(fromStl.positions.length / 3).toBe(4);
     expect(fromStl.indices.length / 3).toBe(2);
-    const ply = `ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n2 0 0\n0 3 0\n3 0 1 2\n`;
-    const fromPly = await parseMeshFile("tri.ply", text(ply));
+    const fromPly = await parseMeshFile("tri.ply", text(trianglePly("3 0 1 2")));
     expect(Array.from(fromPly.positions)).toEqual([0, 0, 0, 2, 0, 0, 0, 3, 0]);
     expect(Array.from(fromPly.indices)).toEqual([0, 1, 2]);
   });
@@ -100,8 +103,9 @@ describe("mesh files (three.js loaders, welded into the lab's indexed mesh)", ()
     expect(await refused("cut.stl", stl.slice(0, 100))).toContain(
       "truncated binary STL: the header gives 1 triangles (134 bytes), the file has 100 bytes",
     );
-    const ply = `ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n2 0 0\n0 3 0\n3 0 1 7\n`;
-    expect(await refused("range.ply", text(ply))).toContain("triangle index 7 is out of range (3 vertices)");
+    expect(await refused("range.ply", text(trianglePly("3 0 1 7")))).toContain(
+      "triangle index 7 is out of range (3 vertices)",
+    );
     const glb = await twoNodeGlb();
     expect(await refused("cut.glb", glb.slice(0, glb.byteLength - 10))).toContain("the GLB loader failed");
     expect(await refused("notes.txt", text("hello"))).toContain("not a mesh file");
