@@ -1,7 +1,7 @@
 import type { Page } from "@playwright/test";
 import { unzipSync } from "fflate";
 import { containerOf, decodeGif, distinctFrames, pngSize, probeVideo } from "../../../scripts/test/media.js";
-import { expect, exportAnimation, test } from "./fixtures.js";
+import { expect, exportAnimation, openAnimationDialog, setAnimationSettings, test } from "./fixtures.js";
 
 // "Export animation…" in the Path lab: the τ-sweep animation (core's FrameSource) exported as
 // GIF, WebM, MP4 and a zipped PNG sequence, decoded here on the Node side. Small and short
@@ -13,17 +13,8 @@ async function openDialog(
   page: Page,
   settings: { format: Format; fps: number; duration: number; loop?: boolean },
 ) {
-  await page.getByTestId("export-animation").click();
-  const dialog = page.getByTestId("animation-dialog");
-  await expect(dialog).toBeVisible();
-  await expect(page.getByTestId("animation-kind")).toHaveValue("tension");
-  await page.getByTestId("animation-format").selectOption(settings.format);
-  await page.getByTestId("animation-fps").fill(String(settings.fps));
-  await page.getByTestId("animation-duration").fill(String(settings.duration));
-  await page.getByTestId("animation-width").fill("320");
-  await page.getByTestId("animation-height").fill("240");
-  await page.getByTestId("animation-loop").setChecked(settings.loop ?? false);
-  return dialog;
+  await openAnimationDialog(page, "tension");
+  await setAnimationSettings(page, { ...settings, width: 320, height: 240, loop: settings.loop ?? false });
 }
 
 test("exports the τ sweep as a GIF with the expected frames and size, whose frames differ", async ({

@@ -3,7 +3,7 @@ import { unzipSync } from "fflate";
 import { containerOf, decodeGif, distinctFrames, pngSize, probeVideo } from "../../../scripts/test/media.js";
 import { pixelCentroid } from "./canvasPixels.js";
 import { meshBlue } from "./ffdHelpers.js";
-import { expect, exportAnimation, test } from "./fixtures.js";
+import { expect, exportAnimation, openAnimationDialog, setAnimationSettings, test } from "./fixtures.js";
 
 // "Export animation…" in the FFD lab: the twisting rod's lattice animation, each frame rendered
 // by the lab's WebGL view, through the shared export module (same dialog, same encoders as the
@@ -12,17 +12,11 @@ import { expect, exportAnimation, test } from "./fixtures.js";
 async function openDialog(page: Page, settings: { format: string; fps: number; duration: number }) {
   await page.getByTestId("examples").selectOption("ffd-twisting-rod");
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("vertices");
-  await page.getByTestId("export-animation").click();
-  await expect(page.getByTestId("animation-dialog")).toBeVisible();
-  await expect(page.getByTestId("animation-kind")).toHaveValue("ffd");
+  await openAnimationDialog(page, "ffd");
   // The scene's own timing is the default: 4 s at 24 fps.
   await expect(page.getByTestId("animation-duration")).toHaveValue("4");
   await expect(page.getByTestId("animation-fps")).toHaveValue("24");
-  await page.getByTestId("animation-format").selectOption(settings.format);
-  await page.getByTestId("animation-fps").fill(String(settings.fps));
-  await page.getByTestId("animation-duration").fill(String(settings.duration));
-  await page.getByTestId("animation-width").fill("200");
-  await page.getByTestId("animation-height").fill("150");
+  await setAnimationSettings(page, { ...settings, width: 200, height: 150 });
 }
 
 test("exports the twisting rod as a GIF: the expected frames and size, the rod in each, frames that differ", async ({

@@ -122,6 +122,26 @@ export async function savedScene<T = Record<string, unknown>>(page: Page): Promi
   return JSON.parse(readFileSync(await download.path(), "utf8")) as T;
 }
 
+/** Opens the "Export animation…" dialog and checks the animation it offers (`kind`). */
+export async function openAnimationDialog(page: Page, kind: string): Promise<void> {
+  await page.getByTestId("export-animation").click();
+  await expect(page.getByTestId("animation-dialog")).toBeVisible();
+  await expect(page.getByTestId("animation-kind")).toHaveValue(kind);
+}
+
+/** Enters an export's settings in the open dialog (the Loop box only when `loop` is given). */
+export async function setAnimationSettings(
+  page: Page,
+  settings: { format: string; fps: number; duration: number; width: number; height: number; loop?: boolean },
+): Promise<void> {
+  await page.getByTestId("animation-format").selectOption(settings.format);
+  await page.getByTestId("animation-fps").fill(String(settings.fps));
+  await page.getByTestId("animation-duration").fill(String(settings.duration));
+  await page.getByTestId("animation-width").fill(String(settings.width));
+  await page.getByTestId("animation-height").fill(String(settings.height));
+  if (settings.loop !== undefined) await page.getByTestId("animation-loop").setChecked(settings.loop);
+}
+
 /**
  * Clicks Export in the "Export animation…" dialog with its current settings, waits until the
  * dialog reports the export done, and returns the downloaded file (kept in the temporary directory).

@@ -4,8 +4,10 @@ import {
   exampleScene,
   expect,
   exportAnimation,
+  openAnimationDialog,
   type Point,
   parsePoints,
+  setAnimationSettings,
   setRange,
   test,
 } from "./fixtures.js";
@@ -162,15 +164,15 @@ test("adding a point with index correspondence adds it to every keyframe; deleti
 
 test("exports the morph as a GIF through Export animation…", async ({ studio: page }) => {
   await openMorphLab(page);
-  await page.getByTestId("export-animation").click();
-  await expect(page.getByTestId("animation-dialog")).toBeVisible();
-  await expect(page.getByTestId("animation-kind")).toHaveValue("morph");
-  await page.getByTestId("animation-format").selectOption("gif");
-  await page.getByTestId("animation-fps").fill("10");
-  await page.getByTestId("animation-duration").fill("1");
-  await page.getByTestId("animation-width").fill("240");
-  await page.getByTestId("animation-height").fill("160");
-  await page.getByTestId("animation-loop").setChecked(false);
+  await openAnimationDialog(page, "morph");
+  await setAnimationSettings(page, {
+    format: "gif",
+    fps: 10,
+    duration: 1,
+    width: 240,
+    height: 160,
+    loop: false,
+  });
   await expect(page.getByTestId("animation-summary")).toHaveText("11 frames · 240 × 160 px · 1 s at 10 fps");
   const gif = decodeGif((await exportAnimation(page)).bytes);
   expect([gif.width, gif.height]).toEqual([240, 160]);

@@ -1,15 +1,13 @@
 import { readFile } from "node:fs/promises";
 import { decodeGif, distinctFrames } from "../../../scripts/test/media.js";
-import { expect, exportAnimation, test } from "./fixtures.js";
+import { expect, exportAnimation, openAnimationDialog, setAnimationSettings, test } from "./fixtures.js";
 import { openMotionLab, scrubTo } from "./motionHelpers.js";
 
 test("Export animation… in the Motion lab offers the motion at the scene's timing and exports it as a GIF", async ({
   studio: page,
 }) => {
   await openMotionLab(page);
-  await page.getByTestId("export-animation").click();
-  await expect(page.getByTestId("animation-dialog")).toBeVisible();
-  await expect(page.getByTestId("animation-kind")).toHaveValue("motion");
+  await openAnimationDialog(page, "motion");
   // The scene's own duration, fps and display size are the defaults.
   await expect(page.getByTestId("animation-duration")).toHaveValue("6");
   await expect(page.getByTestId("animation-fps")).toHaveValue("30");
@@ -18,11 +16,7 @@ test("Export animation… in the Motion lab offers the motion at the scene's tim
   await expect(page.getByTestId("animation-summary")).toContainText("181 frames · 800 × 600 px");
 
   // A small, fast version: the whole motion in 1 s at 8 fps.
-  await page.getByTestId("animation-format").selectOption("gif");
-  await page.getByTestId("animation-fps").fill("8");
-  await page.getByTestId("animation-duration").fill("1");
-  await page.getByTestId("animation-width").fill("240");
-  await page.getByTestId("animation-height").fill("180");
+  await setAnimationSettings(page, { format: "gif", fps: 8, duration: 1, width: 240, height: 180 });
   await expect(page.getByTestId("animation-summary")).toContainText("9 frames · 240 × 180 px");
   const { name, bytes } = await exportAnimation(page);
   expect(name).toMatch(/^a-car-on-a-winding-road.*\.gif$/);
