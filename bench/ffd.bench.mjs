@@ -2,7 +2,8 @@
 // 5x5x5 Bernstein lattices (l = m = n = 2 and 4): a full evaluation (binding + deformation), a
 // frame after binding, and a one-control-point drag update; on one thread and on two workers
 // (worker_threads, the binding shared); the frame by the direct sum beside the power form that
-// `deform` uses. Run: npm run bench.
+// `deform` uses, and for 3x3x3 the JavaScript loop beside core's WebAssembly SIMD kernel (the
+// same expression, bit for bit; FfdOptions.simd). Run: npm run bench.
 import { availableParallelism } from "node:os";
 import { Worker } from "node:worker_threads";
 import { FreeFormDeformation, fitLattice } from "@animlab/core";
@@ -29,14 +30,17 @@ function best(fn, repeats = 3) {
 
 const workerSource = `
 const { parentPort, workerData } = require("node:worker_threads");
+let state = null; // the worker's deformation and binding, made once (the SIMD kernel copies a binding once)
 parentPort.on("message", async ({ first, last }) => {
-  const { FreeFormDeformation } = await import(workerData.core);
-  const ffd = new FreeFormDeformation(workerData.lattice);
-  ffd.setControlPoints(new Float64Array(workerData.controlPoints));
-  const b = workerData.binding;
-  const binding = { count: b.count, rest: new Float64Array(b.rest), local: new Float64Array(b.local), weightsS: new Float64Array(b.weightsS), weightsT: new Float64Array(b.weightsT), weightsU: new Float64Array(b.weightsU), influence: new Float64Array(b.influence) };
-  const out = new Float32Array(workerData.out);
-  ffd.deform(binding, out, first, last);
+  if (!state) {
+    const { FreeFormDeformation } = await import(workerData.core);
+    const ffd = new FreeFormDeformation(workerData.lattice);
+    ffd.setControlPoints(new Float64Array(workerData.controlPoints));
+    const b = workerData.binding;
+    const binding = { count: b.count, rest: new Float64Array(b.rest), local: new Float64Array(b.local), weightsS: new Float64Array(b.weightsS), weightsT: new Float64Array(b.weightsT), weightsU: new Float64Array(b.weightsU), influence: new Float64Array(b.influence) };
+    state = { ffd, binding, out: new Float32Array(workerData.out) };
+  }
+  state.ffd.deform(state.binding, state.out, first, last);
   parentPort.postMessage("done");
 });`;
 
@@ -111,6 +115,11 @@ for (const count of [100_000, 1_000_000]) {
     // The same frame by the direct tensor-product sum over the stored weights (the reference),
     // measured in the same run so that the ratio holds whatever else the machine is doing.
     const direct = best(() => ffd.deformDirect(binding, out));
+    // The 3x3x3 frame by the JavaScript loop the SIMD kernel replaces (same run, same binding).
+    const javascript = new FreeFormDeformation(lattice, { simd: false });
+    javascript.setControlPoints(ffd.controlPoints);
+    javascript.deform(binding, out);
+    const frameJs = ffd.kernel === "wasm-simd" ? best(() => javascript.deform(binding, out)) : null;
     const drag = best(() => ffd.applyControlPointMove(binding, ffd.index(1, 0, 1), 0.01, 0, 0, out));
     const workers = await twoWorkerFrame(lattice, ffd, binding, out);
     const rate = (ms) => `${(((count / ms) * 1e3) / 1e6).toFixed(1)} M/s`;
@@ -118,10 +127,11 @@ for (const count of [100_000, 1_000_000]) {
       "full (bind + deform)": rate(full),
       "frame after binding": rate(frame),
       "frame, direct sum": rate(direct),
+      "frame, JS loop": frameJs === null ? "—" : rate(frameJs),
       "drag update": rate(drag),
       "frame, 2 workers": rate(workers),
       "frame ms": frame.toFixed(1),
-      path: ffd.evaluation,
+      path: `${ffd.evaluation} (${ffd.kernel})`,
     };
   }
 }

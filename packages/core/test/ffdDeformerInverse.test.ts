@@ -80,6 +80,26 @@ describe("deformers before the drag (controlPointsBeforeDeformers)", () => {
     );
   });
 
+  it("a slight bend (amount just above the identity's 1e-12) is continuous and invertible", () => {
+    // Found by the property above: the bend's radius length / amount is then ~4e12, and the
+    // former radius - (radius - y) cos form lost 2e-4 of the lattice's size to cancellation,
+    // which also made the inverse's Jacobian singular (x no longer moved with the point).
+    const rest = initialControlPoints(lattice, "bernstein");
+    for (const amount of [1.0000333894311098e-12, 1e-10, 1e-8]) {
+      const bent = applyDeformer(lattice, { type: "bend", axis: "t", amount }, rest);
+      for (let c = 0; c < rest.length; c++)
+        expect(Math.abs(bent[c]! - rest[c]!)).toBeLessThan(10 * amount * size * size);
+    }
+    const deformers = deformersAt(scene.animation, 0.0000025464862627082513);
+    const x = Float64Array.from(rest);
+    x[134] = x[134]! - 4.666933506314308e-12;
+    const target = chain(x, deformers);
+    const solved = controlPointsBeforeDeformers(lattice, deformers, target, rest);
+    const again = chain(solved, deformers);
+    for (let c = 0; c < target.length; c++)
+      expect(Math.abs(again[c]! - target[c]!)).toBeLessThan(1e-12 * size);
+  });
+
   it("without deformers the points are the target; bad sizes and singular points are named", () => {
     const target = Float64Array.from([1, 2, 3, 4, 5, 6]);
     expect(Array.from(controlPointsBeforeDeformers(lattice, [], target, new Float64Array(6)))).toEqual([

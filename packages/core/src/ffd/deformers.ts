@@ -80,10 +80,16 @@ export function applyDeformer(
         const phi = amount * a;
         const cos = Math.cos(phi);
         const sin = Math.sin(phi);
-        // Centre of curvature at radius * pHat; a point y towards it sits at radius - y.
-        result = [0, 1, 2].map(
-          (k) => radius * pHat[k]! + (radius - y) * (-cos * pHat[k]! + sin * lHat[k]!) + rest[k]!,
-        );
+        const half = Math.sin(phi / 2);
+        // Centre of curvature at radius * pHat; a point y towards it sits at radius - y:
+        //   radius pHat + (radius - y)(-cos pHat + sin lHat)
+        //   = (radius (1 - cos) + y cos) pHat + (radius sin - y sin) lHat,
+        // with 1 - cos = 2 sin^2(phi / 2), so that no two large terms cancel when the bend is
+        // slight (radius = length / amount is then huge: at amount 1e-12 the first form lost
+        // 2e-4 of the lattice's size and made the inverse's Jacobian singular).
+        const towardsCentre = radius * 2 * half * half + y * cos;
+        const along = radius * sin - y * sin;
+        result = [0, 1, 2].map((k) => towardsCentre * pHat[k]! + along * lHat[k]! + rest[k]!);
       }
     }
     out[c] = base[0]! + result[0]!;
