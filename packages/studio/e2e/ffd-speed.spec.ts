@@ -1,5 +1,7 @@
 import type { Page } from "@playwright/test";
-import { expect, setRange, test } from "./fixtures.js";
+import { readCanvas } from "./canvasPixels.js";
+import { controlPoint } from "./ffdHelpers.js";
+import { expect, openSceneFile, setRange, test } from "./fixtures.js";
 
 // The browser's deformation step on a 200k-vertex mesh (issue 5's goal: under 10 ms with a
 // 3 x 3 x 3 lattice), split into its parts as the FFD lab reports them (ffd-step-time): on
@@ -70,24 +72,26 @@ async function lastStep(page: Page): Promise<Step> {
 }
 
 const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+/** Every value, sorted, and how many are under 10 ms. */
+const spread = (values: number[]) =>
+  `${[...values]
+    .sort((a, b) => a - b)
+    .map((v) => v.toFixed(1))
+    .join(" ")} (${values.filter((v) => v < 10).length} of ${values.length} under 10 ms)`;
 
 test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by part", async ({
   studio: page,
 }, testInfo) => {
   test.setTimeout(300_000);
   await page.getByTestId("lab-ffd").click();
-  await page.getByTestId("open-file").setInputFiles({
-    name: "plane.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify(PLANE_SCENE)),
-  });
+  await openSceneFile(page, "plane.json", PLANE_SCENE);
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
   // Core's WebAssembly SIMD kernel runs in the built page (its policy allows 'wasm-unsafe-eval').
   await expect(page.getByTestId("ffd-deform-time")).toContainText("(WebAssembly SIMD)");
   const lines: string[] = [];
   for (const [showFoldOver, frames] of [
     [true, 9],
-    [false, 11],
+    [false, 31],
   ] as const) {
     await page.getByTestId("ffd-show-foldover").setChecked(showFoldOver);
     const steps: Step[] = [];
@@ -122,23 +126,34 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
       .map((key) => `${key} ${median(steps.map((s) => s[key])).toFixed(1)}`)
       .join(" · ");
     lines.push(`fold-over ${showFoldOver ? "on" : "off"}, median of ${frames} frames (ms): ${parts}`);
+    lines.push(`  totals, sorted: ${spread(steps.map((s) => s.total))}`);
   }
+  // Dragging a control point with the gizmo: each pointer move is one step (core's incremental
+  // update X += B_ijk dP of every vertex, then normals, colours and a bounds pass).
+  const drags: Step[] = [];
+  const [x, y] = await controlPoint(page, 13);
+  await page.mouse.click(x, y);
+  await expect(page.getByTestId("ffd-selection")).toContainText("Selected: P");
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let move = 1; move <= 15; move++) {
+    const before = await page.getByTestId("ffd-step-time").textContent();
+    await page.mouse.move(x + move, y - 3 * move);
+    await expect.poll(async () => page.getByTestId("ffd-step-time").textContent()).not.toBe(before);
+    drags.push(await lastStep(page));
+  }
+  await page.mouse.up();
+  await expect(page.getByTestId("ffd-deform-time")).toContainText("last drag update");
+  lines.push(
+    `gizmo drag, median of ${drags.length} moves (ms): total ${median(drags.map((s) => s.total)).toFixed(1)} · update ${median(drags.map((s) => s.evaluate)).toFixed(1)} · bounds ${median(drags.map((s) => s.bounds)).toFixed(1)}`,
+    `  totals, sorted: ${spread(drags.map((s) => s.total))}`,
+  );
   // The worker's normals light the mesh: the bent plane shows in shades of its blue.
-  const shades = await page.getByTestId("ffd-canvas").evaluate(async (node) => {
-    const image = new Image();
-    image.src = (node as HTMLCanvasElement).toDataURL("image/png");
-    await image.decode();
-    const copy = document.createElement("canvas");
-    copy.width = image.width;
-    copy.height = image.height;
-    const context = copy.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    const data = context.getImageData(0, 0, copy.width, copy.height).data;
-    const blues = new Set<number>();
-    for (let i = 0; i < data.length; i += 4)
-      if (data[i + 2]! > data[i]! + 25 && data[i + 2]! > 120) blues.add(data[i + 2]!);
-    return blues.size;
-  });
+  const { rgba } = await readCanvas(page.getByTestId("ffd-canvas"));
+  const blues = new Set<number>();
+  for (let i = 0; i < rgba.length; i += 4)
+    if (rgba[i + 2]! > rgba[i]! + 25 && rgba[i + 2]! > 120) blues.add(rgba[i + 2]!);
+  const shades = blues.size;
   expect(shades).toBeGreaterThan(20);
   await page.getByTestId("ffd-canvas").screenshot({ path: testInfo.outputPath("plane.png") });
   const load = await import("node:os").then((os) =>

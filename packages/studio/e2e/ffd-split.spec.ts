@@ -1,6 +1,8 @@
 import type { Page } from "@playwright/test";
 import type { FfdTestHooks } from "../src/ffd/ffdView.js";
-import { expect, setRange, test } from "./fixtures.js";
+import { readCanvas } from "./canvasPixels.js";
+import { controlPoint } from "./ffdHelpers.js";
+import { expect, openSceneFile, setRange, test } from "./fixtures.js";
 
 // A 200k-vertex mesh's deformation step is split between the main thread and a worker
 // (src/ffd/deformPipeline.ts). What the user sees must not depend on it: after a drag, a fast
@@ -35,21 +37,11 @@ async function settledComparison(page: Page): Promise<Comparison> {
 }
 
 /** The canvas's RGBA pixels. */
-async function canvasPixels(page: Page): Promise<number[]> {
-  return page.getByTestId("ffd-canvas").evaluate(async (node) => {
-    const image = new Image();
-    image.src = (node as HTMLCanvasElement).toDataURL("image/png");
-    await image.decode();
-    const copy = document.createElement("canvas");
-    copy.width = image.width;
-    copy.height = image.height;
-    const context = copy.getContext("2d")!;
-    context.drawImage(image, 0, 0);
-    return Array.from(context.getImageData(0, 0, copy.width, copy.height).data);
-  });
+async function canvasPixels(page: Page): Promise<Uint8Array | Uint8ClampedArray> {
+  return (await readCanvas(page.getByTestId("ffd-canvas"))).rgba;
 }
 
-function changedPixels(a: number[], b: number[]): number {
+function changedPixels(a: ArrayLike<number>, b: ArrayLike<number>): number {
   let changed = 0;
   for (let i = 0; i < a.length; i += 4)
     if (Math.abs(a[i]! - b[i]!) + Math.abs(a[i + 1]! - b[i + 1]!) + Math.abs(a[i + 2]! - b[i + 2]!) > 30)
@@ -57,24 +49,12 @@ function changedPixels(a: number[], b: number[]): number {
   return changed;
 }
 
-async function controlPoint(page: Page, index: number): Promise<[number, number]> {
-  const canvas = page.getByTestId("ffd-canvas");
-  const box = (await canvas.boundingBox())!;
-  const points = JSON.parse((await canvas.getAttribute("data-control-points")) ?? "[]") as [number, number][];
-  const [x, y] = points[index]!;
-  return [box.x + x, box.y + y];
-}
-
 test("a 200k-vertex plane's split steps show exactly core's synchronous evaluation: drag, scrub, undo", async ({
   studio: page,
 }) => {
   test.setTimeout(180_000);
   await page.getByTestId("lab-ffd").click();
-  await page.getByTestId("open-file").setInputFiles({
-    name: "plane.json",
-    mimeType: "application/json",
-    buffer: Buffer.from(JSON.stringify(PLANE_SCENE)),
-  });
+  await openSceneFile(page, "plane.json", PLANE_SCENE);
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
   await expect(page.getByTestId("ffd-deform-time")).toContainText("(JavaScript)");
   // Hidden fold-over keeps the deferred Jacobian test from repainting while the test reads pixels.

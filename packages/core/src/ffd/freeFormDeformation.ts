@@ -609,7 +609,9 @@ export class FreeFormDeformation {
   /**
    * After moving control point P_ijk by delta, updates deformed positions in place:
    * X += w b_i(s) b_j(t) b_k(u) delta — exactly the change of the full evaluation, at 4 products
-   * and 3 additions per vertex. (Also apply the move itself with moveControlPoint.)
+   * and 3 additions per vertex. (Also apply the move itself with moveControlPoint.) `bounds`, if
+   * given ([x0, y0, z0, x1, y1, z1], positionBounds.ts), is grown by the updated positions in
+   * the same pass.
    */
   applyControlPointMove(
     binding: FfdBinding,
@@ -618,6 +620,7 @@ export class FreeFormDeformation {
     dy: number,
     dz: number,
     positions: Float32Array | Float64Array,
+    bounds?: Float64Array,
   ): void {
     const { l, m, n } = this.lattice;
     const ls = l + 1;
@@ -627,12 +630,43 @@ export class FreeFormDeformation {
     const j = Math.floor(index / ns) % ms;
     const i = Math.floor(index / (ns * ms));
     const { weightsS, weightsT, weightsU, influence } = binding;
+    if (!bounds) {
+      for (let v = 0; v < binding.count; v++) {
+        const b = influence[v]! * weightsS[v * ls + i]! * weightsT[v * ms + j]! * weightsU[v * ns + k]!;
+        positions[3 * v] = positions[3 * v]! + b * dx;
+        positions[3 * v + 1] = positions[3 * v + 1]! + b * dy;
+        positions[3 * v + 2] = positions[3 * v + 2]! + b * dz;
+      }
+      return;
+    }
+    // The same update, growing the bounds by each stored (for a Float32Array: rounded) value.
+    let x0 = bounds[0]!;
+    let y0 = bounds[1]!;
+    let z0 = bounds[2]!;
+    let x1 = bounds[3]!;
+    let y1 = bounds[4]!;
+    let z1 = bounds[5]!;
     for (let v = 0; v < binding.count; v++) {
       const b = influence[v]! * weightsS[v * ls + i]! * weightsT[v * ms + j]! * weightsU[v * ns + k]!;
       positions[3 * v] = positions[3 * v]! + b * dx;
       positions[3 * v + 1] = positions[3 * v + 1]! + b * dy;
       positions[3 * v + 2] = positions[3 * v + 2]! + b * dz;
+      const x = positions[3 * v]!;
+      const y = positions[3 * v + 1]!;
+      const z = positions[3 * v + 2]!;
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+      if (z < z0) z0 = z;
+      if (z > z1) z1 = z;
     }
+    bounds[0] = x0;
+    bounds[1] = y0;
+    bounds[2] = z0;
+    bounds[3] = x1;
+    bounds[4] = y1;
+    bounds[5] = z1;
   }
 
   /** The weight of every control point for vertex v (w b_i b_j b_k), flat, in control-point order. */

@@ -745,14 +745,17 @@ export class FfdView {
     const { ffd } = this.built.animation;
     const positions = this.positions;
     const started = performance.now();
-    for (const index of drag.indices) {
+    // The last update also grows the bounds (core does it in the same pass).
+    const box = emptyBounds(this.box);
+    drag.indices.forEach((index, n) => {
       ffd.moveControlPoint(index, d.x, d.y, d.z);
-      ffd.applyControlPointMove(this.built.binding, index, d.x, d.y, d.z, positions);
+      const last = n === drag.indices.length - 1;
+      ffd.applyControlPointMove(this.built!.binding, index, d.x, d.y, d.z, positions, last ? box : undefined);
       const sphere = this.spheres[index]!;
       if (sphere !== object) sphere.position.add(d);
-    }
+    });
     const dragMs = performance.now() - started;
-    this.afterPositions(this.shownScene, 0, dragMs);
+    this.afterPositions(this.shownScene, 0, dragMs, null, drag.indices.length > 0 ? box : null);
     this.syncLattice(this.shownScene);
     this.requestRender();
   }
