@@ -14,6 +14,9 @@ import {
 // The WebAssembly SIMD kernel of the 3 x 3 x 3 Bernstein lattice (src/ffd/wasm) against the
 // JavaScript loop it replaces: the same operations in the same order, so equal bit for bit.
 
+/** The unit cube as a 3 x 3 x 3 lattice. */
+const UNIT_CUBE: Lattice = { origin: [0, 0, 0], s: [1, 0, 0], t: [0, 1, 0], u: [0, 0, 1], l: 2, m: 2, n: 2 };
+
 const coordinate = fc.double({ min: -3, max: 3, noNaN: true });
 const vector = fc.tuple(coordinate, coordinate, coordinate);
 
@@ -87,15 +90,7 @@ function differences(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
 describe("WebAssembly SIMD kernel of the 3 x 3 x 3 lattice", () => {
   it("runs in this engine (Node 20's V8 has WebAssembly SIMD)", () => {
     expect(quadraticSimdAvailable()).toBe(true);
-    const lattice: Lattice = {
-      origin: [0, 0, 0],
-      s: [1, 0, 0],
-      t: [0, 1, 0],
-      u: [0, 0, 1],
-      l: 2,
-      m: 2,
-      n: 2,
-    };
+    const lattice = UNIT_CUBE;
     expect(new FreeFormDeformation(lattice).kernel).toBe("wasm-simd");
     expect(new FreeFormDeformation(lattice, { simd: false }).kernel).toBe("javascript");
     expect(new FreeFormDeformation({ ...lattice, n: 3 }).kernel).toBe("javascript");
@@ -165,15 +160,7 @@ describe("WebAssembly SIMD kernel of the 3 x 3 x 3 lattice", () => {
   });
 
   it("keeps each binding's copy apart (two meshes evaluated in turn) and follows control-point moves", () => {
-    const lattice: Lattice = {
-      origin: [0, 0, 0],
-      s: [1, 0, 0],
-      t: [0, 1, 0],
-      u: [0, 0, 1],
-      l: 2,
-      m: 2,
-      n: 2,
-    };
+    const lattice = UNIT_CUBE;
     const ffd = new FreeFormDeformation(lattice);
     const reference = new FreeFormDeformation(lattice, { simd: false });
     const one = ffd.bind(points(lattice, 33, 1));
@@ -197,15 +184,7 @@ describe("WebAssembly SIMD kernel of the 3 x 3 x 3 lattice", () => {
   });
 
   it("handles an empty binding and an empty range", () => {
-    const lattice: Lattice = {
-      origin: [0, 0, 0],
-      s: [1, 0, 0],
-      t: [0, 1, 0],
-      u: [0, 0, 1],
-      l: 2,
-      m: 2,
-      n: 2,
-    };
+    const lattice = UNIT_CUBE;
     const ffd = new FreeFormDeformation(lattice);
     const empty = ffd.bind([]);
     expect(ffd.deform(empty, new Float64Array(0))).toHaveLength(0);
