@@ -2,7 +2,7 @@ import { spawnSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { quadraticSimdAvailable } from "../src/ffd/wasm/quadraticKernel.js";
+import { QuadraticSimdBinding, quadraticSimdAvailable } from "../src/ffd/wasm/quadraticKernel.js";
 import {
   emptyBounds,
   FreeFormDeformation,
@@ -192,6 +192,25 @@ describe("WebAssembly SIMD kernel of the 3 x 3 x 3 lattice", () => {
     const out = new Float64Array(9).fill(7);
     ffd.deform(three, out, 2, 2);
     expect(Array.from(out)).toEqual(new Array(9).fill(7));
+  });
+
+  it("leaves a binding too large for its memory (over 4 GiB at ~80 bytes a vertex) to the JavaScript loop", () => {
+    const ffd = new FreeFormDeformation(UNIT_CUBE);
+    const empty = new Float64Array(0);
+    const huge = {
+      count: 60_000_000,
+      rest: empty,
+      local: empty,
+      weightsS: empty,
+      weightsT: empty,
+      weightsU: empty,
+      influence: empty,
+    };
+    expect(QuadraticSimdBinding.of(huge)).toBeNull();
+    // deform then runs the loop (here on an empty range: nothing to read).
+    expect(ffd.deform(huge, new Float64Array(0), 0, 0)).toHaveLength(0);
+    // A normal binding still gets its copy.
+    expect(QuadraticSimdBinding.of(ffd.bind([0.5, 0.5, 0.5]))).not.toBeNull();
   });
 
   it("is generated from the script's current text (scripts/build-ffd-kernel.mjs --check)", () => {
