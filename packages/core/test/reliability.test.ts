@@ -335,9 +335,14 @@ describe("reliability over 10,000 random cases per module family", () => {
         ),
         { numRuns: RUNS, seed: 77 },
       );
-      // render: the 2D pictures of random paths and morphs are finite SVG (coordinates within
-      // 1e6: a zero-extent picture at 1e12 is a known failure, see docs/reliability.md).
-      const modest = fc.double({ min: -1e6, max: 1e6, noNaN: true });
+      // render: the 2D pictures of random paths and morphs are finite SVG, for coordinates
+      // anywhere in the accepted range, tiny ones and mixtures (a picture at x = 1e12 whose y
+      // differ by 1e-300 used to get scale 1e303 and NaN coordinates).
+      const modest = fc.oneof(
+        fc.double({ min: -1e6, max: 1e6, noNaN: true }),
+        fc.double({ min: -1e12, max: 1e12, noNaN: true }),
+        fc.constantFrom(1e12, -1e12, 0, 1e-300, -1e-300, Number.MIN_VALUE),
+      );
       const modestPoints = fc.array(fc.tuple(modest, modest), { minLength: 2, maxLength: 5 });
       fc.assert(
         fc.property(
@@ -359,6 +364,26 @@ describe("reliability over 10,000 random cases per module family", () => {
         ),
         { numRuns: RUNS, seed: 78 },
       );
+      // The cases random search does not reach: no extent at 1e12 but for a 1e-300 difference.
+      for (const points of [
+        [
+          [1e12, 0],
+          [1e12, 1e-300],
+        ],
+        [
+          [-1e12, 1e-300],
+          [-1e12, 0],
+          [-1e12, 1e-300],
+        ],
+        [
+          [1e-300, 1e12],
+          [0, 1e12],
+        ],
+      ]) {
+        const svg = drawingToSvg(sceneDrawing(parseScene({ version: 1, kind: "path", path: { points } })));
+        expect(svg).not.toMatch(/NaN|Infinity/);
+        expect(svg).toMatch(/class="curve" points="[\d.]+,[\d.]+/);
+      }
     },
     TIMEOUT,
   );

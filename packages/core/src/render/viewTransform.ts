@@ -25,7 +25,7 @@ export function toScene(view: ViewTransform, viewX: number, viewY: number, out: 
 /**
  * The transform that fits the bounding box of `xy` (flat 2D scene coordinates) into a
  * width x height picture with `padding` pixels on each side, uniformly scaled and centred.
- * A box of zero size (one point) gets scale 1.
+ * A box of zero size (one point), or one smaller than 2^-40 of its coordinates, gets scale 1.
  */
 export function fitView(
   xy: ArrayLike<number>,
@@ -50,9 +50,15 @@ export function fitView(
   const spanY = maxY - minY;
   const availableX = Math.max(1, width - 2 * padding);
   const availableY = Math.max(1, height - 2 * padding);
+  // A span below 2^-40 of the largest coordinate is no extent at that magnitude (a picture of
+  // points at x = 1e12 whose y differ by 1e-300 would otherwise get scale 1e303, and
+  // scale * 1e12 overflows to Infinity, then NaN in the SVG). Fitting it would only magnify
+  // rounding: it is drawn as a point, with scale 1.
+  const magnitude = Math.max(Math.abs(minX), Math.abs(maxX), Math.abs(minY), Math.abs(maxY));
+  const resolution = magnitude * 2 ** -40;
   const candidates = [
-    spanX > 0 ? availableX / spanX : Number.POSITIVE_INFINITY,
-    spanY > 0 ? availableY / spanY : Number.POSITIVE_INFINITY,
+    spanX > resolution ? availableX / spanX : Number.POSITIVE_INFINITY,
+    spanY > resolution ? availableY / spanY : Number.POSITIVE_INFINITY,
   ];
   let scale = Math.min(candidates[0]!, candidates[1]!);
   if (!Number.isFinite(scale)) scale = 1;
