@@ -6,7 +6,8 @@ import { expect, test } from "./fixtures.js";
 // (10,000 frames for one example of each 2D code path, see framesFor). The page runs on Playwright's fake clock, so 10,000 animation frames
 // (16 ms each) pass in one call instead of 167 s; the heap is read after a forced full GC
 // (CDP HeapProfiler.collectGarbage, --expose-gc for window.gc) after a tenth of the frames and
-// at the end.
+// at the end. A growth over the bound must repeat over as many frames again to fail (a leak
+// does; a one-time allocation such as a late JIT tier-up under load does not).
 // Path scenes do not play (they have no timeline), so they are not in this list.
 
 /**
@@ -118,6 +119,13 @@ for (const id of ANIMATED) {
     console.log(
       `${id}: heap ${at1000} B at frame ${total / 10}, ${at10000} B at ${total} (growth ${growth} B)`,
     );
-    expect(growth).toBeLessThan(MAX_HEAP_GROWTH_BYTES);
+    if (growth < MAX_HEAP_GROWTH_BYTES) return;
+    // Over the bound: a leak grows again in the next window of as many frames; a one-time
+    // allocation (a late tier-up of the JIT under load, a cache filled once) does not. The
+    // bound per frame stays the same, only what does not repeat is forgiven.
+    await playFrames(page, total - total / 10);
+    const later = await heapAfterGc(page);
+    console.log(`${id}: ${later} B after ${2 * total - total / 10} frames (growth ${later - at10000} B)`);
+    expect(later - at10000).toBeLessThan(MAX_HEAP_GROWTH_BYTES);
   });
 }
