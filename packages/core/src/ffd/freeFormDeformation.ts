@@ -100,6 +100,13 @@ export class FreeFormDeformation {
   readonly restControlPoints: Float64Array;
   readonly controlPoints: Float64Array;
   private readonly displacement: Float64Array;
+  /**
+   * Bumped whenever the displacement changes; the power-form coefficients (this.power, or the
+   * piecewise table) are recomputed only when their version is older (once per frame, not once
+   * per deform call: a split step's halves and a drag's probes share them).
+   */
+  private displacementVersion = 0;
+  private coefficientsVersion = -1;
   private readonly power: Float64Array;
   /** Per-axis piecewise power bases, or null when the direct sum is used (see deform). */
   private readonly powerBases: readonly [AxisPowerBasis, AxisPowerBasis, AxisPowerBasis] | null;
@@ -184,6 +191,7 @@ export class FreeFormDeformation {
         `${this.controlPoints.length} numbers (${this.controlPointCount} points)`,
       );
     }
+    this.displacementVersion++;
     for (let c = 0; c < points.length; c++) {
       const v = points[c]!;
       if (!Number.isFinite(v)) throw new AnimlabInputError(`controlPoints[${c}]`, v, "a finite number");
@@ -202,6 +210,7 @@ export class FreeFormDeformation {
       );
     }
     const o = 3 * index;
+    this.displacementVersion++;
     this.controlPoints[o] = this.controlPoints[o]! + dx;
     this.controlPoints[o + 1] = this.controlPoints[o + 1]! + dy;
     this.controlPoints[o + 2] = this.controlPoints[o + 2]! + dz;
@@ -272,14 +281,7 @@ export class FreeFormDeformation {
     switch (this.evaluation) {
       case "quadratic": {
         const simd = this.simd ? QuadraticSimdBinding.of(binding) : null;
-        if (simd)
-          return simd.deform(
-            powerCoefficients(this.displacement, 2, 2, 2, this.power),
-            out,
-            first,
-            last,
-            bounds,
-          );
+        if (simd) return simd.deform(this.coefficients(), out, first, last, bounds);
         this.deformQuadratic(binding, out, first, last);
         break;
       }
@@ -292,6 +294,29 @@ export class FreeFormDeformation {
     }
     if (bounds) growBounds(out, first, last, bounds);
     return out;
+  }
+
+  /**
+   * The power-form coefficients of the current displacement: the 27 vectors of the quadratic
+   * case (powerCoefficients) or the piecewise table (piecewisePowerCoefficients), computed
+   * when the displacement changed since the last call.
+   */
+  private coefficients(): Float64Array {
+    if (this.coefficientsVersion !== this.displacementVersion) {
+      if (this.evaluation === "quadratic") powerCoefficients(this.displacement, 2, 2, 2, this.power);
+      else {
+        const { l, m, n } = this.lattice;
+        piecewisePowerCoefficients(
+          this.displacement,
+          [l, m, n],
+          this.powerBases!,
+          this.powerTable,
+          this.powerScratch,
+        );
+      }
+      this.coefficientsVersion = this.displacementVersion;
+    }
+    return this.evaluation === "quadratic" ? this.power : this.powerTable;
   }
 
   /**
@@ -340,8 +365,8 @@ export class FreeFormDeformation {
   /**
    * The 3 x 3 x 3 Bernstein lattice (l = m = n = 2), the common case, evaluated in power form:
    * the displacement field is a polynomial of degree 2 in each of s, t, u whose 27 coefficient
-   * vectors are computed once per call (powerCoefficients), and each vertex is a nested Horner
-   * evaluation D = sum_a s^a (sum_b t^b (c_ab0 + u (c_ab1 + u c_ab2))), written out: 78
+   * vectors are computed once per displacement (powerCoefficients, see coefficients()), and
+   * each vertex is a nested Horner evaluation D = sum_a s^a (sum_b t^b (c_ab0 + u (c_ab1 + u c_ab2))), written out: 78
    * multiply-adds and no per-vertex weights read (only s, t, u and the outside weight). Equal
    * to the Bernstein sum up to rounding (tested to 1e-12). `deform` runs the same expression in
    * WebAssembly SIMD where it can (wasm/quadraticKernel.ts); this loop is the fallback and the
@@ -353,7 +378,7 @@ export class FreeFormDeformation {
     first: number,
     last: number,
   ): T {
-    const c = powerCoefficients(this.displacement, 2, 2, 2, this.power);
+    const c = this.coefficients();
     const x000 = c[0]!;
     const y000 = c[1]!;
     const z000 = c[2]!;
@@ -489,8 +514,8 @@ export class FreeFormDeformation {
   }
 
   /**
-   * Any lattice in piecewise power form (piecewisePowerCoefficients, once per call): per vertex
-   * the span of each local coordinate, y = K x − σ, and the nested Horner evaluation
+   * Any lattice in piecewise power form (piecewisePowerCoefficients, once per displacement):
+   * per vertex the span of each local coordinate, y = K x − σ, and the nested Horner evaluation
    *   D = sum_a ys^a (sum_b yt^b (sum_c yu^c C_abc))
    * of the span cell's (ps+1)(pt+1)(pu+1) coefficient vectors: 6 flops per coefficient and no
    * per-vertex weights read. Equal to the direct sum up to rounding (tested to 1e-12).
@@ -502,14 +527,7 @@ export class FreeFormDeformation {
     last: number,
   ): T {
     const bases = this.powerBases!;
-    const { l, m, n } = this.lattice;
-    const c = piecewisePowerCoefficients(
-      this.displacement,
-      [l, m, n],
-      bases,
-      this.powerTable,
-      this.powerScratch,
-    );
+    const c = this.coefficients();
     const [bs, bt, bu] = bases;
     const ks = bs.spans;
     const kt = bt.spans;
@@ -630,22 +648,13 @@ export class FreeFormDeformation {
     const j = Math.floor(index / ns) % ms;
     const i = Math.floor(index / (ns * ms));
     const { weightsS, weightsT, weightsU, influence } = binding;
-    if (!bounds) {
-      for (let v = 0; v < binding.count; v++) {
-        const b = influence[v]! * weightsS[v * ls + i]! * weightsT[v * ms + j]! * weightsU[v * ns + k]!;
-        positions[3 * v] = positions[3 * v]! + b * dx;
-        positions[3 * v + 1] = positions[3 * v + 1]! + b * dy;
-        positions[3 * v + 2] = positions[3 * v + 2]! + b * dz;
-      }
-      return;
-    }
-    // The same update, growing the bounds by each stored (for a Float32Array: rounded) value.
-    let x0 = bounds[0]!;
-    let y0 = bounds[1]!;
-    let z0 = bounds[2]!;
-    let x1 = bounds[3]!;
-    let y1 = bounds[4]!;
-    let z1 = bounds[5]!;
+    // The bounds of the stored (for a Float32Array: rounded) values, grown in the same pass.
+    let x0 = bounds ? bounds[0]! : 0;
+    let y0 = bounds ? bounds[1]! : 0;
+    let z0 = bounds ? bounds[2]! : 0;
+    let x1 = bounds ? bounds[3]! : 0;
+    let y1 = bounds ? bounds[4]! : 0;
+    let z1 = bounds ? bounds[5]! : 0;
     for (let v = 0; v < binding.count; v++) {
       const b = influence[v]! * weightsS[v * ls + i]! * weightsT[v * ms + j]! * weightsU[v * ns + k]!;
       positions[3 * v] = positions[3 * v]! + b * dx;
@@ -661,12 +670,14 @@ export class FreeFormDeformation {
       if (z < z0) z0 = z;
       if (z > z1) z1 = z;
     }
-    bounds[0] = x0;
-    bounds[1] = y0;
-    bounds[2] = z0;
-    bounds[3] = x1;
-    bounds[4] = y1;
-    bounds[5] = z1;
+    if (bounds) {
+      bounds[0] = x0;
+      bounds[1] = y0;
+      bounds[2] = z0;
+      bounds[3] = x1;
+      bounds[4] = y1;
+      bounds[5] = z1;
+    }
   }
 
   /** The weight of every control point for vertex v (w b_i b_j b_k), flat, in control-point order. */

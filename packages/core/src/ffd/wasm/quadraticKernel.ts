@@ -69,6 +69,11 @@ export class QuadraticSimdBinding {
   /** Addresses of the columns s, t, u, w, x, y, z and of the output. */
   private readonly columns: readonly number[];
   private readonly outAddress: number;
+  /** Views on the memory (it never grows, so they stay valid): coefficients, bounds, outputs. */
+  private readonly coefficientView: Float64Array;
+  private readonly boundsView: Float64Array;
+  private readonly out64: Float64Array;
+  private readonly out32: Float32Array;
   readonly count: number;
 
   private constructor(module: object, binding: FfdBinding) {
@@ -81,6 +86,11 @@ export class QuadraticSimdBinding {
     this.exports = instance.exports as unknown as KernelExports;
     this.columns = Array.from({ length: 7 }, (_, c) => COEFFICIENT_BYTES + c * columnBytes);
     this.outAddress = COEFFICIENT_BYTES + 7 * columnBytes;
+    const buffer = this.memory.buffer;
+    this.coefficientView = new Float64Array(buffer, 0, 81);
+    this.boundsView = new Float64Array(buffer, BOUNDS_ADDRESS, 12);
+    this.out64 = new Float64Array(buffer, this.outAddress, 3 * count);
+    this.out32 = new Float32Array(buffer, this.outAddress, 3 * count);
     const column = (c: number) => new Float64Array(this.memory.buffer, this.columns[c]!, count);
     const [s, t, u, w, x, y, z] = [0, 1, 2, 3, 4, 5, 6].map(column) as Float64Array[];
     const { local, influence, rest } = binding;
@@ -137,23 +147,18 @@ export class QuadraticSimdBinding {
     bounds?: Float64Array,
   ): T {
     if (last <= first) return out;
-    const buffer = this.memory.buffer;
-    new Float64Array(buffer, 0, 81).set(coefficients.subarray(0, 81));
+    for (let i = 0; i < 81; i++) this.coefficientView[i] = coefficients[i]!;
     const [s, t, u, w, x, y, z] = this.columns as [number, number, number, number, number, number, number];
-    if (out instanceof Float32Array) {
-      this.exports.deform_f32(first, last, s, t, u, w, x, y, z, this.outAddress);
-      out.set(new Float32Array(buffer, this.outAddress + 12 * first, 3 * (last - first)), 3 * first);
-    } else {
-      this.exports.deform_f64(first, last, s, t, u, w, x, y, z, this.outAddress);
-      out.set(new Float64Array(buffer, this.outAddress + 24 * first, 3 * (last - first)), 3 * first);
-    }
+    const single = out instanceof Float32Array;
+    if (single) this.exports.deform_f32(first, last, s, t, u, w, x, y, z, this.outAddress);
+    else this.exports.deform_f64(first, last, s, t, u, w, x, y, z, this.outAddress);
+    out.set((single ? this.out32 : this.out64).subarray(3 * first, 3 * last), 3 * first);
     if (bounds) {
-      const lanes = new Float64Array(buffer, BOUNDS_ADDRESS, 12);
-      const round = out instanceof Float32Array ? Math.fround : (value: number) => value;
+      const lanes = this.boundsView;
       for (let a = 0; a < 3; a++) {
-        for (const lane of [0, 1]) {
-          const low = round(lanes[2 * a + lane]!);
-          const high = round(lanes[6 + 2 * a + lane]!);
+        for (let lane = 0; lane < 2; lane++) {
+          const low = single ? Math.fround(lanes[2 * a + lane]!) : lanes[2 * a + lane]!;
+          const high = single ? Math.fround(lanes[6 + 2 * a + lane]!) : lanes[6 + 2 * a + lane]!;
           if (low < bounds[a]!) bounds[a] = low;
           if (high > bounds[3 + a]!) bounds[3 + a] = high;
         }
