@@ -1,7 +1,7 @@
-import { FreeFormDeformation, fitLattice, planeMesh } from "@animlab/core";
+import { emptyBounds, FreeFormDeformation, fitLattice, growBounds, planeMesh } from "@animlab/core";
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { emptyBounds, rangeBounds, StepSequencer, splitRanges } from "../src/ffd/deformSplit.js";
+import { StepSequencer, splitRanges } from "../src/ffd/deformSplit.js";
 import { RangeDeformer, rangeSpec } from "../src/ffd/rangeDeformer.js";
 
 describe("splitRanges", () => {
@@ -46,7 +46,7 @@ describe("splitRanges", () => {
   });
 });
 
-describe("rangeBounds", () => {
+describe("growBounds over the split's ranges", () => {
   it("of two ranges grown into one array are the bounds of the whole", () => {
     fc.assert(
       fc.property(
@@ -56,8 +56,8 @@ describe("rangeBounds", () => {
           const positions = Float32Array.from(values.slice(0, 3 * Math.floor(values.length / 3)));
           const count = positions.length / 3;
           const split = at % (count + 1);
-          const parts = rangeBounds(positions, split, count, rangeBounds(positions, 0, split, emptyBounds()));
-          const whole = rangeBounds(positions, 0, count, emptyBounds());
+          const parts = growBounds(positions, split, count, growBounds(positions, 0, split, emptyBounds()));
+          const whole = growBounds(positions, 0, count, emptyBounds());
           expect(Array.from(parts)).toEqual(Array.from(whole));
           for (let a = 0; a < 3; a++) {
             const axis = Array.from({ length: count }, (_, v) => positions[3 * v + a]!);
@@ -71,7 +71,7 @@ describe("rangeBounds", () => {
   });
 
   it("of an empty range leaves the bounds as they were", () => {
-    const bounds = rangeBounds(new Float32Array([1, 2, 3]), 1, 1, emptyBounds());
+    const bounds = growBounds(new Float32Array([1, 2, 3]), 1, 1, emptyBounds());
     expect(Array.from(bounds)).toEqual([Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity]);
   });
 });
@@ -159,7 +159,7 @@ describe("a step split between the main thread and a worker's RangeDeformer", ()
     const slice = new Float32Array(3 * (binding.count - split));
     const bounds = worker.deform(Float64Array.from(ffd.controlPoints), slice);
     out.set(slice, 3 * split);
-    const whole = rangeBounds(out, split, binding.count, emptyBounds());
+    const whole = growBounds(out, split, binding.count, emptyBounds());
     expect(Array.from(bounds)).toEqual(Array.from(whole));
     return out;
   }

@@ -1,11 +1,5 @@
-import type { FfdBinding, FreeFormDeformation } from "@animlab/core";
-import {
-  emptyBounds,
-  rangeBounds,
-  SPLIT_DEFORM_VERTICES,
-  StepSequencer,
-  splitRanges,
-} from "./deformSplit.js";
+import { emptyBounds, type FfdBinding, type FreeFormDeformation, growBounds } from "@animlab/core";
+import { SPLIT_DEFORM_VERTICES, StepSequencer, splitRanges } from "./deformSplit.js";
 import type { DeformReply, DeformRequest } from "./deformWorker.js";
 import { rangeSpec } from "./rangeDeformer.js";
 
@@ -149,7 +143,7 @@ export class DeformPipeline {
     this.worker!.postMessage(request, [out.buffer, controlPoints.buffer]);
     ffd.deform(this.binding!, this.staging, 0, this.split);
     const t1 = performance.now();
-    rangeBounds(this.staging, 0, this.split, emptyBounds(this.bounds));
+    growBounds(this.staging, 0, this.split, emptyBounds(this.bounds));
     this.mainMs = t1 - this.started;
     this.mainBoundsMs = performance.now() - t1;
   }

@@ -1,7 +1,7 @@
 /**
  * How the FFD lab splits a large mesh's deformation step between the main thread and a worker
  * (deformPipeline.ts): the vertex ranges, the order of the steps (which results are shown and
- * which are dropped), and the bounds of a range. Pure: no DOM, no Worker; unit-tested in
+ * which are dropped); each range's bounds are core's growBounds. Pure: no DOM, no Worker; unit-tested in
  * packages/studio/test/ffdDeformSplit.test.ts.
  */
 
@@ -28,12 +28,6 @@ export function splitRanges(count: number, parts: number): [number, number][] {
   }
   return ranges;
 }
-
-/**
- * Bounds of vertex ranges ([x0, y0, z0, x1, y1, z1]): core's, grown range by range, so each
- * thread bounds its own range and the union is merged (positionBounds.ts in core).
- */
-export { emptyBounds, growBounds as rangeBounds } from "@animlab/core";
 
 /**
  * The order of split steps. At most one step is out (sent to the worker, its main-thread part

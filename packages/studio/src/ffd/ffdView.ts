@@ -1,6 +1,8 @@
 import {
+  emptyBounds,
   type FfdBinding,
   type FfdScene,
+  growBounds,
   LatticeAnimation,
   planeMesh,
   type TriangleMesh,
@@ -30,7 +32,6 @@ import { el } from "../ui/dom.js";
 import { THEME_3D } from "../view3d/theme.js";
 import { ThreeStage } from "../view3d/threeStage.js";
 import { DeformPipeline, type SplitStep } from "./deformPipeline.js";
-import { emptyBounds, rangeBounds } from "./deformSplit.js";
 import { ffdMesh, ffdMeshKey } from "./ffdMeshes.js";
 import { NormalsPipeline } from "./normalsPipeline.js";
 
@@ -503,7 +504,7 @@ export class FfdView {
     const box =
       split?.bounds ??
       evaluatedBounds ??
-      rangeBounds(positions, 0, positions.length / 3, emptyBounds(this.box));
+      growBounds(positions, 0, positions.length / 3, emptyBounds(this.box));
     const [x0, y0, z0, x1, y1, z1] = [box[0]!, box[1]!, box[2]!, box[3]!, box[4]!, box[5]!];
     this.geometry.getAttribute("position").needsUpdate = true;
     this.geometry.boundingBox ??= new Box3();

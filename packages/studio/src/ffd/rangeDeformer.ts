@@ -1,5 +1,10 @@
-import { type FfdBinding, FreeFormDeformation, type Lattice, type OutsidePolicy } from "@animlab/core";
-import { emptyBounds, rangeBounds } from "./deformSplit.js";
+import {
+  emptyBounds,
+  type FfdBinding,
+  FreeFormDeformation,
+  type Lattice,
+  type OutsidePolicy,
+} from "@animlab/core";
 
 /** What a worker needs to rebuild the lab's deformation for its vertex range (small, cloneable). */
 export interface RangeSpec {
@@ -53,7 +58,7 @@ export class RangeDeformer {
   /** Deforms the range with `controlPoints` (flat xyz) into `out` (3 × count); returns its bounds. */
   deform(controlPoints: ArrayLike<number>, out: Float32Array, bounds = new Float64Array(6)): Float64Array {
     this.ffd.setControlPoints(controlPoints);
-    this.ffd.deform(this.binding, out);
-    return rangeBounds(out, 0, this.count, emptyBounds(bounds));
+    this.ffd.deform(this.binding, out, 0, this.count, emptyBounds(bounds));
+    return bounds;
   }
 }
