@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { type FrameScheduler, PlaybackClock } from "../src/motion/playbackClock.js";
+import { type FrameScheduler, PlaybackClock } from "../src/state/playbackClock.js";
 
 /** A scheduler driven by the test: `frame(ms)` runs the pending callback at that time. */
 function fakeFrames() {

@@ -52,6 +52,7 @@ export function startStudio(root: HTMLElement): void {
 
   // Only the open lab's panels are in the document, so ids and test ids stay unique.
   const show = (lab: Lab) => {
+    status.setHint(lab.hint);
     left.replaceChildren(lab.panels.parameters);
     stage.replaceChildren(lab.panels.stage);
     right.replaceChildren(lab.panels.explain);

@@ -38,10 +38,15 @@ export class StudioCommands {
     return this.current.commands.interaction;
   }
 
-  /** Shows the lab of `kind` (remembered for the next visit). */
-  switchTo(kind: LabKind): void {
+  /**
+   * Shows the lab of `kind` (remembered for the next visit). The status message belongs to the
+   * lab it was shown in, so a switch clears it, except when opening a scene switched (its
+   * "opened …" or warning message is about the lab now shown).
+   */
+  switchTo(kind: LabKind, keepMessage = false): void {
     const lab = this.labs.find((candidate) => candidate.kind === kind);
     if (!lab || lab === this.current) return;
+    if (!keepMessage) this.status.clear();
     this.current.setActive(false);
     this.current = lab;
     if (this.storage) writeOpenLab(this.storage, kind);
@@ -57,7 +62,7 @@ export class StudioCommands {
       return false;
     }
     if (!lab.open(scene, from)) return false;
-    this.switchTo(lab.kind);
+    this.switchTo(lab.kind, true);
     return true;
   }
 

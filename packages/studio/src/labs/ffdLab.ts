@@ -376,6 +376,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       kind: "ffd",
       title: "FFD lab",
       summary: "Free-form deformation: a mesh in a lattice of control points, animated",
+      hint: "Click a control point, then drag its arrows · drag to orbit · scroll to zoom · Alt+drag the mesh to move a point of it · ?: shortcuts",
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),
         stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),

@@ -20,6 +20,19 @@ export interface LabCommands {
   deleteSelected(): void;
 }
 
+/**
+ * A lab's timeline, for the studio's keyboard shortcuts: Space plays and pauses, ←/→ step one
+ * frame, Home/End jump to the ends. Labs without a timeline (the Path lab) have none.
+ */
+export interface LabPlayback {
+  /** Plays from the current time, or pauses. */
+  toggle(): void;
+  /** Moves `frames` frames (negative: back), clamped to the timeline; pauses playback. */
+  step(frames: number): void;
+  /** Jumps to the start or the end; pauses playback. */
+  seek(edge: "start" | "end"): void;
+}
+
 /** Where a lab's panels go in the studio's layout. */
 export interface LabPanels {
   /** Left column: the lab's parameters. */
@@ -43,6 +56,13 @@ export interface Lab {
   readonly summary: string;
   readonly panels: LabPanels;
   readonly commands: LabCommands;
+  /**
+   * The lab's own hint line ("Click: add a point · Drag: move …"), shown in the status area
+   * while no message is; never another lab's.
+   */
+  readonly hint: string;
+  /** The lab's timeline for Space, ←/→, Home/End (absent: the keys do nothing here). */
+  readonly playback?: LabPlayback;
   /** The lab's current scene (validated by core). */
   readonly scene: Scene;
   /** Fires when the lab needs drawing: its scene, selection, hover or time changed. */
@@ -65,6 +85,10 @@ export interface LabParts<K extends LabKind> {
   readonly summary: string;
   readonly panels: LabPanels;
   readonly commands: LabCommands;
+  /** The lab's hint line (see Lab.hint). */
+  readonly hint: string;
+  /** The lab's timeline (see Lab.playback). */
+  readonly playback?: LabPlayback;
   /** The lab's store (the current scene). */
   readonly store: { readonly scene: SceneOf<K> };
   readonly changed: Emitter<void>;
@@ -87,6 +111,8 @@ export function sceneLab<K extends LabKind>(parts: LabParts<K>, status: StatusBa
     summary: parts.summary,
     panels: parts.panels,
     commands: parts.commands,
+    hint: parts.hint,
+    ...(parts.playback ? { playback: parts.playback } : {}),
     get scene() {
       return store.scene;
     },

@@ -6,10 +6,10 @@ import { morphSceneModel, SceneMorphCache } from "../morph/morphSceneModel.js";
 import { type CompareMethod, MORPH_METHODS, MorphSettingsPanel } from "../morph/morphSettingsPanel.js";
 import { MorphCompareView, MorphView } from "../morph/morphView.js";
 import { isSvgFile } from "../morph/svgShapeImport.js";
-import { PlaybackClock } from "../motion/playbackClock.js";
 import { Timeline } from "../motion/timeline.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
+import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { installLabFileDrop } from "../ui/fileDrop.js";
 import { errorMessage } from "../ui/statusBar.js";
@@ -177,6 +177,8 @@ export function createMorphLab(context: LabContext): LabStartup {
       kind: "morph",
       title: "Morph lab",
       summary: "Shape interpolation between keyframe outlines: linear, vector, intrinsic",
+      hint: "Space: play or pause · drag a keyframe's points to reshape it · the slider shows any in-between · ?: shortcuts",
+      playback: clockPlayback(clock, () => store.scene.morph.fps),
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),
         stage,

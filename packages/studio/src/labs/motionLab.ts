@@ -10,12 +10,12 @@ import { MotionExplainPanel } from "../motion/motionExplainPanel.js";
 import { motionSceneModel } from "../motion/motionSceneModel.js";
 import { MotionSettingsPanel } from "../motion/motionSettingsPanel.js";
 import { pathSceneOf } from "../motion/pathSceneOf.js";
-import { PlaybackClock } from "../motion/playbackClock.js";
 import { SceneMotionCache } from "../motion/sceneMotionCache.js";
 import { SpeedPanel } from "../motion/speedPanel.js";
 import { Timeline } from "../motion/timeline.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
+import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
 import { withDisplay } from "../state/sceneEdits.js";
 import { readSavedTime, writeSavedTime } from "../state/timeMemory.js";
 import { el } from "../ui/dom.js";
@@ -163,6 +163,8 @@ export function createMotionLab(context: LabContext): LabStartup {
       kind: "motion",
       title: "Motion lab",
       summary: "Arc-length parameterization, speed curves, an object moving along a path",
+      hint: "Space: play or pause · ←/→: one frame · drag the path's points to reshape it · ?: shortcuts",
+      playback: clockPlayback(clock, () => store.scene.motion.fps),
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element, parameters.element]),
         stage: el("div", { className: "motion-stage", testId: "motion-stage" }, [

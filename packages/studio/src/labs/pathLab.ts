@@ -114,6 +114,7 @@ export function createPathLab(context: LabContext): LabStartup {
       kind: "path",
       title: "Path lab",
       summary: "Cardinal, Catmull-Rom and Kochanek-Bartels paths in 2D and 3D",
+      hint: "Click: add a point · Shift+click: insert · Drag: move · Delete: remove the selected point · ?: shortcuts",
       panels: { parameters: parameters.element, stage: viewHost, explain: explain.element },
       commands: actions,
       store,

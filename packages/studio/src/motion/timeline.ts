@@ -1,6 +1,6 @@
+import type { PlaybackClock } from "../state/playbackClock.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { formatFixed } from "../ui/format.js";
-import type { PlaybackClock } from "./playbackClock.js";
 
 /**
  * The timeline under the view: Play / Pause, a scrubber over [0, duration] (arrow keys step one

@@ -108,3 +108,24 @@ export class PlaybackClock {
     this.changed.emit();
   }
 }
+
+/**
+ * The keyboard's view of a clock (labs/lab.ts LabPlayback): Space toggles, ←/→ step one frame
+ * of `fps()` (a time rounded to the nearest frame first, so steps land on frames), Home/End
+ * jump to the ends. Stepping and jumping pause playback.
+ */
+export function clockPlayback(clock: PlaybackClock, fps: () => number) {
+  return {
+    toggle: () => clock.toggle(),
+    step(frames: number) {
+      clock.pause();
+      const rate = fps();
+      const frame = Math.round(clock.time * rate) + frames;
+      clock.seek(frame / rate);
+    },
+    seek(edge: "start" | "end") {
+      clock.pause();
+      clock.seek(edge === "start" ? 0 : clock.duration);
+    },
+  };
+}
