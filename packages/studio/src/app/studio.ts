@@ -4,10 +4,11 @@ import type { LabStartup } from "../labs/labContext.js";
 import { LAB_FACTORIES } from "../labs/registry.js";
 import { LAB_KINDS, type LabKind } from "../state/editableScene.js";
 import { readOpenLab } from "../state/openLabMemory.js";
-import { browserStorage } from "../state/storage.js";
+import { browserStorage, localStorageIfAllowed } from "../state/storage.js";
 import { el } from "../ui/dom.js";
 import { installFileDrop } from "../ui/fileDrop.js";
 import { LabSwitcher } from "../ui/labSwitcher.js";
+import { PanelDrawer } from "../ui/panelDrawer.js";
 import { installShortcuts } from "../ui/shortcuts.js";
 import { errorMessage, StatusBar } from "../ui/statusBar.js";
 import { Toolbar } from "../ui/toolbar.js";
@@ -36,15 +37,24 @@ export function startStudio(root: HTMLElement): void {
 
   const titleOf = (kind: LabKind) => labs.find((lab) => lab.kind === kind)?.title ?? kind;
   const switcher = new LabSwitcher(labs, WORKSPACE_ID, (kind) => commands.switchTo(kind));
-  const toolbar = new Toolbar(commands, examples, switcher.element, titleOf);
-  const left = el("aside", { className: "side-panel left", attrs: { "aria-label": "Parameters" } });
+  const left = el("aside", {
+    className: "side-panel left",
+    attrs: { id: "panel-parameters", role: "tabpanel", "aria-label": "Parameters" },
+  });
   const stage = el("div", { className: "lab-stage" });
-  const right = el("aside", { className: "side-panel right", attrs: { "aria-label": "Explain" } });
-  const workspace = el("div", { className: "workspace", attrs: { id: WORKSPACE_ID, role: "tabpanel" } }, [
-    left,
-    el("main", { className: "stage" }, [stage, status.element]),
-    right,
-  ]);
+  const right = el("aside", {
+    className: "side-panel right",
+    attrs: { id: "panel-explain", role: "tabpanel", "aria-label": "Explain" },
+  });
+  const workspace = el("div", { className: "workspace", attrs: { id: WORKSPACE_ID, role: "tabpanel" } });
+  // Below 1280 px the two side panels share a drawer with tabs (ui/panelDrawer.ts).
+  const drawer = new PanelDrawer(
+    workspace,
+    { parameters: "panel-parameters", explain: "panel-explain" },
+    localStorageIfAllowed(),
+  );
+  workspace.append(left, el("main", { className: "stage" }, [stage, status.element]), drawer.tabs, right);
+  const toolbar = new Toolbar(commands, examples, switcher.element, titleOf, [drawer.toggle]);
   const layout = el("div", { className: "studio" }, [toolbar.element, workspace]);
   root.replaceChildren(layout);
   installShortcuts(commands);

@@ -19,12 +19,17 @@ export class LabSwitcher {
   constructor(labs: readonly LabTab[], panelId: string, onSelect: (kind: LabKind) => void) {
     this.tabs = new Map(
       labs.map((lab) => {
-        const tab = el("button", {
-          className: "lab-tab",
-          text: lab.title,
-          testId: `lab-${lab.kind}`,
-          attrs: { type: "button", role: "tab", title: lab.summary, "aria-controls": panelId },
-        });
+        // "Path lab": the word "lab" is dropped on narrow screens (styles.css), the name stays.
+        const name = lab.title.replace(/ lab$/, "");
+        const tab = el(
+          "button",
+          {
+            className: "lab-tab",
+            testId: `lab-${lab.kind}`,
+            attrs: { type: "button", role: "tab", title: lab.summary, "aria-controls": panelId },
+          },
+          [name, name === lab.title ? null : el("span", { className: "lab-tab-suffix", text: " lab" })],
+        );
         tab.addEventListener("click", () => onSelect(lab.kind));
         return [lab.kind, tab] as const;
       }),
