@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { countPixels, readCanvas } from "./canvasPixels.js";
-import { controlPoint, controlPoints, meshBlue, openFfdExample } from "./ffdHelpers.js";
+import { controlPoint, controlPoints, meshBlue, openFfdExample, openPerformance } from "./ffdHelpers.js";
 import { expect, test } from "./fixtures.js";
 
 /** The FFD canvas read back: pixels off the background (#f4f5f7), and mesh-blue pixels. */
@@ -107,6 +107,7 @@ test("the deform step is measured in the browser (teapot, bunny, 200k-vertex pla
   for (const example of ["ffd-twisting-rod", "ffd-teapot-squash"]) {
     await page.getByTestId("examples").selectOption(example);
     await expect.poll(async () => (await pixels(page)).blue).toBeGreaterThan(500);
+    await openPerformance(page); // the timings sit in the Performance section, collapsed at first
     await page.getByTestId("ffd-measure").click();
     await expect(page.getByTestId("ffd-measure-result")).toContainText("plane", { timeout: 40_000 });
     lines.push(

@@ -25,3 +25,11 @@ export async function openFfdExample(page: Page, id: string, minBlue = 500): Pro
     .poll(async () => countPixels((await readCanvas(page.getByTestId("ffd-canvas"))).rgba, meshBlue))
     .toBeGreaterThan(minBlue);
 }
+
+/** Opens the FFD lab's Performance section (it starts collapsed), where the timings and "Measure deform" are. */
+export async function openPerformance(page: Page): Promise<void> {
+  const section = page.getByTestId("ffd-performance");
+  if (!(await section.evaluate((node) => (node as HTMLDetailsElement).open)))
+    await section.locator("summary").click();
+  await expect(page.getByTestId("ffd-measure")).toBeVisible();
+}

@@ -246,13 +246,8 @@ export class FfdView {
       testId: "ffd-canvas",
       attrs: { "aria-label": "FFD view: drag to orbit, scroll to zoom, click a control point to move it" },
     });
-    this.element = el("div", { className: "path-view-3d ffd-view", testId: "ffd-view" }, [
-      this.canvas,
-      el("p", {
-        className: "overlay-hint",
-        text: "Drag to orbit · scroll to zoom · click a control point (shift+click for more), then drag its arrows · Alt+drag the mesh to move a point of it",
-      }),
-    ]);
+    // How to use the view is the lab's hint line (labs/ffdLab.ts), not an overlay that repeats it.
+    this.element = el("div", { className: "path-view-3d ffd-view", testId: "ffd-view" }, [this.canvas]);
     this.stage = new ThreeStage(this.canvas, this.element, {
       render: () => this.renderNow(),
       dragging: (dragging) => this.onDragging(dragging),

@@ -11,8 +11,10 @@ import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import "../ffd/ffd.css";
 import { withDivisions, withLatticeReset, withMeshFile, withShownLatticeChange } from "../ffd/ffdEdits.js";
-import { FfdExplainPanel, type FfdPanelActions, FfdSettingsPanel, FfdTimeline } from "../ffd/ffdPanels.js";
+import { FfdExplainPanel } from "../ffd/ffdExplainPanel.js";
 import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
+import { type FfdPanelActions, FfdSettingsPanel } from "../ffd/ffdSettingsPanel.js";
+import { FfdTimeline } from "../ffd/ffdTimeline.js";
 import type { FfdView } from "../ffd/ffdView.js";
 import { meshFileFormat } from "../ffd/meshFileNames.js";
 import type { MeshStore } from "../ffd/meshStore.js";
@@ -234,8 +236,16 @@ export function createFfdLab(context: LabContext): LabStartup {
   const panelActions: FfdPanelActions = {
     setDivision(axis, value) {
       const divisions = [...store.scene.lattice.divisions] as [number, number, number];
+      if (divisions[axis] === value) return true;
       divisions[axis] = value;
-      if (edit("Lattice divisions", (scene) => withDivisions(scene, divisions))) selection = [];
+      const ok = edit("Lattice divisions", (scene) => withDivisions(scene, divisions), {
+        mergeKey: `ffd-divisions-${axis}`,
+      });
+      if (ok) selection = [];
+      return ok;
+    },
+    endDivision() {
+      store.closeGroup();
     },
     setLattice(field, value) {
       edit(`Lattice ${field}`, (scene) => ({ ...scene, lattice: { ...scene.lattice, [field]: value } }));
@@ -361,7 +371,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     const duration = scene.animation.duration;
     if (time > duration) time = duration;
     settings.update(scene, directMode);
-    timeline.update(time, duration, playing);
+    timeline.update(time, duration, playing, scene.animation.fps);
     if (!meshReady(scene)) return;
     const target = view.get();
     if (!target) return;
@@ -376,7 +386,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       kind: "ffd",
       title: "FFD lab",
       summary: "Free-form deformation: a mesh in a lattice of control points, animated",
-      hint: "Click a control point, then drag its arrows · drag to orbit · scroll to zoom · Alt+drag the mesh to move a point of it · ?: shortcuts",
+      hint: "Click: select a control point · Shift+click: add one · Drag its arrows: move it · Drag: orbit · Scroll: zoom · Alt+drag the mesh: move a point of it · Space: play · ?: shortcuts",
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),
         stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),

@@ -1,0 +1,49 @@
+import { el } from "../ui/dom.js";
+import type { FfdPanelActions } from "./ffdSettingsPanel.js";
+
+/**
+ * Play / pause and a time slider over the FFD scene's lattice animation, with the time and the
+ * frame (styled as the Motion lab's timeline: .play-button, .scrubber, .time-readout).
+ */
+export class FfdTimeline {
+  readonly element: HTMLElement;
+  private readonly play: HTMLButtonElement;
+  private readonly slider: HTMLInputElement;
+  private readonly readout = el("span", { testId: "ffd-time-readout", className: "time-display" });
+  private readonly frame = el("span", { testId: "ffd-frame-readout", className: "frame-display" });
+
+  constructor(actions: Pick<FfdPanelActions, "togglePlay" | "seek">) {
+    this.play = el("button", {
+      className: "button play-button",
+      testId: "ffd-play",
+      text: "Play",
+      attrs: { type: "button", title: "Play / pause (Space)" },
+    });
+    this.play.addEventListener("click", () => actions.togglePlay());
+    this.slider = el("input", {
+      testId: "ffd-time",
+      className: "scrubber",
+      attrs: { type: "range", min: "0", max: "1", step: "any", "aria-label": "Time" },
+    });
+    this.slider.addEventListener("input", () => actions.seek(Number(this.slider.value)));
+    this.element = el(
+      "div",
+      {
+        className: "timeline ffd-timeline",
+        testId: "ffd-timeline",
+        attrs: { role: "group", "aria-label": "Timeline" },
+      },
+      [this.play, this.slider, el("div", { className: "time-readout" }, [this.readout, this.frame])],
+    );
+  }
+
+  update(time: number, duration: number, playing: boolean, fps: number): void {
+    this.play.textContent = playing ? "Pause" : "Play";
+    this.play.setAttribute("aria-pressed", String(playing));
+    this.slider.max = String(duration);
+    if (document.activeElement !== this.slider || playing) this.slider.value = String(time);
+    this.slider.setAttribute("aria-valuetext", `${time.toFixed(2)} seconds of ${duration.toFixed(2)}`);
+    this.readout.textContent = `t = ${time.toFixed(2)} s / ${duration.toFixed(2)} s`;
+    this.frame.textContent = `frame ${Math.round(time * fps)} of ${Math.round(duration * fps)}`;
+  }
+}
