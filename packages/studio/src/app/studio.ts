@@ -7,9 +7,10 @@ import { readOpenLab } from "../state/openLabMemory.js";
 import { browserStorage, localStorageIfAllowed } from "../state/storage.js";
 import { el } from "../ui/dom.js";
 import { installFileDrop } from "../ui/fileDrop.js";
+import { FirstStepHint } from "../ui/firstStepHint.js";
 import { LabSwitcher } from "../ui/labSwitcher.js";
 import { PanelDrawer } from "../ui/panelDrawer.js";
-import { installShortcuts } from "../ui/shortcuts.js";
+import { installShortcuts, ShortcutsSheet } from "../ui/shortcuts.js";
 import { errorMessage, StatusBar } from "../ui/statusBar.js";
 import { Toolbar } from "../ui/toolbar.js";
 import { StudioCommands } from "./studioCommands.js";
@@ -53,16 +54,32 @@ export function startStudio(root: HTMLElement): void {
     { parameters: "panel-parameters", explain: "panel-explain" },
     localStorageIfAllowed(),
   );
-  workspace.append(left, el("main", { className: "stage" }, [stage, status.element]), drawer.tabs, right);
-  const toolbar = new Toolbar(commands, examples, switcher.element, titleOf, [drawer.toggle]);
+  const uiMemory = localStorageIfAllowed();
+  const firstStep = new FirstStepHint(uiMemory);
+  workspace.append(
+    left,
+    el("main", { className: "stage" }, [firstStep.element, stage, status.element]),
+    drawer.tabs,
+    right,
+  );
+  const sheet = new ShortcutsSheet();
+  const help = el("button", {
+    className: "button help-button",
+    text: "?",
+    testId: "shortcuts-button",
+    attrs: { type: "button", "aria-label": "Keyboard shortcuts", title: "Keyboard shortcuts (?)" },
+  });
+  help.addEventListener("click", () => sheet.show());
+  const toolbar = new Toolbar(commands, examples, switcher.element, titleOf, [drawer.toggle, help]);
   const layout = el("div", { className: "studio" }, [toolbar.element, workspace]);
   root.replaceChildren(layout);
-  installShortcuts(commands);
+  installShortcuts(commands, sheet);
   installFileDrop(document.body, commands);
 
   // Only the open lab's panels are in the document, so ids and test ids stay unique.
   const show = (lab: Lab) => {
     status.setHint(lab.hint);
+    firstStep.show(lab.kind);
     left.replaceChildren(lab.panels.parameters);
     stage.replaceChildren(lab.panels.stage);
     right.replaceChildren(lab.panels.explain);

@@ -1,4 +1,5 @@
 import type { StudioCommands } from "../app/studioCommands.js";
+import { el } from "./dom.js";
 
 /** Whether keys typed here belong to a text or number box (which has its own undo). */
 function isTextEntry(target: EventTarget | null): boolean {
@@ -9,14 +10,90 @@ function isTextEntry(target: EventTarget | null): boolean {
 }
 
 /**
- * Keyboard shortcuts: Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z and Ctrl+Y redo, Delete/Backspace
- * deletes the selected point, Escape clears the selection.
+ * Whether a key with a meaning of its own on this element (Space presses a button, arrows move
+ * a slider or a tab) should be left to it.
  */
-export function installShortcuts(actions: StudioCommands): void {
+function ownsKey(target: EventTarget | null): boolean {
+  if (!(target instanceof Element)) return false;
+  if (target instanceof HTMLInputElement || target instanceof HTMLSelectElement) return true;
+  if (target instanceof HTMLButtonElement || target instanceof HTMLTextAreaElement) return true;
+  if (target.closest('[role="tablist"], summary, [contenteditable="true"]')) return true;
+  return false;
+}
+
+/** The shortcuts, as the `?` sheet lists them. */
+export const SHORTCUTS: readonly { keys: string; what: string }[] = [
+  { keys: "Space", what: "play or pause (labs with a timeline)" },
+  { keys: "← / →", what: "one frame back / forward" },
+  { keys: "Home / End", what: "to the start / the end" },
+  { keys: "Delete or Backspace", what: "remove the selected point" },
+  { keys: "Ctrl+Z", what: "undo" },
+  { keys: "Ctrl+Shift+Z or Ctrl+Y", what: "redo" },
+  { keys: "Escape", what: "leave the current mode, clear the selection, close a menu or sheet" },
+  { keys: "?", what: "show this list" },
+];
+
+/** The `?` sheet: a modal <dialog> listing the shortcuts (Escape or its button closes it). */
+export class ShortcutsSheet {
+  readonly element: HTMLDialogElement;
+
+  constructor() {
+    const close = el("button", {
+      className: "button",
+      text: "Close",
+      testId: "shortcuts-close",
+      attrs: { type: "button" },
+    });
+    this.element = el(
+      "dialog",
+      { className: "shortcuts-sheet", testId: "shortcuts", attrs: { "aria-labelledby": "shortcuts-title" } },
+      [
+        el("h2", { text: "Keyboard shortcuts", attrs: { id: "shortcuts-title" } }),
+        el("table", { className: "shortcuts-table" }, [
+          el(
+            "tbody",
+            {},
+            SHORTCUTS.map((shortcut) =>
+              el("tr", {}, [
+                el("th", { text: shortcut.keys, attrs: { scope: "row" } }),
+                el("td", { text: shortcut.what }),
+              ]),
+            ),
+          ),
+        ]),
+        el("div", { className: "dialog-actions" }, [close]),
+      ],
+    );
+    close.addEventListener("click", () => this.element.close());
+    this.element.addEventListener("click", (event) => {
+      if (event.target === this.element) this.element.close(); // a click on the backdrop
+    });
+  }
+
+  get open(): boolean {
+    return this.element.open;
+  }
+
+  show(): void {
+    if (!this.element.isConnected) document.body.append(this.element);
+    if (!this.element.open) this.element.showModal();
+  }
+}
+
+/**
+ * Keyboard shortcuts (SHORTCUTS): Ctrl/Cmd+Z undo, Ctrl/Cmd+Shift+Z and Ctrl+Y redo,
+ * Delete/Backspace deletes the selected point, Escape clears the selection (a lab's own mode,
+ * such as the Morph lab's hint placing, handles Escape itself), Space/←/→/Home/End drive the
+ * open lab's timeline (Lab.playback), `?` opens the list. Keys that belong to the focused
+ * control (typing in a box, Space on a button, arrows on a slider) are left to it.
+ */
+export function installShortcuts(actions: StudioCommands, sheet = new ShortcutsSheet()): ShortcutsSheet {
   window.addEventListener("keydown", (event) => {
-    if (isTextEntry(event.target)) return;
+    if (event.defaultPrevented || isTextEntry(event.target)) return;
+    if (sheet.open) return; // the modal sheet has the keyboard (Escape closes it natively)
     const mod = event.ctrlKey || event.metaKey;
     const key = event.key.toLowerCase();
+    const playback = actions.lab.playback;
     if (mod && key === "z") {
       event.preventDefault();
       if (event.shiftKey) actions.redo();
@@ -24,12 +101,26 @@ export function installShortcuts(actions: StudioCommands): void {
     } else if (mod && key === "y") {
       event.preventDefault();
       actions.redo();
-    } else if (!mod && (event.key === "Delete" || event.key === "Backspace")) {
+    } else if (mod || event.altKey) {
+      return;
+    } else if (event.key === "Delete" || event.key === "Backspace") {
       if (actions.interaction.selected === null) return;
       event.preventDefault();
       actions.deleteSelected();
     } else if (event.key === "Escape") {
       actions.interaction.select(null);
+    } else if (event.key === "?") {
+      event.preventDefault();
+      sheet.show();
+    } else if (playback && !ownsKey(event.target)) {
+      const step = { ArrowLeft: -1, ArrowRight: 1 }[event.key];
+      if (event.key === " ") playback.toggle();
+      else if (step !== undefined) playback.step(step);
+      else if (event.key === "Home") playback.seek("start");
+      else if (event.key === "End") playback.seek("end");
+      else return;
+      event.preventDefault();
     }
   });
+  return sheet;
 }
