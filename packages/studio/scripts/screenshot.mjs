@@ -1,7 +1,9 @@
 // Takes the README screenshots of the studio at 1280 x 800: docs/images/studio-path-lab.png, the
 // Path lab on its default scene with the pointer on segment 2 (so the Explain panel and the
 // highlighted segment show), and docs/images/studio-motion-lab.png, the Motion lab on the car
-// road (motion-car-road) mid-animation. Run `npm run build -w @animlab/studio` first, then
+// road (motion-car-road) mid-animation; then every lab on its default scene at a phone's, a
+// tablet's and a laptop's size: docs/images/studio/<lab>-<width>x<height>.png (the first-step
+// hints dismissed). Run `npm run build -w @animlab/studio` first, then
 // `npm run screenshot -w @animlab/studio`.
 import { mkdirSync } from "node:fs";
 import { dirname, join } from "node:path";
@@ -12,6 +14,17 @@ import { preview } from "vite";
 const studio = join(dirname(fileURLToPath(import.meta.url)), "..");
 const output = join(studio, "../../docs/images/studio-path-lab.png");
 const motionOutput = join(studio, "../../docs/images/studio-motion-lab.png");
+const sizesOutput = join(studio, "../../docs/images/studio");
+const SIZES = [
+  [390, 844],
+  [1024, 768],
+  [1440, 900],
+];
+const LABS = ["path", "motion", "morph", "ffd"];
+/** Runs in the page before the studio: the first-step hints are dismissed (a clean canvas). */
+const dismissFirstSteps = () => {
+  localStorage.setItem("animlab.studio.firstStepDismissed.v1", '["path","motion","morph","ffd"]');
+};
 /** The Motion lab's picture is taken at this time of the car's 6 s drive (cruising). */
 const MOTION_TIME = 2.6;
 const port = Number(process.env.PORT ?? 4179);
@@ -24,6 +37,7 @@ try {
     args: ["--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
   });
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  await page.addInitScript(dismissFirstSteps);
   await page.goto(`http://127.0.0.1:${port}/`);
   await page.locator("circle.control-point").nth(7).waitFor();
   // Point at segment 2 (core draws 48 chords per segment).
@@ -53,6 +67,29 @@ try {
     .waitFor();
   await page.screenshot({ path: motionOutput });
   console.log(`wrote ${motionOutput}`);
+
+  // Every lab at three sizes.
+  mkdirSync(sizesOutput, { recursive: true });
+  for (const [width, height] of SIZES) {
+    const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1 });
+    await context.addInitScript(dismissFirstSteps);
+    const sized = await context.newPage();
+    await sized.goto(`http://127.0.0.1:${port}/`);
+    await sized.locator("circle.control-point").nth(7).waitFor();
+    for (const lab of LABS) {
+      await sized.locator(`[data-testid="lab-${lab}"]`).click();
+      await sized.locator(`.studio[data-lab="${lab}"]`).waitFor();
+      if (lab === "ffd") await sized.locator('[data-testid="ffd-view-host"] canvas').waitFor();
+      // Two animation frames: the lab has drawn (WebGL included) before the picture is taken.
+      await sized.evaluate(
+        () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+      );
+      const file = join(sizesOutput, `${lab}-${width}x${height}.png`);
+      await sized.screenshot({ path: file });
+      console.log(`wrote ${file}`);
+    }
+    await context.close();
+  }
 } finally {
   await browser?.close();
   await server.close();
