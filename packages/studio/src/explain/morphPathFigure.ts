@@ -1,6 +1,7 @@
-import { type Morph, type MorphScene, perimeter } from "@animlab/core";
+import { type Morph, type MorphMethodName, type MorphScene, perimeter } from "@animlab/core";
 import { el } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
+import { panelSection } from "../ui/panelSection.js";
 import { ExplainFigure } from "./figure.js";
 import { morphWithMethod, type VertexPaths, vertexPaths } from "./morphVertexPaths.js";
 
@@ -14,6 +15,26 @@ interface Built {
   pair: number;
   linearPaths: VertexPaths;
   vectorPaths: VertexPaths;
+}
+
+/**
+ * What the closure-gap line says, for the method shown in the lab: the figure always draws the
+ * vector method's chain (the method that has the gap), and the text says how the shown method
+ * relates to it.
+ */
+function gapText(method: MorphMethodName, time: number, edges: number, gap: number, percent: number): string {
+  const at = `t = ${formatFixed(time, 3)}`;
+  const chain = `the chain of ${edges} edges ends ${formatNumber(gap, 3)} from P0 (${formatFixed(percent, 2)} % of the perimeter)`;
+  switch (method) {
+    case "vector":
+      return `Vector method at ${at}: ${chain}. The intrinsic method removes it by adjusting the edge lengths; linear interpolation has none (its points are interpolated directly).`;
+    case "intrinsic":
+      return `Intrinsic method (shown) at ${at}: its edges are adjusted by least squares so the outline closes, with no gap. Drawn for comparison is the vector method's in-between: ${chain}.`;
+    case "linear":
+      return `Linear method (shown) at ${at}: its points are interpolated directly, so the outline stays closed, with no gap. Drawn for comparison is the vector method's in-between: ${chain}.`;
+    case "feature-spline":
+      return `Feature points + spline (shown) at ${at}: its feature polygon is interpolated like the vector method, so it can have a gap too. Drawn is the vector method on every point: ${chain}.`;
+  }
 }
 
 function flat(paths: readonly Float64Array[], ...more: ArrayLike<number>[]): number[] {
@@ -46,21 +67,27 @@ export class MorphPathFigure {
 
   constructor() {
     this.gap = el("p", { className: "hint", testId: "morph-gap-explained" });
-    this.element = el("section", { className: "panel-section", testId: "morph-paths" }, [
-      el("h3", { text: "Vertex paths: why linear shrinks a turning shape" }),
-      el("p", { className: "hint" }, [
-        el("span", { className: "legend-swatch chord" }),
-        " linear: each vertex on the straight chord from start to end, so a turning edge is cut short in the middle; ",
-        el("span", { className: "legend-swatch" }),
-        " vector: edge lengths and angles interpolated, the vertices swing round on arcs and the edges keep their length.",
-      ]),
-      this.figure.element,
-      el("p", { className: "hint" }, [
-        el("span", { className: "legend-swatch gap" }),
-        " closure gap: the vector in-between (grey) chains its n edges from P0; for a closed outline the chain's end misses P0 by this much.",
-      ]),
-      this.gap,
-    ]);
+    this.element = panelSection(
+      {
+        id: "morph.explain.paths",
+        title: "Vertex paths: why linear shrinks a turning shape",
+        testId: "morph-paths",
+      },
+      [
+        el("p", { className: "hint" }, [
+          el("span", { className: "legend-swatch chord" }),
+          " linear: each vertex on the straight chord from start to end, so a turning edge is cut short in the middle; ",
+          el("span", { className: "legend-swatch" }),
+          " vector: edge lengths and angles interpolated, the vertices swing round on arcs and the edges keep their length.",
+        ]),
+        this.figure.element,
+        el("p", { className: "hint" }, [
+          el("span", { className: "legend-swatch gap" }),
+          " closure gap: the vector in-between (grey) chains its n edges from P0; for a closed outline the chain's end misses P0 by this much.",
+        ]),
+        this.gap,
+      ],
+    );
   }
 
   update(scene: MorphScene, morph: Morph, time: number): void {
@@ -112,7 +139,7 @@ export class MorphPathFigure {
       );
       const length = perimeter(points, true);
       this.gap.dataset.value = String(gap);
-      this.gap.textContent = `Vector method at t = ${formatFixed(time, 3)}: the chain of ${n} edges ends ${formatNumber(gap, 3)} from P0 (${formatFixed(length > 0 ? (100 * gap) / length : 0, 2)} % of the perimeter). The intrinsic method removes it by adjusting the edge lengths; linear interpolation has none (its points are interpolated directly).`;
+      this.gap.textContent = gapText(scene.morph.method, time, n, gap, length > 0 ? (100 * gap) / length : 0);
     } else {
       delete this.gap.dataset.value;
       this.gap.textContent = scene.closed

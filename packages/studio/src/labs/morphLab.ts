@@ -1,7 +1,13 @@
-import { type MorphScene, morphSceneDrawing, parseSceneOfKind } from "@animlab/core";
+import {
+  type Morph,
+  type MorphMethodName,
+  type MorphScene,
+  morphSceneDrawing,
+  parseSceneOfKind,
+} from "@animlab/core";
 import "../morph/morph.css";
 import { MorphActions } from "../morph/morphActions.js";
-import { MorphExplainPanel } from "../morph/morphExplainPanel.js";
+import { type ExplainedMorphs, MorphExplainPanel } from "../morph/morphExplainPanel.js";
 import { morphSceneModel, SceneMorphCache } from "../morph/morphSceneModel.js";
 import { type CompareMethod, MORPH_METHODS, MorphSettingsPanel } from "../morph/morphSettingsPanel.js";
 import { MorphCompareView, MorphView } from "../morph/morphView.js";
@@ -10,8 +16,10 @@ import { Timeline } from "../motion/timeline.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
 import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
-import { el, uniqueId } from "../ui/dom.js";
+import { el } from "../ui/dom.js";
+import { CheckboxField } from "../ui/fields.js";
 import { installLabFileDrop } from "../ui/fileDrop.js";
+import { formatFixed } from "../ui/format.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
@@ -82,17 +90,30 @@ export function createMorphLab(context: LabContext): LabStartup {
   interaction.changed.on(() => changed.emit());
   actions.keyChanged.on(() => changed.emit());
 
-  /** The view shows the single in-between at the clock's time (else the onion skin). */
+  /**
+   * The view shows the single in-between at the clock's time (else the onion skin). Playing or
+   * scrubbing turns it on and says so in the status line, unless the user turned it off since
+   * the scene was loaded: then the onion skin stays while the timeline moves.
+   */
   let atTime = false;
-  const atTimeId = uniqueId("morph-at-time");
-  const atTimeBox = el("input", { testId: "morph-at-time", attrs: { type: "checkbox", id: atTimeId } });
-  atTimeBox.addEventListener("change", () => {
-    atTime = atTimeBox.checked;
-    changed.emit();
+  let atTimeTurnedOff = false;
+  const atTimeBox = new CheckboxField({
+    testId: "morph-at-time",
+    label: "Show the in-between at the timeline's time",
+    onChange: (checked) => {
+      atTime = checked;
+      if (!checked) atTimeTurnedOff = true;
+      changed.emit();
+    },
   });
+  const atTimeNote = el("span", { className: "hint morph-at-time-note", testId: "morph-at-time-note" });
   clock.changed.on(() => {
-    // Scrubbing or playing shows the in-between at that time.
-    if (clock.playing || clock.time > 0) atTime = true;
+    if (!atTime && !atTimeTurnedOff && (clock.playing || clock.time > 0)) {
+      atTime = true;
+      status.info(
+        `${clock.playing ? "Playing" : "Scrubbing"}: the view shows one in-between. Untick "Show the in-between at the timeline's time" for the onion skin.`,
+      );
+    }
     changed.emit();
   });
 
@@ -105,17 +126,41 @@ export function createMorphLab(context: LabContext): LabStartup {
   const compareView = new MorphCompareView();
   const compareTitle = el("div", { className: "morph-pane-title", testId: "morph-compare-title" });
   const mainTitle = el("div", { className: "morph-pane-title", testId: "morph-main-title" });
+  const mainPane = el("div", { className: "morph-pane", testId: "morph-main-pane" }, [
+    mainTitle,
+    view.element,
+  ]);
   const comparePane = el("div", { className: "morph-pane", testId: "morph-compare-pane" }, [
     compareTitle,
     compareView.element,
   ]);
-  const panes = el("div", { className: "view-host morph-panes", testId: "view-host" }, [
-    el("div", { className: "morph-pane" }, [mainTitle, view.element]),
-    comparePane,
-  ]);
+  const paneList = el("div", { className: "morph-pane-list" }, [mainPane, comparePane]);
+  const panes = el("div", { className: "view-host morph-panes", testId: "view-host" }, [paneList]);
   const timeline = new Timeline(clock, () => store.scene.morph.fps);
   const explain = new MorphExplainPanel();
   const labelOf = (method: string) => MORPH_METHODS.find((m) => m.value === method)?.label ?? method;
+
+  /** The scene morphed by the compared method: built once per scene and method. */
+  let compared: {
+    base: MorphScene;
+    method: MorphMethodName;
+    result: { scene: MorphScene; morph: Morph } | { error: string };
+  } | null = null;
+  const comparedMorph = (scene: MorphScene, method: MorphMethodName) => {
+    if (compared?.base !== scene || compared.method !== method) {
+      // Only the method differs from a scene core accepted: the schema holds for it too, and
+      // core's build says whether the method can morph these keyframes.
+      const other: MorphScene = { ...scene, morph: { ...scene.morph, method } };
+      let result: { scene: MorphScene; morph: Morph } | { error: string };
+      try {
+        result = { scene: other, morph: cache.get(other) };
+      } catch (error) {
+        result = { error: errorMessage(error) };
+      }
+      compared = { base: scene, method, result };
+    }
+    return compared.result;
+  };
 
   const render = () => {
     const scene = store.scene;
@@ -126,25 +171,40 @@ export function createMorphLab(context: LabContext): LabStartup {
     const time = range(scene).t0 + clock.time;
     const options = { view: store.view, ...(atTime ? { time } : {}) };
     view.render(morphSceneDrawing(scene, { ...options, built }));
-    mainTitle.textContent = labelOf(scene.morph.method);
+    const shown = atTime ? `at t = ${formatFixed(time, 3)}` : "onion skin";
+    mainTitle.textContent = `${labelOf(scene.morph.method)} · ${shown}`;
+    mainTitle.dataset.method = scene.morph.method;
     comparePane.hidden = compare === "none";
+    panes.dataset.panes = compare === "none" ? "1" : "2";
+    let explained: ExplainedMorphs["compare"] = null;
     if (compare !== "none") {
-      try {
-        const other = model.parse({ ...scene, morph: { ...scene.morph, method: compare } });
+      const other = comparedMorph(scene, compare);
+      compareTitle.dataset.method = compare;
+      if ("morph" in other) {
         compareView.render(
-          morphSceneDrawing(other, { ...options, built: cache.get(other) }),
+          morphSceneDrawing(other.scene, { ...options, built: other.morph }),
           labelOf(compare),
         );
-        compareTitle.textContent = labelOf(compare);
-      } catch (error) {
-        compareTitle.textContent = `${labelOf(compare)}: ${errorMessage(error)}`;
+        compareTitle.textContent = `${labelOf(compare)} · ${shown}`;
+        explained = { method: compare, morph: other.morph };
+      } else {
+        compareTitle.textContent = `${labelOf(compare)}: ${other.error}`;
+        explained = {
+          method: compare,
+          error: `${labelOf(compare)} cannot morph these keyframes: ${other.error}`,
+        };
       }
     }
-    atTimeBox.checked = atTime;
+    atTimeBox.setChecked(atTime);
+    atTimeNote.textContent = atTime
+      ? "The view shows one in-between; turn this off for the onion skin."
+      : atTimeTurnedOff
+        ? "Onion skin: the timeline moves the quality figures' time only."
+        : "Playing or scrubbing the timeline turns this on.";
     settings.update(scene);
     settings.compare.setValue(compare);
     timeline.update();
-    explain.update(scene, built, time);
+    explain.update({ scene, morph: built, compare: explained }, time);
   };
 
   // An .svg file dropped on the stage is imported into the edited keyframe (other files go on
@@ -152,13 +212,7 @@ export function createMorphLab(context: LabContext): LabStartup {
   const stage = el("div", { className: "morph-stage", testId: "morph-stage" }, [
     panes,
     timeline.element,
-    el("div", { className: "field checkbox-field morph-at-time-field" }, [
-      atTimeBox,
-      el("label", {
-        text: "Show the in-between at the timeline's time (else the onion skin)",
-        attrs: { for: atTimeId },
-      }),
-    ]),
+    el("div", { className: "morph-at-time-field" }, [atTimeBox.element, atTimeNote]),
   ]);
   const draggingSvg = (event: DragEvent) =>
     [...(event.dataTransfer?.items ?? [])].some(
@@ -193,6 +247,7 @@ export function createMorphLab(context: LabContext): LabStartup {
         clock.pause();
         clock.seek(0);
         atTime = false;
+        atTimeTurnedOff = false;
         return true;
       },
       hidden: () => clock.pause(),

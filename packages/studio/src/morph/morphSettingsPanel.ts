@@ -1,7 +1,8 @@
 import type { MorphMethodName, MorphScene } from "@animlab/core";
-import { el, uniqueId } from "../ui/dom.js";
+import { el } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
 import { hiddenFileInput } from "../ui/fileInput.js";
+import { panelSection } from "../ui/panelSection.js";
 import type { MorphActions } from "./morphActions.js";
 import { hintLetter, withDisplay, withMorph } from "./morphEdits.js";
 
@@ -21,7 +22,7 @@ export type CompareMethod = MorphMethodName | "none";
  */
 export class MorphSettingsPanel {
   readonly element: HTMLElement;
-  private readonly keyframe: HTMLSelectElement;
+  private readonly keyframe: SelectField<string>;
   private readonly method: SelectField<MorphMethodName>;
   private readonly inbetweens: SliderField;
   private readonly anchor: SelectField<"first" | "centroid">;
@@ -33,17 +34,19 @@ export class MorphSettingsPanel {
   private readonly showVertexPaths: CheckboxField;
   readonly compare: SelectField<CompareMethod>;
   private readonly placeHint: HTMLButtonElement;
-  private readonly importChoice: HTMLSelectElement;
-  private readonly importChoiceField: HTMLElement;
+  private readonly importChoice: SelectField<string>;
   private readonly hintList: HTMLElement;
 
   constructor(
     private readonly actions: MorphActions,
     onCompare: (method: CompareMethod) => void,
   ) {
-    const keyId = uniqueId("morph-keyframe");
-    this.keyframe = el("select", { testId: "morph-keyframe", className: "control", attrs: { id: keyId } });
-    this.keyframe.addEventListener("change", () => actions.setActiveKey(Number(this.keyframe.value)));
+    this.keyframe = new SelectField<string>({
+      testId: "morph-keyframe",
+      label: "Edit keyframe",
+      options: [],
+      onChange: (key) => actions.setActiveKey(Number(key)),
+    });
     const svgInput = hiddenFileInput(
       "morph-import-svg-input",
       ".svg,image/svg+xml",
@@ -54,6 +57,7 @@ export class MorphSettingsPanel {
     );
     const importButton = el("button", {
       testId: "morph-import-svg",
+      className: "button small",
       text: "Import SVG shape…",
       attrs: {
         type: "button",
@@ -62,21 +66,15 @@ export class MorphSettingsPanel {
       },
     });
     importButton.addEventListener("click", () => svgInput.click());
-    const choiceId = uniqueId("morph-import-choice");
-    this.importChoice = el("select", {
+    this.importChoice = new SelectField<string>({
       testId: "morph-import-choice",
-      className: "control",
-      attrs: { id: choiceId },
+      label: "Imported shape",
+      options: [],
+      onChange: (index) => actions.chooseImportedShape(Number(index)),
     });
-    this.importChoice.addEventListener("change", () =>
-      actions.chooseImportedShape(Number(this.importChoice.value)),
-    );
-    this.importChoiceField = el("div", { className: "field select-field" }, [
-      el("label", { text: "Imported shape", attrs: { for: choiceId } }),
-      this.importChoice,
-    ]);
     this.placeHint = el("button", {
       testId: "morph-place-hint",
+      className: "button small morph-place-hint",
       text: "Place hint",
       attrs: {
         type: "button",
@@ -100,6 +98,7 @@ export class MorphSettingsPanel {
       max: 30,
       step: 1,
       numberMax: 200,
+      hint: "Shapes drawn between two keyframes (the onion skin)",
       onInput: (inbetweens) =>
         actions.edit("In-betweens", (s) => withMorph(s, { inbetweens }), { mergeKey: "morph-inbetweens" }),
       onEnd: () => actions.store.closeGroup(),
@@ -136,7 +135,7 @@ export class MorphSettingsPanel {
     });
     this.timing = new SelectField({
       testId: "morph-timing",
-      label: "Timing",
+      label: "Timing (three or more keyframes)",
       options: [
         { value: "linear", label: "Linear" },
         { value: "smooth", label: "Smooth (C1 through the keys)" },
@@ -166,37 +165,50 @@ export class MorphSettingsPanel {
       options: [{ value: "none", label: "— none —" }, ...MORPH_METHODS],
       onChange: onCompare,
     });
-    this.element = el("section", { className: "panel morph-settings", testId: "morph-settings" }, [
-      el("h2", { text: "Morph" }),
-      el("div", { className: "field select-field" }, [
-        el("label", { text: "Edit keyframe", attrs: { for: keyId } }),
-        this.keyframe,
+    this.element = el("div", { className: "parameter-panel morph-settings", testId: "morph-settings" }, [
+      el("h2", { text: "Parameters" }),
+      panelSection({ id: "morph.keyframes", title: "Keyframes" }, [
+        this.keyframe.element,
+        el("p", {
+          className: "hint",
+          text: "Drag a point to move it. Click near the outline to insert a point into that edge (away from an open outline: add one at its end); Shift+click inserts into the nearest edge; Delete removes the selected point. With index correspondence every keyframe gets or loses the point at the same index.",
+        }),
+        el("div", { className: "morph-button-row" }, [importButton, svgInput]),
+        this.importChoice.element,
       ]),
-      el("div", { className: "field morph-import-field" }, [importButton, svgInput]),
-      this.importChoiceField,
-      el("p", {
-        className: "hint",
-        text: "Drag a point of the edited keyframe; click to add a point, Shift+click to insert one into the nearest edge, Delete removes the selected point. With index correspondence a point is added or removed at the same index in every keyframe.",
-      }),
-      el("p", {
-        className: "hint morph-legend",
-        testId: "morph-legend",
-        text: "Colours: start keyframe pink, middle keyframes violet, end keyframe blue, in-betweens grey.",
-      }),
-      this.method.element,
-      this.inbetweens.element,
-      this.anchor.element,
-      this.turn.element,
-      this.correspondence.element,
-      this.timing.element,
-      el("h3", { text: "Hints" }),
-      el("div", { className: "field morph-hint-field" }, [this.placeHint]),
-      this.hintList,
-      el("h3", { text: "Show" }),
-      this.showPoints.element,
-      this.showCorrespondence.element,
-      this.showVertexPaths.element,
-      this.compare.element,
+      panelSection({ id: "morph.method", title: "Method" }, [
+        this.method.element,
+        this.inbetweens.element,
+        this.anchor.element,
+        this.turn.element,
+        this.timing.element,
+      ]),
+      panelSection({ id: "morph.correspondence", title: "Correspondence" }, [
+        this.correspondence.element,
+        el("p", {
+          className: "hint",
+          text: "Hints pin a point of one keyframe to a point of the next (like shape hints).",
+        }),
+        el("div", { className: "morph-button-row" }, [this.placeHint]),
+        this.hintList,
+      ]),
+      panelSection({ id: "morph.display", title: "Show" }, [
+        this.showPoints.element,
+        this.showCorrespondence.element,
+        this.showVertexPaths.element,
+        el("p", {
+          className: "hint morph-legend",
+          testId: "morph-legend",
+          text: "Colours: start keyframe pink, middle keyframes violet, end keyframe blue, in-betweens grey.",
+        }),
+      ]),
+      panelSection({ id: "morph.compare", title: "Compare" }, [
+        this.compare.element,
+        el("p", {
+          className: "hint",
+          text: "A second pane draws the same keyframes with another method; the Explain panel gives both methods' quality figures side by side.",
+        }),
+      ]),
     ]);
   }
 
@@ -209,16 +221,13 @@ export class MorphSettingsPanel {
 
   update(scene: MorphScene): void {
     const key = this.actions.activeKey;
-    const labels = scene.keyframes.map(
-      (k, i) => `Keyframe ${i + 1} (t = ${k.time}${k.shape.name ? `, ${k.shape.name}` : ""})`,
+    this.keyframe.setOptions(
+      scene.keyframes.map((k, i) => ({
+        value: String(i),
+        label: `Keyframe ${i + 1} (t = ${k.time}${k.shape.name ? `, ${k.shape.name}` : ""})`,
+      })),
     );
-    const current = [...this.keyframe.options].map((o) => o.textContent);
-    if (current.join("\n") !== labels.join("\n")) {
-      this.keyframe.replaceChildren(
-        ...labels.map((text, i) => el("option", { text, attrs: { value: String(i) } })),
-      );
-    }
-    this.keyframe.value = String(key);
+    this.keyframe.setValue(String(key));
     const { morph, display } = scene;
     this.method.setValue(morph.method);
     this.inbetweens.setValue(morph.inbetweens);
@@ -228,15 +237,15 @@ export class MorphSettingsPanel {
     this.timing.setValue(morph.timing);
     this.timing.setDisabled(scene.keyframes.length < 3);
     const imported = this.actions.importedShapes;
-    this.importChoiceField.hidden = !imported || imported.candidates.length < 2;
+    this.importChoice.element.hidden = !imported || imported.candidates.length < 2;
     if (imported) {
-      const labels = imported.candidates.map((c) => `${c.label} (${c.outline.points.length} points)`);
-      const current = [...this.importChoice.options].map((o) => o.textContent);
-      if (current.join("\n") !== labels.join("\n"))
-        this.importChoice.replaceChildren(
-          ...labels.map((text, i) => el("option", { text, attrs: { value: String(i) } })),
-        );
-      this.importChoice.value = String(imported.index);
+      this.importChoice.setOptions(
+        imported.candidates.map((c, i) => ({
+          value: String(i),
+          label: `${c.label} (${c.outline.points.length} points)`,
+        })),
+      );
+      this.importChoice.setValue(String(imported.index));
     }
     this.placeHint.setAttribute("aria-pressed", String(this.actions.hintMode));
     this.placeHint.textContent = this.actions.hintMode ? "Placing hints (click to stop)" : "Place hint";
@@ -248,7 +257,7 @@ export class MorphSettingsPanel {
         ...items.map((text, h) => {
           const remove = el("button", {
             testId: `morph-hint-remove-${h}`,
-            className: "morph-hint-remove",
+            className: "button small morph-hint-remove",
             text: "×",
             attrs: {
               type: "button",

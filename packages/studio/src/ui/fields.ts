@@ -131,6 +131,7 @@ export interface SelectFieldOptions<T extends string> {
 export class SelectField<T extends string> {
   readonly element: HTMLElement;
   readonly select: HTMLSelectElement;
+  private values: readonly T[];
 
   constructor(options: SelectFieldOptions<T>) {
     const id = uniqueId(options.testId);
@@ -139,9 +140,9 @@ export class SelectField<T extends string> {
       { testId: options.testId, className: "control", attrs: { id } },
       options.options.map((option) => el("option", { text: option.label, attrs: { value: option.value } })),
     );
-    const values = options.options.map((option) => option.value);
+    this.values = options.options.map((option) => option.value);
     this.select.addEventListener("change", () => {
-      const value = values.find((v) => v === this.select.value);
+      const value = this.values.find((v) => v === this.select.value);
       if (value !== undefined) options.onChange(value);
     });
     this.element = el("div", { className: "field select-field" }, [
@@ -152,6 +153,24 @@ export class SelectField<T extends string> {
 
   setValue(value: T): void {
     this.select.value = value;
+  }
+
+  /**
+   * Replaces the options (e.g. one per keyframe of the scene) when they differ from the shown
+   * ones; the selected value is kept if it is still offered.
+   */
+  setOptions(options: readonly { value: T; label: string }[]): void {
+    const shown = [...this.select.options];
+    const same =
+      shown.length === options.length &&
+      options.every((o, i) => shown[i]!.value === o.value && shown[i]!.textContent === o.label);
+    if (same) return;
+    const selected = this.select.value;
+    this.values = options.map((option) => option.value);
+    this.select.replaceChildren(
+      ...options.map((option) => el("option", { text: option.label, attrs: { value: option.value } })),
+    );
+    if (this.values.includes(selected as T)) this.select.value = selected;
   }
 
   setDisabled(disabled: boolean): void {
