@@ -78,6 +78,7 @@ export { vertexNormals } from "./ffd/meshNormals.js";
 export { emptyBounds, growBounds } from "./ffd/positionBounds.js";
 export { cylinderMesh, planeMesh, type TriangleMesh } from "./ffd/proceduralMeshes.js";
 export { angleAbout, rotateAbout, rotationMinimizingNormals } from "./frames/rotationMinimizingFrames.js";
+export { type NearestEdge, nearestEdge } from "./geometry/nearestEdge.js";
 export {
   type Dimension,
   type PointList,

@@ -1,4 +1,4 @@
-import { type Drawing, HIGHLIGHT_COLOR, type Shape, toScene, toView } from "@animlab/core";
+import { type Drawing, HIGHLIGHT_COLOR, nearestEdge, type Shape, toScene, toView } from "@animlab/core";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import { SVG_NS } from "../ui/svg.js";
 import { editorSvg, grabRadius, PointDragGesture, pointWithinGrab } from "../view2d/pointDrag.js";
@@ -8,11 +8,15 @@ import { hintLetter } from "./morphEdits.js";
 
 type Point = [number, number];
 
+/** A click within this many grab radii of an open outline's edge inserts into that edge. */
+const EDGE_INSERT_FACTOR = 1.5;
+
 /**
  * The Morph lab's editing view: core's morph drawing as live SVG, with the edited keyframe's
  * points on top as handles (circle.control-point). Drag a handle to move the point (one undo
- * step per drag), click empty canvas to append a point, Shift+click to insert one into the
- * nearest edge of the edited keyframe. The view transform is held still while editing.
+ * step per drag); a click off the points inserts one into the nearest edge of the edited
+ * keyframe (a closed outline always, an open one when the click is near an edge or with Shift;
+ * else it is appended). The view transform is held still while editing.
  */
 export class MorphView {
   readonly element: SVGSVGElement;
@@ -23,7 +27,7 @@ export class MorphView {
     const svg = editorSvg(
       "path-view morph-view",
       "morph-view",
-      "Morph view. Drag a point of the edited keyframe to move it, click to add a point, Shift+click to insert one into the nearest edge.",
+      "Morph view. Drag a point of the edited keyframe to move it; click near its outline to insert a point into that edge, Shift+click to insert one into the nearest edge.",
     );
     this.element = svg;
     this.renderer = new SvgDrawingRenderer(svg);
@@ -37,11 +41,7 @@ export class MorphView {
         this.actions.movePoint(index, this.round(point), mergeKey);
       },
       dragEnded: () => this.actions.store.closeGroup(),
-      clicked: (at, shift) => {
-        const point = this.round(toScene(this.view, at[0], at[1]));
-        if (shift) this.actions.insertPoint(this.nearestEdge(point) + 1, point);
-        else this.actions.appendPoint(point);
-      },
+      clicked: (at, shift) => this.onClick(at, shift),
     });
     svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
     svg.addEventListener("pointermove", (event) => {
@@ -202,28 +202,27 @@ export class MorphView {
     this.gesture.down(event, at);
   }
 
-  /** The edge (i, i + 1) of the edited keyframe nearest to `p` (scene units). */
-  private nearestEdge(p: Point): number {
-    const points = this.points;
-    const closed = this.actions.store.scene.closed;
-    const edges = closed ? points.length : points.length - 1;
-    let best = 0;
-    let bestDistance = Number.POSITIVE_INFINITY;
-    for (let i = 0; i < edges; i++) {
-      const a = points[i]!;
-      const b = points[(i + 1) % points.length]!;
-      const dx = b[0] - a[0];
-      const dy = b[1] - a[1];
-      const length2 = dx * dx + dy * dy;
-      const u =
-        length2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2)) : 0;
-      const d = Math.hypot(a[0] + u * dx - p[0], a[1] + u * dy - p[1]);
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = i;
-      }
+  /**
+   * A click off the points adds one to the edited keyframe. It goes into the nearest edge (core's
+   * nearestEdge, on the points as drawn) when the outline is closed, when the click is within
+   * EDGE_INSERT_FACTOR grab radii of an edge of an open outline, or with Shift; otherwise (away
+   * from an open outline) it is appended after the last point.
+   */
+  private onClick(at: [number, number], shift: boolean): void {
+    const point = this.round(toScene(this.view, at[0], at[1]));
+    const count = this.points.length;
+    const drawn = new Float64Array(2 * count);
+    for (let i = 0; i < count; i++) {
+      const [x, y] = this.centreOf(i);
+      drawn[2 * i] = x;
+      drawn[2 * i + 1] = y;
     }
-    return best;
+    const closed = this.actions.store.scene.closed;
+    const near = count >= 2 ? nearestEdge(drawn, closed, at) : null;
+    const intoEdge =
+      near !== null && (shift || closed || near.distance <= EDGE_INSERT_FACTOR * grabRadius(this.element));
+    if (intoEdge) this.actions.insertPoint(near.edge + 1, point);
+    else this.actions.appendPoint(point);
   }
 }
 
