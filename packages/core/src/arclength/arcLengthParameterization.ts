@@ -11,8 +11,10 @@ import { speedMinima } from "./speedMinima.js";
  *   lengths, with A evaluated by adaptive quadrature (exact to the tolerance; ~µs per query).
  * - `bisection`: the course's method (bisection on u, A by quadrature); a reference.
  * - `table`: real-time. A precomputed table of (u, s, du/ds) nodes per segment, cubic Hermite
- *   interpolation of u(s) with du/ds = 1/|Q'(u)|, then one Newton correction with an 8-point
- *   Gauss-Legendre A; u(s) is C1, so the speed of an object driven through it is continuous.
+ *   interpolation of u(s) with du/ds = 1/|Q'(u)|, then one Newton correction whose A is the
+ *   node's exact length plus a 4-point Gauss-Legendre integral over the short interval
+ *   (shortSpeedIntegral, accurate to rounding there); u(s) is C1, so the speed of an object
+ *   driven through it is continuous.
  */
 export type InversionMode = "newton" | "bisection" | "table";
 export const INVERSION_MODES: readonly InversionMode[] = ["newton", "bisection", "table"];
