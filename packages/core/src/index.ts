@@ -152,15 +152,19 @@ export {
   axisTicks,
   niceRange,
   niceStep,
+  PLOT_MARGIN,
   type PlotDrawing,
   type PlotLayout,
+  type PlotMargin,
   type PlotRect,
   type PlotSeries,
   type PlotSpec,
+  type PlotStyle,
   plotDrawing,
   plotShapes,
   tickLabel,
 } from "./render/plotDrawing.js";
+export { type PlotFrame, plotDataX, plotDataY, plotPixelX, plotPixelY } from "./render/plotFrame.js";
 export {
   drawingToSvg,
   escapeXml,
@@ -209,7 +213,12 @@ export {
   sampleMotionScene,
   uniformParameterPositions,
 } from "./scene/sampleMotion.js";
-export { type PathSample, samplePathScene } from "./scene/samplePath.js";
+export {
+  type PathSample,
+  type PathSegmentSample,
+  samplePathScene,
+  samplePathSegment,
+} from "./scene/samplePath.js";
 export { sampleScene, sceneDrawing } from "./scene/sceneDispatch.js";
 export {
   type CurveSpec,

@@ -83,13 +83,24 @@ export function angleBetween(a: Point, b: Point): number {
   return (Math.acos(Math.max(-1, Math.min(1, cosine))) * 180) / Math.PI;
 }
 
-/** The points of a plot's polyline, in its SVG's user units. */
+/** The points of a plot's polyline (core's plot drawing, data-tag = the series), in its SVG's user units. */
 export async function plotPoints(page: Page, name: "s" | "v" | "a"): Promise<Point[]> {
-  return parsePoints(await page.getByTestId(`plot-${name}-line`).getAttribute("points"));
+  return parsePoints(
+    await page
+      .locator(`[data-testid="plot-${name}"] polyline.curve[data-tag="${name}"]`)
+      .getAttribute("points"),
+  );
 }
 
-/** The page position of an SVG element's centre (e.g. a key of the speed editor). */
+/**
+ * The page position of an SVG element's centre (e.g. a key of the speed editor), with the whole
+ * speed editor scrolled into view first (the speed panel scrolls inside the plots area), so
+ * later points of the same graph are where they were.
+ */
 export async function centreOnPage(locator: Locator): Promise<Point> {
+  await locator.evaluate((node) =>
+    (node.closest("svg.speed-editor") ?? node).scrollIntoView({ block: "nearest", inline: "nearest" }),
+  );
   const box = await locator.boundingBox();
   if (!box) throw new Error("element not visible");
   return [box.x + box.width / 2, box.y + box.height / 2];
@@ -99,6 +110,9 @@ export async function centreOnPage(locator: Locator): Promise<Point> {
 export async function speedGraphToPage(page: Page, t: number, s: number): Promise<Point> {
   // The editor's plot area: its frame rectangle.
   const frame = page.getByTestId("speed-editor").locator("rect.plot-frame");
+  await page
+    .getByTestId("speed-editor")
+    .evaluate((node) => node.scrollIntoView({ block: "nearest", inline: "nearest" }));
   const box = await frame.boundingBox();
   if (!box) throw new Error("speed editor not visible");
   return [box.x + t * box.width, box.y + (1 - s) * box.height];

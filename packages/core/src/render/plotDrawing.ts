@@ -1,24 +1,22 @@
 import { AnimlabInputError } from "../errors.js";
 import type { Drawing, Shape } from "./drawing.js";
 import { GUIDE_COLOR, seriesColor } from "./palette.js";
+import { type AxisRange, type PlotFrame, plotPixelX, plotPixelY } from "./plotFrame.js";
+
+export type { AxisRange } from "./plotFrame.js";
 
 /**
  * Line plots as display lists (axes, ticks, tick labels, one polyline per series), for the
  * figures of real computed data: s(t), v(t), a(t) of a motion, A(u) against u, … The same
- * Drawing goes to SVG and PNG like every other picture. Presentation only: the data are
- * computed elsewhere (core's math) and passed in.
+ * Drawing goes to SVG and PNG like every other picture, and the studio draws its live plots
+ * with it (adding only a pointer overlay). Presentation only: the data are computed elsewhere
+ * (core's math) and passed in.
  *
- * A value v of the axis range [min, max] is mapped linearly onto the plot rectangle:
+ * A value of the axis range [min, max] is mapped linearly onto the plot rectangle (plotFrame.ts
+ * has the maps and their inverses):
  *   px = left + (x - xMin) / (xMax - xMin) * (right - left),
  *   py = bottom - (y - yMin) / (yMax - yMin) * (bottom - top)     (y up on the page).
  */
-
-/** An axis range rounded out to whole ticks: min and max are multiples of step. */
-export interface AxisRange {
-  min: number;
-  max: number;
-  step: number;
-}
 
 /** A round step (1, 2 or 5 times a power of ten) giving about `count` intervals over `span`. */
 export function niceStep(span: number, count: number): number {
@@ -104,24 +102,37 @@ export interface PlotRect {
   height: number;
 }
 
-export interface PlotLayout {
+/** The plot's shapes and its frame: the data rectangle (inside the margins) and axis ranges. */
+export interface PlotLayout extends PlotFrame {
   shapes: Shape[];
-  xRange: AxisRange;
-  yRange: AxisRange;
-  /** The data rectangle (inside the margins for labels). */
-  plot: { left: number; right: number; top: number; bottom: number };
 }
 
-const MARGIN = { left: 62, right: 16, top: 44, bottom: 40 };
+/** Space around the data rectangle for the title, tick labels and axis labels (pixels). */
+export interface PlotMargin {
+  left: number;
+  right: number;
+  top: number;
+  bottom: number;
+}
+
+/** The report figures' margins: room for a title line, a y label above the axis and an x label. */
+export const PLOT_MARGIN: Readonly<PlotMargin> = { left: 62, right: 16, top: 44, bottom: 40 };
+
+export interface PlotStyle {
+  /** Default PLOT_MARGIN. A compact plot (the studio's) passes smaller ones and empty labels. */
+  margin?: PlotMargin;
+}
 const TEXT_COLOR = "#222222";
 const AXIS_COLOR = "#444444";
 
 /**
  * The shapes of one plot inside `rect` (several plots can share a Drawing): a frame, ticks with
  * labels on both axes, a light zero line, the series as polylines, the title, axis labels and a
- * legend (top left, inside the frame) when more than one series is labelled.
+ * legend (top left, inside the frame) when more than one series is labelled. An empty title or
+ * axis label draws nothing.
  */
-export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
+export function plotShapes(spec: PlotSpec, rect: PlotRect, style: PlotStyle = {}): PlotLayout {
+  const margin = style.margin ?? PLOT_MARGIN;
   if (spec.series.length === 0) throw new AnimlabInputError("series", spec.series, "at least one series");
   spec.series.forEach((s, index) => {
     if (s.x.length !== s.y.length || s.x.length === 0) {
@@ -140,15 +151,14 @@ export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
   const xRange = spec.xRange ?? niceRange(all("x"), 6, false);
   const yRange = spec.yRange ?? niceRange(all("y"), 5, true);
   const plot = {
-    left: rect.left + MARGIN.left,
-    right: rect.left + rect.width - MARGIN.right,
-    top: rect.top + MARGIN.top,
-    bottom: rect.top + rect.height - MARGIN.bottom,
+    left: rect.left + margin.left,
+    right: rect.left + rect.width - margin.right,
+    top: rect.top + margin.top,
+    bottom: rect.top + rect.height - margin.bottom,
   };
-  const px = (x: number) =>
-    plot.left + ((x - xRange.min) / (xRange.max - xRange.min)) * (plot.right - plot.left);
-  const py = (y: number) =>
-    plot.bottom - ((y - yRange.min) / (yRange.max - yRange.min)) * (plot.bottom - plot.top);
+  const frame: PlotFrame = { plot, xRange, yRange };
+  const px = (x: number) => plotPixelX(frame, x);
+  const py = (y: number) => plotPixelY(frame, y);
   const shapes: Shape[] = [];
   const line = (points: number[], stroke: string, strokeWidth: number, dash?: string, tag?: string) =>
     shapes.push({
@@ -161,8 +171,10 @@ export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
       ...(dash ? { dash } : {}),
       ...(tag ? { tag } : {}),
     });
-  const text = (x: number, y: number, value: string, size: number, anchor: "start" | "middle" | "end") =>
-    shapes.push({ type: "text", role: "label", x, y, text: value, size, fill: TEXT_COLOR, anchor });
+  const text = (x: number, y: number, value: string, size: number, anchor: "start" | "middle" | "end") => {
+    if (value !== "")
+      shapes.push({ type: "text", role: "label", x, y, text: value, size, fill: TEXT_COLOR, anchor });
+  };
 
   for (const tick of axisTicks(yRange)) {
     const y = py(tick);
@@ -242,6 +254,8 @@ export function plotShapes(spec: PlotSpec, rect: PlotRect): PlotLayout {
 export interface PlotDrawing extends Drawing {
   /** The axis ranges of each plot, top to bottom. */
   axes: { x: AxisRange; y: AxisRange }[];
+  /** Each plot's frame (data rectangle and ranges), top to bottom: for pointer interaction. */
+  frames: PlotFrame[];
 }
 
 /**
@@ -250,17 +264,20 @@ export interface PlotDrawing extends Drawing {
  */
 export function plotDrawing(
   plots: PlotSpec[],
-  options: { width?: number; panelHeight?: number; background?: string } = {},
+  options: { width?: number; panelHeight?: number; background?: string; margin?: PlotMargin } = {},
 ): PlotDrawing {
   const width = options.width ?? 640;
   const panelHeight = options.panelHeight ?? 200;
   if (plots.length === 0) throw new AnimlabInputError("plots", plots, "at least one plot");
   const shapes: Shape[] = [];
   const axes: { x: AxisRange; y: AxisRange }[] = [];
+  const frames: PlotFrame[] = [];
+  const style: PlotStyle = options.margin ? { margin: options.margin } : {};
   plots.forEach((spec, index) => {
-    const layout = plotShapes(spec, { left: 0, top: index * panelHeight, width, height: panelHeight });
+    const layout = plotShapes(spec, { left: 0, top: index * panelHeight, width, height: panelHeight }, style);
     shapes.push(...layout.shapes);
     axes.push({ x: layout.xRange, y: layout.yRange });
+    frames.push({ plot: layout.plot, xRange: layout.xRange, yRange: layout.yRange });
   });
   return {
     width,
@@ -268,5 +285,6 @@ export function plotDrawing(
     background: options.background ?? "#ffffff",
     shapes,
     axes,
+    frames,
   };
 }

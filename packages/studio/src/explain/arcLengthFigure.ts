@@ -1,49 +1,62 @@
 import {
   ARC_LENGTH_MARKER_COLOR,
+  type AxisRange,
   arcLengthSamples,
   type MotionSample,
   type MotionScene,
+  niceRange,
+  type PlotSpec,
   type SceneMotion,
   UNIFORM_MARKER_COLOR,
 } from "@animlab/core";
-import { LinearScale } from "../motion/plotScale.js";
+import { InteractivePlot } from "../motion/interactivePlot.js";
+import type { PlotReadout } from "../motion/plotReadout.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField } from "../ui/fields.js";
-import { formatNumber } from "../ui/format.js";
-import { setSvgAttributes, svgEl, svgText } from "../ui/svg.js";
+import { formatFixed, formatNumber } from "../ui/format.js";
+import { setSvgAttributes, svgEl } from "../ui/svg.js";
 
-const WIDTH = 280;
-const HEIGHT = 190;
-const LEFT = 44;
-const RIGHT = WIDTH - 10;
-const TOP = 10;
-const BOTTOM = HEIGHT - 28;
 /** Points of the A(U) graph per segment. */
 const PER_SEGMENT = 16;
+/** Decimals of U, u and A shown on hover. */
+export const PARAMETER_DECIMALS = 3;
+export const LENGTH_DECIMALS = 2;
+
+/** The U axis: whole segments 0 … n when there are few, else core's nice range. */
+function parameterRange(n: number): AxisRange {
+  return n <= 12 ? { min: 0, max: n, step: 1 } : niceRange([0, n], 6, false);
+}
 
 /**
  * The Motion lab's A(u) plot: the arc length A against the global parameter U = i + u (core's
- * arcLengthSamples), the current frame's (U, s) marked; and "why equal u steps are not equal
+ * arcLengthSamples), drawn by core's plotShapes beside the straight line L·U/n that A would be
+ * if u were arc length; the current frame's (U, s) marked; and "why equal u steps are not equal
  * distances": the view's two kinds of markers, in the view's colours. Equal steps of U (orange,
- * core's uniformParameterPositions spacing) land at unequal A — their A is ticked on the s axis;
- * equal steps of s (blue, u = A⁻¹(s) by the scene's inversion) land at unequal U, ticked on the
- * u axis.
+ * core's uniformParameterPositions spacing) land at unequal A — their A is ticked on the A
+ * axis; equal steps of s (blue, u = A⁻¹(s) by the scene's inversion) land at unequal U, ticked
+ * on the U axis. Hovering reads U, its segment and u, and A(U) from core's parameterization.
+ * `plot` goes in the lab's plots area; `element` (the explanation) in the Explain panel.
  */
 export class ArcLengthFigure {
   readonly element: HTMLElement;
-  private readonly svg: SVGSVGElement;
-  private readonly content: SVGGElement;
+  readonly plot: InteractivePlot;
+  private readonly markers: SVGGElement;
   private readonly marker: SVGCircleElement;
   private readonly guide: SVGPolylineElement;
   private readonly spacing: HTMLElement;
   private readonly showMarkers: CheckboxField | null;
   private drawn: SceneMotion | null = null;
   private drawnCount = 0;
-  private x = new LinearScale(0, 1, LEFT, RIGHT);
-  private y = new LinearScale(0, 1, BOTTOM, TOP);
+  private sample: MotionSample | null = null;
+  /** The marker data of the last drawing: equal steps of U at their A, equal steps of s at their U. */
+  private equalU: [number, number][] = [];
+  private equalS: [number, number][] = [];
 
-  /** `onShowMarkers`: shows or hides both kinds of markers in the lab's view (a scene edit). */
-  constructor(onShowMarkers?: (show: boolean) => void) {
+  /**
+   * `onShowMarkers`: shows or hides both kinds of markers in the lab's view (a scene edit);
+   * `readout`: where the hovered values are written.
+   */
+  constructor(onShowMarkers?: (show: boolean) => void, readout?: PlotReadout) {
     this.showMarkers = onShowMarkers
       ? new CheckboxField({
           testId: "explain-show-markers",
@@ -51,31 +64,26 @@ export class ArcLengthFigure {
           onChange: onShowMarkers,
         })
       : null;
-    this.content = svgEl("g");
-    this.guide = svgEl("polyline", {
-      class: "fig-guide",
-      fill: "none",
-      stroke: "#b42318",
-      "stroke-dasharray": "3 3",
+    this.plot = new InteractivePlot({
+      testId: "motion-au-plot",
+      label: "Arc length A against u",
+      hover: (U) => readout?.show(U === null ? null : this.valuesAt(U)),
     });
-    this.marker = svgEl("circle", { class: "fig-marker", r: 4, "data-testid": "motion-au-current" });
-    this.svg = svgEl(
-      "svg",
-      {
-        class: "explain-figure",
-        viewBox: `0 0 ${WIDTH} ${HEIGHT}`,
-        width: WIDTH,
-        height: HEIGHT,
-        role: "img",
-        "aria-label": "Arc length A against u",
-        "data-testid": "motion-au-plot",
-      },
-      [this.content, this.guide, this.marker],
-    );
+    this.markers = svgEl("g", { class: "au-markers" });
+    this.guide = svgEl("polyline", { class: "au-guide", fill: "none" });
+    this.marker = svgEl("circle", { class: "au-current", r: 4.5, "data-testid": "motion-au-current" });
+    this.plot.overlay.append(this.markers, this.guide, this.marker);
+    this.plot.onLayout(() => {
+      this.placeMarkers();
+      this.placeCurrent();
+    });
     this.spacing = el("p", { className: "hint", testId: "motion-marker-spacing" });
     this.element = el("section", { className: "panel-section", testId: "motion-arc-length-plot" }, [
       el("h3", { text: "A(u) against u, and why equal u steps are not equal distances" }),
-      this.svg,
+      el("p", {
+        className: "hint",
+        text: "The A(u) plot is in the plots area under the view: the orange dots are equal steps of u, the blue ones equal steps of s; the dashed line is what A would be if u were arc length.",
+      }),
       this.spacing,
       this.showMarkers?.element,
       el("p", {
@@ -93,115 +101,71 @@ export class ArcLengthFigure {
       this.drawnCount = count;
       this.draw(built, count);
     }
-    const U = sample.segment + sample.u;
-    const px = this.x.map(U);
-    const py = this.y.map(sample.s);
-    setSvgAttributes(this.marker, { cx: round(px), cy: round(py), "data-u": U, "data-s": sample.s });
-    setSvgAttributes(this.guide, {
-      points: `${round(px)},${BOTTOM} ${round(px)},${round(py)} ${LEFT},${round(py)}`,
-    });
+    this.sample = sample;
+    this.placeCurrent();
+  }
+
+  /** U, its segment i and u, and A(U) = A(i, u), from core's curve and parameterization. */
+  private valuesAt(U: number) {
+    const built = this.drawn;
+    if (!built) return null;
+    const location = { segment: 0, u: 0 };
+    built.curve.locate(U, location);
+    const A = built.arc.arcLengthAt(location.segment, location.u);
+    return [
+      { key: "U", label: "U = i + u", value: U, text: formatFixed(U, PARAMETER_DECIMALS) },
+      { key: "segment", label: "i", value: location.segment, text: String(location.segment) },
+      { key: "u", label: "u", value: location.u, text: formatFixed(location.u, PARAMETER_DECIMALS) },
+      { key: "A", label: "A(u)", value: A, text: formatNumber(A, LENGTH_DECIMALS), unit: "units" },
+    ];
   }
 
   private draw(built: SceneMotion, count: number): void {
     const { arc, curve } = built;
     const n = curve.segmentCount;
     const L = arc.totalLength;
-    this.x = new LinearScale(0, n, LEFT, RIGHT);
-    this.y = new LinearScale(0, L > 0 ? L : 1, BOTTOM, TOP);
-    const { x, y } = this;
-    const nodes: SVGElement[] = [];
-    for (let i = 0; i <= n; i++) {
-      nodes.push(svgEl("line", { class: "fig-grid", x1: x.map(i), y1: TOP, x2: x.map(i), y2: BOTTOM }));
-    }
-    nodes.push(
-      svgEl("polyline", {
-        class: "fig-axis",
-        fill: "none",
-        points: `${LEFT},${TOP} ${LEFT},${BOTTOM} ${RIGHT},${BOTTOM}`,
-      }),
-      svgText("0", { class: "fig-label", x: LEFT - 4, y: BOTTOM + 12, "text-anchor": "end" }),
-      svgText(String(n), { class: "fig-label", x: RIGHT, y: BOTTOM + 12, "text-anchor": "middle" }),
-      svgText(formatNumber(L, 1), { class: "fig-label", x: LEFT - 4, y: TOP + 8, "text-anchor": "end" }),
-      svgText("U = i + u", {
-        class: "fig-label",
-        x: (LEFT + RIGHT) / 2,
-        y: BOTTOM + 22,
-        "text-anchor": "middle",
-      }),
-      svgText("A", { class: "fig-label", x: LEFT - 18, y: (TOP + BOTTOM) / 2 }),
-    );
     const pairs = arcLengthSamples(arc, PER_SEGMENT);
-    const points: string[] = [];
-    for (let k = 0; k < pairs.length; k += 2)
-      points.push(`${round(x.map(pairs[k]!))},${round(y.map(pairs[k + 1]!))}`);
-    nodes.push(
-      svgEl("polyline", {
-        class: "fig-curve",
-        fill: "none",
-        points: points.join(" "),
-        "data-testid": "motion-au-curve",
-        "data-samples": pairs.length / 2,
-      }),
+    const U = new Float64Array(pairs.length / 2);
+    const A = new Float64Array(pairs.length / 2);
+    for (let k = 0; k < U.length; k++) {
+      U[k] = pairs[2 * k]!;
+      A[k] = pairs[2 * k + 1]!;
+    }
+    const spec: PlotSpec = {
+      title: "A(U) (units)",
+      xLabel: "",
+      yLabel: "",
+      xRange: parameterRange(n),
+      series: [
+        { x: U, y: A, label: "A(U)" },
+        { x: [0, n], y: [0, L], color: "#9a9a9a", dash: "6 4" },
+      ],
+    };
+    this.plot.setSpec(
+      spec,
+      [0, n],
+      `Arc length A against U = i + u over ${n} segments, L = ${formatNumber(L, 2)}`,
     );
+    this.plot.svg.dataset.samples = String(U.length);
 
     // Equal steps of U, and of s, with the view's marker colours.
     const location = { segment: 0, u: 0 };
-    const uniformS: number[] = [];
-    const equalU: number[] = [];
+    this.equalU = [];
+    this.equalS = [];
     for (let k = 0; k < count; k++) {
-      const U = count === 1 ? 0 : (k / (count - 1)) * n;
-      curve.locate(U, location);
-      const s = arc.arcLengthAt(location.segment, location.u);
-      uniformS.push(s);
-      nodes.push(
-        svgEl("line", {
-          class: "fig-uniform-tick",
-          stroke: UNIFORM_MARKER_COLOR,
-          x1: LEFT - 6,
-          y1: y.map(s),
-          x2: LEFT,
-          y2: y.map(s),
-        }),
-        svgEl("circle", {
-          class: "fig-uniform",
-          fill: UNIFORM_MARKER_COLOR,
-          r: 2,
-          cx: x.map(U),
-          cy: y.map(s),
-          "data-u": U,
-          "data-s": s,
-        }),
-      );
+      const Uk = count === 1 ? 0 : (k / (count - 1)) * n;
+      curve.locate(Uk, location);
+      this.equalU.push([Uk, arc.arcLengthAt(location.segment, location.u)]);
       const sk = count === 1 ? 0 : (k / (count - 1)) * L;
       arc.parameterAtLength(sk, location, built.motion.inversion);
-      const Uk = location.segment + location.u;
-      equalU.push(Uk);
-      nodes.push(
-        svgEl("line", {
-          class: "fig-arc-tick",
-          stroke: ARC_LENGTH_MARKER_COLOR,
-          x1: x.map(Uk),
-          y1: BOTTOM,
-          x2: x.map(Uk),
-          y2: BOTTOM + 6,
-        }),
-        svgEl("circle", {
-          class: "fig-arc",
-          fill: ARC_LENGTH_MARKER_COLOR,
-          r: 2,
-          cx: x.map(Uk),
-          cy: y.map(sk),
-          "data-u": Uk,
-          "data-s": sk,
-        }),
-      );
+      this.equalS.push([location.segment + location.u, sk]);
     }
-    this.content.replaceChildren(...nodes);
+    this.placeMarkers();
 
     let shortest = Number.POSITIVE_INFINITY;
     let longest = 0;
-    for (let k = 1; k < uniformS.length; k++) {
-      const step = uniformS[k]! - uniformS[k - 1]!;
+    for (let k = 1; k < this.equalU.length; k++) {
+      const step = this.equalU[k]![1] - this.equalU[k - 1]![1];
       shortest = Math.min(shortest, step);
       longest = Math.max(longest, step);
     }
@@ -213,6 +177,75 @@ export class ArcLengthFigure {
       count > 1
         ? `${count} equal steps of u (orange, the view's uniform-u markers) cover between ${formatNumber(shortest, 2)} and ${formatNumber(longest, 2)} of path each (ticks on the A axis); ${count} equal steps of s (blue) cover ${formatNumber(even, 2)} each, at unequal u (ticks on the u axis). A(u) is not a straight line: its slope is the speed |Q′(u)|, which changes along the curve.`
         : "";
+  }
+
+  /** The marker dots and their axis ticks, at the plot's current layout. */
+  private placeMarkers(): void {
+    const { frame } = this.plot;
+    if (!frame) return;
+    const { left, bottom } = frame.plot;
+    const nodes: SVGElement[] = [];
+    for (const [U, s] of this.equalU) {
+      const [x, y] = this.plot.pixel(U, s)!;
+      nodes.push(
+        svgEl("line", {
+          class: "fig-uniform-tick",
+          stroke: UNIFORM_MARKER_COLOR,
+          x1: left - 6,
+          y1: round(y),
+          x2: left,
+          y2: round(y),
+        }),
+        svgEl("circle", {
+          class: "fig-uniform",
+          fill: UNIFORM_MARKER_COLOR,
+          r: 2.5,
+          cx: round(x),
+          cy: round(y),
+          "data-u": U,
+          "data-s": s,
+        }),
+      );
+    }
+    for (const [U, s] of this.equalS) {
+      const [x, y] = this.plot.pixel(U, s)!;
+      nodes.push(
+        svgEl("line", {
+          class: "fig-arc-tick",
+          stroke: ARC_LENGTH_MARKER_COLOR,
+          x1: round(x),
+          y1: bottom,
+          x2: round(x),
+          y2: bottom + 6,
+        }),
+        svgEl("circle", {
+          class: "fig-arc",
+          fill: ARC_LENGTH_MARKER_COLOR,
+          r: 2.5,
+          cx: round(x),
+          cy: round(y),
+          "data-u": U,
+          "data-s": s,
+        }),
+      );
+    }
+    this.markers.replaceChildren(...nodes);
+  }
+
+  /** The current frame's (U, s) and its guide lines to both axes. */
+  private placeCurrent(): void {
+    const { sample } = this;
+    const { frame } = this.plot;
+    if (!sample) return;
+    const U = sample.segment + sample.u;
+    setSvgAttributes(this.marker, { "data-u": U, "data-s": sample.s });
+    this.plot.setCursor(null);
+    if (!frame) return;
+    const [x, y] = this.plot.pixel(U, sample.s)!;
+    setSvgAttributes(this.marker, { cx: round(x), cy: round(y) });
+    setSvgAttributes(this.guide, {
+      points: `${round(x)},${frame.plot.bottom} ${round(x)},${round(y)} ${frame.plot.left},${round(y)}`,
+    });
   }
 }
 

@@ -10,6 +10,8 @@ import { MotionExplainPanel } from "../motion/motionExplainPanel.js";
 import { motionSceneModel } from "../motion/motionSceneModel.js";
 import { MotionSettingsPanel } from "../motion/motionSettingsPanel.js";
 import { pathSceneOf } from "../motion/pathSceneOf.js";
+import { PlotReadout } from "../motion/plotReadout.js";
+import { PlotsDock } from "../motion/plotsDock.js";
 import { SceneMotionCache } from "../motion/sceneMotionCache.js";
 import { SpeedPanel } from "../motion/speedPanel.js";
 import { Timeline } from "../motion/timeline.js";
@@ -27,6 +29,7 @@ import type { MotionView3d } from "../view3d/motionView3d.js";
 import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
+import "../motion/motion.css";
 import { LazyView } from "./lazyView.js";
 
 /** A straight two-point motion with core's defaults, should the bundled examples be unusable. */
@@ -84,8 +87,15 @@ export function createMotionLab(context: LabContext): LabStartup {
   const view2d = new PathView2d(actions);
   const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
   const timeline = new Timeline(clock, () => store.scene.motion.fps);
-  const speed = new SpeedPanel(actions);
-  const numbers = new MotionExplainPanel(actions);
+  const readout = new PlotReadout();
+  const speed = new SpeedPanel(actions, {
+    seek: (time) => {
+      clock.pause();
+      clock.seek(time);
+    },
+    readout,
+  });
+  const numbers = new MotionExplainPanel(actions, readout);
   const pathExplain = new ExplainPanel("Path curve", (show) =>
     actions.edit(show ? "Show tangents" : "Hide tangents", (scene) =>
       withDisplay(scene, { showTangents: show }),
@@ -158,6 +168,17 @@ export function createMotionLab(context: LabContext): LabStartup {
     shown = { scene, selected, hover: hoverSegment, view };
   };
 
+  const stage = el("div", { className: "motion-stage", testId: "motion-stage" }, [
+    viewHost,
+    timeline.element,
+  ]);
+  const plotsArea = el("div", { className: "motion-plots", testId: "motion-plots" }, [
+    ...speed.plotElements,
+    numbers.arcLengthPlot,
+  ]);
+  const dock = new PlotsDock(stage, "Speed curve and plots", [speed.element, plotsArea], readout.element);
+  stage.append(dock.bar, dock.element);
+
   const lab = sceneLab(
     {
       kind: "motion",
@@ -167,11 +188,7 @@ export function createMotionLab(context: LabContext): LabStartup {
       playback: clockPlayback(clock, () => store.scene.motion.fps),
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element, parameters.element]),
-        stage: el("div", { className: "motion-stage", testId: "motion-stage" }, [
-          viewHost,
-          timeline.element,
-          speed.element,
-        ]),
+        stage,
         explain: el("div", { className: "lab-explain" }, [numbers.element, pathExplain.element]),
       },
       commands: actions,

@@ -6,6 +6,7 @@ import { el } from "../ui/dom.js";
 import { formatNumber } from "../ui/format.js";
 import { withMotionDisplay } from "./motionEdits.js";
 import { lengthRows, motionReadout, naiveRows, type ReadoutRow } from "./motionReadout.js";
+import type { PlotReadout } from "./plotReadout.js";
 import { presetOf } from "./speedPresets.js";
 
 /** A definition list of readout rows, updated in place (each value has test id `motion-<id>`). */
@@ -52,10 +53,15 @@ export class MotionExplainPanel {
   private readonly naive = new Readout("motion-naive-readout");
   private readonly profile: HTMLElement;
   private readonly plot: ArcLengthFigure;
+  /** The A(u) plot's element (the lab puts it in its plots area, beside s, v, a). */
+  readonly arcLengthPlot: HTMLElement;
   private readonly trace = new InversionTraceTable();
 
-  /** With `actions`, the A(u) plot can show both kinds of markers in the view. */
-  constructor(actions?: StudioActions<MotionScene>) {
+  /**
+   * With `actions`, the A(u) explanation can show both kinds of markers in the view; `readout`
+   * is where the A(u) plot writes its hovered values.
+   */
+  constructor(actions?: StudioActions<MotionScene>, readout?: PlotReadout) {
     this.plot = new ArcLengthFigure(
       actions
         ? (show) =>
@@ -63,7 +69,9 @@ export class MotionExplainPanel {
               withMotionDisplay(scene, { showUniformMarkers: show, showArcLengthMarkers: show }),
             )
         : undefined,
+      readout,
     );
+    this.arcLengthPlot = this.plot.plot.element;
     this.profile = el("p", { className: "hint", testId: "motion-profile-formula" });
     this.element = el("div", { className: "explain-panel motion-explain", testId: "motion-explain" }, [
       el("h2", { text: "Explain" }),

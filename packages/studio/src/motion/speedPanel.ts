@@ -19,7 +19,7 @@ import {
   withProfile,
 } from "./motionEdits.js";
 import { type EaseHandle, easeTimes, SpeedCurveEditor } from "./speedCurveEditor.js";
-import { SpeedPlots } from "./speedPlots.js";
+import { SpeedPlots, type SpeedPlotsOptions } from "./speedPlots.js";
 import { type ProfileType, presetOf, presetProfile, SPEED_PRESETS } from "./speedPresets.js";
 import { profileFunction, SERIES_SAMPLES } from "./speedSeries.js";
 
@@ -53,9 +53,11 @@ function withEase(profile: SpeedProfileSpec, handle: EaseHandle, t: number): Spe
  */
 export class SpeedPanel {
   readonly element: HTMLElement;
+  /** The s(t), v(t), a(t) plots' elements (the lab puts them in its plots area). */
+  readonly plotElements: HTMLElement[];
   private readonly preset: SelectField<ProfileType>;
   private readonly editor: SpeedCurveEditor;
-  private readonly plots = new SpeedPlots();
+  private readonly plots: SpeedPlots;
   private readonly ease: Record<EasedType, { fields: SliderField[]; group: HTMLElement }>;
   private readonly velocityGroup: HTMLElement;
   private readonly tension: SliderField;
@@ -71,7 +73,12 @@ export class SpeedPanel {
   private built: SceneMotion | null = null;
   private refusedIn: MotionScene | null = null;
 
-  constructor(private readonly actions: StudioActions<MotionScene>) {
+  /** `plots`: how the s, v, a plots seek the clock and where they write hovered values. */
+  constructor(
+    private readonly actions: StudioActions<MotionScene>,
+    plots: SpeedPlotsOptions,
+  ) {
+    this.plots = new SpeedPlots(plots);
     const end = () => actions.store.closeGroup();
     const profileEdit = (
       what: string,
@@ -203,6 +210,7 @@ export class SpeedPanel {
     this.warning.hidden = true;
     this.error.hidden = true;
 
+    this.plotElements = this.plots.elements;
     this.element = el(
       "section",
       { className: "speed-panel", testId: "speed-panel", attrs: { "aria-label": "Speed curve" } },
@@ -217,7 +225,6 @@ export class SpeedPanel {
           this.error,
         ]),
         el("div", { className: "speed-graph" }, [this.editor.element]),
-        this.plots.element,
       ],
     );
   }
@@ -273,7 +280,7 @@ export class SpeedPanel {
     this.preset.select.title = presetOf(profile.type).formula;
     this.editor.render({ profile, fn, selectedKey: this.selectedKey });
     const series = speedSeries(built.motion, SERIES_SAMPLES);
-    this.plots.render(series);
+    this.plots.render(series, built.motion);
 
     const D = built.motion.toLength - built.motion.fromLength;
     const T = built.motion.duration;
