@@ -1,0 +1,189 @@
+import { execFileSync } from "node:child_process";
+import {
+  existsSync,
+  mkdirSync,
+  mkdtempSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  writeFileSync,
+} from "node:fs";
+import { tmpdir } from "node:os";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { ArcLengthParameterization, cardinalSpline } from "../../packages/core/src/index.js";
+
+/**
+ * animlab in someone else's project: the public packages are packed (`npm pack`), installed
+ * from their tarballs into a blank project (never from the registry: the cli's @animlab/core is
+ * the packed one; the third-party dependencies come from npm's cache, which the suite's own
+ * install filled, with only their metadata asked of the registry), a TypeScript consumer and the core
+ * README's examples are type-checked against the shipped .d.ts files and run, and the installed
+ * `animlab` bin renders a shipped example. Needs the packages built (`npm test` builds first).
+ */
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "../..");
+const work = mkdtempSync(join(tmpdir(), "animlab-packages-"));
+const project = join(work, "consumer");
+const tsc = join(root, "node_modules/typescript/bin/tsc");
+const run = (command: string, args: string[], cwd: string) =>
+  execFileSync(command, args, { cwd, encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] });
+
+let tarballs: string[] = [];
+
+beforeAll(() => {
+  for (const pkg of ["core", "cli"]) {
+    if (!existsSync(join(root, `packages/${pkg}/dist`)))
+      throw new Error(`packages/${pkg} is not built: run npm run build`);
+  }
+  run(
+    "npm",
+    ["pack", "--silent", "--pack-destination", work, "-w", "@animlab/core", "-w", "@animlab/cli"],
+    root,
+  );
+  tarballs = readdirSync(work).filter((name) => name.endsWith(".tgz"));
+  mkdirSync(project);
+  writeFileSync(
+    join(project, "package.json"),
+    JSON.stringify({ name: "consumer", private: true, type: "module" }),
+  );
+  run(
+    "npm",
+    ["install", "--prefer-offline", "--no-audit", "--no-fund", ...tarballs.map((name) => join(work, name))],
+    project,
+  );
+}, 300_000);
+
+afterAll(() => rmSync(work, { recursive: true, force: true }));
+
+/**
+ * The inputs the core README's examples take as given (a user's own data), declared for the
+ * type-check: the examples are checked against the shipped types, not run.
+ */
+const README_INPUTS = [
+  'import type { PiecewiseCubic } from "@animlab/core";',
+  "declare const text: string;",
+  "declare const movedCurve: PiecewiseCubic;",
+  "declare const pencil: [number, number][];",
+  "declare const pencilTurned: [number, number][];",
+  "declare const positions: Float64Array;",
+  "declare const out: Float64Array;",
+  "declare const index: number;",
+  "declare const vertex: number;",
+  "declare const dx: number;",
+  "declare const dy: number;",
+  "declare const dz: number;",
+].join("\n");
+
+/** The ```ts blocks of a README as one module: imports hoisted and merged, each block nested in the one before. */
+function readmeModule(markdown: string): string {
+  const blocks = [...markdown.matchAll(/```ts\n([\s\S]*?)```/g)].map((match) => match[1]!);
+  const imports = new Map<string, Set<string>>();
+  const bodies = blocks.map((block) =>
+    block.replace(/import\s*\{([^}]*)\}\s*from\s*"([^"]+)";?\n?/g, (_all, names: string, from: string) => {
+      const set = imports.get(from) ?? new Set<string>();
+      for (const name of names.split(",")) if (name.trim()) set.add(name.trim());
+      imports.set(from, set);
+      return "";
+    }),
+  );
+  const header = [...imports].map(([from, names]) => `import { ${[...names].join(", ")} } from "${from}";`);
+  return `${header.join("\n")}\n${README_INPUTS}\n${bodies.map((body) => `{\n${body}`).join("\n")}${"}\n".repeat(bodies.length)}export {};\n`;
+}
+
+describe("the packed packages in a blank project", () => {
+  it("pack core and cli with what a user expects in them", () => {
+    expect(tarballs.sort()).toEqual(["animlab-cli-0.1.0.tgz", "animlab-core-0.1.0.tgz"]);
+    for (const [dir, name] of [
+      ["core", "@animlab/core"],
+      ["cli", "@animlab/cli"],
+    ] as const) {
+      const installed = join(project, "node_modules", name);
+      const manifest = JSON.parse(readFileSync(join(installed, "package.json"), "utf8"));
+      expect(manifest.license).toBe("MIT");
+      expect(manifest.engines.node).toBe(">=20.19");
+      expect(manifest.keywords.length).toBeGreaterThan(3);
+      expect(typeof manifest.sideEffects).toBe("boolean");
+      expect(readFileSync(join(installed, "LICENSE"), "utf8")).toContain("MIT License");
+      expect(readFileSync(join(installed, "README.md"), "utf8")).toContain(`# ${name}`);
+      expect(existsSync(join(installed, "src")), `${dir} ships no sources`).toBe(false);
+    }
+    const core = JSON.parse(readFileSync(join(project, "node_modules/@animlab/core/package.json"), "utf8"));
+    expect(core.sideEffects).toBe(false);
+    expect(core.exports["."].types).toBe("./dist/index.d.ts");
+    expect(existsSync(join(project, "node_modules/@animlab/core/dist/index.d.ts"))).toBe(true);
+  });
+
+  it("a TypeScript consumer type-checks against the shipped .d.ts and computes what core computes", () => {
+    writeFileSync(
+      join(project, "tsconfig.json"),
+      JSON.stringify({
+        compilerOptions: {
+          target: "ES2022",
+          module: "NodeNext",
+          moduleResolution: "NodeNext",
+          strict: true,
+          skipLibCheck: false,
+          outDir: "out",
+          types: [],
+        },
+        include: ["consumer.ts", "readme.ts"],
+      }),
+    );
+    writeFileSync(
+      join(project, "consumer.ts"),
+      [
+        'import { ArcLengthParameterization, cardinalSpline, type PiecewiseCubic } from "@animlab/core";',
+        "const points: [number, number][] = [[0, 0], [100, 40], [180, 160], [300, 120]];",
+        "const curve: PiecewiseCubic = cardinalSpline(points, { tension: 0.5 });",
+        "const arc = new ArcLengthParameterization(curve);",
+        "const middle = arc.parameterAtLength(arc.totalLength / 2, { segment: 0, u: 0 });",
+        "console.log(JSON.stringify({ length: arc.totalLength, segment: middle.segment, u: middle.u }));",
+      ].join("\n"),
+    );
+    writeFileSync(
+      join(project, "readme.ts"),
+      readmeModule(readFileSync(join(root, "packages/core/README.md"), "utf8")),
+    );
+    const typeErrors = (() => {
+      try {
+        run("node", [tsc, "-p", "tsconfig.json"], project);
+        return "";
+      } catch (error) {
+        return String((error as { stdout?: string }).stdout ?? error);
+      }
+    })();
+    expect(typeErrors).toBe("");
+
+    const printed = JSON.parse(run("node", ["out/consumer.js"], project));
+    const reference = new ArcLengthParameterization(
+      cardinalSpline(
+        [
+          [0, 0],
+          [100, 40],
+          [180, 160],
+          [300, 120],
+        ],
+        { tension: 0.5 },
+      ),
+    );
+    const middle = reference.parameterAtLength(reference.totalLength / 2, { segment: 0, u: 0 });
+    expect(printed).toEqual({ length: reference.totalLength, segment: middle.segment, u: middle.u });
+  }, 120_000);
+
+  it("the installed animlab bin answers --help and renders a shipped example", () => {
+    const bin = join(project, "node_modules/.bin/animlab");
+    expect(run(bin, ["--help"], project)).toContain("Usage: animlab");
+    run(
+      bin,
+      ["render", "node_modules/@animlab/cli/examples/path-tension-sweep.json", "-o", "sweep.svg"],
+      project,
+    );
+    const svg = readFileSync(join(project, "sweep.svg"), "utf8");
+    expect(svg).toContain("<polyline");
+    expect(
+      run(bin, ["validate", "node_modules/@animlab/cli/examples/path-reference.json"], project),
+    ).toContain("ok");
+  }, 120_000);
+});
