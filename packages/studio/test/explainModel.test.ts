@@ -1,6 +1,6 @@
 import { type PathScene, parseSceneOfKind } from "@animlab/core";
 import { describe, expect, it } from "vitest";
-import { explainMatrix, geometryRows, sampleOf } from "../src/explain/explainModel.js";
+import { explainMatrix, geometryRows, segmentOf } from "../src/explain/explainModel.js";
 
 const scene = (changes: { closed?: boolean; endpoints?: "duplicate" | "reflect" } = {}): PathScene =>
   parseSceneOfKind(
@@ -23,23 +23,23 @@ const scene = (changes: { closed?: boolean; endpoints?: "duplicate" | "reflect" 
 describe("Explain panel model", () => {
   it("marks the duplicated phantom points of an open path", () => {
     const s = scene();
-    const first = geometryRows(s, sampleOf(s), 0);
+    const first = geometryRows(s, segmentOf(s, 0)!);
     expect(first.map((r) => r.source)).toEqual(["P(−1) = P0 (duplicated)", "P0", "P1", "P2"]);
     expect(first[0]).toMatchObject({ phantom: true, point: [0, 0] });
-    const last = geometryRows(s, sampleOf(s), 2);
+    const last = geometryRows(s, segmentOf(s, 2)!);
     expect(last.map((r) => r.source)).toEqual(["P1", "P2", "P3", "P(4) = P3 (duplicated)"]);
     expect(last[3]!.point).toEqual([30, 10]);
   });
 
   it("marks reflected phantom points with their value", () => {
     const s = scene({ endpoints: "reflect" });
-    const first = geometryRows(s, sampleOf(s), 0);
+    const first = geometryRows(s, segmentOf(s, 0)!);
     expect(first[0]).toMatchObject({ source: "P(−1) = 2·P0 − P1 (reflected)", point: [-10, -10] });
   });
 
   it("marks wrapped indices of a closed path", () => {
     const s = scene({ closed: true });
-    const rows = geometryRows(s, sampleOf(s), 3);
+    const rows = geometryRows(s, segmentOf(s, 3)!);
     expect(rows.map((r) => r.source)).toEqual([
       "P2",
       "P3",

@@ -1,6 +1,7 @@
 import { segmentControlPoints } from "../curves/endpoints.js";
+import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { sampleCurve } from "../curves/sampling.js";
-import { toNestedArrays } from "../geometry/pointList.js";
+import { type PointList, toNestedArrays } from "../geometry/pointList.js";
 import { buildPathCurve } from "./pathCurve.js";
 import type { CurveSpec, PathScene } from "./schema.js";
 
@@ -34,34 +35,67 @@ export interface PathSample {
   segments: PathSegmentSample[];
 }
 
+/**
+ * Segment `segment` of a path scene's curve: its four control points (phantom points resolved),
+ * power-form coefficients and end tangents, as `samplePathScene` lists it. `curve` is the
+ * scene's curve (buildPathCurve(scene.path)) when the caller already has it. The studio's
+ * Explain panel asks for the one segment under the pointer: only that segment is evaluated.
+ */
+export function samplePathSegment(
+  scene: PathScene,
+  segment: number,
+  curve: PiecewiseCubic = buildPathCurve(scene.path),
+): PathSegmentSample {
+  const { path } = scene;
+  const dim = curve.dim;
+  const n = path.points.length;
+  // Only the points the segment reads are copied: P(i−1) … P(i+2), wrapped on a closed path,
+  // clamped on an open one (its phantom points are made from P0, P1 and P(n−2), P(n−1)).
+  const coords = new Float64Array(n * dim);
+  for (let j = segment - 1; j <= segment + 2; j++) {
+    const i = path.closed ? ((j % n) + n) % n : Math.min(n - 1, Math.max(0, j));
+    for (let axis = 0; axis < dim; axis++) coords[i * dim + axis] = path.points[i]![axis]!;
+  }
+  return segmentSample(scene, curve, { dim, count: n, coords }, segment);
+}
+
+function segmentSample(
+  scene: PathScene,
+  curve: PiecewiseCubic,
+  points: PointList,
+  segment: number,
+): PathSegmentSample {
+  const { path } = scene;
+  const { dim, count: n } = points;
+  const quad = new Float64Array(4 * dim);
+  segmentControlPoints(points, segment, path.closed, path.endpoints, quad);
+  const controlIndices = [segment - 1, segment, segment + 1, segment + 2].map((i) =>
+    path.closed ? ((i % n) + n) % n : i,
+  );
+  const start = new Float64Array(3);
+  const end = new Float64Array(3);
+  curve.derivativeAt(segment, 0, start);
+  curve.derivativeAt(segment, 1, end);
+  return {
+    index: segment,
+    controlIndices,
+    controlPoints: toNestedArrays({ dim, count: 4, coords: quad }),
+    coefficients: Array.from({ length: dim }, (_, axis) => curve.segmentCoefficients(segment, axis)),
+    startTangent: Array.from(start.subarray(0, dim)),
+    endTangent: Array.from(end.subarray(0, dim)),
+    firstSample: segment * path.grain,
+  };
+}
+
 /** The evaluated geometry of a path scene (what `animlab sample` prints). */
 export function samplePathScene(scene: PathScene): PathSample {
   const { path } = scene;
   const curve = buildPathCurve(path);
   const samples = sampleCurve(curve, path.grain);
-  const dim = curve.dim;
-  const quad = new Float64Array(4 * dim);
-  const points = { dim, count: path.points.length, coords: new Float64Array(path.points.flat()) };
-  const start = new Float64Array(3);
-  const end = new Float64Array(3);
+  const points = { dim: curve.dim, count: path.points.length, coords: new Float64Array(path.points.flat()) };
   const segments: PathSegmentSample[] = [];
-  const n = path.points.length;
   for (let segment = 0; segment < curve.segmentCount; segment++) {
-    segmentControlPoints(points, segment, path.closed, path.endpoints, quad);
-    const controlIndices = [segment - 1, segment, segment + 1, segment + 2].map((i) =>
-      path.closed ? ((i % n) + n) % n : i,
-    );
-    curve.derivativeAt(segment, 0, start);
-    curve.derivativeAt(segment, 1, end);
-    segments.push({
-      index: segment,
-      controlIndices,
-      controlPoints: toNestedArrays({ dim, count: 4, coords: quad }),
-      coefficients: Array.from({ length: dim }, (_, axis) => curve.segmentCoefficients(segment, axis)),
-      startTangent: Array.from(start.subarray(0, dim)),
-      endTangent: Array.from(end.subarray(0, dim)),
-      firstSample: segment * path.grain,
-    });
+    segments.push(segmentSample(scene, curve, points, segment));
   }
   return {
     kind: "path",

@@ -1,5 +1,6 @@
-import { type CurveSpec, type PathSample, type PathScene, samplePathScene } from "@animlab/core";
+import { type CurveSpec, type PathScene, type PathSegmentSample, samplePathSegment } from "@animlab/core";
 import { cardinalEquivalentTau } from "../state/curveConversion.js";
+import { curveOfPath } from "../state/curveOfScene.js";
 import { formatIndex, formatNumber } from "../ui/format.js";
 
 /** Which Cardinal matrix M(tau) explains the current curve, and how. */
@@ -47,12 +48,11 @@ export interface GeometryRow {
 const ROLES = ["P(i−1)", "P(i)", "P(i+1)", "P(i+2)"];
 
 /**
- * The four points of segment `segment` with their indices, marking the phantom points of an
- * open path (index −1 and n) and the wrapped indices of a closed one.
+ * The four points of a segment (`data`, from segmentOf) with their indices, marking the
+ * phantom points of an open path (index −1 and n) and the wrapped indices of a closed one.
  */
-export function geometryRows(scene: PathScene, sample: PathSample, segment: number): GeometryRow[] {
-  const data = sample.segments[segment];
-  if (!data) return [];
+export function geometryRows(scene: PathScene, data: PathSegmentSample): GeometryRow[] {
+  const segment = data.index;
   const n = scene.path.points.length;
   const reflect = scene.path.endpoints === "reflect";
   return data.controlIndices.map((index, j) => {
@@ -73,14 +73,13 @@ export function geometryRows(scene: PathScene, sample: PathSample, segment: numb
   });
 }
 
-const samples = new WeakMap<PathScene, PathSample>();
-
-/** core's samplePathScene, computed once per scene object (scenes are immutable). */
-export function sampleOf(scene: PathScene): PathSample {
-  let sample = samples.get(scene);
-  if (!sample) {
-    sample = samplePathScene(scene);
-    samples.set(scene, sample);
-  }
-  return sample;
+/**
+ * core's samplePathSegment of segment `segment` (its control points, coefficients, end
+ * tangents), or undefined when the scene has no such segment. Only that segment is evaluated,
+ * on the scene's cached curve, so following the pointer costs the same on any path length.
+ */
+export function segmentOf(scene: PathScene, segment: number): PathSegmentSample | undefined {
+  const curve = curveOfPath(scene.path);
+  if (!Number.isInteger(segment) || segment < 0 || segment >= curve.segmentCount) return undefined;
+  return samplePathSegment(scene, segment, curve);
 }

@@ -1,5 +1,4 @@
 import {
-  buildPathCurve,
   controlTangents,
   curveWithoutPhantoms,
   type PathScene,
@@ -8,16 +7,29 @@ import {
   tessellateCurve,
 } from "@animlab/core";
 import { cardinalEquivalentTau } from "../state/curveConversion.js";
+import { curveOfPath } from "../state/curveOfScene.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField } from "../ui/fields.js";
 import { formatIndex, formatNumber, formatPoint } from "../ui/format.js";
 import { ExplainFigure } from "./figure.js";
 
-/** Chords per segment in the panel figures. */
+/** Chords per segment in the panel figures, on a short path… */
 const STEPS = 24;
-/** Most tangent arrows drawn and rows listed (a path may have thousands of points). */
-const MAX_ARROWS = 300;
+/** …and at most this many vertices per drawn curve: a 280 px figure of a 1,000-point path needs no more. */
+const MAX_CURVE_VERTICES = 2400;
+/** Most tangent arrows or control points drawn and rows listed (a path may have thousands of points). */
+const MAX_ARROWS = 120;
 const MAX_ROWS = 60;
+
+/** Chords per segment for a figure of `segments` segments (STEPS, fewer on a long path). */
+function stepsFor(segments: number): number {
+  return Math.max(2, Math.min(STEPS, Math.floor(MAX_CURVE_VERTICES / Math.max(1, segments))));
+}
+
+/** Every control point up to MAX_ARROWS, then every k-th (the first and last always). */
+function strideFor(count: number): number {
+  return Math.ceil(count / MAX_ARROWS);
+}
 
 function concat(...parts: ArrayLike<number>[]): number[] {
   const out: number[] = [];
@@ -89,10 +101,11 @@ export class PhantomFigure {
       ? `Reflected: P(−1) = 2·P0 − P1 and P(${n}) = 2·P${n - 1} − P${n - 2}, so the end tangents are 2τ(P1 − P0) and 2τ(P${n - 1} − P${n - 2}).`
       : `Duplicated (the course's jd[0] = x[0], jd[np+1] = x[np−1]): P(−1) = P0 and P(${n}) = P${n - 1}, so the curve starts along P0→P1 with tangent τ(P1 − P0).`;
 
-    const curve = buildPathCurve(path);
-    const full = project(tessellateCurve(curve, STEPS).coords);
+    const curve = curveOfPath(path);
+    const steps = stepsFor(curve.segmentCount);
+    const full = project(tessellateCurve(curve, steps).coords);
     const inner = curveWithoutPhantoms(curve);
-    const innerLine = inner ? project(tessellateCurve(inner, STEPS).coords) : new Float64Array(0);
+    const innerLine = inner ? project(tessellateCurve(inner, steps).coords) : new Float64Array(0);
     const controls = project(new Float64Array(path.points.flat()));
     const first = project(phantoms.first);
     const last = project(phantoms.last);
@@ -100,15 +113,17 @@ export class PhantomFigure {
     f.begin(concat(full, controls, first, last));
     // The end segments (segment 0 and n−2 of the curve with phantoms).
     const segments = curve.segmentCount;
-    f.polyline(full.subarray(0, (STEPS + 1) * 2), "fig-end-segment", { segment: 0 });
+    f.polyline(full.subarray(0, (steps + 1) * 2), "fig-end-segment", { segment: 0 });
     if (segments > 1) {
-      f.polyline(full.subarray((segments - 1) * STEPS * 2), "fig-end-segment", { segment: segments - 1 });
+      f.polyline(full.subarray((segments - 1) * steps * 2), "fig-end-segment", { segment: segments - 1 });
     }
     if (inner) f.polyline(innerLine, "fig-inner-curve", { segments: inner.segmentCount });
     // The phantom points and their reach to the neighbour they stand in for.
     f.polyline(concat(first, controls.subarray(0, 2)), "fig-phantom-link");
     f.polyline(concat(controls.subarray((n - 1) * 2, n * 2), last), "fig-phantom-link");
+    const stride = strideFor(n);
     for (let i = 0; i < n; i++) {
+      if (i % stride !== 0 && i > 1 && i < n - 2) continue;
       f.circle(controls[2 * i]!, controls[2 * i + 1]!, 3, "fig-point", { index: i });
       if (i <= 1 || i >= n - 2) f.text(controls[2 * i]!, controls[2 * i + 1]!, `P${i}`, "fig-label");
     }
@@ -177,7 +192,7 @@ export class TangentFigure {
   update(scene: PathScene): void {
     const { path, display } = scene;
     const dim = path.dimension;
-    const curve = buildPathCurve(path);
+    const curve = curveOfPath(path);
     const { vectors, lengths } = controlTangents(curve);
     this.showInView?.setChecked(display.showTangents);
     const tau = cardinalEquivalentTau(path.curve);
@@ -203,7 +218,7 @@ export class TangentFigure {
       }
     }
     const project = (coords: ArrayLike<number>) => projectPoints(coords, dim, display.view);
-    const line = project(tessellateCurve(curve, STEPS).coords);
+    const line = project(tessellateCurve(curve, stepsFor(curve.segmentCount)).coords);
     const base = project(controls);
     const tip = project(tips);
     const f = this.figure;
@@ -211,7 +226,7 @@ export class TangentFigure {
     f.polyline(line, "fig-curve");
     const rows: HTMLTableRowElement[] = [];
     // Long paths: every control point's arrow up to MAX_ARROWS, then every k-th; the table lists the first rows.
-    const stride = Math.ceil(count / MAX_ARROWS);
+    const stride = strideFor(count);
     for (let i = 0; i < count; i++) {
       if (i % stride !== 0 && i !== count - 1) continue;
       const vector = Array.from(vectors.subarray(i * dim, i * dim + dim));

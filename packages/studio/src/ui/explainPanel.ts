@@ -1,5 +1,5 @@
 import { cardinalMatrix, type PathScene } from "@animlab/core";
-import { explainMatrix, geometryRows, sampleOf } from "../explain/explainModel.js";
+import { explainMatrix, geometryRows, segmentOf } from "../explain/explainModel.js";
 import { PhantomFigure, TangentFigure } from "../explain/pathFigures.js";
 import type { Hover } from "../state/interaction.js";
 import { el } from "./dom.js";
@@ -8,6 +8,10 @@ import { formatFixed, formatNumber, formatPoint } from "./format.js";
 const ROW_LABELS = ["u³", "u²", "u", "1"];
 const COLUMN_LABELS = ["P(i−1)", "P(i)", "P(i+1)", "P(i+2)"];
 const AXES = ["x", "y", "z"];
+/** The figures are redrawn with every change while a redraw costs at most this (ms)… */
+const LIVE_FIGURE_BUDGET_MS = 4;
+/** …otherwise once the scene has stayed the same this long (ms), e.g. when a long path's point is dragged. */
+const SETTLE_MS = 150;
 
 /**
  * The Explain panel: the Cardinal basis matrix M(tau) with the matrix form of the segment,
@@ -32,6 +36,9 @@ export class ExplainPanel {
   private readonly tangents: TangentFigure;
   /** The scene the figures were last drawn for (hovering alone does not redraw them). */
   private drawn: PathScene | null = null;
+  /** How long the last figure redraw took (ms), and the redraw waiting for the scene to settle. */
+  private figureCost = 0;
+  private pendingFigures: ReturnType<typeof setTimeout> | undefined;
 
   /**
    * `title`: the panel's heading ("Explain"; the Motion lab shows it under its own numbers).
@@ -106,11 +113,23 @@ export class ExplainPanel {
   update(scene: PathScene, hover: Hover | null): void {
     this.updateMatrix(scene);
     this.updateSegment(scene, hover);
-    if (this.drawn !== scene) {
-      this.drawn = scene;
-      this.tangents.update(scene);
-      this.phantoms.update(scene);
-    }
+    if (this.drawn === scene) return;
+    clearTimeout(this.pendingFigures);
+    if (this.figureCost <= LIVE_FIGURE_BUDGET_MS) this.drawFigures(scene);
+    else this.pendingFigures = setTimeout(() => this.drawFigures(scene), SETTLE_MS);
+  }
+
+  /**
+   * Redraws the tangent and phantom figures. They cover the whole path, so on a long path a
+   * redraw costs more than a frame: then they wait until the edit pauses (the segment readout
+   * above them stays live).
+   */
+  private drawFigures(scene: PathScene): void {
+    const start = performance.now();
+    this.drawn = scene;
+    this.tangents.update(scene);
+    this.phantoms.update(scene);
+    this.figureCost = performance.now() - start;
   }
 
   private updateMatrix(scene: PathScene): void {
@@ -132,11 +151,10 @@ export class ExplainPanel {
   }
 
   private updateSegment(scene: PathScene, hover: Hover | null): void {
-    const sample = hover ? sampleOf(scene) : undefined;
-    const data = hover && sample ? sample.segments[hover.segment] : undefined;
+    const data = hover ? segmentOf(scene, hover.segment) : undefined;
     this.hint.hidden = data !== undefined;
     this.detail.hidden = data === undefined;
-    if (!hover || !sample || !data) {
+    if (!hover || !data) {
       this.segment.textContent = "—";
       this.u.textContent = "—";
       delete this.segment.dataset.value;
@@ -151,7 +169,7 @@ export class ExplainPanel {
     this.u.dataset.value = String(hover.u);
 
     this.geometryBody.replaceChildren(
-      ...geometryRows(scene, sample, i).map((row) =>
+      ...geometryRows(scene, data).map((row) =>
         el("tr", { className: row.phantom ? "phantom" : "" }, [
           el("th", { text: row.role, attrs: { scope: "row" } }),
           el("td", { text: row.source }),

@@ -1,6 +1,8 @@
-import { buildPathCurve, closestPointOnCurve, type PathDrawing, toScene, toView } from "@animlab/core";
+import { closestPointOnCurve, type PathDrawing, toScene, toView } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
+import "./pathView2d.css";
+import { curveOfPath } from "../state/curveOfScene.js";
 import type { EditableScene } from "../state/editableScene.js";
 import { editorSvg, PointDragGesture, pointWithinGrab } from "./pointDrag.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "./pointerMapping.js";
@@ -28,7 +30,7 @@ export class PathView2d<S extends EditableScene> {
       "Path view. Click to add a control point, Shift+click to insert one into the nearest segment, drag a point to move it, arrow keys nudge the selected point.",
     );
     this.element = svg;
-    this.renderer = new SvgDrawingRenderer(svg);
+    this.renderer = new SvgDrawingRenderer(svg, { denseLayer: true });
     this.gesture = new PointDragGesture(svg, "drag", {
       pointAt: (x, y) => this.pointAt(x, y),
       centreOf: (index) => this.centreOf(index),
@@ -115,7 +117,7 @@ export class PathView2d<S extends EditableScene> {
     if (!this.insideDrawing(at)) return;
     const point = this.round(toScene(this.view, at[0], at[1]));
     if (shift) {
-      const curve = buildPathCurve(this.scene.path);
+      const curve = curveOfPath(this.scene.path);
       this.actions.insertPoint(closestPointOnCurve(curve, point).segment, point);
     } else {
       this.actions.appendPoint(point);
@@ -128,7 +130,7 @@ export class PathView2d<S extends EditableScene> {
   }
 
   private updateHover(at: [number, number]): void {
-    const curve = buildPathCurve(this.scene.path);
+    const curve = curveOfPath(this.scene.path);
     const query = toScene(this.view, at[0], at[1]);
     const closest = closestPointOnCurve(curve, query);
     const radius = HOVER_RADIUS_PX * Math.max(1, drawingUnitsPerPixel(this.element));
