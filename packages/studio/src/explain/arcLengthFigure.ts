@@ -14,6 +14,7 @@ import type { PlotReadout } from "../motion/plotReadout.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField } from "../ui/fields.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
+import { panelSection } from "../ui/panelSection.js";
 import { setSvgAttributes, svgEl } from "../ui/svg.js";
 
 /** Points of the A(U) graph per segment. */
@@ -78,19 +79,25 @@ export class ArcLengthFigure {
       this.placeCurrent();
     });
     this.spacing = el("p", { className: "hint", testId: "motion-marker-spacing" });
-    this.element = el("section", { className: "panel-section", testId: "motion-arc-length-plot" }, [
-      el("h3", { text: "A(u) against u, and why equal u steps are not equal distances" }),
-      el("p", {
-        className: "hint",
-        text: "The A(u) plot is in the plots area under the view: the orange dots are equal steps of u, the blue ones equal steps of s; the dashed line is what A would be if u were arc length.",
-      }),
-      this.spacing,
-      this.showMarkers?.element,
-      el("p", {
-        className: "hint",
-        text: "In the view the orange markers are these equal steps of u; the blue ones are the object at equal time steps, equal steps of s when the speed profile is constant.",
-      }),
-    ]);
+    this.element = panelSection(
+      {
+        id: "motion.explain.arc-length-plot",
+        title: "A(u) against u, and why equal u steps are not equal distances",
+        testId: "motion-arc-length-plot",
+      },
+      [
+        el("p", {
+          className: "hint",
+          text: "The A(u) plot is in the plots area under the view: the orange dots are equal steps of u, the blue ones equal steps of s; the dashed line is what A would be if u were arc length.",
+        }),
+        this.spacing,
+        this.showMarkers?.element,
+        el("p", {
+          className: "hint",
+          text: "In the view the orange markers are these equal steps of u; the blue ones are the object at equal time steps, equal steps of s when the speed profile is constant.",
+        }),
+      ],
+    );
   }
 
   update(scene: MotionScene, built: SceneMotion, sample: MotionSample): void {

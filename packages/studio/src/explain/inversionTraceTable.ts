@@ -1,6 +1,7 @@
 import { type InversionStepKind, type MotionSample, type SceneMotion, traceInversion } from "@animlab/core";
 import { el } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
+import { panelSection } from "../ui/panelSection.js";
 
 const KIND: Record<InversionStepKind, string> = {
   start: "start (linear guess)",
@@ -47,12 +48,14 @@ export class InversionTraceTable {
       ]),
       this.body,
     ]);
-    this.element = el("section", { className: "panel-section", testId: "motion-inversion" }, [
-      el("h3", { text: "This frame's inversion u = A⁻¹(s)" }),
-      this.method,
-      this.table,
-      this.final,
-    ]);
+    this.element = panelSection(
+      {
+        id: "motion.explain.inversion",
+        title: "This frame's inversion u = A⁻¹(s)",
+        testId: "motion-inversion",
+      },
+      [this.method, this.table, this.final],
+    );
   }
 
   update(built: SceneMotion, sample: MotionSample): void {

@@ -22,6 +22,7 @@ import { withDisplay } from "../state/sceneEdits.js";
 import { readSavedTime, writeSavedTime } from "../state/timeMemory.js";
 import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
+import { panelSection } from "../ui/panelSection.js";
 import { ParameterPanel } from "../ui/parameterPanel.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { PathView2d } from "../view2d/pathView2d.js";
@@ -83,8 +84,11 @@ export function createMotionLab(context: LabContext): LabStartup {
   clock.changed.on(() => changed.emit());
 
   const settings = new MotionSettingsPanel(actions);
-  const parameters = new ParameterPanel(actions);
-  const view2d = new PathView2d(actions);
+  const pathParameters = new ParameterPanel(actions);
+  // The hover tooltip also shows s, the arc length to the point (core's parameterization).
+  const view2d = new PathView2d(actions, {
+    arcLengthAt: (segment, u) => cache.get(store.scene).arc.arcLengthAt(segment, u),
+  });
   const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
   const timeline = new Timeline(clock, () => store.scene.motion.fps);
   const readout = new PlotReadout();
@@ -156,8 +160,9 @@ export function createMotionLab(context: LabContext): LabStartup {
         }),
       );
     }
+    if (selected !== null && selected !== shown?.selected) pathGroup.open = true;
     if (editChanged) {
-      parameters.update(scene, selected);
+      pathParameters.update(scene, selected);
       settings.update(scene, built);
       pathExplain.update(pathSceneOf(scene), hover);
     }
@@ -179,6 +184,33 @@ export function createMotionLab(context: LabContext): LabStartup {
   const dock = new PlotsDock(stage, "Speed curve and plots", [speed.element, plotsArea], readout.element);
   stage.append(dock.bar, dock.element);
 
+  // The left column: the path's controls (the Path lab's panel) and the motion's own, each in a
+  // group of its own. The path group comes first, closed until the student opens it or selects
+  // a control point (its coordinates and Delete are there).
+  const pathGroup = panelSection(
+    {
+      id: "motion.group.path",
+      title: "Path · curve, tension, grain, points",
+      closed: true,
+      testId: "motion-path-group",
+      className: "panel-group",
+    },
+    [pathParameters.element],
+  );
+  const parameters = el("div", { className: "parameter-panel lab-parameters motion-parameters" }, [
+    el("h2", { text: "Parameters" }),
+    pathGroup,
+    panelSection(
+      {
+        id: "motion.group.motion",
+        title: "Motion · timing, markers, object",
+        testId: "motion-settings-group",
+        className: "panel-group",
+      },
+      [settings.element],
+    ),
+  ]);
+
   const lab = sceneLab(
     {
       kind: "motion",
@@ -187,7 +219,7 @@ export function createMotionLab(context: LabContext): LabStartup {
       hint: "Space: play or pause · ←/→: one frame · drag the path's points to reshape it · ?: shortcuts",
       playback: clockPlayback(clock, () => store.scene.motion.fps),
       panels: {
-        parameters: el("div", { className: "lab-parameters" }, [settings.element, parameters.element]),
+        parameters,
         stage,
         explain: el("div", { className: "lab-explain" }, [numbers.element, pathExplain.element]),
       },

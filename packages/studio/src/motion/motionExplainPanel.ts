@@ -4,6 +4,7 @@ import { ArcLengthFigure } from "../explain/arcLengthFigure.js";
 import { InversionTraceTable } from "../explain/inversionTraceTable.js";
 import { el } from "../ui/dom.js";
 import { formatNumber } from "../ui/format.js";
+import { panelSection } from "../ui/panelSection.js";
 import { withMotionDisplay } from "./motionEdits.js";
 import { lengthRows, motionReadout, naiveRows, type ReadoutRow } from "./motionReadout.js";
 import type { PlotReadout } from "./plotReadout.js";
@@ -75,8 +76,7 @@ export class MotionExplainPanel {
     this.profile = el("p", { className: "hint", testId: "motion-profile-formula" });
     this.element = el("div", { className: "explain-panel motion-explain", testId: "motion-explain" }, [
       el("h2", { text: "Explain" }),
-      el("section", { className: "panel-section" }, [
-        el("h3", { text: "From time to position" }),
+      panelSection({ id: "motion.explain.time-to-position", title: "From time to position" }, [
         el("p", { className: "formula" }, [
           el("span", { text: "s(t) = s₀ + D · f(t / T)" }),
           el("span", { text: "u = A⁻¹(s),  A(u) = ∫ |Q′(v)| dv" }),
@@ -84,18 +84,11 @@ export class MotionExplainPanel {
         ]),
         this.profile,
       ]),
-      el("section", { className: "panel-section" }, [
-        el("h3", { text: "At the current time" }),
-        this.now.element,
-      ]),
-      el("section", { className: "panel-section" }, [
-        el("h3", { text: "Arc length A(u)" }),
-        this.length.element,
-      ]),
+      panelSection({ id: "motion.explain.now", title: "At the current time" }, [this.now.element]),
+      panelSection({ id: "motion.explain.length", title: "Arc length A(u)" }, [this.length.element]),
       this.trace.element,
       this.plot.element,
-      el("section", { className: "panel-section" }, [
-        el("h3", { text: "Naive equal steps of u, same time" }),
+      panelSection({ id: "motion.explain.naive", title: "Naive equal steps of u, same time" }, [
         el("p", {
           className: "hint",
           text: "Stepping u evenly is not stepping distance evenly: compare A there with s above.",

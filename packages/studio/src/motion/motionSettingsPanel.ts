@@ -3,15 +3,14 @@ import type { StudioActions } from "../app/actions.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
 import { formatNumber } from "../ui/format.js";
+import { panelSection } from "../ui/panelSection.js";
 import { withMotion, withMotionDisplay, withObject, withOrientation } from "./motionEdits.js";
 
 type Distance = MotionSpec["distance"];
 
-function section(title: string, children: (Node | null)[], testId?: string): HTMLElement {
-  return el("section", { className: "panel-section", ...(testId ? { testId } : {}) }, [
-    el("h3", { text: title }),
-    ...children,
-  ]);
+/** A collapsible section of the Motion settings, remembered as "motion.<id>". */
+function section(id: string, title: string, children: (Node | null)[], testId?: string): HTMLElement {
+  return panelSection({ id: `motion.${id}`, title, ...(testId ? { testId } : {}) }, children);
 }
 
 const INVERSIONS: readonly { value: InversionMode; label: string }[] = [
@@ -124,6 +123,7 @@ export class MotionSettingsPanel {
       "Roll into turns by atan(banking · v² κ / g)",
     );
     this.orientationSection = section(
+      "orientation",
       "Orientation (3D)",
       [this.orientationMode.element, this.banking.element],
       "orientation-section",
@@ -151,18 +151,22 @@ export class MotionSettingsPanel {
       (scene, v) => withMotionDisplay(scene, { markerCount: v }),
     );
 
+    // No heading of its own: the lab shows it in its "Motion" group (labs/motionLab.ts).
     this.element = el("div", { className: "parameter-panel motion-settings", testId: "motion-settings" }, [
-      el("h2", { text: "Motion" }),
-      section("Timing", [
+      section("timing", "Timing", [
         this.duration.element,
         this.fps.element,
         this.from.element,
         this.to.element,
         this.distanceNote,
       ]),
-      section("Markers", [this.arcMarkers.element, this.uniformMarkers.element, this.markerCount.element]),
-      section("Arc length", [this.inversion.element]),
-      section("Object", [this.model.element, this.size.element]),
+      section("markers", "Markers", [
+        this.arcMarkers.element,
+        this.uniformMarkers.element,
+        this.markerCount.element,
+      ]),
+      section("arc-length", "Arc length", [this.inversion.element]),
+      section("object", "Object", [this.model.element, this.size.element]),
       this.orientationSection,
     ]);
   }
