@@ -1,9 +1,16 @@
+import { fileURLToPath } from "node:url";
 import { defineConfig } from "vitest/config";
 
 export default defineConfig({
   test: {
     projects: [
       { test: { name: "core", include: ["packages/core/test/**/*.test.ts"], environment: "node" } },
+      {
+        resolve: {
+          alias: { "@animlab/core": fileURLToPath(new URL("./packages/core/src/index.ts", import.meta.url)) },
+        },
+        test: { name: "three", include: ["packages/three/test/**/*.test.ts"], environment: "node" },
+      },
       {
         test: {
           name: "cli",

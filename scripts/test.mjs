@@ -30,6 +30,7 @@ for (const project of [
   "packages/core/tsconfig.json",
   "packages/core/test/tsconfig.json",
   "packages/cli/test/tsconfig.json",
+  "packages/three/tsconfig.json",
 ]) {
   step(`type-check ${project}`, run(root, "npx", ["tsc", "-p", project]));
 }

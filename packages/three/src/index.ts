@@ -1,0 +1,2 @@
+// @animlab/three: animlab's exact math in three.js's own types.
+export { ExactArcLengthCurve } from "./exactArcLengthCurve.js";
