@@ -4,11 +4,27 @@ import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import "./pathView2d.css";
 import { curveOfPath } from "../state/curveOfScene.js";
 import type { EditableScene } from "../state/editableScene.js";
+import type { Hover } from "../state/interaction.js";
+import { formatFixed, formatNumber, formatPoint } from "../ui/format.js";
+import { SVG_NS } from "../ui/svg.js";
+import { HoverTooltip, type TooltipRow } from "./hoverTooltip.js";
 import { editorSvg, PointDragGesture, pointWithinGrab } from "./pointDrag.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "./pointerMapping.js";
 
 /** The Explain panel follows the curve while the pointer is this close to it (CSS px). */
 const HOVER_RADIUS_PX = 24;
+/** Radius of the dot that marks P(u) under the pointer (drawing units at 1:1, CSS px on screen). */
+const HOVER_DOT_RADIUS = 4.5;
+
+/** What a lab adds to the 2D path view. */
+export interface PathView2dOptions {
+  /**
+   * The arc length s from the start of the path to (segment, u), for the hover tooltip (the
+   * Motion lab: core's arc-length parameterization of the scene's motion). Without it the
+   * tooltip has no s row.
+   */
+  readonly arcLengthAt?: (segment: number, u: number) => number;
+}
 
 /**
  * The 2D path view: core's drawing as live SVG (a path scene's, or a motion scene's with its
@@ -22,8 +38,13 @@ export class PathView2d<S extends EditableScene> {
   readonly element: SVGSVGElement;
   private readonly renderer: SvgDrawingRenderer;
   private readonly gesture: PointDragGesture;
+  private readonly tooltip = new HoverTooltip("hover-tooltip");
+  private readonly hoverDot: SVGCircleElement;
 
-  constructor(private readonly actions: StudioActions<S>) {
+  constructor(
+    private readonly actions: StudioActions<S>,
+    private readonly options: PathView2dOptions = {},
+  ) {
     const svg = editorSvg(
       "path-view",
       "path-view",
@@ -35,6 +56,7 @@ export class PathView2d<S extends EditableScene> {
       pointAt: (x, y) => this.pointAt(x, y),
       centreOf: (index) => this.centreOf(index),
       dragStarted: (index) => {
+        this.hideHoverMarks();
         this.actions.interaction.select(index);
         this.element.classList.add("dragging");
       },
@@ -53,8 +75,14 @@ export class PathView2d<S extends EditableScene> {
     svg.addEventListener("pointerup", (event) => this.gesture.up(event));
     svg.addEventListener("pointercancel", (event) => this.gesture.cancel(event));
     svg.addEventListener("pointerleave", () => {
+      this.hideHoverMarks();
       if (!this.gesture.dragging) this.actions.interaction.setHover(null);
     });
+    this.hoverDot = document.createElementNS(SVG_NS, "circle");
+    this.hoverDot.setAttribute("class", "hover-point");
+    this.hoverDot.dataset.testid = "hover-point";
+    this.hoverDot.setAttribute("r", String(HOVER_DOT_RADIUS));
+    this.hoverDot.style.display = "none";
     svg.addEventListener("keydown", (event) => this.onKeyDown(event));
     svg.addEventListener("keyup", (event) => {
       if (event.key.startsWith("Arrow")) this.actions.store.closeGroup();
@@ -63,6 +91,8 @@ export class PathView2d<S extends EditableScene> {
 
   render(drawing: PathDrawing): void {
     this.renderer.render(drawing);
+    // The hover dot is the view's own mark, on top of core's drawing (and never exported).
+    if (this.element.lastChild !== this.hoverDot) this.element.append(this.hoverDot);
     this.element.classList.toggle("dragging", this.gesture.dragging);
   }
 
@@ -108,8 +138,9 @@ export class PathView2d<S extends EditableScene> {
   private onPointerMove(event: PointerEvent): void {
     const at = clientToDrawing(this.element, event.clientX, event.clientY);
     if (!at) return;
-    if (this.gesture.move(event, at)) this.updateHover(at);
-    else if (this.scene.path.dimension === 2) this.updateHover(at);
+    if (this.gesture.move(event, at)) this.updateHover(at, null);
+    else if (this.scene.path.dimension === 2)
+      this.updateHover(at, event.pointerType === "touch" ? null : { x: event.clientX, y: event.clientY });
   }
 
   /** A click on empty canvas appends a control point; Shift+click inserts it into the nearest segment. */
@@ -129,15 +160,57 @@ export class PathView2d<S extends EditableScene> {
     return x >= 0 && y >= 0 && x <= width && y <= height;
   }
 
-  private updateHover(at: [number, number]): void {
+  /**
+   * The curve point nearest to the pointer (core's closestPointOnCurve) becomes the hover, if
+   * within HOVER_RADIUS_PX; with `pointer` (a mouse or pen hovering, not dragging) it is marked
+   * with a dot and explained in the tooltip beside the pointer.
+   */
+  private updateHover(at: [number, number], pointer: { x: number; y: number } | null): void {
     const curve = curveOfPath(this.scene.path);
     const query = toScene(this.view, at[0], at[1]);
     const closest = closestPointOnCurve(curve, query);
     const radius = HOVER_RADIUS_PX * Math.max(1, drawingUnitsPerPixel(this.element));
     const near = closest.distance * this.view.scale <= radius;
-    this.actions.interaction.setHover(
-      near ? { segment: closest.segment, u: closest.u, point: closest.point } : null,
-    );
+    const hover = near ? { segment: closest.segment, u: closest.u, point: closest.point } : null;
+    this.actions.interaction.setHover(hover);
+    if (hover && pointer) this.showHoverMarks(hover, pointer);
+    else this.hideHoverMarks();
+  }
+
+  /** The dot on P(u) and the tooltip: segment i, u, P(u), |P′(u)| (and s), all from core. */
+  private showHoverMarks(hover: Hover, pointer: { x: number; y: number }): void {
+    const { segment, u, point } = hover;
+    const centre = toView(this.view, point[0]!, point[1]!);
+    const unitsPerPixel = drawingUnitsPerPixel(this.element);
+    this.hoverDot.setAttribute("cx", String(centre[0]));
+    this.hoverDot.setAttribute("cy", String(centre[1]));
+    this.hoverDot.setAttribute("r", String(HOVER_DOT_RADIUS * Math.max(1, unitsPerPixel)));
+    this.hoverDot.style.display = "";
+    const curve = curveOfPath(this.scene.path);
+    const derivative = new Float64Array(3);
+    curve.derivativeAt(segment, u, derivative);
+    const speed = Math.hypot(...derivative.subarray(0, curve.dim));
+    const rows: TooltipRow[] = [
+      { name: "segment i", value: String(segment), testId: "hover-tooltip-segment" },
+      { name: "u", value: formatFixed(u, 3), testId: "hover-tooltip-u", exact: String(u) },
+      { name: "P(u)", value: formatPoint(point, 2), testId: "hover-tooltip-point", exact: JSON.stringify(point) },
+      { name: "|P′(u)|", value: formatNumber(speed, 2), testId: "hover-tooltip-speed", exact: String(speed) },
+    ];
+    const { arcLengthAt } = this.options;
+    if (arcLengthAt) {
+      const s = arcLengthAt(segment, u);
+      rows.push({ name: "s", value: formatNumber(s, 2), testId: "hover-tooltip-s", exact: String(s) });
+    }
+    const host = this.element.parentElement;
+    if (!host) return;
+    const matrix = this.element.getScreenCTM();
+    const screenPoint = matrix ? new DOMPoint(centre[0], centre[1]).matrixTransform(matrix) : pointer;
+    this.tooltip.show(rows, pointer, screenPoint, this.element.getBoundingClientRect(), host);
+  }
+
+  private hideHoverMarks(): void {
+    this.hoverDot.style.display = "none";
+    this.tooltip.hide();
   }
 
   private onKeyDown(event: KeyboardEvent): void {
