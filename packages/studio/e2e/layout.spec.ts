@@ -137,7 +137,10 @@ for (const size of SIZES) {
         await openLab(page, lab);
         if (size.width < 1280) await page.getByTestId("panel-tab-parameters").click();
         looks[lab] = await page.evaluate(() => {
-          const section = document.querySelector("#panel-parameters .panel-section");
+          // The first open section (a closed one is drawn with a smaller bottom padding).
+          const section = document.querySelector(
+            "#panel-parameters details.panel-section[open], #panel-parameters section.panel-section",
+          );
           const title = section?.querySelector("summary h3, h3");
           const field = document.querySelector("#panel-parameters .field > label");
           if (!section || !title || !field) return "missing a panel section, its title or a field label";
