@@ -15,6 +15,8 @@ export interface Drawing {
 export type ShapeRole =
   | "curve"
   | "compare-curve"
+  /** The scene's own curve drawn over the compared tensions (pathSceneDrawing's currentOnTop). */
+  | "current-curve"
   | "sample"
   | "control-point"
   | "control-polygon"
@@ -22,6 +24,8 @@ export type ShapeRole =
   | "phantom-point"
   | "label"
   | "legend"
+  /** The legend entry of the current curve. */
+  | "legend-current"
   | "highlight"
   | "arc-length-marker"
   | "uniform-marker"

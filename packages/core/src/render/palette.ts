@@ -23,3 +23,17 @@ export const GUIDE_COLOR = "#9a9a9a";
 export const TANGENT_COLOR = "#2ca02c";
 export const HIGHLIGHT_COLOR = "#ff7f0e";
 export const SELECTED_POINT_FILL = "#ffffff";
+
+/**
+ * `color` (#rrggbb) mixed with white: `amount` 0 keeps it, 1 gives white. Each channel is
+ * c + (255 − c) · amount, rounded (the "faded" reference curves behind the current one).
+ */
+export function fadedColor(color: string, amount: number): string {
+  const match = /^#([0-9a-f]{6})$/i.exec(color);
+  if (!match) return color;
+  const value = Number.parseInt(match[1]!, 16);
+  const channels = [value >> 16, (value >> 8) & 0xff, value & 0xff].map((c) =>
+    Math.round(c + (255 - c) * Math.min(1, Math.max(0, amount))),
+  );
+  return `#${channels.map((c) => c.toString(16).padStart(2, "0")).join("")}`;
+}

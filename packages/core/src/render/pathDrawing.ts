@@ -5,8 +5,10 @@ import { tangentHandles } from "../curves/tangentHandles.js";
 import { buildPathCurve } from "../scene/pathCurve.js";
 import type { PathScene } from "../scene/schema.js";
 import type { Drawing, Shape } from "./drawing.js";
+import { legendPlacement } from "./legendPlacement.js";
 import {
   CONTROL_POINT_COLOR,
+  fadedColor,
   GUIDE_COLOR,
   HIGHLIGHT_COLOR,
   SAMPLE_COLOR,
@@ -27,6 +29,13 @@ export interface PathDrawingOptions {
   selectedPoint?: number;
   /** Chords per segment of the drawn curve; default 48. */
   stepsPerSegment?: number;
+  /**
+   * With compared tensions: draw the scene's own curve (role "current-curve") bold on top, with
+   * its grain points, the compared curves faded under it without grain points, and a compact
+   * legend in the corner that covers the least (legendPlacement). The highlight and tangents
+   * are the scene's curve's. Off (the CLI's figures): the compared curves alone, as before.
+   */
+  currentOnTop?: boolean;
 }
 
 export interface PathDrawing extends Drawing {
@@ -34,7 +43,25 @@ export interface PathDrawing extends Drawing {
 }
 
 const LEGEND_ROW = 20;
+/** The compact legend of currentOnTop: row height, font size, swatch length (px). */
+const COMPACT_ROW = 16;
+const COMPACT_FONT = 11;
+const SWATCH = 22;
+/** How far the compared curves fade toward white behind the current one (0: not at all). */
+const REFERENCE_FADE = 0.55;
 
+/** The legend label of the scene's own curve: its τ, or its kind. */
+function currentLabel(scene: PathScene): string {
+  const curve = scene.path.curve;
+  switch (curve.type) {
+    case "cardinal":
+      return `τ = ${curve.tension} (current)`;
+    case "catmull-rom":
+      return `Catmull-Rom α = ${curve.alpha} (current)`;
+    case "kochanek-bartels":
+      return "Kochanek-Bartels (current)";
+  }
+}
 /** Every curve the path scene shows: the scene's own, or one per compared tension. */
 export function pathSceneCurves(scene: PathScene): { curve: PiecewiseCubic; label: string; color: string }[] {
   const { path, display } = scene;
@@ -54,7 +81,16 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
   const { width, height } = display;
   const dim = path.dimension;
   const project = (coords: ArrayLike<number>) => projectPoints(coords, dim, display.view);
-  const curves = pathSceneCurves(scene);
+  const references = pathSceneCurves(scene);
+  const compared = references.length > 1 || (display.compareTensions?.length ?? 0) > 0;
+  const currentOnTop = Boolean(options.currentOnTop) && compared;
+  const own = currentOnTop ? buildPathCurve(path) : null;
+  const curves = own
+    ? [
+        ...references.map((entry) => ({ ...entry, color: fadedColor(entry.color, REFERENCE_FADE) })),
+        { curve: own, label: currentLabel(scene), color: display.curveColor },
+      ]
+    : references;
   const steps = options.stepsPerSegment ?? 48;
   const projectedCurves = curves.map((entry) => project(tessellateCurve(entry.curve, steps).coords));
   const controlCoords = new Float64Array(path.points.flat());
@@ -64,7 +100,7 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
   if (!view) {
     const all: number[] = Array.from(projectedControls);
     for (const c of projectedCurves) for (let i = 0; i < c.length; i++) all.push(c[i]!);
-    const legendSpace = curves.length > 1 ? curves.length * LEGEND_ROW : 0;
+    const legendSpace = own ? 0 : curves.length > 1 ? curves.length * LEGEND_ROW : 0;
     view = fitView(all, width, height - legendSpace, options.padding ?? 40);
     view = { ...view, offsetY: view.offsetY + legendSpace };
   }
@@ -84,18 +120,20 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
       dash: "4 4",
     });
   }
+  const curveViews = projectedCurves.map((coords) => toViewFlat(coords));
   curves.forEach((entry, index) => {
+    const isOwn = own !== null && entry.curve === own;
     shapes.push({
       type: "polyline",
-      role: curves.length > 1 ? "compare-curve" : "curve",
-      points: toViewFlat(projectedCurves[index]!),
+      role: isOwn ? "current-curve" : curves.length > 1 ? "compare-curve" : "curve",
+      points: curveViews[index]!,
       closed: false,
       stroke: entry.color,
-      strokeWidth: 2,
-      ...(entry.label ? { tag: entry.label } : {}),
+      strokeWidth: isOwn ? 3 : own ? 1.5 : 2,
+      ...(entry.label ? { tag: isOwn ? entry.label.replace(" (current)", "") : entry.label } : {}),
     });
   });
-  const main = curves[curves.length > 1 ? Math.floor(curves.length / 2) : 0]!.curve;
+  const main = own ?? curves[curves.length > 1 ? Math.floor(curves.length / 2) : 0]!.curve;
   if (
     options.highlightSegment !== undefined &&
     options.highlightSegment >= 0 &&
@@ -130,7 +168,7 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
     }
   }
   if (display.showSamples) {
-    curves.forEach((entry) => {
+    (own ? [{ curve: own, color: SAMPLE_COLOR }] : curves).forEach((entry) => {
       const samples = toViewFlat(project(sampleCurve(entry.curve, path.grain).coords));
       for (let i = 0; i < samples.length; i += 2) {
         shapes.push({
@@ -139,7 +177,7 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
           cx: samples[i]!,
           cy: samples[i + 1]!,
           r: 2.2,
-          fill: curves.length > 1 ? entry.color : SAMPLE_COLOR,
+          fill: curves.length > 1 && !own ? entry.color : SAMPLE_COLOR,
           index: i / 2,
         });
       }
@@ -173,7 +211,9 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
       }
     }
   }
-  if (curves.length > 1) {
+  if (own) {
+    shapes.push(...compactLegend(curves, own, [...curveViews.flat(), ...controlView], width, height));
+  } else if (curves.length > 1) {
     curves.forEach((entry, index) => {
       const y = 18 + index * LEGEND_ROW;
       shapes.push({
@@ -197,4 +237,74 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
     });
   }
   return { width, height, background: display.background, shapes, view };
+}
+
+/**
+ * The legend of currentOnTop: the current curve first (bold swatch), then the references, in a
+ * white box at the corner that covers the fewest of the drawn points (`drawn`, view coordinates).
+ */
+function compactLegend(
+  curves: { curve: PiecewiseCubic; label: string; color: string }[],
+  own: PiecewiseCubic,
+  drawn: number[],
+  width: number,
+  height: number,
+): Shape[] {
+  // The current curve first (it is last in drawing order), then the references in their order.
+  const entries = [curves.at(-1)!, ...curves.slice(0, -1)];
+  const longest = Math.max(...entries.map((entry) => entry.label.length));
+  // A width estimate for the font (0.6 em per character), not a measurement.
+  const box = legendPlacement(
+    drawn,
+    SWATCH + 18 + Math.ceil(longest * COMPACT_FONT * 0.6),
+    entries.length * COMPACT_ROW + 8,
+    width,
+    height,
+  );
+  const shapes: Shape[] = [
+    {
+      type: "polyline",
+      role: "legend",
+      points: [
+        box.x,
+        box.y,
+        box.x + box.width,
+        box.y,
+        box.x + box.width,
+        box.y + box.height,
+        box.x,
+        box.y + box.height,
+      ],
+      closed: true,
+      fill: "#ffffff",
+      stroke: GUIDE_COLOR,
+      strokeWidth: 1,
+    },
+  ];
+  entries.forEach((entry, index) => {
+    const isOwn = entry.curve === own;
+    const role = isOwn ? "legend-current" : "legend";
+    const y = box.y + 4 + COMPACT_ROW * (index + 0.5);
+    shapes.push(
+      {
+        type: "polyline",
+        role,
+        points: [box.x + 6, y, box.x + 6 + SWATCH, y],
+        closed: false,
+        stroke: entry.color,
+        strokeWidth: isOwn ? 3 : 2,
+        tag: entry.label,
+      },
+      {
+        type: "text",
+        role,
+        x: box.x + SWATCH + 12,
+        y: y + 4,
+        text: entry.label,
+        size: COMPACT_FONT,
+        fill: "#222222",
+      },
+    );
+  });
+  return shapes;
 }

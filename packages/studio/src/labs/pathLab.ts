@@ -49,8 +49,9 @@ export function createPathLab(context: LabContext): LabStartup {
   const { status } = context;
   const { store, restored } = createLabStore(PATH_SCENE_MODEL, context, minimalPathScene);
   const interaction = new InteractionState();
+  // Compared tensions are drawn with the scene's own curve bold on top, on screen and exported.
   const actions = new StudioActions(store, interaction, status, (scene, view) =>
-    pathSceneDrawing(scene, view ? { view } : {}),
+    pathSceneDrawing(scene, { currentOnTop: true, ...(view ? { view } : {}) }),
   );
   const changed = new Emitter<void>();
   store.changed.on(() => changed.emit());
@@ -95,6 +96,7 @@ export function createPathLab(context: LabContext): LabStartup {
     } else {
       const drawing = pathSceneDrawing(scene, {
         view,
+        currentOnTop: true,
         ...(hover ? { highlightSegment: hover.segment } : {}),
         ...(selected !== null ? { selectedPoint: selected } : {}),
       });

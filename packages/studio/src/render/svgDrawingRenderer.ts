@@ -19,6 +19,7 @@ const DENSE_ROLES: ReadonlySet<ShapeRole> = new Set<ShapeRole>([
   "control-polygon",
   "curve",
   "compare-curve",
+  "current-curve",
   "highlight",
   "tangent",
   "sample",

@@ -137,7 +137,7 @@ export class ExplainPanel {
     const compared = scene.display.compareTensions;
     this.matrixNote.textContent =
       compared && compared.length > 0
-        ? `${note} The view overlays Cardinal curves at τ = ${compared.map((t) => formatNumber(t)).join(", ")}; the segment readout follows the middle one.`
+        ? `${note} The view overlays Cardinal curves at τ = ${compared.map((t) => formatNumber(t)).join(", ")}, faded, under the scene's own curve (bold); the segment readout follows the scene's own curve.`
         : note;
     this.matrixBlock.hidden = tau === undefined;
     if (tau === undefined) return;
