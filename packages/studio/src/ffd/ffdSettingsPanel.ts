@@ -150,7 +150,7 @@ export class FfdSettingsPanel {
         el("p", { className: "hint", text: "Divisions l, m, n along S, T, U (1 to 6 each)" }),
         el(
           "div",
-          { className: "coordinates ffd-divisions" },
+          { className: "ffd-divisions" },
           this.divisions.map((field) => field.element),
         ),
         this.summary,

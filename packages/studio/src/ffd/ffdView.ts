@@ -29,16 +29,25 @@ import {
 import { GLTFExporter } from "three/addons/exporters/GLTFExporter.js";
 import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
 import { el } from "../ui/dom.js";
-import { THEME_3D } from "../view3d/theme.js";
 import { ThreeStage } from "../view3d/threeStage.js";
+import { ControlPointStyle, controlPointState } from "./controlPointStyle.js";
 import { DeformPipeline, type SplitStep } from "./deformPipeline.js";
 import { ffdMesh, ffdMeshKey } from "./ffdMeshes.js";
+import { HoverTooltip } from "./hoverTooltip.js";
 import { NormalsPipeline } from "./normalsPipeline.js";
 
 const FOLD_COLOR = new Color("#e00000");
 /** A fold-over test cheaper than this (ms) runs in every step; a dearer one once the mesh is still. */
 const FOLD_INLINE_MS = 4;
 const FOLD_SETTLE_MS = 150;
+/**
+ * Draw order (three.js renderOrder) over the mesh: lattice edges, the explained vertex's marker,
+ * control points, highlighted (selected, hovered) points on top.
+ */
+const EDGE_ORDER = 1;
+const MARKER_ORDER = 1.5;
+const PLAIN_POINT_ORDER = 2;
+const HIGHLIGHTED_POINT_ORDER = 2.5;
 
 /** What the view tells the lab. */
 export interface FfdViewEvents {
@@ -198,11 +207,17 @@ export class FfdView {
   private shownScene: FfdScene | null = null;
   private shownTime = Number.NaN;
   private selection: number[] = [];
+  /** The control point under the pointer (highlighted before a click picks it), or null. */
+  private hoveredPoint: number | null = null;
+  /** The vertex of the mesh under the pointer now (null off the mesh), shown in the tooltip. */
+  private pointedVertex: number | null = null;
+  private readonly tooltip: HoverTooltip;
+  private readonly pointStyle = new ControlPointStyle();
   /** The vertex the Explain panel explains, marked by a small dark sphere. */
   private marked: number | null = null;
   private readonly marker = new Mesh(
     new SphereGeometry(1, 12, 8),
-    new MeshBasicMaterial({ color: "#1f2937", depthTest: false }),
+    new MeshBasicMaterial({ color: "#1f2937", depthTest: false, transparent: true }),
   );
   private drag: { start: Vector3; last: Vector3; indices: number[] } | null = null;
   private meshDrag: MeshDrag | null = null;
@@ -248,6 +263,7 @@ export class FfdView {
     });
     // How to use the view is the lab's hint line (labs/ffdLab.ts), not an overlay that repeats it.
     this.element = el("div", { className: "path-view-3d ffd-view", testId: "ffd-view" }, [this.canvas]);
+    this.tooltip = new HoverTooltip(this.element);
     this.stage = new ThreeStage(this.canvas, this.element, {
       render: () => this.renderNow(),
       dragging: (dragging) => this.onDragging(dragging),
@@ -267,9 +283,9 @@ export class FfdView {
       new BufferGeometry(),
       new LineBasicMaterial({ depthTest: false, transparent: true, opacity: 0.8 }),
     );
-    this.edges.renderOrder = 1;
+    this.edges.renderOrder = EDGE_ORDER;
     this.stage.scene.add(this.edges);
-    this.marker.renderOrder = 3;
+    this.marker.renderOrder = MARKER_ORDER;
     this.marker.visible = false;
     this.stage.scene.add(this.marker);
 
@@ -281,6 +297,12 @@ export class FfdView {
     this.canvas.addEventListener("pointercancel", (event) => this.onMeshRelease(event), { capture: true });
     this.canvas.addEventListener("pointermove", (event) => {
       if (event.buttons === 0 && !this.drag && !this.meshDrag) this.updateHover(event);
+      else this.clearPointer();
+    });
+    this.canvas.addEventListener("pointerdown", () => this.clearPointer());
+    this.canvas.addEventListener("pointerleave", () => {
+      this.clearPointer();
+      this.setHoveredPoint(null);
     });
     Object.defineProperty(this.canvas, "ffdTestHooks", { value: this.testHooks() });
   }
@@ -403,6 +425,7 @@ export class FfdView {
     this.geometry.setAttribute("color", new BufferAttribute(this.colors, 3));
     this.geometry.setIndex(new BufferAttribute(mesh.indices, 1));
     this.stage.transform.detach();
+    this.clearPointer();
     this.stats = null;
   }
 
@@ -591,12 +614,18 @@ export class FfdView {
       sphere.material.dispose();
     }
     this.stage.transform.detach();
+    this.setHoveredPoint(null);
     const { ffd, lattice } = this.built!.animation;
     const size = Math.hypot(...[0, 1, 2].map((a) => lattice.s[a]! + lattice.t[a]! + lattice.u[a]!));
     this.pointSize = size * 0.013;
     this.spheres = Array.from({ length: ffd.controlPointCount }, (_, index) => {
-      const sphere = new Mesh(this.sphereGeometry, new MeshBasicMaterial({ depthTest: false }));
-      sphere.renderOrder = 2;
+      // Drawn on top of the mesh (no depth test) in the transparent pass, which three.js sorts
+      // back to front: nearer points cover farther ones, and the points cover the edges (order 1).
+      const sphere = new Mesh(
+        this.sphereGeometry,
+        new MeshBasicMaterial({ depthTest: false, transparent: true }),
+      );
+      sphere.renderOrder = PLAIN_POINT_ORDER;
       sphere.userData.index = index;
       this.stage.scene.add(sphere);
       return sphere;
@@ -618,7 +647,7 @@ export class FfdView {
     this.edges.geometry = geometry;
   }
 
-  /** Spheres and edges at the current control points; selection colours; the gizmo. */
+  /** Spheres and edges at the current control points; selection and hover colours; the gizmo. */
   private syncLattice(scene: FfdScene): void {
     const { ffd } = this.built!.animation;
     const points = ffd.controlPoints;
@@ -627,11 +656,9 @@ export class FfdView {
     this.spheres.forEach((sphere, index) => {
       if (!this.drag?.indices.includes(index))
         sphere.position.set(points[3 * index]!, points[3 * index + 1]!, points[3 * index + 2]!);
-      const selected = this.selection.includes(index);
-      sphere.scale.setScalar(selected ? this.pointSize * 1.5 : this.pointSize);
-      sphere.material.color.set(selected ? THEME_3D.selectedPoint : latticeColor);
       sphere.visible = show;
     });
+    this.styleControlPoints(scene);
     const edgePositions = this.edges.geometry.getAttribute("position");
     (edgePositions.array as Float32Array).set(points);
     edgePositions.needsUpdate = true;
@@ -648,6 +675,21 @@ export class FfdView {
     const { origin, s, t, u } = this.built!.animation.lattice;
     this.canvas.dataset.lattice = JSON.stringify({ origin, s, t, u });
     this.publishScreenPoints();
+  }
+
+  /**
+   * Each sphere's colour and size: selected points in the selection orange and larger, the
+   * hovered point in the hover colour (controlPointStyle.ts), the others in the lattice colour.
+   */
+  private styleControlPoints(scene: FfdScene): void {
+    const latticeColor = new Color(scene.display.latticeColor);
+    this.spheres.forEach((sphere, index) => {
+      const state = controlPointState(this.selection.includes(index), index === this.hoveredPoint);
+      sphere.scale.setScalar(this.pointStyle.scale(state, this.pointSize));
+      sphere.material.color.copy(this.pointStyle.color(state, latticeColor));
+      // A selected or hovered point (larger) is drawn over its neighbours.
+      sphere.renderOrder = state === "plain" ? PLAIN_POINT_ORDER : HIGHLIGHTED_POINT_ORDER;
+    });
   }
 
   private placeMarker(): void {
@@ -670,6 +712,17 @@ export class FfdView {
     });
     this.canvas.dataset.controlPoints = JSON.stringify(screen);
     this.canvas.dataset.normalsPending = String(this.normalsPipeline.waiting);
+    const pointed = this.pointedVertex;
+    if (pointed === null || !this.built || pointed >= this.built.binding.count) {
+      delete this.canvas.dataset.pointedVertex;
+    } else {
+      const p = this.positions;
+      v.set(p[3 * pointed]!, p[3 * pointed + 1]!, p[3 * pointed + 2]!).project(this.stage.camera);
+      this.canvas.dataset.pointedVertex = JSON.stringify({
+        vertex: pointed,
+        screen: [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height],
+      });
+    }
     const direct = this.direct;
     if (!direct || !this.built || direct.vertex >= this.built.binding.count) {
       delete this.canvas.dataset.directDrag;
@@ -883,11 +936,7 @@ export class FfdView {
 
   /** A click selects the control point under it (shift+click adds or removes it). */
   private onClick(event: PointerEvent): void {
-    const hit = this.stage.raycaster.intersectObjects(
-      this.spheres.filter((s) => s.visible),
-      false,
-    )[0];
-    const index = hit?.object.userData.index as number | undefined;
+    const index = this.pickControlPoint() ?? undefined;
     let next: number[];
     if (index === undefined) next = event.shiftKey ? this.selection : [];
     else if (event.shiftKey)
@@ -898,9 +947,70 @@ export class FfdView {
     this.events.selected(next);
   }
 
+  /** The visible control point on the raycaster's ray (the spheres are drawn on top: the nearest). */
+  private pickControlPoint(): number | null {
+    const hit = this.stage.raycaster.intersectObjects(
+      this.spheres.filter((s) => s.visible),
+      false,
+    )[0];
+    return (hit?.object.userData.index as number | undefined) ?? null;
+  }
+
+  /**
+   * The pointer moved with no button down: the control point under it is highlighted (what a
+   * click would select; not while the pointer is on the gizmo's handles) and named in the
+   * tooltip; the vertex of the mesh under it is explained (the Explain panel; the tooltip shows
+   * its (s, t, u) when no control point is under the pointer).
+   */
   private updateHover(event: PointerEvent): void {
-    if (!this.built) return;
-    this.events.hovered(this.pickVertex(event));
+    const built = this.built;
+    if (!built) return;
+    this.stage.raycaster.setFromCamera(this.stage.pointer(event), this.stage.camera);
+    const onGizmo = this.stage.transform.axis !== null;
+    const point = onGizmo ? null : this.pickControlPoint();
+    this.setHoveredPoint(point);
+    const vertex = this.pickVertex(event);
+    this.pointedVertex = vertex;
+    if (onGizmo)
+      this.tooltip.hide(); // the arrows speak for themselves
+    else if (point !== null) {
+      this.tooltip.showControlPoint(
+        `P${this.pointIndex(point).join("")}`,
+        this.selection.includes(point),
+        event.clientX,
+        event.clientY,
+      );
+    } else if (vertex !== null) {
+      // (s, t, u): the vertex's lattice coordinates in core's binding (computed once per mesh and lattice).
+      const local = built.binding.local;
+      this.tooltip.showVertex(
+        vertex,
+        [local[3 * vertex]!, local[3 * vertex + 1]!, local[3 * vertex + 2]!],
+        event.clientX,
+        event.clientY,
+      );
+    } else this.tooltip.hide();
+    this.events.hovered(vertex);
+    this.publishScreenPoints();
+  }
+
+  /** The pointer left the view or pressed (a gesture starts): no tooltip, no vertex under it. */
+  private clearPointer(): void {
+    this.tooltip.hide();
+    if (this.pointedVertex === null) return;
+    this.pointedVertex = null;
+    this.publishScreenPoints();
+  }
+
+  private setHoveredPoint(index: number | null): void {
+    if (index === this.hoveredPoint) return;
+    this.hoveredPoint = index;
+    this.canvas.classList.toggle("ffd-point-hover", index !== null);
+    if (index === null) delete this.canvas.dataset.hoveredPoint;
+    else this.canvas.dataset.hoveredPoint = String(index);
+    if (!this.built || !this.shownScene) return;
+    this.styleControlPoints(this.shownScene);
+    this.requestRender();
   }
 
   /** The Explain panel's numbers for `vertex`: (s, t, u), the control points' weights. */
@@ -1057,5 +1167,30 @@ export class FfdView {
   renderNow(): void {
     this.stage.renderer.render(this.stage.scene, this.stage.camera);
     this.publishScreenPoints();
+    this.publishGizmo();
+  }
+
+  /**
+   * After a render, for tests and tools (data-gizmo): where the gizmo's arrows were drawn and
+   * where the point it moves was drawn in the same frame (CSS px from the canvas's top left).
+   * The gizmo follows its point while the lattice animates (playback, scrubbing).
+   */
+  private publishGizmo(): void {
+    const gizmo = this.stage.gizmoPosition();
+    const object = this.stage.transform.object;
+    if (!gizmo || !object) {
+      delete this.canvas.dataset.gizmo;
+      return;
+    }
+    const rect = this.canvas.getBoundingClientRect();
+    const toScreen = (v: Vector3) => {
+      v.project(this.stage.camera);
+      return [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height];
+    };
+    this.canvas.dataset.gizmo = JSON.stringify({
+      index: object.userData.index as number,
+      gizmo: toScreen(gizmo),
+      point: toScreen(object.getWorldPosition(new Vector3())),
+    });
   }
 }

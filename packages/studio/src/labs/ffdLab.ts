@@ -386,7 +386,9 @@ export function createFfdLab(context: LabContext): LabStartup {
       kind: "ffd",
       title: "FFD lab",
       summary: "Free-form deformation: a mesh in a lattice of control points, animated",
-      hint: "Click: select a control point · Shift+click: add one · Drag its arrows: move it · Drag: orbit · Scroll: zoom · Alt+drag the mesh: move a point of it · Space: play · ?: shortcuts",
+      // One line at the stage's width from 1280 px (a hint that wraps grows the status area when
+      // a message expires, and the canvas shrinks under the user's pointer).
+      hint: "Click a point, drag its arrows · Shift+click: add · Drag: orbit · Alt+drag the mesh: pull it · ?: shortcuts",
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),
         stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),

@@ -49,6 +49,9 @@ export class ThreeStage {
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
 
     this.orbit = new OrbitControls(this.camera, canvas);
+    // OrbitControls writes an inline `cursor: auto` on the canvas; the views' stylesheets set
+    // the cursor (a grab hand in direct manipulation, a pointer over a control point).
+    canvas.style.removeProperty("cursor");
     this.orbit.addEventListener("change", () => this.requestRender());
     this.transform = new TransformControls(this.camera, canvas);
     this.transform.setSize(0.8);
@@ -103,6 +106,17 @@ export class ThreeStage {
     this.camera.updateProjectionMatrix();
     this.orbit.target.copy(centre);
     this.orbit.update();
+  }
+
+  /**
+   * Where the gizmo was drawn at the last render (world coordinates), or null while it is
+   * attached to nothing. TransformControls takes its attached object's world position in its
+   * updateMatrixWorld (its `worldPosition`, three.js r16x+), so this is where its arrows were.
+   */
+  gizmoPosition(): Vector3 | null {
+    if (!this.transform.object || !this.transform.getHelper().visible) return null;
+    const { worldPosition } = this.transform as unknown as { worldPosition?: Vector3 };
+    return worldPosition ? worldPosition.clone() : null;
   }
 
   /** Replaces the floor grid by one `span` wide (12 divisions) centred at (x, y, z). */
