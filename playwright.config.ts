@@ -16,6 +16,9 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${port}/`,
     viewport: { width: 1280, height: 800 },
     acceptDownloads: true,
+    // The built studio registers an offline service worker; tests see the network as a first
+    // visit does (and page.route sees every request). hosting.spec.ts allows it to test it.
+    serviceWorkers: "block",
     launchOptions: {
       executablePath: process.env.CHROMIUM_PATH ?? "/usr/bin/chromium",
       args: [

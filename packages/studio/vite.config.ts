@@ -1,5 +1,6 @@
 import { fileURLToPath } from "node:url";
 import { defineConfig, type Plugin } from "vite";
+import { offlineServiceWorker } from "./build/offlineServiceWorker.js";
 
 /**
  * The built page's Content-Security-Policy: scripts, styles, workers and fetches from the page's
@@ -48,7 +49,7 @@ function contentSecurityPolicy(): Plugin {
 // a static site with relative asset paths (base "./"): it can be opened from any folder.
 export default defineConfig({
   base: "./",
-  plugins: [contentSecurityPolicy()],
+  plugins: [contentSecurityPolicy(), offlineServiceWorker()],
   resolve: {
     // Exact matches: "@animlab/core" must not also rewrite "@animlab/core/animation".
     alias: [
