@@ -25,6 +25,8 @@ const files = new Set(tracked);
 /** Names a page may use that are not animlab's files or identifiers. */
 const FOREIGN: Readonly<Record<string, string>> = {
   "report.md": "the report skeleton `animlab figures` writes (an output, not a source file)",
+  "sw.js": "the service worker the studio's build writes (build/offlineServiceWorker.ts)",
+  extrudePath: "three.js ExtrudeGeometry option",
   noRestrictedImports: "a biome lint rule",
   noRestrictedGlobals: "a biome lint rule",
   getPoint: "three.js Curve API (the peer docs/performance.md compares with)",
