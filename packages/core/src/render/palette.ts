@@ -22,7 +22,10 @@ export const SAMPLE_COLOR = "#222222";
 export const GUIDE_COLOR = "#9a9a9a";
 export const TANGENT_COLOR = "#2ca02c";
 export const HIGHLIGHT_COLOR = "#ff7f0e";
-export const SELECTED_POINT_FILL = "#ffffff";
+/** A selected control point is filled in the selection orange (the studio's --course-selection, as Blender selects)… */
+export const SELECTED_POINT_FILL = "#ff8c1a";
+/** …inside a dark ring, so it reads as stronger than an unselected point, never weaker. */
+export const SELECTED_POINT_RING = "#1f2328";
 
 /**
  * `color` (#rrggbb) mixed with white: `amount` 0 keeps it, 1 gives white. Each channel is

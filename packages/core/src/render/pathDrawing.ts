@@ -13,6 +13,7 @@ import {
   HIGHLIGHT_COLOR,
   SAMPLE_COLOR,
   SELECTED_POINT_FILL,
+  SELECTED_POINT_RING,
   seriesColor,
   TANGENT_COLOR,
 } from "./palette.js";
@@ -192,10 +193,10 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
         role: "control-point",
         cx: controlView[i]!,
         cy: controlView[i + 1]!,
-        r: selected ? 7 : 5.5,
+        r: selected ? 7.5 : 5.5,
         fill: selected ? SELECTED_POINT_FILL : CONTROL_POINT_COLOR,
-        stroke: CONTROL_POINT_COLOR,
-        strokeWidth: 2,
+        stroke: selected ? SELECTED_POINT_RING : CONTROL_POINT_COLOR,
+        strokeWidth: selected ? 2.5 : 2,
         index,
       });
       if (display.showLabels) {

@@ -1,4 +1,5 @@
 import { el, uniqueId } from "./dom.js";
+import { fieldText } from "./format.js";
 
 /**
  * Labelled form controls for the parameter panel. Each control has a <label> and a stable
@@ -65,6 +66,11 @@ export class SliderField {
       this.options.onEnd();
       this.showValue(true); // a refused or empty entry reverts to the scene's value
     });
+    // Rounded while not focused, the full value while it is (to read or edit every digit).
+    this.number.addEventListener("focus", () => {
+      if (Number.isFinite(this.value)) this.number.value = String(this.value);
+    });
+    this.number.addEventListener("blur", () => this.showValue(false));
   }
 
   /** Shows the scene's value (leaves a focused number box alone while it reads the same). */
@@ -81,8 +87,9 @@ export class SliderField {
   private showValue(force: boolean): void {
     const value = this.value;
     this.range.value = String(Math.min(Math.max(value, this.options.min), this.options.max));
-    const typing = document.activeElement === this.number && Number(this.number.value) === value;
-    if (force || !typing) this.number.value = String(value);
+    const focused = document.activeElement === this.number;
+    const typing = focused && Number(this.number.value) === value;
+    if (force || !typing) this.number.value = focused ? String(value) : fieldText(value);
     if (force) this.setInvalid(false);
   }
 
@@ -221,7 +228,10 @@ export interface NumberFieldOptions {
   onEnd: () => void;
 }
 
-/** A labelled number box (e.g. a control point's coordinate). */
+/**
+ * A labelled number box (e.g. a control point's coordinate). It shows the value rounded to 3
+ * decimals (fieldText) and, while it has focus, in full precision.
+ */
 export class NumberField {
   readonly element: HTMLElement;
   readonly input: HTMLInputElement;
@@ -245,6 +255,13 @@ export class NumberField {
       this.input.value = Number.isFinite(this.value) ? String(this.value) : "";
       this.input.removeAttribute("aria-invalid");
     });
+    // Rounded while not focused, the full value while it is (to read or edit every digit).
+    this.input.addEventListener("focus", () => {
+      if (Number.isFinite(this.value)) this.input.value = String(this.value);
+    });
+    this.input.addEventListener("blur", () => {
+      this.input.value = fieldText(this.value);
+    });
     this.element = el("div", { className: "field number-field" }, [
       el("label", { text: options.label, attrs: { for: id } }),
       this.input,
@@ -253,8 +270,10 @@ export class NumberField {
 
   setValue(value: number): void {
     this.value = value;
-    const typing = document.activeElement === this.input && Number(this.input.value) === value;
-    if (!typing) this.input.value = Number.isFinite(value) ? String(value) : "";
+    const focused = document.activeElement === this.input;
+    const typing = focused && Number(this.input.value) === value;
+    if (!typing)
+      this.input.value = focused ? (Number.isFinite(value) ? String(value) : "") : fieldText(value);
   }
 
   setDisabled(disabled: boolean): void {

@@ -28,3 +28,18 @@ export function formatPoint(point: ArrayLike<number>, decimals = 3): string {
 export function formatIndex(index: number): string {
   return index < 0 ? MINUS + String(-index) : String(index);
 }
+
+/** Decimals a number box shows while it does not have focus. */
+export const FIELD_DECIMALS = 3;
+
+/**
+ * A number box's text while it does not have focus: at most FIELD_DECIMALS decimals, trailing
+ * zeros trimmed, an ASCII minus (the text of an <input type="number">): 345.55831 -> "345.558".
+ * With focus the box shows String(value), the full precision.
+ */
+export function fieldText(value: number): string {
+  if (!Number.isFinite(value)) return "";
+  const factor = 10 ** FIELD_DECIMALS;
+  const rounded = Math.round(value * factor) / factor;
+  return String(Object.is(rounded, -0) ? 0 : rounded);
+}

@@ -143,11 +143,16 @@ export class PathView2d<S extends EditableScene> {
       this.updateHover(at, event.pointerType === "touch" ? null : { x: event.clientX, y: event.clientY });
   }
 
-  /** A click on empty canvas appends a control point; Shift+click inserts it into the nearest segment. */
+  /**
+   * A click on empty canvas appends a control point (on a closed path it inserts it);
+   * Shift+click inserts it into the nearest segment (core's closestPointOnCurve).
+   */
   private onClick(at: [number, number], shift: boolean): void {
     if (!this.insideDrawing(at)) return;
     const point = this.round(toScene(this.view, at[0], at[1]));
-    if (shift) {
+    // On a closed path a plain click inserts too: an appended point would join the last point
+    // to P0 through it, a spike across the outline.
+    if (shift || this.scene.path.closed) {
       const curve = curveOfPath(this.scene.path);
       this.actions.insertPoint(closestPointOnCurve(curve, point).segment, point);
     } else {
@@ -193,7 +198,12 @@ export class PathView2d<S extends EditableScene> {
     const rows: TooltipRow[] = [
       { name: "segment i", value: String(segment), testId: "hover-tooltip-segment" },
       { name: "u", value: formatFixed(u, 3), testId: "hover-tooltip-u", exact: String(u) },
-      { name: "P(u)", value: formatPoint(point, 2), testId: "hover-tooltip-point", exact: JSON.stringify(point) },
+      {
+        name: "P(u)",
+        value: formatPoint(point, 2),
+        testId: "hover-tooltip-point",
+        exact: JSON.stringify(point),
+      },
       { name: "|P′(u)|", value: formatNumber(speed, 2), testId: "hover-tooltip-speed", exact: String(speed) },
     ];
     const { arcLengthAt } = this.options;
