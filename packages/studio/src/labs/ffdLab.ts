@@ -22,6 +22,7 @@ import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
+import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
 import type { ProposeOptions } from "../state/sceneStore.js";
 import { el } from "../ui/dom.js";
 import { installLabFileDrop } from "../ui/fileDrop.js";
@@ -49,12 +50,18 @@ export function createFfdLab(context: LabContext): LabStartup {
   const { store, restored } = createLabStore(FFD_SCENE_MODEL, context, minimalFfdScene);
   const interaction = new InteractionState();
   const changed = new Emitter<void>();
-  store.changed.on(() => changed.emit());
-
-  let time = 0;
-  let playing = false;
-  let playFrom = 0;
-  let playClock = 0;
+  /**
+   * The lab's time (not part of the scene, not undoable): the shared PlaybackClock, as in the
+   * Motion and Morph labs, looping over the scene's duration as the FFD lab always has.
+   */
+  const clock = new PlaybackClock();
+  clock.loop = true;
+  clock.setDuration(store.scene.animation.duration);
+  clock.changed.on(() => changed.emit());
+  store.changed.on(() => {
+    clock.setDuration(store.scene.animation.duration);
+    changed.emit();
+  });
   let selection: number[] = [];
   let hovered: number | null = null;
   let refit = true;
@@ -132,14 +139,6 @@ export function createFfdLab(context: LabContext): LabStartup {
   const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean =>
     editScene(store, status, what, make, options);
 
-  const tick = (now: number) => {
-    if (!playing) return;
-    const duration = store.scene.animation.duration;
-    time = (playFrom + (now - playClock) / 1000) % duration;
-    changed.emit();
-    requestAnimationFrame(tick);
-  };
-
   const view = new LazyView<FfdView>(
     async () =>
       new (await import("../ffd/ffdView.js")).FfdView({
@@ -150,7 +149,7 @@ export function createFfdLab(context: LabContext): LabStartup {
             withShownLatticeChange(
               scene,
               target.restPositions,
-              time,
+              clock.time,
               points.map((point) => ({ point, delta })),
             ),
           );
@@ -159,7 +158,7 @@ export function createFfdLab(context: LabContext): LabStartup {
           const target = view.loaded!;
           const moves = changes.map(({ index, delta }) => ({ point: target.pointIndex(index), delta }));
           edit(`Drag vertex ${vertex}`, (scene) =>
-            withShownLatticeChange(scene, target.restPositions, time, moves),
+            withShownLatticeChange(scene, target.restPositions, clock.time, moves),
           );
           changed.emit(); // shows the stored scene (or the old one if the change was refused)
         },
@@ -290,7 +289,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       if (!target) return;
       settings.showMeasured("measuring…");
       setTimeout(() => {
-        const results = target.measure(store.scene, time);
+        const results = target.measure(store.scene, clock.time);
         const [l, m, n] = store.scene.lattice.divisions;
         settings.showMeasured(
           [
@@ -301,18 +300,12 @@ export function createFfdLab(context: LabContext): LabStartup {
       }, 0);
     },
     togglePlay() {
-      playing = !playing;
-      if (playing) {
-        playFrom = time >= store.scene.animation.duration ? 0 : time;
-        playClock = performance.now();
-        requestAnimationFrame(tick);
-      }
-      changed.emit();
+      clock.toggle(); // from the start again once the end was reached
     },
     seek(t) {
-      playing = false;
-      time = Math.min(Math.max(0, t), store.scene.animation.duration);
-      changed.emit();
+      // Scrubbing pauses playback (as it always did in this lab).
+      clock.pause();
+      clock.seek(t);
     },
   };
 
@@ -369,13 +362,12 @@ export function createFfdLab(context: LabContext): LabStartup {
   const render = () => {
     const scene = store.scene;
     const duration = scene.animation.duration;
-    if (time > duration) time = duration;
     settings.update(scene, directMode);
-    timeline.update(time, duration, playing, scene.animation.fps);
+    timeline.update(clock.time, duration, clock.playing, scene.animation.fps);
     if (!meshReady(scene)) return;
     const target = view.get();
     if (!target) return;
-    target.show(scene, time, selection, refit, hovered);
+    target.show(scene, clock.time, selection, refit, hovered);
     refit = false;
     settings.showStats(target.stats, selectionText(target));
     explain.update(hovered === null ? null : target.vertexInfo(hovered), target.stats);
@@ -400,14 +392,15 @@ export function createFfdLab(context: LabContext): LabStartup {
       render,
       load: (scene, from) =>
         loadScene(store, status, scene, from, () => {
-          playing = false;
-          time = 0;
+          clock.pause();
+          clock.seek(0);
           selection = [];
           hovered = null;
           refit = true;
         }),
+      playback: clockPlayback(clock, () => store.scene.animation.fps),
       hidden() {
-        playing = false;
+        clock.pause();
       },
     },
     status,
