@@ -219,6 +219,7 @@ export {
   samplePathScene,
   samplePathSegment,
 } from "./scene/samplePath.js";
+export { type PathQueries, type PathQueryPoint, samplePathQueries } from "./scene/samplePathQueries.js";
 export { sampleScene, sceneDrawing } from "./scene/sceneDispatch.js";
 export {
   type CurveSpec,
