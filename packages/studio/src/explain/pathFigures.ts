@@ -56,8 +56,7 @@ export class PhantomFigure {
     this.note = el("p", { className: "hint", testId: "explain-phantom-note" });
     this.first = el("span", { className: "value", testId: "explain-phantom-first" });
     this.last = el("span", { className: "value", testId: "explain-phantom-last" });
-    this.element = el("section", { className: "panel-section", testId: "explain-phantoms" }, [
-      el("h3", { text: "Why the end points are duplicated" }),
+    this.element = el("div", { className: "explain-figure-block", testId: "explain-phantoms" }, [
       el("p", { className: "hint" }, [
         "Segment i needs P(i−1) … P(i+2). ",
         el("span", { className: "legend-swatch inner" }),
@@ -167,8 +166,7 @@ export class TangentFigure {
       : null;
     this.formula = el("p", { className: "hint", testId: "explain-tangent-formula" });
     this.body = el("tbody");
-    this.element = el("section", { className: "panel-section", testId: "explain-tangents" }, [
-      el("h3", { text: "What τ does to the tangents" }),
+    this.element = el("div", { className: "explain-figure-block", testId: "explain-tangents" }, [
       this.formula,
       this.figure.element,
       el("table", { className: "tangents", testId: "explain-tangent-table" }, [

@@ -4,6 +4,7 @@ import { PhantomFigure, TangentFigure } from "../explain/pathFigures.js";
 import type { Hover } from "../state/interaction.js";
 import { el } from "./dom.js";
 import { formatFixed, formatNumber, formatPoint } from "./format.js";
+import { panelSection } from "./panelSection.js";
 
 const ROW_LABELS = ["u³", "u²", "u", "1"];
 const COLUMN_LABELS = ["P(i−1)", "P(i)", "P(i+1)", "P(i+2)"];
@@ -43,8 +44,9 @@ export class ExplainPanel {
   /**
    * `title`: the panel's heading ("Explain"; the Motion lab shows it under its own numbers).
    * `onShowTangents`: lets the tangent section draw the tangents in the lab's view (a scene edit).
+   * `sectionPrefix`: the first part of the collapsible sections' ids (their open state is remembered).
    */
-  constructor(title = "Explain", onShowTangents?: (show: boolean) => void) {
+  constructor(title = "Explain", onShowTangents?: (show: boolean) => void, sectionPrefix = "path.explain") {
     this.tangents = new TangentFigure(onShowTangents);
     this.tauCaption = el("caption", { text: "M(τ)" });
     const head = el("thead", {}, [
@@ -85,8 +87,7 @@ export class ExplainPanel {
 
     this.element = el("div", { className: "explain-panel", testId: "explain" }, [
       el("h2", { text: title }),
-      el("section", { className: "panel-section" }, [
-        el("h3", { text: "Cardinal matrix form" }),
+      panelSection({ id: `${sectionPrefix}.matrix`, title: "Cardinal matrix form" }, [
         el("p", { className: "formula", testId: "explain-formula" }, [
           el("span", { text: "P(u) = [u³ u² u 1] · M(τ) · " }),
           el("span", { className: "continued", text: "[P(i−1) P(i) P(i+1) P(i+2)]ᵀ" }),
@@ -94,8 +95,7 @@ export class ExplainPanel {
         this.matrixNote,
         this.matrixBlock,
       ]),
-      el("section", { className: "panel-section" }, [
-        el("h3", { text: "Segment under the pointer" }),
+      panelSection({ id: `${sectionPrefix}.segment`, title: "Segment under the pointer" }, [
         el("dl", { className: "readout" }, [
           el("dt", { text: "Segment i" }),
           el("dd", {}, [this.segment]),
@@ -105,8 +105,12 @@ export class ExplainPanel {
         this.hint,
         this.detail,
       ]),
-      this.tangents.element,
-      this.phantoms.element,
+      panelSection({ id: `${sectionPrefix}.tangents`, title: "What τ does to the tangents" }, [
+        this.tangents.element,
+      ]),
+      panelSection({ id: `${sectionPrefix}.phantoms`, title: "Why the end points are duplicated" }, [
+        this.phantoms.element,
+      ]),
     ]);
   }
 

@@ -13,6 +13,7 @@ import {
 import { el } from "./dom.js";
 import { CheckboxField, NumberField, SelectField, SliderField, TextField } from "./fields.js";
 import { formatNumber } from "./format.js";
+import { panelSection } from "./panelSection.js";
 
 /** The tau values "Compare tensions" overlays (the course's tension sweep). */
 export const COMPARE_TAUS: readonly number[] = [0, 0.25, 0.5, 0.75, 1];
@@ -31,10 +32,6 @@ const DISPLAY_TOGGLES: readonly { key: DisplayToggle; testId: string; label: str
   { key: "showTangents", testId: "show-tangents", label: "Tangents" },
   { key: "showLabels", testId: "show-labels", label: "Labels" },
 ];
-
-function section(title: string, children: (Node | null)[]): HTMLElement {
-  return el("section", { className: "panel-section" }, [el("h3", { text: title }), ...children]);
-}
 
 /**
  * The parameter panel of a scene's path: every control edits the scene through the actions
@@ -60,7 +57,13 @@ export class ParameterPanel<S extends EditableScene> {
   private readonly coordinates: NumberField[];
   private readonly deleteButton: HTMLButtonElement;
 
-  constructor(actions: StudioActions<S>) {
+  /**
+   * `sectionPrefix`: the first part of the sections' ids ("path" gives "path.curve", …), under
+   * which their open state is remembered (panelSection).
+   */
+  constructor(actions: StudioActions<S>, sectionPrefix = "path") {
+    const section = (name: string, title: string, children: (Node | null)[]) =>
+      panelSection({ id: `${sectionPrefix}.${name}`, title, testId: `section-${name}` }, children);
     const end = () => actions.store.closeGroup();
     const edit = (what: string, key: string, make: (scene: S) => S) =>
       actions.edit(what, make, { mergeKey: key });
@@ -265,16 +268,19 @@ export class ParameterPanel<S extends EditableScene> {
 
     this.element = el("div", { className: "parameter-panel", testId: "parameters" }, [
       el("h2", { text: "Parameters" }),
-      section("Curve", [
+      section("curve", "Curve", [
         this.curveType.element,
         this.groups.cardinal,
         this.groups["catmull-rom"],
         this.groups["kochanek-bartels"],
       ]),
-      section("Sampling", [this.grain.element, this.grainNote]),
-      section("Path", [this.closed.element, this.endpoints.element]),
-      section("Display", [...[...this.toggles.values()].map((t) => t.element), this.compare.element]),
-      section("Control point", [
+      section("sampling", "Sampling", [this.grain.element, this.grainNote]),
+      section("path", "Path", [this.closed.element, this.endpoints.element]),
+      section("display", "Display", [
+        ...[...this.toggles.values()].map((t) => t.element),
+        this.compare.element,
+      ]),
+      section("point", "Control point", [
         this.pointSummary,
         el(
           "div",
@@ -283,7 +289,7 @@ export class ParameterPanel<S extends EditableScene> {
         ),
         this.deleteButton,
       ]),
-      section("Scene", [this.title.element]),
+      section("scene", "Scene", [this.title.element]),
     ]);
   }
 
