@@ -13,6 +13,29 @@ import { figuresCommand } from "./figures/figuresCommand.js";
 import { renderIfFfd } from "./render3d/renderFfd.js";
 import { sceneFileProblems } from "./sceneFile.js";
 
+/** A comma-separated list of finite numbers ("0, 1.5,3"), named as the user typed the option. */
+function numberList(option: string): (value: string) => number[] {
+  return (value) => {
+    const items = value.split(",").map((item) => item.trim());
+    const numbers = items.map(Number);
+    const bad = items.findIndex((item, k) => item === "" || !Number.isFinite(numbers[k]));
+    if (bad >= 0) {
+      throw new InvalidArgumentError(
+        `${option} expects comma-separated numbers, got "${items[bad]}" in "${value}"`,
+      );
+    }
+    return numbers;
+  };
+}
+
+function significantDigits(value: string): number {
+  const digits = Number(value);
+  if (!Number.isInteger(digits) || digits < 1 || digits > 17) {
+    throw new InvalidArgumentError(`--digits expects an integer from 1 to 17, got "${value}"`);
+  }
+  return digits;
+}
+
 function positiveNumber(value: string): number {
   const parsed = Number(value);
   if (!Number.isFinite(parsed) || parsed <= 0 || parsed > 16) {
@@ -119,9 +142,35 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .argument("<scene>", "scene file (.json)")
     .option("--pretty", "indent the JSON", false)
     .option("--summary", "FFD: per frame only the bounds and fold-over count, not every vertex", false)
-    .action(async (scene: string, options: { pretty: boolean; summary: boolean }) => {
-      write(await sampleCommand(scene, options.pretty, options.summary));
-    });
+    .option(
+      "--at-t <list>",
+      "path or motion: only the points at these global parameters t = i + u (comma-separated, in [0, segments]), with the lengths",
+      numberList("--at-t"),
+    )
+    .option(
+      "--at-s <list>",
+      "path or motion: only the points at these arc lengths s (comma-separated, in [0, L]), with the lengths",
+      numberList("--at-s"),
+    )
+    .option(
+      "--digits <n>",
+      "round every number to n significant digits (default: the shortest decimal that reads back as the same double)",
+      significantDigits,
+    )
+    .action(
+      async (
+        scene: string,
+        options: { pretty: boolean; summary: boolean; atT?: number[]; atS?: number[]; digits?: number },
+      ) => {
+        write(
+          await sampleCommand(scene, options.pretty, options.summary, {
+            ...(options.atT ? { atParameters: options.atT } : {}),
+            ...(options.atS ? { atLengths: options.atS } : {}),
+            ...(options.digits ? { digits: options.digits } : {}),
+          }),
+        );
+      },
+    );
 
   program
     .command("export")
