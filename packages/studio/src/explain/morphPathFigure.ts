@@ -3,10 +3,15 @@ import { el } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import { ExplainFigure } from "./figure.js";
-import { morphWithMethod, type VertexPaths, vertexPaths } from "./morphVertexPaths.js";
+import { morphWithMethod, spreadVertices, type VertexPaths, vertexPaths } from "./morphVertexPaths.js";
 
 /** Times per vertex path. */
 const STEPS = 24;
+/**
+ * Vertex paths drawn per method: a larger outline shows every k-th vertex's path (at the
+ * figure's 280 × 200 px, 48 paths are already dense), and the figure stays cheap to redraw.
+ */
+const MAX_PATHS = 48;
 
 interface Built {
   scene: MorphScene;
@@ -60,6 +65,7 @@ export class MorphPathFigure {
     200,
   );
   private readonly gap: HTMLElement;
+  private readonly note: HTMLElement;
   private built: Built | null = null;
   private drawn: Built | null = null;
   /** What follows the time: the in-between, the chain's last edge and the gap. */
@@ -67,6 +73,7 @@ export class MorphPathFigure {
 
   constructor() {
     this.gap = el("p", { className: "hint", testId: "morph-gap-explained" });
+    this.note = el("p", { className: "hint", testId: "morph-paths-note" });
     this.element = panelSection(
       {
         id: "morph.explain.paths",
@@ -81,6 +88,7 @@ export class MorphPathFigure {
           " vector: edge lengths and angles interpolated, the vertices swing round on arcs and the edges keep their length.",
         ]),
         this.figure.element,
+        this.note,
         el("p", { className: "hint" }, [
           el("span", { className: "legend-swatch gap" }),
           " closure gap: the vector in-between (grey) chains its n edges from P0; for a closed outline the chain's end misses P0 by this much.",
@@ -90,16 +98,31 @@ export class MorphPathFigure {
     );
   }
 
-  update(scene: MorphScene, morph: Morph, time: number): void {
+  /**
+   * Draws the figure for `scene` at `time`. With `stale`, the figure keeps what it shows (a
+   * large outline is being dragged: it is redrawn once the drag ends) and says so.
+   */
+  update(scene: MorphScene, morph: Morph, time: number, options: { stale?: boolean } = {}): void {
+    this.element.dataset.stale = String(Boolean(options.stale));
+    if (options.stale) {
+      this.note.hidden = false;
+      this.note.textContent = "Updated when you release the point (a large outline).";
+      return;
+    }
     let built: Built;
     try {
       built = this.build(scene, morph, time);
     } catch (error) {
       // A scene valid for its own method that the linear or vector method refuses.
       this.figure.element.style.display = "none";
+      this.note.hidden = true;
       this.gap.textContent = `No vertex paths: ${error instanceof Error ? error.message : String(error)}`;
       return;
     }
+    const drawnPaths = built.linearPaths.vertices.length;
+    const count = built.linear.pointCount;
+    this.note.hidden = drawnPaths === count;
+    this.note.textContent = `The paths of ${drawnPaths} of the ${count} vertices (one in ${Math.ceil(count / drawnPaths)}).`;
     this.figure.element.style.display = "";
     const f = this.figure;
     const closeRing = (xy: Float64Array) => (scene.closed ? flat([xy], [xy[0]!, xy[1]!]) : xy);
@@ -110,10 +133,12 @@ export class MorphPathFigure {
       f.begin(flat([...built.linearPaths.paths, ...built.vectorPaths.paths]));
       f.polyline(closeRing(built.linear.keys[built.pair]!.xy), "fig-key-a");
       f.polyline(closeRing(built.linear.keys[built.pair + 1]!.xy), "fig-key-b");
-      built.linearPaths.paths.forEach((path, vertex) => {
+      built.linearPaths.paths.forEach((path, k) => {
+        const vertex = built.linearPaths.vertices[k]!;
         f.polyline(path, "fig-linear-path", { vertex, coords: JSON.stringify(Array.from(path)) });
       });
-      built.vectorPaths.paths.forEach((path, vertex) => {
+      built.vectorPaths.paths.forEach((path, k) => {
+        const vertex = built.vectorPaths.vertices[k]!;
         f.polyline(path, "fig-vector-path", { vertex, coords: JSON.stringify(Array.from(path)) });
       });
     }
@@ -163,13 +188,14 @@ export class MorphPathFigure {
       : scene.morph.method === "vector"
         ? morph
         : morphWithMethod(scene, "vector");
+    const shown = spreadVertices(linear.pointCount, MAX_PATHS);
     this.built = {
       scene,
       linear,
       vector,
       pair,
-      linearPaths: vertexPaths(linear, pair, STEPS),
-      vectorPaths: vertexPaths(vector, pair, STEPS),
+      linearPaths: vertexPaths(linear, pair, STEPS, shown),
+      vectorPaths: vertexPaths(vector, pair, STEPS, shown),
     };
     return this.built;
   }

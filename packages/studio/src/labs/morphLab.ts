@@ -25,6 +25,12 @@ import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 
+/**
+ * Outlines of more points than this redraw the Explain panel's vertex-path figure when a drag
+ * ends instead of on every pointer move (its 2 × 25 in-betweens would take most of a frame).
+ */
+const LIVE_FIGURE_POINTS = 200;
+
 /** A triangle turning into another, should the bundled examples be unusable. */
 function minimalMorphScene(): MorphScene {
   return parseSceneOfKind(
@@ -122,7 +128,7 @@ export function createMorphLab(context: LabContext): LabStartup {
     compare = method;
     changed.emit();
   });
-  const view = new MorphView(actions);
+  const view = new MorphView(actions, () => changed.emit());
   const compareView = new MorphCompareView();
   const compareTitle = el("div", { className: "morph-pane-title", testId: "morph-compare-title" });
   const mainTitle = el("div", { className: "morph-pane-title", testId: "morph-main-title" });
@@ -204,7 +210,9 @@ export function createMorphLab(context: LabContext): LabStartup {
     settings.update(scene);
     settings.compare.setValue(compare);
     timeline.update();
-    explain.update({ scene, morph: built, compare: explained }, time);
+    // While a large outline is dragged, the vertex-path figure waits for the release.
+    const stale = view.dragging && built.pointCount > LIVE_FIGURE_POINTS;
+    explain.update({ scene, morph: built, compare: explained }, time, { stalePaths: stale });
   };
 
   // An .svg file dropped on the stage is imported into the edited keyframe (other files go on
@@ -231,7 +239,7 @@ export function createMorphLab(context: LabContext): LabStartup {
       kind: "morph",
       title: "Morph lab",
       summary: "Shape interpolation between keyframe outlines: linear, vector, intrinsic",
-      hint: "Space: play or pause · drag a keyframe's points to reshape it · the slider shows any in-between · ?: shortcuts",
+      hint: "Drag a point to reshape the keyframe · click near its outline to add one · Space: play · ?: shortcuts",
       playback: clockPlayback(clock, () => store.scene.morph.fps),
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),

@@ -131,7 +131,8 @@ export class MorphExplainPanel {
     cell.dataset.value = String(value);
   }
 
-  update(morphs: ExplainedMorphs, time: number): void {
+  /** `stalePaths`: leave the vertex-path figure as it is for now (MorphPathFigure.update). */
+  update(morphs: ExplainedMorphs, time: number, options: { stalePaths?: boolean } = {}): void {
     const { scene, morph, compare } = morphs;
     this.time.textContent = formatFixed(time, 3);
     this.time.dataset.value = String(time);
@@ -161,6 +162,6 @@ export class MorphExplainPanel {
     this.why.textContent = WHY[method];
     this.compareWhy.hidden = !compare;
     this.compareWhy.textContent = compare ? WHY[compare.method] : "";
-    this.paths.update(scene, morph, time);
+    this.paths.update(scene, morph, time, { stale: options.stalePaths ?? false });
   }
 }

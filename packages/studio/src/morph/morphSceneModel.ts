@@ -8,6 +8,7 @@ import {
   SceneValidationError,
 } from "@animlab/core";
 import type { SceneModel } from "../state/sceneModel.js";
+import { onlyPointsMoved } from "./movedPoints.js";
 
 /**
  * core's buildSceneMorph for recent scenes (scenes are immutable, so identity is the key). A
@@ -29,19 +30,26 @@ export class SceneMorphCache {
 
 /**
  * Morph scenes: core's schema (parseSceneOfKind), then core's build of the morph, whose
- * refusals are reported like schema errors.
+ * refusals are reported like schema errors. A candidate that only moves points of the last
+ * accepted scene (a drag) skips the schema: it cannot fail it (movedPoints.ts).
  */
 export function morphSceneModel(cache: SceneMorphCache): SceneModel<MorphScene> {
+  /** The last scene accepted: a candidate that only moves its points skips the schema (movedPoints.ts). */
+  let accepted: MorphScene | null = null;
   return {
     kind: "morph",
     parse(candidate, source) {
-      const scene = parseSceneOfKind(candidate, "morph", source);
+      const scene =
+        accepted && onlyPointsMoved(accepted, candidate)
+          ? candidate
+          : parseSceneOfKind(candidate, "morph", source);
       try {
         cache.get(scene);
       } catch (error) {
         if (!(error instanceof AnimlabInputError)) throw error;
         throw new SceneValidationError([{ path: error.field, message: `must be ${error.allowed}` }], source);
       }
+      accepted = scene;
       return scene;
     },
     fittedView: (scene) => morphSceneDrawing(scene, { built: cache.get(scene) }).view,

@@ -23,14 +23,18 @@ export class MorphView {
   private readonly renderer: SvgDrawingRenderer;
   private readonly gesture: PointDragGesture;
 
-  constructor(private readonly actions: MorphActions) {
+  /** `onDragEnd`: a drag of a point ended (the lab redraws what it left stale during the drag). */
+  constructor(
+    private readonly actions: MorphActions,
+    private readonly onDragEnd: () => void = () => {},
+  ) {
     const svg = editorSvg(
       "path-view morph-view",
       "morph-view",
       "Morph view. Drag a point of the edited keyframe to move it; click near its outline to insert a point into that edge, Shift+click to insert one into the nearest edge.",
     );
     this.element = svg;
-    this.renderer = new SvgDrawingRenderer(svg);
+    this.renderer = new SvgDrawingRenderer(svg, { denseLayer: true });
     this.gesture = new PointDragGesture(svg, "morph-drag", {
       pointAt: (x, y) =>
         pointWithinGrab(this.element, this.points.length, (index) => this.centreOf(index), x, y),
@@ -40,7 +44,10 @@ export class MorphView {
         const point = toScene(this.view, centre[0], centre[1]);
         this.actions.movePoint(index, this.round(point), mergeKey);
       },
-      dragEnded: () => this.actions.store.closeGroup(),
+      dragEnded: () => {
+        this.actions.store.closeGroup();
+        this.onDragEnd();
+      },
       clicked: (at, shift) => this.onClick(at, shift),
     });
     svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
@@ -57,6 +64,11 @@ export class MorphView {
       }
     });
     svg.addEventListener("pointercancel", (event) => this.gesture.cancel(event));
+  }
+
+  /** A point is being dragged. */
+  get dragging(): boolean {
+    return this.gesture.dragging;
   }
 
   private get points(): readonly Point[] {
@@ -238,7 +250,7 @@ export class MorphCompareView {
     svg.dataset.testid = "morph-compare-view";
     svg.setAttribute("role", "img");
     this.element = svg;
-    this.renderer = new SvgDrawingRenderer(svg);
+    this.renderer = new SvgDrawingRenderer(svg, { denseLayer: true });
   }
 
   render(drawing: Drawing, label: string): void {

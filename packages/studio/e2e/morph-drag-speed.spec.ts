@@ -1,0 +1,224 @@
+import type { Page } from "@playwright/test";
+import { circleCentre, distance, expect, openSceneFile, type Point, test } from "./fixtures.js";
+
+// The cost of one pointer move while a point of a 1,000-point keyframe is dragged in the Morph
+// lab (issue 12's goal: a median within a frame, 16 ms, in headless Chromium with software
+// rendering). Two figures per move, both from the page's clock:
+// - work: the pointermove's handlers (the edit: core's validation and morph rebuild) plus the
+//   frame it caused, from the frame's first requestAnimationFrame callback (registered before
+//   the move, so it runs before the studio's own) until a task posted from it runs, which is once
+//   that frame's callbacks, style, layout and paint are done. The wait for the frame is left out.
+// - to paint: from the dispatch until that task, as path-drag-speed.spec.ts measures it (it
+//   includes the wait for the next frame, up to one vsync interval).
+// The figures are printed and attached, never asserted (this machine's two cores are shared;
+// docs/performance.md, "Studio: editing cost — Morph lab").
+
+const POINTS = 1000;
+const MOVES = 40;
+
+/** A closed outline of POINTS points: a five-lobed blob of radius about 150 at (cx, cy), turned by `turn`. */
+function blob(cx: number, cy: number, lobes: number, turn: number): number[][] {
+  return Array.from({ length: POINTS }, (_, i) => {
+    const a = (2 * Math.PI * i) / POINTS;
+    const r = 150 + 30 * Math.sin(lobes * a);
+    const round = (v: number) => Math.round(v * 1000) / 1000;
+    return [round(cx + r * Math.cos(a + turn)), round(cy + r * Math.sin(a + turn))];
+  });
+}
+
+/** Two 1,000-point closed keyframes (index correspondence), the vector method, M = 8. */
+function blobMorphScene(method: string) {
+  return {
+    version: 1,
+    kind: "morph",
+    title: "1000-point blobs",
+    closed: true,
+    keyframes: [
+      { time: 0, shape: { points: blob(200, 200, 5, 0) } },
+      { time: 1, shape: { points: blob(600, 260, 3, Math.PI / 3) } },
+    ],
+    morph: { method, inbetweens: 8, correspondence: { mode: "index" } },
+  };
+}
+
+const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+const quantile = (values: number[], q: number) =>
+  [...values].sort((a, b) => a - b)[Math.min(values.length - 1, Math.floor(values.length * q))]!;
+
+/** Drawing (SVG user) coordinates of the morph view to page coordinates. */
+async function toPage(page: Page, point: Point): Promise<Point> {
+  return page.getByTestId("morph-view").evaluate((svg, [x, y]) => {
+    const matrix = (svg as SVGSVGElement).getScreenCTM();
+    if (!matrix) throw new Error("no screen CTM");
+    const p = new DOMPoint(x, y).matrixTransform(matrix);
+    return [p.x, p.y] as [number, number];
+  }, point);
+}
+
+interface MoveTimes {
+  work: number[];
+  toPaint: number[];
+}
+
+/**
+ * Dispatches pointermoves of the pressed mouse pointer (pointerId 1) to the morph view, the i-th
+ * at client position `positions[i]`, one per frame, and times each (see the header).
+ */
+async function timedMoves(page: Page, positions: [number, number][]): Promise<MoveTimes> {
+  return page.getByTestId("morph-view").evaluate(async (svg, list) => {
+    const nextFrame = () => new Promise<number>((resolve) => requestAnimationFrame(resolve));
+    const work: number[] = [];
+    const toPaint: number[] = [];
+    await nextFrame();
+    for (const [clientX, clientY] of list) {
+      let frameStart = 0;
+      const painted = new Promise<number>((resolve) => {
+        const channel = new MessageChannel();
+        channel.port1.onmessage = () => resolve(performance.now());
+        requestAnimationFrame(() => {
+          frameStart = performance.now();
+          channel.port2.postMessage(null);
+        });
+      });
+      const start = performance.now();
+      svg.dispatchEvent(
+        new PointerEvent("pointermove", {
+          pointerId: 1,
+          pointerType: "mouse",
+          isPrimary: true,
+          buttons: 1,
+          clientX,
+          clientY,
+          bubbles: true,
+          cancelable: true,
+        }),
+      );
+      const handled = performance.now();
+      const end = await painted;
+      work.push(handled - start + (end - frameStart));
+      toPaint.push(end - start);
+    }
+    return { work, toPaint };
+  }, positions);
+}
+
+/** Whether the main pane's dense canvas has a non-background pixel within 1 px of each drawing position. */
+async function paintedNear(page: Page, at: Point[]): Promise<boolean[]> {
+  return page
+    .getByTestId("morph-main-pane")
+    .getByTestId("path-view-dense")
+    .evaluate((element, positions) => {
+      const canvas = element as HTMLCanvasElement;
+      const svg = canvas.nextElementSibling as SVGSVGElement;
+      const scale = canvas.width / svg.viewBox.baseVal.width;
+      const context = canvas.getContext("2d", { willReadFrequently: true })!;
+      return positions.map(([x, y]) => {
+        const r = Math.max(1, Math.round(scale));
+        const data = context.getImageData(
+          Math.round(x * scale) - r,
+          Math.round(y * scale) - r,
+          2 * r + 1,
+          2 * r + 1,
+        ).data;
+        for (let i = 0; i < data.length; i += 4)
+          if (data[i]! + data[i + 1]! + data[i + 2]! < 3 * 235) return true;
+        return false;
+      });
+    }, at);
+}
+
+const summary = (values: number[]) => ({
+  medianMs: Number(median(values).toFixed(1)),
+  p90Ms: Number(quantile(values, 0.9).toFixed(1)),
+  minMs: Number(Math.min(...values).toFixed(1)),
+  maxMs: Number(Math.max(...values).toFixed(1)),
+});
+
+for (const { method, compare } of [
+  { method: "vector", compare: "none" },
+  { method: "intrinsic", compare: "vector" },
+]) {
+  test(`dragging one point of a 1,000-point keyframe (${method}${compare === "none" ? "" : `, compared with ${compare}`}): time per pointer move`, async ({
+    studio: page,
+  }, info) => {
+    test.setTimeout(240_000);
+    await page.getByTestId("lab-morph").click();
+    await expect(page.getByTestId("morph-stage")).toBeVisible();
+    await openSceneFile(page, "blobs-1000.json", blobMorphScene(method));
+    const view = page.getByTestId("morph-view");
+    await expect(view.locator("circle.control-point")).toHaveCount(POINTS);
+    // The onion skin (8 in-betweens, 2 keyframes, 2,000 points: over 2,000 shapes) is painted
+    // on the dense canvas under the SVG, which keeps the 1,000 handles.
+    const canvas = page.getByTestId("morph-main-pane").getByTestId("path-view-dense");
+    await expect(canvas).toBeVisible();
+    await expect(view.locator(".curve")).toHaveCount(0);
+    if (compare !== "none") {
+      await page.getByTestId("morph-compare").selectOption(compare);
+      await expect(page.getByTestId("morph-compare-pane").getByTestId("path-view-dense")).toBeVisible();
+    }
+
+    // The status line's "Opened …" message gives way to the lab's hint line after a while, and
+    // the view's height may change with it: clear it now, so the view holds still during the drag.
+    const dismiss = page.locator(".status-dismiss");
+    if (await dismiss.isVisible()) await dismiss.click();
+    await expect(page.getByTestId("status-hint")).toBeVisible();
+
+    const index = 250;
+    const circle = view.locator(`circle.control-point[data-index="${index}"]`);
+    const start = await circleCentre(circle);
+    const neighbour = view.locator(`circle.control-point[data-index="${index + 1}"]`);
+    const neighbourStart = await circleCentre(neighbour);
+    const [px, py] = await toPage(page, start);
+    await page.mouse.move(px, py);
+    await page.mouse.down();
+
+    // The pointer walks 60 drawing units right and 90 down, in MOVES steps.
+    const targets: Point[] = [];
+    for (let k = 1; k <= MOVES; k++) targets.push([start[0] + (60 * k) / MOVES, start[1] + (90 * k) / MOVES]);
+    const clientTargets: [number, number][] = [];
+    for (const target of targets) clientTargets.push(await toPage(page, target));
+    const times = await timedMoves(page, clientTargets);
+    await page.mouse.up();
+
+    const figures = {
+      points: POINTS,
+      method,
+      compare,
+      moves: times.work.length,
+      work: summary(times.work),
+      toPaint: summary(times.toPaint),
+      every: times.work.map((t) => Number(t.toFixed(1))),
+    };
+    console.log(
+      `morph drag, ${POINTS}-point keyframes, ${method}${compare === "none" ? "" : ` + compare ${compare}`}, ${figures.moves} moves: work median ${figures.work.medianMs} ms, p90 ${figures.work.p90Ms} ms (min ${figures.work.minMs}, max ${figures.work.maxMs}); to paint median ${figures.toPaint.medianMs} ms, p90 ${figures.toPaint.p90Ms} ms`,
+    );
+    // The point went where the pointer went (the press was on its centre; the view rounds the
+    // scene point to its display precision), its neighbour stayed.
+    const end = targets.at(-1)!;
+    await expect.poll(async () => distance(await circleCentre(circle), end)).toBeLessThan(0.5);
+    expect(distance(await circleCentre(neighbour), neighbourStart)).toBeLessThan(1e-9);
+    // The keyframe's outline passes through it: its two edges at the moved point are painted on
+    // the canvas (at a quarter and three quarters of each), and the point itself.
+    const before = await circleCentre(view.locator(`circle.control-point[data-index="${index - 1}"]`));
+    const along = (a: Point, b: Point, t: number): Point => [
+      a[0] + t * (b[0] - a[0]),
+      a[1] + t * (b[1] - a[1]),
+    ];
+    const onOutline = [
+      along(before, end, 0.25),
+      along(before, end, 0.75),
+      end,
+      along(end, neighbourStart, 0.25),
+      along(end, neighbourStart, 0.75),
+    ];
+    expect(await paintedNear(page, onOutline)).toEqual(onOutline.map(() => true));
+    // One drag, one undo step.
+    await page.getByTestId("undo").click();
+    await expect.poll(async () => distance(await circleCentre(circle), start)).toBeLessThan(0.01);
+
+    await info.attach(`morph-drag-speed-${method}.json`, {
+      body: JSON.stringify(figures, null, 2),
+      contentType: "application/json",
+    });
+  });
+}
