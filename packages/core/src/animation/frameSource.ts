@@ -24,6 +24,10 @@ export interface FrameSource {
   frameSvg(index: number): string;
 }
 
+/**
+ * What drawingFrameSource needs: the export settings (size, fps, duration, range, loop) and the
+ * function that draws one frame.
+ */
 export interface DrawingFrameSourceOptions {
   settings: AnimationSettings;
   /** The SVG documents' accessible title. */

@@ -33,9 +33,16 @@ export interface FrameTimingOptions {
   lastFrame?: number;
 }
 
+/**
+ * The validated timing of an animation's frames (see FrameTimingOptions for the convention): the
+ * whole animation's frame count, the chosen range and each range frame's time.
+ */
 export interface FrameTiming {
+  /** Seconds from frame 0 to the end frame, in (0, MAX_ANIMATION_DURATION]. */
   readonly duration: number;
+  /** Frames per second, in (0, MAX_FPS]. */
   readonly fps: number;
+  /** A cyclic animation: the frame at t = duration is left out (it would repeat frame 0). */
   readonly loop: boolean;
   /** Frames in the whole animation (N above). */
   readonly totalFrames: number;
@@ -49,7 +56,9 @@ export interface FrameTiming {
   frameTime(index: number): number;
 }
 
+/** Highest frame rate an animation may ask for, in frames per second. */
 export const MAX_FPS = 240;
+/** Longest animation, in seconds (an hour). */
 export const MAX_ANIMATION_DURATION = 3600;
 /** No output holds more frames than this (an hour at 240 fps is 864 000: ask for a range). */
 export const MAX_FRAMES = 100_000;

@@ -29,6 +29,10 @@ interface KindAnimations {
   readonly byDefault?: string;
 }
 
+/**
+ * A path scene's animation "tension": the Cardinal τ swept from 0 to 1 over the animation, one
+ * curve per frame (pathTensionAnimation).
+ */
 export const TENSION_SWEEP: SceneAnimation = {
   id: "tension",
   label: "τ sweep (0 → 1)",

@@ -28,6 +28,7 @@ export interface ResolvedAnimationSettings {
 
 /** Same limits as a scene's display size. */
 export const MIN_ANIMATION_SIZE = 16;
+/** Largest picture width or height in pixels (the same limit as a scene's display size). */
 export const MAX_ANIMATION_SIZE = 8192;
 
 /** Defaults of the studio dialog and the CLI (the size defaults to the scene's display size). */

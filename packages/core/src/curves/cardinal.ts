@@ -4,6 +4,10 @@ import { resolveSplineInput, type SplineOptions } from "./curveOptions.js";
 import { localSpline } from "./localSpline.js";
 import type { PiecewiseCubic } from "./piecewiseCubic.js";
 
+/**
+ * Options of cardinalSpline: the shared spline options (closed, endpoints) and the course's tension
+ * τ.
+ */
 export interface CardinalOptions extends SplineOptions {
   /** The course's tau in [0, 1]; default 0.5 (Catmull-Rom). 0 is exactly allowed (straight segments). */
   tension?: number;

@@ -5,6 +5,10 @@ import { hermiteToPowerForm } from "./hermite.js";
 import { localSpline } from "./localSpline.js";
 import type { PiecewiseCubic } from "./piecewiseCubic.js";
 
+/**
+ * Options of catmullRomSpline: the shared spline options (closed, endpoints) and the knot exponent
+ * α.
+ */
 export interface CatmullRomOptions extends SplineOptions {
   /**
    * Knot parameterization exponent: knot intervals are |P(i+1) - P(i)|^alpha.

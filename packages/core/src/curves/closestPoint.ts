@@ -1,7 +1,12 @@
 import { AnimlabInputError } from "../errors.js";
 import type { PiecewiseCubic } from "./piecewiseCubic.js";
 
+/**
+ * The result of closestPointOnCurve: where on the curve (segment, u) the nearest point is, the
+ * point and its distance.
+ */
 export interface ClosestPoint {
+  /** Index of the segment holding the closest point, in [0, segmentCount). */
   segment: number;
   /** Local parameter in [0, 1] of the closest point on `segment`. */
   u: number;

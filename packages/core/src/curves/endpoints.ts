@@ -13,6 +13,7 @@ import type { PointList } from "../geometry/pointList.js";
  */
 export type EndpointMode = "duplicate" | "reflect";
 
+/** Every EndpointMode, in the order the studio and the CLI list them (the default first). */
 export const ENDPOINT_MODES: readonly EndpointMode[] = ["duplicate", "reflect"];
 
 /** Number of segments of a curve through `count` points. */

@@ -12,6 +12,10 @@ export interface KochanekBartelsKey {
   bias?: number;
 }
 
+/**
+ * Options of kochanekBartelsSpline: the shared spline options (closed, endpoints) and the tension,
+ * continuity and bias of the keys.
+ */
 export interface KochanekBartelsOptions extends SplineOptions {
   /** One value for every key, or one per control point. */
   keys?: KochanekBartelsKey | readonly KochanekBartelsKey[];

@@ -14,11 +14,20 @@ import type { Lattice, Vec3 } from "./lattice.js";
  * - bend(angle): bend the axis into a circular arc of total angle `angle` towards P (radius |L| / angle).
  */
 export type DeformerKind = "twist" | "taper" | "squash" | "bend";
+/** A lattice axis by its local coordinate: `s` along S, `t` along T, `u` along U. */
 export type LatticeAxis = "s" | "t" | "u";
 
+/**
+ * One procedural deformer (see DeformerKind for the formulas): its kind, the lattice axis L it acts
+ * along, and its amount.
+ */
 export interface DeformerSpec {
   type: DeformerKind;
   axis: LatticeAxis;
+  /**
+   * twist and bend: the angle in radians reached at the far end (a = 1); taper: the far end's scale
+   * (1 = none); squash: the factor along L, > 0 (1 = none).
+   */
   amount: number;
 }
 
@@ -27,6 +36,12 @@ function unit(v: Vec3): [number, number, number] {
   return [v[0] / length, v[1] / length, v[2] / length];
 }
 
+/**
+ * Applies `spec` to `points` (flat xyz control points in world space, typically the lattice's)
+ * using `lattice`'s axes and centre line, and writes the moved points into `out` (a new array by
+ * default; may be `points` itself). Returns `out`. Throws AnimlabInputError for a non-finite amount
+ * or a squash factor that is not positive.
+ */
 export function applyDeformer(
   lattice: Lattice,
   spec: DeformerSpec,

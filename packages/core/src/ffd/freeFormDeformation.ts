@@ -32,8 +32,14 @@ import { QuadraticSimdBinding, quadraticSimdAvailable } from "./wasm/quadraticKe
  */
 export type OutsidePolicy = "unchanged" | "clamp" | "falloff";
 
+/**
+ * Options of a FreeFormDeformation: the basis of the lattice, what happens outside it and whether
+ * the SIMD kernel may run.
+ */
 export interface FfdOptions {
+  /** `bernstein` (Sederberg-Parry, the default) or `bspline` (local control; see BasisKind). */
   basis?: BasisKind;
+  /** Points with local coordinates outside [0, 1]; default `unchanged`. */
   outside?: OutsidePolicy;
   /** Falloff distance in local units for `falloff`; default 0.25. */
   falloff?: number;
@@ -173,6 +179,7 @@ export class FreeFormDeformation {
       : "javascript";
   }
 
+  /** Number of control points, (l + 1)(m + 1)(n + 1). */
   get controlPointCount(): number {
     return controlPointCount(this.lattice);
   }

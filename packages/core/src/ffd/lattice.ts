@@ -1,6 +1,7 @@
 import { AnimlabInputError } from "../errors.js";
 import { type BasisKind, basisAbscissae } from "./basis.js";
 
+/** A 3D point or vector [x, y, z] in world units. */
 export type Vec3 = readonly [number, number, number];
 
 /**

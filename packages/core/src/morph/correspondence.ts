@@ -2,6 +2,10 @@ import { AnimlabInputError } from "../errors.js";
 import { cyclicCorrelation } from "./fft.js";
 import { vertexCentroid } from "./polygon.js";
 
+/**
+ * A 2D outline as the morph works on it: its points, flat, and the indices of its feature points
+ * (the points a correspondence or the feature-spline method keeps).
+ */
 export interface Outline {
   /** Flat [x0, y0, x1, y1, ...]. */
   xy: Float64Array;
@@ -86,9 +90,14 @@ export function resampleOutline(outline: Outline, closed: boolean, count: number
   return { xy: out, features };
 }
 
+/**
+ * The best match of a closed outline B to A found by bestCyclicAlignment: B's start point (offset),
+ * its direction (reversed) and the remaining squared distance (cost).
+ */
 export interface CyclicAlignment {
   /** B's point (k + i) mod n (or, reversed, (k - i) mod n) matches A's point i. */
   offset: number;
+  /** B runs the other way round: its point (k − i) mod n matches A's point i. */
   reversed: boolean;
   /** sum_i |(a_i - centroid A) - (b_match(i) - centroid B)|^2 of the chosen alignment. */
   cost: number;

@@ -8,30 +8,67 @@ import { resampleWithHints } from "./hintResample.js";
 import { chainEndOfExact, intrinsicMethod, linearMethod, type MorphMethod, vectorMethod } from "./methods.js";
 import { type MorphQuality, morphQuality } from "./quality.js";
 
+/**
+ * How a Morph interpolates: `linear` (each point on a straight line), `vector` (the course's edge
+ * vectors in polar form, chained from the anchor), `intrinsic` (Sederberg et al. 1993: edge lengths
+ * and turning angles, closed by a least-squares length correction) or `feature-spline` (the vector
+ * method on the feature points only, drawn as a Cardinal spline through them).
+ */
 export type MorphMethodName = "linear" | "vector" | "intrinsic" | "feature-spline";
 
+/** One keyframe of a Morph: its time and outline. */
 export interface MorphKeyframeInput {
+  /** Time of the keyframe in seconds; strictly greater than the previous keyframe's. */
   time: number;
+  /** The outline's points [x, y], at least 3 for a closed outline and 2 for an open one. */
   points: ReadonlyArray<readonly [number, number] | readonly number[]>;
   /** Indices of feature points. */
   features?: readonly number[];
 }
 
+/**
+ * Options of a Morph: the outline kind, the interpolation method and its settings, the timing
+ * between keys and how the keyframes' points are made to correspond.
+ */
 export interface MorphOptions {
+  /** The outlines are closed polygons (the last point joins the first). */
   closed: boolean;
+  /** The interpolation method (see MorphMethodName). */
   method: MorphMethodName;
+  /**
+   * Where the vector and intrinsic methods pin the chain of edges; default `first` (a point index
+   * must be in [0, pointCount)).
+   */
   anchor?: Anchor;
   /** Send the mean rotation the other way round (see rotationRule.ts). */
   flip?: boolean;
+  /**
+   * Between keys: `linear` (default; piecewise linear in time) or `smooth` (C1, cubic Hermite with
+   * Catmull-Rom tangents over the key times).
+   */
   timing?: "linear" | "smooth";
+  /**
+   * How the keyframes' points are matched: `index` (default; point i to point i, every key the same
+   * count) or `auto` (each key resampled by arc length to `samples` points, default the largest
+   * count, and closed outlines cyclically aligned); `hints` pairs [i, j] pin point i of a key to
+   * point j of the next.
+   */
   correspondence?: {
     mode: "index" | "auto";
     samples?: number;
     hints?: readonly (readonly [number, number])[];
   };
+  /**
+   * The feature-spline method's Cardinal spline: tension τ and samples per segment (grain); default
+   * { tension: 0.5, grain: 12 }.
+   */
   spline?: { tension: number; grain: number };
 }
 
+/**
+ * One in-between of a Morph (Morph.frameAt): its points and where its chain of interpolated edges
+ * ends.
+ */
 export interface MorphFrame {
   /** The in-between outline, flat [x0, y0, ...] (for feature-spline: the spline's samples). */
   points: Float64Array;

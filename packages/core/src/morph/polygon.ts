@@ -38,6 +38,10 @@ export function edgePolar(
   }
 }
 
+/**
+ * The length of the polyline through the points (flat [x0, y0, x1, y1, ...]), with the closing edge
+ * from the last point back to the first when `closed`.
+ */
 export function perimeter(xy: ArrayLike<number>, closed: boolean): number {
   const n = xy.length / 2;
   const m = edgeCount(n, closed);

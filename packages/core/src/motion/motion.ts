@@ -7,6 +7,10 @@ import type { DistanceTimeFunction } from "../timing/distanceTime.js";
 /** Standard gravity in scene units per second squared, for banking (tan(bank) = v^2 kappa / g). */
 export const STANDARD_GRAVITY = 9.81;
 
+/**
+ * Options of a Motion: how long it takes, the distance-time profile, the stretch of path it covers,
+ * and the arc-length inversion and 3D orientation it uses.
+ */
 export interface MotionOptions {
   /** Duration of the motion in seconds (> 0). */
   duration: number;
@@ -14,6 +18,10 @@ export interface MotionOptions {
   profile: DistanceTimeFunction;
   /** Arc length where the motion starts and ends; default the whole path, 0 to L. */
   fromLength?: number;
+  /**
+   * Arc length where the motion ends; default L, the path's length (may be less than fromLength:
+   * the motion then runs backwards).
+   */
   toLength?: number;
   /** Inversion of the arc length for each frame; default `table` (real-time, C1 speed). */
   inversion?: InversionMode;
