@@ -123,6 +123,13 @@ export {
   ffdFitView,
   meshWireTrails,
 } from "./render/ffdDrawing.js";
+export {
+  type GridLines,
+  type GridRange,
+  gridLines,
+  niceStepAtLeast,
+  snapToGrid,
+} from "./render/gridLines.js";
 export { type MorphDrawing, type MorphDrawingOptions, morphSceneDrawing } from "./render/morphDrawing.js";
 export {
   ARC_LENGTH_MARKER_COLOR,
@@ -147,6 +154,7 @@ export {
   pathSceneCurves,
   pathSceneDrawing,
 } from "./render/pathDrawing.js";
+export { pinchView, type ViewPoint } from "./render/pinchView.js";
 export {
   type AxisRange,
   axisTicks,
