@@ -31,6 +31,7 @@ export type ShapeRole =
   | "uniform-marker"
   | "object";
 
+/** A polyline (or, closed, a polygon) of a Drawing, in view pixels. */
 export interface PolylineShape {
   type: "polyline";
   role: ShapeRole;
@@ -46,6 +47,10 @@ export interface PolylineShape {
   tag?: string;
 }
 
+/**
+ * A filled circle of a Drawing (control points, samples, markers), centre (cx, cy) and radius r in
+ * view pixels.
+ */
 export interface CircleShape {
   type: "circle";
   role: ShapeRole;
@@ -59,6 +64,10 @@ export interface CircleShape {
   index?: number;
 }
 
+/**
+ * A line of text of a Drawing at (x, y) in view pixels (the baseline's anchor point), `size` in
+ * pixels.
+ */
 export interface TextShape {
   type: "text";
   role: ShapeRole;
@@ -70,4 +79,7 @@ export interface TextShape {
   anchor?: "start" | "middle" | "end";
 }
 
+/**
+ * One element of a Drawing's display list, painted in list order (later shapes over earlier ones).
+ */
 export type Shape = PolylineShape | CircleShape | TextShape;

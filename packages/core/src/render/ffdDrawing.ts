@@ -37,6 +37,10 @@ export interface FfdDrawingInput {
   caption?: string;
 }
 
+/**
+ * The picture of an FFD scene (ffdDrawing), with the view transform it was drawn with, so the next
+ * frame or an overlay can reuse it.
+ */
 export interface FfdDrawing extends Drawing {
   view: ViewTransform;
 }

@@ -4,14 +4,21 @@ import type { MorphScene } from "../scene/schema.js";
 import type { Drawing, Shape } from "./drawing.js";
 import { fitView, toViewFlat as mapToView, type ViewTransform } from "./viewTransform.js";
 
+/** Options of morphSceneDrawing: one frame or the whole onion skin, and the view to draw in. */
 export interface MorphDrawingOptions {
   /** Draw only the shape at this time (an animation frame); default the onion skin of every frame. */
   time?: number;
+  /**
+   * Keep this transform (every frame of an animation in one view); default fitted to every frame.
+   */
   view?: ViewTransform;
+  /** Reuse a built morph of this scene (buildSceneMorph) instead of building it again. */
   built?: Morph;
+  /** Pixels kept free on each side when the view is fitted; default 40. */
   padding?: number;
 }
 
+/** The picture of a morph scene (morphSceneDrawing), with the view transform it was drawn with. */
 export interface MorphDrawing extends Drawing {
   view: ViewTransform;
 }

@@ -5,10 +5,23 @@ import type { Shape } from "./drawing.js";
 import { type PathDrawing, type PathDrawingOptions, pathSceneDrawing } from "./pathDrawing.js";
 import { projectPoints, toView } from "./viewTransform.js";
 
+/**
+ * Fill of the markers at equal time steps along the motion (role `arc-length-marker`): blue,
+ * Okabe-Ito #0072b2.
+ */
 export const ARC_LENGTH_MARKER_COLOR = "#0072b2";
+/**
+ * Stroke of the rings at equal steps of the curve parameter u (role `uniform-marker`): vermilion,
+ * Okabe-Ito #d55e00.
+ */
 export const UNIFORM_MARKER_COLOR = "#d55e00";
+/** Fill of the moving object's body (role `object`). */
 export const OBJECT_COLOR = "#cc3311";
 
+/**
+ * Options of motionSceneDrawing: the path drawing's options, the time the object is drawn at and a
+ * motion to reuse.
+ */
 export interface MotionDrawingOptions extends PathDrawingOptions {
   /** The time at which the object is drawn; default the end (the whole motion has happened). */
   time?: number;

@@ -13,14 +13,23 @@ export const SERIES_COLORS = [
   "#000000",
 ] as const;
 
+/**
+ * The colour of overlaid curve `index` (0, 1, …): SERIES_COLORS in order, repeating; negative
+ * indices wrap too.
+ */
 export function seriesColor(index: number): string {
   return SERIES_COLORS[((index % SERIES_COLORS.length) + SERIES_COLORS.length) % SERIES_COLORS.length]!;
 }
 
+/** Fill and ring of an unselected control point (role `control-point`): red. */
 export const CONTROL_POINT_COLOR = "#d62728";
+/** Fill of the sampled points on a curve (role `sample`): near-black. */
 export const SAMPLE_COLOR = "#222222";
+/** Stroke of the guides (grey): the dashed control polygon, a legend's box, a plot's zero line. */
 export const GUIDE_COLOR = "#9a9a9a";
+/** Stroke of the tangent handles at the control points (role `tangent`): green. */
 export const TANGENT_COLOR = "#2ca02c";
+/** Stroke of the highlighted segment, the Explain panel's (role `highlight`): orange. */
 export const HIGHLIGHT_COLOR = "#ff7f0e";
 /** A selected control point is filled in the selection orange (the studio's --course-selection, as Blender selects)… */
 export const SELECTED_POINT_FILL = "#ff8c1a";

@@ -19,6 +19,10 @@ import {
 } from "./palette.js";
 import { fitView, toViewFlat as mapToView, projectPoints, type ViewTransform } from "./viewTransform.js";
 
+/**
+ * Options of pathSceneDrawing: the view, what is highlighted or selected, and how finely the curve
+ * is drawn.
+ */
 export interface PathDrawingOptions {
   /** Keep this transform (the studio holds the view still while points are dragged). */
   view?: ViewTransform;
@@ -39,6 +43,10 @@ export interface PathDrawingOptions {
   currentOnTop?: boolean;
 }
 
+/**
+ * The picture of a path scene (pathSceneDrawing), with the view transform it was drawn with (to map
+ * the pointer back to the scene: toScene).
+ */
 export interface PathDrawing extends Drawing {
   view: ViewTransform;
 }

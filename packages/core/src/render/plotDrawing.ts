@@ -75,15 +75,20 @@ export function tickLabel(value: number): string {
   return text.replace(/^-/, "−");
 }
 
+/** One line of a plot: its samples (drawn as a polyline in data order), legend label and stroke. */
 export interface PlotSeries {
   /** x and y of each sample (same length, at least 1). */
   x: ArrayLike<number>;
   y: ArrayLike<number>;
+  /** The legend entry (a legend is drawn when more than one series has one). */
   label?: string;
+  /** Stroke colour; default seriesColor of the series' index. */
   color?: string;
+  /** SVG stroke-dasharray, e.g. "4 3"; default solid. */
   dash?: string;
 }
 
+/** What one plot shows: a title, the axis labels, the series and, optionally, fixed axis ranges. */
 export interface PlotSpec {
   title: string;
   xLabel: string;
@@ -118,6 +123,7 @@ export interface PlotMargin {
 /** The report figures' margins: room for a title line, a y label above the axis and an x label. */
 export const PLOT_MARGIN: Readonly<PlotMargin> = { left: 62, right: 16, top: 44, bottom: 40 };
 
+/** How plotShapes lays a plot out in its rectangle. */
 export interface PlotStyle {
   /** Default PLOT_MARGIN. A compact plot (the studio's) passes smaller ones and empty labels. */
   margin?: PlotMargin;
@@ -251,6 +257,7 @@ export function plotShapes(spec: PlotSpec, rect: PlotRect, style: PlotStyle = {}
   return { shapes, xRange, yRange, plot };
 }
 
+/** A picture of stacked plots (plotDrawing), with each plot's axis ranges and frame. */
 export interface PlotDrawing extends Drawing {
   /** The axis ranges of each plot, top to bottom. */
   axes: { x: AxisRange; y: AxisRange }[];

@@ -19,6 +19,10 @@ export function svgPoints(points: ArrayLike<number>): string {
   return parts.join(" ");
 }
 
+/**
+ * The font-family of every text element: DejaVu Sans, the font the CLI's rasteriser bundles
+ * (dejavu-fonts-ttf, the same glyphs, τ included, on every machine), then common fallbacks.
+ */
 export const SVG_FONT_FAMILY = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /**
@@ -33,6 +37,10 @@ export interface SvgElementSpec {
   text?: string;
 }
 
+/**
+ * The SVG element of `shape` (see SvgElementSpec): a polyline, or a polygon when closed; a circle;
+ * a text.
+ */
 export function shapeSvgSpec(shape: Shape): SvgElementSpec {
   switch (shape.type) {
     case "polyline": {
@@ -77,6 +85,7 @@ export function shapeSvgSpec(shape: Shape): SvgElementSpec {
   }
 }
 
+/** `shape` serialised as one SVG element, its attribute values and text XML-escaped. */
 export function shapeToSvg(shape: Shape): string {
   const { tag, attributes, text } = shapeSvgSpec(shape);
   const attributeText = attributes.map(([name, value]) => ` ${name}="${escapeXml(value)}"`).join("");

@@ -10,12 +10,20 @@ export interface ViewTransform {
   offsetY: number;
 }
 
+/**
+ * Maps the scene point (x, y) to view pixels: viewX = offsetX + scale x, viewY = offsetY − scale y.
+ * Writes into `out` (a new pair by default) and returns it.
+ */
 export function toView(view: ViewTransform, x: number, y: number, out: number[] = [0, 0]): number[] {
   out[0] = view.offsetX + view.scale * x;
   out[1] = view.offsetY - view.scale * y;
   return out;
 }
 
+/**
+ * The inverse of toView: the scene point (x, y up) under the view pixel (viewX, viewY). Writes into
+ * `out` (a new pair by default) and returns it.
+ */
 export function toScene(view: ViewTransform, viewX: number, viewY: number, out: number[] = [0, 0]): number[] {
   out[0] = (viewX - view.offsetX) / view.scale;
   out[1] = (view.offsetY - viewY) / view.scale;
