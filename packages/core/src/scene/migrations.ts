@@ -29,6 +29,11 @@ export const OLDEST_SCENE_FORMAT_VERSION = 1;
 /** `SCENE_MIGRATIONS[n]` migrates version n to n + 1; one entry per version below the current. */
 export const SCENE_MIGRATIONS: Readonly<Record<number, SceneMigration>> = Object.freeze({});
 
+/**
+ * The result of migrateSceneDocument: the document at the current version, or why it cannot be
+ * opened (a version newer than this animlab, older than OLDEST_SCENE_FORMAT_VERSION or not a whole
+ * number, or a missing migration step), as an issue on the `version` path.
+ */
 export type MigrationResult =
   | {
       ok: true;

@@ -29,6 +29,10 @@ export function speedProfileFunction(spec: SpeedProfileSpec): DistanceTimeFuncti
   }
 }
 
+/**
+ * What buildSceneMotion makes of a motion scene: the path's curve, its arc-length parameterization
+ * and the Motion along it.
+ */
 export interface SceneMotion {
   curve: PiecewiseCubic;
   arc: ArcLengthParameterization;

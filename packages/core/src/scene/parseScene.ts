@@ -23,6 +23,10 @@ export class SceneValidationError extends Error {
   }
 }
 
+/**
+ * One validation issue as a line of text: `path.points[3][1]: message`, or the message alone for
+ * the document itself.
+ */
 export function formatIssue(issue: SceneIssue): string {
   return issue.path ? `${issue.path}: ${issue.message}` : issue.message;
 }

@@ -3,8 +3,13 @@ import { LatticeAnimation } from "../ffd/latticeAnimation.js";
 import type { TriangleMesh } from "../ffd/proceduralMeshes.js";
 import type { FfdScene } from "./schema.js";
 
+/** One frame of sampleFfdScene: the lattice's control points and the deformed mesh at that time. */
 export interface FfdSampleFrame {
+  /** Time of the frame in seconds. */
   time: number;
+  /**
+   * The animated control points, flat xyz in the lattice's index order (FreeFormDeformation.index).
+   */
   controlPoints: number[];
   /** Deformed vertices (flat xyz), or omitted in a summary. */
   positions?: number[];
@@ -14,6 +19,10 @@ export interface FfdSampleFrame {
   foldedVertices: number;
 }
 
+/**
+ * What `animlab sample` reports for an FFD scene (sampleFfdScene): the mesh and lattice, the first
+ * vertices' local coordinates, and every frame.
+ */
 export interface FfdSampleResult {
   kind: "ffd";
   title: string;

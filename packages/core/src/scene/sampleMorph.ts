@@ -2,13 +2,20 @@ import type { MorphQuality } from "../morph/quality.js";
 import { buildSceneMorph, morphFrameTimes } from "./morphBuild.js";
 import type { MorphScene } from "./schema.js";
 
+/** One frame of sampleMorphScene: a keyframe or in-between outline with its quality figures. */
 export interface MorphSampleFrame extends MorphQuality {
+  /** Time of the frame in seconds. */
   time: number;
   /** Index of the keyframe this frame is, or null for an in-between. */
   keyframe: number | null;
+  /** The outline's points [x, y]. */
   points: number[][];
 }
 
+/**
+ * What `animlab sample` reports for a morph scene (sampleMorphScene): the method, the outline kind
+ * and size, and every frame.
+ */
 export interface MorphSampleResult {
   kind: "morph";
   title: string;

@@ -4,10 +4,19 @@ import type { MotionSample } from "../motion/motion.js";
 import { buildSceneMotion } from "./motionBuild.js";
 import type { MotionScene } from "./schema.js";
 
+/**
+ * One frame of sampleMotionScene: where the object is and how fast it goes (a MotionSample) at that
+ * frame.
+ */
 export interface MotionFrameSample extends MotionSample {
+  /** Index of the frame, from 0. */
   frame: number;
 }
 
+/**
+ * What `animlab sample` reports for a motion scene (sampleMotionScene): the timing, the path's
+ * length and the stretch covered, every frame, and the naive equal-parameter positions beside them.
+ */
 export interface MotionSampleResult {
   kind: "motion";
   title: string;

@@ -5,7 +5,12 @@ import { type PointList, toNestedArrays } from "../geometry/pointList.js";
 import { buildPathCurve } from "./pathCurve.js";
 import type { CurveSpec, PathScene } from "./schema.js";
 
+/**
+ * One segment of a path scene's curve as samplePathScene and samplePathSegment list it: its control
+ * points, power-form coefficients and end tangents.
+ */
 export interface PathSegmentSample {
+  /** Index i of the segment, in [0, segmentCount). */
   index: number;
   /** Indices of P(i-1) .. P(i+2) in the control points; -1 and n mark phantom points of an open curve. */
   controlIndices: number[];
@@ -20,6 +25,10 @@ export interface PathSegmentSample {
   firstSample: number;
 }
 
+/**
+ * What `animlab sample` reports for a path scene (samplePathScene): the curve's settings, the
+ * sampled points and every segment.
+ */
 export interface PathSample {
   kind: "path";
   title: string;
