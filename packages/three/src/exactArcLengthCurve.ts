@@ -44,6 +44,7 @@ export class ExactArcLengthCurve extends Curve<Vector3> {
     this.arc = new ArcLengthParameterization(spline, options);
   }
 
+  /** The animlab spline the curve follows (replace it with setSpline). */
   get spline(): PiecewiseCubic {
     return this.arc.curve;
   }
