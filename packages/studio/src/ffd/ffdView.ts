@@ -1123,10 +1123,14 @@ export class FfdView {
     return {
       draw: (context, scene, time) => {
         this.exporting = true;
+        // Exported frames show the lattice as the scene has it: no selection, no hover highlight.
+        const hovered = this.hoveredPoint;
+        this.hoveredPoint = null;
         try {
           this.show(scene, time, [], false, null);
         } finally {
           this.exporting = false;
+          this.hoveredPoint = hovered;
         }
         if (!this.built) throw new Error("the FFD view has no mesh to draw");
         const helper = this.stage.transform.getHelper();
