@@ -13,7 +13,9 @@ import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
 import { ParameterPanel } from "../ui/parameterPanel.js";
 import { errorMessage } from "../ui/statusBar.js";
+import { GridPreference } from "../view2d/gridPreference.js";
 import { PathView2d } from "../view2d/pathView2d.js";
+import { SelectedPointButton } from "../view2d/selectedPointButton.js";
 import type { PathView3d } from "../view3d/pathView3d.js";
 import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
@@ -57,14 +59,21 @@ export function createPathLab(context: LabContext): LabStartup {
   store.changed.on(() => changed.emit());
   interaction.changed.on(() => changed.emit());
 
-  const parameters = new ParameterPanel(actions);
+  // The 2D view's grid, axes and snapping: a view preference (localStorage), not in the scene.
+  const grid = new GridPreference();
+  grid.changed.on(() => changed.emit());
+  const parameters = new ParameterPanel(actions, "path", grid);
   const explain = new ExplainPanel("Explain", (show) =>
     actions.edit(show ? "Show tangents" : "Hide tangents", (scene) =>
       withDisplay(scene, { showTangents: show }),
     ),
   );
-  const view2d = new PathView2d(actions);
-  const viewHost = el("div", { className: "view-host", testId: "view-host" }, [view2d.element]);
+  const view2d = new PathView2d(actions, { grid });
+  const deletePoint = new SelectedPointButton(() => actions.deleteSelected());
+  const viewHost = el("div", { className: "view-host", testId: "view-host" }, [
+    view2d.element,
+    deletePoint.element,
+  ]);
   let refit3d = true;
   const view3d = new LazyView<PathView3d<PathScene>>(
     async () => new (await import("../view3d/pathView3d.js")).PathView3d(actions),
@@ -103,6 +112,7 @@ export function createPathLab(context: LabContext): LabStartup {
       view2d.render(drawing);
       lastView = view;
     }
+    deletePoint.update(selected, !is3d);
     parameters.update(scene, selected);
     explain.update(scene, hover);
     const shown = sampleCount(segments, scene.path.grain, scene.path.closed);

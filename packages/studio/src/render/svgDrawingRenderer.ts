@@ -71,16 +71,24 @@ export class SvgDrawingRenderer {
   /**
    * `options.denseLayer`: paint a large drawing's dense layers on a canvas placed just before
    * the <svg> in its parent (the Path and Motion labs' view; its CSS puts the two in one box).
+   * `options.underlay`: an element of the view's own kept between the background and core's
+   * shapes (the 2D view's grid; on a dense drawing it lies over the canvas, under the SVG shapes).
    */
   constructor(
     readonly svg: SVGSVGElement,
-    private readonly options: { denseLayer?: boolean } = {},
+    private readonly options: { denseLayer?: boolean; underlay?: SVGElement } = {},
   ) {
     this.background = document.createElementNS(SVG_NS, "rect");
     this.background.setAttribute("class", "background");
     this.background.setAttribute("x", "0");
     this.background.setAttribute("y", "0");
     svg.append(this.background);
+    if (options.underlay) svg.append(options.underlay);
+  }
+
+  /** The last element before core's shapes: the view's underlay (e.g. its grid), or the background. */
+  private get firstShapeAfter(): SVGElement {
+    return this.options.underlay ?? this.background;
   }
 
   render(drawing: Drawing): void {
@@ -118,7 +126,7 @@ export class SvgDrawingRenderer {
     setAttribute(this.background, "fill", denseCount > 0 ? "none" : drawing.background);
 
     const used = new Map<Rendered[], number>();
-    let cursor: ChildNode | null = this.background.nextSibling;
+    let cursor: ChildNode | null = this.firstShapeAfter.nextSibling;
     for (let s = denseCount; s < shapes.length; s++) {
       const shape = shapes[s]!;
       const list = this.listOf(shape.role, tagOf(shape));

@@ -79,6 +79,12 @@ export class SceneStore<S extends Scene> {
     this.changed.emit(this.snapshot);
   }
 
+  /** Shows the scene in `view` (a pinch or pan of the 2D view): a view change, never an undo step. */
+  setView(view: ViewTransform): void {
+    this.history.replacePresent({ scene: this.scene, view });
+    this.changed.emit(this.snapshot);
+  }
+
   undo(): boolean {
     const done = this.history.undo();
     if (done) this.changed.emit(this.snapshot);

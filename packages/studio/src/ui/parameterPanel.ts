@@ -10,6 +10,7 @@ import {
   withPointMoved,
   withTitle,
 } from "../state/sceneEdits.js";
+import type { GridPreference } from "../view2d/gridPreference.js";
 import { el } from "./dom.js";
 import { CheckboxField, NumberField, SelectField, SliderField, TextField } from "./fields.js";
 import { formatNumber } from "./format.js";
@@ -56,12 +57,19 @@ export class ParameterPanel<S extends EditableScene> {
   private readonly pointSummary: HTMLElement;
   private readonly coordinates: NumberField[];
   private readonly deleteButton: HTMLButtonElement;
+  private readonly gridShown: CheckboxField | null = null;
+  private readonly gridStep: NumberField | null = null;
 
   /**
    * `sectionPrefix`: the first part of the sections' ids ("path" gives "path.curve", …), under
-   * which their open state is remembered (panelSection).
+   * which their open state is remembered (panelSection). `grid`: the 2D view's grid preference,
+   * shown as "Grid" and "Grid step" under Display (a view setting, not part of the scene).
    */
-  constructor(actions: StudioActions<S>, sectionPrefix = "path") {
+  constructor(
+    actions: StudioActions<S>,
+    sectionPrefix = "path",
+    private readonly grid?: GridPreference,
+  ) {
     const section = (name: string, title: string, children: (Node | null)[]) =>
       panelSection({ id: `${sectionPrefix}.${name}`, title, testId: `section-${name}` }, children);
     const end = () => actions.store.closeGroup();
@@ -240,6 +248,21 @@ export class ParameterPanel<S extends EditableScene> {
       },
     });
 
+    if (grid) {
+      this.gridShown = new CheckboxField({
+        testId: "show-grid",
+        label: "Grid and axes (points snap to it)",
+        onChange: (checked) => grid.setEnabled(checked),
+      });
+      this.gridStep = new NumberField({
+        testId: "grid-step",
+        label: "Grid step",
+        step: 1,
+        onInput: (value) => grid.setStep(value),
+        onEnd: () => {},
+      });
+    }
+
     const axisField = (axis: number, name: string) =>
       new NumberField({
         testId: `point-${name}`,
@@ -279,6 +302,8 @@ export class ParameterPanel<S extends EditableScene> {
       section("display", "Display", [
         ...[...this.toggles.values()].map((t) => t.element),
         this.compare.element,
+        this.gridShown?.element ?? null,
+        this.gridStep?.element ?? null,
       ]),
       section("point", "Control point", [
         this.pointSummary,
@@ -319,6 +344,12 @@ export class ParameterPanel<S extends EditableScene> {
     this.endpoints.setDisabled(path.closed);
     for (const [key, field] of this.toggles) field.setChecked(display[key]);
     this.compare.setChecked((display.compareTensions?.length ?? 0) > 0);
+    if (this.grid) {
+      const { enabled, step } = this.grid.setting;
+      this.gridShown?.setChecked(enabled);
+      this.gridStep?.setValue(step);
+      this.gridStep?.setDisabled(!enabled || path.dimension !== 2);
+    }
 
     const point = selected === null ? undefined : path.points[selected];
     this.coordinates.forEach((field, axis) => {

@@ -1,4 +1,13 @@
-import { closestPointOnCurve, type PathDrawing, toScene, toView } from "@animlab/core";
+import {
+  closestPointOnCurve,
+  type PathDrawing,
+  pinchView,
+  snapToGrid,
+  toScene,
+  toView,
+  type ViewPoint,
+  type ViewTransform,
+} from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import "./pathView2d.css";
@@ -7,8 +16,16 @@ import type { EditableScene } from "../state/editableScene.js";
 import type { Hover } from "../state/interaction.js";
 import { formatFixed, formatNumber, formatPoint } from "../ui/format.js";
 import { SVG_NS } from "../ui/svg.js";
+import { GridLayer } from "./gridLayer.js";
+import type { GridPreference } from "./gridPreference.js";
 import { HoverTooltip, type TooltipRow } from "./hoverTooltip.js";
-import { editorSvg, PointDragGesture, pointWithinGrab } from "./pointDrag.js";
+import {
+  editorSvg,
+  GRAB_RADIUS_PX,
+  PointDragGesture,
+  pointWithinGrab,
+  TOUCH_GRAB_RADIUS_PX,
+} from "./pointDrag.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "./pointerMapping.js";
 
 /** The Explain panel follows the curve while the pointer is this close to it (CSS px). */
@@ -24,6 +41,18 @@ export interface PathView2dOptions {
    * tooltip has no s row.
    */
   readonly arcLengthAt?: (segment: number, u: number) => number;
+  /**
+   * The grid, axes and snapping preference (the Path lab's Display section). Without it the
+   * view has no grid.
+   */
+  readonly grid?: GridPreference;
+}
+
+/** A two-finger gesture on the view: its fingers, where they started, and the view then. */
+interface Pinch {
+  readonly ids: readonly [number, number];
+  readonly start: readonly [ViewPoint, ViewPoint];
+  readonly view: ViewTransform;
 }
 
 /**
@@ -31,8 +60,11 @@ export interface PathView2dOptions {
  * markers and moving object), and the editing gestures on the path. Click on empty
  * canvas appends a control point (Shift+click inserts it into the nearest segment), drag a
  * point to move it (one undo step per drag), click a point to select it, arrow keys nudge the
- * selected point. All geometry goes through core (toScene / toView with the fixed view,
- * closestPointOnCurve); the view transform is held still while editing.
+ * selected point. On a touch screen a tap adds, a finger drags a point, and two fingers pinch to
+ * zoom and pan the view (core's pinchView: a change of the view transform, never an edit of the
+ * scene). With the grid on, added, dragged and nudged points snap to multiples of its step
+ * (core's snapToGrid). All geometry goes through core (toScene / toView, closestPointOnCurve);
+ * the view transform is held still while editing.
  */
 export class PathView2d<S extends EditableScene> {
   readonly element: SVGSVGElement;
@@ -40,6 +72,12 @@ export class PathView2d<S extends EditableScene> {
   private readonly gesture: PointDragGesture;
   private readonly tooltip = new HoverTooltip("hover-tooltip");
   private readonly hoverDot: SVGCircleElement;
+  private readonly gridLayer: GridLayer | null;
+  /** The touch points on the view, in drawing coordinates, by pointer id. */
+  private readonly touches = new Map<number, ViewPoint>();
+  private pinch: Pinch | null = null;
+  /** The kind of pointer of the last press ("mouse", "pen", "touch"), for the grab radius. */
+  private pressedWith = "mouse";
 
   constructor(
     private readonly actions: StudioActions<S>,
@@ -48,10 +86,14 @@ export class PathView2d<S extends EditableScene> {
     const svg = editorSvg(
       "path-view",
       "path-view",
-      "Path view. Click to add a control point, Shift+click to insert one into the nearest segment, drag a point to move it, arrow keys nudge the selected point.",
+      "Path view. Click or tap to add a control point, Shift+click to insert one into the nearest segment, drag a point to move it, pinch with two fingers to zoom and pan, arrow keys nudge the selected point.",
     );
     this.element = svg;
-    this.renderer = new SvgDrawingRenderer(svg, { denseLayer: true });
+    this.gridLayer = options.grid ? new GridLayer() : null;
+    this.renderer = new SvgDrawingRenderer(svg, {
+      denseLayer: true,
+      ...(this.gridLayer ? { underlay: this.gridLayer.element } : {}),
+    });
     this.gesture = new PointDragGesture(svg, "drag", {
       pointAt: (x, y) => this.pointAt(x, y),
       centreOf: (index) => this.centreOf(index),
@@ -62,7 +104,7 @@ export class PathView2d<S extends EditableScene> {
       },
       dragged: (index, centre, mergeKey) => {
         const scenePoint = toScene(this.view, centre[0], centre[1]);
-        this.actions.movePoint(index, this.round(scenePoint), mergeKey);
+        this.actions.movePoint(index, this.placed(scenePoint), mergeKey);
       },
       dragEnded: () => {
         this.actions.store.closeGroup();
@@ -72,8 +114,14 @@ export class PathView2d<S extends EditableScene> {
     });
     svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
     svg.addEventListener("pointermove", (event) => this.onPointerMove(event));
-    svg.addEventListener("pointerup", (event) => this.gesture.up(event));
-    svg.addEventListener("pointercancel", (event) => this.gesture.cancel(event));
+    svg.addEventListener("pointerup", (event) => {
+      this.touchEnded(event);
+      this.gesture.up(event);
+    });
+    svg.addEventListener("pointercancel", (event) => {
+      this.touchEnded(event);
+      this.gesture.cancel(event);
+    });
     svg.addEventListener("pointerleave", () => {
       this.hideHoverMarks();
       if (!this.gesture.dragging) this.actions.interaction.setHover(null);
@@ -91,6 +139,8 @@ export class PathView2d<S extends EditableScene> {
 
   render(drawing: PathDrawing): void {
     this.renderer.render(drawing);
+    if (this.gridLayer && this.options.grid)
+      this.gridLayer.render(this.options.grid.setting, this.view, drawing.width, drawing.height);
     // The hover dot is the view's own mark, on top of core's drawing (and never exported).
     if (this.element.lastChild !== this.hoverDot) this.element.append(this.hoverDot);
     this.element.classList.toggle("dragging", this.gesture.dragging);
@@ -98,6 +148,13 @@ export class PathView2d<S extends EditableScene> {
 
   private round(point: number[]): number[] {
     return roundForView(point, this.view.scale);
+  }
+
+  /** Where a point placed by the pointer at `scenePoint` goes: onto the grid if it is on, else rounded. */
+  private placed(scenePoint: number[]): number[] {
+    const grid = this.options.grid?.setting;
+    if (grid?.enabled) return scenePoint.map((c) => snapToGrid(c, grid.step));
+    return this.round(scenePoint);
   }
 
   private get scene(): S {
@@ -124,6 +181,7 @@ export class PathView2d<S extends EditableScene> {
       (index) => this.centreOf(index),
       x,
       y,
+      this.pressedWith === "touch" ? TOUCH_GRAB_RADIUS_PX : GRAB_RADIUS_PX,
     );
   }
 
@@ -132,12 +190,45 @@ export class PathView2d<S extends EditableScene> {
     const at = clientToDrawing(this.element, event.clientX, event.clientY);
     if (!at) return;
     this.element.focus({ preventScroll: true });
+    this.pressedWith = event.pointerType;
+    if (event.pointerType === "touch") {
+      this.touches.set(event.pointerId, at);
+      if (this.touches.size === 2 && !this.pinch) this.startPinch();
+      if (this.touches.size > 1) {
+        event.preventDefault();
+        return;
+      }
+    }
     this.gesture.down(event, at);
+  }
+
+  /** Two fingers are down: whatever the first one was doing is dropped, and the view follows both. */
+  private startPinch(): void {
+    this.gesture.abandon();
+    this.hideHoverMarks();
+    const [a, b] = [...this.touches.entries()];
+    this.pinch = { ids: [a![0], b![0]], start: [a![1], b![1]], view: this.view };
+  }
+
+  private touchEnded(event: PointerEvent): void {
+    if (event.pointerType !== "touch") return;
+    this.touches.delete(event.pointerId);
+    if (this.pinch?.ids.includes(event.pointerId)) this.pinch = null;
   }
 
   private onPointerMove(event: PointerEvent): void {
     const at = clientToDrawing(this.element, event.clientX, event.clientY);
     if (!at) return;
+    if (event.pointerType === "touch" && this.touches.has(event.pointerId)) {
+      this.touches.set(event.pointerId, at);
+      const { pinch } = this;
+      if (pinch) {
+        const [a, b] = pinch.ids;
+        const now: [ViewPoint, ViewPoint] = [this.touches.get(a)!, this.touches.get(b)!];
+        this.actions.store.setView(pinchView(pinch.view, pinch.start, now));
+        return;
+      }
+    }
     if (this.gesture.move(event, at)) this.updateHover(at, null);
     else if (this.scene.path.dimension === 2)
       this.updateHover(at, event.pointerType === "touch" ? null : { x: event.clientX, y: event.clientY });
@@ -149,7 +240,7 @@ export class PathView2d<S extends EditableScene> {
    */
   private onClick(at: [number, number], shift: boolean): void {
     if (!this.insideDrawing(at)) return;
-    const point = this.round(toScene(this.view, at[0], at[1]));
+    const point = this.placed(toScene(this.view, at[0], at[1]));
     // On a closed path a plain click inserts too: an appended point would join the last point
     // to P0 through it, a spike across the outline.
     if (shift || this.scene.path.closed) {
@@ -237,6 +328,13 @@ export class PathView2d<S extends EditableScene> {
     if (!d) return;
     event.preventDefault();
     const point = this.scene.path.points[index]!;
+    const grid = this.options.grid?.setting;
+    if (grid?.enabled) {
+      // With the grid on an arrow moves one grid step (scene y is up, the view's y is down).
+      const moved = [point[0]! + Math.sign(d[0]) * grid.step, point[1]! - Math.sign(d[1]) * grid.step];
+      this.actions.movePoint(index, this.placed(moved), `nudge:${index}`);
+      return;
+    }
     const at = toView(this.view, point[0]!, point[1]!);
     const moved = toScene(this.view, at[0]! + d[0], at[1]! + d[1]);
     this.actions.movePoint(index, this.round(moved), `nudge:${index}`);

@@ -4,7 +4,9 @@ import { clientToDrawing, drawingUnitsPerPixel } from "./pointerMapping.js";
 /** A press that moves less than this (CSS px) is a click. */
 const CLICK_SLOP_PX = 4;
 /** Points are grabbed within this radius (CSS px) of their centre. */
-const GRAB_RADIUS_PX = 10;
+export const GRAB_RADIUS_PX = 10;
+/** A finger covers more than a mouse pointer: touches grab within this radius (CSS px). */
+export const TOUCH_GRAB_RADIUS_PX = 22;
 
 /**
  * An editing view's <svg> (the Path lab's and the Morph lab's): focusable, announced as an
@@ -21,14 +23,15 @@ export function editorSvg(className: string, testId: string, label: string): SVG
   return svg;
 }
 
-/** The grab radius in drawing units: GRAB_RADIUS_PX on screen, at least 1 drawing unit per pixel. */
-export function grabRadius(svg: SVGSVGElement): number {
-  return GRAB_RADIUS_PX * Math.max(1, drawingUnitsPerPixel(svg));
+/** The grab radius in drawing units: `radiusPx` on screen, at least 1 drawing unit per pixel. */
+export function grabRadius(svg: SVGSVGElement, radiusPx = GRAB_RADIUS_PX): number {
+  return radiusPx * Math.max(1, drawingUnitsPerPixel(svg));
 }
 
 /**
  * The point of `points` (their centres in drawing coordinates, by `centreOf`) nearest to the
- * drawing position (x, y) within the grab radius, the last of equally near ones; or null.
+ * drawing position (x, y) within the grab radius (`radiusPx` on screen), the last of equally
+ * near ones; or null.
  */
 export function pointWithinGrab(
   svg: SVGSVGElement,
@@ -36,9 +39,10 @@ export function pointWithinGrab(
   centreOf: (index: number) => readonly [number, number],
   x: number,
   y: number,
+  radiusPx = GRAB_RADIUS_PX,
 ): number | null {
   let best: number | null = null;
-  let bestDistance = grabRadius(svg);
+  let bestDistance = grabRadius(svg, radiusPx);
   for (let index = 0; index < count; index++) {
     const [vx, vy] = centreOf(index);
     const distance = Math.hypot(vx - x, vy - y);
@@ -134,6 +138,15 @@ export class PointDragGesture {
     if (Math.hypot(event.clientX - press.clientX, event.clientY - press.clientY) > CLICK_SLOP_PX) return;
     const at = clientToDrawing(this.svg, event.clientX, event.clientY);
     if (at) this.handler.clicked(at, press.shift);
+  }
+
+  /**
+   * Drops the gesture in progress without a click (a second finger came down: a pinch of the
+   * view starts). A drag that moved its point keeps the move, as one undo step.
+   */
+  abandon(): void {
+    this.press = null;
+    if (this.drag) this.endDrag(this.drag.pointerId);
   }
 
   cancel(event: PointerEvent): void {

@@ -1,0 +1,130 @@
+import { gridLines, toScene, toView, type ViewTransform } from "@animlab/core";
+import { formatNumber } from "../ui/format.js";
+import { SVG_NS } from "../ui/svg.js";
+import type { GridSetting } from "./gridPreference.js";
+
+/** Labels sit this far (drawing units) from their axis. */
+const LABEL_GAP = 4;
+
+function svgElement<K extends keyof SVGElementTagNameMap>(
+  tag: K,
+  className: string,
+  attributes: Record<string, string | number>,
+): SVGElementTagNameMap[K] {
+  const element = document.createElementNS(SVG_NS, tag);
+  element.setAttribute("class", className);
+  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, String(value));
+  return element;
+}
+
+/**
+ * The 2D view's grid and axes: a light line at every multiple of the grid step over the visible
+ * range (core's gridLines), the x and y axes through the scene's origin in a darker line with
+ * "x" and "y" at their ends, and the values of the labelled multiples along them (along the
+ * drawing's bottom and left edges when an axis is out of view). It is one <g> of the view's own,
+ * under core's drawing (the renderer's underlay), and never part of an export.
+ */
+export class GridLayer {
+  readonly element: SVGGElement = document.createElementNS(SVG_NS, "g");
+  private drawnFor = "";
+
+  constructor() {
+    this.element.setAttribute("class", "view-grid");
+    this.element.dataset.testid = "view-grid";
+  }
+
+  /** Draws the grid of `setting` over the width × height drawing seen through `view`. */
+  render(setting: GridSetting, view: ViewTransform, width: number, height: number): void {
+    const key = setting.enabled
+      ? `${setting.step}|${view.scale}|${view.offsetX}|${view.offsetY}|${width}|${height}`
+      : "off";
+    if (key === this.drawnFor) return;
+    this.drawnFor = key;
+    this.element.replaceChildren();
+    this.element.style.display = setting.enabled ? "" : "none";
+    if (!setting.enabled) return;
+    const [minX, minY] = toScene(view, 0, height);
+    const [maxX, maxY] = toScene(view, width, 0);
+    const grid = gridLines({ minX: minX!, maxX: maxX!, minY: minY!, maxY: maxY! }, setting.step);
+    const originX = toView(view, 0, 0)[0]!;
+    const originY = toView(view, 0, 0)[1]!;
+    const xAxisShown = originY >= 0 && originY <= height;
+    const yAxisShown = originX >= 0 && originX <= width;
+    const labelled = (value: number) =>
+      Math.abs(value / grid.labelStep - Math.round(value / grid.labelStep)) < 1e-9;
+    const lines = svgElement("g", "grid-lines", {});
+    const labels = svgElement("g", "grid-labels", {});
+    for (const x of grid.xs) {
+      const vx = toView(view, x, 0)[0]!;
+      const axis = x === 0;
+      lines.append(
+        svgElement("line", axis ? "grid-axis" : "grid-line", {
+          x1: vx,
+          y1: 0,
+          x2: vx,
+          y2: height,
+          "data-x": x,
+        }),
+      );
+      if (labelled(x) && !(axis && xAxisShown)) {
+        const y = xAxisShown ? originY + LABEL_GAP : height - LABEL_GAP;
+        const label = svgElement("text", "grid-value", {
+          x: vx + LABEL_GAP / 2,
+          y,
+          "dominant-baseline": xAxisShown ? "hanging" : "auto",
+        });
+        label.textContent = formatNumber(x);
+        labels.append(label);
+      }
+    }
+    for (const y of grid.ys) {
+      const vy = toView(view, 0, y)[1]!;
+      const axis = y === 0;
+      lines.append(
+        svgElement("line", axis ? "grid-axis" : "grid-line", {
+          x1: 0,
+          y1: vy,
+          x2: width,
+          y2: vy,
+          "data-y": y,
+        }),
+      );
+      if (labelled(y) && !axis) {
+        const x = yAxisShown ? originX + LABEL_GAP : LABEL_GAP;
+        const label = svgElement("text", "grid-value", { x, y: vy - LABEL_GAP / 2 });
+        label.textContent = formatNumber(y);
+        labels.append(label);
+      }
+    }
+    if (xAxisShown) {
+      const name = svgElement("text", "grid-axis-name", {
+        x: width - LABEL_GAP,
+        y: originY - LABEL_GAP,
+        "text-anchor": "end",
+        "data-testid": "grid-axis-x",
+      });
+      name.textContent = "x";
+      labels.append(name);
+    }
+    if (yAxisShown) {
+      const name = svgElement("text", "grid-axis-name", {
+        x: originX + LABEL_GAP,
+        y: LABEL_GAP,
+        "dominant-baseline": "hanging",
+        "data-testid": "grid-axis-y",
+      });
+      name.textContent = "y";
+      labels.append(name);
+    }
+    if (xAxisShown && yAxisShown) {
+      const origin = svgElement("text", "grid-value", {
+        x: originX + LABEL_GAP / 2,
+        y: originY + LABEL_GAP,
+        "dominant-baseline": "hanging",
+      });
+      origin.textContent = "0";
+      labels.append(origin);
+    }
+    this.element.append(lines, labels);
+  }
+}
