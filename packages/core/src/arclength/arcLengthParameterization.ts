@@ -17,11 +17,16 @@ import { speedMinima } from "./speedMinima.js";
  *   driven through it is continuous.
  */
 export type InversionMode = "newton" | "bisection" | "table";
+/**
+ * Every InversionMode, ArcLengthParameterization's default (`newton`) first; a motion scene's
+ * `inversion` takes the same values (default `table`).
+ */
 export const INVERSION_MODES: readonly InversionMode[] = ["newton", "bisection", "table"];
 
 /** What a length outside [0, L] does: clamp to the ends, throw, or wrap around (loops). */
 export type OutOfRangePolicy = "clamp" | "reject" | "wrap";
 
+/** Options of an ArcLengthParameterization. */
 export interface ArcLengthOptions {
   /**
    * Absolute tolerance in length units for A(u) and for the inverse. Default: 1e-9 of the total
@@ -30,6 +35,10 @@ export interface ArcLengthOptions {
   tolerance?: number;
 }
 
+/**
+ * A point of a piecewise curve by its segment index and local parameter u in [0, 1] (what
+ * parameterAtLength returns; the global parameter is segment + u).
+ */
 export interface CurveLocation {
   segment: number;
   u: number;

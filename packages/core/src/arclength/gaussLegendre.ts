@@ -14,6 +14,11 @@ export interface QuadratureRule {
   readonly weights: Float64Array;
 }
 
+/**
+ * The n-point Gauss-Legendre rule on [-1, 1] (n a positive integer; nodes ascending, symmetric
+ * about 0), computed as described above. Over [a, b]: the nodes map to (a + b)/2 + (b − a)/2 · x_i
+ * and the weights scale by (b − a)/2. Exact for polynomials of degree ≤ 2n − 1.
+ */
 export function gaussLegendreRule(n: number): QuadratureRule {
   const nodes = new Float64Array(n);
   const weights = new Float64Array(n);

@@ -20,7 +20,12 @@ export function gaussSpeedIntegral(
   return sum * half;
 }
 
+/**
+ * A quadrature result: the estimated arc length A_i(u0, u1) in length units and a bound on its
+ * error.
+ */
 export interface IntegralEstimate {
+  /** The estimate of the integral, in length units. */
   value: number;
   /** An upper estimate of |value - exact| (sum of |refined - coarse| over accepted intervals). */
   error: number;
