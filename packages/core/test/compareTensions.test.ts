@@ -50,7 +50,7 @@ describe("pathSceneDrawing with currentOnTop", () => {
     expect(roles.indexOf("current-curve")).toBeGreaterThan(roles.lastIndexOf("compare-curve"));
     // Faded: every reference colour is lighter than the palette's.
     const plain = pathSceneDrawing(scene).shapes.filter((s) => s.role === "compare-curve") as PolylineShape[];
-    compared.forEach((c, i) => expect(c.stroke).toBe(fadedColor(plain[i]!.stroke, 0.55)));
+    for (const [i, c] of compared.entries()) expect(c.stroke).toBe(fadedColor(plain[i]!.stroke, 0.55));
   });
 
   it("puts the grain points on the current curve only", () => {
