@@ -65,6 +65,7 @@ export class StatusBar {
 
   setHint(text: string): void {
     this.hintLine.textContent = text;
+    this.hintLine.title = text;
   }
 
   /** Clears the area, or only a message of the given kind. */
