@@ -1,4 +1,4 @@
-import { gridLines, toScene, toView, type ViewTransform } from "@animlab/core";
+import { gridLines, svgNumber, toScene, toView, type ViewTransform } from "@animlab/core";
 import { formatNumber } from "../ui/format.js";
 import { SVG_NS } from "../ui/svg.js";
 import type { GridSetting } from "./gridPreference.js";
@@ -13,7 +13,9 @@ function svgElement<K extends keyof SVGElementTagNameMap>(
 ): SVGElementTagNameMap[K] {
   const element = document.createElementNS(SVG_NS, tag);
   element.setAttribute("class", className);
-  for (const [name, value] of Object.entries(attributes)) element.setAttribute(name, String(value));
+  // Numbers written as core writes its shapes' (svgNumber), so a line and a point on it agree.
+  for (const [name, value] of Object.entries(attributes))
+    element.setAttribute(name, typeof value === "number" ? svgNumber(value) : value);
   return element;
 }
 
