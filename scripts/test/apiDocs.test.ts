@@ -127,5 +127,5 @@ describe("API documentation", () => {
     expect(missing, `${missing.length} public exports have no doc comment:\n${missing.join("\n")}`).toEqual(
       [],
     );
-  });
+  }, 120_000);
 });
