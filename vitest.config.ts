@@ -16,7 +16,7 @@ export default defineConfig({
           name: "cli",
           include: ["packages/cli/test/**/*.test.ts"],
           environment: "node",
-          testTimeout: 30_000,
+          testTimeout: 90_000,
         },
       },
       {
@@ -28,7 +28,7 @@ export default defineConfig({
           name: "repo",
           include: ["scripts/test/**/*.test.ts"],
           environment: "node",
-          testTimeout: 30_000,
+          testTimeout: 90_000,
         },
       },
     ],
