@@ -147,9 +147,11 @@ for (const size of SIZES) {
           const s = getComputedStyle(section);
           const t = getComputedStyle(title);
           const f = getComputedStyle(field);
-          const panel = getComputedStyle(section.parentElement!.closest(".parameter-panel") ?? section);
+          // What the eye sees of the panel's padding: the section's inset from the side panel.
+          const aside = section.closest("aside")!.getBoundingClientRect();
+          const box = section.getBoundingClientRect();
           return [
-            `panel padding ${panel.paddingLeft} ${panel.paddingRight}`,
+            `inset ${Math.round(box.left - aside.left)} px`,
             `section padding ${s.paddingTop} ${s.paddingBottom} ${s.paddingLeft}`,
             `title ${t.fontFamily} ${t.fontSize} ${t.fontWeight}`,
             `label ${f.fontFamily} ${f.fontSize} ${f.color}`,
