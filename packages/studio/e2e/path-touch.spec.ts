@@ -127,6 +127,13 @@ test("the selected point's Delete button is on the view at 390×844 and deletes 
   expect(box.x + box.width).toBeLessThanOrEqual(390);
   expect(box.y + box.height).toBeLessThanOrEqual(844);
   expect(box.height).toBeGreaterThanOrEqual(24);
+  // On the drawing, in its top-right corner.
+  const view = (await page.getByTestId("path-view").boundingBox())!;
+  expect(box.x).toBeGreaterThanOrEqual(view.x);
+  expect(box.y).toBeGreaterThanOrEqual(view.y);
+  expect(box.x + box.width).toBeLessThanOrEqual(view.x + view.width);
+  expect(box.y + box.height).toBeLessThanOrEqual(view.y + view.height / 4);
+  expect(box.x).toBeGreaterThan(view.x + view.width / 2);
   const onTop = await button.evaluate((node) => {
     const r = node.getBoundingClientRect();
     return document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2) === node;

@@ -74,6 +74,7 @@ export function createPathLab(context: LabContext): LabStartup {
     view2d.element,
     deletePoint.element,
   ]);
+  deletePoint.attachTo(view2d.element);
   let refit3d = true;
   const view3d = new LazyView<PathView3d<PathScene>>(
     async () => new (await import("../view3d/pathView3d.js")).PathView3d(actions),

@@ -1,12 +1,18 @@
 import { el } from "../ui/dom.js";
 
+/** The button's distance from the drawing's top and right edges (CSS px). */
+const INSET_PX = 8;
+
 /**
- * A "Delete Pi" button on the view itself, over its top-right corner while a control point of a
- * 2D path is selected: on a phone the parameter panel's Delete button is below the fold and there
- * is no Delete key, so the selected point is deleted where it was tapped.
+ * A "Delete Pi" button on the view itself, inside the drawing's top-right corner while a control
+ * point of a 2D path is selected: on a phone the parameter panel's Delete button is below the
+ * fold and there is no Delete key, so the selected point is deleted where it was tapped. The
+ * button is a child of the view's host; `view` is the drawing it sits on (letterboxed in the host).
  */
 export class SelectedPointButton {
   readonly element: HTMLButtonElement;
+  private view: Element | null = null;
+  private readonly resized = new ResizeObserver(() => this.place());
 
   constructor(onDelete: () => void) {
     this.element = el("button", {
@@ -20,6 +26,12 @@ export class SelectedPointButton {
     this.element.addEventListener("click", onDelete);
   }
 
+  /** Places the button on the drawing `view` (its box changes with the host's size). */
+  attachTo(view: Element): void {
+    this.view = view;
+    this.resized.observe(view);
+  }
+
   /** Shows the button for control point `selected` (hidden for none, or in a 3D view). */
   update(selected: number | null, shown: boolean): void {
     const hidden = selected === null || !shown;
@@ -28,5 +40,16 @@ export class SelectedPointButton {
     const label = `Delete P${selected}`;
     if (this.element.textContent !== label) this.element.textContent = label;
     this.element.title = `Delete the selected control point P${selected} (Delete / Backspace)`;
+    this.place();
+  }
+
+  /** Puts the button INSET_PX inside the drawing's top-right corner, in its host's coordinates. */
+  private place(): void {
+    const host = this.element.offsetParent;
+    if (!this.view || !host || this.element.hidden) return;
+    const box = this.view.getBoundingClientRect();
+    const hostBox = host.getBoundingClientRect();
+    this.element.style.top = `${box.top - hostBox.top - host.clientTop + INSET_PX}px`;
+    this.element.style.right = `${hostBox.right - box.right - host.clientLeft + INSET_PX}px`;
   }
 }
