@@ -8,7 +8,9 @@ import {
 import { StudioActions } from "../app/actions.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
+import { onlyPathPointsMoved } from "../state/movedPathPoints.js";
 import { withDisplay } from "../state/sceneEdits.js";
+import type { SceneModel } from "../state/sceneModel.js";
 import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
 import { ParameterPanel } from "../ui/parameterPanel.js";
@@ -49,7 +51,21 @@ function minimalPathScene(): PathScene {
  */
 export function createPathLab(context: LabContext): LabStartup {
   const { status } = context;
-  const { store, restored } = createLabStore(PATH_SCENE_MODEL, context, minimalPathScene);
+  // A candidate that only moves control points of the last accepted scene (a drag) skips core's
+  // schema: it cannot fail it (state/movedPathPoints.ts); anything else is parsed by core.
+  let accepted: PathScene | null = null;
+  const model: SceneModel<PathScene> = {
+    ...PATH_SCENE_MODEL,
+    parse(candidate, source) {
+      const scene =
+        accepted && onlyPathPointsMoved(accepted, candidate)
+          ? candidate
+          : PATH_SCENE_MODEL.parse(candidate, source);
+      accepted = scene;
+      return scene;
+    },
+  };
+  const { store, restored } = createLabStore(model, context, minimalPathScene);
   const interaction = new InteractionState();
   // Compared tensions are drawn with the scene's own curve bold on top, on screen and exported.
   const actions = new StudioActions(store, interaction, status, (scene, view) =>
