@@ -4,7 +4,15 @@ import { defineConfig } from "vitest/config";
 export default defineConfig({
   test: {
     projects: [
-      { test: { name: "core", include: ["packages/core/test/**/*.test.ts"], environment: "node" } },
+      {
+        // Property suites run thousands of cases: generous per-test time for a loaded machine.
+        test: {
+          name: "core",
+          include: ["packages/core/test/**/*.test.ts"],
+          environment: "node",
+          testTimeout: 30_000,
+        },
+      },
       {
         resolve: {
           alias: { "@animlab/core": fileURLToPath(new URL("./packages/core/src/index.ts", import.meta.url)) },
