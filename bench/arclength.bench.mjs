@@ -116,6 +116,9 @@ bench
   .add("animlab build ArcLengthParameterization", () => {
     sink += new ArcLengthParameterization(curve).totalLength;
   })
+  .add("animlab build, every segment's table too", () => {
+    sink += new ArcLengthParameterization(curve).tableSize; // tableSize builds the lazy tables
+  })
   .add("animlab update after moving one point", () => {
     const moved = cardinalSpline(
       points.map((p, i) => (i === 4 ? [p[0] + ((k++ % 2) - 0.5) * 0.1, p[1], p[2]] : p)),
@@ -143,7 +146,7 @@ console.table(
   Object.fromEntries(bench.tasks.map((t) => [t.name, `${(t.result.latency.mean * 1e6).toFixed(0)} ns`])),
 );
 console.log(
-  `table size: ${arc.tableSize} intervals (${arc.tableSize * 6 * 8} bytes); three.js: 201 / 5001 lengths`,
+  `table size: ${arc.tableSize} intervals (${arc.tableSize * 21 * 8} bytes); three.js: 201 / 5001 lengths`,
 );
 console.log(
   `error ratio three.js(200) / animlab(table): ${(rows[0].worstInverse / rows[2].worstInverse).toExponential(2)}`,

@@ -278,6 +278,33 @@ describe("the inverse u = A^-1(s)", () => {
     expect(arc.update(cardinalSpline(moved.map((p, i) => (i === 0 ? [p[0]! - 10, p[1]!] : p))))).toBe(2);
   });
 
+  it("builds each segment's table on first use, the same table whatever the order", () => {
+    const curve = catmullRomSpline(UNEVEN_3D, { alpha: 0.5 });
+    const lazy = new ArcLengthParameterization(curve);
+    expect(lazy.builtTables).toBe(0);
+    const L = lazy.totalLength;
+    // Queries from the end backwards build the tables in the opposite order.
+    const s = Array.from({ length: 400 }, (_, k) => ((399 - k) / 400 + 0.0007) * L * 0.999);
+    const backwards = s.map((x) => lazy.parameterAtLength(x, undefined, "table"));
+    expect(lazy.builtTables).toBe(curve.segmentCount);
+    const eager = new ArcLengthParameterization(curve);
+    expect(eager.tableSize).toBe(lazy.tableSize); // builds every table
+    s.forEach((x, k) => {
+      expect(eager.parameterAtLength(x, undefined, "table")).toEqual(backwards[k]);
+    });
+    // arcLengthAt builds (and then uses) the same table.
+    const fresh = new ArcLengthParameterization(curve);
+    expect(fresh.arcLengthAt(2, 0.3)).toBe(eager.arcLengthAt(2, 0.3));
+    expect(fresh.builtTables).toBe(1);
+    // update() keeps the tables of the segments it does not change, built or not.
+    const moved = catmullRomSpline(
+      UNEVEN_3D.map((p, i) => (i === 3 ? [p[0]! + 0.5, p[1]!, p[2]!] : p)),
+      { alpha: 0.5 },
+    );
+    expect(eager.update(moved)).toBeLessThan(curve.segmentCount);
+    expect(eager.builtTables).toBe(curve.segmentCount - eager.rebuiltSegments);
+  });
+
   it("never gives NaN and stays monotone for random curves with duplicates (property)", () => {
     fc.assert(
       fc.property(

@@ -1,8 +1,21 @@
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../errors.js";
-import { gaussSpeedIntegral, integrateSpeed, shortSpeedIntegral } from "./integrateSpeed.js";
+import {
+  adaptiveSpeedIntegral,
+  gaussSpeedIntegral,
+  integrateAcrossMinima,
+  lastIntegralError,
+} from "./integrateSpeed.js";
 import type { InversionStep } from "./inversionTrace.js";
 import { derivativeCoefficients, speedFromCoefficients } from "./segmentSpeed.js";
+import {
+  buildSegmentTable,
+  intervalAt,
+  type SegmentTable,
+  STRIDE,
+  tableLength,
+  tableNewtonStep,
+} from "./segmentTable.js";
 import { speedMinima } from "./speedMinima.js";
 
 /**
@@ -10,11 +23,12 @@ import { speedMinima } from "./speedMinima.js";
  * - `newton` (default): safeguarded Newton-bisection on the segment found from the cumulative
  *   lengths, with A evaluated by adaptive quadrature (exact to the tolerance; ~µs per query).
  * - `bisection`: the course's method (bisection on u, A by quadrature); a reference.
- * - `table`: real-time. A precomputed table of (u, s, du/ds) nodes per segment, cubic Hermite
- *   interpolation of u(s) with du/ds = 1/|Q'(u)|, then one Newton correction whose A is the
- *   node's exact length plus a 4-point Gauss-Legendre integral over the short interval
- *   (shortSpeedIntegral, accurate to rounding there); u(s) is C1, so the speed of an object
- *   driven through it is continuous.
+ * - `table`: real-time. A table of (u, s, du/ds, d2u/ds2) nodes per segment (segmentTable.ts,
+ *   built on the segment's first query), quintic Hermite interpolation of u(s) with
+ *   du/ds = 1/|Q'(u)|, then one Newton correction whose A is the node's exact length plus the
+ *   integral of a degree-7 interpolant of the speed over the short interval (checked against
+ *   the interval's exact length when the table is built; no square root per query); u(s) is C1
+ *   (C2 inside a segment), so the speed of an object driven through it is continuous.
  */
 export type InversionMode = "newton" | "bisection" | "table";
 /**
@@ -44,18 +58,6 @@ export interface CurveLocation {
   u: number;
 }
 
-/** Interval record in the flat table: s0, s1, u0, u1, du/ds at s0 and s1 (6 numbers). */
-const STRIDE = 6;
-/** Deepest subdivision of a segment while building its table (intervals of 2^-24 in u). */
-const MAX_TABLE_DEPTH = 24;
-/**
- * Most table intervals per segment. Ordinary segments need tens; past this (degenerate input
- * such as coordinates near the underflow limit) the rest of the segment becomes exact-solve
- * intervals, so the build time stays bounded.
- */
-const MAX_INTERVALS_PER_SEGMENT = 4096;
-/** Narrowest table interval in u; below it an interval is a leaf solved exactly. */
-const MIN_TABLE_INTERVAL = 2 ** -30;
 /**
  * Shortest segment measured; shorter ones have length 0. Below it the squared speed is
  * subnormal (2.2e-308 is the smallest normal double): see docs/reliability.md.
@@ -63,13 +65,6 @@ const MIN_TABLE_INTERVAL = 2 ** -30;
 const MIN_SEGMENT_LENGTH = 1e-150;
 /** Newton/bisection iteration cap (each halves the bracket at worst: 2^-64 < 1 ulp of u). */
 const MAX_ITERATIONS = 64;
-
-interface SegmentTable {
-  /** Interval records relative to the segment start (s measured from the segment's start). */
-  intervals: Float64Array;
-  /** 1 where the Hermite model is not trusted (zero speed inside): solved by Newton-bisection. */
-  exact: Uint8Array;
-}
 
 /**
  * Arc-length parameterization of a piecewise cubic Q(u) (the course's lab 4; Parent,
@@ -79,7 +74,10 @@ interface SegmentTable {
  *
  * Lengths are per segment (adaptive Gauss-Legendre, see {@link integrateSpeed}); the global
  * length at (segment i, u) is the sum of the lengths of segments 0..i-1 plus A_i(u).
- * s = 0 maps exactly to the start and s = L exactly to the end. Segments of zero length
+ * s = 0 maps exactly to the start and s = L exactly to the end. The constructor measures every
+ * segment's length; the real-time table of a segment is built on the first query (or
+ * arcLengthAt) that needs it, so a long path costs only what is used, and the table is a pure
+ * function of the segment's coefficients and the tolerance (the same whenever it is built). Segments of zero length
  * (coincident control points) are skipped by the inverse and never produce NaN.
  */
 export class ArcLengthParameterization {
@@ -98,14 +96,13 @@ export class ArcLengthParameterization {
 
   private derivatives: Float64Array;
   private segmentErrors: Float64Array;
-  private tables: SegmentTable[];
+  /** Each segment's real-time table, once built (undefined until a query needs it). */
+  private tables: (SegmentTable | undefined)[];
   /** Interior speed minima of each segment (see speedMinima.ts). */
   private minima: number[][];
-  // Flat table over all segments (global s), rebuilt from `tables` after every change.
-  private table = new Float64Array(0);
-  private tableSegment = new Int32Array(0);
-  private tableExact = new Uint8Array(0);
-  private tableStarts = new Float64Array(0);
+  /** A grid of equal cells of s over [0, L] for {@link segmentAt} (see finish()). */
+  private segmentGrid = new Int32Array(0);
+  private segmentGridScale = 0;
 
   constructor(curve: PiecewiseCubic, options: ArcLengthOptions = {}) {
     this.curve = curve;
@@ -114,8 +111,12 @@ export class ArcLengthParameterization {
     this.segmentLengths = new Float64Array(n);
     this.segmentErrors = new Float64Array(n);
     this.cumulativeLengths = new Float64Array(n + 1);
-    this.tables = new Array<SegmentTable>(n);
+    this.tables = new Array<SegmentTable | undefined>(n);
     this.minima = new Array<number[]>(n);
+    // One 8-point rule per segment: the default tolerance's estimate of L, and each segment's
+    // first estimate (see buildSegment).
+    const estimates = new Float64Array(n);
+    for (let i = 0; i < n; i++) estimates[i] = gaussSpeedIntegral(this.derivatives, curve.dim, i, 0, 1);
     if (options.tolerance !== undefined) {
       const t = options.tolerance;
       if (typeof t !== "number" || !(t > 0) || !Number.isFinite(t)) {
@@ -125,10 +126,10 @@ export class ArcLengthParameterization {
     } else {
       // A first estimate of L (one 8-point rule per segment) sets the default tolerance.
       let estimate = 0;
-      for (let i = 0; i < n; i++) estimate += gaussSpeedIntegral(this.derivatives, curve.dim, i, 0, 1);
+      for (let i = 0; i < n; i++) estimate += estimates[i]!;
       this.tolerance = estimate > 0 ? 1e-9 * estimate : 1e-12;
     }
-    for (let i = 0; i < n; i++) this.buildSegment(i);
+    for (let i = 0; i < n; i++) this.buildSegment(i, estimates[i]!);
     this.rebuiltSegments = n;
     this.finish();
   }
@@ -152,7 +153,7 @@ export class ArcLengthParameterization {
       this.segmentLengths = new Float64Array(n);
       this.segmentErrors = new Float64Array(n);
       this.cumulativeLengths = new Float64Array(n + 1);
-      this.tables = new Array<SegmentTable>(n);
+      this.tables = new Array<SegmentTable | undefined>(n);
       this.minima = new Array<number[]>(n);
     }
     let rebuilt = 0;
@@ -163,12 +164,13 @@ export class ArcLengthParameterization {
         if (next.coefficients[i * block + k] !== previous.coefficients[i * block + k]) unchanged = false;
       }
       if (unchanged) {
-        this.tables[i] = oldTables[i]!;
+        this.tables[i] = oldTables[i];
         this.segmentLengths[i] = oldLengths[i]!;
         this.segmentErrors[i] = oldErrors[i]!;
         this.minima[i] = oldMinima[i]!;
       } else {
-        this.buildSegment(i);
+        this.buildSegment(i, gaussSpeedIntegral(this.derivatives, next.dim, i, 0, 1));
+        this.tables[i] = undefined;
         rebuilt++;
       }
     }
@@ -249,9 +251,21 @@ export class ArcLengthParameterization {
     return this.curve.pointAt(scratchLocation.segment, scratchLocation.u, out);
   }
 
-  /** Number of intervals in the real-time table (a measure of its memory: 6 doubles each). */
+  /**
+   * Number of intervals in the real-time tables of all segments (a measure of their memory:
+   * STRIDE = 10 doubles each). Builds the tables not built yet.
+   */
   get tableSize(): number {
-    return this.tableSegment.length;
+    let count = 0;
+    for (let i = 0; i < this.curve.segmentCount; i++) count += this.tableOf(i).exact.length;
+    return count;
+  }
+
+  /** Number of segments whose real-time table has been built (tables are built on first use). */
+  get builtTables(): number {
+    let count = 0;
+    for (const table of this.tables) if (table !== undefined) count++;
+    return count;
   }
 
   // ---------------------------------------------------------------------------------------
@@ -260,39 +274,39 @@ export class ArcLengthParameterization {
     return speedFromCoefficients(this.derivatives, this.curve.dim, segment, u);
   }
 
-  /** |d|Q'|/du| = |Q' · Q''| / |Q'| (0 where the speed is 0). */
-  private speedDerivative(segment: number, u: number): number {
-    const { dim } = this.curve;
-    const d = this.derivatives;
-    let dot = 0;
-    let squared = 0;
-    for (let axis = 0; axis < dim; axis++) {
-      const o = (segment * dim + axis) * 3;
-      const first = (d[o]! * u + d[o + 1]!) * u + d[o + 2]!;
-      const second = 2 * d[o]! * u + d[o + 1]!;
-      dot += first * second;
-      squared += first * first;
-    }
-    return squared > 0 ? Math.abs(dot) / Math.sqrt(squared) : 0;
-  }
-
   /** A_i over [u0, u1] by adaptive quadrature, split at the segment's speed minima (kinks). */
   private integrate(segment: number, u0: number, u1: number): number {
-    const minima = this.minima[segment]!;
-    const tol = this.tolerance / 1024;
-    let total = 0;
-    let start = u0;
-    for (const m of minima) {
-      if (m <= start || m >= u1) continue;
-      total += integrateSpeed(this.derivatives, this.curve.dim, segment, start, m, tol).value;
-      start = m;
-    }
-    return total + integrateSpeed(this.derivatives, this.curve.dim, segment, start, u1, tol).value;
+    return integrateAcrossMinima(
+      this.derivatives,
+      this.curve.dim,
+      segment,
+      this.minima[segment]!,
+      u0,
+      u1,
+      this.tolerance / 1024,
+    );
+  }
+
+  /** The segment's real-time table, built now if this is its first use. */
+  private tableOf(segment: number): SegmentTable {
+    const built = this.tables[segment];
+    if (built !== undefined) return built;
+    const table = buildSegmentTable(
+      this.derivatives,
+      this.curve.dim,
+      segment,
+      this.segmentLengths[segment]!,
+      this.minima[segment]!,
+      this.tolerance,
+      this.totalLengthEstimate(),
+    );
+    this.tables[segment] = table;
+    return table;
   }
 
   /** A_i(u) within the segment, from the table interval containing u (8-point rule). */
   private localLength(segment: number, u: number): number {
-    const { intervals, exact } = this.tables[segment]!;
+    const { intervals, exact } = this.tableOf(segment);
     const count = exact.length;
     let lo = 0;
     let hi = count - 1;
@@ -313,8 +327,17 @@ export class ArcLengthParameterization {
   private segmentAt(s: number): number {
     const cumulative = this.cumulativeLengths;
     const n = this.curve.segmentCount;
-    let lo = 0;
-    let hi = n - 1;
+    // The grid of equal cells of s narrows the search (see finish()).
+    const grid = this.segmentGrid;
+    const cells = grid.length - 1;
+    // (s >= 0 here; `| 0` truncates like floor and is cheaper; cells < 2^31.)
+    let c = (s * this.segmentGridScale) | 0;
+    if (c >= cells) c = cells - 1;
+    let lo = grid[c]!;
+    let hi = grid[c + 1]!;
+    // Rounding of s * scale may put s just outside its cell.
+    while (lo > 0 && cumulative[lo]! > s) lo--;
+    while (hi < n - 1 && cumulative[hi + 1]! <= s) hi++;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
       if (cumulative[mid]! <= s) lo = mid;
@@ -408,84 +431,61 @@ export class ArcLengthParameterization {
   }
 
   private invertByTable(s: number, out: CurveLocation, steps?: InversionStep[]): CurveLocation {
-    const starts = this.tableStarts;
-    let lo = 0;
-    let hi = starts.length - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (starts[mid]! <= s) lo = mid;
-      else hi = mid - 1;
-    }
-    const t = this.table;
-    const o = lo * STRIDE;
+    const segment = this.segmentAt(s);
+    out.segment = segment;
+    const table = this.tables[segment] ?? this.tableOf(segment);
+    const local = s - this.cumulativeLengths[segment]!;
+    const k = intervalAt(table, local);
+    const t = table.intervals;
+    const o = k * STRIDE;
     const s0 = t[o]!;
     const s1 = t[o + 1]!;
     const u0 = t[o + 2]!;
     const u1 = t[o + 3]!;
-    const segment = this.tableSegment[lo]!;
-    out.segment = segment;
-    const h = s1 - s0;
-    if (!(h > 0)) {
-      steps?.push({ kind: "table", u: u0, residual: s0 - s });
+    if (!(s1 > s0)) {
+      steps?.push({ kind: "table", u: u0, residual: s0 - local });
       out.u = u0;
       return out;
     }
-    if (this.tableExact[lo] === 1) {
-      const base = this.cumulativeLengths[segment]!;
-      out.u = this.solveNewtonBisection(segment, s - base, u0, u1, s0 - base, s1 - base, steps);
+    if (table.exact[k] === 1) {
+      out.u = this.solveNewtonBisection(segment, local, u0, u1, s0, s1, steps);
       return out;
     }
-    // Cubic Hermite interpolation of u(s) on [s0, s1] with slopes du/ds = 1/|Q'(u)|.
-    const x = (s - s0) / h;
-    const x2 = x * x;
-    const x3 = x2 * x;
-    let u =
-      (2 * x3 - 3 * x2 + 1) * u0 +
-      (x3 - 2 * x2 + x) * h * t[o + 4]! +
-      (-2 * x3 + 3 * x2) * u1 +
-      (x3 - x2) * h * t[o + 5]!;
+    // Quintic Hermite model of u(s) on [s0, s1] (see segmentTable.ts), in power form.
+    const x = (local - s0) * t[o + 4]!;
+    let u = u0 + x * (t[o + 5]! + x * (t[o + 6]! + x * (t[o + 7]! + x * (t[o + 8]! + x * t[o + 9]!))));
     if (u < u0) u = u0;
     else if (u > u1) u = u1;
-    // One Newton correction: u <- u - (A(u) - s) / |Q'(u)|, A(u) = s0 + G4(u0, u).
-    const { dim } = this.curve;
-    const f = s0 + shortSpeedIntegral(this.derivatives, dim, segment, u0, u) - s;
-    steps?.push({ kind: "table", u, residual: f });
-    const v = speedFromCoefficients(this.derivatives, dim, segment, u);
-    if (v > 0) {
-      u -= f / v;
-      if (u < u0) u = u0;
-      else if (u > u1) u = u1;
-      steps?.push({
-        kind: "correction",
-        u,
-        residual: s0 + shortSpeedIntegral(this.derivatives, dim, segment, u0, u) - s,
-      });
+    // One Newton correction: u <- u - (A(u) - s) / A'(u), A from the interval's polynomial
+    // (its speed interpolant's integral, exact to the table's tolerance).
+    const corrected = tableNewtonStep(t, o, u, local);
+    if (steps !== undefined) {
+      steps.push({ kind: "table", u, residual: tableLength(t, o, u) - local });
+      steps.push({ kind: "correction", u: corrected, residual: tableLength(t, o, corrected) - local });
     }
+    u = corrected;
     out.u = u;
     return out;
   }
 
-  private buildSegment(segment: number): void {
-    const minima = speedMinima(this.derivatives, this.curve.dim, segment);
+  /** The length of one segment, exact to the tolerance (its table is built on first use). */
+  private buildSegment(segment: number, estimate: number): void {
+    const { dim } = this.curve;
+    const minima = speedMinima(this.derivatives, dim, segment);
     this.minima[segment] = minima;
-    const breaks = [0, ...minima, 1];
     let length = 0;
     let error = 0;
     // A segment shorter than MIN_SEGMENT_LENGTH is a point (length 0): its squared speeds are
     // subnormal, with too few significant bits for adaptive quadrature to converge.
-    const resolvable =
-      gaussSpeedIntegral(this.derivatives, this.curve.dim, segment, 0, 1) >= MIN_SEGMENT_LENGTH;
-    for (let k = 0; resolvable && k + 1 < breaks.length; k++) {
-      const piece = integrateSpeed(
-        this.derivatives,
-        this.curve.dim,
-        segment,
-        breaks[k]!,
-        breaks[k + 1]!,
-        this.tolerance / 1024,
-      );
-      length += piece.value;
-      error += piece.error;
+    // `estimate` is the segment's 8-point rule over [0, 1].
+    if (estimate >= MIN_SEGMENT_LENGTH) {
+      let start = 0;
+      for (let k = 0; k <= minima.length; k++) {
+        const end = k < minima.length ? minima[k]! : 1;
+        length += adaptiveSpeedIntegral(this.derivatives, dim, segment, start, end, this.tolerance / 1024);
+        error += lastIntegralError();
+        start = end;
+      }
     }
     if (!Number.isFinite(length)) {
       // Coordinates or tangents so large (or knots so close) that the speed overflows.
@@ -497,149 +497,38 @@ export class ArcLengthParameterization {
     }
     this.segmentLengths[segment] = length;
     this.segmentErrors[segment] = error;
-    this.tables[segment] = this.buildTable(segment, length, minima);
-  }
-
-  /**
-   * Subdivides [0, 1] until the cubic Hermite model of u(s) on every interval is within
-   * `modelTolerance` (in length units) at the interval's quarter and mid points; intervals
-   * where the speed vanishes at an end (a cusp or a stationary point) are subdivided to the
-   * depth limit and then flagged for the Newton-bisection solver.
-   */
-  private buildTable(segment: number, length: number, minima: number[]): SegmentTable {
-    const records: number[] = [];
-    const exact: number[] = [];
-    if (!(length > 0)) {
-      records.push(0, 0, 0, 1, 0, 0);
-      exact.push(0);
-      return { intervals: new Float64Array(records), exact: new Uint8Array(exact) };
-    }
-    // The model error before the Newton step; one step squares the relative error, so 1e-6 of
-    // the length leaves ~1e-11 of it after (measured in bench/arclength.bench.mjs).
-    const modelTolerance = Math.max(1e-6 * this.totalLengthEstimate(), this.tolerance, 1e-9 * length);
-    // Tolerance after the Newton step, never below rounding level of the segment's length.
-    const newtonTolerance = Math.max(this.tolerance / 64, 64 * Number.EPSILON * length);
-    const tinySpeed = 1e-9 * length;
-    const refine = (
-      u0: number,
-      s0: number,
-      v0: number,
-      u1: number,
-      s1: number,
-      v1: number,
-      depth: number,
-    ) => {
-      const uq1 = 0.75 * u0 + 0.25 * u1;
-      const um = 0.5 * (u0 + u1);
-      const uq3 = 0.25 * u0 + 0.75 * u1;
-      const sq1 = s0 + this.integrate(segment, u0, uq1);
-      const sm = sq1 + this.integrate(segment, uq1, um);
-      const sq3 = sm + this.integrate(segment, um, uq3);
-      const vm = this.speed(segment, um);
-      let trusted = v0 > tinySpeed && v1 > tinySpeed && s1 > s0;
-      if (trusted) {
-        const h = s1 - s0;
-        const m0 = 1 / v0;
-        const m1 = 1 / v1;
-        const model = (s: number) => {
-          const x = (s - s0) / h;
-          const x2 = x * x;
-          const x3 = x2 * x;
-          return (
-            (2 * x3 - 3 * x2 + 1) * u0 +
-            (x3 - 2 * x2 + x) * h * m0 +
-            (-2 * x3 + 3 * x2) * u1 +
-            (x3 - x2) * h * m1
-          );
-        };
-        const vq1 = this.speed(segment, uq1);
-        const vq3 = this.speed(segment, uq3);
-        const du1 = Math.abs(model(sq1) - uq1);
-        const du2 = Math.abs(model(sm) - um);
-        const du3 = Math.abs(model(sq3) - uq3);
-        const error = Math.max(du1 * vq1, du2 * vm, du3 * vq3);
-        // After the query's Newton step the error in length is about |v'| du^2 / 2, with
-        // v' = d|Q'|/du (Newton's quadratic error term for A(u) - s, whose second derivative is
-        // v'). Both it and the model error itself must be small.
-        const afterNewton =
-          0.5 *
-          Math.max(
-            this.speedDerivative(segment, uq1) * du1 * du1,
-            this.speedDerivative(segment, um) * du2 * du2,
-            this.speedDerivative(segment, uq3) * du3 * du3,
-          );
-        // The speed must also be nearly constant across the interval (within a factor of
-        // 2), so that the three check points represent it.
-        const fastest = Math.max(v0, v1, vm, vq1, vq3);
-        const slowest = Math.min(v0, v1, vm, vq1, vq3);
-        trusted = error <= modelTolerance && afterNewton <= newtonTolerance && fastest <= 2 * slowest;
-      }
-      const budgetSpent = exact.length >= MAX_INTERVALS_PER_SEGMENT;
-      if (trusted || depth >= MAX_TABLE_DEPTH || u1 - u0 <= MIN_TABLE_INTERVAL || budgetSpent) {
-        records.push(s0, s1, u0, u1, v0 > 0 ? 1 / v0 : 0, v1 > 0 ? 1 / v1 : 0);
-        exact.push(trusted ? 0 : 1);
-        return;
-      }
-      refine(u0, s0, v0, um, sm, vm, depth + 1);
-      refine(um, sm, vm, u1, s1, v1, depth + 1);
-    };
-    // Speed minima are forced nodes, so that no interval's 8-point rule straddles a kink.
-    const breaks = [0, ...minima, 1];
-    let s0 = 0;
-    for (let k = 0; k + 1 < breaks.length; k++) {
-      const u0 = breaks[k]!;
-      const u1 = breaks[k + 1]!;
-      const s1 = k + 2 === breaks.length ? length : s0 + this.integrate(segment, u0, u1);
-      refine(u0, s0, this.speed(segment, u0), u1, s1, this.speed(segment, u1), 0);
-      s0 = s1;
-    }
-    return { intervals: new Float64Array(records), exact: new Uint8Array(exact) };
   }
 
   private totalLengthEstimate(): number {
     return this.tolerance / 1e-9;
   }
 
-  /** Cumulative lengths and the flat global table. */
+  /** Cumulative lengths, L, its error estimate and the segment grid. */
   private finish(): void {
     const n = this.curve.segmentCount;
     let total = 0;
     let error = 0;
-    let intervals = 0;
     for (let i = 0; i < n; i++) {
       this.cumulativeLengths[i] = total;
       total += this.segmentLengths[i]!;
       error += this.segmentErrors[i]!;
-      intervals += this.tables[i]!.exact.length;
     }
     this.cumulativeLengths[n] = total;
     this.totalLength = total;
     this.lengthError = error;
-    this.table = new Float64Array(intervals * STRIDE);
-    this.tableSegment = new Int32Array(intervals);
-    this.tableExact = new Uint8Array(intervals);
-    this.tableStarts = new Float64Array(intervals);
-    let w = 0;
-    for (let i = 0; i < n; i++) {
-      const { intervals: records, exact } = this.tables[i]!;
-      const base = this.cumulativeLengths[i]!;
-      const segmentEnd = this.cumulativeLengths[i + 1]!;
-      for (let k = 0; k < exact.length; k++) {
-        const o = k * STRIDE;
-        const to = w * STRIDE;
-        this.table[to] = base + records[o]!;
-        // The last interval ends exactly where the next segment starts.
-        this.table[to + 1] = k === exact.length - 1 ? segmentEnd : base + records[o + 1]!;
-        this.table[to + 2] = records[o + 2]!;
-        this.table[to + 3] = records[o + 3]!;
-        this.table[to + 4] = records[o + 4]!;
-        this.table[to + 5] = records[o + 5]!;
-        this.tableSegment[w] = i;
-        this.tableExact[w] = exact[k]!;
-        this.tableStarts[w] = this.table[to]!;
-        w++;
-      }
+    // Four cells of s per segment: grid[c] = the last i with cumulative[i] <= the cell's start,
+    // grid[cells] = n - 1.
+    const cells = 4 * n;
+    if (this.segmentGrid.length !== cells + 1) this.segmentGrid = new Int32Array(cells + 1);
+    const grid = this.segmentGrid;
+    this.segmentGridScale = total > 0 ? cells / total : 0;
+    let i = 0;
+    for (let c = 0; c < cells; c++) {
+      const start = total > 0 ? c / this.segmentGridScale : 0;
+      while (i + 1 < n && this.cumulativeLengths[i + 1]! <= start) i++;
+      grid[c] = i;
     }
+    grid[cells] = n - 1;
   }
 }
 

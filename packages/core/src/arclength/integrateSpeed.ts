@@ -1,9 +1,12 @@
 import { GAUSS_LEGENDRE_8, gaussLegendreRule } from "./gaussLegendre.js";
-import { speedFromCoefficients } from "./segmentSpeed.js";
 
 const { nodes, weights } = GAUSS_LEGENDRE_8;
 
-/** Fixed 8-point Gauss-Legendre estimate of the integral of |P_i'| over [u0, u1]. */
+/**
+ * Fixed 8-point Gauss-Legendre estimate of the integral of |P_i'| over [u0, u1]. The
+ * coefficients are loaded once (2D as 3D with z = 0): the same operations in the same order as
+ * a loop over speedFromCoefficients, so the same bits, without a call per node.
+ */
 export function gaussSpeedIntegral(
   derivatives: Float64Array,
   dim: number,
@@ -13,9 +16,24 @@ export function gaussSpeedIntegral(
 ): number {
   const half = (u1 - u0) / 2;
   const mid = (u0 + u1) / 2;
+  const o = segment * dim * 3;
+  const ax = derivatives[o]!;
+  const bx = derivatives[o + 1]!;
+  const cx = derivatives[o + 2]!;
+  const ay = derivatives[o + 3]!;
+  const by = derivatives[o + 4]!;
+  const cy = derivatives[o + 5]!;
+  const three = dim === 3;
+  const az = three ? derivatives[o + 6]! : 0;
+  const bz = three ? derivatives[o + 7]! : 0;
+  const cz = three ? derivatives[o + 8]! : 0;
   let sum = 0;
   for (let k = 0; k < 8; k++) {
-    sum += weights[k]! * speedFromCoefficients(derivatives, dim, segment, mid + half * nodes[k]!);
+    const u = mid + half * nodes[k]!;
+    const x = (ax * u + bx) * u + cx;
+    const y = (ay * u + by) * u + cy;
+    const z = (az * u + bz) * u + cz;
+    sum += weights[k]! * Math.sqrt(x * x + y * y + z * z);
   }
   return sum * half;
 }
@@ -43,6 +61,8 @@ const MAX_SPLITS = 1 << 12;
 
 // Explicit stack of pending intervals (u0, u1, coarse estimate, tolerance, depth), reused.
 let stack = new Float64Array(5 * 64);
+/** The error estimate of the last {@link adaptiveSpeedIntegral} call. */
+let lastError = 0;
 
 /**
  * Adaptive Gauss-Legendre quadrature of the arc-length integrand:
@@ -64,25 +84,39 @@ export function integrateSpeed(
   u1: number,
   tolerance: number,
 ): IntegralEstimate {
-  if (u1 === u0) return { value: 0, error: 0 };
+  const value = adaptiveSpeedIntegral(derivatives, dim, segment, u0, u1, tolerance);
+  return { value, error: lastError };
+}
+
+/** The error estimate of the last adaptiveSpeedIntegral (or integrateSpeed) call. */
+export function lastIntegralError(): number {
+  return lastError;
+}
+
+/**
+ * {@link integrateSpeed} without the result object (the build and query loops allocate
+ * nothing): the same intervals in the same order, so the same value bit for bit; its error
+ * estimate is left in {@link lastIntegralError}.
+ */
+export function adaptiveSpeedIntegral(
+  derivatives: Float64Array,
+  dim: number,
+  segment: number,
+  u0: number,
+  u1: number,
+  tolerance: number,
+): number {
+  lastError = 0;
+  if (u1 === u0) return 0;
   let value = 0;
   let error = 0;
-  let top = 0;
+  let top = 5;
   let splits = 0;
-  const push = (a: number, b: number, coarse: number, tol: number, depth: number) => {
-    if (top + 5 > stack.length) {
-      const grown = new Float64Array(stack.length * 2);
-      grown.set(stack);
-      stack = grown;
-    }
-    stack[top] = a;
-    stack[top + 1] = b;
-    stack[top + 2] = coarse;
-    stack[top + 3] = tol;
-    stack[top + 4] = depth;
-    top += 5;
-  };
-  push(u0, u1, gaussSpeedIntegral(derivatives, dim, segment, u0, u1), tolerance, 0);
+  stack[0] = u0;
+  stack[1] = u1;
+  stack[2] = gaussSpeedIntegral(derivatives, dim, segment, u0, u1);
+  stack[3] = tolerance;
+  stack[4] = 0;
   while (top > 0) {
     top -= 5;
     const a = stack[top]!;
@@ -111,11 +145,50 @@ export function integrateSpeed(
       error += difference;
     } else {
       splits++;
-      push(a, m, left, tol / 2, depth + 1);
-      push(m, b, right, tol / 2, depth + 1);
+      if (top + 10 > stack.length) {
+        const grown = new Float64Array(stack.length * 2);
+        grown.set(stack);
+        stack = grown;
+      }
+      stack[top] = a;
+      stack[top + 1] = m;
+      stack[top + 2] = left;
+      stack[top + 3] = tol / 2;
+      stack[top + 4] = depth + 1;
+      stack[top + 5] = m;
+      stack[top + 6] = b;
+      stack[top + 7] = right;
+      stack[top + 8] = tol / 2;
+      stack[top + 9] = depth + 1;
+      top += 10;
     }
   }
-  return { value, error };
+  lastError = error;
+  return value;
+}
+
+/**
+ * A_i over [u0, u1] by adaptive quadrature, split first at the segment's speed minima (kinks,
+ * see speedMinima.ts), each piece to `tolerance`.
+ */
+export function integrateAcrossMinima(
+  derivatives: Float64Array,
+  dim: number,
+  segment: number,
+  minima: readonly number[],
+  u0: number,
+  u1: number,
+  tolerance: number,
+): number {
+  let total = 0;
+  let start = u0;
+  for (let k = 0; k < minima.length; k++) {
+    const m = minima[k]!;
+    if (m <= start || m >= u1) continue;
+    total += adaptiveSpeedIntegral(derivatives, dim, segment, start, m, tolerance);
+    start = m;
+  }
+  return total + adaptiveSpeedIntegral(derivatives, dim, segment, start, u1, tolerance);
 }
 
 const { nodes: nodes4, weights: weights4 } = gaussLegendreRule(4);
@@ -147,25 +220,30 @@ export function shortSpeedIntegral(
   const ay = derivatives[o + 3]!;
   const by = derivatives[o + 4]!;
   const cy = derivatives[o + 5]!;
-  let sum = 0;
-  if (dim === 2) {
-    for (let k = 0; k < 4; k++) {
-      const u = mid + half * (k === 0 ? X0 : k === 1 ? X1 : k === 2 ? -X1 : -X0);
-      const x = (ax * u + bx) * u + cx;
-      const y = (ay * u + by) * u + cy;
-      sum += (k === 0 || k === 3 ? W0 : W1) * Math.sqrt(x * x + y * y);
-    }
-  } else {
-    const az = derivatives[o + 6]!;
-    const bz = derivatives[o + 7]!;
-    const cz = derivatives[o + 8]!;
-    for (let k = 0; k < 4; k++) {
-      const u = mid + half * (k === 0 ? X0 : k === 1 ? X1 : k === 2 ? -X1 : -X0);
-      const x = (ax * u + bx) * u + cx;
-      const y = (ay * u + by) * u + cy;
-      const z = (az * u + bz) * u + cz;
-      sum += (k === 0 || k === 3 ? W0 : W1) * Math.sqrt(x * x + y * y + z * z);
-    }
-  }
+  const three = dim === 3;
+  const az = three ? derivatives[o + 6]! : 0;
+  const bz = three ? derivatives[o + 7]! : 0;
+  const cz = three ? derivatives[o + 8]! : 0;
+  // Nodes X0, X1, -X1, -X0 (X0 < X1 < 0), in the order of the loop this replaces (same bits).
+  let u = mid + half * X0;
+  let x = (ax * u + bx) * u + cx;
+  let y = (ay * u + by) * u + cy;
+  let z = (az * u + bz) * u + cz;
+  let sum = W0 * Math.sqrt(x * x + y * y + z * z);
+  u = mid + half * X1;
+  x = (ax * u + bx) * u + cx;
+  y = (ay * u + by) * u + cy;
+  z = (az * u + bz) * u + cz;
+  sum += W1 * Math.sqrt(x * x + y * y + z * z);
+  u = mid + half * -X1;
+  x = (ax * u + bx) * u + cx;
+  y = (ay * u + by) * u + cy;
+  z = (az * u + bz) * u + cz;
+  sum += W1 * Math.sqrt(x * x + y * y + z * z);
+  u = mid + half * -X0;
+  x = (ax * u + bx) * u + cx;
+  y = (ay * u + by) * u + cy;
+  z = (az * u + bz) * u + cz;
+  sum += W0 * Math.sqrt(x * x + y * y + z * z);
   return sum * half;
 }

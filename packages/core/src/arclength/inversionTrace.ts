@@ -17,7 +17,7 @@ export type InversionStepKind =
   | "polish"
   /** Table mode: the cubic Hermite model of u(s) on the table interval holding s. */
   | "table"
-  /** Table mode: the one Newton correction with the 4-point Gauss–Legendre A. */
+  /** Table mode: the one Newton correction, with A from the interval's speed polynomial. */
   | "correction";
 
 /** One iterate u_k of the inversion u = A⁻¹(s). */
