@@ -3,17 +3,20 @@ import { countPixels, decodeImage } from "./canvasPixels.js";
 import { curvePoints, exampleScene, expect, openSceneFile, test } from "./fixtures.js";
 
 /** The shapes of an SVG document as (tag, class, geometry) rows, for comparing pictures. */
+// The view's own pointer overlay (the hover dot on P(u)) is not part of the picture.
 const shapeRows = (root: Element) =>
-  [...root.querySelectorAll("polyline, polygon, circle, text")].map((node) =>
-    [
-      node.tagName,
-      node.getAttribute("class"),
-      node.getAttribute("points") ??
-        `${node.getAttribute("cx") ?? node.getAttribute("x")},${node.getAttribute("cy") ?? node.getAttribute("y")}`,
-      node.getAttribute("stroke") ?? node.getAttribute("fill"),
-      node.tagName === "text" ? node.textContent : "",
-    ].join("|"),
-  );
+  [...root.querySelectorAll("polyline, polygon, circle, text")]
+    .filter((node) => !node.classList.contains("hover-point"))
+    .map((node) =>
+      [
+        node.tagName,
+        node.getAttribute("class"),
+        node.getAttribute("points") ??
+          `${node.getAttribute("cx") ?? node.getAttribute("x")},${node.getAttribute("cy") ?? node.getAttribute("y")}`,
+        node.getAttribute("stroke") ?? node.getAttribute("fill"),
+        node.tagName === "text" ? node.textContent : "",
+      ].join("|"),
+    );
 
 test("Export SVG downloads the picture on screen", async ({ studio: page }) => {
   const [download] = await Promise.all([
