@@ -27,8 +27,10 @@ type Comparison = ReturnType<FfdTestHooks["compareWithSynchronous"]>;
 async function settledComparison(page: Page): Promise<Comparison> {
   const canvas = page.getByTestId("ffd-canvas");
   await expect
-    .poll(() =>
-      canvas.evaluate((node) => (node as unknown as { ffdTestHooks: FfdTestHooks }).ffdTestHooks.pending()),
+    .poll(
+      () =>
+        canvas.evaluate((node) => (node as unknown as { ffdTestHooks: FfdTestHooks }).ffdTestHooks.pending()),
+      { timeout: 60_000 }, // a 200k-vertex step on a loaded 2-core machine
     )
     .toBe(false);
   return canvas.evaluate((node) =>
@@ -55,7 +57,7 @@ test("a 200k-vertex plane's split steps show exactly core's synchronous evaluati
   test.setTimeout(180_000);
   await page.getByTestId("lab-ffd").click();
   await openSceneFile(page, "plane.json", PLANE_SCENE);
-  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
+  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices", { timeout: 60_000 }); // 12 s under load
   await expect(page.getByTestId("ffd-deform-time")).toContainText("(JavaScript)");
   // Hidden fold-over keeps the deferred Jacobian test from repainting while the test reads pixels.
   await page.getByTestId("ffd-show-foldover").setChecked(false);
