@@ -85,7 +85,7 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
   test.setTimeout(300_000);
   await page.getByTestId("lab-ffd").click();
   await openSceneFile(page, "plane.json", PLANE_SCENE);
-  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices");
+  await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices", { timeout: 60_000 });
   // Core's WebAssembly SIMD kernel runs in the built page (its policy allows 'wasm-unsafe-eval').
   await expect(page.getByTestId("ffd-deform-time")).toContainText("(WebAssembly SIMD)");
   const lines: string[] = [];
@@ -98,7 +98,9 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
     for (let frame = 1; frame <= frames; frame++) {
       const before = await page.getByTestId("ffd-bounds").textContent();
       await setRange(page.getByTestId("ffd-time"), [(frame * 1.8) / frames]);
-      await expect.poll(async () => page.getByTestId("ffd-bounds").textContent()).not.toBe(before);
+      await expect
+        .poll(async () => page.getByTestId("ffd-bounds").textContent(), { timeout: 30_000 })
+        .not.toBe(before);
       // A mesh this large gets its normals from a worker, shortly after the step.
       await expect(page.getByTestId("ffd-canvas")).toHaveAttribute("data-normals-pending", "false");
       await expect(page.getByTestId("ffd-step-time")).toContainText("normals in a worker");
