@@ -21,6 +21,12 @@ export {
   type InversionTrace,
   traceInversion,
 } from "./arclength/inversionTrace.js";
+export {
+  invertByBisection,
+  invertByNewton,
+  MAX_INVERSION_ITERATIONS,
+  type SegmentArcLength,
+} from "./arclength/invertArcLength.js";
 export { type CardinalOptions, cardinalSpline } from "./curves/cardinal.js";
 export { cardinalMatrix, cardinalTensionFromTau, tauFromCardinalTension } from "./curves/cardinalMatrix.js";
 export { type CatmullRomOptions, catmullRomSpline } from "./curves/catmullRom.js";
@@ -53,7 +59,7 @@ export {
   bernsteinWeights,
   bsplineWeights,
 } from "./ffd/basis.js";
-export { controlPointsBeforeDeformers, deformersAt } from "./ffd/deformerInverse.js";
+export { controlPointsBeforeDeformers, deformerProgress, deformersAt } from "./ffd/deformerInverse.js";
 export { applyDeformer, type DeformerKind, type DeformerSpec, type LatticeAxis } from "./ffd/deformers.js";
 export {
   type FfdBinding,
@@ -78,6 +84,14 @@ export { vertexNormals } from "./ffd/meshNormals.js";
 export { emptyBounds, growBounds } from "./ffd/positionBounds.js";
 export { cylinderMesh, planeMesh, type TriangleMesh } from "./ffd/proceduralMeshes.js";
 export { angleAbout, rotateAbout, rotationMinimizingNormals } from "./frames/rotationMinimizingFrames.js";
+export { type Affine2D, applyAffine, composeAffine, IDENTITY_AFFINE } from "./geometry/affine2d.js";
+export {
+  bezierPointAt,
+  bezierSubdivisions,
+  type FlatSubpath,
+  type FlattenOptions,
+  flattenPathSegments,
+} from "./geometry/flattenBezier.js";
 export { type NearestEdge, nearestEdge } from "./geometry/nearestEdge.js";
 export {
   type Dimension,
@@ -86,6 +100,15 @@ export {
   toNestedArrays,
   toPointList,
 } from "./geometry/pointList.js";
+export { arcToCubics } from "./geometry/svgArc.js";
+export {
+  type PathCommand,
+  type PathSegment,
+  parseSvgPathData,
+  pathControlBounds,
+  transformPathSegments,
+} from "./geometry/svgPathData.js";
+export { parseSvgTransform } from "./geometry/svgTransform.js";
 export type { Anchor } from "./morph/anchor.js";
 export {
   bestCyclicAlignment,
@@ -195,10 +218,12 @@ export {
 export {
   type MigrationResult,
   migrateSceneDocument,
+  migrateV1ToV2,
   OLDEST_SCENE_FORMAT_VERSION,
   SCENE_MIGRATIONS,
   type SceneDocument,
   type SceneMigration,
+  SceneMigrationError,
 } from "./scene/migrations.js";
 export { buildSceneMorph, morphFrameTimes } from "./scene/morphBuild.js";
 export { buildSceneMotion, type SceneMotion, speedProfileFunction } from "./scene/motionBuild.js";
@@ -234,6 +259,7 @@ export {
   type FfdMeshSpec,
   type FfdScene,
   MAX_COORDINATE,
+  MAX_MORPH_STEPS,
   MIN_KEYFRAME_GAP,
   type MorphDisplay,
   type MorphScene,
@@ -259,5 +285,6 @@ export {
   cruiseSpeed,
   sineEase,
   sineEaseWithCruise,
+  sineInOut,
 } from "./timing/profiles.js";
 export { type DistanceTimeKey, VelocityCurve } from "./timing/velocityCurve.js";

@@ -7,6 +7,7 @@ import {
   lastIntegralError,
 } from "./integrateSpeed.js";
 import type { InversionStep } from "./inversionTrace.js";
+import { invertByBisection, invertByNewton, type SegmentArcLength } from "./invertArcLength.js";
 import { derivativeCoefficients, speedFromCoefficients } from "./segmentSpeed.js";
 import {
   buildSegmentTable,
@@ -63,8 +64,6 @@ export interface CurveLocation {
  * subnormal (2.2e-308 is the smallest normal double): see docs/reliability.md.
  */
 const MIN_SEGMENT_LENGTH = 1e-150;
-/** Newton/bisection iteration cap (each halves the bracket at worst: 2^-64 < 1 ulp of u). */
-const MAX_ITERATIONS = 64;
 
 /**
  * Arc-length parameterization of a piecewise cubic Q(u) (the course's lab 4; Parent,
@@ -235,8 +234,18 @@ export class ArcLengthParameterization {
     out.segment = segment;
     out.u =
       mode === "newton"
-        ? this.solveNewtonBisection(segment, local, 0, 1, 0, this.segmentLengths[segment]!, steps)
-        : this.solveBisection(segment, local, steps);
+        ? invertByNewton(
+            this.arcOf(segment),
+            local,
+            0,
+            1,
+            0,
+            this.segmentLengths[segment]!,
+            this.tolerance / 8,
+            steps,
+          )
+        : // Bisection gains one bit per step; stop well inside the tolerance.
+          invertByBisection(this.arcOf(segment), local, this.tolerance / 1000, steps);
     return out;
   }
 
@@ -270,8 +279,21 @@ export class ArcLengthParameterization {
 
   // ---------------------------------------------------------------------------------------
 
-  private speed(segment: number, u: number): number {
-    return speedFromCoefficients(this.derivatives, this.curve.dim, segment, u);
+  /** The one reusable A(u) of the solvers (invertArcLength.ts), pointed at `segment`. */
+  private readonly segmentArc = {
+    owner: this as ArcLengthParameterization,
+    segment: 0,
+    speed(u: number): number {
+      return speedFromCoefficients(this.owner.derivatives, this.owner.curve.dim, this.segment, u);
+    },
+    integral(u0: number, u1: number): number {
+      return this.owner.integrate(this.segment, u0, u1);
+    },
+  };
+
+  private arcOf(segment: number): SegmentArcLength {
+    this.segmentArc.segment = segment;
+    return this.segmentArc;
   }
 
   /** A_i over [u0, u1] by adaptive quadrature, split at the segment's speed minima (kinks). */
@@ -304,7 +326,10 @@ export class ArcLengthParameterization {
     return table;
   }
 
-  /** A_i(u) within the segment, from the table interval containing u (8-point rule). */
+  /**
+   * A_i(u) within the segment: the table interval's exact start length plus the integral from
+   * there to u (adaptive quadrature in a leaf interval, else the fixed 8-point rule).
+   */
   private localLength(segment: number, u: number): number {
     const { intervals, exact } = this.tableOf(segment);
     const count = exact.length;
@@ -348,88 +373,6 @@ export class ArcLengthParameterization {
     return lo;
   }
 
-  /**
-   * Safeguarded Newton-bisection for A_i(u) = target on [lo, hi] with A_i(lo) = sLo,
-   * A_i(hi) = sHi (Press et al., Numerical Recipes, "rtsafe"): a Newton step
-   * u <- u - (A(u) - target) / |Q'(u)| is taken when it stays inside the bracket, a bisection
-   * otherwise, and the bracket shrinks every iteration. A at each new iterate is the previous
-   * value plus the integral between the two iterates. `steps`, if given, records each iterate.
-   */
-  private solveNewtonBisection(
-    segment: number,
-    target: number,
-    lo: number,
-    hi: number,
-    sLo: number,
-    sHi: number,
-    steps?: InversionStep[],
-  ): number {
-    if (sHi - sLo <= 0) {
-      steps?.push({ kind: "start", u: lo, residual: sLo - target });
-      return lo;
-    }
-    let u = lo + ((target - sLo) / (sHi - sLo)) * (hi - lo);
-    let a = sLo + this.integrate(segment, lo, u);
-    steps?.push({ kind: "start", u, residual: a - target });
-    const stop = this.tolerance / 8;
-    for (let iteration = 0; iteration < MAX_ITERATIONS; iteration++) {
-      const f = a - target;
-      const v = this.speed(segment, u);
-      if (Math.abs(f) <= stop) {
-        // Converged to the tolerance: one last Newton step (quadratic convergence) takes the
-        // residual to rounding level at the cost of one speed evaluation.
-        // Taken only when the step is tiny (near a zero of the speed f / v is no longer a
-        // good step).
-        const step = v > 0 ? f / v : 0;
-        if (Math.abs(step) <= 1e-6 && u - step >= lo && u - step <= hi) {
-          const polished = u - step;
-          if (steps !== undefined) {
-            // Not part of the solve: A at the polished u, for the trace's last line.
-            const aPolished =
-              polished > u
-                ? a + this.integrate(segment, u, polished)
-                : a - this.integrate(segment, polished, u);
-            steps.push({ kind: "polish", u: polished, residual: aPolished - target });
-          }
-          u = polished;
-        }
-        break;
-      }
-      if (f < 0) lo = u;
-      else hi = u;
-      if (hi - lo <= Number.EPSILON * 4) break;
-      let next = v > 0 ? u - f / v : Number.NaN;
-      const newtonInside = next > lo && next < hi;
-      if (!newtonInside) next = (lo + hi) / 2;
-      a += next > u ? this.integrate(segment, u, next) : -this.integrate(segment, next, u);
-      u = next;
-      steps?.push({ kind: newtonInside ? "newton" : "bisection", u, residual: a - target });
-    }
-    return u;
-  }
-
-  /** The course's bisection: halve [lo, hi] until |A(u) - s| <= tolerance. */
-  private solveBisection(segment: number, target: number, steps?: InversionStep[]): number {
-    let lo = 0;
-    let hi = 1;
-    let aLo = 0;
-    let u = 0.5;
-    // Bisection gains one bit per step; stop well inside the tolerance (1e-12 of L by default).
-    const stop = this.tolerance / 1000;
-    for (let iteration = 0; iteration < MAX_ITERATIONS; iteration++) {
-      u = (lo + hi) / 2;
-      const a = aLo + this.integrate(segment, lo, u);
-      const f = a - target;
-      steps?.push({ kind: "bisection", u, residual: f });
-      if (Math.abs(f) <= stop || hi - lo <= Number.EPSILON * 4) break;
-      if (f < 0) {
-        lo = u;
-        aLo = a;
-      } else hi = u;
-    }
-    return u;
-  }
-
   private invertByTable(s: number, out: CurveLocation, steps?: InversionStep[]): CurveLocation {
     const segment = this.segmentAt(s);
     out.segment = segment;
@@ -448,7 +391,7 @@ export class ArcLengthParameterization {
       return out;
     }
     if (table.exact[k] === 1) {
-      out.u = this.solveNewtonBisection(segment, local, u0, u1, s0, s1, steps);
+      out.u = invertByNewton(this.arcOf(segment), local, u0, u1, s0, s1, this.tolerance / 8, steps);
       return out;
     }
     // Quintic Hermite model of u(s) on [s0, s1] (see segmentTable.ts), in power form.

@@ -1,5 +1,4 @@
-import { gaussLegendreRule } from "./gaussLegendre.js";
-import { adaptiveSpeedIntegral } from "./integrateSpeed.js";
+import { adaptiveSpeedIntegral, shortSpeedIntegral } from "./integrateSpeed.js";
 
 /**
  * One segment's real-time table for u = A^-1(s) (the `table` inversion mode of
@@ -85,13 +84,6 @@ const MAX_INTERVALS_PER_SEGMENT = 4096;
 /** Narrowest table interval in u; below it an interval is a leaf solved exactly. */
 const MIN_TABLE_INTERVAL = 2 ** -30;
 
-// The 4-point rule, as shortSpeedIntegral (nodes X0 < X1 < 0 < -X1 < -X0, same bits).
-const { nodes: nodes4, weights: weights4 } = gaussLegendreRule(4);
-const X0 = nodes4[0]!;
-const X1 = nodes4[1]!;
-const W0 = weights4[0]!;
-const W1 = weights4[1]!;
-
 /** d|Q'|/du at the u of the last {@link speedAndSlope} call. */
 let slope = 0;
 
@@ -110,42 +102,6 @@ function speedAndSlope(d: Float64Array, o: number, three: boolean, u: number): n
   const dot = x * (2 * ax * u + bx) + y * (2 * ay * u + by) + z * (2 * az * u + bz);
   slope = v > 0 ? dot / v : 0;
   return v;
-}
-
-/** The 4-point rule over [u0, u1] (the same operations as shortSpeedIntegral, same bits). */
-function g4(d: Float64Array, o: number, three: boolean, u0: number, u1: number): number {
-  const ax = d[o]!;
-  const bx = d[o + 1]!;
-  const cx = d[o + 2]!;
-  const ay = d[o + 3]!;
-  const by = d[o + 4]!;
-  const cy = d[o + 5]!;
-  const az = three ? d[o + 6]! : 0;
-  const bz = three ? d[o + 7]! : 0;
-  const cz = three ? d[o + 8]! : 0;
-  const half = (u1 - u0) / 2;
-  const mid = (u0 + u1) / 2;
-  let u = mid + half * X0;
-  let x = (ax * u + bx) * u + cx;
-  let y = (ay * u + by) * u + cy;
-  let z = (az * u + bz) * u + cz;
-  let sum = W0 * Math.sqrt(x * x + y * y + z * z);
-  u = mid + half * X1;
-  x = (ax * u + bx) * u + cx;
-  y = (ay * u + by) * u + cy;
-  z = (az * u + bz) * u + cz;
-  sum += W1 * Math.sqrt(x * x + y * y + z * z);
-  u = mid + half * -X1;
-  x = (ax * u + bx) * u + cx;
-  y = (ay * u + by) * u + cy;
-  z = (az * u + bz) * u + cz;
-  sum += W1 * Math.sqrt(x * x + y * y + z * z);
-  u = mid + half * -X0;
-  x = (ax * u + bx) * u + cx;
-  y = (ay * u + by) * u + cy;
-  z = (az * u + bz) * u + cz;
-  sum += W0 * Math.sqrt(x * x + y * y + z * z);
-  return sum * half;
 }
 
 const G2 = 1 / Math.sqrt(3);
@@ -297,9 +253,9 @@ export function buildSegmentTable(
         // The interval's length from the 4-point rule on its halves, checked against the
         // 4-point rule over the whole interval (the query's A, which must be exact to
         // newtonTolerance here; its error falls like the 9th power of the width).
-        const left = g4(d, o, three, u0, um);
-        h = left + g4(d, o, three, um, u1);
-        const quadratureError = Math.abs(g4(d, o, three, u0, u1) - h);
+        const left = shortSpeedIntegral(d, dim, segment, u0, um);
+        h = left + shortSpeedIntegral(d, dim, segment, um, u1);
+        const quadratureError = Math.abs(shortSpeedIntegral(d, dim, segment, u0, u1) - h);
         if (!(h > 0) || quadratureError > newtonTolerance) {
           trusted = false;
           if (h > 0) halvings = Math.ceil(Math.log2(quadratureError / newtonTolerance) / 9);

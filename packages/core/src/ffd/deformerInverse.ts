@@ -1,15 +1,24 @@
 import { AnimlabInputError } from "../errors.js";
 import type { FfdScene } from "../scene/schema.js";
+import { sineInOut } from "../timing/profiles.js";
 import { applyDeformer, type DeformerSpec } from "./deformers.js";
 import type { Lattice } from "./lattice.js";
 
 /**
+ * How far the deformers' amounts have gone from `from` to `to` at `time`: the sine ease
+ * (1 - cos(pi x)) / 2 of x = time / duration clamped to [0, 1] (1 for a zero duration).
+ */
+export function deformerProgress(duration: number, time: number): number {
+  const x = duration > 0 ? Math.min(1, Math.max(0, time / duration)) : 1;
+  return sineInOut(x);
+}
+
+/**
  * The deformers of an FFD animation at `time` with their amounts, as LatticeAnimation applies
- * them (in order): amount = from + (to - from) (1 - cos(pi x)) / 2, x = time / duration in [0, 1].
+ * them (in order): amount = from + (to - from) · deformerProgress(duration, time).
  */
 export function deformersAt(animation: FfdScene["animation"], time: number): DeformerSpec[] {
-  const x = animation.duration > 0 ? Math.min(1, Math.max(0, time / animation.duration)) : 1;
-  const ease = (1 - Math.cos(Math.PI * x)) / 2;
+  const ease = deformerProgress(animation.duration, time);
   return animation.deformers.map((d) => ({
     type: d.type,
     axis: d.axis,

@@ -1,5 +1,6 @@
 import { ChannelTrack } from "../morph/channelTrack.js";
 import type { FfdScene } from "../scene/schema.js";
+import { deformerProgress } from "./deformerInverse.js";
 import { applyDeformer } from "./deformers.js";
 import { FreeFormDeformation } from "./freeFormDeformation.js";
 import { controlIndex, fitLattice, type Lattice } from "./lattice.js";
@@ -64,8 +65,7 @@ export class LatticeAnimation {
     if (this.track) this.track.valueAt(time, this.state);
     else this.state.fill(0);
     for (let c = 0; c < rest.length; c++) this.work[c] = rest[c]! + this.state[c]!;
-    const x = this.duration > 0 ? Math.min(1, Math.max(0, time / this.duration)) : 1;
-    const ease = (1 - Math.cos(Math.PI * x)) / 2;
+    const ease = deformerProgress(this.duration, time);
     let current = this.work;
     let spare = this.work2;
     for (const deformer of this.scene.animation.deformers) {

@@ -13,12 +13,21 @@ export function constantSpeed(): DistanceTimeFunction {
 }
 
 /**
+ * The sine ease-in/ease-out curve itself (Parent eq. 3.22): (1 - cos(pi x)) / 2 for x in [0, 1];
+ * 0 at 0, 1 at 1 (cos(pi) is exactly -1 in double precision), zero slope at both ends. The one
+ * definition used by the motion profile below and by the FFD deformers' amounts.
+ */
+export function sineInOut(x: number): number {
+  return (1 - Math.cos(Math.PI * x)) / 2;
+}
+
+/**
  * Sine ease-in/ease-out (Parent eq. 3.22): s = (1 - cos(pi t)) / 2, starting and ending at rest
  * with v(1/2) = pi/2.
  */
 export function sineEase(): DistanceTimeFunction {
   return {
-    distance: (t) => (t >= 1 ? 1 : (1 - Math.cos(Math.PI * t)) / 2),
+    distance: (t) => (t >= 1 ? 1 : sineInOut(t)),
     velocity: (t) => (Math.PI / 2) * Math.sin(Math.PI * t),
     acceleration: (t) => ((Math.PI * Math.PI) / 2) * Math.cos(Math.PI * t),
   };
