@@ -27,6 +27,7 @@ export {
   MAX_INVERSION_ITERATIONS,
   type SegmentArcLength,
 } from "./arclength/invertArcLength.js";
+export * from "./check/index.js";
 export { type CardinalOptions, cardinalSpline } from "./curves/cardinal.js";
 export { cardinalMatrix, cardinalTensionFromTau, tauFromCardinalTension } from "./curves/cardinalMatrix.js";
 export { type CatmullRomOptions, catmullRomSpline } from "./curves/catmullRom.js";
@@ -80,6 +81,7 @@ export {
   validateLattice,
 } from "./ffd/lattice.js";
 export { LatticeAnimation } from "./ffd/latticeAnimation.js";
+export { latticeEdges } from "./ffd/latticeEdges.js";
 export { vertexNormals } from "./ffd/meshNormals.js";
 export { emptyBounds, growBounds } from "./ffd/positionBounds.js";
 export { cylinderMesh, planeMesh, type TriangleMesh } from "./ffd/proceduralMeshes.js";
@@ -109,6 +111,7 @@ export {
   transformPathSegments,
 } from "./geometry/svgPathData.js";
 export { parseSvgTransform } from "./geometry/svgTransform.js";
+export { type WeldedVertices, weldVertices } from "./geometry/weldVertices.js";
 export type { Anchor } from "./morph/anchor.js";
 export {
   bestCyclicAlignment,
