@@ -90,7 +90,7 @@ describe("elementOutlines: one shape element to flattened outlines", () => {
     );
   });
 
-  it("turns arcs (svgpath unarc) and circles into curves through the right points", () => {
+  it("turns arcs (core arcToCubics) and circles into curves through the right points", () => {
     const [circle] = elementOutlines(shape("circle", { cx: "50", cy: "50", r: "20" }));
     expect(circle!.closed).toBe(true);
     expect(circle!.corners).toHaveLength(4);
@@ -107,7 +107,7 @@ describe("elementOutlines: one shape element to flattened outlines", () => {
     );
   });
 
-  it("makes shorthand curves explicit (svgpath unshort), and relative commands absolute", () => {
+  it("makes shorthand curves explicit (core parseSvgPathData), and relative commands absolute", () => {
     const [outline] = elementOutlines(shape("path", { d: "m10 10 h10 v10 q5 5 10 0 t10 0" }));
     expect(outline!.closed).toBe(false);
     const ends = outline!.corners.map((c) => outline!.points[c]!);
@@ -192,7 +192,7 @@ describe("elementOutlines: one shape element to flattened outlines", () => {
     };
     refuse(
       shape("path", { d: "M0 0 L NaN 5" }, [], "<path> #1"),
-      /^<path> #1: path data: param should start/,
+      /^<path> #1: path data: d at character 7 must be a number; got "NaN 5"/,
     );
     refuse(shape("path", { d: "M0 0 L 1e400 5" }), /not a finite number/);
     refuse(shape("polygon", { points: "0,0 NaN,3 4,4" }), /points: "NaN" is not a finite number/);

@@ -1,11 +1,21 @@
-import svgpath from "svgpath";
+import {
+  AnimlabInputError,
+  bezierSubdivisions,
+  flattenPathSegments,
+  parseSvgPathData,
+  parseSvgTransform,
+  pathControlBounds,
+  transformPathSegments,
+} from "@animlab/core";
+
+export { bezierSubdivisions };
 
 /**
  * The DOM-free part of importing a shape from an SVG file into a Morph keyframe: the caps, the
- * outline of one shape element (path data normalised by svgpath: transforms applied, arcs made
- * cubic Béziers, shorthand curves made explicit, everything absolute), Bézier flattening, the
- * choice among several shapes, and the map into the keyframe's coordinates. The DOM walk that
- * feeds it is svgShapeImport.ts.
+ * outline of one shape element (path data read by core's parseSvgPathData: everything absolute,
+ * shorthand curves made explicit, arcs made cubic Béziers; then the transforms applied and the
+ * Béziers flattened by core's flattenPathSegments), the choice among several shapes, and the map
+ * into the keyframe's coordinates. The DOM walk that feeds it is svgShapeImport.ts.
  */
 
 export type Point = [number, number];
@@ -181,71 +191,22 @@ export function elementPathData(element: SvgShapeElement): string {
   }
 }
 
-const TRANSFORM_ARGS: Record<string, readonly number[]> = {
-  matrix: [6],
-  translate: [1, 2],
-  scale: [1, 2],
-  rotate: [1, 3],
-  skewX: [1],
-  skewY: [1],
-};
-
-/** Checks a transform attribute (svgpath ignores what it cannot read; we refuse it). */
+/** Checks a transform attribute by core's parseSvgTransform; a refusal names the attribute. */
 export function checkTransform(raw: string): string {
-  const text = raw.trim();
-  const item = /\s*(matrix|translate|scale|rotate|skewX|skewY)\s*\(([^)]*)\)\s*,?/y;
-  let at = 0;
-  while (at < text.length) {
-    item.lastIndex = at;
-    const match = item.exec(text);
-    if (!match) throw new SvgImportError(`transform="${clip(raw)}" cannot be read`);
-    const args =
-      match[2]!.trim() === ""
-        ? []
-        : match[2]!
-            .trim()
-            .split(/[\s,]+/)
-            .map(Number);
-    if (!TRANSFORM_ARGS[match[1]!]!.includes(args.length) || args.some((v) => !Number.isFinite(v)))
-      throw new SvgImportError(`transform="${clip(raw)}": ${match[1]}(${match[2]!.trim()}) is not valid`);
-    at = item.lastIndex;
+  try {
+    parseSvgTransform(raw);
+  } catch (error) {
+    if (error instanceof AnimlabInputError)
+      throw new SvgImportError(`transform="${clip(raw)}" cannot be read (${error.message})`);
+    throw error;
   }
-  return text;
+  return raw.trim();
 }
 
 /**
- * Subdivisions of a Bézier of degree n so that its uniform flattening deviates at most `tolerance`
- * from it (Wang's formula, see e.g. Sederberg, "Computer Aided Geometric Design", 2012, 10.6):
- * N = ceil(sqrt(n (n - 1) M / (8 tolerance))), M = max_i |P_i - 2 P_(i+1) + P_(i+2)|.
- */
-export function bezierSubdivisions(control: readonly number[], tolerance: number): number {
-  const degree = control.length / 2 - 1;
-  let m = 0;
-  for (let i = 0; i + 2 <= degree; i++) {
-    const dx = control[2 * i]! - 2 * control[2 * i + 2]! + control[2 * i + 4]!;
-    const dy = control[2 * i + 1]! - 2 * control[2 * i + 3]! + control[2 * i + 5]!;
-    m = Math.max(m, Math.hypot(dx, dy));
-  }
-  if (!(tolerance > 0) || m === 0) return 1;
-  return Math.min(64, Math.max(1, Math.ceil(Math.sqrt((degree * (degree - 1) * m) / (8 * tolerance)))));
-}
-
-/** The Bézier of the given control points at t (de Casteljau). */
-function bezierAt(control: readonly number[], t: number): Point {
-  const c = [...control];
-  for (let level = c.length / 2 - 1; level > 0; level--) {
-    for (let i = 0; i < level; i++) {
-      c[2 * i] = (1 - t) * c[2 * i]! + t * c[2 * i + 2]!;
-      c[2 * i + 1] = (1 - t) * c[2 * i + 1]! + t * c[2 * i + 3]!;
-    }
-  }
-  return [c[0]!, c[1]!];
-}
-
-/**
- * The subpaths of one shape element in the SVG's root user coordinates: the path data
- * normalised by svgpath (ancestors' and the element's transforms applied, then arcs to cubic
- * Béziers, S/T to C/Q, absolute), curves flattened to within 1/1000 of the element's size,
+ * The subpaths of one shape element in the SVG's root user coordinates: the path data read by
+ * core (absolute, S/T made C/Q, arcs made cubic Béziers), then the ancestors' and the element's
+ * transforms applied (exact on Béziers: an affine map moves the control points), curves flattened to within 1/1000 of the element's size,
  * segment end points kept as corners. Refuses NaN or infinite coordinates, an empty path, and
  * more than `maxPoints` points.
  */
@@ -258,106 +219,40 @@ export function elementOutlines(
     .map(checkTransform)
     .filter((t) => t !== "")
     .join(" ");
-  const path = svgpath(d);
-  if (path.err) throw new SvgImportError(`path data: ${path.err.replace(/^SvgPath: /, "")}`);
-  if (transform) path.transform(transform);
-  // iterate() applies the pending transforms; then arcs and shorthands are rewritten.
-  path
-    .iterate(() => {})
-    .abs()
-    .unshort()
-    .unarc()
-    .abs();
-  const segments = path.segments as (string | number)[][];
+  let segments: ReturnType<typeof parseSvgPathData>;
+  try {
+    segments = parseSvgPathData(d);
+  } catch (error) {
+    if (error instanceof AnimlabInputError) throw new SvgImportError(`path data: ${error.message}`);
+    throw error;
+  }
+  if (transform) segments = transformPathSegments(segments, parseSvgTransform(transform));
   for (const segment of segments) {
-    for (let i = 1; i < segment.length; i++) {
-      const v = segment[i];
-      if (typeof v !== "number" || !Number.isFinite(v))
-        throw new SvgImportError(`a coordinate of the ${segment[0]} segment is not a finite number (${v})`);
+    for (const v of segment.values) {
+      if (!Number.isFinite(v))
+        throw new SvgImportError(
+          `a coordinate of the ${segment.command} segment is not a finite number (${v})`,
+        );
     }
   }
-  if (!segments.some((s) => s[0] !== "M" && s[0] !== "m"))
-    throw new SvgImportError("empty path (no segments to draw)");
+  if (!segments.some((s) => s.command !== "M")) throw new SvgImportError("empty path (no segments to draw)");
   // Tolerance: 1/1000 of the extent of every coordinate (end and control points).
-  let minX = Number.POSITIVE_INFINITY;
-  let minY = Number.POSITIVE_INFINITY;
-  let maxX = Number.NEGATIVE_INFINITY;
-  let maxY = Number.NEGATIVE_INFINITY;
-  for (const s of segments) {
-    const numbers = s.slice(1) as number[];
-    const xs = s[0] === "H" ? numbers : s[0] === "V" ? [] : numbers.filter((_, i) => i % 2 === 0);
-    const ys = s[0] === "V" ? numbers : s[0] === "H" ? [] : numbers.filter((_, i) => i % 2 === 1);
-    for (const x of xs) [minX, maxX] = [Math.min(minX, x), Math.max(maxX, x)];
-    for (const y of ys) [minY, maxY] = [Math.min(minY, y), Math.max(maxY, y)];
-  }
+  const [minX, minY, maxX, maxY] = pathControlBounds(segments);
   const tolerance = 1e-3 * Math.hypot(maxX - minX || 0, maxY - minY || 0);
-  const outlines: FlatOutline[] = [];
-  let current: FlatOutline | null = null;
-  let total = 0;
-  let x = 0;
-  let y = 0;
-  const add = (p: Point, corner: boolean) => {
-    const last = current!.points[current!.points.length - 1];
-    if (last && last[0] === p[0] && last[1] === p[1]) {
-      if (corner && current!.corners[current!.corners.length - 1] !== current!.points.length - 1)
-        current!.corners.push(current!.points.length - 1);
-      return;
-    }
-    total++;
-    if (total > limits.maxPoints)
+  let flat: ReturnType<typeof flattenPathSegments>;
+  try {
+    flat = flattenPathSegments(segments, { tolerance, maxPoints: limits.maxPoints });
+  } catch (error) {
+    if (error instanceof AnimlabInputError && error.field === "maxPoints")
       throw new SvgImportError(`more than ${limits.maxPoints} points after flattening the curves`);
-    if (corner) current!.corners.push(current!.points.length);
-    current!.points.push(p);
-  };
-  const finish = () => {
-    if (!current) return;
-    const { points } = current;
-    const first = points[0];
-    const last = points[points.length - 1];
-    if (points.length > 2 && first && last && first[0] === last[0] && first[1] === last[1]) {
-      points.pop();
-      current.corners = current.corners.filter((c) => c < points.length);
-      current.closed = true;
-    }
-    if (points.length >= 2) outlines.push(current);
-    current = null;
-  };
-  let start: Point = [0, 0];
-  for (const s of segments) {
-    const command = s[0] as string;
-    const v = s.slice(1) as number[];
-    if (command === "M") {
-      finish();
-      current = { points: [], closed: false, corners: [] };
-      [x, y] = [v[0]!, v[1]!];
-      start = [x, y];
-      add([x, y], true);
-      continue;
-    }
-    if (!current) {
-      current = { points: [], closed: false, corners: [] };
-      add([x, y], true);
-    }
-    if (command === "Z" || command === "z") {
-      current.closed = true;
-      [x, y] = start;
-      finish();
-      continue;
-    }
-    if (command === "L") [x, y] = [v[0]!, v[1]!];
-    else if (command === "H") x = v[0]!;
-    else if (command === "V") y = v[0]!;
-    else if (command === "C" || command === "Q") {
-      const control = [x, y, ...v];
-      const n = bezierSubdivisions(control, tolerance);
-      for (let j = 1; j < n; j++) add(bezierAt(control, j / n), false);
-      [x, y] = [v[v.length - 2]!, v[v.length - 1]!];
-    } else throw new SvgImportError(`unexpected path command ${command}`);
-    add([x, y], true);
+    throw error;
   }
-  finish();
-  if (outlines.length === 0) throw new SvgImportError("empty path (fewer than 2 distinct points)");
-  return outlines;
+  if (flat.length === 0) throw new SvgImportError("empty path (fewer than 2 distinct points)");
+  return flat.map(({ xy, closed, corners }) => {
+    const points: Point[] = [];
+    for (let i = 0; i < xy.length; i += 2) points.push([xy[i]!, xy[i + 1]!]);
+    return { points, closed, corners };
+  });
 }
 
 /** |shoelace area| of a closed outline. */
