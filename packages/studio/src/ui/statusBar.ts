@@ -1,61 +1,52 @@
 import { el } from "./dom.js";
+import { INFO_TOAST_MS, Toast, type ToastKind } from "./toast.js";
 
-export type StatusKind = "info" | "warning" | "error";
+export type StatusKind = ToastKind;
 
 /** How long an info message stays before the lab's hint line comes back (ms). */
-export const INFO_MESSAGE_MS = 6000;
+export const INFO_MESSAGE_MS = INFO_TOAST_MS;
 
 /**
- * The visible status / error area. Every error the studio meets ends up here (never only in
- * the console). Messages are plain text (textContent), so file names and titles are inert.
- * With no message it shows the open lab's hint line (`setHint`). Info messages are transient
- * (they expire after INFO_MESSAGE_MS); warnings and errors stay until dismissed, replaced, or
- * the lab changes (the studio calls `clear()` on a switch, so one lab's message never shows in
- * another).
+ * The visible status / error area under the open lab's view. Every error the studio meets ends
+ * up here (never only in the console), as the studio's toast (ui/toast.ts): info messages
+ * expire after INFO_MESSAGE_MS, warnings and errors stay until dismissed, replaced, or the lab
+ * changes (the studio calls `clear()` on a switch, so one lab's message never shows in
+ * another). With no message it shows the open lab's hint line (`setHint`).
  */
 export class StatusBar {
   readonly element: HTMLElement;
-  private readonly message: HTMLElement;
   private readonly hintLine: HTMLElement;
-  private readonly dismiss: HTMLButtonElement;
-  private currentKind: StatusKind | null = null;
-  private expiry: ReturnType<typeof setTimeout> | null = null;
+  private readonly toast: Toast;
 
   constructor() {
-    this.message = el("span", { className: "status-message" });
     this.hintLine = el("span", { className: "status-hint", testId: "status-hint" });
-    this.dismiss = el("button", {
-      className: "status-dismiss",
-      attrs: { type: "button", "aria-label": "Dismiss message", title: "Dismiss" },
-    });
-    this.dismiss.addEventListener("click", () => this.clear());
-    this.element = el("div", { className: "status", testId: "status", attrs: { "aria-live": "polite" } }, [
-      this.hintLine,
-      this.message,
-      this.dismiss,
-    ]);
-    this.clear();
+    this.toast = new Toast(() => this.showHint());
+    this.element = el("div", { className: "status", testId: "status" }, [this.hintLine, this.toast.element]);
+    this.showHint();
   }
 
   get kind(): StatusKind | null {
-    return this.currentKind;
+    return this.toast.kind;
   }
 
   /** The message shown (empty when none). */
   get text(): string {
-    return this.message.textContent ?? "";
+    return this.toast.text;
   }
 
-  info(text: string): void {
-    this.show("info", text);
+  /** A transient message (it expires). `fix`: what to do next, if anything. */
+  info(text: string, fix?: string): void {
+    this.show("info", text, fix);
   }
 
-  warning(text: string): void {
-    this.show("warning", text);
+  /** A message that stays until dismissed; `fix` names what to do about it. */
+  warning(text: string, fix?: string): void {
+    this.show("warning", text, fix);
   }
 
-  error(text: string): void {
-    this.show("error", text);
+  /** An error: it stands out and stays until dismissed; `fix` names what to do about it. */
+  error(text: string, fix?: string): void {
+    this.show("error", text, fix);
   }
 
   /** The hint line shown while there is no message (the open lab's own). */
@@ -70,30 +61,19 @@ export class StatusBar {
 
   /** Clears the area, or only a message of the given kind. */
   clear(kind?: StatusKind): void {
-    if (kind !== undefined && kind !== this.currentKind) return;
-    this.stopExpiry();
-    this.currentKind = null;
-    this.message.textContent = "";
+    this.toast.clear(kind);
+    if (this.toast.kind === null) this.showHint();
+  }
+
+  private showHint(): void {
     this.element.dataset.kind = "none";
-    this.element.setAttribute("role", "status");
-    this.dismiss.hidden = true;
     this.hintLine.hidden = false;
   }
 
-  private stopExpiry(): void {
-    if (this.expiry !== null) clearTimeout(this.expiry);
-    this.expiry = null;
-  }
-
-  private show(kind: StatusKind, text: string): void {
-    this.stopExpiry();
-    if (kind === "info") this.expiry = setTimeout(() => this.clear("info"), INFO_MESSAGE_MS);
+  private show(kind: StatusKind, text: string, fix?: string): void {
+    this.toast.show(kind, text, fix);
     this.hintLine.hidden = true;
-    this.currentKind = kind;
-    this.message.textContent = text;
     this.element.dataset.kind = kind;
-    this.element.setAttribute("role", kind === "error" ? "alert" : "status");
-    this.dismiss.hidden = false;
   }
 }
 
