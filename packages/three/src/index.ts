@@ -1,2 +1,6 @@
 // @animlab/three: animlab's exact math in three.js's own types.
 export { ExactArcLengthCurve } from "./exactArcLengthCurve.js";
+export { FfdLatticeHelper, type FfdLatticeHelperOptions } from "./ffdLatticeHelper.js";
+export { FfdModifier, type FfdModifierOptions } from "./ffdModifier.js";
+export { MorphLineGeometry } from "./morphLineGeometry.js";
+export { MorphShapeGeometry } from "./morphShapeGeometry.js";
