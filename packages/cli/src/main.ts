@@ -5,6 +5,7 @@ import { ANIMATION_ONLY_OPTIONS } from "./animation/animationOptions.js";
 import { ANIMATION_OUTPUTS, animationOutputKind } from "./animation/outputKind.js";
 import { progressMode } from "./animation/progress.js";
 import { renderAnimationCommand } from "./animation/renderAnimation.js";
+import { CHECK_KINDS, type CheckCommandOptions, checkCommand } from "./commands/check.js";
 import { EXPORT_FORMATS, exportCommand } from "./commands/export.js";
 import { renderCommand } from "./commands/render.js";
 import { sampleCommand } from "./commands/sample.js";
@@ -228,6 +229,31 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
       const progress = progressMode(options.quiet, process.stderr.isTTY === true);
       const done = await figuresCommand({ out: options.out, force: options.force, progress }, writeError);
       if (!options.quiet) writeError(`wrote ${done.files.length} files to ${done.out} (open index.html)\n`);
+    });
+
+  program
+    .command("check")
+    .description(
+      "Compare a student's own program's output with animlab's reference: path (grain points), morph (the in-betweens), ffd (deformed vertices), arclength (the length, A(u) rows, points at arc lengths s). Prints pass/fail at the tolerance, the first mismatch and the usual causes; exit 0 on pass, 1 on fail. See docs/check.md.",
+    )
+    .argument("<kind>", CHECK_KINDS.join(", "))
+    .argument("<scene>", "scene file (.json) with the parameters")
+    .argument("[output]", "the student's output: whitespace/CSV columns as a C program prints them, or JSON")
+    .option("--tolerance <distance>", "largest allowed distance per item, in scene units (default 0.001)")
+    .option("--tension <tau>", "path, arclength: the Cardinal τ instead of the scene's")
+    .option("--grain <n>", "path: points per segment instead of the scene's")
+    .option("--endpoints <rule>", "path: phantom points duplicate or reflect instead of the scene's")
+    .option("--time <seconds>", "ffd: time of the compared frame (default: the end of the animation)")
+    .option("--figure <file>", "write an overlay of reference and output (.svg or .png)")
+    .option("--submissions <dir>", "check every file of a directory on worker threads; print a CSV summary")
+    .option("--csv <file>", "with --submissions: write the CSV summary to this file")
+    .option("--workers <n>", "with --submissions: worker threads (default: one per core)")
+    .option("--json", "print the report as JSON", false)
+    .option("-q, --quiet", "print no closing line", false)
+    .option("-f, --force", "overwrite an existing --figure or --csv file", false)
+    .action(async (kind: string, scene: string, output: string | undefined, options: CheckCommandOptions) => {
+      const code = await checkCommand(kind, scene, output, options, write, writeError);
+      if (code !== EXIT_OK) throw new CliError("the output does not match the reference (see above)", code);
     });
 
   program
