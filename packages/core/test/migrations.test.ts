@@ -1,14 +1,17 @@
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
+import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import {
   migrateSceneDocument,
+  migrateV1ToV2,
   OLDEST_SCENE_FORMAT_VERSION,
   SCENE_MIGRATIONS,
   type SceneMigration,
 } from "../src/scene/migrations.js";
+import { morphFrameTimes } from "../src/scene/morphBuild.js";
 import { parseScene, parseSceneText, validateScene } from "../src/scene/parseScene.js";
-import { SCENE_FORMAT_VERSION } from "../src/scene/schema.js";
+import { type MorphScene, SCENE_FORMAT_VERSION } from "../src/scene/schema.js";
 
 const root = join(__dirname, "../../..");
 
@@ -85,22 +88,94 @@ const V1_FIXTURES = {
 } as const;
 
 describe("scene format migrations", () => {
-  it("has one step per version below the current one (today: version 1 is current, no step)", () => {
+  it("has one step per version below the current one (today: version 2 is current, one step from 1)", () => {
     const expected = [];
     for (let v = OLDEST_SCENE_FORMAT_VERSION; v < SCENE_FORMAT_VERSION; v++) expected.push(String(v));
     expect(Object.keys(SCENE_MIGRATIONS).sort()).toEqual(expected);
-    expect(SCENE_FORMAT_VERSION).toBe(1);
+    // Version 2 (issue 13): morph.inbetweens became morph.steps, the course's M.
+    expect(SCENE_FORMAT_VERSION).toBe(2);
     expect(OLDEST_SCENE_FORMAT_VERSION).toBe(1);
   });
 
-  it("a v1 document maps to itself under the current format: same object, not mutated", () => {
-    for (const fixture of Object.values(V1_FIXTURES)) {
+  it("v1 -> v2: only the version changes for path, motion and ffd; the input is not mutated", () => {
+    for (const fixture of [V1_FIXTURES.path, V1_FIXTURES.motion, V1_FIXTURES.ffd]) {
       const before = JSON.stringify(fixture);
       const result = migrateSceneDocument(fixture);
-      expect(result).toEqual({ ok: true, document: fixture, from: 1 });
-      if (result.ok) expect(result.document).toBe(fixture);
+      expect(result).toEqual({ ok: true, document: { ...fixture, version: 2 }, from: 1 });
       expect(JSON.stringify(fixture)).toBe(before);
     }
+  });
+
+  it("v1 -> v2: a morph's inbetweens = k becomes steps = k + 1; a missing one was v1's default 8 (steps 9)", () => {
+    const before = JSON.stringify(V1_FIXTURES.morph);
+    expect(migrateV1ToV2(V1_FIXTURES.morph)).toEqual({
+      ...V1_FIXTURES.morph,
+      version: 2,
+      morph: { method: "linear", steps: 4 },
+    });
+    expect(JSON.stringify(V1_FIXTURES.morph)).toBe(before);
+    const { morph: _, ...noMorph } = V1_FIXTURES.morph;
+    expect(migrateV1ToV2(noMorph)).toEqual({ ...noMorph, version: 2, morph: { steps: 9 } });
+    expect(migrateV1ToV2({ ...noMorph, morph: { method: "vector" } })).toEqual({
+      ...noMorph,
+      version: 2,
+      morph: { method: "vector", steps: 9 },
+    });
+    expect(migrateV1ToV2({ ...noMorph, morph: { inbetweens: 0 } }).morph).toEqual({ steps: 1 });
+    expect(migrateV1ToV2({ ...noMorph, morph: { inbetweens: 200 } }).morph).toEqual({ steps: 201 });
+    // Not an object: left for the v2 schema to report at morph.
+    expect(migrateV1ToV2({ ...noMorph, morph: 5 }).morph).toBe(5);
+  });
+
+  it("v1 -> v2: an inbetweens that v1 refused is an issue at morph.inbetweens naming the value", () => {
+    for (const [bad, shown] of [
+      [-1, "-1"],
+      [201, "201"],
+      [2.5, "2.5"],
+      ["8", '"8"'],
+      [null, "null"],
+    ] as const) {
+      const issues = validateScene({ ...V1_FIXTURES.morph, morph: { inbetweens: bad } });
+      expect(issues).toEqual([
+        {
+          path: "morph.inbetweens",
+          message: `expected a whole number from 0 to 200 (version 1's in-betweens between two keyframes; version 2 calls it morph.steps = in-betweens + 1, the course's M) (got ${shown})`,
+        },
+      ]);
+    }
+  });
+
+  it("v1 files draw the same in-between times in v2 (k at j/(k+1) is M = k + 1 at j/M), to 1e-12", () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 0, max: 200 }),
+        fc.array(fc.double({ min: 0.001, max: 100, noNaN: true }), { minLength: 1, maxLength: 4 }),
+        (k, gaps) => {
+          const times = [0];
+          for (const gap of gaps) times.push(times[times.length - 1]! + gap);
+          const doc = {
+            ...V1_FIXTURES.morph,
+            keyframes: times.map((time) => ({ time, shape: V1_FIXTURES.morph.keyframes[0].shape })),
+            morph: { method: "linear", inbetweens: k },
+          };
+          const scene = parseScene(doc) as MorphScene;
+          expect(scene.morph.steps).toBe(k + 1);
+          // What version 1 drew: every keyframe, then k shapes at t_i + (t_{i+1} - t_i) j / (k + 1).
+          const v1Times: number[] = [];
+          times.forEach((time, i) => {
+            v1Times.push(time);
+            if (i + 1 < times.length)
+              for (let j = 1; j <= k; j++) v1Times.push(time + ((times[i + 1]! - time) * j) / (k + 1));
+          });
+          const v2Times = morphFrameTimes(scene).map((frame) => frame.time);
+          expect(v2Times.length).toBe(v1Times.length);
+          v2Times.forEach((t, i) => {
+            expect(Math.abs(t - v1Times[i]!)).toBeLessThanOrEqual(1e-12 * (1 + Math.abs(t)));
+          });
+        },
+      ),
+      { numRuns: 200 },
+    );
   });
 
   it("frozen v1 documents of every kind keep opening with their v1 meaning", () => {
@@ -115,10 +190,18 @@ describe("scene format migrations", () => {
     expect(motion.kind === "motion" && [motion.path.dimension, motion.motion.fps]).toEqual([3, 10]);
     expect(motion.kind === "motion" && motion.motion.profile).toEqual({ type: "sine" });
     const morph = parseScene(V1_FIXTURES.morph);
-    expect(morph.kind === "morph" && [morph.closed, morph.morph.method, morph.morph.inbetweens]).toEqual([
+    // v1's inbetweens = 3 (t = j/4, j = 1 … 3) is v2's steps M = 4 (t = j/M, j = 1 … M - 1).
+    expect(morph.kind === "morph" && [morph.closed, morph.morph.method, morph.morph.steps]).toEqual([
       true,
       "linear",
-      3,
+      4,
+    ]);
+    expect(morph.kind === "morph" && morphFrameTimes(morph)).toEqual([
+      { time: 0, keyframe: 0 },
+      { time: 0.25, keyframe: null },
+      { time: 0.5, keyframe: null },
+      { time: 0.75, keyframe: null },
+      { time: 1, keyframe: 1 },
     ]);
     const ffd = parseScene(V1_FIXTURES.ffd);
     expect(ffd.kind === "ffd" && ffd.lattice.divisions).toEqual([1, 2, 1]);
@@ -143,11 +226,11 @@ describe("scene format migrations", () => {
       {
         path: "version",
         message:
-          "this file is version 7; this animlab reads up to version 1 (a newer animlab wrote it: update animlab to open it) (got 7)",
+          "this file is version 7; this animlab reads up to version 2 (a newer animlab wrote it: update animlab to open it) (got 7)",
       },
     ]);
     expect(() => parseSceneText(JSON.stringify(future), "future.json")).toThrow(
-      /^future\.json: invalid scene: version: this file is version 7; this animlab reads up to version 1/,
+      /^future\.json: invalid scene: version: this file is version 7; this animlab reads up to version 2/,
     );
   });
 
@@ -162,13 +245,13 @@ describe("scene format migrations", () => {
       expect(validateScene({ ...V1_FIXTURES.path, version })).toEqual([
         {
           path: "version",
-          message: `not a scene format version: this animlab reads versions 1 to 1 (got ${shown})`,
+          message: `not a scene format version: this animlab reads versions 1 to 2 (got ${shown})`,
         },
       ]);
     }
     const { version: _, ...unversioned } = V1_FIXTURES.path;
     expect(validateScene(unversioned)).toEqual([
-      { path: "version", message: "Invalid input: expected 1 (missing)" },
+      { path: "version", message: "Invalid input: expected 2 (missing)" },
     ]);
     expect(validateScene({ ...V1_FIXTURES.path, version: "1" })[0]!.path).toBe("version");
     for (const input of [null, 3, "scene", [1, 2]]) {

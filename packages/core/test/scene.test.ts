@@ -43,7 +43,7 @@ const minimal = {
 describe("scene format v1", () => {
   it.each(examples)("accepts examples/%s", (file) => {
     const scene = parseSceneText(readFileSync(join(root, "examples", file), "utf8"), file);
-    expect(scene.version).toBe(1);
+    expect(scene.version).toBe(2); // the examples are written in format version 2 (issue 13: morph.steps)
     expect(scene.kind).toBe(file.split("-")[0]);
   });
 
@@ -124,9 +124,10 @@ describe("scene format v1", () => {
   });
 
   it("rejects wrong versions, kinds and curve types with the value named", () => {
-    expect(issuesOf({ ...minimal, version: 2 })[0]).toMatchObject({
+    // Version 2 is the current format (issue 13), so the first unknown version is 3.
+    expect(issuesOf({ ...minimal, version: 3 })[0]).toMatchObject({
       path: "version",
-      message: expect.stringMatching(/got 2/),
+      message: expect.stringMatching(/got 3/),
     });
     expect(issuesOf({ ...minimal, kind: "teapot" })[0]).toMatchObject({
       path: "kind",

@@ -46,18 +46,19 @@ test("the Morph lab shows the flipped pencil's onion skin: pink start, M grey in
   await openMorphLab(page);
   await expect(page).toHaveTitle(/Morph lab/);
   const view = page.getByTestId("morph-view");
-  // 2 keyframes + M = 8 in-betweens, closed outlines (polygons).
+  // 2 keyframes + M - 1 = 8 in-betweens (M = 9 steps), closed outlines (polygons).
   await expect(view.locator("polygon.curve")).toHaveCount(10);
   await expect(view.locator('polygon.curve[data-tag="keyframe 0"]')).toHaveAttribute("stroke", PINK);
   await expect(view.locator('polygon.curve[data-tag="keyframe 1"]')).toHaveAttribute("stroke", BLUE);
-  await expect(view.locator('polygon.curve[data-tag="t = 0.5"]')).toHaveCount(0); // M = 8: t = j / 9
+  await expect(view.locator('polygon.curve[data-tag="t = 0.5"]')).toHaveCount(0); // M = 9: t = j / 9
   await expect(view.locator('polygon.curve[data-tag^="t = "]')).toHaveCount(8);
   // The edit handles: the 11 points of keyframe 1 (the first keyframe is edited).
   await expect(view.locator("circle.control-point")).toHaveCount(11);
 
-  // M from the slider.
+  // M from the slider: M = 3 steps draw M - 1 = 2 in-betweens, at t = 1/3 and 2/3 (the course's
+  // t = j/M; before issue 13 the slider was the in-between count and 3 drew 3).
   await setRange(page.getByTestId("morph-inbetweens-range"), [3]);
-  await expect(view.locator('polygon.curve[data-tag^="t = "]')).toHaveCount(3);
+  await expect(view.locator('polygon.curve[data-tag^="t = "]')).toHaveCount(2);
 });
 
 test("linear collapses the flipped pencil at mid-time, vector keeps its area; the metrics agree", async ({

@@ -67,7 +67,7 @@ describe("onlyPointsMoved", () => {
 
   it("sends every other edit to core's parse: point counts, settings, display, keyframe times, new fields", () => {
     expect(onlyPointsMoved(scene, withKeyPointInserted(scene, 0, 1, [10, 10]))).toBe(false);
-    expect(onlyPointsMoved(scene, withMorph(scene, { inbetweens: 3 }))).toBe(false);
+    expect(onlyPointsMoved(scene, withMorph(scene, { steps: 3 }))).toBe(false);
     expect(onlyPointsMoved(scene, withDisplay(scene, { showPoints: false }))).toBe(false);
     const retimed = { ...scene, keyframes: scene.keyframes.map((k, i) => (i === 1 ? { ...k, time: 0 } : k)) };
     expect(onlyPointsMoved(scene, retimed)).toBe(false);

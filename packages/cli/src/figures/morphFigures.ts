@@ -75,7 +75,7 @@ export function morphSection(examples: string): FigureSection {
       kind: "picture",
       name: `morph/${name}-onion`,
       title: `${label}: linear, vector and intrinsic interpolation`,
-      caption: `${label} (${scene.title}): the start shape (pink), ${scene.morph.inbetweens} in-betweens (grey) and the end shape (blue) by linear, vector and intrinsic interpolation, side by side in one scale.`,
+      caption: `${label} (${scene.title}): the start shape (pink), the M − 1 = ${scene.morph.steps - 1} in-betweens at t = j/M, M = ${scene.morph.steps} (grey) and the end shape (blue) by linear, vector and intrinsic interpolation, side by side in one scale.`,
       draw: () => {
         const morphs = methodMorphs(scene, ONION);
         const view = sharedView(morphs, ONION);

@@ -27,19 +27,20 @@ export function buildSceneMorph(scene: MorphScene): Morph {
 }
 
 /**
- * The times of the pictures the course draws: every keyframe, and `inbetweens` shapes evenly
- * spaced strictly between each pair of consecutive keyframes (the course's t = j / M).
+ * The times of the pictures the course draws: every keyframe, and between keyframes k and k + 1
+ * (times t_k, t_{k+1}) the in-betweens at t = t_k + (t_{k+1} - t_k) * j / M for j = 1 … M − 1,
+ * M = `morph.steps` (the guide's loops: `for (j = 1; j < M; j++) t = (float) j / M;` for linear
+ * interpolation, j = 1 … M for vector, whose j = M is the next keyframe, listed once here).
  */
 export function morphFrameTimes(scene: MorphScene): { time: number; keyframe: number | null }[] {
   const out: { time: number; keyframe: number | null }[] = [];
   const { keyframes } = scene;
-  const m = scene.morph.inbetweens;
+  const m = scene.morph.steps;
   keyframes.forEach((key, k) => {
     out.push({ time: key.time, keyframe: k });
     if (k + 1 < keyframes.length) {
       const next = keyframes[k + 1]!.time;
-      for (let j = 1; j <= m; j++)
-        out.push({ time: key.time + ((next - key.time) * j) / (m + 1), keyframe: null });
+      for (let j = 1; j < m; j++) out.push({ time: key.time + ((next - key.time) * j) / m, keyframe: null });
     }
   });
   return out;

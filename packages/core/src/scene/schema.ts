@@ -5,13 +5,13 @@ import { MIN_PHASE } from "../timing/profiles.js";
 import { VelocityCurve } from "../timing/velocityCurve.js";
 
 /**
- * animlab scene format, version 1.
+ * animlab scene format, version 2 (version 1 files open through scene/migrations.ts).
  *
- * A scene file is JSON: `{ "version": 1, "kind": "path", ... }`. Objects are strict: an unknown
+ * A scene file is JSON: `{ "version": 2, "kind": "path", ... }`. Objects are strict: an unknown
  * field is an error that names it, never silently dropped. The JSON Schema for editors is
  * generated from these definitions (`animlab schema`, docs/scene.schema.json).
  */
-export const SCENE_FORMAT_VERSION = 1;
+export const SCENE_FORMAT_VERSION = 2;
 
 // No code generation: zod's JIT compiles object parsers with `new Function`, which a strict
 // Content-Security-Policy (the studio's: script-src 'self') refuses and reports as a violation.
@@ -357,6 +357,12 @@ export const motionSceneSchema = z.strictObject({
   display: motionDisplaySchema.default(motionDisplaySchema.parse({})),
 });
 
+/**
+ * Largest M (`morph.steps`): 201, so that version 1's largest in-between count (200, at
+ * t = j / 201) migrates to a valid file.
+ */
+export const MAX_MORPH_STEPS = 201;
+
 /** Smallest time between two keyframes (rates of change divide by it; docs/reliability.md). */
 export const MIN_KEYFRAME_GAP = 1e-9;
 
@@ -417,13 +423,15 @@ export const morphSchema = z.strictObject({
     .enum(["linear", "smooth"])
     .default("linear")
     .describe("Between more than two keyframes: piecewise linear, or a C1 spline through the key states."),
-  inbetweens: z
+  steps: z
     .number()
     .int()
-    .min(0)
-    .max(200)
-    .default(8)
-    .describe("The course's M: shapes drawn between two keyframes."),
+    .min(1)
+    .max(MAX_MORPH_STEPS)
+    .default(9)
+    .describe(
+      "The course's M: each pair of keyframes is cut into M equal time steps; the in-betweens are drawn at t = j/M for j = 1 ... M-1 (M - 1 shapes between the two keyframes, j = M is the next keyframe), as the guide's loops compute t = j/M. Default 9: 8 in-betweens. (Version 1 files had inbetweens = M - 1; they are migrated.)",
+    ),
   fps: z.number().int().min(1).max(240).default(24),
   correspondence: z
     .strictObject({

@@ -1,4 +1,4 @@
-import type { MorphMethodName, MorphScene } from "@animlab/core";
+import { MAX_MORPH_STEPS, type MorphMethodName, type MorphScene } from "@animlab/core";
 import { el } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
 import { hiddenFileInput } from "../ui/fileInput.js";
@@ -93,14 +93,14 @@ export class MorphSettingsPanel {
     });
     this.inbetweens = new SliderField({
       testId: "morph-inbetweens",
-      label: "In-betweens M",
-      min: 0,
+      label: "Steps M",
+      min: 1,
       max: 30,
       step: 1,
-      numberMax: 200,
-      hint: "Shapes drawn between two keyframes (the onion skin)",
-      onInput: (inbetweens) =>
-        actions.edit("In-betweens", (s) => withMorph(s, { inbetweens }), { mergeKey: "morph-inbetweens" }),
+      numberMax: MAX_MORPH_STEPS,
+      hint: "The course's M: in-betweens at t = j/M, j = 1 … M − 1 (M − 1 shapes between two keyframes, the onion skin)",
+      onInput: (steps) =>
+        actions.edit("Steps M", (s) => withMorph(s, { steps }), { mergeKey: "morph-inbetweens" }),
       onEnd: () => actions.store.closeGroup(),
     });
     this.anchor = new SelectField({
@@ -230,7 +230,7 @@ export class MorphSettingsPanel {
     this.keyframe.setValue(String(key));
     const { morph, display } = scene;
     this.method.setValue(morph.method);
-    this.inbetweens.setValue(morph.inbetweens);
+    this.inbetweens.setValue(morph.steps);
     this.anchor.setValue(typeof morph.anchor === "number" ? "first" : morph.anchor);
     this.turn.setValue(morph.turn);
     this.correspondence.setValue(morph.correspondence.mode);
