@@ -64,7 +64,7 @@ test("reload restores the edited scene from localStorage", async ({ studio: page
   expect(await circleCentre(page.locator('circle.control-point[data-index="1"]'))).toEqual(moved);
   expect(await page.locator("polyline.curve").getAttribute("points")).toBe(curve);
   const saved = await page.evaluate(() => JSON.parse(localStorage.getItem("animlab.scene.v1") ?? "null"));
-  expect(saved.version).toBe(1);
+  expect(saved.version).toBe(2); // scene format version 2 since issue 13 (morph.steps)
   expect(saved.path.points[1]).not.toEqual([110, 260]);
 });
 

@@ -82,7 +82,8 @@ test("Save downloads the scene as <title>.json, which opens again", async ({ stu
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save").click()]);
   expect(download.suggestedFilename()).toBe("lab-2-figure-3-τ-sweep.json");
   const scene = JSON.parse(await readFile((await download.path())!, "utf8"));
-  expect(scene).toMatchObject({ version: 1, kind: "path", title: "Lab 2: figure 3 / τ sweep" });
+  // Version 2: the scene format since issue 13 (morph.steps, the course's M).
+  expect(scene).toMatchObject({ version: 2, kind: "path", title: "Lab 2: figure 3 / τ sweep" });
   expect(scene.path.points).toHaveLength(8);
   // The examples' relative "$schema" would not resolve beside the saved file: it is left out.
   expect(scene).not.toHaveProperty("$schema");
