@@ -121,6 +121,15 @@ export {
 } from "./morph/correspondence.js";
 export { cyclicCorrelation, fftInPlace } from "./morph/fft.js";
 export {
+  type InterpolatePathsOptions,
+  interpolatePaths,
+  type PathMorphOutline,
+  type PathShape,
+  pathMorph,
+  pathMorphData,
+  pathMorphPoints,
+} from "./morph/interpolatePaths.js";
+export {
   Morph,
   type MorphFrame,
   type MorphKeyframeInput,
