@@ -4,7 +4,9 @@ import type { LabStartup } from "../labs/labContext.js";
 import { LAB_FACTORIES } from "../labs/registry.js";
 import { LAB_KINDS, type LabKind } from "../state/editableScene.js";
 import { readOpenLab } from "../state/openLabMemory.js";
+import { LAB_TITLES, studioPersistence } from "../state/persistence.js";
 import { browserStorage, localStorageIfAllowed } from "../state/storage.js";
+import { askConflict } from "../ui/conflictDialog.js";
 import { el } from "../ui/dom.js";
 import { installFileDrop } from "../ui/fileDrop.js";
 import { FirstStepHint } from "../ui/firstStepHint.js";
@@ -12,8 +14,11 @@ import { LabSwitcher } from "../ui/labSwitcher.js";
 import { PanelDrawer } from "../ui/panelDrawer.js";
 import { installShortcuts, ShortcutsSheet } from "../ui/shortcuts.js";
 import { errorMessage, StatusBar } from "../ui/statusBar.js";
+import { StorageWarning } from "../ui/storageWarning.js";
 import { Toolbar } from "../ui/toolbar.js";
-import { StudioCommands } from "./studioCommands.js";
+import { VersionsPanel } from "../ui/versionsPanel.js";
+import { PersistentCommands } from "./persistentCommands.js";
+import { installUnloadGuard } from "./unloadGuard.js";
 
 const WORKSPACE_ID = "lab-workspace";
 
@@ -31,10 +36,13 @@ export function startStudio(root: HTMLElement): void {
 
   const { examples, errors } = loadExamples();
   const storage = browserStorage();
+  // Tabs, versions, crashes and refused storage (issue 18): state/persistence.ts.
+  const persistence = studioPersistence();
+  persistence.resolveConflict = askConflict;
   const startups: LabStartup[] = LAB_FACTORIES.map((create) => create({ status, storage, examples }));
   const labs = startups.map((startup) => startup.lab);
   const initial: LabKind = (storage && readOpenLab(storage, LAB_KINDS)) || "path";
-  const commands = new StudioCommands(labs, initial, status, storage);
+  const commands = new PersistentCommands(persistence, labs, initial, status, storage);
 
   const titleOf = (kind: LabKind) => labs.find((lab) => lab.kind === kind)?.title ?? kind;
   const switcher = new LabSwitcher(labs, WORKSPACE_ID, (kind) => commands.switchTo(kind));
@@ -70,9 +78,39 @@ export function startStudio(root: HTMLElement): void {
     attrs: { type: "button", "aria-label": "Keyboard shortcuts", title: "Keyboard shortcuts (?)" },
   });
   help.addEventListener("click", () => sheet.show());
-  const toolbar = new Toolbar(commands, examples, switcher.element, titleOf, [drawer.toggle, help]);
+  const versionsButton = el("button", {
+    className: "button versions-button",
+    text: "Versions…",
+    testId: "versions-button",
+    attrs: { type: "button", title: "Earlier states of this lab's scene, to look at or restore" },
+  });
+  const toolbar = new Toolbar(commands, examples, switcher.element, titleOf, [
+    versionsButton,
+    drawer.toggle,
+    help,
+  ]);
   const layout = el("div", { className: "studio" }, [toolbar.element, workspace]);
-  root.replaceChildren(layout);
+  const storageWarning = new StorageWarning(() => commands.save());
+  root.replaceChildren(layout, storageWarning.element);
+  if (persistence.versions) {
+    const panel = new VersionsPanel(persistence.versions, (_kind, text, from) => {
+      try {
+        commands.load(JSON.parse(text), from);
+      } catch (error) {
+        status.error(`Could not restore ${from}: ${errorMessage(error)}`);
+      }
+    });
+    versionsButton.addEventListener("click", () => {
+      void panel.show(commands.lab.kind, commands.lab.title);
+    });
+    persistence.versions.failed.on((error) => status.warning(error.message));
+  } else versionsButton.hidden = true;
+  persistence.health.on(({ ok, lab, error }) => {
+    if (!ok) storageWarning.show(error?.message ?? `the ${LAB_TITLES[lab]}'s save was refused`);
+    else if (!persistence.storageFailing) storageWarning.hide();
+  });
+  persistence.followed.on((kind) => status.info(`The ${LAB_TITLES[kind]} shows what another tab saved.`));
+  installUnloadGuard(persistence);
   installShortcuts(commands, sheet);
   installFileDrop(document.body, commands);
 

@@ -77,6 +77,11 @@ export class StudioCommands {
     this.load(scene, file.name);
   }
 
+  /** Open…: asks for a file; here with `fallback` (the file input), see PersistentCommands. */
+  chooseFile(fallback: () => void): void {
+    fallback();
+  }
+
   undo(): void {
     this.current.commands.undo();
   }

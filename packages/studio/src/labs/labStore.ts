@@ -2,6 +2,7 @@ import type { Scene } from "@animlab/core";
 import { defaultExample } from "../examples.js";
 import { Autosave, type Restored, restoreAutosave } from "../state/autosave.js";
 import type { LabKind } from "../state/editableScene.js";
+import { LAB_TITLES, studioPersistence } from "../state/persistence.js";
 import type { SceneModel } from "../state/sceneModel.js";
 import { SceneStore } from "../state/sceneStore.js";
 import type { LabContext, LabStartup } from "./labContext.js";
@@ -9,7 +10,8 @@ import type { LabContext, LabStartup } from "./labContext.js";
 /**
  * A lab's store on its starting scene: the autosaved one when core accepts it, else the lab's
  * default example, else `minimal` (should the bundled examples be unusable). Autosave is on
- * when the browser allows IndexedDB or localStorage (state/storage.ts).
+ * when the browser allows IndexedDB or localStorage (state/storage.ts): revisioned, shared
+ * with the other tabs, with a version history (state/autosave.ts, state/persistence.ts).
  */
 export function createLabStore<S extends Scene & { kind: LabKind }>(
   model: SceneModel<S>,
@@ -26,7 +28,26 @@ export function createLabStore<S extends Scene & { kind: LabKind }>(
     initial = { scene, view: model.fittedView(scene) };
   }
   const store = new SceneStore(initial, model);
-  if (storage) new Autosave(store, storage, (error) => status.error(error.message));
+  if (storage) {
+    const persistence = studioPersistence();
+    const kind: LabKind = model.kind;
+    const autosave = new Autosave(
+      store,
+      storage,
+      {
+        labTitle: LAB_TITLES[kind],
+        onError: (error) => status.error(error.message),
+        onStorageHealth: (ok, error) =>
+          persistence.health.emit({ ok, lab: kind, ...(error ? { error } : {}) }),
+        onFollowed: () => persistence.followed.emit(kind),
+        tabs: persistence.tabs,
+        versions: persistence.versions,
+        resolveConflict: (conflict) => persistence.resolveConflict(conflict),
+      },
+      restored.kind === "restored" ? restored.text : null,
+    );
+    persistence.register(kind, autosave as unknown as Autosave<Scene>);
+  }
   return {
     store,
     restored:

@@ -1,7 +1,10 @@
 import type { Scene, ViewTransform } from "@animlab/core";
-import { IndexedDbStorage } from "./indexedDbStorage.js";
+import { type AutosaveRevision, parseRevision, revisionKey, textDigest } from "./autosaveRecord.js";
+import { type GuardedOutcome, IndexedDbStorage } from "./indexedDbStorage.js";
 import type { SceneModel } from "./sceneModel.js";
 import type { SceneStore, Snapshot } from "./sceneStore.js";
+import { type SaveNotice, TAB_ID, type TabSync } from "./tabSync.js";
+import type { NewVersion, VersionHistory } from "./versionHistory.js";
 
 /**
  * Storage key of a lab's autosaved scene (core's scene format v1, as JSON). The Path lab
@@ -18,7 +21,7 @@ export function viewStorageKey(kind: Scene["kind"]): string {
 
 export type Restored<S extends Scene> =
   | { kind: "none" }
-  | { kind: "restored"; scene: S; view: ViewTransform | undefined }
+  | { kind: "restored"; scene: S; view: ViewTransform | undefined; text: string }
   | { kind: "invalid"; error: Error };
 
 /** A lab's autosaved scene, if there is one and core accepts it. */
@@ -41,7 +44,7 @@ export function restoreAutosave<S extends Scene>(storage: Storage, model: SceneM
   }
   try {
     const scene = model.parse(json, "autosaved scene");
-    return { kind: "restored", scene, view: readView(storage.getItem(viewStorageKey(model.kind))) };
+    return { kind: "restored", scene, view: readView(storage.getItem(viewStorageKey(model.kind))), text };
   } catch (error) {
     return { kind: "invalid", error: asError(error) };
   }
@@ -62,28 +65,98 @@ function readView(text: string | null): ViewTransform | undefined {
   }
 }
 
+/** What the user chose when another tab saved over this tab's unsaved changes. */
+export type ConflictChoice = "theirs" | "mine" | "both";
+
+/** Another tab's save that met this tab's unsaved changes (the user is asked what to keep). */
+export interface AutosaveConflict {
+  readonly labTitle: string;
+  /** When the other tab saved (ms since the epoch). */
+  readonly theirsSavedAt: number;
+}
+
+export interface AutosaveOptions {
+  /** "Path lab": named in the conflict question. */
+  readonly labTitle: string;
+  /** Something the user should know that is not about storage (an unreadable other tab's scene). */
+  readonly onError: (error: Error) => void;
+  /** Storage stopped (false, with why) or started again (true) taking this lab's saves. */
+  readonly onStorageHealth?: (ok: boolean, error?: Error) => void;
+  /** This tab took another tab's save (it had not edited since). */
+  readonly onFollowed?: () => void;
+  readonly tabs?: TabSync | null;
+  readonly versions?: VersionHistory | null;
+  /** Asks the user; without it, both are kept (theirs shown, mine a pinned version). */
+  readonly resolveConflict?: (conflict: AutosaveConflict) => Promise<ConflictChoice>;
+  readonly delayMs?: number;
+}
+
+/** A save as stored: the scene text, its view text and revision. */
+interface Head {
+  readonly scene: string;
+  readonly view: string | null;
+  readonly revision: AutosaveRevision;
+}
+
 /**
- * Writes a lab's scene to the studio's storage (IndexedDB with a localStorage mirror, see
- * state/indexedDbStorage.ts) after every change, debounced by 250 ms, and at once when the page
- * is hidden or unloaded: a reload loses nothing, a crash at most the last 250 ms.
+ * Writes a lab's scene to the studio's storage after every change (debounced by 250 ms; at once
+ * when the page is hidden or unloaded), as revisions shared by every tab of the browser:
+ *
+ * - every save carries the next revision of the lab and is written only if the stored revision
+ *   is still the one this tab's scene came from (IndexedDbStorage.writeGuarded, one
+ *   transaction with the scene); so no tab overwrites a save it has not seen;
+ * - every save is announced to the other tabs (tabSync.ts); a tab that has not edited since
+ *   its last save follows (takes the new scene as an undo step); a tab with unsaved changes,
+ *   or whose write met a newer revision, asks the user: take theirs, keep mine (theirs is
+ *   kept as a version) or keep both (mine becomes a pinned version, theirs is shown);
+ * - every distinct saved state is kept in the lab's version history (versionHistory.ts).
+ *
+ * If storage refuses (quota, private mode), the scene stays in memory, `onStorageHealth(false)`
+ * tells the studio, and the next change or page hide tries again.
  */
 export class Autosave<S extends Scene> {
   private timer: number | undefined;
   private pending: Snapshot<S> | undefined;
   private readonly sceneKey: string;
   private readonly viewKey: string;
+  private readonly revKey: string;
+  /** The stored revision this tab's scene comes from. */
+  private base: number;
+  /** The scene text at `base` (null: nothing of this tab's is known to be stored). */
+  private savedScene: string | null;
+  private savedView: string | null = null;
+  /** Another tab's save waiting for the user's choice (autosave pauses meanwhile). */
+  private conflict: Head | null = null;
+  private failing = false;
+  private readonly delayMs: number;
 
   constructor(
-    store: SceneStore<S>,
+    private readonly store: SceneStore<S>,
     private readonly storage: Storage,
-    private readonly onError: (error: Error) => void,
-    private readonly delayMs = 250,
+    private readonly options: AutosaveOptions,
+    restoredScene: string | null = null,
   ) {
+    this.delayMs = options.delayMs ?? 250;
     this.sceneKey = sceneStorageKey(store.model.kind);
     this.viewKey = viewStorageKey(store.model.kind);
+    this.revKey = revisionKey(this.sceneKey);
+    this.base = parseRevision(readItem(storage, this.revKey))?.rev ?? 0;
+    this.savedScene = restoredScene;
+    this.savedView = readItem(storage, this.viewKey);
     store.changed.on((snapshot) => this.schedule(snapshot));
-    if (storage instanceof IndexedDbStorage)
-      storage.failed.on((error) => this.onError(new Error(`Autosave failed: ${error.message}`)));
+    if (storage instanceof IndexedDbStorage) {
+      storage.failed.on((error) => this.health(false, error));
+      // A copy that lost at start-up (another tab's unconfirmed save) is kept as a version.
+      for (const copy of storage.displaced)
+        if (copy.key === this.sceneKey)
+          this.keep({
+            scene: copy.scene,
+            view: null,
+            label: "Not restored at start-up (an older copy)",
+            pinned: true,
+          });
+    }
+    options.tabs?.received.on((notice) => this.received(notice));
     const flush = () => this.flush();
     window.addEventListener("pagehide", flush);
     window.addEventListener("beforeunload", flush);
@@ -92,9 +165,38 @@ export class Autosave<S extends Scene> {
     });
   }
 
+  /** The latest change has not been written yet. */
+  get dirty(): boolean {
+    return this.pending !== undefined;
+  }
+
+  /**
+   * Closing the tab now could lose work: a conflict is waiting for the user, or storage refused
+   * the last save (the scene lives in this tab only).
+   */
+  get atRisk(): boolean {
+    return this.conflict !== null || (this.failing && this.savedScene !== this.currentSceneText());
+  }
+
+  /** Storage refuses this lab's saves. */
+  get storageFailing(): boolean {
+    return this.failing;
+  }
+
+  /** The stored revision this tab's scene comes from (0 before the first save). */
+  get revision(): number {
+    return this.base;
+  }
+
+  /** Keeps the current state as a version (e.g. before a file is opened over it). */
+  keepCurrent(label: string): Promise<string | null> {
+    const { scene, view } = this.store.snapshot;
+    return this.keep({ scene: JSON.stringify(scene), view: JSON.stringify(view), label, pinned: true });
+  }
+
   private schedule(snapshot: Snapshot<S>): void {
     this.pending = snapshot;
-    if (this.timer !== undefined) return;
+    if (this.timer !== undefined || this.conflict) return;
     this.timer = window.setTimeout(() => this.flush(), this.delayMs);
   }
 
@@ -102,20 +204,228 @@ export class Autosave<S extends Scene> {
     if (this.timer !== undefined) window.clearTimeout(this.timer);
     this.timer = undefined;
     const snapshot = this.pending;
+    if (!snapshot || this.conflict) return; // a conflict keeps the change until the user chooses
     this.pending = undefined;
-    if (!snapshot) return;
+    const scene = JSON.stringify(snapshot.scene);
+    const view = JSON.stringify(snapshot.view);
+    if (scene === this.savedScene) {
+      if (view !== this.savedView) this.writeView(view);
+      return;
+    }
+    const revision: AutosaveRevision = {
+      rev: this.base + 1,
+      tab: TAB_ID,
+      savedAt: Date.now(),
+      digest: textDigest(scene),
+    };
+    const expectedRev = this.base;
+    this.base = revision.rev;
+    this.savedScene = scene;
+    this.savedView = view;
+    const values: [string, string][] = [
+      [this.revKey, JSON.stringify(revision)],
+      [this.sceneKey, scene],
+      [this.viewKey, view],
+    ];
+    void this.write(values, expectedRev).then((outcome) =>
+      this.settle(outcome, { scene, view, revision }, snapshot),
+    );
+  }
+
+  private write(values: readonly [string, string][], expectedRev: number): Promise<GuardedOutcome> {
+    const { storage } = this;
+    if (storage instanceof IndexedDbStorage)
+      return storage.writeGuarded(values, { key: this.revKey, expectedRev, sceneKey: this.sceneKey });
+    // localStorage alone: its value is shared by the tabs, so read the revision, then write.
     try {
-      this.storage.setItem(this.sceneKey, JSON.stringify(snapshot.scene));
-      this.storage.setItem(this.viewKey, JSON.stringify(snapshot.view));
+      const stored = parseRevision(storage.getItem(this.revKey));
+      if ((stored?.rev ?? 0) !== expectedRev)
+        return Promise.resolve({
+          kind: "conflict",
+          scene: storage.getItem(this.sceneKey) ?? "",
+          revision: stored,
+        });
+      for (const [key, value] of values) storage.setItem(key, value);
+      return Promise.resolve({ kind: "written" });
     } catch (error) {
-      this.onError(new Error(`Autosave failed: ${asError(error).message}`));
+      return Promise.resolve({
+        kind: "failed",
+        error: new Error(`localStorage write failed: ${describe(error)}`),
+      });
     }
   }
 
-  /** Whether the latest change has not been written yet. */
-  get dirty(): boolean {
-    return this.pending !== undefined;
+  private settle(outcome: GuardedOutcome, head: Head, snapshot: Snapshot<S>): void {
+    if (outcome.kind === "written") {
+      this.health(true);
+      this.options.tabs?.announce({
+        key: this.sceneKey,
+        scene: head.scene,
+        view: head.view,
+        revision: JSON.stringify(head.revision),
+      });
+      this.keep({ scene: head.scene, view: head.view });
+      return;
+    }
+    if (outcome.kind === "failed") {
+      if (this.base === head.revision.rev) {
+        this.base = head.revision.rev - 1;
+        this.savedScene = null; // the next change (or page hide) writes again
+      }
+      if (!this.pending) this.pending = snapshot;
+      this.health(false, outcome.error);
+      return;
+    }
+    const theirs = outcome.revision;
+    if (theirs && theirs.tab === TAB_ID && theirs.digest === head.revision.digest) return; // ours after all
+    if (!theirs) {
+      this.options.onError(
+        new Error(`The ${this.options.labTitle}'s stored revision is unreadable; saving again.`),
+      );
+      return;
+    }
+    const stored: Head = { scene: outcome.scene, view: null, revision: theirs };
+    // The map and the mirror hold our refused save: put the stored one back.
+    if (this.storage instanceof IndexedDbStorage)
+      this.storage.adopt([
+        [this.revKey, JSON.stringify(theirs)],
+        [this.sceneKey, stored.scene],
+      ]);
+    this.open(stored);
   }
+
+  /** Another tab saved a lab. */
+  private received(notice: SaveNotice): void {
+    if (notice.key !== this.sceneKey) return;
+    const revision = parseRevision(notice.revision);
+    if (!revision || revision.rev <= this.base) return; // an older save, or one we know
+    const theirs: Head = { scene: notice.scene, view: notice.view, revision };
+    if (this.storage instanceof IndexedDbStorage)
+      this.storage.adopt([
+        [this.revKey, notice.revision],
+        [this.sceneKey, notice.scene],
+        ...(notice.view !== null ? ([[this.viewKey, notice.view]] as [string, string][]) : []),
+      ]);
+    if (this.conflict) {
+      this.conflict = theirs; // the user's choice applies to the newest of theirs
+      return;
+    }
+    const edited = this.pending !== undefined && JSON.stringify(this.pending.scene) !== this.savedScene;
+    if (edited) this.open(theirs);
+    else this.follow(theirs);
+  }
+
+  /** Takes `theirs` as this tab's scene (an undo step), as saved: nothing is written back. */
+  private follow(theirs: Head): boolean {
+    this.base = theirs.revision.rev;
+    this.savedScene = theirs.scene;
+    this.pending = undefined;
+    if (this.timer !== undefined) window.clearTimeout(this.timer);
+    this.timer = undefined;
+    let json: unknown;
+    try {
+      json = JSON.parse(theirs.scene);
+    } catch (error) {
+      this.options.onError(
+        new Error(`Another tab's ${this.options.labTitle} scene is not JSON: ${describe(error)}`),
+      );
+      return false;
+    }
+    const result = this.store.propose(json);
+    if (!result.ok) {
+      this.options.onError(
+        new Error(`Another tab's ${this.options.labTitle} scene was refused: ${result.error.message}`),
+      );
+      return false;
+    }
+    this.pending = undefined; // the change the proposal scheduled is the stored scene
+    this.options.onFollowed?.();
+    return true;
+  }
+
+  private open(theirs: Head): void {
+    if (this.timer !== undefined) window.clearTimeout(this.timer);
+    this.timer = undefined;
+    if (!this.pending) this.pending = this.store.snapshot;
+    this.conflict = theirs;
+    // Kept at once: closing the tab before answering loses nothing either.
+    const mine = this.store.snapshot;
+    void this.keep({
+      scene: JSON.stringify(mine.scene),
+      view: JSON.stringify(mine.view),
+      label: "This tab's changes when another tab saved",
+      pinned: true,
+    });
+    const ask =
+      this.options.resolveConflict?.({
+        labTitle: this.options.labTitle,
+        theirsSavedAt: theirs.revision.savedAt,
+      }) ?? Promise.resolve<ConflictChoice>("both");
+    void ask.then((choice) => this.choose(choice));
+  }
+
+  private choose(choice: ConflictChoice): void {
+    const theirs = this.conflict;
+    if (!theirs) return;
+    this.conflict = null;
+    const mine = this.store.snapshot;
+    const mineText = { scene: JSON.stringify(mine.scene), view: JSON.stringify(mine.view) };
+    this.base = theirs.revision.rev;
+    this.savedScene = theirs.scene;
+    if (choice === "mine") {
+      this.keep({
+        scene: theirs.scene,
+        view: theirs.view,
+        label: "The other tab's version (you kept yours)",
+        pinned: true,
+      });
+      this.pending = mine;
+      this.flush();
+      return;
+    }
+    if (choice === "both") this.keep({ ...mineText, label: "Your copy (you kept both)", pinned: true });
+    if (!this.follow(theirs)) {
+      this.pending = mine; // theirs unreadable: keep mine
+      this.flush();
+    }
+  }
+
+  private writeView(view: string): void {
+    try {
+      this.storage.setItem(this.viewKey, view);
+      this.savedView = view;
+    } catch (error) {
+      this.health(false, new Error(`Saving the view failed: ${describe(error)}`));
+    }
+  }
+
+  private keep(version: NewVersion): Promise<string | null> {
+    return this.options.versions?.add(this.store.model.kind, version) ?? Promise.resolve(null);
+  }
+
+  private health(ok: boolean, error?: Error): void {
+    if (ok === !this.failing) return;
+    this.failing = !ok;
+    this.options.onStorageHealth?.(ok, error);
+  }
+
+  private currentSceneText(): string {
+    return JSON.stringify(this.store.scene);
+  }
+}
+
+function readItem(storage: Storage, key: string): string | null {
+  try {
+    return storage.getItem(key);
+  } catch {
+    return null;
+  }
+}
+
+function describe(error: unknown): string {
+  if (typeof DOMException !== "undefined" && error instanceof DOMException)
+    return `${error.name}: ${error.message}`;
+  return error instanceof Error ? error.message : String(error);
 }
 
 function asError(error: unknown): Error {

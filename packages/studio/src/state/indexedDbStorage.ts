@@ -1,4 +1,11 @@
 import { createStore, delMany, entries, setMany, type UseStore } from "idb-keyval";
+import {
+  type AutosaveRevision,
+  chooseStartupCopy,
+  parseRevision,
+  revisionKey,
+  type StoredCopy,
+} from "./autosaveRecord.js";
 import { Emitter } from "./emitter.js";
 
 /** The studio's IndexedDB database and object store (idb-keyval): one record per key. */
@@ -10,6 +17,26 @@ export const MIGRATED_MARKER = "animlab.migrated-from-localStorage.v1";
 const STUDIO_PREFIX = "animlab.";
 /** How long start-up waits for IndexedDB before it falls back to localStorage. */
 const OPEN_TIMEOUT_MS = 3000;
+
+/** What a guarded (compare-and-set) write found. */
+export type GuardedOutcome =
+  | { readonly kind: "written" }
+  /** Another tab saved first: its scene text and revision (nothing of ours was written). */
+  | { readonly kind: "conflict"; readonly scene: string; readonly revision: AutosaveRevision | undefined }
+  | { readonly kind: "failed"; readonly error: Error };
+
+/** The condition of a guarded write: the revision stored under `key` is still `expectedRev`. */
+export interface WriteGuard {
+  readonly key: string;
+  readonly expectedRev: number;
+  /** The key whose stored text a conflict reports (the scene of that revision). */
+  readonly sceneKey: string;
+}
+
+/** A copy that lost at start-up to the other store's (see chooseStartupCopy), kept as a version. */
+export interface DisplacedCopy extends StoredCopy {
+  readonly key: string;
+}
 
 /**
  * A synchronous Storage whose store of record is IndexedDB.
@@ -34,6 +61,8 @@ export class IndexedDbStorage implements Storage {
     private readonly store: UseStore,
     private readonly items: Map<string, string>,
     private readonly mirror: Storage | null,
+    /** Copies that lost at start-up (the caller keeps them as versions). */
+    readonly displaced: readonly DisplacedCopy[] = [],
   ) {}
 
   get length(): number {
@@ -64,6 +93,79 @@ export class IndexedDbStorage implements Storage {
   clear(): void {
     const keys = [...this.items.keys()];
     for (const key of keys) this.removeItem(key);
+  }
+
+  /**
+   * Writes `values` (e.g. a scene, its revision and its view) in ONE IndexedDB transaction, and
+   * only if the revision stored under `guard.key` is still `guard.expectedRev` when the
+   * transaction runs: IndexedDB runs the read-write transactions of every tab on one store one
+   * after another, so two tabs can never both write over the same revision. The map and the
+   * localStorage mirror are updated at once (a reload straight after keeps the save); on a
+   * conflict the caller puts the winner back with {@link adopt}.
+   */
+  writeGuarded(values: readonly (readonly [string, string])[], guard: WriteGuard): Promise<GuardedOutcome> {
+    for (const [key, value] of values) {
+      this.items.set(key, value);
+      this.writeMirror(key, value);
+    }
+    let outcome: GuardedOutcome = { kind: "written" };
+    this.pendingWrites++;
+    const run = this.queue.then(() =>
+      this.store(
+        "readwrite",
+        (objects) =>
+          new Promise<GuardedOutcome>((resolve) => {
+            const tx = objects.transaction;
+            let result: GuardedOutcome = { kind: "written" };
+            const stored = objects.get(guard.key);
+            stored.onsuccess = () => {
+              const revision = parseRevision(asText(stored.result));
+              const storedRev = revision?.rev ?? 0;
+              if (storedRev !== guard.expectedRev) {
+                const scene = objects.get(guard.sceneKey);
+                scene.onsuccess = () => {
+                  result = { kind: "conflict", scene: asText(scene.result) ?? "", revision };
+                };
+                return;
+              }
+              for (const [key, value] of values) objects.put(value, key);
+            };
+            tx.oncomplete = () => resolve(result);
+            tx.onabort = tx.onerror = () =>
+              resolve({
+                kind: "failed",
+                error: new Error(`IndexedDB write failed: ${describeError(tx.error)}`),
+              });
+          }),
+      ).catch(
+        (error: unknown): GuardedOutcome => ({
+          kind: "failed",
+          error: new Error(`IndexedDB write failed: ${describeError(error)}`),
+        }),
+      ),
+    );
+    this.queue = run
+      .then(
+        (result) => {
+          outcome = result;
+        },
+        () => undefined,
+      )
+      .finally(() => {
+        this.pendingWrites--;
+      });
+    return this.queue.then(() => outcome);
+  }
+
+  /**
+   * Takes values another tab has written (its broadcast, or a conflict's winner) into the map
+   * and the localStorage mirror, without writing them to IndexedDB again.
+   */
+  adopt(values: readonly (readonly [string, string])[]): void {
+    for (const [key, value] of values) {
+      this.items.set(key, value);
+      this.writeMirror(key, value);
+    }
   }
 
   /** Resolves when every write made so far is committed to IndexedDB. */
@@ -105,6 +207,17 @@ export class IndexedDbStorage implements Storage {
 
 function asError(error: unknown): Error {
   return error instanceof Error ? error : new Error(String(error));
+}
+
+/** "QuotaExceededError: …" for a DOMException, else the message. */
+function describeError(error: unknown): string {
+  if (error instanceof DOMException) return `${error.name}: ${error.message}`;
+  return asError(error).message;
+}
+
+function asText(value: unknown): string | undefined {
+  if (value === undefined || value === null) return undefined;
+  return typeof value === "string" ? value : String(value);
 }
 
 function timeout(ms: number): Promise<never> {
@@ -154,7 +267,30 @@ export async function openIndexedDbStorage(
         items.set(key, typeof value === "string" ? value : String(value));
     }
     const newer: [IDBValidKey, string][] = [];
-    for (const [key, value] of studioEntries(mirror)) {
+    const mirrored = new Map(studioEntries(mirror));
+    const displaced: DisplacedCopy[] = [];
+    const revisioned = new Set<string>();
+    for (const key of new Set([...items.keys(), ...mirrored.keys()])) {
+      const rev = revisionKey(key);
+      if (!items.has(rev) && !mirrored.has(rev)) continue;
+      // A scene with revisions: the copy of higher standing wins (autosaveRecord.ts).
+      revisioned.add(key).add(rev);
+      const copy = (from: Map<string, string>): StoredCopy | undefined => {
+        const scene = from.get(key);
+        return scene === undefined ? undefined : { scene, revision: parseRevision(from.get(rev)) };
+      };
+      const { chosen, displaced: loser } = chooseStartupCopy(copy(items), copy(mirrored));
+      if (loser) displaced.push({ key, ...loser });
+      if (chosen !== "mirror") continue;
+      for (const k of [key, rev]) {
+        const value = mirrored.get(k);
+        if (value === undefined || items.get(k) === value) continue;
+        items.set(k, value);
+        newer.push([k, value]);
+      }
+    }
+    for (const [key, value] of mirrored) {
+      if (revisioned.has(key)) continue;
       if (items.get(key) !== value) {
         items.set(key, value);
         newer.push([key, value]);
@@ -162,7 +298,13 @@ export async function openIndexedDbStorage(
     }
     if (!migrated) newer.push([MIGRATED_MARKER, new Date().toISOString()]);
     if (newer.length > 0) await setMany(newer, store);
-    return new IndexedDbStorage(store, items, mirror);
+    // The mirror follows the chosen copies (a displaced mirror copy is never chosen later).
+    const result = new IndexedDbStorage(store, items, mirror, displaced);
+    for (const key of revisioned) {
+      const value = items.get(key);
+      if (value !== undefined && mirrored.get(key) !== value) result.adopt([[key, value]]);
+    }
+    return result;
   } catch {
     return null;
   }

@@ -82,7 +82,7 @@ export class Toolbar {
         group("Scene", [
           menu,
           button("open", "Open…", "Open a scene file (.json); you can also drop one on the page", () =>
-            fileInput.click(),
+            actions.chooseFile(() => fileInput.click()),
           ),
           fileInput,
           button("save", "Save", "Download the scene as JSON", () => actions.save()),

@@ -1,0 +1,14 @@
+import type { StudioPersistence } from "../state/persistence.js";
+
+/**
+ * Asks before the tab closes or reloads when that would lose work: a lab's conflict with
+ * another tab is unanswered, or storage refused a save (the work is only in this tab). With
+ * autosave working nothing is lost on close, so the browser is not asked to prompt.
+ */
+export function installUnloadGuard(persistence: StudioPersistence): void {
+  window.addEventListener("beforeunload", (event) => {
+    if (!persistence.atRisk) return;
+    event.preventDefault();
+    event.returnValue = ""; // older Chromium prompts only with returnValue set
+  });
+}
