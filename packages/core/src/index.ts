@@ -28,6 +28,15 @@ export {
   type SegmentArcLength,
 } from "./arclength/invertArcLength.js";
 export * from "./check/index.js";
+export {
+  formatHexColor,
+  mixColorsOklab,
+  type Oklab,
+  oklabToSrgb,
+  parseHexColor,
+  type Rgba,
+  srgbToOklab,
+} from "./color/oklab.js";
 export { type CardinalOptions, cardinalSpline } from "./curves/cardinal.js";
 export { cardinalMatrix, cardinalTensionFromTau, tauFromCardinalTension } from "./curves/cardinalMatrix.js";
 export { type CatmullRomOptions, catmullRomSpline } from "./curves/catmullRom.js";
@@ -102,6 +111,7 @@ export {
   toNestedArrays,
   toPointList,
 } from "./geometry/pointList.js";
+export { type SimplifyOptions, simplifyPolyline } from "./geometry/simplifyPolyline.js";
 export { arcToCubics } from "./geometry/svgArc.js";
 export {
   type PathCommand,
@@ -290,7 +300,9 @@ export {
   sceneJsonSchema,
   sceneSchema,
 } from "./scene/schema.js";
+export { cubicBezierEase, EASE_NAMES, type EaseName, easeByName } from "./timing/cubicBezierEase.js";
 export type { DistanceTimeFunction } from "./timing/distanceTime.js";
+export { MonotoneDistanceTime, pchipSlopes } from "./timing/monotoneDistanceTime.js";
 export {
   accelerateCruiseDecelerate,
   constantSpeed,
