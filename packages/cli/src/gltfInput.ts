@@ -1,17 +1,17 @@
 import { type JSONDocument, NodeIO } from "@gltf-transform/core";
-import { BufferGeometry, Float32BufferAttribute } from "three";
 import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
 
 const TRIANGLES = 4;
 
 /**
  * Every triangle primitive of a glTF or GLB file (read by glTF Transform's NodeIO: GLB chunks,
- * external .bin files and data URIs), placed by its node's world matrix, in one non-indexed
- * geometry. Morph targets, skins and materials are ignored; points and lines are refused.
+ * external .bin files and data URIs), placed by its node's world matrix (in double precision:
+ * the float32 accessor values times the matrix, not rounded again), as one triangle soup: flat
+ * xyz, three corners per triangle. Morph targets, skins and materials are ignored; points and lines are refused.
  * Accessors that claim more elements than their buffer holds are refused (glTF Transform would
  * read past the buffer's end into zeros or fail deep inside).
  */
-export async function gltfGeometry(file: string): Promise<BufferGeometry> {
+export async function gltfTriangles(file: string): Promise<Float64Array> {
   const io = new NodeIO();
   const json = await io.readAsJSON(file);
   checkByteRanges(json, file);
@@ -68,9 +68,7 @@ export async function gltfGeometry(file: string): Promise<BufferGeometry> {
     });
   }
   if (triangles.length === 0) throw new CliError(`${file}: no triangles in the glTF file`, EXIT_BAD_INPUT);
-  const geometry = new BufferGeometry();
-  geometry.setAttribute("position", new Float32BufferAttribute(triangles, 3));
-  return geometry;
+  return Float64Array.from(triangles);
 }
 
 const COMPONENT_BYTES: Record<number, number> = { 5120: 1, 5121: 1, 5122: 2, 5123: 2, 5125: 4, 5126: 4 };

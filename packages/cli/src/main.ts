@@ -37,6 +37,13 @@ function significantDigits(value: string): number {
   return digits;
 }
 
+function weldTolerance(value: string): number {
+  const tolerance = Number(value);
+  if (value.trim() === "" || !Number.isFinite(tolerance) || tolerance < 0)
+    throw new InvalidArgumentError(`--weld expects a distance >= 0 in scene units, got "${value}"`);
+  return tolerance;
+}
+
 function positiveNumber(value: string): number {
   const parsed = Number(value);
   if (!Number.isFinite(parsed) || parsed <= 0 || parsed > 16) {
@@ -158,16 +165,35 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
       "round every number to n significant digits (default: the shortest decimal that reads back as the same double)",
       significantDigits,
     )
+    .option(
+      "--points <file>",
+      "FFD: deform this point list (.json [[x,y,z],...] or .csv x,y,z lines; no faces needed) or mesh file instead of the scene's mesh",
+    )
+    .option(
+      "--weld <distance>",
+      "FFD: join vertices closer than this (scene units); default: none, but a triangle soup (STL, glTF) joins identical corners",
+      weldTolerance,
+    )
     .action(
       async (
         scene: string,
-        options: { pretty: boolean; summary: boolean; atT?: number[]; atS?: number[]; digits?: number },
+        options: {
+          pretty: boolean;
+          summary: boolean;
+          atT?: number[];
+          atS?: number[];
+          digits?: number;
+          points?: string;
+          weld?: number;
+        },
       ) => {
         write(
           await sampleCommand(scene, options.pretty, options.summary, {
             ...(options.atT ? { atParameters: options.atT } : {}),
             ...(options.atS ? { atLengths: options.atS } : {}),
             ...(options.digits ? { digits: options.digits } : {}),
+            ...(options.points !== undefined ? { points: options.points } : {}),
+            ...(options.weld !== undefined ? { weld: options.weld } : {}),
           }),
         );
       },

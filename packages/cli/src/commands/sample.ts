@@ -1,6 +1,7 @@
+import { resolve } from "node:path";
 import { AnimlabInputError, sampleFfdScene, samplePathQueries, sampleScene } from "@animlab/core";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
-import { loadFfdMeshAsync } from "../meshes.js";
+import { readFfdVerticesAsync } from "../meshes.js";
 import { readSceneFile } from "../sceneFile.js";
 
 export interface SampleOptions {
@@ -10,6 +11,13 @@ export interface SampleOptions {
   atLengths?: readonly number[];
   /** Round every number to this many significant digits (default: shortest round-trip). */
   digits?: number;
+  /**
+   * FFD: deform this point list (.json, .csv) or mesh file instead of the scene's mesh (a path
+   * relative to the working directory).
+   */
+  points?: string;
+  /** FFD: weld vertices closer than this (scene units; see MeshReadOptions). */
+  weld?: number;
 }
 
 /** JSON.stringify's replacer for --digits: numbers to `digits` significant digits. */
@@ -24,8 +32,11 @@ function roundedTo(digits: number) {
  * every in-between with its quality figures; for an FFD the lattice and deformed vertices per
  * frame (only bounds and fold-over counts with `summary`). With `atParameters` or `atLengths`
  * (path and motion scenes) it answers only those points and the path's lengths (core's
- * samplePathQueries). Numbers are printed as the shortest decimal that reads back as the same
- * double, or to `digits` significant digits.
+ * samplePathQueries). An FFD scene deforms its mesh, or with `points` a point list (.json, .csv:
+ * no faces needed) or another mesh file, read in double precision where the format carries it
+ * (point lists, OBJ), welded only as `weld` says (see meshes.ts, MeshReadOptions). Numbers are
+ * printed as the shortest decimal that reads back as the same double, or to `digits` significant
+ * digits.
  */
 export async function sampleCommand(
   sceneFile: string,
@@ -52,9 +63,23 @@ export async function sampleCommand(
       throw new CliError(`${option}: ${error.message}`, EXIT_BAD_INPUT);
     }
   }
+  if (scene.kind !== "ffd" && (options.points !== undefined || options.weld !== undefined)) {
+    throw new CliError(
+      `${sceneFile}: ${options.points !== undefined ? "--points" : "--weld"} applies to an FFD scene; this is a "${scene.kind}" scene`,
+      EXIT_BAD_INPUT,
+    );
+  }
   const sample =
     scene.kind === "ffd"
-      ? sampleFfdScene(scene, await loadFfdMeshAsync(scene.mesh, sceneFile), { summary })
+      ? sampleFfdScene(
+          scene,
+          await readFfdVerticesAsync(
+            options.points !== undefined ? { type: "file", path: resolve(options.points) } : scene.mesh,
+            sceneFile,
+            options.weld !== undefined ? { weld: options.weld } : {},
+          ),
+          { summary },
+        )
       : sampleScene(scene);
   return `${JSON.stringify(sample, replacer, indent)}\n`;
 }

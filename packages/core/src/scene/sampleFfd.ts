@@ -1,6 +1,5 @@
 import { frameTimes, frameTiming } from "../animation/frameTiming.js";
 import { LatticeAnimation } from "../ffd/latticeAnimation.js";
-import type { TriangleMesh } from "../ffd/proceduralMeshes.js";
 import type { FfdScene } from "./schema.js";
 
 /** One frame of sampleFfdScene: the lattice's control points and the deformed mesh at that time. */
@@ -43,12 +42,22 @@ export interface FfdSampleResult {
 }
 
 /**
- * Every frame of an FFD scene on the given mesh: the lattice state and the deformed vertices
- * (or, with `summary`, only their bounds and fold-over count), for `animlab sample`.
+ * What an FFD scene deforms: vertices (flat xyz, any precision: a Float64Array keeps a point
+ * list's or an OBJ file's doubles) and, for a mesh, its triangles; a point set has none.
+ */
+export interface FfdVertices {
+  readonly positions: ArrayLike<number>;
+  readonly indices?: ArrayLike<number>;
+}
+
+/**
+ * Every frame of an FFD scene on the given mesh or point set: the lattice state and the
+ * deformed vertices in double precision (or, with `summary`, only their bounds and fold-over
+ * count), for `animlab sample`.
  */
 export function sampleFfdScene(
   scene: FfdScene,
-  mesh: TriangleMesh,
+  mesh: FfdVertices,
   options: { summary?: boolean; localCoordinateRows?: number } = {},
 ): FfdSampleResult {
   const animation = new LatticeAnimation(scene, mesh.positions);
@@ -80,7 +89,7 @@ export function sampleFfdScene(
     kind: "ffd",
     title: scene.title,
     vertexCount: binding.count,
-    triangleCount: mesh.indices.length / 3,
+    triangleCount: (mesh.indices?.length ?? 0) / 3,
     lattice: {
       origin: lattice.origin,
       s: lattice.s,
