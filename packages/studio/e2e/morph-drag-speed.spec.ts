@@ -1,15 +1,15 @@
 import type { Page } from "@playwright/test";
+import { pressOnPoint, reportDragTiming, timedMoves } from "./dragTiming.js";
 import { circleCentre, distance, expect, openSceneFile, type Point, test } from "./fixtures.js";
 
 // The cost of one pointer move while a point of a 1,000-point keyframe is dragged in the Morph
 // lab (issue 12's goal: a median within a frame, 16 ms, in headless Chromium with software
-// rendering). Two figures per move, both from the page's clock:
+// rendering). Two figures per move, both from the page's clock (dragTiming.ts, shared with
+// path-drag-speed.spec.ts):
 // - work: the pointermove's handlers (the edit: core's validation and morph rebuild) plus the
-//   frame it caused, from the frame's first requestAnimationFrame callback (registered before
-//   the move, so it runs before the studio's own) until a task posted from it runs, which is once
-//   that frame's callbacks, style, layout and paint are done. The wait for the frame is left out.
-// - to paint: from the dispatch until that task, as path-drag-speed.spec.ts measures it (it
-//   includes the wait for the next frame, up to one vsync interval).
+//   frame it caused, from the frame's first requestAnimationFrame callback until its callbacks,
+//   style, layout and paint are done. The wait for the frame is left out.
+// - to paint: from the dispatch until then (with the wait for the next frame, up to one vsync).
 // The figures are printed and attached, never asserted (this machine's two cores are shared;
 // docs/performance.md, "Studio: editing cost — Morph lab").
 
@@ -41,67 +41,6 @@ function blobMorphScene(method: string) {
   };
 }
 
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
-const quantile = (values: number[], q: number) =>
-  [...values].sort((a, b) => a - b)[Math.min(values.length - 1, Math.floor(values.length * q))]!;
-
-/** Drawing (SVG user) coordinates of the morph view to page coordinates. */
-async function toPage(page: Page, point: Point): Promise<Point> {
-  return page.getByTestId("morph-view").evaluate((svg, [x, y]) => {
-    const matrix = (svg as SVGSVGElement).getScreenCTM();
-    if (!matrix) throw new Error("no screen CTM");
-    const p = new DOMPoint(x, y).matrixTransform(matrix);
-    return [p.x, p.y] as [number, number];
-  }, point);
-}
-
-interface MoveTimes {
-  work: number[];
-  toPaint: number[];
-}
-
-/**
- * Dispatches pointermoves of the pressed mouse pointer (pointerId 1) to the morph view, the i-th
- * at client position `positions[i]`, one per frame, and times each (see the header).
- */
-async function timedMoves(page: Page, positions: [number, number][]): Promise<MoveTimes> {
-  return page.getByTestId("morph-view").evaluate(async (svg, list) => {
-    const nextFrame = () => new Promise<number>((resolve) => requestAnimationFrame(resolve));
-    const work: number[] = [];
-    const toPaint: number[] = [];
-    await nextFrame();
-    for (const [clientX, clientY] of list) {
-      let frameStart = 0;
-      const painted = new Promise<number>((resolve) => {
-        const channel = new MessageChannel();
-        channel.port1.onmessage = () => resolve(performance.now());
-        requestAnimationFrame(() => {
-          frameStart = performance.now();
-          channel.port2.postMessage(null);
-        });
-      });
-      const start = performance.now();
-      svg.dispatchEvent(
-        new PointerEvent("pointermove", {
-          pointerId: 1,
-          pointerType: "mouse",
-          isPrimary: true,
-          buttons: 1,
-          clientX,
-          clientY,
-          bubbles: true,
-          cancelable: true,
-        }),
-      );
-      const handled = performance.now();
-      const end = await painted;
-      work.push(handled - start + (end - frameStart));
-      toPaint.push(end - start);
-    }
-    return { work, toPaint };
-  }, positions);
-}
-
 /** Whether the main pane's dense canvas has a non-background pixel within 1 px of each drawing position. */
 async function paintedNear(page: Page, at: Point[]): Promise<boolean[]> {
   return page
@@ -126,13 +65,6 @@ async function paintedNear(page: Page, at: Point[]): Promise<boolean[]> {
       });
     }, at);
 }
-
-const summary = (values: number[]) => ({
-  medianMs: Number(median(values).toFixed(1)),
-  p90Ms: Number(quantile(values, 0.9).toFixed(1)),
-  minMs: Number(Math.min(...values).toFixed(1)),
-  maxMs: Number(Math.max(...values).toFixed(1)),
-});
 
 for (const { method, compare } of [
   { method: "vector", compare: "none" },
@@ -168,29 +100,19 @@ for (const { method, compare } of [
     const start = await circleCentre(circle);
     const neighbour = view.locator(`circle.control-point[data-index="${index + 1}"]`);
     const neighbourStart = await circleCentre(neighbour);
-    const [px, py] = await toPage(page, start);
-    await page.mouse.move(px, py);
-    await page.mouse.down();
+    await pressOnPoint(page, view, circle);
 
     // The pointer walks 60 drawing units right and 90 down, in MOVES steps.
     const targets: Point[] = [];
     for (let k = 1; k <= MOVES; k++) targets.push([start[0] + (60 * k) / MOVES, start[1] + (90 * k) / MOVES]);
-    const clientTargets: [number, number][] = [];
-    for (const target of targets) clientTargets.push(await toPage(page, target));
-    const times = await timedMoves(page, clientTargets);
+    const times = await timedMoves(page, view, targets);
     await page.mouse.up();
-
-    const figures = {
-      points: POINTS,
-      method,
-      compare,
-      moves: times.work.length,
-      work: summary(times.work),
-      toPaint: summary(times.toPaint),
-      every: times.work.map((t) => Number(t.toFixed(1))),
-    };
-    console.log(
-      `morph drag, ${POINTS}-point keyframes, ${method}${compare === "none" ? "" : ` + compare ${compare}`}, ${figures.moves} moves: work median ${figures.work.medianMs} ms, p90 ${figures.work.p90Ms} ms (min ${figures.work.minMs}, max ${figures.work.maxMs}); to paint median ${figures.toPaint.medianMs} ms, p90 ${figures.toPaint.p90Ms} ms`,
+    await reportDragTiming(
+      info,
+      `morph-drag-speed-${method}`,
+      `morph drag, ${POINTS}-point keyframes, ${method}${compare === "none" ? "" : ` + compare ${compare}`}`,
+      times,
+      { points: POINTS, method, compare },
     );
     // The point went where the pointer went (the press was on its centre; the view rounds the
     // scene point to its display precision), its neighbour stayed.
@@ -215,10 +137,5 @@ for (const { method, compare } of [
     // One drag, one undo step.
     await page.getByTestId("undo").click();
     await expect.poll(async () => distance(await circleCentre(circle), start)).toBeLessThan(0.01);
-
-    await info.attach(`morph-drag-speed-${method}.json`, {
-      body: JSON.stringify(figures, null, 2),
-      contentType: "application/json",
-    });
   });
 }

@@ -1,15 +1,15 @@
 import { buildPathCurve, parseSceneOfKind } from "@animlab/core";
 import type { Page } from "@playwright/test";
-import { circleCentre, distance, expect, openSceneFile, type Point, test, toPage } from "./fixtures.js";
+import { pressOnPoint, reportDragTiming, timedMoves } from "./dragTiming.js";
+import { circleCentre, distance, expect, openSceneFile, type Point, test } from "./fixtures.js";
 
 // The cost of one pointer move while a control point of a 1,000-point path is dragged in the
 // Path lab (issue 12's goal: a median within a frame, 16 ms, in headless Chromium with software
-// rendering). Each move is timed from the pointermove's dispatch until the frame it caused has
-// been painted: the studio draws in a requestAnimationFrame callback, so the measure waits for
-// the next animation frame (after the studio's own callback) and then for a task posted from it,
-// which runs once that frame's style, layout and paint are done. The figures are printed and
-// attached, never asserted (this machine's two cores are shared; docs/performance.md, "Studio:
-// editing cost").
+// rendering). Each move is timed by dragTiming.ts: "work" (the pointermove's handlers and the
+// frame they caused, from its first animation-frame callback until its style, layout and paint
+// are done) and "to paint" (from the dispatch, with the wait for the frame). The figures are
+// printed and attached, never asserted (this machine's two cores are shared;
+// docs/performance.md, "Studio: editing cost").
 
 const POINTS = 1000;
 const MOVES = 40;
@@ -32,50 +32,6 @@ function serpentinePathScene() {
     title: "1000-point serpentine",
     path: { points, grain: 10, curve: { type: "cardinal", tension: 0.5 } },
   };
-}
-
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
-const quantile = (values: number[], q: number) =>
-  [...values].sort((a, b) => a - b)[Math.min(values.length - 1, Math.floor(values.length * q))]!;
-
-/**
- * Dispatches pointermoves of the pressed mouse pointer (pointerId 1) to the path view, the i-th
- * at the drawing position `path[i]`, one at a time, and returns the time of each from dispatch
- * to the painted frame (ms).
- */
-async function timedMoves(page: Page, path: [number, number][]): Promise<number[]> {
-  return page.locator('[data-testid="path-view"]').evaluate(async (svg, positions) => {
-    const nextFrame = () => new Promise<number>((resolve) => requestAnimationFrame(resolve));
-    const afterPaint = () =>
-      new Promise<void>((resolve) => {
-        const channel = new MessageChannel();
-        channel.port1.onmessage = () => resolve();
-        requestAnimationFrame(() => channel.port2.postMessage(null));
-      });
-    const times: number[] = [];
-    await nextFrame();
-    for (const [x, y] of positions) {
-      // Mapped now: the view may have been resized since the last move (a status line appeared).
-      const matrix = (svg as SVGSVGElement).getScreenCTM()!;
-      const { x: clientX, y: clientY } = new DOMPoint(x, y).matrixTransform(matrix);
-      const start = performance.now();
-      svg.dispatchEvent(
-        new PointerEvent("pointermove", {
-          pointerId: 1,
-          pointerType: "mouse",
-          isPrimary: true,
-          buttons: 1,
-          clientX,
-          clientY,
-          bubbles: true,
-          cancelable: true,
-        }),
-      );
-      await afterPaint();
-      times.push(performance.now() - start);
-    }
-    return times;
-  }, path);
 }
 
 /** Whether the dense canvas has a dark pixel (curve or grain point, not background) within 1 px of each drawing position. */
@@ -110,16 +66,14 @@ test("dragging one point of a 1,000-point path: time per pointer move", async ({
   await expect(page.locator("circle.sample")).toHaveCount(0);
 
   const index = 500;
+  const view = page.getByTestId("path-view");
   const circle = page.locator(`circle.control-point[data-index="${index}"]`);
-  const start = await circleCentre(circle);
-  const [px, py] = await toPage(page, start);
-  await page.mouse.move(px, py);
-  await page.mouse.down();
+  const start = await pressOnPoint(page, view, circle);
 
   // The pointer walks 30 drawing units right and 45 up, in MOVES steps.
   const targets: [number, number][] = [];
   for (let k = 1; k <= MOVES; k++) targets.push([start[0] + (30 * k) / MOVES, start[1] - (45 * k) / MOVES]);
-  const times = await timedMoves(page, targets);
+  const times = await timedMoves(page, view, targets);
   await page.mouse.up();
 
   // The point went where the pointer went (the press was on its centre).
@@ -158,20 +112,5 @@ test("dragging one point of a 1,000-point path: time per pointer move", async ({
   await page.getByTestId("undo").click();
   await expect.poll(async () => distance(await circleCentre(circle), start)).toBeLessThan(0.01);
 
-  const summary = {
-    points: POINTS,
-    moves: times.length,
-    medianMs: Number(median(times).toFixed(1)),
-    p90Ms: Number(quantile(times, 0.9).toFixed(1)),
-    minMs: Number(Math.min(...times).toFixed(1)),
-    maxMs: Number(Math.max(...times).toFixed(1)),
-    every: times.map((t) => Number(t.toFixed(1))),
-  };
-  console.log(
-    `path drag, ${POINTS} points, ${times.length} moves: median ${summary.medianMs} ms, p90 ${summary.p90Ms} ms (min ${summary.minMs}, max ${summary.maxMs})`,
-  );
-  await info.attach("path-drag-speed.json", {
-    body: JSON.stringify(summary, null, 2),
-    contentType: "application/json",
-  });
+  await reportDragTiming(info, "path-drag-speed", `path drag, ${POINTS} points`, times, { points: POINTS });
 });
