@@ -29,6 +29,7 @@ import {
 import { GLTFExporter } from "three/addons/exporters/GLTFExporter.js";
 import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
 import { el } from "../ui/dom.js";
+import { viewBackground } from "../view3d/theme.js";
 import { ThreeStage } from "../view3d/threeStage.js";
 import { ControlPointStyle, controlPointState } from "./controlPointStyle.js";
 import { DeformPipeline, type SplitStep } from "./deformPipeline.js";
@@ -665,7 +666,7 @@ export class FfdView {
     this.edges.geometry.computeBoundingSphere();
     this.edges.material.color.copy(latticeColor);
     this.edges.visible = show;
-    this.stage.scene.background = new Color(scene.display.background);
+    this.stage.scene.background = new Color(viewBackground(scene.display.background));
     const primary = this.selection.at(-1);
     const target = primary === undefined ? undefined : this.spheres[primary];
     if (target && show) {

@@ -18,7 +18,7 @@ import type { EditableScene } from "../state/editableScene.js";
 import { el } from "../ui/dom.js";
 import { disposeTree } from "./dispose.js";
 import { buildPathObjects, type PathObjects } from "./pathObjects.js";
-import { THEME_3D } from "./theme.js";
+import { THEME_3D, viewBackground } from "./theme.js";
 import { FOV_DEGREES, ThreeStage } from "./threeStage.js";
 
 interface ControlHandle {
@@ -154,7 +154,7 @@ export class PathView3d<S extends EditableScene> {
     }
     this.objects = buildPathObjects(scene, this.resolution, hoverSegment, this.size);
     this.stage.scene.add(this.objects.group);
-    this.stage.scene.background = new Color(scene.display.background);
+    this.stage.scene.background = new Color(viewBackground(scene.display.background));
     this.legend.replaceChildren(
       ...this.objects.legend.map((entry) => {
         const swatch = el("span", { className: "swatch" });

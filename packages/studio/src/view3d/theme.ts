@@ -21,3 +21,31 @@ export const THEME_3D = {
   grid: "#c8ccd4",
   gridCentre: "#9aa1ad",
 } as const;
+
+/** The scenes' default backgrounds (core's schema: white for paths and motion, #f4f5f7 for FFD). */
+const DEFAULT_BACKGROUNDS = new Set(["#ffffff", "#fff", "white", "#f4f5f7"]);
+
+/** The dark colour scheme's query, where there is a window (null in Node). */
+const darkScheme =
+  typeof window !== "undefined" && typeof window.matchMedia === "function"
+    ? window.matchMedia("(prefers-color-scheme: dark)")
+    : null;
+
+/** The dark theme's canvas token (styles.css --canvas), read once per scheme change. */
+let darkCanvas: string | null = null;
+darkScheme?.addEventListener("change", () => {
+  darkCanvas = null;
+});
+
+/**
+ * The 3D views' clear colour for a scene's `display.background`: the scene's own colour, except
+ * that in the dark theme a default background (white, or the FFD lab's light grey) is the
+ * theme's canvas (styles.css --canvas), so a 3D view matches the 2D views and panels around it.
+ * The light theme keeps the scene's colour as it is.
+ */
+export function viewBackground(sceneBackground: string): string {
+  if (!darkScheme?.matches || !DEFAULT_BACKGROUNDS.has(sceneBackground.trim().toLowerCase()))
+    return sceneBackground;
+  darkCanvas ??= getComputedStyle(document.documentElement).getPropertyValue("--canvas").trim() || "#11161d";
+  return darkCanvas;
+}
