@@ -92,7 +92,16 @@ export function checkArcLength(
   const offCurveLength: number[] = [];
   let onCurve = true;
   for (const [s, ...xyz] of got.positions) {
-    arc.pointAtLength(s!, point, "newton", "reject");
+    // A student's own L may exceed the reference's by rounding: s within the tolerance of [0, L]
+    // is clamped to it, beyond that it is an input error.
+    if (!(s! >= -tolerance && s! <= arc.totalLength + tolerance)) {
+      throw new AnimlabInputError(
+        "position s",
+        s,
+        `an arc length in [0, ${arc.totalLength}] (the path's length)`,
+      );
+    }
+    arc.pointAtLength(s!, point, "newton", "clamp");
     positionPoints.push(...point);
     theirPoints.push(...xyz);
     expectedItems.push({ label: `the point at s = ${s}`, expected: Array.from(point), got: xyz });

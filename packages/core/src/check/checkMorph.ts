@@ -74,12 +74,14 @@ export function checkMorph(scene: MorphScene, got: Float64Array[], options: Chec
   let frames = got;
   const first = frameOf(keyTimes[0]!);
   const last = frameOf(keyTimes[keyTimes.length - 1]!);
-  if (frames.length > expected.length && frames[0] && samePoints(first, frames[0], 2, tolerance)) {
+  const isKey = (key: Float64Array, frame: Float64Array): boolean =>
+    samePoints(key, frame, 2, tolerance) || samePoints(key.subarray(0, key.length - 2), frame, 2, tolerance);
+  if (frames.length > expected.length && frames[0] && isKey(first, frames[0])) {
     frames = frames.slice(1);
     notes.push("the first frame is the start keyframe (t = 0); it is not compared");
   }
   const tail = frames[frames.length - 1];
-  if (frames.length > expected.length && tail && samePoints(last, tail, 2, tolerance)) {
+  if (frames.length > expected.length && tail && isKey(last, tail)) {
     frames = frames.slice(0, -1);
     notes.push(
       "the last frame is the end keyframe (t = M/M = 1, as the guide's vector loop j ≤ M draws it); it is not compared",

@@ -28,11 +28,17 @@ export function checkOverlayDrawing(report: CheckReport, width = 900, height = 6
     return out;
   };
   const expected = xy(overlay.expected);
-  const got = xy(overlay.got).filter(Number.isFinite);
+  const got = xy(overlay.got);
   const reference = (overlay.reference ?? []).map(xy);
   const theirs = (overlay.theirs ?? []).map(xy);
-  const extent = [...expected, ...got, ...reference.flat()];
-  const view = fitView(extent, width, height - HEADER, PADDING);
+  // The view fits the reference and those of the student's points near it: garbage read past an
+  // array (1e300) must not shrink the picture to a dot.
+  const view = fitView(
+    nearReference([...expected, ...reference.flat()], got),
+    width,
+    height - HEADER,
+    PADDING,
+  );
   const p = [0, 0];
   const project = (flat: readonly number[]): number[] => {
     const out: number[] = [];
@@ -69,6 +75,8 @@ export function checkOverlayDrawing(report: CheckReport, width = 900, height = 6
   const dots = (flat: number[], fill: string, r: number, role: "sample" | "control-point"): void => {
     const v = project(flat);
     for (let i = 0; i + 1 < v.length; i += 2) {
+      // Points far outside the picture (NaN, garbage) are left out; the caption counts them.
+      if (!(Math.abs(v[i]!) < 4 * width && Math.abs(v[i + 1]!) < 4 * height)) continue;
       shapes.push({ type: "circle", role, cx: v[i]!, cy: v[i + 1]!, r, fill, index: i / 2 });
     }
   };
@@ -82,8 +90,8 @@ export function checkOverlayDrawing(report: CheckReport, width = 900, height = 6
   const e = mismatch && report.kind !== "morph" ? mark(mismatch.expected) : null;
   const g = mismatch && report.kind !== "morph" ? mark(mismatch.got) : null;
   if (mismatch && report.kind === "morph") {
-    const a = mismatch.expected?.length === 2 ? project(mismatch.expected) : null;
-    const b = mismatch.got?.length === 2 ? project(mismatch.got) : null;
+    const a = mark(mismatch.expected);
+    const b = mark(mismatch.got);
     if (a) shapes.push(ring(a));
     if (a && b) shapes.push(segment(a, b));
   } else {
@@ -97,6 +105,28 @@ export function checkOverlayDrawing(report: CheckReport, width = 900, height = 6
   shapes.push({ type: "text", role: "label", x: 12, y: 22, text: verdict, size: 15, fill: "#1f2328" });
   shapes.push({ type: "text", role: "legend", x: 12, y: 44, text: detail, size: 12, fill: "#444444" });
   return { width, height, background: "#ffffff", shapes };
+}
+
+/** The reference's xy plus the student's points inside its bounding box grown by half its size. */
+function nearReference(reference: number[], got: number[]): number[] {
+  let minX = Number.POSITIVE_INFINITY;
+  let minY = Number.POSITIVE_INFINITY;
+  let maxX = Number.NEGATIVE_INFINITY;
+  let maxY = Number.NEGATIVE_INFINITY;
+  for (let i = 0; i + 1 < reference.length; i += 2) {
+    minX = Math.min(minX, reference[i]!);
+    maxX = Math.max(maxX, reference[i]!);
+    minY = Math.min(minY, reference[i + 1]!);
+    maxY = Math.max(maxY, reference[i + 1]!);
+  }
+  const grow = Math.max(maxX - minX, maxY - minY) / 2;
+  const out = [...reference];
+  for (let i = 0; i + 1 < got.length; i += 2) {
+    const x = got[i]!;
+    const y = got[i + 1]!;
+    if (x >= minX - grow && x <= maxX + grow && y >= minY - grow && y <= maxY + grow) out.push(x, y);
+  }
+  return out;
 }
 
 function ring(at: number[]): Shape {

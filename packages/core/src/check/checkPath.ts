@@ -27,7 +27,7 @@ const LAST_POINT_MISSING: Diagnosis = {
 function readPastArray(grain: number): Diagnosis {
   return {
     code: "read-past-array",
-    message: `${grain} points too many after the last control point: the loop runs one segment more than there are (for (i = 1; i < n − 1; i++) over the n = np + 2 padded points is np segments, not np − 1), and that segment reads knots[np + 2], past the array; loop i < n − 2`,
+    message: `${grain} points where the last control point alone should be: the loop runs one segment more than there are (for (i = 1; i < n − 1; i++) over the n = np + 2 padded points is np segments, not np − 1), and that segment reads knots[np + 2], past the points (uninitialised memory); loop i < n − 2 and print the last control point after it`,
   };
 }
 
@@ -104,9 +104,9 @@ export function checkPath(scene: PathScene, got: Float64Array, options: CheckOpt
     }
     if (
       got.length === (count - 1 + grain) * dim &&
-      samePoints(samples, got.subarray(0, count * dim), dim, tolerance)
+      samePoints(samples.subarray(0, (count - 1) * dim), got.subarray(0, (count - 1) * dim), dim, tolerance)
     ) {
-      diagnoses = [...candidate.causes, readPastArray(grain - 1)];
+      diagnoses = [...candidate.causes, readPastArray(grain)];
       explained = true;
       break;
     }

@@ -18,6 +18,20 @@ export interface NumberTable {
 
 const SEPARATORS = /[\s,;]+/;
 
+/**
+ * A token as a number: JavaScript's Number() plus what C's printf writes for the non-finite
+ * values ("nan", "-nan", "inf", "-inf", any case), so a program's NaN is a mismatch, not a
+ * parse error.
+ */
+const NAN_TOKEN = /^[+-]?nan(\(.*\))?$/i;
+
+function parseNumber(token: string): number {
+  if (NAN_TOKEN.test(token)) return Number.NaN;
+  if (/^[+-]?inf(inity)?$/i.test(token))
+    return token.startsWith("-") ? Number.NEGATIVE_INFINITY : Number.POSITIVE_INFINITY;
+  return Number(token);
+}
+
 /** Parses `text` (see {@link NumberTable}); `source` names the file in error messages. */
 export function parseNumberTable(text: string, source = "input"): NumberTable {
   const rows: number[][] = [];
@@ -40,10 +54,12 @@ export function parseNumberTable(text: string, source = "input"): NumberTable {
       blank = true;
       continue;
     }
-    const numbers = tokens.map(Number);
-    const bad = numbers.findIndex((value) => !Number.isFinite(value));
+    const numbers = tokens.map(parseNumber);
+    const bad = numbers.findIndex((value, k) => Number.isNaN(value) && !NAN_TOKEN.test(tokens[k]!));
     if (bad >= 0) {
-      const header = !sawContent && numbers.every((value) => Number.isNaN(value));
+      const header =
+        !sawContent &&
+        tokens.every((token) => Number.isNaN(Number(token)) && !/^[+-]?(nan|inf)/i.test(token));
       sawContent = true;
       if (header) continue;
       throw new AnimlabInputError(
