@@ -160,6 +160,7 @@ export {
 } from "./motion/motion.js";
 export { motionAnimation, motionAnimationSettings } from "./motion/motionAnimation.js";
 export { MAX_SERIES_SAMPLES, type SpeedSeries, speedSeries } from "./motion/speedSeries.js";
+export { type AnimatedSvg, animatedSceneSvg, animatedSvgSettings } from "./render/animatedSvg.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
 export {
   type FfdDrawing,

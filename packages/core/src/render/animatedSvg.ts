@@ -1,0 +1,191 @@
+import { frameTimes, frameTiming } from "../animation/frameTiming.js";
+import type { AnimationSettings } from "../animation/settings.js";
+import { validateAnimationSettings } from "../animation/settings.js";
+import { AnimlabInputError } from "../errors.js";
+import { morphAnimationSettings } from "../morph/morphAnimation.js";
+import { wrapAngle } from "../morph/polygon.js";
+import { motionAnimationSettings } from "../motion/motionAnimation.js";
+import { buildSceneMorph } from "../scene/morphBuild.js";
+import { buildSceneMotion } from "../scene/motionBuild.js";
+import type { MorphScene, MotionScene } from "../scene/schema.js";
+import type { Drawing, PolylineShape, Shape } from "./drawing.js";
+import { morphSceneDrawing } from "./morphDrawing.js";
+import { motionSceneDrawing } from "./motionDrawing.js";
+import { escapeXml, shapeToSvg, svgNumber } from "./svg.js";
+import { projectPoints, toView, toViewFlat } from "./viewTransform.js";
+
+/**
+ * One animated SVG document of a morph or motion scene that plays by itself in a browser: no
+ * script, only SMIL animation elements (SVG 1.1, chapter 19; SVG Animations Level 2), so it
+ * also plays where scripts are off (an <img>, a mail, a slide).
+ *
+ * - Morph: the scene's picture at its first frame without the moving outline, then one <path>
+ *   whose `d` is animated by <animate attributeName="d" values="d0; d1; ..." keyTimes="...">:
+ *   one value per frame of frameTiming (the in-between shape of core's Morph at that frame's
+ *   time, in view pixels), calcMode linear. Every value has the same commands (M, then
+ *   n − 1 L, Z for a closed outline), so the browser interpolates point by point between frames.
+ * - Motion: the path picture without the object, then the object drawn about the origin in a
+ *   <g> moved by <animateMotion values="x0,y0; x1,y1; ..."> (the object's position at each
+ *   frame's time, core's arc-length timing: equal time steps are the distances the speed
+ *   profile gives, not equal steps of the curve parameter) and turned by <animateTransform
+ *   type="rotate"> (the heading of the path's tangent at each frame, unwrapped so the
+ *   interpolation never turns the long way round).
+ *
+ * keyTimes are the frame times over the duration, frame i at i / fps (the last at the duration).
+ * A looping animation repeats forever; otherwise it plays once and holds the last frame
+ * (fill="freeze"). Coordinates have 3 decimals (svgNumber), angles 4.
+ */
+export interface AnimatedSvg {
+  svg: string;
+  /** Frames written (values per animation element). */
+  frames: number;
+  /** Seconds the animation lasts. */
+  duration: number;
+}
+
+/** The default settings of a scene's animated SVG: its own size, fps and duration, looping. */
+export function animatedSvgSettings(scene: MorphScene | MotionScene): AnimationSettings {
+  const settings = scene.kind === "morph" ? morphAnimationSettings(scene) : motionAnimationSettings(scene);
+  return { ...settings, loop: true };
+}
+
+/** The animated SVG of a morph or motion scene (see AnimatedSvg); settings default to animatedSvgSettings. */
+export function animatedSceneSvg(scene: MorphScene | MotionScene, chosen?: AnimationSettings): AnimatedSvg {
+  if (scene?.kind !== "morph" && scene?.kind !== "motion")
+    throw new AnimlabInputError(
+      "scene.kind",
+      (scene as { kind?: unknown })?.kind,
+      '"morph" or "motion" (an animated SVG shows a shape or an object in motion)',
+    );
+  const settings = chosen ?? animatedSvgSettings(scene);
+  validateAnimationSettings(settings);
+  // Every frame to the end inclusive: the browser interpolates between them, and a loop wraps.
+  const times = frameTimes(frameTiming({ duration: settings.duration, fps: settings.fps }));
+  return scene.kind === "morph" ? morphSvg(scene, settings, times) : motionSvg(scene, settings, times);
+}
+
+/** The SMIL timing attributes shared by every animation element of the document. */
+function timingAttributes(times: Float64Array, settings: AnimationSettings): string {
+  const keyTimes = Array.from(times, (t) => svgKeyTime(t / settings.duration)).join(";");
+  const repeat = settings.loop ? ' repeatCount="indefinite"' : ' repeatCount="1" fill="freeze"';
+  return `dur="${svgNumber(settings.duration)}s" keyTimes="${keyTimes}" calcMode="linear"${repeat}`;
+}
+
+/** A key time in [0, 1] with 6 decimals (keyTimes must increase; frames are at least 1/240 s apart). */
+function svgKeyTime(value: number): string {
+  return String(Math.round(Math.min(1, Math.max(0, value)) * 1e6) / 1e6);
+}
+
+function documentSvg(drawing: Drawing, title: string, body: string[]): string {
+  const lines = [
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${drawing.width}" height="${drawing.height}" viewBox="0 0 ${drawing.width} ${drawing.height}" role="img" aria-labelledby="animlab-title">`,
+    `<title id="animlab-title">${escapeXml(title)}</title>`,
+    `<rect class="background" x="0" y="0" width="${drawing.width}" height="${drawing.height}" fill="${escapeXml(drawing.background)}"/>`,
+    ...body,
+    "</svg>",
+  ];
+  return `${lines.join("\n")}\n`;
+}
+
+/** Path data of view points (flat): "M x y L x y ... Z". */
+function pathData(points: ArrayLike<number>, closed: boolean): string {
+  let d = "";
+  for (let i = 0; i + 1 < points.length; i += 2)
+    d += `${i === 0 ? "M" : "L"}${svgNumber(points[i]!)} ${svgNumber(points[i + 1]!)}`;
+  return closed ? `${d}Z` : d;
+}
+
+function morphSvg(scene: MorphScene, settings: AnimationSettings, times: Float64Array): AnimatedSvg {
+  const sized: MorphScene = {
+    ...scene,
+    display: { ...scene.display, width: settings.width, height: settings.height },
+  };
+  const built = buildSceneMorph(sized);
+  const { view } = morphSceneDrawing(sized, { built });
+  const t0 = scene.keyframes[0]!.time;
+  const span = scene.keyframes[scene.keyframes.length - 1]!.time - t0;
+  // The same content time as morphAnimation: the keyframes' span over the export's duration.
+  const contentTime = (time: number) => t0 + (span * time) / settings.duration;
+  const first = morphSceneDrawing(sized, { built, view, time: contentTime(0) });
+  // The frame's own outline (drawn last among the outlines) becomes the animated path; the
+  // frame's point markers are left out (they would stand still).
+  const frameTag = (shape: Shape) => shape.type === "polyline" && shape.tag?.startsWith("t = ") === true;
+  const moving = first.shapes.find(frameTag) as PolylineShape | undefined;
+  const still = first.shapes.filter((shape) => !frameTag(shape) && shape.role !== "sample");
+  const values = Array.from(times, (time) =>
+    pathData(toViewFlat(view, built.frameAt(contentTime(time)).points), scene.closed),
+  );
+  const stroke = moving?.stroke ?? "#222222";
+  const width = moving?.strokeWidth ?? 2.5;
+  const body = still.map(shapeToSvg);
+  body.push(
+    `<path class="morph-shape" d="${values[0]}" fill="none" stroke="${escapeXml(stroke)}" stroke-width="${svgNumber(width)}" stroke-linejoin="round" stroke-linecap="round">`,
+    `<animate attributeName="d" values="${values.join(";")}" ${timingAttributes(times, settings)}/>`,
+    "</path>",
+  );
+  return { svg: documentSvg(first, scene.title, body), frames: times.length, duration: settings.duration };
+}
+
+function motionSvg(scene: MotionScene, settings: AnimationSettings, times: Float64Array): AnimatedSvg {
+  const sized: MotionScene = {
+    ...scene,
+    display: { ...scene.display, width: settings.width, height: settings.height },
+  };
+  const built = buildSceneMotion(sized);
+  const { view } = motionSceneDrawing(sized, { built, time: 0 });
+  const first = motionSceneDrawing(sized, { built, view, time: 0 });
+  const dim = scene.path.dimension;
+  const { motion } = built;
+  const timeScale = scene.motion.duration / settings.duration;
+  const viewPoint = (point: ArrayLike<number>): [number, number] => {
+    const projected = projectPoints(point, dim, scene.display.view);
+    const out = toView(view, projected[0]!, projected[1]!);
+    return [out[0]!, out[1]!];
+  };
+  // Position and heading (degrees, y down, so positive turns clockwise on screen) per frame.
+  const positions: string[] = [];
+  const angles: number[] = [];
+  const ahead = new Float64Array(dim);
+  let x0 = 0;
+  let y0 = 0;
+  for (const time of times) {
+    const sample = motion.sampleAt(time * timeScale);
+    const [x, y] = viewPoint(sample.position);
+    for (let axis = 0; axis < dim; axis++) ahead[axis] = sample.position[axis]! + sample.tangent[axis]!;
+    const [ax, ay] = viewPoint(ahead);
+    const raw = Math.atan2(ay - y, ax - x);
+    // Unwrapped: each heading within half a turn of the previous one.
+    const angle =
+      angles.length === 0 ? raw : angles[angles.length - 1]! + wrapAngle(raw - angles[angles.length - 1]!);
+    if (angles.length === 0) [x0, y0] = [x, y];
+    angles.push(angle);
+    positions.push(`${svgNumber(x)},${svgNumber(y)}`);
+  }
+  // The object as motionSceneDrawing draws it at time 0, moved back to the origin and turned to heading 0.
+  const cos = Math.cos(-angles[0]!);
+  const sin = Math.sin(-angles[0]!);
+  const objects = first.shapes.filter((shape) => shape.role === "object") as PolylineShape[];
+  const local = objects.map((shape) => {
+    const points: number[] = [];
+    for (let i = 0; i < shape.points.length; i += 2) {
+      const dx = shape.points[i]! - x0;
+      const dy = shape.points[i + 1]! - y0;
+      points.push(cos * dx - sin * dy, sin * dx + cos * dy);
+    }
+    return shapeToSvg({ ...shape, points });
+  });
+  const still = first.shapes.filter((shape) => shape.role !== "object");
+  const timing = timingAttributes(times, settings);
+  const degrees = angles.map((a) => String(Math.round(((a * 180) / Math.PI) * 1e4) / 1e4));
+  const body = still.map(shapeToSvg);
+  body.push(
+    `<g class="moving-object">`,
+    `<animateMotion values="${positions.join(";")}" ${timing}/>`,
+    `<g>`,
+    `<animateTransform attributeName="transform" type="rotate" values="${degrees.join(";")}" ${timing}/>`,
+    ...local,
+    "</g>",
+    "</g>",
+  );
+  return { svg: documentSvg(first, scene.title, body), frames: times.length, duration: settings.duration };
+}
