@@ -200,6 +200,7 @@ export {
   pathSceneCurves,
   pathSceneDrawing,
 } from "./render/pathDrawing.js";
+export { PathDrawingBuilder } from "./render/pathDrawingBuilder.js";
 export { pinchView, type ViewPoint } from "./render/pinchView.js";
 export {
   type AxisRange,

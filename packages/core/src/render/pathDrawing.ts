@@ -4,7 +4,7 @@ import { sampleCurve, tessellateCurve } from "../curves/sampling.js";
 import { tangentHandles } from "../curves/tangentHandles.js";
 import { buildPathCurve } from "../scene/pathCurve.js";
 import type { PathScene } from "../scene/schema.js";
-import type { Drawing, Shape } from "./drawing.js";
+import type { CircleShape, Drawing, Shape, TextShape } from "./drawing.js";
 import { legendPlacement } from "./legendPlacement.js";
 import {
   CONTROL_POINT_COLOR,
@@ -143,39 +143,7 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
     });
   });
   const main = own ?? curves[curves.length > 1 ? Math.floor(curves.length / 2) : 0]!.curve;
-  if (
-    options.highlightSegment !== undefined &&
-    options.highlightSegment >= 0 &&
-    options.highlightSegment < main.segmentCount
-  ) {
-    const segmentPoints: number[] = [];
-    const p = new Float64Array(3);
-    for (let j = 0; j <= steps; j++) {
-      main.pointAt(options.highlightSegment, j / steps, p);
-      segmentPoints.push(...Array.from(p.subarray(0, dim)));
-    }
-    shapes.push({
-      type: "polyline",
-      role: "highlight",
-      points: toViewFlat(project(segmentPoints)),
-      closed: false,
-      stroke: HIGHLIGHT_COLOR,
-      strokeWidth: 5,
-    });
-  }
-  if (display.showTangents) {
-    const handles = project(tangentHandles(main));
-    for (let i = 0; i + 3 < handles.length; i += 4) {
-      shapes.push({
-        type: "polyline",
-        role: "tangent",
-        points: toViewFlat(handles.subarray(i, i + 4)),
-        closed: false,
-        stroke: TANGENT_COLOR,
-        strokeWidth: 1.5,
-      });
-    }
-  }
+  pushGuideShapes(shapes, main, scene, fixedView, options.highlightSegment, steps);
   if (display.showSamples) {
     (own ? [{ curve: own, color: SAMPLE_COLOR }] : curves).forEach((entry) => {
       const samples = toViewFlat(project(sampleCurve(entry.curve, path.grain).coords));
@@ -195,29 +163,10 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
   if (display.showControlPoints) {
     for (let i = 0; i < controlView.length; i += 2) {
       const index = i / 2;
-      const selected = options.selectedPoint === index;
-      shapes.push({
-        type: "circle",
-        role: "control-point",
-        cx: controlView[i]!,
-        cy: controlView[i + 1]!,
-        r: selected ? 7.5 : 5.5,
-        fill: selected ? SELECTED_POINT_FILL : CONTROL_POINT_COLOR,
-        stroke: selected ? SELECTED_POINT_RING : CONTROL_POINT_COLOR,
-        strokeWidth: selected ? 2.5 : 2,
-        index,
-      });
-      if (display.showLabels) {
-        shapes.push({
-          type: "text",
-          role: "label",
-          x: controlView[i]! + 8,
-          y: controlView[i + 1]! - 8,
-          text: `P${index}`,
-          size: 12,
-          fill: "#444444",
-        });
-      }
+      shapes.push(
+        controlPointShape(index, controlView[i]!, controlView[i + 1]!, options.selectedPoint === index),
+      );
+      if (display.showLabels) shapes.push(controlLabelShape(index, controlView[i]!, controlView[i + 1]!));
     }
   }
   if (own) {
@@ -246,6 +195,72 @@ export function pathSceneDrawing(scene: PathScene, options: PathDrawingOptions =
     });
   }
   return { width, height, background: display.background, shapes, view };
+}
+
+/**
+ * The highlighted segment (`highlightSegment` of `main`, if it has one: `steps` chords) and, with
+ * display.showTangents, the tangent handles at every control point, appended to `shapes` in view
+ * coordinates. Shared by pathSceneDrawing and PathDrawingBuilder, so both draw them alike.
+ */
+export function pushGuideShapes(
+  shapes: Shape[],
+  main: PiecewiseCubic,
+  scene: PathScene,
+  view: ViewTransform,
+  highlightSegment: number | undefined,
+  steps: number,
+): void {
+  const dim = scene.path.dimension;
+  const project = (coords: ArrayLike<number>) => projectPoints(coords, dim, scene.display.view);
+  if (highlightSegment !== undefined && highlightSegment >= 0 && highlightSegment < main.segmentCount) {
+    const segmentPoints: number[] = [];
+    const p = new Float64Array(3);
+    for (let j = 0; j <= steps; j++) {
+      main.pointAt(highlightSegment, j / steps, p);
+      segmentPoints.push(...Array.from(p.subarray(0, dim)));
+    }
+    shapes.push({
+      type: "polyline",
+      role: "highlight",
+      points: mapToView(view, project(segmentPoints)),
+      closed: false,
+      stroke: HIGHLIGHT_COLOR,
+      strokeWidth: 5,
+    });
+  }
+  if (scene.display.showTangents) {
+    const handles = project(tangentHandles(main));
+    for (let i = 0; i + 3 < handles.length; i += 4) {
+      shapes.push({
+        type: "polyline",
+        role: "tangent",
+        points: mapToView(view, handles.subarray(i, i + 4)),
+        closed: false,
+        stroke: TANGENT_COLOR,
+        strokeWidth: 1.5,
+      });
+    }
+  }
+}
+
+/** Control point `index` at view position (x, y), drawn larger and orange when selected. */
+export function controlPointShape(index: number, x: number, y: number, selected: boolean): CircleShape {
+  return {
+    type: "circle",
+    role: "control-point",
+    cx: x,
+    cy: y,
+    r: selected ? 7.5 : 5.5,
+    fill: selected ? SELECTED_POINT_FILL : CONTROL_POINT_COLOR,
+    stroke: selected ? SELECTED_POINT_RING : CONTROL_POINT_COLOR,
+    strokeWidth: selected ? 2.5 : 2,
+    index,
+  };
+}
+
+/** The label "P<index>" of the control point at view position (x, y). */
+export function controlLabelShape(index: number, x: number, y: number): TextShape {
+  return { type: "text", role: "label", x: x + 8, y: y - 8, text: `P${index}`, size: 12, fill: "#444444" };
 }
 
 /**
