@@ -3,7 +3,8 @@
 // frame after binding, and a one-control-point drag update; on one thread and on two workers
 // (worker_threads, the binding shared); the frame by the direct sum beside the power form that
 // `deform` uses, and for 3x3x3 the JavaScript loop beside core's WebAssembly SIMD kernel (the
-// same expression, bit for bit; FfdOptions.simd). Run: npm run bench.
+// same expression, bit for bit; FfdOptions.simd), for 5x5x5 and 7x7x7 B-spline the power-form
+// kernel beside its loop. Run: npm run bench.
 import { availableParallelism } from "node:os";
 import { Worker } from "node:worker_threads";
 import { FreeFormDeformation, fitLattice } from "@animlab/core";
@@ -115,7 +116,8 @@ for (const count of [100_000, 1_000_000]) {
     // The same frame by the direct tensor-product sum over the stored weights (the reference),
     // measured in the same run so that the ratio holds whatever else the machine is doing.
     const direct = best(() => ffd.deformDirect(binding, out));
-    // The 3x3x3 frame by the JavaScript loop the SIMD kernel replaces (same run, same binding).
+    // The frame by the JavaScript loop the SIMD kernel replaces (3x3x3: quadraticKernel; 5x5x5:
+    // the power-form kernel, powerKernel), same run, same binding.
     const javascript = new FreeFormDeformation(lattice, { simd: false });
     javascript.setControlPoints(ffd.controlPoints);
     javascript.deform(binding, out);
@@ -147,12 +149,17 @@ for (const count of [100_000, 1_000_000]) {
   ffd.deform(binding, out);
   const frame = best(() => ffd.deform(binding, out));
   const direct = best(() => ffd.deformDirect(binding, out));
+  const javascript = new FreeFormDeformation(ffd.lattice, { basis: "bspline", simd: false });
+  javascript.setControlPoints(ffd.controlPoints);
+  javascript.deform(binding, out);
+  const frameJs = ffd.kernel === "wasm-simd" ? best(() => javascript.deform(binding, out)) : null;
   const rate = (ms) => `${(((count / ms) * 1e3) / 1e6).toFixed(1)} M/s`;
   rows["100k points, 7x7x7 B-spline"] = {
     "frame after binding": rate(frame),
     "frame, direct sum": rate(direct),
+    "frame, JS loop": frameJs === null ? "—" : rate(frameJs),
     "frame ms": frame.toFixed(1),
-    path: ffd.evaluation,
+    path: `${ffd.evaluation} (${ffd.kernel})`,
   };
 }
 console.table(rows);

@@ -93,8 +93,9 @@ describe("WebAssembly SIMD kernel of the 3 x 3 x 3 lattice", () => {
     const lattice = UNIT_CUBE;
     expect(new FreeFormDeformation(lattice).kernel).toBe("wasm-simd");
     expect(new FreeFormDeformation(lattice, { simd: false }).kernel).toBe("javascript");
-    expect(new FreeFormDeformation({ ...lattice, n: 3 }).kernel).toBe("javascript");
-    expect(new FreeFormDeformation(lattice, { basis: "bspline" }).kernel).toBe("javascript");
+    // Other lattices run the power-form kernel (ffdPowerKernel.test.ts), not this one.
+    expect(new FreeFormDeformation({ ...lattice, n: 3 }).evaluation).toBe("power");
+    expect(new FreeFormDeformation(lattice, { basis: "bspline" }).evaluation).toBe("power");
   });
 
   it("equals the JavaScript loop bit for bit: random lattices, moves, policies, ranges, f32 and f64", () => {

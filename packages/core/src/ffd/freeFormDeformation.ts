@@ -24,6 +24,7 @@ import {
   piecewisePowerCoefficients,
   powerCoefficients,
 } from "./powerBasis.js";
+import { PowerSimdBinding, powerSimdAvailable } from "./wasm/powerKernel.js";
 import { QuadraticSimdBinding, quadraticSimdAvailable } from "./wasm/quadraticKernel.js";
 
 export type { FfdBinding, OutsidePolicy } from "./ffdBinding.js";
@@ -40,8 +41,9 @@ export interface FfdOptions {
   /** Falloff distance in local units for `falloff`; default 0.25. */
   falloff?: number;
   /**
-   * Evaluate the 3 x 3 x 3 Bernstein lattice with the WebAssembly SIMD kernel where the engine
-   * has it (default true; bit for bit the JavaScript loop's result, see wasm/quadraticKernel.ts).
+   * Evaluate with a WebAssembly SIMD kernel where the engine has it (default true): the 3 x 3 x 3
+   * Bernstein lattice (wasm/quadraticKernel.ts) and every lattice in power form
+   * (wasm/powerKernel.ts); bit for bit the JavaScript loops' results.
    */
   simd?: boolean;
 }
@@ -78,7 +80,7 @@ export class FreeFormDeformation {
   readonly basis: BasisKind;
   readonly outside: OutsidePolicy;
   readonly falloff: number;
-  /** Whether the 3 x 3 x 3 Bernstein lattice may use the WebAssembly SIMD kernel (FfdOptions.simd). */
+  /** Whether the WebAssembly SIMD kernels may run (FfdOptions.simd). */
   readonly simd: boolean;
   readonly frame: LocalFrame;
   /** The undeformed control points (flat xyz) and the current ones. */
@@ -149,13 +151,15 @@ export class FreeFormDeformation {
   }
 
   /**
-   * What runs the evaluation: `wasm-simd` (the quadratic case in WebAssembly SIMD, two vertices
-   * per instruction) or `javascript`.
+   * What runs the evaluation: `wasm-simd` (the quadratic or power form in WebAssembly SIMD, two
+   * vertices per instruction) or `javascript` (also every `direct` evaluation).
    */
   get kernel(): "wasm-simd" | "javascript" {
-    return this.evaluation === "quadratic" && this.simd && quadraticSimdAvailable()
-      ? "wasm-simd"
-      : "javascript";
+    if (!this.simd) return "javascript";
+    const evaluation = this.evaluation;
+    if (evaluation === "quadratic") return quadraticSimdAvailable() ? "wasm-simd" : "javascript";
+    if (evaluation === "power") return powerSimdAvailable() ? "wasm-simd" : "javascript";
+    return "javascript";
   }
 
   /** Number of control points, (l + 1)(m + 1)(n + 1). */
@@ -229,9 +233,13 @@ export class FreeFormDeformation {
         deformQuadraticPowerForm(this.coefficients(), binding, out, first, last);
         break;
       }
-      case "power":
-        deformPiecewisePowerForm(this.powerBases!, this.coefficients(), binding, out, first, last);
+      case "power": {
+        const table = this.coefficients();
+        const simd = this.simd ? PowerSimdBinding.of(binding, this.powerBases!, table.length) : null;
+        if (simd) simd.deform(table, out, first, last);
+        else deformPiecewisePowerForm(this.powerBases!, table, binding, out, first, last);
         break;
+      }
       case "direct":
         deformDirectSum(this.lattice, this.displacement, binding, out, first, last);
         break;

@@ -97,17 +97,20 @@ export class DeformPipeline {
   }
 
   /**
-   * Whether steps are split: a large mesh, a worker available, and core evaluating in
-   * JavaScript. With core's WebAssembly SIMD kernel (3 x 3 x 3 Bernstein lattices) the whole
-   * step on the main thread is sooner than half of it plus the worker's reply, which waited
-   * 10-15 ms for the main thread in the measurements (docs/performance.md).
+   * Whether steps are split: a large mesh, a worker available, and core's evaluation not the
+   * 3 x 3 x 3 Bernstein SIMD kernel. With that kernel (162 flops a vertex) the whole step on the
+   * main thread is sooner than half of it plus the worker's reply, which waited 10-15 ms for the
+   * main thread in the measurements (docs/performance.md); every other lattice costs several
+   * times more per vertex, in JavaScript or in the power-form SIMD kernel, and is split.
    */
   private get splits(): boolean {
+    const ffd = this.ffd;
     return (
       !this.failed &&
       this.count > SPLIT_DEFORM_VERTICES &&
       typeof Worker !== "undefined" &&
-      this.ffd?.kernel === "javascript"
+      ffd !== null &&
+      !(ffd.evaluation === "quadratic" && ffd.kernel === "wasm-simd")
     );
   }
 
