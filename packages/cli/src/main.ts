@@ -202,10 +202,10 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
   program
     .command("export")
     .description(
-      "Write an FFD scene's deformed mesh (OBJ, GLB or glTF, with normals) at one time, or its whole animation as a glTF with one morph target per frame.",
+      "Write an FFD scene's deformed mesh (OBJ, GLB or glTF, with normals) at one time, or its whole animation as a glTF with one morph target per frame. A morph or motion scene: its animation as a self-contained animated SVG (.svg, SMIL, no script) or a glTF animation (.glb/.gltf: a motion's translation and rotation channels, a morph's morph targets).",
     )
-    .argument("<scene>", "FFD scene file (.json)")
-    .requiredOption("-o, --output <file>", `output: ${EXPORT_FORMATS}`)
+    .argument("<scene>", "FFD, morph or motion scene file (.json)")
+    .requiredOption("-o, --output <file>", `output: ${EXPORT_FORMATS} (morph or motion: .svg, .glb or .gltf)`)
     .option("--time <seconds>", "the deformed mesh at this time (default 0)")
     .option("--frame <index>", "the deformed mesh at this frame (from 0, at the scene's fps or --fps)")
     .option(
@@ -215,10 +215,18 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     )
     .option("--fps <number>", "frames per second for --animation and --frame (default: the scene's)")
     .option("--duration <seconds>", "length for --animation and --frame (default: the scene's)")
+    .option(
+      "--interpolation <linear|cubic>",
+      "a motion's glTF translation channel: LINEAR (default) or CUBICSPLINE with the motion's velocity at every frame",
+    )
     .option("-q, --quiet", "print no closing line", false)
     .option("-f, --force", "overwrite an existing output file", false)
     .action(async (scene: string, options: Parameters<typeof exportCommand>[1] & { quiet: boolean }) => {
       const done = await exportCommand(scene, options);
+      if ("summary" in done) {
+        if (!options.quiet) writeError(`wrote ${done.output} (${done.summary})\n`);
+        return;
+      }
       if (!options.quiet) {
         const what = done.frames > 1 ? `${done.frames} frames as morph targets` : "1 frame";
         writeError(

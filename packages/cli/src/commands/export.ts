@@ -8,6 +8,7 @@ import { meshToObj } from "../ffd/objExport.js";
 import { loadFfdMeshAsync } from "../meshes.js";
 import { writeFileAtomic } from "../output.js";
 import { readSceneFile } from "../sceneFile.js";
+import { type AnimatedExportResult, exportAnimatedScene, isAnimatedExportScene } from "./exportAnimated.js";
 
 export type ExportFormat = "obj" | "glb" | "gltf";
 
@@ -22,6 +23,8 @@ export interface ExportOptions {
   animation: boolean;
   fps?: string;
   duration?: string;
+  /** Morph/motion glTF: the translation channel's interpolation (exportAnimated.ts). */
+  interpolation?: string;
 }
 
 export interface ExportResult {
@@ -53,7 +56,13 @@ function exportFormat(output: string): ExportFormat {
  * animation as morph targets driven by a STEP `weights` animation (see ffdGltfDocument). Every
  * option is checked before anything is computed (exit 2); the file is written atomically.
  */
-export async function exportCommand(sceneFile: string, options: ExportOptions): Promise<ExportResult> {
+export async function exportCommand(
+  sceneFile: string,
+  options: ExportOptions,
+): Promise<ExportResult | AnimatedExportResult> {
+  // Morph and motion scenes export their whole animation (animated SVG, glTF): exportAnimated.ts.
+  const read = readSceneFile(sceneFile);
+  if (isAnimatedExportScene(read)) return exportAnimatedScene(read, options);
   const { output, force } = options;
   const format = exportFormat(output);
   if (options.time !== undefined && options.frame !== undefined)
@@ -76,7 +85,7 @@ export async function exportCommand(sceneFile: string, options: ExportOptions): 
   }
   const fps = optionalNumber("--fps", options.fps);
   const duration = optionalNumber("--duration", options.duration);
-  const scene = readSceneFile(sceneFile);
+  const scene = read;
   if (scene.kind !== "ffd")
     throw new CliError(
       `${sceneFile}: a ${scene.kind} scene has no mesh to export; export works on FFD scenes (use render or sample)`,

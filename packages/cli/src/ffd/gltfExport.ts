@@ -23,6 +23,8 @@ export interface GltfExportInput {
  *
  * A morph target stores a displacement, so frame i is base + (frame_i − base) summed in
  * float32 by the reader: within one float32 rounding step of each coordinate of core's values.
+ * The channel and sampler carry no name (glTF 2.0 defines none for them; the Khronos validator
+ * warns UNEXPECTED_PROPERTY).
  */
 export function ffdGltfDocument(input: GltfExportInput): Document {
   const document = new Document();
@@ -74,12 +76,12 @@ export function ffdGltfDocument(input: GltfExportInput): Document {
   const values = new Float32Array(count * count);
   for (let f = 0; f < count; f++) values[f * count + f] = 1;
   const sampler = document
-    .createAnimationSampler("weights")
+    .createAnimationSampler()
     .setInput(document.createAccessor("times").setType("SCALAR").setArray(times).setBuffer(buffer))
     .setOutput(document.createAccessor("weights").setType("SCALAR").setArray(values).setBuffer(buffer))
     .setInterpolation("STEP");
   const channel = document
-    .createAnimationChannel("weights")
+    .createAnimationChannel()
     .setTargetNode(node)
     .setTargetPath("weights")
     .setSampler(sampler);
