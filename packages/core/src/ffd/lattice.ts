@@ -1,4 +1,5 @@
 import { AnimlabInputError } from "../errors.js";
+import { cross3, dot3 } from "../geometry/vec3.js";
 import { type BasisKind, basisAbscissae } from "./basis.js";
 
 /** A 3D point or vector [x, y, z] in world units. */
@@ -36,14 +37,6 @@ export interface LocalFrame {
   readonly uRow: Vec3;
 }
 
-export function cross(a: Vec3, b: Vec3): [number, number, number] {
-  return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-}
-
-export function dot(a: Vec3, b: Vec3): number {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /** Validates a lattice; throws AnimlabInputError naming the bad field. */
 export function validateLattice(lattice: Lattice, field = "lattice"): Lattice {
   for (const key of ["origin", "s", "t", "u"] as const) {
@@ -57,7 +50,7 @@ export function validateLattice(lattice: Lattice, field = "lattice"): Lattice {
     if (!Number.isInteger(d) || d < 1 || d > 64)
       throw new AnimlabInputError(`${field}.${key}`, d, "an integer in [1, 64]");
   }
-  const volume = dot(cross(lattice.t, lattice.u), lattice.s);
+  const volume = dot3(cross3(lattice.t, lattice.u), lattice.s);
   const scale = Math.hypot(...lattice.s) * Math.hypot(...lattice.t) * Math.hypot(...lattice.u);
   if (!(Math.abs(volume) > 1e-12 * scale) || scale === 0) {
     throw new AnimlabInputError(
@@ -72,12 +65,12 @@ export function validateLattice(lattice: Lattice, field = "lattice"): Lattice {
 /** The rows of the inverse of [S T U], from the course's formulas. */
 export function localFrame(lattice: Lattice): LocalFrame {
   validateLattice(lattice);
-  const tu = cross(lattice.t, lattice.u);
-  const su = cross(lattice.s, lattice.u);
-  const st = cross(lattice.s, lattice.t);
-  const ds = dot(tu, lattice.s);
-  const dt = dot(su, lattice.t);
-  const du = dot(st, lattice.u);
+  const tu = cross3(lattice.t, lattice.u);
+  const su = cross3(lattice.s, lattice.u);
+  const st = cross3(lattice.s, lattice.t);
+  const ds = dot3(tu, lattice.s);
+  const dt = dot3(su, lattice.t);
+  const du = dot3(st, lattice.u);
   const frame: LocalFrame = {
     origin: lattice.origin,
     sRow: [tu[0] / ds, tu[1] / ds, tu[2] / ds],

@@ -2,6 +2,7 @@ import { ArcLengthParameterization, type InversionMode } from "../arclength/arcL
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError, requireNumberInRange } from "../errors.js";
 import { rotateAbout, rotationMinimizingNormals } from "../frames/rotationMinimizingFrames.js";
+import { cross3 } from "../geometry/vec3.js";
 import type { DistanceTimeFunction } from "../timing/distanceTime.js";
 
 /** Standard gravity in scene units per second squared, for banking (tan(bank) = v^2 kappa / g). */
@@ -152,7 +153,7 @@ export class Motion {
         const speedU2 = d1[0]! * d1[0]! + d1[1]! * d1[1]! + d1[2]! * d1[2]!;
         if (speedU2 > 0) {
           const along = d2[0]! * tangent[0]! + d2[1]! * tangent[1]! + d2[2]! * tangent[2]!;
-          const b = cross(tangent, normal);
+          const b = cross3(tangent, normal);
           let lateral = 0;
           for (let k = 0; k < 3; k++) lateral += ((d2[k]! - along * tangent[k]!) / speedU2) * b[k]!;
           bank = Math.atan((this.banking * speed * speed * lateral) / STANDARD_GRAVITY);
@@ -164,7 +165,7 @@ export class Motion {
         }
       }
       sample.normal = normal;
-      sample.binormal = cross(tangent, normal);
+      sample.binormal = cross3(tangent, normal);
       sample.bank = bank;
     }
     return sample;
@@ -241,10 +242,6 @@ export class Motion {
 
 function clampLength(s: number, L: number): number {
   return s < 0 ? 0 : s > L ? L : s;
-}
-
-function cross(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
-  return [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
 }
 
 /** v - (v . t) t normalised, or undefined when v is (nearly) parallel to t. */
