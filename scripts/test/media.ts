@@ -46,8 +46,13 @@ export function pngSize(bytes: Uint8Array): { width: number; height: number } {
 }
 
 /** The container a file's first bytes say it is. */
-export function containerOf(bytes: Uint8Array): "mp4" | "webm" | "gif" | "zip" | "unknown" {
+export function containerOf(bytes: Uint8Array): "mp4" | "webm" | "avi" | "gif" | "zip" | "unknown" {
   const buffer = Buffer.from(bytes.subarray(0, 64));
+  if (
+    buffer.subarray(0, 4).toString("ascii") === "RIFF" &&
+    buffer.subarray(8, 12).toString("ascii") === "AVI "
+  )
+    return "avi";
   if (buffer.subarray(4, 8).toString("ascii") === "ftyp") return "mp4";
   if (buffer.readUInt32BE(0) === 0x1a45dfa3 && buffer.includes("webm")) return "webm";
   if (buffer.subarray(0, 6).toString("ascii") === "GIF89a") return "gif";
@@ -68,6 +73,8 @@ export interface VideoProbe {
   height: number;
   /** Frames decoded. */
   frameCount: number;
+  /** The stream's frame rate as the demuxer reads it ("24 fps" in `ffmpeg -i`), or null. */
+  fps: number | null;
   /** Distinct decoded pictures (by MD5). */
   distinctFrames: number;
 }
@@ -79,6 +86,7 @@ export function probeVideo(file: string): VideoProbe {
   const info = spawnSync(ffmpeg, ["-hide_banner", "-i", file], { encoding: "utf8" }).stderr;
   const stream = /Stream #0:0[^:]*: Video: (\w+)[^,]*, (\w+)/.exec(info);
   if (!stream) throw new Error(`no video stream in ${file}:\n${info}`);
+  const rate = /Stream #0:0[^\n]*?, ([\d.]+) fps/.exec(info);
   const decoded = spawnSync(
     ffmpeg,
     ["-hide_banner", "-loglevel", "error", "-i", file, "-map", "0:v:0", "-vsync", "0", "-f", "framemd5", "-"],
@@ -95,6 +103,69 @@ export function probeVideo(file: string): VideoProbe {
     width: Number(size[1]),
     height: Number(size[2]),
     frameCount: hashes.length,
+    fps: rate ? Number(rate[1]) : null,
     distinctFrames: new Set(hashes).size,
   };
+}
+
+/** The main and first stream headers of an AVI (RIFF) file, as a player reads them. */
+export interface AviHeader {
+  /** avih: dwMicroSecPerFrame, dwTotalFrames, dwWidth, dwHeight. */
+  microSecPerFrame: number;
+  totalFrames: number;
+  width: number;
+  height: number;
+  /** strh of the first stream: fccType, fccHandler, dwScale, dwRate (fps = rate / scale), dwLength. */
+  streamType: string;
+  handler: string;
+  scale: number;
+  rate: number;
+  length: number;
+  /** The '00dc' chunks (compressed video frames) in the movi list. */
+  frameChunks: number;
+}
+
+/**
+ * Reads an AVI's headers (RIFF 'AVI ', LIST 'hdrl' with 'avih' and the first LIST 'strl' /
+ * 'strh', per Microsoft's AVI RIFF reference) and counts the video chunks in LIST 'movi'.
+ */
+export function readAviHeader(bytes: Uint8Array): AviHeader {
+  const b = Buffer.from(bytes);
+  if (b.toString("ascii", 0, 4) !== "RIFF" || b.toString("ascii", 8, 12) !== "AVI ")
+    throw new Error("not an AVI file");
+  const header: Partial<AviHeader> = { frameChunks: 0 };
+  const walk = (start: number, end: number): void => {
+    let at = start;
+    while (at + 8 <= end) {
+      const id = b.toString("ascii", at, at + 4);
+      const size = b.readUInt32LE(at + 4);
+      const body = at + 8;
+      if (id === "LIST") {
+        const type = b.toString("ascii", body, body + 4);
+        if (type === "movi") {
+          for (let c = body + 4; c + 8 <= body + size; ) {
+            const chunk = b.toString("ascii", c, c + 4);
+            const chunkSize = b.readUInt32LE(c + 4);
+            if (chunk === "00dc") header.frameChunks!++;
+            if (chunk === "LIST") c += 12;
+            else c += 8 + chunkSize + (chunkSize % 2);
+          }
+        } else walk(body + 4, body + size);
+      } else if (id === "avih") {
+        header.microSecPerFrame = b.readUInt32LE(body);
+        header.totalFrames = b.readUInt32LE(body + 16);
+        header.width = b.readUInt32LE(body + 32);
+        header.height = b.readUInt32LE(body + 36);
+      } else if (id === "strh" && header.streamType === undefined) {
+        header.streamType = b.toString("ascii", body, body + 4);
+        header.handler = b.toString("ascii", body + 4, body + 8);
+        header.scale = b.readUInt32LE(body + 20);
+        header.rate = b.readUInt32LE(body + 24);
+        header.length = b.readUInt32LE(body + 32);
+      }
+      at = body + size + (size % 2);
+    }
+  };
+  walk(12, Math.min(b.length, 8 + b.readUInt32LE(4)));
+  return header as AviHeader;
 }

@@ -7,7 +7,7 @@ import { progressMode } from "./animation/progress.js";
 import { renderAnimationCommand } from "./animation/renderAnimation.js";
 import { CHECK_KINDS, type CheckCommandOptions, checkCommand } from "./commands/check.js";
 import { EXPORT_FORMATS, exportCommand } from "./commands/export.js";
-import { renderCommand } from "./commands/render.js";
+import { renderCommand, renderFfdSvgIfAsked } from "./commands/render.js";
 import { sampleCommand } from "./commands/sample.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK, EXIT_RUNTIME } from "./exitCodes.js";
 import { figuresCommand } from "./figures/figuresCommand.js";
@@ -87,7 +87,7 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
   program
     .command("render")
     .description(
-      "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM or PNG sequence. FFD scenes are drawn in 3D by three.js in headless Chromium (CHROMIUM_PATH, default /usr/bin/chromium): .png (time 0, or --frames N) or an animation.",
+      "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM, AVI (Motion JPEG) or PNG sequence. FFD scenes are drawn in 3D by three.js in headless Chromium (CHROMIUM_PATH, default /usr/bin/chromium): .png (time 0, or --frames N) or an animation; an FFD .svg is the line drawing of `animlab figures` (mesh wire, lattice; time 0 or --frames N).",
     )
     .argument("<scene>", "scene file (.json)")
     .requiredOption(
@@ -116,6 +116,7 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .option("-q, --quiet", "print no progress and no closing line", false)
     .option("-f, --force", "overwrite an existing output file", false)
     .action(async (scene: string, options: RenderCommandOptions, command: Command) => {
+      if (await renderFfdSvgIfAsked(scene, options, command, writeError)) return;
       if (await renderIfFfd(scene, options, command, writeError)) return;
       const kind = animationOutputKind(options.output);
       if (kind === null && options.animate === undefined) {

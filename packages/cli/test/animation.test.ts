@@ -259,7 +259,8 @@ describe("animlab render: bad animation options exit 2 with a one-line reason", 
     ],
     [
       ["--animate", "tension", "-o", "x.gif", "--frames", "9:99"],
-      /--frames: lastFrame must be an integer in \[9, 72\]; got 99/,
+      // Named as typed (issue 13 §2), not by core's field name lastFrame.
+      /--frames 9:99: the last frame must be an integer in \[9, 72\]; got 99/,
     ],
     [
       ["--animate", "tension", "-o", "x.gif", "--frames", "two"],
@@ -267,7 +268,7 @@ describe("animlab render: bad animation options exit 2 with a one-line reason", 
     ],
     [
       ["--animate", "tension", "-o", "x.gif", "--size", "8x8"],
-      /--size: width must be an integer number of pixels in \[16, 8192\]; got 8/,
+      /--size 8x8: the width must be an integer number of pixels in \[16, 8192\]; got 8/,
     ],
     [
       ["--animate", "tension", "-o", "x.gif", "--size", "wide"],

@@ -219,11 +219,12 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
     expect(existsSync(out)).toBe(false);
   });
 
-  it("refuses SVG, --animate, --scale and animation options on a PNG before starting Chromium (exit 2)", () => {
+  it("refuses other picture types, --animate, --scale and animation options on a PNG before starting Chromium (exit 2)", () => {
     const dir = scratch();
     const cases: [string[], RegExp][] = [
       [
-        ["-o", join(dir, "x.svg")],
+        // .svg is the line drawing since issue 13 (renderFormats.test.ts); a .pdf is still refused.
+        ["-o", join(dir, "x.pdf")],
         /FFD scenes are drawn in 3D \(three\.js in headless Chromium\); write \.png or \.gif/,
       ],
       [
@@ -241,13 +242,14 @@ describe("animlab render of an FFD scene (three.js in headless Chromium)", { tim
       ],
       [
         ["-o", join(dir, "x.png"), "--frames", "97"],
-        /--frames: firstFrame must be an integer in \[0, 96\]; got 97/,
+        // Named as typed (issue 13 §2), not by core's field name firstFrame.
+        /--frames 97: the first frame must be an integer in \[0, 96\]; got 97/,
       ],
       [
         ["-o", join(dir, "x.mp4"), "--size", "321x240"],
         /MP4 \(H\.264, 4:2:0\) needs an even width and height/,
       ],
-      [["-o", join(dir, "x.gif"), "--frames", "0:500"], /--frames: /],
+      [["-o", join(dir, "x.gif"), "--frames", "0:500"], /--frames 0:500: the last frame must be/],
     ];
     for (const [args, message] of cases) {
       // Chromium missing too: these are found first.

@@ -1,4 +1,4 @@
-import { AnimlabInputError } from "@animlab/core";
+import { AnimlabInputError, describeValue } from "@animlab/core";
 import { ANIMATION_DEFAULTS, type AnimationSettings, type FrameSource } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
 
@@ -11,16 +11,20 @@ export interface AnimationOptionText {
   loop?: boolean;
 }
 
-/** Command-line option of each settings field, for error messages. */
-const OPTION_OF_FIELD: Record<string, string> = {
-  fps: "--fps",
-  duration: "--duration",
-  firstFrame: "--frames",
-  lastFrame: "--frames",
-  frame: "--frames",
-  width: "--size",
-  height: "--size",
-  loop: "--loop",
+/**
+ * The command-line option of each settings field, for error messages: the option as the user
+ * typed it (its name, and its text when the field's own name is not the option's), and the field
+ * in words ("--frames 36:36: the first frame must be …", not "firstFrame must be …").
+ */
+const OPTION_OF_FIELD: Record<string, { option: string; text: keyof AnimationOptionText; words?: string }> = {
+  fps: { option: "--fps", text: "fps" },
+  duration: { option: "--duration", text: "duration" },
+  firstFrame: { option: "--frames", text: "frames", words: "the first frame" },
+  lastFrame: { option: "--frames", text: "frames", words: "the last frame" },
+  frame: { option: "--frames", text: "frames", words: "the frame" },
+  width: { option: "--size", text: "size", words: "the width" },
+  height: { option: "--size", text: "size", words: "the height" },
+  loop: { option: "--loop", text: "loop" },
 };
 
 /** The options that only an animated output takes, by their commander attribute names. */
@@ -70,18 +74,39 @@ export function parseAnimationOptions(
 
 /**
  * Builds a frame source; core's AnimlabInputError (which names the field and value) becomes a
- * one-line CliError naming the command-line option too, with exit code 2.
+ * one-line CliError naming the command-line option as the user typed it, with exit code 2.
  */
-export function buildSource(build: () => FrameSource): FrameSource {
+export function buildSource(build: () => FrameSource, options: AnimationOptionText = {}): FrameSource {
   try {
     return build();
   } catch (error) {
-    if (error instanceof AnimlabInputError) {
-      const option = OPTION_OF_FIELD[error.field];
-      throw new CliError(option ? `${option}: ${error.message}` : error.message, EXIT_BAD_INPUT);
-    }
+    if (error instanceof AnimlabInputError) throw animationOptionError(error, options);
     throw error;
   }
+}
+
+/**
+ * The CliError (exit 2) for core's refusal of an animation setting, in the user's terms: a field
+ * whose name is the option's (fps, duration) reads `--fps: fps must be …`; the others name the
+ * option with the text typed and the field in words: `--frames 36:36: the first frame must be an
+ * integer in [0, 24]; got 36`, `--size 8x8: the width must be …`. A field no option sets (the
+ * scene's own display size when --size was not given) is named as the scene's.
+ */
+export function animationOptionError(error: AnimlabInputError, options: AnimationOptionText): CliError {
+  const known = OPTION_OF_FIELD[error.field];
+  if (!known) return new CliError(error.message, EXIT_BAD_INPUT);
+  const typed = options[known.text];
+  if (known.words === undefined) return new CliError(`${known.option}: ${error.message}`, EXIT_BAD_INPUT);
+  const got = `got ${describeValue(error.value)}`;
+  if (typeof typed !== "string")
+    return new CliError(
+      `the scene's display: ${known.words.slice(4)} must be ${error.allowed}; ${got}`,
+      EXIT_BAD_INPUT,
+    );
+  return new CliError(
+    `${known.option} ${typed}: ${known.words} must be ${error.allowed}; ${got}`,
+    EXIT_BAD_INPUT,
+  );
 }
 
 function number(option: string, text: string): number {

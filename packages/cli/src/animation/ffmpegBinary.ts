@@ -6,7 +6,7 @@ import { CliError, EXIT_RUNTIME } from "../exitCodes.js";
 const require = createRequire(import.meta.url);
 
 /**
- * The ffmpeg that encodes MP4 and WebM: $ANIMLAB_FFMPEG when set, else the binary shipped by
+ * The ffmpeg that encodes MP4, WebM and AVI: $ANIMLAB_FFMPEG when set, else the binary shipped by
  * the @ffmpeg-installer/ffmpeg package (ffmpeg 4.1 with libx264 and libvpx, no download), else
  * `ffmpeg` on PATH. Exit 1 with what was tried when there is none.
  */
@@ -24,7 +24,7 @@ export function findFfmpeg(): string {
     if (isExecutable(candidate)) return candidate;
   }
   throw new CliError(
-    `MP4 and WebM output need ffmpeg: @ffmpeg-installer/ffmpeg has no binary for ${process.platform}-${process.arch} here and there is no ffmpeg on PATH (install ffmpeg, or set ANIMLAB_FFMPEG to one)`,
+    `MP4, WebM and AVI output need ffmpeg: @ffmpeg-installer/ffmpeg has no binary for ${process.platform}-${process.arch} here and there is no ffmpeg on PATH (install ffmpeg, or set ANIMLAB_FFMPEG to one)`,
     EXIT_RUNTIME,
   );
 }

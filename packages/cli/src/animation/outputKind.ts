@@ -2,12 +2,12 @@ import { existsSync, statSync } from "node:fs";
 import { extname, sep } from "node:path";
 
 /** The animated outputs of `animlab render`. */
-export type AnimationOutputKind = "gif" | "mp4" | "webm" | "frames";
+export type AnimationOutputKind = "gif" | "mp4" | "webm" | "avi" | "frames";
 
-export const ANIMATION_OUTPUTS = ".gif, .mp4, .webm or a directory/ of PNG frames";
+export const ANIMATION_OUTPUTS = ".gif, .mp4, .webm or a directory/ of PNG frames, or .avi (Motion JPEG)";
 
 /**
- * The animated output `-o` names, or null for a still picture: a .gif, .mp4 or .webm file, or
+ * The animated output `-o` names, or null for a still picture: a .gif, .mp4, .webm or .avi file, or
  * a PNG sequence when the path ends with a slash or is an existing directory.
  */
 export function animationOutputKind(output: string): AnimationOutputKind | null {
@@ -19,6 +19,8 @@ export function animationOutputKind(output: string): AnimationOutputKind | null 
       return "mp4";
     case ".webm":
       return "webm";
+    case ".avi":
+      return "avi";
     default:
       return null;
   }

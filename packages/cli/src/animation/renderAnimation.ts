@@ -30,7 +30,7 @@ export interface RenderedAnimation {
 }
 
 /**
- * `animlab render <scene> -o out.gif|out.mp4|out.webm|frames/`: every frame of the scene's
+ * `animlab render <scene> -o out.gif|out.mp4|out.webm|out.avi|frames/`: every frame of the scene's
  * animation (core's FrameSource: frame SVG → resvg pixels) into the chosen writer. Every input
  * is checked before the first frame is rendered (exit 2); a failure or an interrupt (Ctrl-C)
  * leaves no partial output (exit 1).
@@ -44,7 +44,7 @@ export async function renderAnimationCommand(
   const scene = readSceneFile(sceneFile);
   const animation = selectAnimation(scene, options.animate, output);
   const settings = parseAnimationOptions(options, scene.display, animation.defaults?.(scene));
-  const source = buildSource(() => animation.create(scene, settings));
+  const source = buildSource(() => animation.create(scene, settings), options);
   const { timing } = validateAnimationSettings(settings);
 
   if (kind === "frames") {
@@ -74,7 +74,7 @@ export async function renderAnimationCommand(
   };
 }
 
-/** The writer of an animated output kind (GIF, PNG sequence, MP4 or WebM). */
+/** The writer of an animated output kind (GIF, PNG sequence, MP4, WebM or AVI). */
 export function createWriter(
   kind: AnimationOutputKind,
   output: string,
@@ -89,6 +89,7 @@ export function createWriter(
       return pngSequenceWriter(output, force, timing);
     case "mp4":
     case "webm":
+    case "avi":
       return videoWriter(output, kind, force, source);
   }
 }

@@ -5,14 +5,39 @@ import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
 import { findFfmpeg } from "./ffmpegBinary.js";
 import { type FrameWriter, temporaryBeside } from "./frameWriter.js";
 
-export type VideoFormat = "mp4" | "webm";
+export type VideoFormat = "mp4" | "webm" | "avi";
 
 /**
- * Encoder arguments: H.264 (libx264) in MP4 and VP9 (libvpx) in WebM, both yuv420p (what every
- * player decodes), converted from RGB with the BT.709 matrix and tagged so, at a constant frame
- * rate (frame i is shown at i / fps).
+ * Colour conversion from the RGBA frames: MP4 and WebM are yuv420p (what every player decodes),
+ * converted with the BT.709 matrix in video range and tagged so; AVI's Motion JPEG frames are
+ * JPEG pictures, so full-range yuvj420p with the BT.601 matrix (JFIF's), as a JPEG viewer reads them.
+ */
+const COLOUR_ARGUMENTS: Record<VideoFormat, string[]> = {
+  mp4: bt709(),
+  webm: bt709(),
+  avi: ["-vf", "scale=out_color_matrix=bt601:out_range=pc,format=yuvj420p"],
+};
+
+function bt709(): string[] {
+  return [
+    "-vf",
+    "scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
+    "-colorspace",
+    "bt709",
+    "-color_primaries",
+    "bt709",
+    "-color_trc",
+    "bt709",
+  ];
+}
+
+/**
+ * Encoder arguments, at a constant frame rate (frame i is shown at i / fps): H.264 (libx264) in
+ * MP4, VP9 (libvpx) in WebM, and Motion JPEG in AVI (the course's "images → AVI": every frame a
+ * JPEG picture, quality 2 of ffmpeg's 2–31 scale; bitexact so the same frames give the same bytes).
  */
 const CODEC_ARGUMENTS: Record<VideoFormat, string[]> = {
+  avi: ["-c:v", "mjpeg", "-q:v", "2", "-fflags", "+bitexact", "-flags:v", "+bitexact", "-f", "avi"],
   mp4: ["-c:v", "libx264", "-preset", "medium", "-crf", "18", "-movflags", "+faststart", "-f", "mp4"],
   webm: [
     "-c:v",
@@ -70,14 +95,7 @@ export function videoWriter(
     "-i",
     "pipe:0",
     "-an",
-    "-vf",
-    "scale=out_color_matrix=bt709:out_range=tv,format=yuv420p",
-    "-colorspace",
-    "bt709",
-    "-color_primaries",
-    "bt709",
-    "-color_trc",
-    "bt709",
+    ...COLOUR_ARGUMENTS[format],
     ...CODEC_ARGUMENTS[format],
     "-y",
     temporary,

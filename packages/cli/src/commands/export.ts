@@ -53,7 +53,8 @@ function exportFormat(output: string): ExportFormat {
 /**
  * `animlab export <ffd scene> -o mesh.obj|mesh.glb|mesh.gltf [--time t | --frame N]` writes the
  * deformed mesh at one time (default 0); with `--animation` and .glb/.gltf, every frame of the
- * animation as morph targets driven by a STEP `weights` animation (see ffdGltfDocument). Every
+ * animation as morph targets driven by a STEP `weights` animation (see ffdGltfDocument). `--time`
+ * must lie in [0, the scene's animation.duration] (an error naming the range otherwise). Every
  * option is checked before anything is computed (exit 2); the file is written atomically.
  */
 export async function exportCommand(
@@ -149,10 +150,14 @@ function exportTimes(
         );
       return Float64Array.of(timing.frameTime(frame));
     }
-    const time = options.time === undefined ? 0 : Number(options.time);
-    if (options.time !== undefined && (options.time.trim() === "" || !Number.isFinite(time) || time < 0))
+    if (options.time === undefined) return Float64Array.of(0);
+    // The animation is defined from 0 to its duration (the end inclusive); a time past it is an
+    // error naming the range, not a silent clamp to the last pose.
+    const end = scene.animation.duration;
+    const time = options.time.trim() === "" ? Number.NaN : Number(options.time);
+    if (!Number.isFinite(time) || time < 0 || time > end)
       throw new CliError(
-        `--time: expected seconds >= 0; got ${JSON.stringify(options.time)}`,
+        `--time ${options.time}: expected seconds from 0 to ${end} (the scene's animation runs from 0 to its duration, ${end} s)${Number.isFinite(time) && time > end ? "; that is past the end" : ""}; got ${JSON.stringify(options.time)}`,
         EXIT_BAD_INPUT,
       );
     return Float64Array.of(time);

@@ -1,15 +1,9 @@
 import { join } from "node:path";
-import {
-  type FfdScene,
-  ffdDrawing,
-  ffdFitView,
-  LatticeAnimation,
-  meshWireTrails,
-  type TriangleMesh,
-} from "@animlab/core";
+import { type FfdScene, ffdFitView } from "@animlab/core";
 import { drawingFrameSource } from "@animlab/core/animation";
 import { loadFfdMesh } from "../meshes.js";
 import { readExample } from "./examples.js";
+import { type FfdLineModel, ffdLineModel, ffdLinePicture } from "./ffdLineDrawing.js";
 import { type Figure, type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
 
@@ -25,31 +19,10 @@ export const FFD_GIF_FPS = 6;
 /** Vertices listed in the local-coordinate table (spread over the mesh). */
 const TABLE_VERTICES = 6;
 
-/** A scene's mesh and lattice animation, built once. */
-interface FfdModel {
-  scene: FfdScene;
-  mesh: TriangleMesh;
-  wire: Uint32Array[];
-  animation: LatticeAnimation;
-  /** The control points and deformed vertices at time t. */
-  stateAt(time: number): { controlPoints: Float64Array; positions: Float64Array };
-}
+type FfdModel = FfdLineModel;
 
 function ffdModel(scene: FfdScene, sceneFile: string): FfdModel {
-  const mesh = loadFfdMesh(scene.mesh, sceneFile);
-  const animation = new LatticeAnimation(scene, mesh.positions);
-  const binding = animation.ffd.bind(mesh.positions);
-  return {
-    scene,
-    mesh,
-    wire: meshWireTrails(mesh.indices, mesh.positions.length / 3),
-    animation,
-    stateAt(time) {
-      animation.setTime(time);
-      const positions = animation.ffd.deform(binding, new Float64Array(mesh.positions.length));
-      return { controlPoints: Float64Array.from(animation.ffd.controlPoints), positions };
-    },
-  };
+  return ffdLineModel(scene, loadFfdMesh(scene.mesh, sceneFile));
 }
 
 /** The frame count of an FFD example's GIF (fixed by its duration). */
@@ -97,16 +70,7 @@ export function ffdSection(examples: string): FigureSection {
         );
         return panelGrid(
           states.map((state, index) => ({
-            drawing: ffdDrawing({
-              divisions: [l, m, n],
-              ...state,
-              wire: model.wire,
-              camera,
-              width: PANEL.width,
-              height: PANEL.height,
-              view,
-              latticeColor: scene.display.latticeColor,
-            }),
+            drawing: ffdLinePicture(model, state, PANEL, { view }),
             caption: index === 0 ? "before (t = 0)" : `after (t = ${end} s)`,
           })),
         );
@@ -129,16 +93,7 @@ export function ffdSection(examples: string): FigureSection {
           settings: { ...CLIP, fps: FFD_GIF_FPS, duration: end, loop: false },
           title: `${label}: the FFD animation`,
           draw: (time) =>
-            ffdDrawing({
-              divisions: [l, m, n],
-              ...model.stateAt(time),
-              wire: model.wire,
-              camera,
-              ...CLIP,
-              view,
-              latticeColor: scene.display.latticeColor,
-              caption: `t = ${time.toFixed(2)} s`,
-            }),
+            ffdLinePicture(model, model.stateAt(time), CLIP, { view, caption: `t = ${time.toFixed(2)} s` }),
         });
       },
     });

@@ -3,7 +3,11 @@ import { extname } from "node:path";
 import { AnimlabInputError, type FfdScene } from "@animlab/core";
 import { gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
 import type { Command } from "commander";
-import { type AnimationOptionText, parseAnimationOptions } from "../animation/animationOptions.js";
+import {
+  type AnimationOptionText,
+  animationOptionError,
+  parseAnimationOptions,
+} from "../animation/animationOptions.js";
 import { ANIMATION_OUTPUTS, type AnimationOutputKind, animationOutputKind } from "../animation/outputKind.js";
 import { checkFramesDirectory } from "../animation/pngSequenceWriter.js";
 import { type ProgressMode, progressMode, progressReporter } from "../animation/progress.js";
@@ -91,12 +95,7 @@ export async function renderFfdCommand(
   try {
     resolved = validateAnimationSettings(settings);
   } catch (error) {
-    if (error instanceof AnimlabInputError) {
-      const option = { width: "--size", height: "--size", firstFrame: "--frames", lastFrame: "--frames" }[
-        error.field
-      ];
-      throw new CliError(`${option ?? `--${error.field}`}: ${error.message}`, EXIT_BAD_INPUT);
-    }
+    if (error instanceof AnimlabInputError) throw animationOptionError(error, options);
     throw error;
   }
   const { width, height, timing } = resolved;
