@@ -42,22 +42,14 @@ export interface FfdSampleResult {
 }
 
 /**
- * What an FFD scene deforms: vertices (flat xyz, any precision: a Float64Array keeps a point
- * list's or an OBJ file's doubles) and, for a mesh, its triangles; a point set has none.
- */
-export interface FfdVertices {
-  readonly positions: ArrayLike<number>;
-  readonly indices?: ArrayLike<number>;
-}
-
-/**
  * Every frame of an FFD scene on the given mesh or point set: the lattice state and the
  * deformed vertices in double precision (or, with `summary`, only their bounds and fold-over
- * count), for `animlab sample`.
+ * count), for `animlab sample`. `mesh`: vertices (flat xyz, any precision: a Float64Array keeps
+ * a point list's or an OBJ file's doubles) and, for a mesh, its triangles; a point set has none.
  */
 export function sampleFfdScene(
   scene: FfdScene,
-  mesh: FfdVertices,
+  mesh: { readonly positions: ArrayLike<number>; readonly indices?: ArrayLike<number> },
   options: { summary?: boolean; localCoordinateRows?: number } = {},
 ): FfdSampleResult {
   const animation = new LatticeAnimation(scene, mesh.positions);
