@@ -1,5 +1,5 @@
-import { ChannelTrack } from "../morph/channelTrack.js";
 import type { FfdScene } from "../scene/schema.js";
+import { ChannelTrack } from "../tracks/channelTrack.js";
 import { deformerProgress } from "./deformerInverse.js";
 import { applyDeformer } from "./deformers.js";
 import { FreeFormDeformation } from "./freeFormDeformation.js";

@@ -1,8 +1,8 @@
 import { cardinalSpline } from "../curves/cardinal.js";
 import { sampleCurve } from "../curves/sampling.js";
 import { AnimlabInputError } from "../errors.js";
+import { ChannelTrack } from "../tracks/channelTrack.js";
 import type { Anchor } from "./anchor.js";
-import { ChannelTrack } from "./channelTrack.js";
 import { applyAlignment, bestCyclicAlignment, type Outline, resampleOutline } from "./correspondence.js";
 import { resampleWithHints } from "./hintResample.js";
 import { chainEndOfExact, intrinsicMethod, linearMethod, type MorphMethod, vectorMethod } from "./methods.js";
