@@ -1,5 +1,13 @@
 import { type BasisKind, FreeFormDeformation, fitLattice, type Lattice, vertexNormals } from "@animlab/core";
-import { BoxGeometry, type BufferGeometry, PlaneGeometry, SphereGeometry, Vector3 } from "three";
+import {
+  BoxGeometry,
+  BufferGeometry,
+  InterleavedBuffer,
+  InterleavedBufferAttribute,
+  PlaneGeometry,
+  SphereGeometry,
+  Vector3,
+} from "three";
 import { describe, expect, it } from "vitest";
 import { FfdModifier } from "../src/index.js";
 
@@ -195,6 +203,34 @@ describe("FfdModifier", () => {
     modifier.update();
     geometry.computeBoundingBox();
     expect(geometry.boundingBox!.max.x).toBe(0.5);
+  });
+
+  it("writes interleaved position and normal attributes too (through setXYZ)", () => {
+    const plain = new SphereGeometry(1, 10, 6);
+    const count = plain.getAttribute("position").count;
+    const buffer = new InterleavedBuffer(new Float32Array(6 * count), 6);
+    const interleaved = new BufferGeometry();
+    interleaved.setIndex(plain.getIndex());
+    interleaved.setAttribute("position", new InterleavedBufferAttribute(buffer, 3, 0));
+    interleaved.setAttribute("normal", new InterleavedBufferAttribute(buffer, 3, 3));
+    for (let v = 0; v < count; v++) {
+      const p = plain.getAttribute("position");
+      interleaved.getAttribute("position").setXYZ(v, p.getX(v), p.getY(v), p.getZ(v));
+    }
+    const lattice = fitLattice(restPositions(plain), [2, 3, 2]);
+    const a = new FfdModifier(plain, new FreeFormDeformation(lattice));
+    const b = new FfdModifier(interleaved, new FreeFormDeformation(lattice));
+    const points = jiggle(a.ffd, 0.3, 5);
+    b.ffd.setControlPoints(points);
+    a.update();
+    b.update();
+    expect(Array.from(b.positions)).toEqual(Array.from(a.positions));
+    for (const name of ["position", "normal"]) {
+      const x = plain.getAttribute(name);
+      const y = interleaved.getAttribute(name);
+      for (let v = 0; v < count; v++)
+        expect([y.getX(v), y.getY(v), y.getZ(v)]).toEqual([x.getX(v), x.getY(v), x.getZ(v)]);
+    }
   });
 
   it("refuses a geometry without 3-component positions", () => {
