@@ -63,6 +63,19 @@ export function createFfdLab(context: LabContext): LabStartup {
     changed.emit();
   });
   let selection: number[] = [];
+  /**
+   * The selected control points; the last one is also the interaction's selection, so the
+   * studio's Delete and Escape act on it (Escape clears the whole selection).
+   */
+  const setSelection = (next: readonly number[]) => {
+    selection = [...next];
+    interaction.select(selection.at(-1) ?? null);
+  };
+  interaction.changed.on(() => {
+    if (interaction.selected !== null || selection.length === 0) return;
+    selection = [];
+    changed.emit();
+  });
   let hovered: number | null = null;
   let refit = true;
   /** Drag mode (not part of the scene): points of the mesh (direct manipulation) or control points. */
@@ -123,7 +136,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       await (await loadMeshStore()).add(file.name, bytes, mesh);
       meshFiles.delete(file.name);
       if (edit(`Open mesh ${file.name}`, (scene) => withMeshFile(scene, file.name))) {
-        selection = [];
+        setSelection([]);
         hovered = null;
         refit = true;
         status.info(
@@ -163,7 +176,7 @@ export function createFfdLab(context: LabContext): LabStartup {
           changed.emit(); // shows the stored scene (or the old one if the change was refused)
         },
         selected(indices) {
-          selection = [...indices];
+          setSelection(indices);
           changed.emit();
         },
         hovered(vertex) {
@@ -240,7 +253,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       const ok = edit("Lattice divisions", (scene) => withDivisions(scene, divisions), {
         mergeKey: `ffd-divisions-${axis}`,
       });
-      if (ok) selection = [];
+      if (ok) setSelection([]);
       return ok;
     },
     endDivision() {
@@ -252,7 +265,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     setMesh(name) {
       const resolution = store.scene.mesh.type === "builtin" ? store.scene.mesh.resolution : 48;
       if (edit("Mesh", (scene) => ({ ...scene, mesh: { type: "builtin", name, resolution } }) as FfdScene)) {
-        selection = [];
+        setSelection([]);
         hovered = null;
         refit = true;
       }
@@ -350,7 +363,10 @@ export function createFfdLab(context: LabContext): LabStartup {
       view.loaded?.fit();
     },
     deleteSelected() {
-      status.info("Control points of a lattice cannot be deleted; change the divisions instead.");
+      status.info(
+        "Control points of a lattice cannot be deleted.",
+        "Change the divisions l, m, n (Lattice) for fewer points.",
+      );
     },
   };
 
@@ -394,7 +410,7 @@ export function createFfdLab(context: LabContext): LabStartup {
         loadScene(store, status, scene, from, () => {
           clock.pause();
           clock.seek(0);
-          selection = [];
+          setSelection([]);
           hovered = null;
           refit = true;
         }),

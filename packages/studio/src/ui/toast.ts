@@ -5,9 +5,6 @@ export type ToastKind = "info" | "warning" | "error";
 /** How long an info toast stays before it goes by itself (ms); the pointer on it holds it. */
 export const INFO_TOAST_MS = 6000;
 
-/** The icon before a toast's text, by kind (text glyphs, so no image is loaded). */
-const ICONS: Record<ToastKind, string> = { info: "i", warning: "!", error: "!" };
-
 /** What the toast says to read it aloud and in its title (kind first, as a screen reader hears it). */
 const KIND_NAMES: Record<ToastKind, string> = { info: "Note", warning: "Warning", error: "Error" };
 
@@ -30,6 +27,7 @@ export class Toast {
 
   /** `cleared` runs when the toast goes (expired, dismissed or cleared). */
   constructor(private readonly cleared: () => void = () => {}) {
+    // The icon's glyph is CSS (by data-kind), so it is not part of the message's text.
     this.icon = el("span", { className: "toast-icon", attrs: { "aria-hidden": "true" } });
     this.textLine = el("span", { className: "toast-text status-message", testId: "toast-text" });
     this.fixLine = el("span", { className: "toast-fix", testId: "toast-fix" });
@@ -75,7 +73,6 @@ export class Toast {
     this.element.dataset.kind = kind;
     this.element.hidden = false;
     this.element.setAttribute("role", kind === "error" ? "alert" : "status");
-    this.icon.textContent = ICONS[kind];
     this.textLine.textContent = text;
     this.fixLine.textContent = fix ?? "";
     this.fixLine.hidden = fix === undefined;

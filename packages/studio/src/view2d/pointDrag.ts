@@ -79,8 +79,21 @@ let dragCounter = 0;
  * view calls down / move / up / cancel from its pointer listeners.
  */
 export class PointDragGesture {
-  private drag: { pointerId: number; index: number; offset: [number, number]; mergeKey: string } | null =
-    null;
+  private drag: {
+    pointerId: number;
+    index: number;
+    offset: [number, number];
+    mergeKey: string;
+    start: [number, number];
+    moved: boolean;
+  } | null = null;
+  /** Escape during a drag cancels it (ui/shortcuts.ts: Escape leaves any mode). */
+  private readonly onKey = (event: KeyboardEvent) => {
+    if (event.key !== "Escape" || !this.drag) return;
+    event.preventDefault();
+    event.stopPropagation(); // the drag's Escape only: the selection stays
+    this.cancelDrag();
+  };
   private press: { pointerId: number; clientX: number; clientY: number; shift: boolean } | null = null;
 
   /** Merge keys are "`keyPrefix`:<n>". */
@@ -105,8 +118,11 @@ export class PointDragGesture {
         index,
         offset: [at[0] - cx, at[1] - cy],
         mergeKey: `${this.keyPrefix}:${dragCounter}`,
+        start: [cx, cy],
+        moved: false,
       };
       this.svg.setPointerCapture(event.pointerId);
+      window.addEventListener("keydown", this.onKey, true);
       this.handler.dragStarted(index);
     } else {
       this.press = {
@@ -123,6 +139,7 @@ export class PointDragGesture {
   move(event: PointerEvent, at: [number, number]): boolean {
     const { drag } = this;
     if (!drag || drag.pointerId !== event.pointerId) return false;
+    drag.moved = true;
     this.handler.dragged(drag.index, [at[0] - drag.offset[0], at[1] - drag.offset[1]], drag.mergeKey);
     return true;
   }
@@ -154,7 +171,19 @@ export class PointDragGesture {
     this.press = null;
   }
 
+  /**
+   * Escape: the dragged point goes back where it was (in the drag's own undo step, so the step
+   * changes nothing) and the drag ends; the pointer's further moves and release do nothing.
+   */
+  private cancelDrag(): void {
+    const drag = this.drag;
+    if (!drag) return;
+    if (drag.moved) this.handler.dragged(drag.index, drag.start, drag.mergeKey);
+    this.endDrag(drag.pointerId);
+  }
+
   private endDrag(pointerId: number): void {
+    window.removeEventListener("keydown", this.onKey, true);
     if (this.svg.hasPointerCapture(pointerId)) this.svg.releasePointerCapture(pointerId);
     this.drag = null;
     this.handler.dragEnded();
