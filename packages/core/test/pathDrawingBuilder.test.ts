@@ -1,6 +1,7 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import {
+  buildPathCurve,
   type CircleShape,
   PathDrawingBuilder,
   type PathScene,
@@ -44,7 +45,7 @@ const step = fc.oneof(
 );
 
 describe("PathDrawingBuilder", () => {
-  it("draws what pathSceneDrawing draws, value for value, after any sequence of moves, selections and highlights", () => {
+  it("draws what pathSceneDrawing draws, value for value, after any sequence of moves, selections and highlights, with or without the curve given", () => {
     fc.assert(
       fc.property(
         fc.array(fc.tuple(coordinate, coordinate), { minLength: 2, maxLength: 12 }),
@@ -60,7 +61,8 @@ describe("PathDrawingBuilder", () => {
           showControlPoints: fc.boolean(),
         }),
         fc.array(step, { maxLength: 12 }),
-        (points, curve, closed, grain, steps, display, session) => {
+        fc.boolean(),
+        (points, curve, closed, grain, steps, display, session, given) => {
           const count = closed ? Math.max(3, points.length) : points.length;
           const list = Array.from({ length: count }, (_, i) => [...points[i % points.length]!]);
           // A closed path needs 3 distinct points; a repeated one is moved off by its index.
@@ -76,7 +78,8 @@ describe("PathDrawingBuilder", () => {
               ...(selectedPoint !== undefined ? { selectedPoint } : {}),
               ...(highlightSegment !== undefined ? { highlightSegment } : {}),
             };
-            expect(builder.draw(scene, options)).toStrictEqual(pathSceneDrawing(scene, options));
+            const curve = given ? buildPathCurve(scene.path) : undefined;
+            expect(builder.draw(scene, options, curve)).toStrictEqual(pathSceneDrawing(scene, options));
           };
           check();
           for (const change of session) {

@@ -53,7 +53,11 @@ interface BuiltPath {
 export class PathDrawingBuilder {
   private built: BuiltPath | null = null;
 
-  draw(scene: PathScene, options: PathDrawingOptions = {}): PathDrawing {
+  /**
+   * The picture of `scene`; `given`, if given, must be `buildPathCurve(scene.path)` (a caller
+   * that already built it for the same path, e.g. for hover queries, saves building it twice).
+   */
+  draw(scene: PathScene, options: PathDrawingOptions = {}, given?: PiecewiseCubic): PathDrawing {
     const { view } = options;
     const compared = (scene.display.compareTensions?.length ?? 0) > 0;
     if (!view || compared) {
@@ -62,7 +66,7 @@ export class PathDrawingBuilder {
     }
     const steps = options.stepsPerSegment ?? 48;
     const last = this.built;
-    const curve = buildPathCurve(scene.path);
+    const curve = given ?? buildPathCurve(scene.path);
     const reuse = last !== null && sameExceptPoints(last, scene, view, steps) ? last : null;
     const dirty = reuse ? changedSegments(reuse.curve, curve) : null;
     const curveView =
