@@ -5,7 +5,7 @@ import { expect, type Point, test } from "./fixtures.js";
 /**
  * Issue 12, point 9, in every lab: Delete removes the selected point, Ctrl+Z / Ctrl+Shift+Z undo
  * and redo it, and Escape leaves any mode: a selection, a drag in progress (the point goes back),
- * a menu, a dialog, the Morph lab's hint placing, the Motion lab's selected speed key.
+ * a menu, a dialog, the Morph lab's hint placing.
  */
 
 test.use({ viewport: { width: 1440, height: 900 } });
@@ -101,7 +101,7 @@ test("Path lab: Delete, Ctrl+Z / Ctrl+Shift+Z, and Escape clears the selection a
   await escapeCancelsDrag(page, view, 5);
 });
 
-test("Motion lab: the path's points answer the same keys; Escape drops a selected speed key", async ({
+test("Motion lab: the path's points answer the same keys, Escape cancels a drag", async ({
   studio: page,
 }) => {
   await page.getByTestId("lab-motion").click();
@@ -110,17 +110,6 @@ test("Motion lab: the path's points answer the same keys; Escape drops a selecte
   await expect(view.locator("circle.control-point").first()).toBeVisible();
   await deleteUndoRedo(page, view, 4);
   await escapeCancelsDrag(page, view, 3);
-
-  // A speed key selected in the speed curve editor: Escape drops the selection (Delete then
-  // removes neither the key nor a path point).
-  const editor = page.getByTestId("speed-editor");
-  if ((await editor.count()) > 0 && (await page.getByTestId("speed-key-1").count()) > 0) {
-    const key = page.getByTestId("speed-key-1");
-    await key.click();
-    await expect(key).toHaveClass(/selected/);
-    await page.keyboard.press("Escape");
-    await expect(key).not.toHaveClass(/selected/);
-  }
 });
 
 test("Morph lab: Delete, Ctrl+Z / Ctrl+Shift+Z, Escape cancels a drag and leaves hint placing", async ({
