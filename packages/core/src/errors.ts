@@ -13,12 +13,19 @@ export class AnimlabInputError extends Error {
   readonly value: unknown;
   /** A short statement of what is allowed. */
   readonly allowed: string;
+  /**
+   * The field as a structured path (names and indices, e.g. ["keys", 3] or ["path", "points",
+   * 3, 1]) for code that maps the error onto its own data (the scene schema puts it under its
+   * own path); [field] when the thrower gave none. Never parsed from the message.
+   */
+  readonly path: readonly (string | number)[];
 
-  constructor(field: string, value: unknown, allowed: string) {
+  constructor(field: string, value: unknown, allowed: string, path?: readonly (string | number)[]) {
     super(`${field} must be ${allowed}; got ${describeValue(value)}`);
     this.field = field;
     this.value = value;
     this.allowed = allowed;
+    this.path = path ?? [field];
   }
 }
 

@@ -2,6 +2,7 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
 import {
+  AnimlabInputError,
   ArcLengthParameterization,
   accelerateCruiseDecelerate,
   angleAbout,
@@ -16,6 +17,7 @@ import {
   parseSceneText,
   rotationMinimizingNormals,
   sampleMotionScene,
+  VelocityCurve,
 } from "../src/index.js";
 
 const root = join(__dirname, "../../..");
@@ -320,6 +322,18 @@ describe("motion scene validation of velocity curves", () => {
     expect(issues.length).toBe(1);
     expect(issues[0]!.path).toMatch(/^motion\.profile\.keys\[\d\]$/);
     expect(issues[0]!.message).toMatch(/runs back in time/);
+    // The curve's own error names the segment structurally (no message parsing downstream).
+    let thrown: unknown;
+    try {
+      new VelocityCurve(scene.motion.profile.keys, 1);
+    } catch (error) {
+      thrown = error;
+    }
+    expect(thrown).toBeInstanceOf(AnimlabInputError);
+    const { path } = thrown as AnimlabInputError;
+    expect(path[0]).toBe("keys");
+    expect(issues[0]!.path).toBe(`motion.profile.keys[${path[1]}]`);
+    expect(issues[0]!.message).toContain(`between keys ${path[1]} and ${Number(path[1]) + 1}`);
   });
 
   it("updates a given arc-length parameterization instead of rebuilding it", async () => {

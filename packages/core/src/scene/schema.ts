@@ -281,12 +281,14 @@ export const motionSchema = z
         new VelocityCurve(profile.keys, profile.tension);
       } catch (error) {
         if (error instanceof AnimlabInputError) {
-          const match = /^keys\[(\d+)\.\.(\d+)\]/.exec(error.field);
+          // The curve names the failing segment structurally: ["keys", i] for keys i and i + 1.
+          const [name, segment] = error.path;
+          const backInTime = name === "keys" && typeof segment === "number";
           context.addIssue({
             code: "custom",
-            path: match ? ["profile", "keys", Number(match[1])] : ["profile", "keys"],
-            message: match
-              ? `between keys ${match[1]} and ${match[2]} the distance-time spline runs back in time; move the keys apart in time or lower the tension`
+            path: backInTime ? ["profile", "keys", segment] : ["profile", "keys"],
+            message: backInTime
+              ? `between keys ${segment} and ${segment + 1} the distance-time spline runs back in time; move the keys apart in time or lower the tension`
               : error.message,
             input: profile.keys,
           });

@@ -69,6 +69,7 @@ export class VelocityCurve implements DistanceTimeFunction {
           `keys[${segment}..${segment + 1}]`,
           [keys[segment]!.t, keys[segment + 1]!.t],
           "keys whose spline keeps time increasing (T'(u) > 0); move the keys apart in time or lower the tension",
+          ["keys", segment],
         );
       }
     }
