@@ -12,6 +12,7 @@ import { fileStem } from "../io/fileName.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { errorMessage } from "../ui/statusBar.js";
 import "./animationDialog.css";
+import { animatedSvgEncoderFactory } from "./animatedSvgEncoder.js";
 import type { EncoderFactory, ExportFrameSource } from "./animationEncoder.js";
 import { ANIMATION_FORMATS, type AnimationFormat, formatInfo } from "./animationFormats.js";
 import { exportAnimation, isAbort } from "./exportAnimation.js";
@@ -330,6 +331,8 @@ export class AnimationDialog {
         const { timing } = validateAnimationSettings(this.settings());
         return pngZipEncoderFactory(timing.firstFrame, timing.totalFrames);
       }
+      case "svg":
+        return animatedSvgEncoderFactory(this.scene!, this.settings());
     }
   }
 
