@@ -5,6 +5,8 @@ import { ANIMATION_ONLY_OPTIONS } from "./animation/animationOptions.js";
 import { ANIMATION_OUTPUTS, animationOutputKind } from "./animation/outputKind.js";
 import { progressMode } from "./animation/progress.js";
 import { renderAnimationCommand } from "./animation/renderAnimation.js";
+import { BATCH_FORMATS, renderBatchCommand } from "./batch/renderBatch.js";
+import { defaultWorkerCount } from "./batch/workerQueue.js";
 import { CHECK_KINDS, type CheckCommandOptions, checkCommand } from "./commands/check.js";
 import { EXPORT_FORMATS, exportCommand } from "./commands/export.js";
 import { renderCommand, renderFfdSvgIfAsked } from "./commands/render.js";
@@ -54,6 +56,8 @@ function positiveNumber(value: string): number {
 
 interface RenderCommandOptions {
   output: string;
+  format?: string;
+  workers?: string;
   force: boolean;
   quiet: boolean;
   scale: number;
@@ -63,6 +67,27 @@ interface RenderCommandOptions {
   frames?: string;
   size?: string;
   loop?: boolean;
+}
+
+/** `--workers n`: a whole number from 1 to 256, or one per core when not given. */
+function workerCount(text: string | undefined): number {
+  if (text === undefined) return defaultWorkerCount();
+  const count = Number(text);
+  if (!Number.isInteger(count) || count < 1 || count > 256)
+    throw new CliError(`--workers ${text}: expected a whole number of threads from 1 to 256`, EXIT_BAD_INPUT);
+  return count;
+}
+
+/** The render options given on the command line, as typed, for each scene of a batch. */
+function forwardedRenderOptions(command: Command): string[] {
+  const args: string[] = [];
+  for (const name of ["scale", "animate", "fps", "duration", "frames", "size"] as const)
+    if (command.getOptionValueSource(name) === "cli")
+      args.push(`--${name}`, String(command.getOptionValue(name)));
+  if (command.getOptionValueSource("loop") === "cli")
+    args.push(command.getOptionValue("loop") ? "--loop" : "--no-loop");
+  if (command.getOptionValue("force")) args.push("--force");
+  return args;
 }
 
 /** A still picture takes no animation option: name the first one given. */
@@ -89,11 +114,19 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .description(
       "Draw a scene to an SVG or PNG picture (the same picture as the studio's export), or render its animation to a GIF, MP4, WebM, AVI (Motion JPEG) or PNG sequence. FFD scenes are drawn in 3D by three.js in headless Chromium (CHROMIUM_PATH, default /usr/bin/chromium): .png (time 0, or --frames N) or an animation; an FFD .svg is the line drawing of `animlab figures` (mesh wire, lattice; time 0 or --frames N).",
     )
-    .argument("<scene>", "scene file (.json)")
+    .argument(
+      "<scenes...>",
+      "scene file (.json); several scenes go into the directory -o names (see --format)",
+    )
     .requiredOption(
       "-o, --output <file>",
-      `output: a picture (.svg or .png) or an animation (${ANIMATION_OUTPUTS})`,
+      `output: a picture (.svg or .png) or an animation (${ANIMATION_OUTPUTS}); for several scenes, a directory`,
     )
+    .option(
+      "--format <type>",
+      `several scenes: write each as <dir>/<name>.<type>, one of ${BATCH_FORMATS.join(", ")} (default svg)`,
+    )
+    .option("--workers <n>", "several scenes: worker threads (default: one per core)")
     .addOption(
       new Option("--scale <factor>", "PNG pixels per SVG pixel").argParser(positiveNumber).default(1),
     )
@@ -115,7 +148,29 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .option("--no-loop", "animation: plays once and shows both ends (the default)")
     .option("-q, --quiet", "print no progress and no closing line", false)
     .option("-f, --force", "overwrite an existing output file", false)
-    .action(async (scene: string, options: RenderCommandOptions, command: Command) => {
+    .action(async (scenes: string[], options: RenderCommandOptions, command: Command) => {
+      if (scenes.length > 1) {
+        const code = await renderBatchCommand(
+          scenes,
+          {
+            out: options.output,
+            format: options.format ?? "svg",
+            workers: workerCount(options.workers),
+            forwarded: forwardedRenderOptions(command),
+            quiet: options.quiet,
+          },
+          writeError,
+        );
+        if (code !== EXIT_OK) throw new CliError("some scenes were not rendered (see above)", code);
+        return;
+      }
+      const scene = scenes[0]!;
+      for (const name of ["format", "workers"] as const)
+        if (options[name] !== undefined)
+          throw new CliError(
+            `--${name} applies to several scenes (render a.json b.json … -o dir/)`,
+            EXIT_BAD_INPUT,
+          );
       if (await renderFfdSvgIfAsked(scene, options, command, writeError)) return;
       if (await renderIfFfd(scene, options, command, writeError)) return;
       const kind = animationOutputKind(options.output);
