@@ -101,9 +101,19 @@ export function checkOverlayDrawing(report: CheckReport, width = 900, height = 6
   const verdict = `${report.kind}: ${report.pass ? "PASS" : "FAIL"} at tolerance ${report.tolerance} (max error ${Number(report.maxError.toPrecision(3))}, ${report.gotCount} of ${report.expectedCount} items)`;
   const detail = mismatch
     ? `first mismatch: ${mismatch.label}${report.diagnoses.length ? ` — ${report.diagnoses.map((d) => d.code).join(", ")}` : ""}`
-    : "blue: reference (animlab), red: yours";
+    : "every point within the tolerance";
   shapes.push({ type: "text", role: "label", x: 12, y: 22, text: verdict, size: 15, fill: "#1f2328" });
   shapes.push({ type: "text", role: "legend", x: 12, y: 44, text: detail, size: 12, fill: "#444444" });
+  const legend = `blue: animlab's reference · red: yours${mismatch ? " · orange: the first mismatch" : ""}${dim === 3 ? " · front view (x, y)" : ""}`;
+  shapes.push({
+    type: "text",
+    role: "legend",
+    x: 12,
+    y: height - 10,
+    text: legend,
+    size: 12,
+    fill: "#444444",
+  });
   return { width, height, background: "#ffffff", shapes };
 }
 
