@@ -1,4 +1,5 @@
 import {
+  PathDrawingBuilder,
   type PathScene,
   parseSceneOfKind,
   pathSceneDrawing,
@@ -6,6 +7,7 @@ import {
   segmentCountFor,
 } from "@animlab/core";
 import { StudioActions } from "../app/actions.js";
+import { curveOfPath } from "../state/curveOfScene.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
 import { onlyPathPointsMoved } from "../state/movedPathPoints.js";
@@ -103,6 +105,8 @@ export function createPathLab(context: LabContext): LabStartup {
   );
 
   let lastView = store.view;
+  // While points move, only the changed segments' part of the picture is built again (core).
+  const drawings = new PathDrawingBuilder();
   const render = () => {
     const { scene, view } = store;
     const segments = segmentCountFor(scene.path.points.length, scene.path.closed);
@@ -120,12 +124,17 @@ export function createPathLab(context: LabContext): LabStartup {
         lastView = view;
       }
     } else {
-      const drawing = pathSceneDrawing(scene, {
-        view,
-        currentOnTop: true,
-        ...(hover ? { highlightSegment: hover.segment } : {}),
-        ...(selected !== null ? { selectedPoint: selected } : {}),
-      });
+      const drawing = drawings.draw(
+        scene,
+        {
+          view,
+          currentOnTop: true,
+          ...(hover ? { highlightSegment: hover.segment } : {}),
+          ...(selected !== null ? { selectedPoint: selected } : {}),
+        },
+        // The curve the view's hover search built for this path (state/curveOfScene.ts).
+        curveOfPath(scene.path),
+      );
       view2d.render(drawing);
       lastView = view;
     }

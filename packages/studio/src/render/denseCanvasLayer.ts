@@ -36,6 +36,12 @@ function reach(shape: DenseShape): number {
   return (shape.type === "circle" ? shape.r : 0) + stroke / 2 + 1;
 }
 
+/** Whether circle c's box (circleBox) meets `box`; allocates nothing (it runs for every circle of a repaint). */
+function circleMeets(c: CircleShape, box: Box): boolean {
+  const r = reach(c);
+  return c.cx - r <= box.x1 && box.x0 <= c.cx + r && c.cy - r <= box.y1 && box.y0 <= c.cy + r;
+}
+
 function circleBox(c: CircleShape): Box {
   const r = reach(c);
   return { x0: c.cx - r, y0: c.cy - r, x1: c.cx + r, y1: c.cy + r };
@@ -159,7 +165,8 @@ export class DenseCanvasLayer {
       const a = this.shapes[i]!;
       const b = shapes[i]!;
       const change = a.role === b.role ? changedBox(a, b) : null;
-      dirty = change ? union(dirty, change) : null;
+      // An unchanged shape (the same object, when core's drawing builder kept it) adds nothing.
+      if (change !== EMPTY) dirty = change ? union(dirty, change) : null;
     }
     this.shapes = shapes;
     this.background = background;
@@ -217,7 +224,7 @@ export class DenseCanvasLayer {
     context.lineCap = "round";
     for (const shape of this.shapes) {
       if (shape.type === "circle") {
-        if (intersects(circleBox(shape), clip)) paintCircle(context, shape);
+        if (circleMeets(shape, clip)) paintCircle(context, shape);
       } else {
         paintPolyline(context, shape, clip);
       }

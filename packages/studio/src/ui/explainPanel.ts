@@ -2,6 +2,7 @@ import { cardinalMatrix, type PathScene } from "@animlab/core";
 import { explainMatrix, geometryRows, segmentOf } from "../explain/explainModel.js";
 import { PhantomFigure, TangentFigure } from "../explain/pathFigures.js";
 import type { Hover } from "../state/interaction.js";
+import { pointDragInProgress } from "../view2d/dragActivity.js";
 import { el } from "./dom.js";
 import { formatFixed, formatNumber, formatPoint } from "./format.js";
 import { panelSection } from "./panelSection.js";
@@ -120,7 +121,16 @@ export class ExplainPanel {
     if (this.drawn === scene) return;
     clearTimeout(this.pendingFigures);
     if (this.figureCost <= LIVE_FIGURE_BUDGET_MS) this.drawFigures(scene);
-    else this.pendingFigures = setTimeout(() => this.drawFigures(scene), SETTLE_MS);
+    else this.drawFiguresLater(scene);
+  }
+
+  /** Draws the figures once the scene has settled and no point is being dragged. */
+  private drawFiguresLater(scene: PathScene): void {
+    this.pendingFigures = setTimeout(() => {
+      // A loaded machine may take longer than SETTLE_MS between two moves of one drag.
+      if (pointDragInProgress()) this.drawFiguresLater(scene);
+      else this.drawFigures(scene);
+    }, SETTLE_MS);
   }
 
   /**

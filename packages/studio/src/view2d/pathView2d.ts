@@ -16,6 +16,7 @@ import type { EditableScene } from "../state/editableScene.js";
 import type { Hover } from "../state/interaction.js";
 import { formatFixed, formatNumber, formatPoint } from "../ui/format.js";
 import { SVG_NS } from "../ui/svg.js";
+import { pointDragEnded, pointDragStarted } from "./dragActivity.js";
 import { GridLayer } from "./gridLayer.js";
 import type { GridPreference } from "./gridPreference.js";
 import { HoverTooltip, type TooltipRow } from "./hoverTooltip.js";
@@ -98,6 +99,7 @@ export class PathView2d<S extends EditableScene> {
       pointAt: (x, y) => this.pointAt(x, y),
       centreOf: (index) => this.centreOf(index),
       dragStarted: (index) => {
+        pointDragStarted();
         this.hideHoverMarks();
         this.actions.interaction.select(index);
         this.element.classList.add("dragging");
@@ -107,6 +109,7 @@ export class PathView2d<S extends EditableScene> {
         this.actions.movePoint(index, this.placed(scenePoint), mergeKey);
       },
       dragEnded: () => {
+        pointDragEnded();
         this.actions.store.closeGroup();
         this.element.classList.remove("dragging");
       },
