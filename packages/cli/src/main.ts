@@ -315,9 +315,17 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .option("-o, --out <dir>", "output directory", "figures")
     .option("-q, --quiet", "print no progress and no closing line", false)
     .option("-f, --force", "write into an existing non-empty directory (replacing the set's files)", false)
-    .action(async (options: { out: string; quiet: boolean; force: boolean }) => {
+    .option(
+      "--workers <n>",
+      "worker threads that write the figures (default: one per core; 1 writes them in this thread)",
+    )
+    .action(async (options: { out: string; quiet: boolean; force: boolean; workers?: string }) => {
       const progress = progressMode(options.quiet, process.stderr.isTTY === true);
-      const done = await figuresCommand({ out: options.out, force: options.force, progress }, writeError);
+      const workers = workerCount(options.workers);
+      const done = await figuresCommand(
+        { out: options.out, force: options.force, progress, workers },
+        writeError,
+      );
       if (!options.quiet) writeError(`wrote ${done.files.length} files to ${done.out} (open index.html)\n`);
     });
 

@@ -3,6 +3,7 @@ import { basename, dirname, join, relative, resolve } from "node:path";
 import { drawingToSvg } from "@animlab/core";
 import { gifWriter } from "../animation/gifWriter.js";
 import { type ProgressMode, progressReporter } from "../animation/progress.js";
+import { runOnWorkers } from "../batch/workerQueue.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
 import { rasterizeSvg, svgToPng } from "../rasterize.js";
 import { arcLengthSection } from "./arcLengthFigures.js";
@@ -18,6 +19,8 @@ export interface FiguresOptions {
   out: string;
   force: boolean;
   progress: ProgressMode;
+  /** Worker threads that write the figures (default 1: this thread). */
+  workers?: number;
 }
 
 export interface FiguresResult {
@@ -79,11 +82,22 @@ export async function figuresCommand(
   progress.start(figures.reduce((sum, f) => sum + figureWork(f), 0));
   try {
     mkdirSync(temporary, { recursive: true });
-    for (const figure of figures) {
-      await writeFigure(figure, temporary, async () => {
-        await checkInterrupt();
-        progress.update(++done);
-      });
+    const workers = Math.min(options.workers ?? 1, figures.length);
+    if (workers > 1) {
+      await writeFiguresOnWorkers(
+        figures,
+        temporary,
+        workers,
+        () => progress.update(++done),
+        () => interrupted,
+      );
+    } else {
+      for (const figure of figures) {
+        await writeFigure(figure, temporary, async () => {
+          await checkInterrupt();
+          progress.update(++done);
+        });
+      }
     }
     writeFileSync(join(temporary, "index.html"), indexHtml(sections, files));
     writeFileSync(join(temporary, "report.md"), reportMarkdown(sections));
@@ -101,8 +115,46 @@ export async function figuresCommand(
   return { out: options.out, files };
 }
 
+/**
+ * Writes the figures on `count` worker threads (figuresWorker.ts: each builds the same sections
+ * from the same examples and writes the figures it is given into `directory`), the largest first
+ * so that the last to finish is a small one. Each file is the one this thread would write.
+ */
+async function writeFiguresOnWorkers(
+  figures: readonly Figure[],
+  directory: string,
+  count: number,
+  step: () => void,
+  interrupted: () => NodeJS.Signals | null,
+): Promise<void> {
+  const order = figures
+    .map((_, i) => i)
+    .sort((a, b) => figureWork(figures[b]!) - figureWork(figures[a]!) || a - b);
+  const stop = new AbortController();
+  const poll = setInterval(() => {
+    const signal = interrupted();
+    if (signal) stop.abort(new CliError(`interrupted (${signal}); nothing was written`, EXIT_RUNTIME));
+  }, 100);
+  try {
+    await runOnWorkers<number, null>({
+      script: new URL("./figuresWorker.js", import.meta.url),
+      workerData: { examples: examplesDirectory(), directory },
+      tasks: order,
+      count,
+      onProgress: step,
+      signal: stop.signal,
+    });
+  } finally {
+    clearInterval(poll);
+  }
+}
+
 /** Renders one figure into `directory`; `step` is called after each unit of work. */
-async function writeFigure(figure: Figure, directory: string, step: () => Promise<void>): Promise<void> {
+export async function writeFigure(
+  figure: Figure,
+  directory: string,
+  step: () => Promise<void>,
+): Promise<void> {
   const base = join(directory, figure.name);
   mkdirSync(dirname(base), { recursive: true });
   if (figure.kind === "picture") {
