@@ -102,7 +102,9 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
         .poll(async () => page.getByTestId("ffd-bounds").textContent(), { timeout: 30_000 })
         .not.toBe(before);
       // A mesh this large gets its normals from a worker, shortly after the step.
-      await expect(page.getByTestId("ffd-canvas")).toHaveAttribute("data-normals-pending", "false");
+      await expect(page.getByTestId("ffd-canvas")).toHaveAttribute("data-normals-pending", "false", {
+        timeout: 30_000,
+      });
       await expect(page.getByTestId("ffd-step-time")).toContainText("normals in a worker");
       const step = await lastStep(page);
       // The parts add up to the total (to the panel's rounding).

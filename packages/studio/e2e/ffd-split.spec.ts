@@ -8,8 +8,9 @@ import { expect, openSceneFile, setRange, test } from "./fixtures.js";
 // (src/ffd/deformPipeline.ts). What the user sees must not depend on it: after a drag, a fast
 // scrub and an undo, the shown positions equal a synchronous core evaluation of the stored
 // scene bit for bit (the canvas's ffdTestHooks), and the picture changes with the drag.
-// Steps are split where core evaluates in JavaScript: here a 3 x 3 x 3 B-spline lattice (a
-// Bernstein one runs core's WebAssembly kernel on the main thread, unsplit: ffd-speed.spec.ts).
+// Steps are split for every lattice but the 3 x 3 x 3 Bernstein one: here a 3 x 3 x 3 B-spline
+// lattice, evaluated by core's power-form WebAssembly kernel (the Bernstein one runs core's
+// quadratic kernel on the main thread, unsplit: ffd-speed.spec.ts).
 
 /** A 448 x 448 plane (200,704 vertices) in a 3 x 3 x 3 B-spline lattice, bent over two seconds. */
 const PLANE_SCENE = {
@@ -58,7 +59,7 @@ test("a 200k-vertex plane's split steps show exactly core's synchronous evaluati
   await page.getByTestId("lab-ffd").click();
   await openSceneFile(page, "plane.json", PLANE_SCENE);
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices", { timeout: 60_000 }); // 12 s under load
-  await expect(page.getByTestId("ffd-deform-time")).toContainText("(JavaScript)");
+  await expect(page.getByTestId("ffd-deform-time")).toContainText("(WebAssembly SIMD)");
   // Hidden fold-over keeps the deferred Jacobian test from repainting while the test reads pixels.
   await page.getByTestId("ffd-show-foldover").setChecked(false);
 
