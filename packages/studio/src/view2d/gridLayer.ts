@@ -2,9 +2,12 @@ import { gridLines, svgNumber, toScene, toView, type ViewTransform } from "@anim
 import { formatNumber } from "../ui/format.js";
 import { SVG_NS } from "../ui/svg.js";
 import type { GridSetting } from "./gridPreference.js";
+import { drawingUnitsPerPixel } from "./pointerMapping.js";
 
-/** Labels sit this far (drawing units) from their axis. */
-const LABEL_GAP = 4;
+/** Labels sit this far (CSS px on screen) from their axis. */
+const LABEL_GAP_PX = 4;
+/** The labels' size on screen (CSS px), whatever the drawing's scale (a phone shows 800 units in 350 px). */
+const LABEL_SIZE_PX = 11;
 
 function svgElement<K extends keyof SVGElementTagNameMap>(
   tag: K,
@@ -29,6 +32,9 @@ function svgElement<K extends keyof SVGElementTagNameMap>(
 export class GridLayer {
   readonly element: SVGGElement = document.createElementNS(SVG_NS, "g");
   private drawnFor = "";
+  /** The last render's arguments, to draw again when the view's size on screen changes. */
+  private last: [GridSetting, ViewTransform, number, number] | null = null;
+  private resize: ResizeObserver | null = null;
 
   constructor() {
     this.element.setAttribute("class", "view-grid");
@@ -37,14 +43,26 @@ export class GridLayer {
 
   /** Draws the grid of `setting` over the width × height drawing seen through `view`. */
   render(setting: GridSetting, view: ViewTransform, width: number, height: number): void {
+    this.last = [setting, view, width, height];
+    // Drawing units per CSS px: labels and their gaps keep their size on screen.
+    const svg = this.element.ownerSVGElement;
+    const unitsPerPx = svg && setting.enabled ? drawingUnitsPerPixel(svg) : 1;
+    if (svg && !this.resize && typeof ResizeObserver !== "undefined") {
+      this.resize = new ResizeObserver(() => {
+        if (this.last) this.render(...this.last);
+      });
+      this.resize.observe(svg);
+    }
     const key = setting.enabled
-      ? `${setting.step}|${view.scale}|${view.offsetX}|${view.offsetY}|${width}|${height}`
+      ? `${setting.step}|${view.scale}|${view.offsetX}|${view.offsetY}|${width}|${height}|${unitsPerPx.toFixed(3)}`
       : "off";
     if (key === this.drawnFor) return;
     this.drawnFor = key;
     this.element.replaceChildren();
     this.element.style.display = setting.enabled ? "" : "none";
     if (!setting.enabled) return;
+    const labelGap = LABEL_GAP_PX * unitsPerPx;
+    this.element.style.setProperty("--grid-label-size", `${svgNumber(LABEL_SIZE_PX * unitsPerPx)}px`);
     const [minX, minY] = toScene(view, 0, height);
     const [maxX, maxY] = toScene(view, width, 0);
     const grid = gridLines({ minX: minX!, maxX: maxX!, minY: minY!, maxY: maxY! }, setting.step);
@@ -69,9 +87,9 @@ export class GridLayer {
         }),
       );
       if (labelled(x) && !(axis && xAxisShown)) {
-        const y = xAxisShown ? originY + LABEL_GAP : height - LABEL_GAP;
+        const y = xAxisShown ? originY + labelGap : height - labelGap;
         const label = svgElement("text", "grid-value", {
-          x: vx + LABEL_GAP / 2,
+          x: vx + labelGap / 2,
           y,
           "dominant-baseline": xAxisShown ? "hanging" : "auto",
         });
@@ -92,16 +110,16 @@ export class GridLayer {
         }),
       );
       if (labelled(y) && !axis) {
-        const x = yAxisShown ? originX + LABEL_GAP : LABEL_GAP;
-        const label = svgElement("text", "grid-value", { x, y: vy - LABEL_GAP / 2 });
+        const x = yAxisShown ? originX + labelGap : labelGap;
+        const label = svgElement("text", "grid-value", { x, y: vy - labelGap / 2 });
         label.textContent = formatNumber(y);
         labels.append(label);
       }
     }
     if (xAxisShown) {
       const name = svgElement("text", "grid-axis-name", {
-        x: width - LABEL_GAP,
-        y: originY - LABEL_GAP,
+        x: width - labelGap,
+        y: originY - labelGap,
         "text-anchor": "end",
         "data-testid": "grid-axis-x",
       });
@@ -110,8 +128,8 @@ export class GridLayer {
     }
     if (yAxisShown) {
       const name = svgElement("text", "grid-axis-name", {
-        x: originX + LABEL_GAP,
-        y: LABEL_GAP,
+        x: originX + labelGap,
+        y: labelGap,
         "dominant-baseline": "hanging",
         "data-testid": "grid-axis-y",
       });
@@ -120,8 +138,8 @@ export class GridLayer {
     }
     if (xAxisShown && yAxisShown) {
       const origin = svgElement("text", "grid-value", {
-        x: originX + LABEL_GAP / 2,
-        y: originY + LABEL_GAP,
+        x: originX + labelGap / 2,
+        y: originY + labelGap,
         "dominant-baseline": "hanging",
       });
       origin.textContent = "0";
