@@ -14,7 +14,7 @@ export const ANIMATION_FORMATS: readonly AnimationFormatInfo[] = [
   { id: "webm", label: "WebM (VP9)", extension: ".webm", mimeType: "video/webm" },
   { id: "mp4", label: "MP4 (H.264)", extension: ".mp4", mimeType: "video/mp4" },
   { id: "png-zip", label: "PNG sequence (.zip)", extension: "-frames.zip", mimeType: "application/zip" },
-  { id: "svg", label: "Animated SVG (SMIL, morph and motion)", extension: ".svg", mimeType: "image/svg+xml" },
+  { id: "svg", label: "Animated SVG (SMIL)", extension: ".svg", mimeType: "image/svg+xml" },
 ];
 
 export function formatInfo(id: AnimationFormat): AnimationFormatInfo {
