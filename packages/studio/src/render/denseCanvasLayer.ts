@@ -47,22 +47,31 @@ function circleBox(c: CircleShape): Box {
   return { x0: c.cx - r, y0: c.cy - r, x1: c.cx + r, y1: c.cy + r };
 }
 
-/** Bounding box of the vertices from..to (inclusive, vertex indices) of a polyline. */
+/** Bounding box of the vertices from..to (inclusive, vertex indices) of a polyline (one object allocated). */
 function vertexBox(line: PolylineShape, from: number, to: number): Box {
   const p = line.points;
-  let box = EMPTY;
+  let x0 = Number.POSITIVE_INFINITY;
+  let y0 = Number.POSITIVE_INFINITY;
+  let x1 = -1;
+  let y1 = -1;
+  let any = false;
   for (let v = Math.max(0, from); v <= to && 2 * v + 1 < p.length; v++) {
     const x = p[2 * v]!;
     const y = p[2 * v + 1]!;
-    box = {
-      x0: Math.min(box.x0, x),
-      y0: Math.min(box.y0, y),
-      x1: Math.max(box.x1, x),
-      y1: Math.max(box.y1, y),
-    };
+    if (!any) {
+      x0 = x1 = x;
+      y0 = y1 = y;
+      any = true;
+      continue;
+    }
+    if (x < x0) x0 = x;
+    if (x > x1) x1 = x;
+    if (y < y0) y0 = y;
+    if (y > y1) y1 = y;
   }
+  if (!any) return EMPTY;
   const r = reach(line);
-  return isEmpty(box) ? box : { x0: box.x0 - r, y0: box.y0 - r, x1: box.x1 + r, y1: box.y1 + r };
+  return { x0: x0 - r, y0: y0 - r, x1: x1 + r, y1: y1 + r };
 }
 
 function shapeBox(shape: DenseShape): Box {
@@ -133,6 +142,8 @@ export class DenseCanvasLayer {
   private size = { width: 0, height: 0, pixelRatio: 0 };
   /** CSS pixels per drawing unit, as last laid out (ResizeObserver), or 0 if not yet known. */
   private cssScale = 0;
+  /** The canvas's 2D context, asked for once (getContext on every repaint cost milliseconds). */
+  private context: CanvasRenderingContext2D | null = null;
 
   constructor() {
     this.canvas = document.createElement("canvas");
@@ -199,7 +210,8 @@ export class DenseCanvasLayer {
     // A CPU-backed canvas: the browser paints it with the SVG around it instead of giving it a
     // compositor layer of its own, which would make every frame re-test the thousands of SVG
     // elements drawn over it for overlap (measured: most of a frame's main-thread time).
-    const context = this.canvas.getContext("2d", { willReadFrequently: true });
+    this.context ??= this.canvas.getContext("2d", { willReadFrequently: true });
+    const { context } = this;
     if (!context) return;
     const { width, height } = this.size;
     const sx = this.canvas.width / width;
