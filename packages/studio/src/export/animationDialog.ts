@@ -15,6 +15,7 @@ import "./animationDialog.css";
 import { animatedSvgEncoderFactory } from "./animatedSvgEncoder.js";
 import type { EncoderFactory, ExportFrameSource } from "./animationEncoder.js";
 import { ANIMATION_FORMATS, type AnimationFormat, formatInfo } from "./animationFormats.js";
+import { createAviEncoder } from "./aviEncoder.js";
 import { exportAnimation, isAbort } from "./exportAnimation.js";
 import { createGifEncoder } from "./gifEncoder.js";
 import { pngZipEncoderFactory } from "./pngZipEncoder.js";
@@ -29,7 +30,7 @@ type NumberFieldName = "fps" | "duration" | "width" | "height";
 /**
  * "Export animation…": picks one of the scene's animations (core's registry: the Path lab's τ
  * sweep, the motion, the morph; and a lab's own, drawn by the lab: the FFD lab's lattice
- * animation, studioAnimations), a format (GIF, WebM, MP4, PNG sequence as a zip), fps,
+ * animation, studioAnimations), a format (GIF, WebM, MP4, AVI, PNG sequence as a zip), fps,
  * duration, size and loop, and exports the animation's FrameSource with a progress bar and a
  * Cancel button. Settings are checked by core as they are typed; a video codec the browser
  * cannot encode is named and its export disabled. A cancelled or failed export downloads
@@ -327,6 +328,8 @@ export class AnimationDialog {
       case "webm":
       case "mp4":
         return videoEncoderFactory(format);
+      case "avi":
+        return createAviEncoder;
       case "png-zip": {
         const { timing } = validateAnimationSettings(this.settings());
         return pngZipEncoderFactory(timing.firstFrame, timing.totalFrames);
