@@ -103,6 +103,9 @@ describe("animlab check path (C programs)", () => {
     const bad = check(["path", pathScene, out, "--tension", "2"]);
     expect(bad.code).toBe(2);
     expect(bad.stderr).toMatch(/--tension expects a number in \[0, 1\] \(the course's τ\), got "2"/);
+    const misplaced = check(["morph", join(fixtures, "morph-rectangles.json"), out, "--grain", "3"]);
+    expect(misplaced.code).toBe(2);
+    expect(misplaced.stderr).toMatch(/--grain applies to check path/);
   });
 
   it("reads CSV and JSON, prints --json, and writes the overlay as SVG and PNG", () => {

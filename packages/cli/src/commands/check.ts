@@ -77,14 +77,15 @@ export function checkSettings(kind: string, sceneFile: string, options: CheckCom
     }
     settings.endpoints = options.endpoints;
   }
-  const pathOnly = settings.kind === "path" || settings.kind === "arclength";
+  if (tension !== undefined && settings.kind !== "path" && settings.kind !== "arclength") {
+    throw new CliError("--tension applies to check path and check arclength", EXIT_BAD_INPUT);
+  }
   for (const [flag, given] of [
-    ["tension", tension],
     ["grain", grain],
     ["endpoints", options.endpoints],
   ] as const) {
-    if (given !== undefined && !pathOnly)
-      throw new CliError(`--${flag} applies to check path and check arclength`, EXIT_BAD_INPUT);
+    if (given !== undefined && settings.kind !== "path")
+      throw new CliError(`--${flag} applies to check path`, EXIT_BAD_INPUT);
   }
   if (time !== undefined && settings.kind !== "ffd")
     throw new CliError("--time applies to check ffd", EXIT_BAD_INPUT);
