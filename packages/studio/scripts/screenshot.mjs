@@ -3,8 +3,8 @@
 // highlighted segment show), and docs/images/studio-motion-lab.png, the Motion lab on the car
 // road (motion-car-road) mid-animation; then every lab on its default scene at a phone's, a
 // tablet's and a laptop's size: docs/images/studio/<lab>-<width>x<height>.png (the first-step
-// hints dismissed). Run `npm run build -w @animlab/studio` first, then
-// `npm run screenshot -w @animlab/studio`.
+// hints dismissed), in the light and the dark theme (…-dark.png). Run
+// `npm run build -w @animlab/studio` first, then `npm run screenshot -w @animlab/studio`.
 import { mkdirSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -21,6 +21,8 @@ const SIZES = [
   [1440, 900],
 ];
 const LABS = ["path", "motion", "morph", "ffd"];
+/** Each size in the light theme, then in the dark one (prefers-color-scheme: dark): <lab>-<w>x<h>-dark.png. */
+const SCHEMES = ["light", "dark"];
 /** Runs in the page before the studio: the first-step hints are dismissed (a clean canvas). */
 const dismissFirstSteps = () => {
   localStorage.setItem("animlab.studio.firstStepDismissed.v1", '["path","motion","morph","ffd"]');
@@ -70,25 +72,36 @@ try {
 
   // Every lab at three sizes.
   mkdirSync(sizesOutput, { recursive: true });
-  for (const [width, height] of SIZES) {
-    const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1 });
-    await context.addInitScript(dismissFirstSteps);
-    const sized = await context.newPage();
-    await sized.goto(`http://127.0.0.1:${port}/`);
-    await sized.locator("circle.control-point").nth(7).waitFor();
-    for (const lab of LABS) {
-      await sized.locator(`[data-testid="lab-${lab}"]`).click();
-      await sized.locator(`.studio[data-lab="${lab}"]`).waitFor();
-      if (lab === "ffd") await sized.locator('[data-testid="ffd-view-host"] canvas').waitFor();
-      // Two animation frames: the lab has drawn (WebGL included) before the picture is taken.
-      await sized.evaluate(
-        () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-      );
-      const file = join(sizesOutput, `${lab}-${width}x${height}.png`);
-      await sized.screenshot({ path: file });
-      console.log(`wrote ${file}`);
+  for (const scheme of SCHEMES) {
+    for (const [width, height] of SIZES) {
+      const context = await browser.newContext({
+        viewport: { width, height },
+        deviceScaleFactor: 1,
+        colorScheme: scheme,
+      });
+      await context.addInitScript(dismissFirstSteps);
+      const sized = await context.newPage();
+      await sized.goto(`http://127.0.0.1:${port}/`);
+      await sized.locator("circle.control-point").nth(7).waitFor();
+      for (const lab of LABS) {
+        await sized.locator(`[data-testid="lab-${lab}"]`).click();
+        await sized.locator(`.studio[data-lab="${lab}"]`).waitFor();
+        if (lab === "ffd") {
+          await sized.locator('[data-testid="ffd-view-host"] canvas').waitFor();
+          // The mesh is built off the main thread: wait until its statistics are shown.
+          await sized.locator('[data-testid="ffd-mesh-stats"]').filter({ hasText: "vertices" }).waitFor();
+        }
+        // Two animation frames: the lab has drawn (WebGL included) before the picture is taken.
+        await sized.evaluate(
+          () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+        );
+        const suffix = scheme === "dark" ? "-dark" : "";
+        const file = join(sizesOutput, `${lab}-${width}x${height}${suffix}.png`);
+        await sized.screenshot({ path: file });
+        console.log(`wrote ${file}`);
+      }
+      await context.close();
     }
-    await context.close();
   }
 } finally {
   await browser?.close();

@@ -280,3 +280,70 @@ export class NumberField {
     this.input.disabled = disabled;
   }
 }
+
+export interface SegmentedOption<T> {
+  readonly value: T;
+  readonly label: string;
+  readonly testId: string;
+  /** What a screen reader says for it ("Alpha 0 (uniform)"); the label when absent. */
+  readonly ariaLabel?: string;
+}
+
+export interface SegmentedControlOptions<T> {
+  /** The group's name ("Alpha presets"). */
+  label: string;
+  options: readonly SegmentedOption<T>[];
+  onSelect: (value: T) => void;
+}
+
+/**
+ * A segmented control: a row of mutually exclusive choices (a radio group of buttons). The
+ * option matching the scene's value is checked (`setValue`); none is when the value is none of
+ * them (e.g. α = 0.3 between the presets). Arrow keys move between options, as in a radio group.
+ */
+export class SegmentedControl<T> {
+  readonly element: HTMLElement;
+  private readonly buttons: HTMLButtonElement[];
+
+  constructor(private readonly options: SegmentedControlOptions<T>) {
+    this.buttons = options.options.map((option) => {
+      const button = el("button", {
+        className: "segment",
+        text: option.label,
+        testId: option.testId,
+        attrs: {
+          type: "button",
+          role: "radio",
+          "aria-checked": "false",
+          ...(option.ariaLabel ? { "aria-label": option.ariaLabel } : {}),
+        },
+      });
+      button.addEventListener("click", () => options.onSelect(option.value));
+      return button;
+    });
+    this.element = el(
+      "div",
+      { className: "segmented", attrs: { role: "radiogroup", "aria-label": options.label } },
+      this.buttons,
+    );
+    this.element.addEventListener("keydown", (event) => {
+      const step = { ArrowLeft: -1, ArrowUp: -1, ArrowRight: 1, ArrowDown: 1 }[event.key];
+      const at = this.buttons.indexOf(document.activeElement as HTMLButtonElement);
+      if (step === undefined || at < 0) return;
+      event.preventDefault();
+      const next = (at + step + this.buttons.length) % this.buttons.length;
+      this.buttons[next]!.focus();
+      options.onSelect(this.options.options[next]!.value);
+    });
+  }
+
+  /** Checks the option whose value equals `value` (none if no option does). */
+  setValue(value: T | null): void {
+    this.options.options.forEach((option, index) => {
+      const checked = value !== null && Object.is(option.value, value);
+      const button = this.buttons[index]!;
+      button.setAttribute("aria-checked", String(checked));
+      button.tabIndex = checked || (value === null && index === 0) ? 0 : -1;
+    });
+  }
+}

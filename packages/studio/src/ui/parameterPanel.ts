@@ -12,7 +12,14 @@ import {
 } from "../state/sceneEdits.js";
 import type { GridPreference } from "../view2d/gridPreference.js";
 import { el } from "./dom.js";
-import { CheckboxField, NumberField, SelectField, SliderField, TextField } from "./fields.js";
+import {
+  CheckboxField,
+  NumberField,
+  SegmentedControl,
+  SelectField,
+  SliderField,
+  TextField,
+} from "./fields.js";
 import { formatNumber } from "./format.js";
 import { panelSection } from "./panelSection.js";
 
@@ -45,6 +52,7 @@ export class ParameterPanel<S extends EditableScene> {
   private readonly curveType: SelectField<CurveType>;
   private readonly tau: SliderField;
   private readonly alpha: SliderField;
+  private readonly alphaPresets: SegmentedControl<number>;
   private readonly kb: { tension: SliderField; continuity: SliderField; bias: SliderField };
   private readonly kbKeysNote: HTMLElement;
   private readonly grain: SliderField;
@@ -121,20 +129,24 @@ export class ParameterPanel<S extends EditableScene> {
         ),
       onEnd: end,
     });
-    const alphaPreset = (testId: string, label: string, value: number) => {
-      const button = el("button", {
-        className: "chip",
-        text: label,
-        testId,
-        attrs: { type: "button", "aria-label": `Alpha ${value} (${label})` },
-      });
-      button.addEventListener("click", () => {
+    this.alphaPresets = new SegmentedControl({
+      label: "Alpha presets",
+      options: [
+        { value: 0, label: "uniform", testId: "alpha-uniform", ariaLabel: "Alpha 0 (uniform)" },
+        {
+          value: 0.5,
+          label: "centripetal",
+          testId: "alpha-centripetal",
+          ariaLabel: "Alpha 0.5 (centripetal)",
+        },
+        { value: 1, label: "chordal", testId: "alpha-chordal", ariaLabel: "Alpha 1 (chordal)" },
+      ],
+      onSelect: (value) => {
         actions.edit(`Alpha α = ${value}`, (scene) =>
           withCurve(scene, { type: "catmull-rom", alpha: value }),
         );
-      });
-      return button;
-    };
+      },
+    });
 
     const kbField = (key: "tension" | "continuity" | "bias", label: string) =>
       new SliderField({
@@ -179,11 +191,7 @@ export class ParameterPanel<S extends EditableScene> {
       cardinal: el("div", { className: "curve-group", testId: "cardinal-params" }, [this.tau.element]),
       "catmull-rom": el("div", { className: "curve-group", testId: "catmull-rom-params" }, [
         this.alpha.element,
-        el("div", { className: "chips", attrs: { role: "group", "aria-label": "Alpha presets" } }, [
-          alphaPreset("alpha-uniform", "uniform", 0),
-          alphaPreset("alpha-centripetal", "centripetal", 0.5),
-          alphaPreset("alpha-chordal", "chordal", 1),
-        ]),
+        this.alphaPresets.element,
       ]),
       "kochanek-bartels": el("div", { className: "curve-group", testId: "kb-params" }, [
         this.kbKeysNote,
@@ -326,7 +334,10 @@ export class ParameterPanel<S extends EditableScene> {
     this.curveType.setValue(curve.type);
     for (const [type, group] of Object.entries(this.groups)) group.hidden = type !== curve.type;
     if (curve.type === "cardinal") this.tau.setValue(curve.tension);
-    if (curve.type === "catmull-rom") this.alpha.setValue(curve.alpha);
+    if (curve.type === "catmull-rom") {
+      this.alpha.setValue(curve.alpha);
+      this.alphaPresets.setValue([0, 0.5, 1].includes(curve.alpha) ? curve.alpha : null);
+    }
     if (curve.type === "kochanek-bartels") {
       this.kb.tension.setValue(curve.tension);
       this.kb.continuity.setValue(curve.continuity);
