@@ -110,7 +110,8 @@ export function startStudio(root: HTMLElement): void {
     else if (!persistence.storageFailing) storageWarning.hide();
   });
   persistence.followed.on((kind) => status.info(`The ${LAB_TITLES[kind]} shows what another tab saved.`));
-  installUnloadGuard(persistence);
+  // Without storage, any edit made is only in this tab.
+  installUnloadGuard(persistence, () => !storage && labs.some((lab) => lab.commands.store.canUndo));
   installShortcuts(commands, sheet);
   installFileDrop(document.body, commands);
 
@@ -165,6 +166,7 @@ export function startStudio(root: HTMLElement): void {
       `The ${startup.lab.title}'s autosaved scene could not be restored (${startup.restoreError?.message}); it shows its default example.`,
     );
   }
+  if (!storage) storageWarning.show("this browser refuses storage here");
   if (!storage)
     status.warning(
       "Autosave is off: this browser does not allow localStorage here. Use Save to keep your work.",

@@ -175,7 +175,7 @@ export class Autosave<S extends Scene> {
    * the last save (the scene lives in this tab only).
    */
   get atRisk(): boolean {
-    return this.conflict !== null || (this.failing && this.savedScene !== this.currentSceneText());
+    return this.conflict !== null || this.failing;
   }
 
   /** Storage refuses this lab's saves. */
@@ -407,10 +407,6 @@ export class Autosave<S extends Scene> {
     if (ok === !this.failing) return;
     this.failing = !ok;
     this.options.onStorageHealth?.(ok, error);
-  }
-
-  private currentSceneText(): string {
-    return JSON.stringify(this.store.scene);
   }
 }
 

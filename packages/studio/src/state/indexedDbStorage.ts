@@ -117,6 +117,7 @@ export class IndexedDbStorage implements Storage {
           new Promise<GuardedOutcome>((resolve) => {
             const tx = objects.transaction;
             let result: GuardedOutcome = { kind: "written" };
+            let refused: unknown;
             const stored = objects.get(guard.key);
             stored.onsuccess = () => {
               const revision = parseRevision(asText(stored.result));
@@ -128,13 +129,18 @@ export class IndexedDbStorage implements Storage {
                 };
                 return;
               }
-              for (const [key, value] of values) objects.put(value, key);
+              try {
+                for (const [key, value] of values) objects.put(value, key);
+              } catch (error) {
+                refused = error; // e.g. QuotaExceededError thrown by put: nothing of the save is kept
+                tx.abort();
+              }
             };
             tx.oncomplete = () => resolve(result);
             tx.onabort = tx.onerror = () =>
               resolve({
                 kind: "failed",
-                error: new Error(`IndexedDB write failed: ${describeError(tx.error)}`),
+                error: new Error(`IndexedDB write failed: ${describeError(refused ?? tx.error)}`),
               });
           }),
       ).catch(

@@ -177,16 +177,23 @@ export class IndexedDbVersionBackend implements VersionBackend {
       (objects) =>
         new Promise<void>((resolve, reject) => {
           const tx = objects.transaction;
+          let refused: unknown;
           const read = objects.get(`index.${lab}`);
           read.onsuccess = () => {
-            const result = change(Array.isArray(read.result) ? (read.result as VersionEntry[]) : []);
-            if (!result) return;
-            if (result.put) objects.put(result.put.record, `record.${lab}.${result.put.id}`);
-            for (const id of result.remove) objects.delete(`record.${lab}.${id}`);
-            objects.put(result.index, `index.${lab}`);
+            try {
+              const result = change(Array.isArray(read.result) ? (read.result as VersionEntry[]) : []);
+              if (!result) return;
+              if (result.put) objects.put(result.put.record, `record.${lab}.${result.put.id}`);
+              for (const id of result.remove) objects.delete(`record.${lab}.${id}`);
+              objects.put(result.index, `index.${lab}`);
+            } catch (error) {
+              refused = error; // e.g. QuotaExceededError: the old index and records stay
+              tx.abort();
+            }
           };
           tx.oncomplete = () => resolve();
-          tx.onabort = tx.onerror = () => reject(tx.error ?? new Error("the transaction was aborted"));
+          tx.onabort = tx.onerror = () =>
+            reject(refused ?? tx.error ?? new Error("the transaction was aborted"));
         }),
     );
   }
