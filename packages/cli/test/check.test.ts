@@ -7,6 +7,7 @@ import { animlab, root, scratch } from "./runAnimlab.js";
 // `animlab check` against C programs compiled here with the system compiler: the course's
 // algorithms written correctly, each usual mistake behind a -D switch, and the guide's sample
 // code as printed (fixtures/check/*.c). Build first: npm run build -w @animlab/core -w @animlab/cli.
+// Each test spawns animlab up to six times (4 to 12 s each on a loaded 2-core machine): 300 s each.
 const fixtures = join(root, "packages/cli/test/fixtures/check");
 const work = scratch("check");
 
@@ -60,7 +61,7 @@ const pathInput = (tension: number): string =>
 
 beforeAll(() => requireCompiler());
 
-describe("animlab check path (C programs)", () => {
+describe("animlab check path (C programs)", { timeout: 300_000 }, () => {
   it("passes the correct program", () => {
     const out = run(compile("cardinal.c"), pathInput(0.3), "cardinal");
     const result = check(["path", pathScene, out]);
@@ -156,7 +157,7 @@ describe("animlab check path (C programs)", () => {
   });
 });
 
-describe("animlab check morph (C programs)", () => {
+describe("animlab check morph (C programs)", { timeout: 300_000 }, () => {
   const scene = join(fixtures, "morph-rectangles.json");
   const json = sceneJson("morph-rectangles.json") as { keyframes: { shape: { points: number[][] } }[] };
   const [a, b] = json.keyframes.map((k) => k.shape.points.map((p) => p.join(" ")).join("\n"));
@@ -210,7 +211,7 @@ describe("animlab check morph (C programs)", () => {
   });
 });
 
-describe("animlab check ffd (C programs)", () => {
+describe("animlab check ffd (C programs)", { timeout: 300_000 }, () => {
   const scene = join(fixtures, "ffd.json");
   const sample = JSON.parse(animlab(["sample", scene]).stdout) as {
     lattice: { origin: number[]; s: number[]; t: number[]; u: number[]; l: number; m: number; n: number };
@@ -252,7 +253,7 @@ describe("animlab check ffd (C programs)", () => {
   });
 });
 
-describe("animlab check arclength (C programs)", () => {
+describe("animlab check arclength (C programs)", { timeout: 300_000 }, () => {
   const input = `${path.path.points.length} 0.3 20\n${path.path.points.map((p) => p.join(" ")).join("\n")}\n`;
 
   it("passes the correct program: the length, 29 rows of A(u) and 21 points", () => {
@@ -273,7 +274,7 @@ describe("animlab check arclength (C programs)", () => {
   });
 });
 
-describe("animlab check --submissions", () => {
+describe("animlab check --submissions", { timeout: 300_000 }, () => {
   it("checks a class's outputs on worker threads and writes the CSV summary in file order", () => {
     const dir = join(work, "class");
     mkdirSync(dir, { recursive: true });
