@@ -128,7 +128,9 @@ describe("animlab sample", () => {
 
 describe("animlab validate", () => {
   it("accepts every example", () => {
-    const files = readdirSync(join(root, "examples")).map((f) => example(f));
+    const files = readdirSync(join(root, "examples"))
+      .filter((f) => f.endsWith(".json"))
+      .map((f) => example(f));
     const { code, stdout } = animlab(["validate", ...files]);
     expect(code).toBe(0);
     expect(stdout.trim().split("\n").length).toBe(files.length);
