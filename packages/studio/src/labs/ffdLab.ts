@@ -116,7 +116,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       })
       .catch((error: unknown) => {
         meshFiles.set(path, "failed");
-        status.error(`mesh.path: ${errorMessage(error)}`);
+        status.error(`mesh.path: ${errorMessage(error)}`, 'Open the mesh file again with "Open mesh…".');
       });
     return false;
   };

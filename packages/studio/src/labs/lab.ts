@@ -119,7 +119,10 @@ export function sceneLab<K extends LabKind>(parts: LabParts<K>, status: StatusBa
     changed,
     open(scene, from) {
       if (scene.kind !== kind) {
-        status.error(`${from}: kind: the ${title} opens "${kind}" scenes, not "${scene.kind}"`);
+        status.error(
+          `${from}: kind: the ${title} opens "${kind}" scenes, not "${scene.kind}"`,
+          `Open it from the lab for "${scene.kind}" scenes (the tabs at the top left).`,
+        );
         return false;
       }
       return parts.load(scene as SceneOf<K>, from);

@@ -122,7 +122,11 @@ export function createMotionLab(context: LabContext): LabStartup {
       shown = null; // rebuild everything on first show
       changed.emit();
     },
-    (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
+    (error) =>
+      status.error(
+        `The 3D view is unavailable: ${errorMessage(error)}`,
+        "Use the 2D view, or turn on hardware acceleration (WebGL) in the browser and reload.",
+      ),
   );
 
   const render = () => {

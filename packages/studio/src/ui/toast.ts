@@ -39,7 +39,8 @@ export class Toast {
     this.dismiss.addEventListener("click", () => this.clear());
     this.element = el("div", { className: "toast", testId: "toast" }, [
       this.icon,
-      el("span", { className: "toast-body" }, [this.textLine, this.fixLine]),
+      // The space keeps text and fix apart in the message's text (screen readers, tests).
+      el("span", { className: "toast-body" }, [this.textLine, " ", this.fixLine]),
       this.dismiss,
     ]);
     this.element.addEventListener("pointerenter", () => {
