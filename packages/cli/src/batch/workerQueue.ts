@@ -16,8 +16,8 @@ export function defaultWorkerCount(): number {
  * `workerData`: each worker is sent `{ task: index, input }`, answers with progress messages and
  * one `done` message, and is then sent the next task not yet taken (so a slow task does not hold
  * up the others); `null` tells it to exit. Results come back in task order, whatever order the
- * workers finish in. A worker that fails or exits early rejects the whole run and the others are
- * stopped. `signal` stops every worker (the run rejects with the signal's reason).
+ * workers finish in. A worker that fails or exits early rejects the whole run once every worker
+ * has stopped. `signal` stops every worker (the run rejects with the signal's reason).
  */
 export async function runOnWorkers<T, R>(options: {
   script: URL;
@@ -33,9 +33,9 @@ export async function runOnWorkers<T, R>(options: {
   const count = Math.max(1, Math.min(options.count, tasks.length));
   const workers: Worker[] = [];
   let next = 0;
-  const stopAll = () => {
-    for (const worker of workers) void worker.terminate();
-  };
+  // Waits until every worker has stopped, so none writes anything after the run has failed
+  // (a caller then removes its temporary files knowing no worker recreates them).
+  const stopAll = () => Promise.all(workers.map((worker) => worker.terminate()));
   try {
     await Promise.all(
       Array.from(
@@ -79,7 +79,7 @@ export async function runOnWorkers<T, R>(options: {
       ),
     );
   } catch (error) {
-    stopAll();
+    await stopAll();
     throw error;
   }
   return results;
