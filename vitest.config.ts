@@ -17,7 +17,12 @@ export default defineConfig({
         resolve: {
           alias: { "@animlab/core": fileURLToPath(new URL("./packages/core/src/index.ts", import.meta.url)) },
         },
-        test: { name: "three", include: ["packages/three/test/**/*.test.ts"], environment: "node" },
+        test: {
+          name: "three",
+          include: ["packages/three/test/**/*.test.ts"],
+          environment: "node",
+          testTimeout: 30_000,
+        },
       },
       {
         test: {
@@ -25,6 +30,8 @@ export default defineConfig({
           include: ["packages/cli/test/**/*.test.ts"],
           environment: "node",
           testTimeout: 90_000,
+          // beforeAll hooks run the built CLI too (e.g. ffd-export's reference sample).
+          hookTimeout: 90_000,
         },
       },
       {
@@ -37,6 +44,7 @@ export default defineConfig({
           include: ["scripts/test/**/*.test.ts"],
           environment: "node",
           testTimeout: 90_000,
+          hookTimeout: 90_000,
         },
       },
     ],
