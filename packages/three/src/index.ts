@@ -2,5 +2,6 @@
 export { ExactArcLengthCurve } from "./exactArcLengthCurve.js";
 export { FfdLatticeHelper, type FfdLatticeHelperOptions } from "./ffdLatticeHelper.js";
 export { FfdModifier, type FfdModifierOptions } from "./ffdModifier.js";
+export * from "./meshes/index.js";
 export { MorphLineGeometry } from "./morphLineGeometry.js";
 export { MorphShapeGeometry } from "./morphShapeGeometry.js";

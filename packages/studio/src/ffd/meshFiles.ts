@@ -1,4 +1,5 @@
 import type { TriangleMesh } from "@animlab/core";
+import { MESH_LIMITS } from "@animlab/three";
 import { BufferAttribute, BufferGeometry, type Mesh, type Object3D, Vector3 } from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { OBJLoader } from "three/addons/loaders/OBJLoader.js";
@@ -7,11 +8,11 @@ import { STLLoader } from "three/addons/loaders/STLLoader.js";
 import { mergeVertices } from "three/addons/utils/BufferGeometryUtils.js";
 import { type MeshFileFormat, meshFileFormat } from "./meshFileNames.js";
 
-/** Mesh files larger than this are refused before they are read (the studio keeps them in memory and IndexedDB). */
-export const MAX_MESH_FILE_BYTES = 64 * 1024 * 1024;
-/** Limits of an imported mesh, after welding: the studio deforms every vertex at every frame. */
-export const MAX_MESH_VERTICES = 1_000_000;
-export const MAX_MESH_TRIANGLES = 2_000_000;
+/** Mesh files larger than this are refused before they are read: @animlab/three's one limits table, as the CLI. */
+export const MAX_MESH_FILE_BYTES = MESH_LIMITS.fileBytes;
+/** Limits of an imported mesh, after welding (the same table): the studio deforms every vertex at every frame. */
+export const MAX_MESH_VERTICES = MESH_LIMITS.vertices;
+export const MAX_MESH_TRIANGLES = MESH_LIMITS.triangles;
 
 /** A mesh file that cannot be used: the message is one line naming the file and the reason. */
 export class MeshFileError extends Error {

@@ -1,19 +1,37 @@
-import { type JSONDocument, NodeIO } from "@gltf-transform/core";
-import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
+import { type JSONDocument, WebIO } from "@gltf-transform/core";
+import { failMeshFile, MeshFileError } from "./meshFileError.js";
+import { utf8Text } from "./textDecoding.js";
+
+/** The bytes of a resource a .gltf file names by a relative URI (an external .bin), or null when there is none. */
+export type GltfResourceReader = (uri: string) => Promise<Uint8Array | null> | Uint8Array | null;
 
 const TRIANGLES = 4;
 
 /**
- * Every triangle primitive of a glTF or GLB file (read by glTF Transform's NodeIO: GLB chunks,
- * external .bin files and data URIs), placed by its node's world matrix (in double precision:
+ * Every triangle primitive of a glTF or GLB file (read by glTF Transform's WebIO over the file's
+ * bytes, which needs neither the DOM nor Node: GLB chunks, data URIs, and external .bin files
+ * through `resource`, which the CLI answers from the disk and the studio cannot), placed by its node's world matrix (in double precision:
  * the float32 accessor values times the matrix, not rounded again), as one triangle soup: flat
  * xyz, three corners per triangle. Morph targets, skins and materials are ignored; points and lines are refused.
  * Accessors that claim more elements than their buffer holds are refused (glTF Transform would
  * read past the buffer's end into zeros or fail deep inside).
  */
-export async function gltfTriangles(file: string): Promise<Float64Array> {
-  const io = new NodeIO();
-  const json = await io.readAsJSON(file);
+export async function gltfTriangles(
+  file: string,
+  bytes: Uint8Array,
+  binary: boolean,
+  resource: GltfResourceReader = () => null,
+): Promise<Float64Array> {
+  const io = new WebIO();
+  let json: JSONDocument;
+  try {
+    json = binary
+      ? await io.binaryToJSON(bytes)
+      : { json: JSON.parse(utf8Text(bytes)) as JSONDocument["json"], resources: {} };
+  } catch (error) {
+    throw new MeshFileError(file, `not a readable ${binary ? "GLB" : "glTF"} file: ${firstLine(error)}`);
+  }
+  await readExternalBuffers(json, file, resource);
   checkByteRanges(json, file);
   const document = await io.readJSON(json);
   const triangles: number[] = [];
@@ -24,35 +42,29 @@ export async function gltfTriangles(file: string): Promise<Float64Array> {
     mesh.listPrimitives().forEach((primitive, p) => {
       const where = `mesh "${mesh.getName() || "(unnamed)"}" primitive ${p}`;
       if (primitive.getMode() !== TRIANGLES)
-        throw new CliError(
-          `${file}: ${where} is not made of triangles (mode ${primitive.getMode()})`,
-          EXIT_BAD_INPUT,
-        );
+        failMeshFile(file, `${where} is not made of triangles (mode ${primitive.getMode()})`);
       const position = primitive.getAttribute("POSITION");
-      if (!position) throw new CliError(`${file}: ${where} has no POSITION`, EXIT_BAD_INPUT);
+      if (!position) failMeshFile(file, `${where} has no POSITION`);
       const count = position.getCount();
       const array = position.getArray();
       if (!array || array.length < 3 * count || position.getElementSize() !== 3)
-        throw new CliError(
-          `${file}: ${where}: POSITION claims ${count} vertices but its buffer holds ${Math.floor((array?.length ?? 0) / 3)}`,
-          EXIT_BAD_INPUT,
+        failMeshFile(
+          file,
+          `${where}: POSITION claims ${count} vertices but its buffer holds ${Math.floor((array?.length ?? 0) / 3)}`,
         );
       const indices = primitive.getIndices();
       const order: number[] = indices
         ? Array.from(indices.getArray() ?? [], Number)
         : Array.from({ length: count }, (_, i) => i);
       if (indices && order.length < indices.getCount())
-        throw new CliError(
-          `${file}: ${where}: indices claim ${indices.getCount()} entries but the buffer holds ${order.length}`,
-          EXIT_BAD_INPUT,
+        failMeshFile(
+          file,
+          `${where}: indices claim ${indices.getCount()} entries but the buffer holds ${order.length}`,
         );
       const corners = order.slice(0, order.length - (order.length % 3));
       for (const v of corners) {
         if (!(v < count))
-          throw new CliError(
-            `${file}: ${where}: triangle index ${v} is out of range (${count} vertices)`,
-            EXIT_BAD_INPUT,
-          );
+          failMeshFile(file, `${where}: triangle index ${v} is out of range (${count} vertices)`);
       }
       const point = [0, 0, 0];
       for (const v of corners) {
@@ -67,7 +79,7 @@ export async function gltfTriangles(file: string): Promise<Float64Array> {
       }
     });
   }
-  if (triangles.length === 0) throw new CliError(`${file}: no triangles in the glTF file`, EXIT_BAD_INPUT);
+  if (triangles.length === 0) failMeshFile(file, "no triangles in the glTF file");
   return Float64Array.from(triangles);
 }
 
@@ -88,9 +100,7 @@ const TYPE_SIZE: Record<string, number> = {
  * naming the first one that does, before any of it is read.
  */
 function checkByteRanges({ json, resources }: JSONDocument, file: string): void {
-  const fail = (what: string): never => {
-    throw new CliError(`${file}: ${what}`, EXIT_BAD_INPUT);
-  };
+  const fail = (what: string): never => failMeshFile(file, what);
   const buffers = json.buffers ?? [];
   buffers.forEach((buffer, b) => {
     const uri = buffer.uri;
@@ -98,7 +108,7 @@ function checkByteRanges({ json, resources }: JSONDocument, file: string): void 
     if (uri === undefined) present = resources["@glb.bin"]?.byteLength;
     else if (uri.startsWith("data:")) {
       const comma = uri.indexOf(",");
-      present = comma < 0 ? 0 : Buffer.from(uri.slice(comma + 1), "base64").byteLength;
+      present = comma < 0 ? 0 : base64ByteLength(uri.slice(comma + 1));
     } else present = resources[uri]?.byteLength;
     if (present === undefined) fail(`buffers[${b}] has no data`);
     else if (present < buffer.byteLength)
@@ -126,3 +136,32 @@ function checkByteRanges({ json, resources }: JSONDocument, file: string): void 
       );
   });
 }
+
+/** The bytes a base64 text decodes to: 3 per 4 characters, less one per `=` of padding (RFC 4648 §4). */
+function base64ByteLength(text: string): number {
+  const digits = text.replace(/[^A-Za-z0-9+/=_-]/g, "");
+  const padding = digits.endsWith("==") ? 2 : digits.endsWith("=") ? 1 : 0;
+  return Math.floor((digits.length * 3) / 4) - padding;
+}
+
+/** Puts the bytes of every buffer named by a relative URI into `resources` (glTF 2.0 §3.6.1.1). */
+async function readExternalBuffers(
+  { json, resources }: JSONDocument,
+  file: string,
+  resource: GltfResourceReader,
+): Promise<void> {
+  for (const [b, buffer] of (json.buffers ?? []).entries()) {
+    const uri = buffer.uri;
+    if (uri === undefined || uri.startsWith("data:") || resources[uri]) continue;
+    let bytes: Uint8Array | null;
+    try {
+      bytes = await resource(uri);
+    } catch (error) {
+      throw new MeshFileError(file, `buffers[${b}]: cannot read "${uri}": ${firstLine(error)}`);
+    }
+    if (bytes) resources[uri] = bytes as Uint8Array<ArrayBuffer>;
+  }
+}
+
+const firstLine = (error: unknown): string =>
+  ((error as Error)?.message ?? String(error)).split("\n")[0] ?? "";

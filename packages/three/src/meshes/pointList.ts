@@ -1,4 +1,5 @@
-import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
+import { failMeshFile as fail } from "./meshFileError.js";
+import type { PointListFormat } from "./meshFileFormat.js";
 
 /**
  * Point lists an FFD scene can deform instead of a mesh (no faces): a JSON file, either an array
@@ -9,18 +10,9 @@ import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
  * naming the file and the line or entry at fault.
  */
 
-const fail = (file: string, message: string): never => {
-  throw new CliError(`${file}: ${message}`, EXIT_BAD_INPUT);
-};
-
-/** Whether a mesh path names a point list (by its extension). */
-export function isPointListPath(path: string): boolean {
-  return /\.(csv|json)$/i.test(path);
-}
-
-/** The points of a .json or .csv point list, flat xyz. */
-export function readPointList(text: string, file: string): Float64Array {
-  const points = /\.json$/i.test(file) ? jsonPoints(text, file) : csvPoints(text, file);
+/** The points of a point list's text, flat xyz; problems throw a MeshFileError naming `file`. */
+export function readPointList(text: string, format: PointListFormat, file: string): Float64Array {
+  const points = format === "json" ? jsonPoints(text, file) : csvPoints(text, file);
   if (points.length === 0) fail(file, "no points in the point list");
   return points;
 }

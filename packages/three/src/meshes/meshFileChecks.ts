@@ -1,14 +1,12 @@
-import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
+import { failMeshFile as fail } from "./meshFileError.js";
+import { latin1Text, utf8Text } from "./textDecoding.js";
 
 /**
  * Checks of OBJ, STL and PLY files made before three.js's loaders see them, so that a hostile
  * or broken file is one clear line (the line or byte count at fault) instead of a loader crash,
  * a huge allocation from a claimed size, or silently wrong geometry. The loaders still parse.
+ * Every check throws a MeshFileError naming `file`.
  */
-
-const fail = (file: string, message: string): never => {
-  throw new CliError(`${file}: ${message}`, EXIT_BAD_INPUT);
-};
 
 /**
  * OBJ: text only; every `v` has three finite coordinates; every face index (v, v/t, v/t/n,
@@ -57,9 +55,9 @@ export function checkObjText(text: string, file: string): void {
  * Binary: the triangle count in the header must match the file's size.
  */
 export function checkStlBytes(bytes: Uint8Array, file: string): void {
-  const head = new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.length, 512)));
+  const head = utf8Text(bytes.subarray(0, Math.min(bytes.length, 512)));
   if (/^\s*solid[\s\S]*facet/.test(head) || /^\s*solid\s*$/.test(head)) {
-    const lines = new TextDecoder().decode(bytes).split("\n");
+    const lines = utf8Text(bytes).split("\n");
     let vertices = 0;
     for (let n = 0; n < lines.length; n++) {
       const tokens = lines[n]!.trim().split(/\s+/);
@@ -114,7 +112,7 @@ const PLY_TYPE_BYTES: Record<string, number> = {
  * binary: the fixed-size bytes of each element, a list counting at least its length field).
  */
 export function checkPlyBytes(bytes: Uint8Array, file: string): void {
-  const probe = new TextDecoder("latin1").decode(bytes.subarray(0, Math.min(bytes.length, 64 * 1024)));
+  const probe = latin1Text(bytes.subarray(0, Math.min(bytes.length, 64 * 1024)));
   const end = /end_header\r?\n/.exec(probe);
   if (!probe.startsWith("ply")) fail(file, 'not a PLY file (it does not start with "ply")');
   if (!end) fail(file, "truncated PLY header (no end_header line)");
@@ -168,6 +166,9 @@ export function checkPlyBytes(bytes: Uint8Array, file: string): void {
       );
   }
 }
+
+/** The host's console (browsers, Node, workers); declared because this package compiles against lib ES2022 only. */
+declare const console: { warn: (...args: unknown[]) => void; error: (...args: unknown[]) => void };
 
 /** Runs a three.js loader with its console warnings held back: a bad file is one line. */
 export function quietly<T>(parse: () => T): { result: T; warnings: string[] } {
