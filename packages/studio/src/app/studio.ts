@@ -90,6 +90,15 @@ export function startStudio(root: HTMLElement): void {
     help,
   ]);
   const layout = el("div", { className: "studio" }, [toolbar.element, workspace]);
+  // On phones the toolbar has no room for it: Versions… goes into the "More" menu there.
+  const phone = window.matchMedia("(max-width: 767.98px)");
+  const placeVersions = () => {
+    const overflow = toolbar.element.querySelector(".toolbar-overflow");
+    if (phone.matches && overflow) overflow.append(versionsButton);
+    else toolbar.element.insertBefore(versionsButton, drawer.toggle);
+  };
+  placeVersions();
+  phone.addEventListener("change", placeVersions);
   const storageWarning = new StorageWarning(() => commands.save());
   root.replaceChildren(layout, storageWarning.element);
   if (persistence.versions) {
