@@ -334,12 +334,13 @@ describe("FFD scenes", () => {
     expect(sample.localCoordinates[0].every((c: number) => c >= 0 && c <= 1)).toBe(true);
   });
 
-  it("samples the teapot (three.js's TeapotGeometry) with every vertex, and refuses an SVG of a 3D scene", () => {
+  it("samples the teapot (three.js's TeapotGeometry) with every vertex, and refuses a PDF of a 3D scene", () => {
     const sample = JSON.parse(animlab(["sample", example("ffd-teapot-squash.json")]).stdout);
     expect(sample.vertexCount).toBeGreaterThan(1000);
     expect(sample.frames[0].positions).toHaveLength(3 * sample.vertexCount);
-    // FFD scenes render to PNG and animations in headless Chromium (test/ffd-render.test.ts); SVG is 2D only.
-    const refused = animlab(["render", example("ffd-teapot-squash.json"), "-o", join(scratch(), "x.svg")]);
+    // FFD scenes render to PNG and animations in headless Chromium (test/ffd-render.test.ts); since
+    // issue 13 an .svg is the figures' line drawing (renderFormats.test.ts), so a .pdf is refused here.
+    const refused = animlab(["render", example("ffd-teapot-squash.json"), "-o", join(scratch(), "x.pdf")]);
     expect(refused.code).toBe(2);
     expect(refused.stderr).toMatch(
       /FFD scenes are drawn in 3D \(three\.js in headless Chromium\); write \.png or/,
