@@ -52,6 +52,7 @@ export interface FlatSubpath {
   corners: number[];
 }
 
+/** Options of {@link flattenPathSegments}: how close the polylines follow the curves, and a point budget. */
 export interface FlattenOptions {
   /** Largest distance of the polyline from the curve (Wang's bound per Bézier). */
   tolerance: number;
