@@ -1,5 +1,6 @@
 /** The mesh files animlab reads (OBJ, STL, PLY, glTF, GLB) and the point lists (CSV, JSON), by file-name ending. */
 export type MeshFileFormat = "obj" | "stl" | "ply" | "gltf" | "glb";
+/** The formats of a point list file (an FFD point set without faces): CSV x,y,z lines or JSON. */
 export type PointListFormat = "csv" | "json";
 
 /** A file picker's filter for the mesh files (point lists are for the CLI's `sample`). */
