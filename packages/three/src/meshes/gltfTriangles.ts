@@ -22,6 +22,7 @@ export async function gltfTriangles(
   binary: boolean,
   resource: GltfResourceReader = () => null,
 ): Promise<Float64Array> {
+  if (binary) checkGlbContainer(file, bytes);
   const io = new WebIO();
   let json: JSONDocument;
   try {
@@ -165,3 +166,29 @@ async function readExternalBuffers(
 
 const firstLine = (error: unknown): string =>
   ((error as Error)?.message ?? String(error)).split("\n")[0] ?? "";
+
+/**
+ * The GLB container (glTF 2.0 §4.4): a 12-byte header — magic "glTF", version 2, the total length
+ * — then chunks of (length, type, data). A file cut short, or a header or chunk claiming more
+ * bytes than the file has, is refused here in one line (glTF Transform reads such a file without
+ * complaint when the cut falls in the binary chunk's padding or data).
+ */
+function checkGlbContainer(file: string, bytes: Uint8Array): void {
+  const refuse = (reason: string): never => {
+    throw new MeshFileError(file, `not a readable GLB file: ${reason}`);
+  };
+  if (bytes.length < 12) refuse(`${bytes.length} bytes, shorter than the 12-byte GLB header`);
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  if (view.getUint32(0, true) !== 0x46546c67) refuse('no "glTF" magic at its start');
+  const version = view.getUint32(4, true);
+  if (version !== 2) refuse(`GLB version ${version}, not 2`);
+  const length = view.getUint32(8, true);
+  if (length !== bytes.length) refuse(`the header gives ${length} bytes but the file has ${bytes.length}`);
+  for (let offset = 12; offset < length; ) {
+    if (offset + 8 > length) refuse(`a chunk header at byte ${offset} runs past the end`);
+    const chunk = view.getUint32(offset, true);
+    if (offset + 8 + chunk > length)
+      refuse(`the chunk at byte ${offset} claims ${chunk} bytes but ${length - offset - 8} follow it`);
+    offset += 8 + chunk;
+  }
+}
