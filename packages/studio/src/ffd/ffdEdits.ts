@@ -1,5 +1,10 @@
 import { controlPointsBeforeDeformers, deformersAt, type FfdScene, LatticeAnimation } from "@animlab/core";
 
+// The FFD lab's edits that need core's FFD math (LatticeAnimation, the deformers' inverse). The
+// lab loads this module with its 3D view, so the 2D labs' first load carries no FFD kernel; the
+// edits that are plain scene changes are in ffdSceneEdits.ts (re-exported here).
+export { withDivisions, withLatticeReset, withMeshFile } from "./ffdSceneEdits.js";
+
 /** Keyframe times closer than this are the same keyframe (seconds). */
 const SAME_TIME = 1e-6;
 
@@ -140,38 +145,14 @@ function interpolatedMoves(scene: FfdScene, positions: ArrayLike<number>, time: 
   return moves;
 }
 
-/** New lattice divisions; moves of points that no longer exist are dropped. */
-export function withDivisions(scene: FfdScene, divisions: [number, number, number]): FfdScene {
-  const [l, m, n] = divisions;
-  const keyframes = scene.animation.keyframes.map((k) => ({
-    time: k.time,
-    moves: k.moves.filter((mv) => mv.point[0] <= l && mv.point[1] <= m && mv.point[2] <= n),
-  }));
-  return {
-    ...scene,
-    lattice: { ...scene.lattice, divisions },
-    animation: { ...scene.animation, keyframes },
-  };
-}
-
-/** Reset lattice: no keyframes and no deformers (the rest lattice). */
-export function withLatticeReset(scene: FfdScene): FfdScene {
-  return { ...scene, animation: { ...scene.animation, keyframes: [], deformers: [] } };
-}
-
 function round(value: number): number {
   return Math.round(value * 1e6) / 1e6;
 }
 
 /**
- * The scene with an imported mesh file (its name as mesh.path): the lattice is fitted around it
- * (an explicit frame is dropped; the fit's margin is kept, 0.05 by default); the animation is kept.
+ * Throws (AnimlabInputError) unless `scene` with its lattice fitted around `positions` is a
+ * valid FFD animation: what Open mesh… checks before it keeps a file.
  */
-export function withMeshFile(scene: FfdScene, path: string): FfdScene {
-  const { frame: _frame, ...lattice } = scene.lattice;
-  return {
-    ...scene,
-    mesh: { type: "file", path },
-    lattice: { ...lattice, fit: lattice.fit ?? { margin: 0.05 } },
-  };
+export function checkMeshScene(scene: FfdScene, positions: ArrayLike<number>): void {
+  new LatticeAnimation(scene, positions);
 }

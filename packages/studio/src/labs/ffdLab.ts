@@ -1,17 +1,11 @@
-import {
-  AnimlabInputError,
-  type FfdScene,
-  LatticeAnimation,
-  parseSceneOfKind,
-  type Scene,
-} from "@animlab/core";
+import { AnimlabInputError, type FfdScene, parseSceneOfKind, type Scene } from "@animlab/core";
 import { validateAnimationSettings } from "@animlab/core/animation";
 import { editScene, loadScene, saveSceneFile } from "../app/sceneActions.js";
 import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import "../ffd/ffd.css";
-import { withDivisions, withLatticeReset, withMeshFile, withShownLatticeChange } from "../ffd/ffdEdits.js";
 import { FfdExplainPanel } from "../ffd/ffdExplainPanel.js";
+import { withDivisions, withLatticeReset, withMeshFile } from "../ffd/ffdSceneEdits.js";
 import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
 import { type FfdPanelActions, FfdSettingsPanel } from "../ffd/ffdSettingsPanel.js";
 import { FfdTimeline } from "../ffd/ffdTimeline.js";
@@ -132,7 +126,8 @@ export function createFfdLab(context: LabContext): LabStartup {
       const bytes = await file.arrayBuffer();
       const mesh = await parseMeshFile(file.name, bytes);
       // The scene and its fitted lattice must be valid for this mesh before anything is kept.
-      new LatticeAnimation(FFD_SCENE_MODEL.parse(withMeshFile(store.scene, file.name)), mesh.positions);
+      const { checkMeshScene } = await import("../ffd/ffdEdits.js");
+      checkMeshScene(FFD_SCENE_MODEL.parse(withMeshFile(store.scene, file.name)), mesh.positions);
       await (await loadMeshStore()).add(file.name, bytes, mesh);
       meshFiles.delete(file.name);
       if (edit(`Open mesh ${file.name}`, (scene) => withMeshFile(scene, file.name))) {
@@ -152,9 +147,16 @@ export function createFfdLab(context: LabContext): LabStartup {
   const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean =>
     editScene(store, status, what, make, options);
 
+  // Core's FFD edits (ffdEdits.ts) come with the view: its callbacks below run once both are
+  // loaded, so the 2D labs' first load carries no FFD math.
   const view = new LazyView<FfdView>(
-    async () =>
-      new (await import("../ffd/ffdView.js")).FfdView({
+    async () => {
+      const [{ FfdView: View }, edits] = await Promise.all([
+        import("../ffd/ffdView.js"),
+        import("../ffd/ffdEdits.js"),
+      ]);
+      const { withShownLatticeChange } = edits;
+      return new View({
         moved(indices, delta) {
           const target = view.loaded!;
           const points = indices.map((i) => target.pointIndex(i));
@@ -190,7 +192,8 @@ export function createFfdLab(context: LabContext): LabStartup {
         error(message) {
           status.error(message);
         },
-      }),
+      });
+    },
     (loaded) => {
       loaded.setDirectMode(directMode);
       viewHost.append(loaded.element);
