@@ -1,6 +1,11 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { invertByBisection, invertByNewton, type SegmentArcLength } from "../src/index.js";
+import {
+  type InversionStep,
+  invertByBisection,
+  invertByNewton,
+  type SegmentArcLength,
+} from "../src/index.js";
 
 /**
  * A(u) with a closed form: the parabola Q(u) = (u, u²), |Q′(u)| = √(1 + 4u²),
@@ -30,7 +35,7 @@ describe("invertByNewton and invertByBisection (the course's A⁻¹(s))", () => 
 
   it("on a straight segment of speed 3, Newton lands on u = s / 3 exactly from its first guess", () => {
     const line: SegmentArcLength = { speed: () => 3, integral: (u0, u1) => 3 * (u1 - u0) };
-    const steps: { kind: string; u: number; residual: number }[] = [];
+    const steps: InversionStep[] = [];
     expect(invertByNewton(line, 1.5, 0, 1, 0, 3, 1e-12, steps)).toBe(0.5);
     // The first guess already solves it; the polish step is then a zero step.
     expect(steps).toEqual([
@@ -40,7 +45,7 @@ describe("invertByNewton and invertByBisection (the course's A⁻¹(s))", () => 
   });
 
   it("bisection visits the course's midpoints 1/2, 1/4 or 3/4, … and halves the bracket each step", () => {
-    const steps: { kind: string; u: number; residual: number }[] = [];
+    const steps: InversionStep[] = [];
     const u = invertByBisection(parabola, parabolaLength(0.3), 1e-12, steps);
     expect(steps[0]!.u).toBe(0.5);
     expect(steps[1]!.u).toBe(0.25);
@@ -53,10 +58,10 @@ describe("invertByNewton and invertByBisection (the course's A⁻¹(s))", () => 
   });
 
   it("Newton needs far fewer steps than bisection for the same stop", () => {
-    const newtonSteps: unknown[] = [];
-    const bisectionSteps: unknown[] = [];
-    invertByNewton(parabola, parabolaLength(0.3), 0, 1, 0, total, 1e-12, newtonSteps as never);
-    invertByBisection(parabola, parabolaLength(0.3), 1e-12, bisectionSteps as never);
+    const newtonSteps: InversionStep[] = [];
+    const bisectionSteps: InversionStep[] = [];
+    invertByNewton(parabola, parabolaLength(0.3), 0, 1, 0, total, 1e-12, newtonSteps);
+    invertByBisection(parabola, parabolaLength(0.3), 1e-12, bisectionSteps);
     expect(newtonSteps.length).toBeLessThanOrEqual(7);
     expect(bisectionSteps.length).toBeGreaterThan(4 * newtonSteps.length);
   });
