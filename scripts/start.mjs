@@ -6,8 +6,9 @@ import { ensureInstalled, run } from "./ensure-install.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 ensureInstalled(root);
-// The studio reads core from source; the `animlab` command needs core and the CLI built.
-run(root, "npm", ["run", "build", "-w", "@animlab/core", "-w", "@animlab/cli"]);
+// The studio reads core and @animlab/three from source; the `animlab` command needs core,
+// @animlab/three (its mesh reading) and the CLI built.
+run(root, "npm", ["run", "build", "-w", "@animlab/core", "-w", "@animlab/three", "-w", "@animlab/cli"]);
 const port = process.env.PORT ?? "5173";
 console.log(`animlab studio: open http://localhost:${port}/ in your browser (Ctrl+C to stop)`);
 const child = spawn("npx", ["vite", "--port", port, "--strictPort", "--host", "127.0.0.1"], {

@@ -61,6 +61,11 @@ export default defineConfig({
         find: /^@animlab\/core\/animation$/,
         replacement: fileURLToPath(new URL("../core/src/animation/index.ts", import.meta.url)),
       },
+      {
+        // The shared three.js layer (meshes) from source too, so `npm start` needs no build of it.
+        find: /^@animlab\/three$/,
+        replacement: fileURLToPath(new URL("../three/src/index.ts", import.meta.url)),
+      },
     ],
   },
   build: {
