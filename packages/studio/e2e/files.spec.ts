@@ -123,7 +123,7 @@ test("file names and titles are never injected as HTML", async ({ studio: page }
   await expect(page.getByTestId("title")).toHaveValue(evil);
   await expect(page.getByTestId("status")).toContainText(evil);
   // And a file with that name that fails validation.
-  await openSceneFile(page, `${evil}.json`, { ...scene, version: 2 });
+  await openSceneFile(page, `${evil}.json`, { ...scene, version: 999 }); // an unknown format version
   await expect(page.getByTestId("status")).toHaveAttribute("data-kind", "error");
   await expect(page.getByTestId("status")).toContainText(evil);
   const [download] = await Promise.all([
