@@ -54,13 +54,7 @@ export class MonotoneDistanceTime implements DistanceTimeFunction {
 
   /** s(t), t clamped to [0, 1]. */
   distance(t: number): number {
-    const k = this.interval(t);
-    const h = this.times[k + 1]! - this.times[k]!;
-    const x = (clamp01(t) - this.times[k]!) / h;
-    const s0 = this.values[k]!;
-    const s1 = this.values[k + 1]!;
-    const m0 = this.slopes[k]! * h;
-    const m1 = this.slopes[k + 1]! * h;
+    const { h, x, s0, s1, m0, m1 } = this.locate(t);
     // Cubic Hermite basis: h00 = 2x³ − 3x² + 1, h10 = x³ − 2x² + x, h01 = −2x³ + 3x², h11 = x³ − x².
     const x2 = x * x;
     const x3 = x2 * x;
@@ -69,28 +63,35 @@ export class MonotoneDistanceTime implements DistanceTimeFunction {
 
   /** v(t) = s′(t). */
   velocity(t: number): number {
-    const k = this.interval(t);
-    const h = this.times[k + 1]! - this.times[k]!;
-    const x = (clamp01(t) - this.times[k]!) / h;
-    const s0 = this.values[k]!;
-    const s1 = this.values[k + 1]!;
-    const m0 = this.slopes[k]! * h;
-    const m1 = this.slopes[k + 1]! * h;
+    const { h, x, s0, s1, m0, m1 } = this.locate(t);
     const x2 = x * x;
     return ((6 * x2 - 6 * x) * (s0 - s1) + (3 * x2 - 4 * x + 1) * m0 + (3 * x2 - 2 * x) * m1) / h;
   }
 
   /** a(t) = s″(t) (jumps at the keys: the curve is C¹). */
   acceleration(t: number): number {
-    const k = this.interval(t);
-    const h = this.times[k + 1]! - this.times[k]!;
-    const x = (clamp01(t) - this.times[k]!) / h;
-    const s0 = this.values[k]!;
-    const s1 = this.values[k + 1]!;
-    const m0 = this.slopes[k]! * h;
-    const m1 = this.slopes[k + 1]! * h;
+    const { h, x, s0, s1, m0, m1 } = this.locate(t);
     return ((12 * x - 6) * (s0 - s1) + (6 * x - 4) * m0 + (6 * x - 2) * m1) / (h * h);
   }
+
+  /**
+   * The Hermite data of t's interval: its width h, t's place x in [0, 1] within it, the end
+   * values and the end slopes scaled to the interval (m = d h). Reused object (no allocation).
+   */
+  private locate(t: number): { h: number; x: number; s0: number; s1: number; m0: number; m1: number } {
+    const k = this.interval(t);
+    const h = this.times[k + 1]! - this.times[k]!;
+    const local = this.local;
+    local.h = h;
+    local.x = (clamp01(t) - this.times[k]!) / h;
+    local.s0 = this.values[k]!;
+    local.s1 = this.values[k + 1]!;
+    local.m0 = this.slopes[k]! * h;
+    local.m1 = this.slopes[k + 1]! * h;
+    return local;
+  }
+
+  private readonly local = { h: 0, x: 0, s0: 0, s1: 0, m0: 0, m1: 0 };
 
   /** The key interval containing t (binary search; t clamped). */
   private interval(t: number): number {

@@ -1,6 +1,7 @@
 import type { FfdBinding } from "../ffdBinding.js";
 import type { AxisPowerBasis } from "../powerBasis.js";
 import { POWER_KERNEL_WASM } from "./powerKernelBinary.js";
+import { lazyKernel, PAGE_BYTES, type WasmMemory, wasm } from "./wasmKernel.js";
 
 /**
  * The piecewise power form's evaluation (evaluators/piecewisePowerForm.ts: every lattice but
@@ -14,17 +15,6 @@ import { POWER_KERNEL_WASM } from "./powerKernelBinary.js";
  * loop's own expressions; the outside weight; rest x, y, z; the cell's offset in the table) and
  * the deformed positions; made on first use and freed with the binding (a WeakMap keyed by it).
  */
-
-interface WasmMemory {
-  readonly buffer: ArrayBuffer;
-}
-interface WasmApi {
-  validate(bytes: Uint8Array): boolean;
-  Module: new (bytes: Uint8Array) => object;
-  Instance: new (module: object, imports: object) => { readonly exports: object };
-  Memory: new (descriptor: { initial: number }) => WasmMemory;
-}
-const wasm = (globalThis as { WebAssembly?: WasmApi }).WebAssembly;
 
 type DeformExport = (
   first: number,
@@ -46,20 +36,8 @@ type DeformExport = (
   out: number,
 ) => void;
 
-const PAGE_BYTES = 65536;
-
-let compiled: object | null | undefined;
-
-/** The compiled kernel, or null where WebAssembly SIMD is missing or compiling is refused. */
-function kernelModule(): object | null {
-  if (compiled !== undefined) return compiled;
-  try {
-    compiled = wasm?.validate(POWER_KERNEL_WASM) === true ? new wasm.Module(POWER_KERNEL_WASM) : null;
-  } catch {
-    compiled = null;
-  }
-  return compiled;
-}
+/** The compiled kernel, or null where WebAssembly SIMD is missing or refused. */
+const kernelModule = lazyKernel(POWER_KERNEL_WASM);
 
 /** True when this JavaScript engine runs the power-form SIMD kernel. */
 export function powerSimdAvailable(): boolean {
