@@ -122,6 +122,13 @@ export {
 } from "./geometry/svgPathData.js";
 export { parseSvgTransform } from "./geometry/svgTransform.js";
 export { type WeldedVertices, weldVertices } from "./geometry/weldVertices.js";
+export {
+  type CourseTerm,
+  type CourseTermKey,
+  courseTerm,
+  courseTerms,
+  type Language,
+} from "./glossary/courseTerms.js";
 export type { Anchor } from "./morph/anchor.js";
 export {
   bestCyclicAlignment,

@@ -119,7 +119,9 @@ test("Morph lab: Delete, Ctrl+Z / Ctrl+Shift+Z, Escape cancels a drag and leaves
   await expect(page.getByTestId("morph-stage")).toBeVisible();
   await page.getByTestId("examples").selectOption("morph-rectangles");
   const view = page.getByTestId("morph-view");
-  await expect(view.locator("circle.control-point").first()).toBeVisible();
+  // The rectangles' four corners, not the handles of the scene shown before (the example
+  // loads asynchronously: counting too early counted the previous scene's 11 points).
+  await expect(view.locator("circle.control-point")).toHaveCount(4);
   await deleteUndoRedo(page, view, 1);
   await escapeCancelsDrag(page, view, 2);
   // Hint placing is a mode: Escape leaves it (the edit handles come back).
