@@ -14,6 +14,7 @@ import { sampleCommand } from "./commands/sample.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK, EXIT_RUNTIME } from "./exitCodes.js";
 import { figuresCommand } from "./figures/figuresCommand.js";
 import { renderIfFfd } from "./render3d/renderFfd.js";
+import { type ReportOptions, reportCommand } from "./report/reportCommand.js";
 import { sceneFileProblems } from "./sceneFile.js";
 
 /** A comma-separated list of finite numbers ("0, 1.5,3"), named as the user typed the option. */
@@ -319,15 +320,65 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
       "--workers <n>",
       "worker threads that write the figures (default: one per core; 1 writes them in this thread)",
     )
-    .action(async (options: { out: string; quiet: boolean; force: boolean; workers?: string }) => {
-      const progress = progressMode(options.quiet, process.stderr.isTTY === true);
-      const workers = workerCount(options.workers);
-      const done = await figuresCommand(
-        { out: options.out, force: options.force, progress, workers },
-        writeError,
-      );
-      if (!options.quiet) writeError(`wrote ${done.files.length} files to ${done.out} (open index.html)\n`);
-    });
+    .option(
+      "--scene <file>",
+      "add a scene of your own (its figures, animations and tables, named after the file); repeatable",
+      (value: string, previous: string[]) => [...previous, value],
+      [] as string[],
+    )
+    .option("--lang <code>", "language of captions, legends and tables: en or zh-CN (default: from LANG)")
+    .action(
+      async (options: {
+        out: string;
+        quiet: boolean;
+        force: boolean;
+        workers?: string;
+        scene: string[];
+        lang?: string;
+      }) => {
+        const progress = progressMode(options.quiet, process.stderr.isTTY === true);
+        const workers = workerCount(options.workers);
+        const done = await figuresCommand(
+          {
+            out: options.out,
+            force: options.force,
+            progress,
+            workers,
+            scenes: options.scene,
+            ...(options.lang !== undefined ? { lang: options.lang } : {}),
+          },
+          writeError,
+        );
+        if (!options.quiet) writeError(`wrote ${done.files.length} files to ${done.out} (open index.html)\n`);
+      },
+    );
+
+  program
+    .command("report")
+    .description(
+      "Pack the lab report into one archive: the report skeleton (report.md, the guide's cover and sections), the figures (as `animlab figures`, with your --scene files) and your source tree. The course guide asks for 学号姓名.rar; RAR can only be written by the proprietary rar program, so a .zip is made (Chinese file names kept, UTF-8).",
+    )
+    .option("--student <学号姓名>", "your student number and name, e.g. 3200101234张三 (names the archive)")
+    .option("--source <dir>", "your program's source directory (packed under 源代码/)")
+    .option(
+      "--scene <file>",
+      "a scene of your own to add to the figures; repeatable",
+      (value: string, previous: string[]) => [...previous, value],
+      [] as string[],
+    )
+    .option("-o, --output <file>", "the archive (default <学号姓名>.zip)")
+    .option("--lang <code>", "language of the report and figures: zh-CN or en (default: from LANG)")
+    .option("--workers <n>", "worker threads that write the figures (default: one per core)")
+    .option("-q, --quiet", "print no progress and no closing line", false)
+    .option("-f, --force", "replace an existing archive", false)
+    .action(
+      async (options: Omit<ReportOptions, "progress" | "workers"> & { workers?: string; quiet: boolean }) => {
+        const progress = progressMode(options.quiet, process.stderr.isTTY === true);
+        const { quiet, workers, ...rest } = options;
+        const done = await reportCommand({ ...rest, progress, workers: workerCount(workers) }, writeError);
+        if (!quiet) writeError(`wrote ${done.output} (${done.entries.length} files)\n`);
+      },
+    );
 
   program
     .command("check")

@@ -21,6 +21,10 @@ export interface FiguresOptions {
   progress: ProgressMode;
   /** Worker threads that write the figures (default 1: this thread). */
   workers?: number;
+  /** The student's own scene files, added to the set. */
+  scenes?: string[];
+  /** Language of the texts: "en" or "zh-CN" (default: from LANG). */
+  lang?: string;
 }
 
 export interface FiguresResult {
@@ -61,6 +65,10 @@ export async function figuresCommand(
       EXIT_BAD_INPUT,
     );
   }
+  if ((options.scenes ?? []).length > 0)
+    throw new CliError(`--scene ${options.scenes![0]}: not available yet in this build`, EXIT_BAD_INPUT);
+  if (options.lang !== undefined && options.lang !== "en")
+    throw new CliError(`--lang ${options.lang}: not available yet in this build (en only)`, EXIT_BAD_INPUT);
   const sections = figureSections(examplesDirectory());
   const files = figureSetFiles(sections);
   const figures = sections.flatMap((s) => s.figures);
