@@ -167,6 +167,7 @@ export {
 } from "./motion/motion.js";
 export { motionAnimation, motionAnimationSettings } from "./motion/motionAnimation.js";
 export { MAX_SERIES_SAMPLES, type SpeedSeries, speedSeries } from "./motion/speedSeries.js";
+export { VelocityCurve } from "./motion/velocityCurve.js";
 export { type AnimatedSvg, animatedSceneSvg, animatedSvgSettings } from "./render/animatedSvg.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
 export {
@@ -310,7 +311,7 @@ export {
   sceneSchema,
 } from "./scene/schema.js";
 export { cubicBezierEase, EASE_NAMES, type EaseName, easeByName } from "./timing/cubicBezierEase.js";
-export type { DistanceTimeFunction } from "./timing/distanceTime.js";
+export type { DistanceTimeFunction, DistanceTimeKey } from "./timing/distanceTime.js";
 export { MonotoneDistanceTime, pchipSlopes } from "./timing/monotoneDistanceTime.js";
 export {
   accelerateCruiseDecelerate,
@@ -320,4 +321,3 @@ export {
   sineEaseWithCruise,
   sineInOut,
 } from "./timing/profiles.js";
-export { type DistanceTimeKey, VelocityCurve } from "./timing/velocityCurve.js";

@@ -8,6 +8,7 @@ import type { PiecewiseCubic } from "../src/curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../src/errors.js";
 import { cylinderMesh } from "../src/ffd/proceduralMeshes.js";
 import { rotationMinimizingNormals } from "../src/frames/rotationMinimizingFrames.js";
+import { VelocityCurve } from "../src/motion/velocityCurve.js";
 import { drawingToSvg } from "../src/render/svg.js";
 import { buildSceneMorph } from "../src/scene/morphBuild.js";
 import { buildSceneMotion } from "../src/scene/motionBuild.js";
@@ -21,7 +22,6 @@ import {
   sineEase,
   sineEaseWithCruise,
 } from "../src/timing/profiles.js";
-import { VelocityCurve } from "../src/timing/velocityCurve.js";
 import { expectFiniteNumbers } from "./fuzzScenes.js";
 
 // For every core module family, 10,000 random cases with small shapes: finite input gives

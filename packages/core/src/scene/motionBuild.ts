@@ -2,6 +2,7 @@ import { ArcLengthParameterization } from "../arclength/arcLengthParameterizatio
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../errors.js";
 import { Motion } from "../motion/motion.js";
+import { VelocityCurve } from "../motion/velocityCurve.js";
 import type { DistanceTimeFunction } from "../timing/distanceTime.js";
 import {
   accelerateCruiseDecelerate,
@@ -9,7 +10,6 @@ import {
   sineEase,
   sineEaseWithCruise,
 } from "../timing/profiles.js";
-import { VelocityCurve } from "../timing/velocityCurve.js";
 import { buildPathCurve } from "./pathCurve.js";
 import type { MotionScene, SpeedProfileSpec } from "./schema.js";
 

@@ -1,8 +1,8 @@
 import { z } from "zod";
 import { MAX_GRAIN } from "../curves/sampling.js";
 import { AnimlabInputError } from "../errors.js";
+import { VelocityCurve } from "../motion/velocityCurve.js";
 import { MIN_PHASE } from "../timing/profiles.js";
-import { VelocityCurve } from "../timing/velocityCurve.js";
 
 /**
  * animlab scene format, version 2 (version 1 files open through scene/migrations.ts).

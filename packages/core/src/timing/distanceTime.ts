@@ -12,3 +12,13 @@ export interface DistanceTimeFunction {
   /** d^2s/dt^2. */
   acceleration(t: number): number;
 }
+
+/**
+ * A key of a keyed distance-time function (the velocity curve, `motion/velocityCurve.ts`, and
+ * the monotone interpolant, `timing/monotoneDistanceTime.ts`): normalised time and distance,
+ * both in [0, 1].
+ */
+export interface DistanceTimeKey {
+  t: number;
+  s: number;
+}

@@ -1,6 +1,5 @@
 import { AnimlabInputError } from "../errors.js";
-import type { DistanceTimeFunction } from "./distanceTime.js";
-import type { DistanceTimeKey } from "./velocityCurve.js";
+import type { DistanceTimeFunction, DistanceTimeKey } from "./distanceTime.js";
 
 /**
  * A drawn distance–time curve that never runs backwards: the monotone piecewise cubic Hermite

@@ -1,13 +1,7 @@
 import { cardinalSpline } from "../curves/cardinal.js";
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../errors.js";
-import type { DistanceTimeFunction } from "./distanceTime.js";
-
-/** A key of a velocity curve: normalised time and distance, both in [0, 1]. */
-export interface DistanceTimeKey {
-  t: number;
-  s: number;
-}
+import type { DistanceTimeFunction, DistanceTimeKey } from "../timing/distanceTime.js";
 
 /**
  * The course's velocity curve V(u) = (T(u), s(u)): a planar parametric curve in (time,
