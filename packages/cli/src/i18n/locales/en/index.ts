@@ -1,0 +1,11 @@
+/**
+ * The English catalogs of the `animlab` CLI, one namespace per area. Adding a namespace (e.g.
+ * `report`): write `en/report.ts` and `zh-CN/report.ts` (typed `Messages<typeof en.report>`),
+ * then add one export line here and the same line in `zh-CN/index.ts`. Nothing else changes:
+ * i18n/index.ts reads the namespaces from these two objects, and the catalog test
+ * (test/i18nCatalog.test.ts) checks every namespace it finds.
+ */
+export { check } from "./check.js";
+export { help } from "./help.js";
+export { messages } from "./messages.js";
+export { terms } from "./terms.js";

@@ -1,0 +1,233 @@
+/**
+ * What the `animlab` commands print (English): errors (after the `animlab: ` prefix), warnings,
+ * progress and closing lines. Options are named as the user typed them. Core's own English
+ * sentences come in as `{{detail}}` (see i18n/coreErrors.ts).
+ */
+export const messages = {
+  prefix: "animlab: {{message}}",
+  warning: "animlab: warning: {{message}}",
+  none: "(none)",
+  animationOutputs: ".gif, .mp4, .webm or a directory/ of PNG frames, or .avi (Motion JPEG)",
+  lang: {
+    unknown: "--lang {{value}}: unknown language; use one of {{choices}}",
+  },
+  core: {
+    invalidScene: "{{file}}: invalid scene: {{issue}}{{more}}",
+    invalidSceneMore_one: " (and {{count, number}} more)",
+    invalidSceneMore_other: " (and {{count, number}} more)",
+    issue: "{{path}}: {{detail}}",
+    issueDocument: "{{detail}}",
+    input: "{{detail}}",
+    option: "{{option}}: {{detail}}",
+  },
+  file: {
+    exists: "{{file}} exists; pass --force to overwrite it",
+    cannotWrite: "{{file}}: cannot write output: {{reason}}",
+    sceneTooLarge: "{{file}}: scene file too large ({{size, number}} bytes, limit {{limit, number}})",
+    cannotReadScene: "{{file}}: cannot read scene file: {{reason}}",
+    noSuchFile: "no such file",
+    isDirectory: "is a directory",
+    unsupportedPicture:
+      '-o {{file}}: unsupported output type "{{extension}}"; use .svg or .png (an animation: .gif, .mp4, .webm or a directory/)',
+    noExtension: "(none)",
+  },
+  options: {
+    numberList: '{{option}} expects comma-separated numbers, got "{{item}}" in "{{value}}"',
+    digits: '--digits expects an integer from 1 to 17, got "{{value}}"',
+    weld: '--weld expects a distance >= 0 in scene units, got "{{value}}"',
+    scale: 'expected a number in (0, 16], got "{{value}}"',
+    workers: "--workers {{value}}: expected a whole number of threads from 1 to 256",
+    expected: "{{option}}: expected {{expected}}; got {{value}}",
+    aNumber: "a number",
+    sizeShape: "WIDTHxHEIGHT in pixels, like 640x480",
+    framesShape: "first:last frame numbers like 0:23 (either may be left out), or one frame",
+    fieldFirstFrame: "the first frame",
+    fieldLastFrame: "the last frame",
+    fieldFrame: "the frame",
+    fieldWidth: "the width",
+    fieldHeight: "the height",
+    mustBe: "{{option}} {{typed}}: {{field}} must be {{allowed}}; got {{value}}",
+    displayMustBe: "the scene's display: {{field}} must be {{allowed}}; got {{value}}",
+    animationOnly: "{{option}} applies to an animated output ($t(messages:animationOutputs)) only",
+  },
+  render: {
+    wrote: "wrote {{file}}",
+    wroteAnimation_other: "wrote {{file}} ({{count, number}} frames, {{width}} × {{height}} px, {{fps}} fps)",
+    wroteAnimation_one: "wrote {{file}} ({{count, number}} frame, {{width}} × {{height}} px, {{fps}} fps)",
+    wrotePicture: "wrote {{file}} ({{width}} × {{height}} px)",
+    wroteLineDrawing: "wrote {{file}} (line drawing at t = {{time}} s, {{width}} × {{height}} px)",
+    notRendered: "some scenes were not rendered (see above)",
+    severalOnly: "--{{option}} applies to several scenes (render a.json b.json … -o dir/)",
+    animateNeedsAnimation: "-o {{file}}: --animate needs an animated output: $t(messages:animationOutputs)",
+    scaleIsPng: "--scale applies to .png pictures; use --size for an animation",
+    scaleNoPixels: "--scale applies to .png pictures; an SVG has no pixels",
+    ffdAnimate:
+      "--animate: an FFD scene is animated by its own lattice keyframes and deformers; leave --animate out",
+    svgOneFrame:
+      "--frames {{frames}}: an .svg is one frame; give one frame number (or write $t(messages:animationOutputs))",
+    svgTiming:
+      "--{{option}} applies to an animated output ($t(messages:animationOutputs)) or to an .svg with --frames N only",
+    ffdOutputs: "-o {{file}}: FFD scenes are drawn in 3D (three.js in headless Chromium); write {{outputs}}",
+    ffdScale: "--scale applies to 2D pictures; use --size for an FFD picture",
+    pngOneFrame:
+      "--frames {{frames}}: a .png is one frame; give one frame number (or write $t(messages:animationOutputs))",
+    pngTiming:
+      "--{{option}} applies to an animated output ($t(messages:animationOutputs)) or to a .png with --frames N only",
+    stillScene:
+      "-o {{file}}: a {{kind}} scene is a still picture; animate it with {{offers}}, or write .svg or .png",
+    noAnimation: "-o {{file}}: a {{kind}} scene has no animation yet; write .svg or .png",
+    offer: "--animate {{id}} ({{description}})",
+    or: " or ",
+    listSeparator: ", ",
+    unknownAnimation: "--animate: unknown animation {{value}}; a {{kind}} scene offers {{offers}}",
+    unknownAnimationNone: "--animate: unknown animation {{value}}; a {{kind}} scene has no animation yet",
+    interrupted: "interrupted ({{signal}}); nothing was written",
+    progressLine: "{{label}}: {{done, number}}/{{total, number}} frames ({{percent, number}}%)",
+    progressLeft: "{{line}}, {{left}}",
+    progressBar: "{{label}} {bar} {value}/{total} frames | {percentage}% | ETA {eta_formatted}",
+    rendering: "rendering {{file}}",
+    lessThanSecond: "less than 1 s left",
+    aboutSeconds: "about {{seconds, number}} s left",
+    aboutMinutes: "about {{minutes, number}} min left",
+    aboutMinutesSeconds: "about {{minutes, number}} min {{seconds, number}} s left",
+    gifTiming:
+      "GIF players show frames shorter than 20 ms ({{fps}} fps) at about 100 ms each; use at most 50 fps for a GIF, or a video format",
+    evenSize: "--size {{width}}x{{height}}: {{format}} (H.264, 4:2:0) needs an even width and height",
+    ffmpegFailed: "{{file}}: ffmpeg {{what}}",
+    ffmpegFailedBecause: "{{file}}: ffmpeg {{what}}: {{reason}}",
+    ffmpegStopped: "stopped",
+    ffmpegNoFrames: "received no frames",
+    ffmpegExit: "exited with code {{code}}",
+    cannotRun: "{{file}}: cannot run {{program}}: {{reason}}",
+    ffmpegOverride: "ANIMLAB_FFMPEG={{value}}: not an executable file",
+    noFfmpeg:
+      "MP4, WebM and AVI output need ffmpeg: @ffmpeg-installer/ffmpeg has no binary for {{platform}} here and there is no ffmpeg on PATH (install ffmpeg, or set ANIMLAB_FFMPEG to one)",
+    framesNotDirectory: "-o {{directory}}: exists and is not a directory",
+    framesNotEmpty: "{{directory}} is not empty; pass --force to replace its frames",
+    framesForeign:
+      "{{directory}} holds {{name}}, not only frame-NNNN.png files; it is not replaced even with --force (choose a new or empty directory)",
+    framesCannotWrite: "{{directory}}: cannot write frames: {{reason}}",
+    framesCannotMove: "{{directory}}: cannot move the frames into place: {{reason}}",
+    noChromium:
+      "FFD scenes are rendered by three.js in headless Chromium, and there is no Chromium at {{source}}: install it (apt-get install chromium, or npx playwright install chromium) and set CHROMIUM_PATH to its executable",
+    cannotStartChromium: "cannot start Chromium ({{path}}): {{reason}}",
+    pageDidNotStart: "the FFD renderer page did not start in Chromium",
+    pageDidNotStartBecause: "the FFD renderer page did not start in Chromium: {{reason}}",
+    noWebgl: "Chromium gave no WebGL context to draw the FFD scene",
+    rendererFailed: "the FFD renderer failed in Chromium: {{reason}}",
+  },
+  batch: {
+    format: "--format {{value}}: expected one of {{formats}}",
+    outIsFile: "-o {{directory}}: several scenes are written into a directory; {{directory}} is a file",
+    sameOutput: "{{first}} and {{second}} would both be written to {{file}}",
+    summary_one:
+      "rendered {{done, number}} of {{total, number}} scenes into {{directory}} in {{seconds}} s on {{count, number}} worker thread",
+    summary_other:
+      "rendered {{done, number}} of {{total, number}} scenes into {{directory}} in {{seconds}} s on {{count, number}} worker threads",
+  },
+  sample: {
+    pathOnly: '{{file}}: --at-t and --at-s sample a path; this is a "{{kind}}" scene',
+    ffdOnly: '{{file}}: {{option}} applies to an FFD scene; this is a "{{kind}}" scene',
+  },
+  validate: {
+    ok: "ok {{file}}",
+    problems_one: "{{count, number}} problem found",
+    problems_other: "{{count, number}} problems found",
+  },
+  figures: {
+    wrote_other: "wrote {{count, number}} files to {{directory}} (open index.html)",
+    wrote_one: "wrote {{count, number}} file to {{directory}} (open index.html)",
+  },
+  report: {
+    wrote_other: "wrote {{file}} ({{count, number}} files)",
+    wrote_one: "wrote {{file}} ({{count, number}} file)",
+  },
+  export: {
+    unsupported: '-o {{file}}: unsupported export type "{{extension}}"; use {{formats}}',
+    timeAndFrame: "--time and --frame choose the same thing; give one of them",
+    objNoAnimation:
+      "-o {{file}}: OBJ holds one mesh, not an animation; write .glb or .gltf with --animation, or drop --animation",
+    animationAllFrames: "--animation exports every frame; --time and --frame pick one",
+    animationOrFrame: "{{option}} applies to --animation or --frame only",
+    noMesh:
+      "{{file}}: a {{kind}} scene has no mesh to export; export works on FFD scenes (use render or sample)",
+    tooLarge:
+      "--animation: {{frames, number}} frames of {{vertices, number}} vertices make about {{size, number}} MiB (limit {{limit, number}} MiB); lower --fps or --duration",
+    frameRange:
+      "--frame: expected a frame number in [0, {{last, number}}] ({{count, number}} frames at {{fps}} fps); got {{value}}",
+    timeRange:
+      "--time {{time}}: expected seconds from 0 to {{end}} (the scene's animation runs from 0 to its duration, {{end}} s); got {{value}}",
+    timePastEnd:
+      "--time {{time}}: expected seconds from 0 to {{end}} (the scene's animation runs from 0 to its duration, {{end}} s); that is past the end; got {{value}}",
+    animatedUnsupported:
+      '-o {{file}}: unsupported export type "{{extension}}" for a {{kind}} scene; use .svg (animated SVG), .glb or .gltf (glTF animation)',
+    posePicks:
+      "{{option}} picks one pose of an FFD mesh; a {{kind}} scene exports its whole animation (use render for one frame)",
+    interpolation: "--interpolation: expected linear or cubic; got {{value}}",
+    cubicMotionOnly:
+      "--interpolation cubic applies to the glTF export of a motion scene (its translation channel)",
+    animatedTooLarge:
+      "{{frames, number}} frames make about {{size, number}} MiB (limit {{limit, number}} MiB); lower --fps or --duration",
+    animatedSvg: "animated SVG, {{frames, number}} frames over {{duration}} s, looping",
+    gltfAnimation: "glTF animation, {{frames, number}} frames over {{duration}} s: {{what}}",
+    gltfMotion: "translation and rotation channels",
+    gltfMotionCubic: "CUBICSPLINE translation and rotation channels",
+    gltfMorph_one: "{{count, number}} morph target",
+    gltfMorph_other: "{{count, number}} morph targets",
+    wroteSummary: "wrote {{file}} ({{summary}})",
+    wroteMesh: "wrote {{file}} ({{vertices, number}} vertices, {{triangles, number}} triangles, {{what}})",
+    meshFrames: "{{count, number}} frames as morph targets",
+    meshOneFrame: "1 frame",
+  },
+  mesh: {
+    gltfAsync: "{{file}}: glTF meshes are read asynchronously (readFfdVerticesAsync)",
+    weld: "--weld must be a finite number >= 0; got {{value}}",
+    cannotRead: "{{scene}}: mesh.path: cannot read {{file}}",
+    file: "{{detail}}",
+  },
+  check: {
+    failed: "the output does not match the reference (see above)",
+    expects: '--{{option}} expects {{allowed}}, got "{{value}}"',
+    positive: "a positive number",
+    tension: "a number in [0, 1] (the course's τ)",
+    grain: "an integer from 1 to 10000",
+    seconds: "a time in seconds",
+    workers: "an integer from 1 to 256",
+    unknownKind: 'check: unknown kind "{{kind}}"; use one of {{kinds}}',
+    endpoints: '--endpoints expects duplicate or reflect, got "{{value}}"',
+    tensionKinds: "--tension applies to check path and check arclength",
+    pathOnly: "--{{option}} applies to check path",
+    timeFfd: "--time applies to check ffd",
+    outputAndSubmissions: "check: give either an output file ({{file}}) or --submissions, not both",
+    figureOne: "--figure checks one output; it does not apply to --submissions",
+    summary_one:
+      "checked {{files, number}} files on {{count, number}} worker thread: {{passed, number}} passed, {{failed, number}} failed, {{errors, number}} unreadable",
+    summary_other:
+      "checked {{files, number}} files on {{count, number}} worker threads: {{passed, number}} passed, {{failed, number}} failed, {{errors, number}} unreadable",
+    summaryWrote: "{{summary}}; wrote {{file}}",
+    nameOutput: "check: name the output to check (or --submissions <dir>)",
+    csvOnly: "--csv applies to --submissions",
+    figureType: "--figure {{file}}: use .svg or .png",
+    wrote: "wrote {{file}}",
+    sceneKind: "{{file}}: check {{kind}} needs a {{allowed}} scene, got a {{got}} scene",
+    cardinalOnly: "--tension applies to a Cardinal path; this one is {{type}}",
+    outputTooLarge: "{{file}}: output too large ({{size, number}} bytes, limit {{limit, number}})",
+    cannotReadOutput: "{{file}}: cannot read the output to check: {{reason}}",
+    notJson: "{{file}}: not valid JSON: {{reason}}",
+    notPoints: "{{file}}: {{field}}: expected an array of points",
+    topLevel: "(top level)",
+    flatList: "{{file}}: a flat list of {{count, number}} numbers is not points of {{dim}} coordinates",
+    notNumbers: "{{file}}: {{field}}[{{index}}]: expected an array of numbers, got {{value}}",
+    notFrames: "{{file}}: expected an array of frames (each an array of [x, y])",
+    lengthNumber: "{{file}}: length: expected a number",
+    submissionsNoDirectory: "--submissions {{directory}}: no such directory",
+    submissionsNotDirectory: "--submissions {{directory}}: not a directory",
+    submissionsUnreadable: "--submissions {{directory}}: {{reason}}",
+    submissionsEmpty: "--submissions {{directory}}: no files to check",
+    sceneNotLoaded: "scene not loaded",
+  },
+  runtime: {
+    workerExit: "a worker thread exited with code {{code}}",
+    checkWorkerExit: "a check worker exited with code {{code}}",
+  },
+} as const;
