@@ -1,4 +1,5 @@
 import { appendFileSync } from "node:fs";
+import { loadavg } from "node:os";
 import type { Locator, Page, TestInfo } from "@playwright/test";
 import { circleCentre, type Point } from "./fixtures.js";
 
@@ -149,19 +150,24 @@ export function quantile(values: number[], q: number): number {
   return sorted[Math.min(sorted.length - 1, Math.floor(sorted.length * q))]!;
 }
 
-/** Median, p90, min and max of times (ms, one decimal). */
+/** Median, p90, p95, min and max of times (ms, one decimal). */
 export function timeSummary(values: number[]) {
   return {
     medianMs: round(quantile(values, 0.5)),
     p90Ms: round(quantile(values, 0.9)),
+    p95Ms: round(quantile(values, 0.95)),
     minMs: round(Math.min(...values)),
     maxMs: round(Math.max(...values)),
   };
 }
 
+/** The figures of one timed drag, as reportDragTiming prints and logs them. */
+export type DragFigures = Awaited<ReturnType<typeof reportDragTiming>>;
+
 /**
- * Prints one line of a drag's figures (work and to-paint medians and p90, main-thread time per
- * move), attaches them as `<name>.json` and appends them to $ANIMLAB_DRAG_TIMING_LOG if set.
+ * Prints one line of a drag's figures (work and to-paint medians and p95, main-thread time per
+ * move), attaches them as `<name>.json`, appends them to $ANIMLAB_DRAG_TIMING_LOG if set and
+ * returns them.
  */
 export async function reportDragTiming(
   info: TestInfo,
@@ -169,7 +175,7 @@ export async function reportDragTiming(
   label: string,
   times: MoveTimes & { mainThread: MainThreadPerMove },
   extra: Record<string, unknown> = {},
-): Promise<void> {
+) {
   const figures = {
     name,
     ...extra,
@@ -181,7 +187,7 @@ export async function reportDragTiming(
   };
   const { work, toPaint, mainThreadPerMove: main } = figures;
   console.log(
-    `${label}, ${figures.moves} moves: work median ${work.medianMs} ms, p90 ${work.p90Ms} ms (min ${work.minMs}, max ${work.maxMs}); to paint median ${toPaint.medianMs} ms, p90 ${toPaint.p90Ms} ms; main thread per move: script ${main.scriptMs} ms, style ${main.styleMs} ms, layout ${main.layoutMs} ms, all tasks ${main.taskMs} ms`,
+    `${label}, ${figures.moves} moves: work median ${work.medianMs} ms, p95 ${work.p95Ms} ms (min ${work.minMs}, max ${work.maxMs}); to paint median ${toPaint.medianMs} ms, p95 ${toPaint.p95Ms} ms; main thread per move: script ${main.scriptMs} ms, style ${main.styleMs} ms, layout ${main.layoutMs} ms, all tasks ${main.taskMs} ms`,
   );
   await info.attach(`${name}.json`, {
     body: JSON.stringify(figures, null, 2),
@@ -189,4 +195,28 @@ export async function reportDragTiming(
   });
   const log = process.env.ANIMLAB_DRAG_TIMING_LOG;
   if (log) appendFileSync(log, `${JSON.stringify({ at: new Date().toISOString(), ...figures })}\n`);
+  return figures;
+}
+
+/**
+ * One table of the drags of a run, one row per size (printed after the last test of a spec):
+ * points, work median and p95, to-paint median and p95, script and all main-thread tasks per
+ * move, with the machine's load average at the end of the run.
+ */
+export function printDragTable(title: string, rows: { label: string; figures: DragFigures }[]): void {
+  if (rows.length === 0) return;
+  const lines = rows.map(({ label, figures: { work, toPaint, mainThreadPerMove: main } }) =>
+    [label, work.medianMs, work.p95Ms, toPaint.medianMs, toPaint.p95Ms, main.scriptMs, main.taskMs].join(
+      " | ",
+    ),
+  );
+  console.log(
+    [
+      `${title} (load average ${loadavg()
+        .map((l) => l.toFixed(1))
+        .join(", ")})`,
+      "case | work median | work p95 | to paint median | to paint p95 | script/move | all tasks/move (ms)",
+      ...lines,
+    ].join("\n"),
+  );
 }

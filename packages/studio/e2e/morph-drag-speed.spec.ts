@@ -1,9 +1,16 @@
 import type { Page } from "@playwright/test";
-import { pressOnPoint, reportDragTiming, timedMoves } from "./dragTiming.js";
-import { circleCentre, distance, expect, openSceneFile, type Point, test } from "./fixtures.js";
+import {
+  type DragFigures,
+  pressOnPoint,
+  printDragTable,
+  reportDragTiming,
+  timedMoves,
+} from "./dragTiming.js";
+import { circleCentre, distance, expect, openSceneFile, type Point, parsePoints, test } from "./fixtures.js";
 
-// The cost of one pointer move while a point of a 1,000-point keyframe is dragged in the Morph
-// lab (issue 12's goal: a median within a frame, 16 ms, in headless Chromium with software
+// The cost of one pointer move while a point of a keyframe of 8, 100, 300 and 1,000 points is
+// dragged in the Morph lab, one test per size and case and one table of them all at the end
+// (issue 12's goal: a median within a frame, 16 ms, in headless Chromium with software
 // rendering). Two figures per move, both from the page's clock (dragTiming.ts, shared with
 // path-drag-speed.spec.ts):
 // - work: the pointermove's handlers (the edit: core's validation and morph rebuild) plus the
@@ -13,36 +20,55 @@ import { circleCentre, distance, expect, openSceneFile, type Point, test } from 
 // The figures are printed and attached, never asserted (this machine's two cores are shared;
 // docs/performance.md, "Studio: editing cost — Morph lab").
 
-const POINTS = 1000;
-const MOVES = 40;
+const SIZES = [8, 100, 300, 1000];
+const MOVES = 60;
 
-/** A closed outline of POINTS points: a five-lobed blob of radius about 150 at (cx, cy), turned by `turn`. */
-function blob(cx: number, cy: number, lobes: number, turn: number): number[][] {
-  return Array.from({ length: POINTS }, (_, i) => {
-    const a = (2 * Math.PI * i) / POINTS;
+/** A closed outline of `count` points: a blob of radius about 150 at (cx, cy), turned by `turn`. */
+function blob(count: number, cx: number, cy: number, lobes: number, turn: number): number[][] {
+  return Array.from({ length: count }, (_, i) => {
+    const a = (2 * Math.PI * i) / count;
     const r = 150 + 30 * Math.sin(lobes * a);
     const round = (v: number) => Math.round(v * 1000) / 1000;
     return [round(cx + r * Math.cos(a + turn)), round(cy + r * Math.sin(a + turn))];
   });
 }
 
-/** Two 1,000-point closed keyframes (index correspondence), the vector method, M = 8. */
-function blobMorphScene(method: string) {
+/** Two closed keyframes of `count` points (index correspondence), `method`, M = 8. */
+function blobMorphScene(count: number, method: string) {
   return {
     version: 1,
     kind: "morph",
-    title: "1000-point blobs",
+    title: `${count}-point blobs`,
     closed: true,
     keyframes: [
-      { time: 0, shape: { points: blob(200, 200, 5, 0) } },
-      { time: 1, shape: { points: blob(600, 260, 3, Math.PI / 3) } },
+      { time: 0, shape: { points: blob(count, 200, 200, 5, 0) } },
+      { time: 1, shape: { points: blob(count, 600, 260, 3, Math.PI / 3) } },
     ],
     morph: { method, inbetweens: 8, correspondence: { mode: "index" } },
   };
 }
 
-/** Whether the main pane's dense canvas has a non-background pixel within 1 px of each drawing position. */
+/** Distance from p to the chord from a to b. */
+function distanceToChord(p: Point, a: Point, b: Point): number {
+  const dx = b[0] - a[0];
+  const dy = b[1] - a[1];
+  const length2 = dx * dx + dy * dy;
+  const t = length2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2)) : 0;
+  return distance(p, [a[0] + t * dx, a[1] + t * dy]);
+}
+
+/**
+ * Whether the edited keyframe's outline is drawn within 1 px of each drawing position: a
+ * non-background pixel on the main pane's dense canvas when the drawing has one (over 2,000
+ * shapes), else a chord of keyframe 0's SVG outline.
+ */
 async function paintedNear(page: Page, at: Point[]): Promise<boolean[]> {
+  const pane = page.getByTestId("morph-main-pane");
+  if ((await pane.getByTestId("path-view-dense").count()) === 0) {
+    const vertices = parsePoints(await pane.locator('[data-tag="keyframe 0"]').getAttribute("points"));
+    const chords = vertices.map((v, i) => [v, vertices[(i + 1) % vertices.length]!] as const);
+    return at.map((p) => chords.some(([a, b]) => distanceToChord(p, a, b) <= 1));
+  }
   return page
     .getByTestId("morph-main-pane")
     .getByTestId("path-view-dense")
@@ -66,27 +92,32 @@ async function paintedNear(page: Page, at: Point[]): Promise<boolean[]> {
     }, at);
 }
 
-for (const { method, compare } of [
-  { method: "vector", compare: "none" },
-  { method: "intrinsic", compare: "vector" },
-]) {
-  test(`dragging one point of a 1,000-point keyframe (${method}${compare === "none" ? "" : `, compared with ${compare}`}): time per pointer move`, async ({
+const table: { label: string; figures: DragFigures }[] = [];
+test.afterAll(() => printDragTable("Morph lab, drag of a quarter's point", table));
+
+for (const { method, compare, POINTS } of SIZES.flatMap((POINTS) => [
+  { method: "vector", compare: "none", POINTS },
+  { method: "intrinsic", compare: "vector", POINTS },
+])) {
+  test(`dragging one point of a ${POINTS}-point keyframe (${method}${compare === "none" ? "" : `, compared with ${compare}`}): time per pointer move`, async ({
     studio: page,
   }, info) => {
     test.setTimeout(240_000);
     await page.getByTestId("lab-morph").click();
     await expect(page.getByTestId("morph-stage")).toBeVisible();
-    await openSceneFile(page, "blobs-1000.json", blobMorphScene(method));
+    await openSceneFile(page, `blobs-${POINTS}.json`, blobMorphScene(POINTS, method));
     const view = page.getByTestId("morph-view");
     await expect(view.locator("circle.control-point")).toHaveCount(POINTS);
-    // The onion skin (8 in-betweens, 2 keyframes, 2,000 points: over 2,000 shapes) is painted
-    // on the dense canvas under the SVG, which keeps the 1,000 handles.
-    const canvas = page.getByTestId("morph-main-pane").getByTestId("path-view-dense");
-    await expect(canvas).toBeVisible();
-    await expect(view.locator(".curve")).toHaveCount(0);
+    if (POINTS === 1000) {
+      // The onion skin (8 in-betweens, 2 keyframes, 2,000 points: over 2,000 shapes) is painted
+      // on the dense canvas under the SVG, which keeps the 1,000 handles.
+      const canvas = page.getByTestId("morph-main-pane").getByTestId("path-view-dense");
+      await expect(canvas).toBeVisible();
+      await expect(view.locator(".curve")).toHaveCount(0);
+    }
     if (compare !== "none") {
       await page.getByTestId("morph-compare").selectOption(compare);
-      await expect(page.getByTestId("morph-compare-pane").getByTestId("path-view-dense")).toBeVisible();
+      await expect(page.getByTestId("morph-compare-view")).toBeVisible();
     }
 
     // The status line's "Opened …" message gives way to the lab's hint line after a while, and
@@ -95,7 +126,7 @@ for (const { method, compare } of [
     if (await dismiss.isVisible()) await dismiss.click();
     await expect(page.getByTestId("status-hint")).toBeVisible();
 
-    const index = 250;
+    const index = POINTS / 4;
     const circle = view.locator(`circle.control-point[data-index="${index}"]`);
     const start = await circleCentre(circle);
     const neighbour = view.locator(`circle.control-point[data-index="${index + 1}"]`);
@@ -107,9 +138,9 @@ for (const { method, compare } of [
     for (let k = 1; k <= MOVES; k++) targets.push([start[0] + (60 * k) / MOVES, start[1] + (90 * k) / MOVES]);
     const times = await timedMoves(page, view, targets);
     await page.mouse.up();
-    await reportDragTiming(
+    const figures = await reportDragTiming(
       info,
-      `morph-drag-speed-${method}`,
+      `morph-drag-speed-${method}-${POINTS}`,
       `morph drag, ${POINTS}-point keyframes, ${method}${compare === "none" ? "" : ` + compare ${compare}`}`,
       times,
       { points: POINTS, method, compare },
@@ -137,5 +168,6 @@ for (const { method, compare } of [
     // One drag, one undo step.
     await page.getByTestId("undo").click();
     await expect.poll(async () => distance(await circleCentre(circle), start)).toBeLessThan(0.01);
+    table.push({ label: `${POINTS} points, ${method}${compare === "none" ? "" : ` + ${compare}`}`, figures });
   });
 }
