@@ -1,4 +1,5 @@
 import type { PathDrawing, ViewTransform } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import type { EditableScene } from "../state/editableScene.js";
 import type { InteractionState } from "../state/interaction.js";
 import {
@@ -28,7 +29,7 @@ export type ScenePicture<S extends EditableScene> = (
  * labs share (edit, load, undo, save, export) are SceneActions'.
  */
 export class StudioActions<S extends EditableScene> extends SceneActions<S> {
-  protected readonly pointName = "control point";
+  protected readonly pointName: string = t("edits.pointName");
 
   constructor(
     store: SceneStore<S>,
@@ -41,30 +42,34 @@ export class StudioActions<S extends EditableScene> extends SceneActions<S> {
 
   appendPoint(point: number[]): void {
     const index = this.store.scene.path.points.length;
-    if (this.edit("Add point", (scene) => withPointInserted(scene, index, point)))
+    if (this.edit(t("edits.addPoint"), (scene) => withPointInserted(scene, index, point)))
       this.interaction.select(index);
   }
 
   /** Inserts a point into `segment`, between P(segment) and P(segment + 1). */
   insertPoint(segment: number, point: number[]): void {
     const index = segment + 1;
-    if (this.edit("Insert point", (scene) => withPointInserted(scene, index, point)))
+    if (this.edit(t("edits.insertPoint"), (scene) => withPointInserted(scene, index, point)))
       this.interaction.select(index);
   }
 
   movePoint(index: number, point: number[], mergeKey?: string): void {
-    this.edit(`Move P${index}`, (scene) => withPointMoved(scene, index, point), mergeKey ? { mergeKey } : {});
+    this.edit(
+      t("edits.movePoint", { index }),
+      (scene) => withPointMoved(scene, index, point),
+      mergeKey ? { mergeKey } : {},
+    );
   }
 
   deletePoint(index: number): void {
     const { path } = this.store.scene;
     const minimum = minimumPointCount(path);
     if (path.points.length <= minimum) {
-      const kind = path.closed ? "A closed path" : "A path";
-      this.status.warning(`Cannot delete P${index}: ${kind} needs at least ${minimum} control points.`);
+      const key = path.closed ? "edits.tooFewPointsClosed" : "edits.tooFewPoints";
+      this.status.warning(t(key, { index, minimum }));
       return;
     }
-    if (this.edit(`Delete P${index}`, (scene) => withPointDeleted(scene, index)))
+    if (this.edit(t("edits.deletePoint", { index }), (scene) => withPointDeleted(scene, index)))
       this.interaction.select(null);
   }
 

@@ -1,4 +1,5 @@
 import type { Scene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { canWriteBack, pickSceneFile, sceneFileText, writeBack } from "../io/fileLink.js";
 import type { LabKind } from "../state/editableScene.js";
 import type { StudioPersistence } from "../state/persistence.js";
@@ -24,7 +25,7 @@ export class PersistentCommands extends StudioCommands {
 
   override load(scene: Scene, from: string): boolean {
     const lab = this.labs.find((candidate) => candidate.kind === scene.kind);
-    if (lab) void this.persistence.autosaveOf(lab.kind)?.keepCurrent(`Before opening ${from}`);
+    if (lab) void this.persistence.autosaveOf(lab.kind)?.keepCurrent(t("status.beforeOpening", { from }));
     const loaded = super.load(scene, from);
     if (loaded && lab) {
       if (this.opening) this.links.set(lab.kind, this.opening);
@@ -48,7 +49,7 @@ export class PersistentCommands extends StudioCommands {
           this.opening = undefined;
         }
       },
-      (error: unknown) => this.status.error(`Could not open a file: ${errorMessage(error)}`),
+      (error: unknown) => this.status.error(t("status.openFailed", { message: errorMessage(error) })),
     );
   }
 
@@ -64,16 +65,16 @@ export class PersistentCommands extends StudioCommands {
       return;
     }
     const ok = window.confirm(
-      `Save the ${this.lab.title}'s scene over ${handle.name}?\n\nCancel downloads it as a new file instead.`,
+      t("status.saveOver", { lab: t(`labs.${this.lab.kind}.title`), name: handle.name }),
     );
     if (!ok) {
       super.save();
       return;
     }
     writeBack(handle, sceneFileText(this.lab.scene)).then(
-      () => this.status.info(`Saved to ${handle.name}`),
+      () => this.status.info(t("status.savedTo", { name: handle.name })),
       (error: unknown) => {
-        this.status.error(`Could not write ${handle.name} (${errorMessage(error)}); downloading it instead.`);
+        this.status.error(t("status.writeFailed", { name: handle.name, message: errorMessage(error) }));
         super.save();
       },
     );

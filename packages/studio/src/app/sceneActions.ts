@@ -1,4 +1,5 @@
 import { type Drawing, drawingToSvg, type Scene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
 import { svgToPng } from "../io/rasterize.js";
@@ -49,11 +50,11 @@ export function loadScene<S extends Scene>(
 ): boolean {
   const result = store.propose(scene, { refit: true });
   if (!result.ok) {
-    status.error(`${from}: ${result.error.message}`);
+    status.error(t("status.fromError", { from, message: result.error.message }));
     return false;
   }
   reset();
-  status.info(`Loaded ${from}`);
+  status.info(t("status.loaded", { from }));
   return true;
 }
 
@@ -64,7 +65,7 @@ export function saveSceneFile(scene: Scene, status: StatusBar): void {
   const { $schema: _relativeSchema, ...saved } = scene;
   const name = `${fileStem(saved.title)}.json`;
   downloadBlob(new Blob([`${JSON.stringify(saved, null, 2)}\n`], { type: "application/json" }), name);
-  status.info(`Saved ${name}`);
+  status.info(t("status.saved", { name }));
 }
 
 /**
@@ -110,18 +111,18 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
   deleteSelected(): void {
     const index = this.interaction.selected;
     if (index === null) {
-      this.status.info(`Select a ${this.pointName} first (click it), then delete it.`);
+      this.status.info(t("status.selectFirst", { point: this.pointName }));
       return;
     }
     this.deletePoint(index);
   }
 
   undo(): void {
-    if (!this.store.undo()) this.status.info("Nothing to undo.");
+    if (!this.store.undo()) this.status.info(t("status.nothingToUndo"));
   }
 
   redo(): void {
-    if (!this.store.redo()) this.status.info("Nothing to redo.");
+    if (!this.store.redo()) this.status.info(t("status.nothingToRedo"));
   }
 
   fitView(): void {
@@ -137,7 +138,7 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
     const svg = drawingToSvg(this.exportDrawing(), scene.title);
     const name = `${fileStem(scene.title)}.svg`;
     downloadBlob(new Blob([svg], { type: "image/svg+xml" }), name);
-    this.status.info(`Exported ${name}`);
+    this.status.info(t("status.exported", { name }));
   }
 
   async exportPng(): Promise<void> {
@@ -147,9 +148,9 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
     try {
       const png = await svgToPng(drawingToSvg(drawing, scene.title), drawing.width, drawing.height);
       downloadBlob(png, name);
-      this.status.info(`Exported ${name} (${drawing.width} × ${drawing.height} px)`);
+      this.status.info(t("status.exportedPng", { name, width: drawing.width, height: drawing.height }));
     } catch (error) {
-      this.status.error(`PNG export failed: ${errorMessage(error)}`);
+      this.status.error(t("status.pngFailed", { message: errorMessage(error) }));
     }
   }
 }

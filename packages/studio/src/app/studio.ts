@@ -1,10 +1,11 @@
 import { loadExamples } from "../examples.js";
+import { t } from "../i18n/index.js";
 import type { Lab } from "../labs/lab.js";
 import type { LabStartup } from "../labs/labContext.js";
 import { LAB_FACTORIES } from "../labs/registry.js";
 import { LAB_KINDS, type LabKind } from "../state/editableScene.js";
 import { readOpenLab } from "../state/openLabMemory.js";
-import { LAB_TITLES, studioPersistence } from "../state/persistence.js";
+import { studioPersistence } from "../state/persistence.js";
 import { browserStorage, localStorageIfAllowed } from "../state/storage.js";
 import { askConflict } from "../ui/conflictDialog.js";
 import { el } from "../ui/dom.js";
@@ -29,9 +30,11 @@ const WORKSPACE_ID = "lab-workspace";
  */
 export function startStudio(root: HTMLElement): void {
   const status = new StatusBar();
-  window.addEventListener("error", (event) => status.error(`Unexpected error: ${event.message}`));
+  window.addEventListener("error", (event) =>
+    status.error(t("status.unexpected", { message: event.message })),
+  );
   window.addEventListener("unhandledrejection", (event) =>
-    status.error(`Unexpected error: ${errorMessage(event.reason)}`),
+    status.error(t("status.unexpected", { message: errorMessage(event.reason) })),
   );
 
   const { examples, errors } = loadExamples();
@@ -44,16 +47,16 @@ export function startStudio(root: HTMLElement): void {
   const initial: LabKind = (storage && readOpenLab(storage, LAB_KINDS)) || "path";
   const commands = new PersistentCommands(persistence, labs, initial, status, storage);
 
-  const titleOf = (kind: LabKind) => labs.find((lab) => lab.kind === kind)?.title ?? kind;
+  const titleOf = (kind: LabKind) => t(`labs.${kind}.title`);
   const switcher = new LabSwitcher(labs, WORKSPACE_ID, (kind) => commands.switchTo(kind));
   const left = el("aside", {
     className: "side-panel left",
-    attrs: { id: "panel-parameters", role: "tabpanel", "aria-label": "Parameters" },
+    attrs: { id: "panel-parameters", role: "tabpanel", "aria-label": t("panels.parameters") },
   });
   const stage = el("div", { className: "lab-stage" });
   const right = el("aside", {
     className: "side-panel right",
-    attrs: { id: "panel-explain", role: "tabpanel", "aria-label": "Explain" },
+    attrs: { id: "panel-explain", role: "tabpanel", "aria-label": t("panels.explain") },
   });
   const workspace = el("div", { className: "workspace", attrs: { id: WORKSPACE_ID, role: "tabpanel" } });
   // Below 1280 px the two side panels share a drawer with tabs (ui/panelDrawer.ts).
@@ -73,16 +76,16 @@ export function startStudio(root: HTMLElement): void {
   const sheet = new ShortcutsSheet();
   const help = el("button", {
     className: "button help-button",
-    text: "?",
+    text: t("toolbar.help"),
     testId: "shortcuts-button",
-    attrs: { type: "button", "aria-label": "Keyboard shortcuts", title: "Keyboard shortcuts (?)" },
+    attrs: { type: "button", "aria-label": t("toolbar.helpLabel"), title: t("toolbar.helpTitle") },
   });
   help.addEventListener("click", () => sheet.show());
   const versionsButton = el("button", {
     className: "button versions-button",
-    text: "Versions…",
+    text: t("toolbar.versions"),
     testId: "versions-button",
-    attrs: { type: "button", title: "Earlier states of this lab's scene, to look at or restore" },
+    attrs: { type: "button", title: t("toolbar.versionsTitle") },
   });
   const toolbar = new Toolbar(commands, examples, switcher.element, titleOf, [
     versionsButton,
@@ -106,19 +109,19 @@ export function startStudio(root: HTMLElement): void {
       try {
         commands.load(JSON.parse(text), from);
       } catch (error) {
-        status.error(`Could not restore ${from}: ${errorMessage(error)}`);
+        status.error(t("status.restoreFailed", { from, message: errorMessage(error) }));
       }
     });
     versionsButton.addEventListener("click", () => {
-      void panel.show(commands.lab.kind, commands.lab.title);
+      void panel.show(commands.lab.kind, titleOf(commands.lab.kind));
     });
     persistence.versions.failed.on((error) => status.warning(error.message));
   } else versionsButton.hidden = true;
   persistence.health.on(({ ok, lab, error }) => {
-    if (!ok) storageWarning.show(error?.message ?? `the ${LAB_TITLES[lab]}'s save was refused`);
+    if (!ok) storageWarning.show(error?.message ?? t("status.saveRefused", { lab: titleOf(lab) }));
     else if (!persistence.storageFailing) storageWarning.hide();
   });
-  persistence.followed.on((kind) => status.info(`The ${LAB_TITLES[kind]} shows what another tab saved.`));
+  persistence.followed.on((kind) => status.info(t("status.followed", { lab: titleOf(kind) })));
   // Without storage, any edit made is only in this tab.
   installUnloadGuard(persistence, () => !storage && labs.some((lab) => lab.commands.store.canUndo));
   installShortcuts(commands, sheet);
@@ -133,7 +136,7 @@ export function startStudio(root: HTMLElement): void {
     right.replaceChildren(lab.panels.explain);
     switcher.show(lab.kind);
     layout.dataset.lab = lab.kind;
-    workspace.setAttribute("aria-label", lab.title);
+    workspace.setAttribute("aria-label", titleOf(lab.kind));
   };
 
   let frame = 0;
@@ -143,12 +146,12 @@ export function startStudio(root: HTMLElement): void {
     try {
       lab.render();
     } catch (error) {
-      status.error(`Could not draw the scene: ${errorMessage(error)}`);
+      status.error(t("status.drawFailed", { message: errorMessage(error) }));
     }
     const { scene } = lab;
     layout.dataset.dimension = "path" in scene ? String(scene.path.dimension) : "2";
     toolbar.update(lab.commands.store.canUndo, lab.commands.store.canRedo);
-    document.title = `${scene.title} · ${lab.title} · animlab studio`;
+    document.title = t("documentTitle", { scene: scene.title, lab: titleOf(lab.kind) });
   };
   const scheduleRender = () => {
     if (frame === 0) frame = requestAnimationFrame(render);
@@ -168,17 +171,17 @@ export function startStudio(root: HTMLElement): void {
   render();
 
   const open = startups.find((startup) => startup.lab === commands.lab);
-  if (open?.restored === "restored") status.info("Restored your last session (autosaved in this browser).");
+  if (open?.restored === "restored") status.info(t("status.restored"));
   for (const startup of startups) {
     if (startup.restored !== "invalid") continue;
     status.warning(
-      `The ${startup.lab.title}'s autosaved scene could not be restored (${startup.restoreError?.message}); it shows its default example.`,
+      t("status.restoreInvalid", {
+        lab: titleOf(startup.lab.kind),
+        message: startup.restoreError?.message ?? "",
+      }),
     );
   }
-  if (!storage) storageWarning.show("this browser refuses storage here");
-  if (!storage)
-    status.warning(
-      "Autosave is off: this browser does not allow localStorage here. Use Save to keep your work.",
-    );
-  for (const error of errors) status.error(`An example failed to load: ${error}`);
+  if (!storage) storageWarning.show(t("status.storageRefused"));
+  if (!storage) status.warning(t("status.autosaveOff"));
+  for (const error of errors) status.error(t("status.exampleFailed", { message: error }));
 }

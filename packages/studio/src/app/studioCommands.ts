@@ -1,5 +1,6 @@
 import type { Scene } from "@animlab/core";
 import { openAnimationExport } from "../export/openAnimationExport.js";
+import { t } from "../i18n/index.js";
 import { readSceneFile } from "../io/readSceneFile.js";
 import type { Lab } from "../labs/lab.js";
 import type { LabKind } from "../state/editableScene.js";
@@ -58,7 +59,7 @@ export class StudioCommands {
   load(scene: Scene, from: string): boolean {
     const lab = this.labs.find((candidate) => candidate.kind === scene.kind);
     if (!lab) {
-      this.status.error(`${from}: kind: the studio has no lab for "${scene.kind}" scenes yet`);
+      this.status.error(t("status.noLabForKind", { from, kind: scene.kind }));
       return false;
     }
     if (!lab.open(scene, from)) return false;
@@ -71,7 +72,7 @@ export class StudioCommands {
     try {
       scene = await readSceneFile(file);
     } catch (error) {
-      this.status.error(`Could not open ${file.name}: ${errorMessage(error)}`);
+      this.status.error(t("status.openFileFailed", { name: file.name, message: errorMessage(error) }));
       return;
     }
     this.load(scene, file.name);
@@ -105,7 +106,7 @@ export class StudioCommands {
   /** Opens "Export animation…" for the open lab's scene (its animations: core's registry). */
   exportAnimation(): void {
     openAnimationExport(this.current.scene, (message) => this.status.info(message)).catch((error: unknown) =>
-      this.status.error(`Export animation is unavailable: ${errorMessage(error)}`),
+      this.status.error(t("status.exportUnavailable", { message: errorMessage(error) })),
     );
   }
 

@@ -1,4 +1,5 @@
 import type { Scene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 
 /** The File System Access API's open picker (Chromium-based browsers; absent elsewhere). */
 interface OpenFilePicker {
@@ -16,11 +17,11 @@ export function canWriteBack(): boolean {
 /** Asks for a scene file with the browser's picker; null when the user cancels. */
 export async function pickSceneFile(): Promise<{ file: File; handle: FileSystemFileHandle } | null> {
   const picker = (window as OpenFilePicker).showOpenFilePicker;
-  if (!picker) throw new Error("this browser has no file picker with write access");
+  if (!picker) throw new Error(t("files.noPicker"));
   let handles: FileSystemFileHandle[];
   try {
     handles = await picker.call(window, {
-      types: [{ description: "animlab scene", accept: { "application/json": [".json"] } }],
+      types: [{ description: t("files.pickerDescription"), accept: { "application/json": [".json"] } }],
       multiple: false,
     });
   } catch (error) {
@@ -56,7 +57,7 @@ export async function writeBack(handle: FileSystemFileHandle, text: string): Pro
     (await permissions.queryPermission({ mode: "readwrite" })) !== "granted"
   ) {
     const answer = await permissions.requestPermission?.({ mode: "readwrite" });
-    if (answer !== "granted") throw new Error(`no permission to write ${handle.name}`);
+    if (answer !== "granted") throw new Error(t("files.noPermission", { name: handle.name }));
   }
   const writable = await handle.createWritable();
   await writable.write(text);

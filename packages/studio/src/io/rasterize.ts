@@ -1,3 +1,5 @@
+import { t } from "../i18n/index.js";
+
 /**
  * Draws a standalone SVG document onto a 2D canvas context at `width` x `height` pixels, through
  * an <img> (the browser's own SVG renderer). The PNG export and every frame of an animation
@@ -28,12 +30,9 @@ export async function svgToPng(svg: string, width: number, height: number): Prom
   canvas.width = width;
   canvas.height = height;
   const context = canvas.getContext("2d");
-  if (!context) throw new Error("PNG export: this browser gives no 2D canvas");
+  if (!context) throw new Error(t("files.noCanvas"));
   await drawSvg(context, svg, width, height);
   return await new Promise<Blob>((resolve, reject) => {
-    canvas.toBlob(
-      (blob) => (blob ? resolve(blob) : reject(new Error("PNG export: the canvas produced no image"))),
-      "image/png",
-    );
+    canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(t("files.noImage")))), "image/png");
   });
 }

@@ -1,4 +1,5 @@
 import { parseScene, type Scene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 
 /** Scene files larger than this are refused before reading (a scene is a few kilobytes). */
 export const MAX_SCENE_FILE_BYTES = 5 * 1024 * 1024;
@@ -10,16 +11,14 @@ export const MAX_SCENE_FILE_BYTES = 5 * 1024 * 1024;
  */
 export async function readSceneFile(file: File): Promise<Scene> {
   if (file.size > MAX_SCENE_FILE_BYTES) {
-    throw new Error(
-      `the file is ${file.size} bytes; scene files larger than ${MAX_SCENE_FILE_BYTES} bytes are refused`,
-    );
+    throw new Error(t("files.tooLarge", { size: file.size, max: MAX_SCENE_FILE_BYTES }));
   }
   const text = await file.text();
   let json: unknown;
   try {
     json = JSON.parse(text);
   } catch (error) {
-    throw new Error(`not valid JSON: ${(error as Error).message}`);
+    throw new Error(t("files.notJson", { message: (error as Error).message }));
   }
   return parseScene(json);
 }

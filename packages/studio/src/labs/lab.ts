@@ -1,4 +1,5 @@
 import type { Scene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import type { LabKind, SceneOf } from "../state/editableScene.js";
 import type { Emitter } from "../state/emitter.js";
 import type { InteractionState } from "../state/interaction.js";
@@ -120,8 +121,8 @@ export function sceneLab<K extends LabKind>(parts: LabParts<K>, status: StatusBa
     open(scene, from) {
       if (scene.kind !== kind) {
         status.error(
-          `${from}: kind: the ${title} opens "${kind}" scenes, not "${scene.kind}"`,
-          `Open it from the lab for "${scene.kind}" scenes (the tabs at the top left).`,
+          t("status.wrongLab", { from, lab: title, kind, sceneKind: scene.kind }),
+          t("status.wrongLabFix", { kind: scene.kind }),
         );
         return false;
       }

@@ -1,8 +1,9 @@
 import type { Scene } from "@animlab/core";
 import { defaultExample } from "../examples.js";
+import { t } from "../i18n/index.js";
 import { Autosave, type Restored, restoreAutosave } from "../state/autosave.js";
 import type { LabKind } from "../state/editableScene.js";
-import { LAB_TITLES, studioPersistence } from "../state/persistence.js";
+import { studioPersistence } from "../state/persistence.js";
 import type { SceneModel } from "../state/sceneModel.js";
 import { SceneStore } from "../state/sceneStore.js";
 import type { LabContext, LabStartup } from "./labContext.js";
@@ -35,7 +36,7 @@ export function createLabStore<S extends Scene & { kind: LabKind }>(
       store,
       storage,
       {
-        labTitle: LAB_TITLES[kind],
+        labTitle: t(`labs.${kind}.title`),
         onError: (error) => status.error(error.message),
         onStorageHealth: (ok, error) =>
           persistence.health.emit({ ok, lab: kind, ...(error ? { error } : {}) }),
@@ -67,7 +68,7 @@ function fallbackScene<S extends Scene>(
     try {
       return model.parse(example);
     } catch (error) {
-      status.error(`The default example could not be opened: ${(error as Error).message}`);
+      status.error(t("status.defaultExampleFailed", { message: (error as Error).message }));
     }
   }
   return minimal();

@@ -1,10 +1,11 @@
 import type { AutosaveConflict, ConflictChoice } from "../state/autosave.js";
 import { el } from "./dom.js";
 import "./persistence.css";
+import { currentLanguage, t } from "../i18n/index.js";
 
 /** "12:03:15" in the user's locale. */
 export function clockTime(ms: number): string {
-  return new Date(ms).toLocaleTimeString(undefined, {
+  return new Date(ms).toLocaleTimeString(currentLanguage(), {
     hour: "2-digit",
     minute: "2-digit",
     second: "2-digit",
@@ -45,30 +46,20 @@ function ask(conflict: AutosaveConflict): Promise<ConflictChoice> {
       },
       [
         el("h2", {
-          text: `The ${conflict.labTitle} changed in another tab`,
+          text: t("conflict.title", { lab: conflict.labTitle }),
           attrs: { id: "conflict-title" },
         }),
         el("p", {
-          text: `Another tab saved the ${conflict.labTitle} at ${clockTime(conflict.theirsSavedAt)} while this tab had changes of its own. What should the ${conflict.labTitle} keep?`,
+          text: t("conflict.text", { lab: conflict.labTitle, time: clockTime(conflict.theirsSavedAt) }),
         }),
         el("p", {
           className: "version-label",
-          text: "Nothing is thrown away: the version you do not keep stays in Versions….",
+          text: t("conflict.note"),
         }),
         el("div", { className: "conflict-actions" }, [
-          choice(
-            "conflict-theirs",
-            "Take theirs",
-            "Show the other tab's scene here (Undo brings yours back)",
-            "theirs",
-          ),
-          choice(
-            "conflict-mine",
-            "Keep mine",
-            "Save this tab's scene over theirs (theirs is kept as a version)",
-            "mine",
-          ),
-          choice("conflict-both", "Keep both", "Show theirs; keep yours as a copy in Versions…", "both"),
+          choice("conflict-theirs", t("conflict.theirs"), t("conflict.theirsTitle"), "theirs"),
+          choice("conflict-mine", t("conflict.mine"), t("conflict.mineTitle"), "mine"),
+          choice("conflict-both", t("conflict.both"), t("conflict.bothTitle"), "both"),
         ]),
       ],
     );

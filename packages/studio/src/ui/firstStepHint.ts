@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import type { LabKind } from "../state/editableScene.js";
 import { el } from "./dom.js";
 
@@ -6,12 +7,10 @@ export const FIRST_STEP_MEMORY_KEY = "animlab.studio.firstStepDismissed.v1";
 
 /** What to do first in each lab, on its default example. */
 export const FIRST_STEPS: Readonly<Record<LabKind, string>> = {
-  path: "Start here: drag a red control point and watch the Cardinal curve follow, then try τ on the left.",
-  motion:
-    "Start here: press Play (or Space): the car keeps an even pace; then pick another speed profile below.",
-  morph:
-    "Start here: drag the time slider under the shapes to see the in-betweens; then compare linear with vector.",
-  ffd: "Start here: click a red control point and drag its arrows to bend the mesh; Play shows the animation.",
+  path: t("firstStep.path"),
+  motion: t("firstStep.motion"),
+  morph: t("firstStep.morph"),
+  ffd: t("firstStep.ffd"),
 };
 
 function readDismissed(storage: Storage | null): Set<string> {
@@ -37,7 +36,7 @@ export class FirstStepHint {
     const dismiss = el("button", {
       className: "first-step-dismiss",
       testId: "first-step-dismiss",
-      attrs: { type: "button", "aria-label": "Dismiss this hint", title: "Dismiss" },
+      attrs: { type: "button", "aria-label": t("firstStep.dismissLabel"), title: t("firstStep.dismiss") },
     });
     dismiss.addEventListener("click", () => this.dismiss());
     this.element = el("div", { className: "first-step", testId: "first-step", attrs: { role: "note" } }, [

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import type { LabKind } from "../state/editableScene.js";
 import { el } from "./dom.js";
 
@@ -19,16 +20,18 @@ export class LabSwitcher {
   constructor(labs: readonly LabTab[], panelId: string, onSelect: (kind: LabKind) => void) {
     this.tabs = new Map(
       labs.map((lab) => {
-        // "Path lab": the word "lab" is dropped on narrow screens (styles.css), the name stays.
-        const name = lab.title.replace(/ lab$/, "");
+        // "Path lab" / "路径实验": the word "lab" is dropped on narrow screens (styles.css), the
+        // name stays. The names come from the shell catalog (the FFD lab's too).
+        const name = t(`labs.${lab.kind}.name`);
+        const summary = t(`labs.${lab.kind}.summary`);
         const tab = el(
           "button",
           {
             className: "lab-tab",
             testId: `lab-${lab.kind}`,
-            attrs: { type: "button", role: "tab", title: lab.summary, "aria-controls": panelId },
+            attrs: { type: "button", role: "tab", title: summary, "aria-controls": panelId },
           },
-          [name, name === lab.title ? null : el("span", { className: "lab-tab-suffix", text: " lab" })],
+          [name, el("span", { className: "lab-tab-suffix", text: t("labs.suffix") })],
         );
         tab.addEventListener("click", () => onSelect(lab.kind));
         return [lab.kind, tab] as const;
@@ -36,7 +39,11 @@ export class LabSwitcher {
     );
     this.element = el(
       "div",
-      { className: "lab-switcher", testId: "lab-switcher", attrs: { role: "tablist", "aria-label": "Labs" } },
+      {
+        className: "lab-switcher",
+        testId: "lab-switcher",
+        attrs: { role: "tablist", "aria-label": t("labs.ariaLabel") },
+      },
       [...this.tabs.values()],
     );
     this.element.addEventListener("keydown", (event) => {

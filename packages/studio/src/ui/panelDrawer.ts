@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import { el } from "./dom.js";
 
 /** Which side panel the drawer shows, and whether it is open (remembered across reloads). */
@@ -55,10 +56,17 @@ export class PanelDrawer {
       button.addEventListener("click", () => this.show(panel));
       return button;
     };
-    this.tabButtons = { parameters: tab("parameters", "Parameters"), explain: tab("explain", "Explain") };
+    this.tabButtons = {
+      parameters: tab("parameters", t("panels.parameters")),
+      explain: tab("explain", t("panels.explain")),
+    };
     this.tabs = el(
       "div",
-      { className: "panel-tabs", testId: "panel-tabs", attrs: { role: "tablist", "aria-label": "Panels" } },
+      {
+        className: "panel-tabs",
+        testId: "panel-tabs",
+        attrs: { role: "tablist", "aria-label": t("panels.tabsLabel") },
+      },
       [this.tabButtons.parameters, this.tabButtons.explain],
     );
     this.tabs.addEventListener("keydown", (event) => {
@@ -70,9 +78,9 @@ export class PanelDrawer {
     });
     this.toggle = el("button", {
       className: "button drawer-toggle",
-      text: "Panels",
+      text: t("panels.toggle"),
       testId: "drawer-toggle",
-      attrs: { type: "button", title: "Show or hide the Parameters and Explain panels" },
+      attrs: { type: "button", title: t("panels.toggleTitle") },
     });
     this.toggle.addEventListener("click", () => this.setOpen(!this.state.open));
     this.apply();

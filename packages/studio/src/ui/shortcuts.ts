@@ -1,4 +1,5 @@
 import type { StudioCommands } from "../app/studioCommands.js";
+import { t } from "../i18n/index.js";
 import { el } from "./dom.js";
 
 /** Whether keys typed here belong to a text or number box (which has its own undo). */
@@ -22,16 +23,12 @@ function ownsKey(target: EventTarget | null): boolean {
 }
 
 /** The shortcuts, as the `?` sheet lists them. */
-export const SHORTCUTS: readonly { keys: string; what: string }[] = [
-  { keys: "Space", what: "play or pause (labs with a timeline)" },
-  { keys: "← / →", what: "one frame back / forward" },
-  { keys: "Home / End", what: "to the start / the end" },
-  { keys: "Delete or Backspace", what: "remove the selected point" },
-  { keys: "Ctrl+Z", what: "undo" },
-  { keys: "Ctrl+Shift+Z or Ctrl+Y", what: "redo" },
-  { keys: "Escape", what: "leave the current mode, clear the selection, close a menu or sheet" },
-  { keys: "?", what: "show this list" },
-];
+const SHORTCUT_IDS = ["space", "arrows", "homeEnd", "delete", "undo", "redo", "escape", "help"] as const;
+
+export const SHORTCUTS: readonly { keys: string; what: string }[] = SHORTCUT_IDS.map((id) => ({
+  keys: t(`shortcuts.keys.${id}`),
+  what: t(`shortcuts.what.${id}`),
+}));
 
 /** The `?` sheet: a modal <dialog> listing the shortcuts (Escape or its button closes it). */
 export class ShortcutsSheet {
@@ -40,7 +37,7 @@ export class ShortcutsSheet {
   constructor() {
     const close = el("button", {
       className: "button",
-      text: "Close",
+      text: t("shortcuts.close"),
       testId: "shortcuts-close",
       attrs: { type: "button" },
     });
@@ -48,7 +45,7 @@ export class ShortcutsSheet {
       "dialog",
       { className: "shortcuts-sheet", testId: "shortcuts", attrs: { "aria-labelledby": "shortcuts-title" } },
       [
-        el("h2", { text: "Keyboard shortcuts", attrs: { id: "shortcuts-title" } }),
+        el("h2", { text: t("shortcuts.title"), attrs: { id: "shortcuts-title" } }),
         el("table", { className: "shortcuts-table" }, [
           el(
             "tbody",

@@ -1,5 +1,6 @@
 import { el } from "./dom.js";
 import "./persistence.css";
+import { t } from "../i18n/index.js";
 
 /**
  * The line under the toolbar while the browser refuses the studio's saves (storage full,
@@ -13,7 +14,7 @@ export class StorageWarning {
     this.text = el("span", { testId: "storage-warning-text" });
     const button = el("button", {
       className: "button",
-      text: "Save to file",
+      text: t("storageWarning.save"),
       testId: "storage-warning-save",
       attrs: { type: "button" },
     });
@@ -27,7 +28,7 @@ export class StorageWarning {
   }
 
   show(reason: string): void {
-    this.text.textContent = `Your work is not being saved in this browser (${reason}). You can go on editing: it is kept in this tab until you close it. Save it to a file to keep it.`;
+    this.text.textContent = t("storageWarning.text", { reason });
     this.element.hidden = false;
   }
 

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import { el } from "./dom.js";
 
 export type ToastKind = "info" | "warning" | "error";
@@ -6,7 +7,6 @@ export type ToastKind = "info" | "warning" | "error";
 export const INFO_TOAST_MS = 6000;
 
 /** What the toast says to read it aloud and in its title (kind first, as a screen reader hears it). */
-const KIND_NAMES: Record<ToastKind, string> = { info: "Note", warning: "Warning", error: "Error" };
 
 /**
  * The studio's one transient message (every lab's status messages go through it, via
@@ -34,7 +34,7 @@ export class Toast {
     this.dismiss = el("button", {
       className: "toast-dismiss status-dismiss",
       testId: "toast-dismiss",
-      attrs: { type: "button", "aria-label": "Dismiss message", title: "Dismiss" },
+      attrs: { type: "button", "aria-label": t("toast.dismissLabel"), title: t("toast.dismiss") },
     });
     this.dismiss.addEventListener("click", () => this.clear());
     this.element = el("div", { className: "toast", testId: "toast" }, [
@@ -77,7 +77,10 @@ export class Toast {
     this.textLine.textContent = text;
     this.fixLine.textContent = fix ?? "";
     this.fixLine.hidden = fix === undefined;
-    this.element.title = `${KIND_NAMES[kind]}: ${text}${fix ? ` ${fix}` : ""}`;
+    this.element.title = t("toast.titled", {
+      kind: t(`toast.${kind}`),
+      text: `${text}${fix ? ` ${fix}` : ""}`,
+    });
     if (kind === "info" && !this.held) this.startExpiry();
   }
 

@@ -1,5 +1,6 @@
 import type { StudioCommands } from "../app/studioCommands.js";
 import type { Example } from "../examples.js";
+import { currentLanguage, switchLanguage, t } from "../i18n/index.js";
 import type { LabKind } from "../state/editableScene.js";
 import { el } from "./dom.js";
 import { hiddenFileInput } from "./fileInput.js";
@@ -8,6 +9,19 @@ import { errorMessage } from "./statusBar.js";
 function button(testId: string, text: string, title: string, onClick: () => void): HTMLButtonElement {
   const node = el("button", { className: "button", text, testId, attrs: { type: "button", title } });
   node.addEventListener("click", onClick);
+  return node;
+}
+
+/**
+ * "中文 / English": switches to the other language (i18n/index.ts: remembered, then a reload
+ * that brings the open work back from its autosave). `refused`: storage is refused here.
+ */
+function languageButton(refused: () => void): HTMLButtonElement {
+  const next = currentLanguage() === "zh-CN" ? "en" : "zh-CN";
+  const node = button("language", t("language.label"), t("language.title"), () => {
+    if (!switchLanguage(next)) refused();
+  });
+  node.dataset.next = next;
   return node;
 }
 
@@ -32,9 +46,9 @@ export class Toolbar {
     const kinds = [...new Set(examples.map((example) => example.kind))];
     const menu = el(
       "select",
-      { testId: "examples", className: "menu", attrs: { "aria-label": "Load an example scene" } },
+      { testId: "examples", className: "menu", attrs: { "aria-label": t("toolbar.examplesLabel") } },
       [
-        el("option", { text: "Examples…", attrs: { value: "" } }),
+        el("option", { text: t("toolbar.examples"), attrs: { value: "" } }),
         ...kinds.map((kind) =>
           el(
             "optgroup",
@@ -49,61 +63,68 @@ export class Toolbar {
     menu.addEventListener("change", () => {
       const example = examples.find((e) => e.id === menu.value);
       menu.value = "";
-      if (example) actions.load(example.scene, `example “${example.title}”`);
+      if (example) actions.load(example.scene, t("toolbar.exampleFrom", { title: example.title }));
     });
 
-    const fileInput = hiddenFileInput("open-file", ".json,application/json", "Scene file to open", (file) => {
-      void actions.openFile(file);
-    });
+    const fileInput = hiddenFileInput(
+      "open-file",
+      ".json,application/json",
+      t("toolbar.openFileLabel"),
+      (file) => {
+        void actions.openFile(file);
+      },
+    );
 
-    this.undoButton = button("undo", "Undo", "Undo (Ctrl+Z)", () => actions.undo());
-    this.redoButton = button("redo", "Redo", "Redo (Ctrl+Shift+Z or Ctrl+Y)", () => actions.redo());
+    this.undoButton = button("undo", t("toolbar.undo"), t("toolbar.undoTitle"), () => actions.undo());
+    this.redoButton = button("redo", t("toolbar.redo"), t("toolbar.redoTitle"), () => actions.redo());
     const group = (label: string, children: Node[]) =>
       el("div", { className: "toolbar-group", attrs: { role: "group", "aria-label": label } }, children);
 
     const overflowId = "toolbar-overflow";
     const more = el("button", {
       className: "button toolbar-more",
-      text: "More",
+      text: t("toolbar.more"),
       testId: "toolbar-more",
       attrs: {
         type: "button",
         "aria-haspopup": "true",
         "aria-controls": overflowId,
-        title: "Export and view",
+        title: t("toolbar.moreTitle"),
       },
     });
     this.element = el(
       "header",
-      { className: "toolbar", attrs: { role: "toolbar", "aria-label": "Studio" } },
+      { className: "toolbar", attrs: { role: "toolbar", "aria-label": t("toolbar.ariaLabel") } },
       [
-        el("div", { className: "brand" }, [el("strong", { text: "animlab" })]),
+        el("div", { className: "brand" }, [el("strong", { text: t("brand") })]),
         labSwitcher,
-        group("Scene", [
+        group(t("toolbar.groupScene"), [
           menu,
-          button("open", "Open…", "Open a scene file (.json); you can also drop one on the page", () =>
+          button("open", t("toolbar.open"), t("toolbar.openTitle"), () =>
             actions.chooseFile(() => fileInput.click()),
           ),
           fileInput,
-          button("save", "Save", "Download the scene as JSON", () => actions.save()),
+          button("save", t("toolbar.save"), t("toolbar.saveTitle"), () => actions.save()),
         ]),
-        group("History", [this.undoButton, this.redoButton]),
+        group(t("toolbar.groupHistory"), [this.undoButton, this.redoButton]),
         more,
         el("div", { className: "toolbar-overflow", testId: "toolbar-overflow", attrs: { id: overflowId } }, [
-          group("Export", [
-            button("export-svg", "Export SVG", "Download the picture as SVG", () => actions.exportSvg()),
-            button("export-png", "Export PNG", "Download the picture as PNG", () => {
+          group(t("toolbar.groupExport"), [
+            button("export-svg", t("toolbar.exportSvg"), t("toolbar.exportSvgTitle"), () =>
+              actions.exportSvg(),
+            ),
+            button("export-png", t("toolbar.exportPng"), t("toolbar.exportPngTitle"), () => {
               actions.exportPng().catch((error: unknown) => actions.status.error(errorMessage(error)));
             }),
-            button(
-              "export-animation",
-              "Export animation…",
-              "Export the scene's animation as GIF, WebM, MP4 or PNG frames",
-              () => actions.exportAnimation(),
+            button("export-animation", t("toolbar.exportAnimation"), t("toolbar.exportAnimationTitle"), () =>
+              actions.exportAnimation(),
             ),
           ]),
-          group("View", [
-            button("fit-view", "Fit view", "Fit the view to the whole path", () => actions.fitView()),
+          group(t("toolbar.groupView"), [
+            button("fit-view", t("toolbar.fitView"), t("toolbar.fitViewTitle"), () => actions.fitView()),
+          ]),
+          group(t("toolbar.groupLanguage"), [
+            languageButton(() => actions.status.warning(t("language.refused"))),
           ]),
         ]),
         ...trailing,

@@ -4,13 +4,15 @@ import type { VersionHistory } from "../state/versionHistory.js";
 import type { VersionEntry } from "../state/versionRetention.js";
 import { clockTime } from "./conflictDialog.js";
 import { el } from "./dom.js";
+import { formatFixed } from "./format.js";
 import "./persistence.css";
+import { currentLanguage, t } from "../i18n/index.js";
 
 /** How a version's time reads: "12:03:15" today, "16 Dec, 12:03:15" before. */
 function versionTime(ms: number, now = Date.now()): string {
   const day = new Date(ms).toDateString();
   if (day === new Date(now).toDateString()) return clockTime(ms);
-  return `${new Date(ms).toLocaleDateString(undefined, { day: "numeric", month: "short" })}, ${clockTime(ms)}`;
+  return `${new Date(ms).toLocaleDateString(currentLanguage(), { day: "numeric", month: "short" })}, ${clockTime(ms)}`;
 }
 
 /** A picture of a 2D scene (core's still drawing, as an SVG data URL), or null for a 3D scene. */
@@ -38,12 +40,12 @@ export class VersionsPanel {
   ) {
     const close = el("button", {
       className: "button",
-      text: "Close",
+      text: t("versions.close"),
       testId: "versions-close",
       attrs: { type: "button" },
     });
     close.addEventListener("click", () => this.element.close());
-    this.heading = el("h2", { text: "Versions", attrs: { id: "versions-title" } });
+    this.heading = el("h2", { text: t("versions.title"), attrs: { id: "versions-title" } });
     this.summary = el("p", { className: "version-label", testId: "versions-summary" });
     this.list = el("ol", { className: "versions-list", testId: "versions-list" });
     this.element = el(
@@ -64,8 +66,8 @@ export class VersionsPanel {
   async show(kind: LabKind, labTitle: string): Promise<void> {
     if (!this.element.isConnected) document.body.append(this.element);
     const generation = ++this.generation;
-    this.heading.textContent = `Versions of the ${labTitle}`;
-    this.summary.textContent = "Reading…";
+    this.heading.textContent = t("versions.titleOf", { lab: labTitle });
+    this.summary.textContent = t("versions.reading");
     this.list.replaceChildren();
     if (!this.element.open) this.element.showModal();
     const entries = await this.versions.list(kind);
@@ -73,8 +75,12 @@ export class VersionsPanel {
     const bytes = entries.reduce((sum, entry) => sum + entry.bytes, 0);
     this.summary.textContent =
       entries.length === 0
-        ? "No versions yet: every state you make is kept here as it is autosaved."
-        : `${entries.length} version${entries.length === 1 ? "" : "s"} · ${(bytes / 1024).toFixed(0)} KB of ${(this.versions.budgetBytes / 1024 / 1024).toFixed(0)} MB · the last 50 states, one an hour for a week`;
+        ? t("versions.none")
+        : t("versions.summary", {
+            count: entries.length,
+            kb: formatFixed(bytes / 1024, 0),
+            mb: formatFixed(this.versions.budgetBytes / 1024 / 1024, 0),
+          });
     const rows = entries.map((entry) => this.row(kind, entry, labTitle));
     this.list.replaceChildren(...rows.map((row) => row.element));
     for (const row of rows) {
@@ -93,19 +99,19 @@ export class VersionsPanel {
     const time = versionTime(entry.savedAt);
     const restore = el("button", {
       className: "button",
-      text: "Restore",
+      text: t("versions.restore"),
       testId: "version-restore",
-      attrs: { type: "button", title: `Show this version in the ${labTitle} (Undo returns)` },
+      attrs: { type: "button", title: t("versions.restoreTitle", { lab: labTitle }) },
     });
     restore.addEventListener("click", async () => {
       const record = await this.versions.read(kind, entry.id);
       if (!record) {
-        restore.textContent = "Gone";
+        restore.textContent = t("versions.gone");
         restore.disabled = true;
         return;
       }
       this.element.close();
-      this.restore(kind, record.scene, `the version of ${time}`);
+      this.restore(kind, record.scene, t("versions.restoredFrom", { time }));
     });
     const element = el(
       "li",
@@ -114,7 +120,7 @@ export class VersionsPanel {
         thumb,
         el("div", {}, [
           el("div", { className: "version-time", text: time, testId: "version-time" }),
-          el("div", { className: "version-label", text: entry.label ?? "Autosaved" }),
+          el("div", { className: "version-label", text: entry.label ?? t("versions.autosaved") }),
         ]),
         restore,
       ],
@@ -125,11 +131,14 @@ export class VersionsPanel {
         const url = record ? thumbnailUrl(record.scene) : null;
         if (url)
           thumb.replaceChildren(
-            el("img", { className: "version-thumb", attrs: { src: url, alt: `The scene at ${time}` } }),
+            el("img", {
+              className: "version-thumb",
+              attrs: { src: url, alt: t("versions.thumbAlt", { time }) },
+            }),
           );
-        else thumb.textContent = record ? "3D scene" : "gone";
+        else thumb.textContent = record ? t("versions.scene3d") : t("versions.goneThumb");
       } catch {
-        thumb.textContent = "no picture";
+        thumb.textContent = t("versions.noPicture");
       }
     };
     return { element, draw };
