@@ -3,6 +3,9 @@
  * Pure TypeScript: no DOM, no Node built-ins, no three.js.
  */
 
+export { type AnimatedSvg, animatedSceneSvg, animatedSvgSettings } from "./animation/animatedSvg.js";
+export { morphAnimation, morphAnimationSettings } from "./animation/morphAnimation.js";
+export { motionAnimation, motionAnimationSettings } from "./animation/motionAnimation.js";
 export {
   type ArcLengthOptions,
   ArcLengthParameterization,
@@ -69,8 +72,17 @@ export {
   bernsteinWeights,
   bsplineWeights,
 } from "./ffd/basis.js";
+export { deformerAmountAt, keyedAmountAt } from "./ffd/deformerAmount.js";
 export { controlPointsBeforeDeformers, deformerProgress, deformersAt } from "./ffd/deformerInverse.js";
 export { applyDeformer, type DeformerKind, type DeformerSpec, type LatticeAxis } from "./ffd/deformers.js";
+export type {
+  AnimatedDeformerSpec,
+  DeformerKeySpec,
+  FfdAnimationOptions,
+  FfdAnimationSpec,
+  FfdLatticeOptions,
+  LatticeKeyframeSpec,
+} from "./ffd/ffdAnimationSpec.js";
 export {
   type FfdBinding,
   type FfdOptions,
@@ -153,7 +165,6 @@ export {
   type MorphMethodName,
   type MorphOptions,
 } from "./morph/morph.js";
-export { morphAnimation, morphAnimationSettings } from "./morph/morphAnimation.js";
 export { edgePolar, perimeter, signedArea, vertexCentroid, wrapAngle } from "./morph/polygon.js";
 export { type MorphQuality, morphQuality } from "./morph/quality.js";
 export { meanRotation } from "./morph/rotationRule.js";
@@ -165,10 +176,8 @@ export {
   type MotionSample,
   STANDARD_GRAVITY,
 } from "./motion/motion.js";
-export { motionAnimation, motionAnimationSettings } from "./motion/motionAnimation.js";
 export { MAX_SERIES_SAMPLES, type SpeedSeries, speedSeries } from "./motion/speedSeries.js";
 export { VelocityCurve } from "./motion/velocityCurve.js";
-export { type AnimatedSvg, animatedSceneSvg, animatedSvgSettings } from "./render/animatedSvg.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
 export {
   type FfdDrawing,
