@@ -3,8 +3,6 @@
  * animated output (the studio's "Export animation…" dialog and `animlab render`).
  */
 
-export { FRAME_FILE_PATTERN, frameFileName } from "./frameFiles.js";
-export { type DrawingFrameSourceOptions, drawingFrameSource, type FrameSource } from "./frameSource.js";
 export {
   animationFrameCount,
   type FrameTiming,
@@ -14,7 +12,9 @@ export {
   MAX_ANIMATION_DURATION,
   MAX_FPS,
   MAX_FRAMES,
-} from "./frameTiming.js";
+} from "../timing/frameTiming.js";
+export { FRAME_FILE_PATTERN, frameFileName } from "./frameFiles.js";
+export { type DrawingFrameSourceOptions, drawingFrameSource, type FrameSource } from "./frameSource.js";
 export { GIF_MIN_RELIABLE_DELAY, gifFrameDelays, gifRepeat, gifTimingWarning } from "./gifTiming.js";
 export { pathTensionAnimation, sweepTension, tensionCaption } from "./pathTensionAnimation.js";
 export { describeTimeLeft, estimateSecondsLeft } from "./progressEstimate.js";

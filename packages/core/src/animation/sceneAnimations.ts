@@ -1,8 +1,8 @@
 import { AnimlabInputError } from "../errors.js";
-import { morphAnimation, morphAnimationSettings } from "../morph/morphAnimation.js";
-import { motionAnimation, motionAnimationSettings } from "../motion/motionAnimation.js";
 import type { Scene } from "../scene/schema.js";
 import type { FrameSource } from "./frameSource.js";
+import { morphAnimation, morphAnimationSettings } from "./morphAnimation.js";
+import { motionAnimation, motionAnimationSettings } from "./motionAnimation.js";
 import { pathTensionAnimation } from "./pathTensionAnimation.js";
 import type { AnimationSettings } from "./settings.js";
 

@@ -1,5 +1,5 @@
 import { AnimlabInputError } from "../errors.js";
-import { type FrameTiming, frameTiming } from "./frameTiming.js";
+import { type FrameTiming, frameTiming } from "../timing/frameTiming.js";
 
 /** What the user chooses when exporting an animation (studio dialog, `animlab render` options). */
 export interface AnimationSettings {

@@ -1,5 +1,5 @@
-import { frameTimes, frameTiming } from "../animation/frameTiming.js";
 import { LatticeAnimation } from "../ffd/latticeAnimation.js";
+import { frameTimes, frameTiming } from "../timing/frameTiming.js";
 import type { FfdScene } from "./schema.js";
 
 /** One frame of sampleFfdScene: the lattice's control points and the deformed mesh at that time. */

@@ -1,6 +1,6 @@
-import { frameTimes, frameTiming } from "../animation/frameTiming.js";
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import type { MotionSample } from "../motion/motion.js";
+import { frameTimes, frameTiming } from "../timing/frameTiming.js";
 import { buildSceneMotion } from "./motionBuild.js";
 import type { MotionScene } from "./schema.js";
 

@@ -1,9 +1,9 @@
-import { drawingFrameSource, type FrameSource } from "../animation/frameSource.js";
-import type { AnimationSettings } from "../animation/settings.js";
 import { AnimlabInputError } from "../errors.js";
 import { motionSceneDrawing } from "../render/motionDrawing.js";
 import { buildSceneMotion } from "../scene/motionBuild.js";
 import type { MotionScene } from "../scene/schema.js";
+import { drawingFrameSource, type FrameSource } from "./frameSource.js";
+import type { AnimationSettings } from "./settings.js";
 
 /** A motion scene's own animation settings: its duration, fps and display size, played once. */
 export function motionAnimationSettings(scene: MotionScene): AnimationSettings {

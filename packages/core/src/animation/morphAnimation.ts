@@ -1,9 +1,9 @@
-import { drawingFrameSource, type FrameSource } from "../animation/frameSource.js";
-import type { AnimationSettings } from "../animation/settings.js";
 import { AnimlabInputError } from "../errors.js";
 import { morphSceneDrawing } from "../render/morphDrawing.js";
 import { buildSceneMorph } from "../scene/morphBuild.js";
 import type { MorphScene } from "../scene/schema.js";
+import { drawingFrameSource, type FrameSource } from "./frameSource.js";
+import type { AnimationSettings } from "./settings.js";
 
 /**
  * A morph scene's own animation settings: from the first to the last keyframe time (or one

@@ -1,18 +1,18 @@
-import { frameTimes, frameTiming } from "../animation/frameTiming.js";
-import type { AnimationSettings } from "../animation/settings.js";
-import { validateAnimationSettings } from "../animation/settings.js";
 import { AnimlabInputError } from "../errors.js";
-import { morphAnimationSettings } from "../morph/morphAnimation.js";
 import { wrapAngle } from "../morph/polygon.js";
-import { motionAnimationSettings } from "../motion/motionAnimation.js";
+import type { Drawing, PolylineShape, Shape } from "../render/drawing.js";
+import { morphSceneDrawing } from "../render/morphDrawing.js";
+import { motionSceneDrawing } from "../render/motionDrawing.js";
+import { escapeXml, shapeToSvg, svgNumber } from "../render/svg.js";
+import { projectPoints, toView, toViewFlat } from "../render/viewTransform.js";
 import { buildSceneMorph } from "../scene/morphBuild.js";
 import { buildSceneMotion } from "../scene/motionBuild.js";
 import type { MorphScene, MotionScene } from "../scene/schema.js";
-import type { Drawing, PolylineShape, Shape } from "./drawing.js";
-import { morphSceneDrawing } from "./morphDrawing.js";
-import { motionSceneDrawing } from "./motionDrawing.js";
-import { escapeXml, shapeToSvg, svgNumber } from "./svg.js";
-import { projectPoints, toView, toViewFlat } from "./viewTransform.js";
+import { frameTimes, frameTiming } from "../timing/frameTiming.js";
+import { morphAnimationSettings } from "./morphAnimation.js";
+import { motionAnimationSettings } from "./motionAnimation.js";
+import type { AnimationSettings } from "./settings.js";
+import { validateAnimationSettings } from "./settings.js";
 
 /**
  * One animated SVG document of a morph or motion scene that plays by itself in a browser: no
