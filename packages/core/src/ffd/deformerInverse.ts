@@ -1,28 +1,21 @@
 import { AnimlabInputError } from "../errors.js";
-import type { FfdScene } from "../scene/schema.js";
-import { sineInOut } from "../timing/profiles.js";
+import { deformerAmountAt } from "./deformerAmount.js";
 import { applyDeformer, type DeformerSpec } from "./deformers.js";
+import type { FfdAnimationOptions } from "./ffdAnimationSpec.js";
 import type { Lattice } from "./lattice.js";
 
-/**
- * How far the deformers' amounts have gone from `from` to `to` at `time`: the sine ease
- * (1 - cos(pi x)) / 2 of x = time / duration clamped to [0, 1] (1 for a zero duration).
- */
-export function deformerProgress(duration: number, time: number): number {
-  const x = duration > 0 ? Math.min(1, Math.max(0, time / duration)) : 1;
-  return sineInOut(x);
-}
+export { deformerProgress } from "./deformerAmount.js";
 
 /**
  * The deformers of an FFD animation at `time` with their amounts, as LatticeAnimation applies
- * them (in order): amount = from + (to - from) · deformerProgress(duration, time).
+ * them (in order): each deformer's keys, or from + (to - from) · deformerProgress(duration, time)
+ * (deformerAmountAt).
  */
-export function deformersAt(animation: FfdScene["animation"], time: number): DeformerSpec[] {
-  const ease = deformerProgress(animation.duration, time);
+export function deformersAt(animation: FfdAnimationOptions, time: number): DeformerSpec[] {
   return animation.deformers.map((d) => ({
     type: d.type,
     axis: d.axis,
-    amount: d.from + (d.to - d.from) * ease,
+    amount: deformerAmountAt(d, animation.duration, time),
   }));
 }
 

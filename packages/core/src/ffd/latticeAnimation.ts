@@ -1,7 +1,7 @@
-import type { FfdScene } from "../scene/schema.js";
 import { ChannelTrack } from "../tracks/channelTrack.js";
-import { deformerProgress } from "./deformerInverse.js";
-import { applyDeformer } from "./deformers.js";
+import { deformerAmountAt, sharedEase } from "./deformerAmount.js";
+import { applyDeformer, type DeformerSpec } from "./deformers.js";
+import type { FfdAnimationSpec } from "./ffdAnimationSpec.js";
 import { FreeFormDeformation } from "./freeFormDeformation.js";
 import { controlIndex, fitLattice, type Lattice } from "./lattice.js";
 
@@ -10,21 +10,33 @@ import { controlIndex, fitLattice, type Lattice } from "./lattice.js";
  *   deformers( rest + offsets(t) ),
  * where offsets(t) interpolates the keyframes' control-point offsets (ChannelTrack: linear, or
  * a C1 spline through the states; before the first and after the last key the state is held;
- * no keyframes means no offsets) and each deformer's amount goes from `from` to `to` with a
- * sine ease, (1 - cos(pi t / T)) / 2.
+ * no keyframes means no offsets) and each deformer's amount follows its keys or goes from `from`
+ * to `to` with a sine ease, (1 - cos(pi t / T)) / 2 (deformerAmountAt).
+ *
+ * Per-key ease: a keyframe's `ease` shapes the interval that starts at it (CSS's convention for
+ * a keyframe's timing function): at t in [t_k, t_(k+1)) with x = (t - t_k) / (t_(k+1) - t_k), the
+ * state is the track's at t_k + ease_k(x) (t_(k+1) - t_k), so the timing (linear or the C1
+ * spline) still decides the path between the states and the ease when they are passed. Every
+ * ease keeps 0 at 0 and 1 at 1, so each key is reproduced exactly at its time.
+ *
+ * The options are plain FFD types (FfdAnimationSpec); a scene file's FfdScene is one.
  */
 export class LatticeAnimation {
   readonly ffd: FreeFormDeformation;
   readonly lattice: Lattice;
   readonly duration: number;
-  private readonly scene: FfdScene;
+  private readonly spec: FfdAnimationSpec;
   private readonly track: ChannelTrack | null;
+  /** The ease of each key interval (null: linear in time), for the keyframes' track. */
+  private readonly eases: (((x: number) => number) | null)[];
+  /** The deformers' specs at the current time (amounts rewritten by setTime, no allocation). */
+  private readonly deformerSpecs: DeformerSpec[];
   private readonly state: Float64Array;
   private readonly work: Float64Array;
   private readonly work2: Float64Array;
 
-  constructor(scene: FfdScene, positions: ArrayLike<number>) {
-    this.scene = scene;
+  constructor(scene: FfdAnimationSpec, positions: ArrayLike<number>) {
+    this.spec = scene;
     const { lattice: spec } = scene;
     const [l, m, n] = spec.divisions;
     this.lattice = spec.frame
@@ -54,6 +66,10 @@ export class LatticeAnimation {
           ? new ChannelTrack([times[0]!, times[0]! + 1], [states[0]!, states[0]!], false)
           : new ChannelTrack(times, states, scene.animation.timing === "smooth");
     }
+    this.eases = keys
+      .slice(0, -1)
+      .map((key) => (key.ease === undefined || key.ease === "linear" ? null : sharedEase(key.ease)));
+    this.deformerSpecs = scene.animation.deformers.map((d) => ({ type: d.type, axis: d.axis, amount: 0 }));
     this.state = new Float64Array(size);
     this.work = new Float64Array(size);
     this.work2 = new Float64Array(size);
@@ -62,26 +78,30 @@ export class LatticeAnimation {
   /** Sets the FFD's control points to their state at time t (seconds). */
   setTime(time: number): Float64Array {
     const rest = this.ffd.restControlPoints;
-    if (this.track) this.track.valueAt(time, this.state);
+    const track = this.track;
+    if (track) track.valueAt(this.easedTime(track, time), this.state);
     else this.state.fill(0);
     for (let c = 0; c < rest.length; c++) this.work[c] = rest[c]! + this.state[c]!;
-    const ease = deformerProgress(this.duration, time);
     let current = this.work;
     let spare = this.work2;
-    for (const deformer of this.scene.animation.deformers) {
-      applyDeformer(
-        this.lattice,
-        {
-          type: deformer.type,
-          axis: deformer.axis,
-          amount: deformer.from + (deformer.to - deformer.from) * ease,
-        },
-        current,
-        spare,
-      );
+    const { deformers } = this.spec.animation;
+    for (let d = 0; d < deformers.length; d++) {
+      const spec = this.deformerSpecs[d]!;
+      spec.amount = deformerAmountAt(deformers[d]!, this.duration, time);
+      applyDeformer(this.lattice, spec, current, spare);
       [current, spare] = [spare, current];
     }
     this.ffd.setControlPoints(current);
     return this.ffd.controlPoints;
+  }
+
+  /** The time the keyframes' track is read at: t_k + ease_k(x) (t_(k+1) - t_k) inside an eased interval. */
+  private easedTime(track: ChannelTrack, time: number): number {
+    if (this.eases.length === 0) return time;
+    const { key, x } = track.locate(time);
+    const ease = this.eases[key];
+    if (!ease || x <= 0 || x >= 1) return time;
+    const t0 = track.times[key]!;
+    return t0 + ease(x) * (track.times[key + 1]! - t0);
   }
 }

@@ -2,6 +2,7 @@ import { z } from "zod";
 import { MAX_GRAIN } from "../curves/sampling.js";
 import { AnimlabInputError } from "../errors.js";
 import { VelocityCurve } from "../motion/velocityCurve.js";
+import { EASE_NAMES } from "../timing/cubicBezierEase.js";
 import { MIN_PHASE } from "../timing/profiles.js";
 
 /**
@@ -595,6 +596,35 @@ export const ffdLatticeSchema = z.strictObject({
 
 const latticeIndex = z.tuple([z.number().int().min(0), z.number().int().min(0), z.number().int().min(0)]);
 
+const keyEase = z.enum(EASE_NAMES as [EaseNameOf, ...EaseNameOf[]]);
+type EaseNameOf = (typeof EASE_NAMES)[number];
+
+/** Keys with increasing times, at least MIN_KEYFRAME_GAP apart: an issue per key that is not. */
+function checkKeyTimes(
+  keys: readonly { time: number }[],
+  path: readonly (string | number)[],
+  context: z.RefinementCtx,
+): void {
+  keys.forEach((key, k) => {
+    const previous = keys[k - 1];
+    if (previous && !(key.time > previous.time)) {
+      context.addIssue({
+        code: "custom",
+        path: [...path, k, "time"],
+        message: `times must increase: ${key.time} follows ${previous.time}`,
+        input: key.time,
+      });
+    } else if (previous && key.time - previous.time < MIN_KEYFRAME_GAP) {
+      context.addIssue({
+        code: "custom",
+        path: [...path, k, "time"],
+        message: `keyframes must be at least ${MIN_KEYFRAME_GAP} apart (the timing divides by the gap): ${key.time} follows ${previous.time}`,
+        input: key.time,
+      });
+    }
+  });
+}
+
 export const ffdAnimationSchema = z.strictObject({
   duration: positiveSeconds.max(3600).default(4),
   fps: z.number().int().min(1).max(240).default(24),
@@ -614,21 +644,61 @@ export const ffdAnimationSchema = z.strictObject({
             }),
           )
           .default([]),
+        ease: keyEase
+          .optional()
+          .describe(
+            "Ease of the interval from this key to the next (absent: linear in time; the animation's timing still interpolates the states).",
+          ),
       }),
     )
     .default([])
     .describe("Lattice states: control-point offsets from rest at times."),
   deformers: z
     .array(
-      z.strictObject({
-        type: z.enum(["twist", "taper", "squash", "bend"]),
-        axis: z.enum(["s", "t", "u"]).default("t"),
-        from: finite.default(0).describe("Amount at time 0 (twist, bend: radians; taper, squash: factor)."),
-        to: finite.describe("Amount at the end."),
-      }),
+      z
+        .strictObject({
+          type: z.enum(["twist", "taper", "squash", "bend"]),
+          axis: z.enum(["s", "t", "u"]).default("t"),
+          from: finite.default(0).describe("Amount at time 0 (twist, bend: radians; taper, squash: factor)."),
+          to: finite.optional().describe("Amount at the end (required without keys)."),
+          keys: z
+            .array(
+              z.strictObject({
+                time: finite.min(0),
+                amount: finite.describe("Twist, bend: radians; taper, squash: factor."),
+                ease: keyEase
+                  .optional()
+                  .describe(
+                    "Ease of the interval from this key to the next (absent: smooth, the sine ease).",
+                  ),
+              }),
+            )
+            .min(1)
+            .optional()
+            .describe("Keys of the amount (held before the first and after the last); replace from/to."),
+        })
+        .superRefine((deformer, context) => {
+          if (deformer.keys === undefined && deformer.to === undefined)
+            context.addIssue({
+              code: "custom",
+              path: ["to"],
+              message: "give `to` (or `keys`) for the amount",
+              input: deformer,
+            });
+          if (deformer.keys !== undefined && deformer.to !== undefined)
+            context.addIssue({
+              code: "custom",
+              path: ["keys"],
+              message: "give either from/to or keys for the amount, not both",
+              input: deformer.keys,
+            });
+          if (deformer.keys) checkKeyTimes(deformer.keys, ["keys"], context);
+        }),
     )
     .default([])
-    .describe("Procedural deformers on the control points, eased from `from` to `to` over the duration."),
+    .describe(
+      "Procedural deformers on the control points: each amount keyed, or eased from `from` to `to` over the duration.",
+    ),
 });
 
 export const ffdDisplaySchema = z.strictObject({
