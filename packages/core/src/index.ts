@@ -30,6 +30,25 @@ export {
   MAX_INVERSION_ITERATIONS,
   type SegmentArcLength,
 } from "./arclength/invertArcLength.js";
+export { buildSceneMorph, morphFrameTimes } from "./build/morphBuild.js";
+export { buildSceneMotion, type SceneMotion, speedProfileFunction } from "./build/motionBuild.js";
+export { buildPathCurve } from "./build/pathCurve.js";
+export { type FfdSampleFrame, type FfdSampleResult, sampleFfdScene } from "./build/sampleFfd.js";
+export { type MorphSampleFrame, type MorphSampleResult, sampleMorphScene } from "./build/sampleMorph.js";
+export {
+  type MotionFrameSample,
+  type MotionSampleResult,
+  sampleMotionScene,
+  uniformParameterPositions,
+} from "./build/sampleMotion.js";
+export {
+  type PathSample,
+  type PathSegmentSample,
+  samplePathScene,
+  samplePathSegment,
+} from "./build/samplePath.js";
+export { type PathQueries, type PathQueryPoint, samplePathQueries } from "./build/samplePathQueries.js";
+export { sampleScene } from "./build/sampleScene.js";
 export * from "./check/index.js";
 export {
   formatHexColor,
@@ -237,6 +256,7 @@ export {
   tickLabel,
 } from "./render/plotDrawing.js";
 export { type PlotFrame, plotDataX, plotDataY, plotPixelX, plotPixelY } from "./render/plotFrame.js";
+export { sceneDrawing } from "./render/sceneDrawing.js";
 export {
   drawingToSvg,
   escapeXml,
@@ -266,8 +286,6 @@ export {
   type SceneMigration,
   SceneMigrationError,
 } from "./scene/migrations.js";
-export { buildSceneMorph, morphFrameTimes } from "./scene/morphBuild.js";
-export { buildSceneMotion, type SceneMotion, speedProfileFunction } from "./scene/motionBuild.js";
 export {
   formatIssue,
   formatJsonPath,
@@ -278,23 +296,6 @@ export {
   SceneValidationError,
   validateScene,
 } from "./scene/parseScene.js";
-export { buildPathCurve } from "./scene/pathCurve.js";
-export { type FfdSampleFrame, type FfdSampleResult, sampleFfdScene } from "./scene/sampleFfd.js";
-export { type MorphSampleFrame, type MorphSampleResult, sampleMorphScene } from "./scene/sampleMorph.js";
-export {
-  type MotionFrameSample,
-  type MotionSampleResult,
-  sampleMotionScene,
-  uniformParameterPositions,
-} from "./scene/sampleMotion.js";
-export {
-  type PathSample,
-  type PathSegmentSample,
-  samplePathScene,
-  samplePathSegment,
-} from "./scene/samplePath.js";
-export { type PathQueries, type PathQueryPoint, samplePathQueries } from "./scene/samplePathQueries.js";
-export { sampleScene, sceneDrawing } from "./scene/sceneDispatch.js";
 export {
   type CurveSpec,
   type FfdMeshSpec,

@@ -2,12 +2,13 @@ import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import fc from "fast-check";
 import { expect } from "vitest";
+import { sampleFfdScene } from "../src/build/sampleFfd.js";
+import { sampleScene } from "../src/build/sampleScene.js";
 import { AnimlabInputError } from "../src/errors.js";
 import { cylinderMesh, planeMesh } from "../src/ffd/proceduralMeshes.js";
+import { sceneDrawing } from "../src/render/sceneDrawing.js";
 import { drawingToSvg } from "../src/render/svg.js";
 import { parseScene, SceneValidationError, validateScene } from "../src/scene/parseScene.js";
-import { sampleFfdScene } from "../src/scene/sampleFfd.js";
-import { sampleScene, sceneDrawing } from "../src/scene/sceneDispatch.js";
 import type { Scene } from "../src/scene/schema.js";
 
 /**

@@ -2,6 +2,7 @@ import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
+import { morphFrameTimes } from "../src/build/morphBuild.js";
 import {
   migrateSceneDocument,
   migrateV1ToV2,
@@ -9,7 +10,6 @@ import {
   SCENE_MIGRATIONS,
   type SceneMigration,
 } from "../src/scene/migrations.js";
-import { morphFrameTimes } from "../src/scene/morphBuild.js";
 import { parseScene, parseSceneText, validateScene } from "../src/scene/parseScene.js";
 import { type MorphScene, SCENE_FORMAT_VERSION } from "../src/scene/schema.js";
 

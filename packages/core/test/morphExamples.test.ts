@@ -1,8 +1,8 @@
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
+import { buildSceneMorph } from "../src/build/morphBuild.js";
 import { morphSceneDrawing } from "../src/render/morphDrawing.js";
-import { buildSceneMorph } from "../src/scene/morphBuild.js";
 import { type MorphScene, morphSceneSchema } from "../src/scene/schema.js";
 
 /**

@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { morphFrameTimes } from "../src/scene/morphBuild.js";
+import { morphFrameTimes } from "../src/build/morphBuild.js";
 import { parseScene } from "../src/scene/parseScene.js";
 import type { MorphScene } from "../src/scene/schema.js";
 

@@ -1,6 +1,9 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { ArcLengthParameterization } from "../src/arclength/arcLengthParameterization.js";
+import { buildSceneMorph } from "../src/build/morphBuild.js";
+import { buildSceneMotion } from "../src/build/motionBuild.js";
+import { sampleFfdScene } from "../src/build/sampleFfd.js";
 import { cardinalSpline } from "../src/curves/cardinal.js";
 import { catmullRomSpline } from "../src/curves/catmullRom.js";
 import { kochanekBartelsSpline } from "../src/curves/kochanekBartels.js";
@@ -9,12 +12,9 @@ import { AnimlabInputError } from "../src/errors.js";
 import { cylinderMesh } from "../src/ffd/proceduralMeshes.js";
 import { rotationMinimizingNormals } from "../src/frames/rotationMinimizingFrames.js";
 import { VelocityCurve } from "../src/motion/velocityCurve.js";
+import { sceneDrawing } from "../src/render/sceneDrawing.js";
 import { drawingToSvg } from "../src/render/svg.js";
-import { buildSceneMorph } from "../src/scene/morphBuild.js";
-import { buildSceneMotion } from "../src/scene/motionBuild.js";
 import { parseScene, SceneValidationError } from "../src/scene/parseScene.js";
-import { sampleFfdScene } from "../src/scene/sampleFfd.js";
-import { sceneDrawing } from "../src/scene/sceneDispatch.js";
 import type { MorphScene, MotionScene } from "../src/scene/schema.js";
 import {
   accelerateCruiseDecelerate,

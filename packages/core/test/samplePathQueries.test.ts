@@ -1,9 +1,9 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { ArcLengthParameterization } from "../src/arclength/arcLengthParameterization.js";
+import { buildPathCurve } from "../src/build/pathCurve.js";
+import { samplePathQueries } from "../src/build/samplePathQueries.js";
 import { AnimlabInputError } from "../src/errors.js";
-import { buildPathCurve } from "../src/scene/pathCurve.js";
-import { samplePathQueries } from "../src/scene/samplePathQueries.js";
 import type { PathSpec } from "../src/scene/schema.js";
 
 const pathOf = (points: number[][], overrides: Partial<PathSpec> = {}): PathSpec => ({

@@ -1,3 +1,5 @@
+import { buildSceneMorph } from "../build/morphBuild.js";
+import { buildSceneMotion } from "../build/motionBuild.js";
 import { AnimlabInputError } from "../errors.js";
 import { wrapAngle } from "../morph/polygon.js";
 import type { Drawing, PolylineShape, Shape } from "../render/drawing.js";
@@ -5,8 +7,6 @@ import { morphSceneDrawing } from "../render/morphDrawing.js";
 import { motionSceneDrawing } from "../render/motionDrawing.js";
 import { escapeXml, shapeToSvg, svgNumber } from "../render/svg.js";
 import { projectPoints, toView, toViewFlat } from "../render/viewTransform.js";
-import { buildSceneMorph } from "../scene/morphBuild.js";
-import { buildSceneMotion } from "../scene/motionBuild.js";
 import type { MorphScene, MotionScene } from "../scene/schema.js";
 import { frameTimes, frameTiming } from "../timing/frameTiming.js";
 import { morphAnimationSettings } from "./morphAnimation.js";

@@ -1,6 +1,6 @@
+import { buildSceneMorph } from "../build/morphBuild.js";
 import { AnimlabInputError } from "../errors.js";
 import { morphSceneDrawing } from "../render/morphDrawing.js";
-import { buildSceneMorph } from "../scene/morphBuild.js";
 import type { MorphScene } from "../scene/schema.js";
 import { drawingFrameSource, type FrameSource } from "./frameSource.js";
 import type { AnimationSettings } from "./settings.js";

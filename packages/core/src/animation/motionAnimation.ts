@@ -1,6 +1,6 @@
+import { buildSceneMotion } from "../build/motionBuild.js";
 import { AnimlabInputError } from "../errors.js";
 import { motionSceneDrawing } from "../render/motionDrawing.js";
-import { buildSceneMotion } from "../scene/motionBuild.js";
 import type { MotionScene } from "../scene/schema.js";
 import { drawingFrameSource, type FrameSource } from "./frameSource.js";
 import type { AnimationSettings } from "./settings.js";

@@ -1,8 +1,8 @@
 import { ArcLengthParameterization } from "../arclength/arcLengthParameterization.js";
+import { buildPathCurve } from "../build/pathCurve.js";
 import { closestPointOnCurve } from "../curves/closestPoint.js";
 import { tessellateCurve } from "../curves/sampling.js";
 import { AnimlabInputError } from "../errors.js";
-import { buildPathCurve } from "../scene/pathCurve.js";
 import type { PathSpec } from "../scene/schema.js";
 import {
   type CheckOptions,

@@ -1,4 +1,4 @@
-import { buildSceneMorph, morphFrameTimes } from "../scene/morphBuild.js";
+import { buildSceneMorph, morphFrameTimes } from "../build/morphBuild.js";
 import type { MorphScene } from "../scene/schema.js";
 import {
   type CheckOptions,

@@ -1,5 +1,5 @@
+import { buildPathCurve } from "../build/pathCurve.js";
 import { sampleCurve, tessellateCurve } from "../curves/sampling.js";
-import { buildPathCurve } from "../scene/pathCurve.js";
 import type { PathScene } from "../scene/schema.js";
 import {
   type CheckOptions,

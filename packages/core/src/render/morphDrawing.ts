@@ -1,5 +1,5 @@
+import { buildSceneMorph, morphFrameTimes } from "../build/morphBuild.js";
 import type { Morph } from "../morph/morph.js";
-import { buildSceneMorph, morphFrameTimes } from "../scene/morphBuild.js";
 import type { MorphScene } from "../scene/schema.js";
 import type { Drawing, Shape } from "./drawing.js";
 import { fitView, toViewFlat as mapToView, type ViewTransform } from "./viewTransform.js";

@@ -1,5 +1,5 @@
-import { buildSceneMotion, type SceneMotion } from "../scene/motionBuild.js";
-import { uniformParameterPositions } from "../scene/sampleMotion.js";
+import { buildSceneMotion, type SceneMotion } from "../build/motionBuild.js";
+import { uniformParameterPositions } from "../build/sampleMotion.js";
 import type { MotionScene, PathScene } from "../scene/schema.js";
 import type { Shape } from "./drawing.js";
 import { type PathDrawing, type PathDrawingOptions, pathSceneDrawing } from "./pathDrawing.js";

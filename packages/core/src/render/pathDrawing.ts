@@ -1,8 +1,8 @@
+import { buildPathCurve } from "../build/pathCurve.js";
 import { cardinalSpline } from "../curves/cardinal.js";
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { sampleCurve, tessellateCurve } from "../curves/sampling.js";
 import { tangentHandles } from "../curves/tangentHandles.js";
-import { buildPathCurve } from "../scene/pathCurve.js";
 import type { PathScene } from "../scene/schema.js";
 import type { CircleShape, Drawing, Shape, TextShape } from "./drawing.js";
 import { legendPlacement } from "./legendPlacement.js";

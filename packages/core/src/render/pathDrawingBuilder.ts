@@ -1,6 +1,6 @@
+import { buildPathCurve } from "../build/pathCurve.js";
 import { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { sampleCurve, tessellateCurve } from "../curves/sampling.js";
-import { buildPathCurve } from "../scene/pathCurve.js";
 import type { PathScene } from "../scene/schema.js";
 import type { CircleShape, PolylineShape, Shape, TextShape } from "./drawing.js";
 import { GUIDE_COLOR, SAMPLE_COLOR } from "./palette.js";

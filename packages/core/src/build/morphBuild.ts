@@ -1,5 +1,5 @@
 import { Morph } from "../morph/morph.js";
-import type { MorphScene } from "./schema.js";
+import type { MorphScene } from "../scene/schema.js";
 
 /** The Morph a morph scene describes. */
 export function buildSceneMorph(scene: MorphScene): Morph {

@@ -1,6 +1,6 @@
 import { LatticeAnimation } from "../ffd/latticeAnimation.js";
+import type { FfdScene } from "../scene/schema.js";
 import { frameTimes, frameTiming } from "../timing/frameTiming.js";
-import type { FfdScene } from "./schema.js";
 
 /** One frame of sampleFfdScene: the lattice's control points and the deformed mesh at that time. */
 export interface FfdSampleFrame {

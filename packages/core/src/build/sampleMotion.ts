@@ -1,8 +1,8 @@
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import type { MotionSample } from "../motion/motion.js";
+import type { MotionScene } from "../scene/schema.js";
 import { frameTimes, frameTiming } from "../timing/frameTiming.js";
 import { buildSceneMotion } from "./motionBuild.js";
-import type { MotionScene } from "./schema.js";
 
 /**
  * One frame of sampleMotionScene: where the object is and how fast it goes (a MotionSample) at that

@@ -1,7 +1,7 @@
 import { ArcLengthParameterization } from "../arclength/arcLengthParameterization.js";
 import { AnimlabInputError } from "../errors.js";
+import type { PathSpec } from "../scene/schema.js";
 import { buildPathCurve } from "./pathCurve.js";
-import type { PathSpec } from "./schema.js";
 
 /** A point of a path asked for by a program: where it is on the curve and which way it goes. */
 export interface PathQueryPoint {

@@ -1,6 +1,6 @@
 import type { MorphQuality } from "../morph/quality.js";
+import type { MorphScene } from "../scene/schema.js";
 import { buildSceneMorph, morphFrameTimes } from "./morphBuild.js";
-import type { MorphScene } from "./schema.js";
 
 /** One frame of sampleMorphScene: a keyframe or in-between outline with its quality figures. */
 export interface MorphSampleFrame extends MorphQuality {

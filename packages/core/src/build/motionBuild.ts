@@ -3,6 +3,7 @@ import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../errors.js";
 import { Motion } from "../motion/motion.js";
 import { VelocityCurve } from "../motion/velocityCurve.js";
+import type { MotionScene, SpeedProfileSpec } from "../scene/schema.js";
 import type { DistanceTimeFunction } from "../timing/distanceTime.js";
 import {
   accelerateCruiseDecelerate,
@@ -11,7 +12,6 @@ import {
   sineEaseWithCruise,
 } from "../timing/profiles.js";
 import { buildPathCurve } from "./pathCurve.js";
-import type { MotionScene, SpeedProfileSpec } from "./schema.js";
 
 /** The distance-time function a scene's speed profile describes. */
 export function speedProfileFunction(spec: SpeedProfileSpec): DistanceTimeFunction {

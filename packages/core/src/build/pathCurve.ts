@@ -2,7 +2,7 @@ import { cardinalSpline } from "../curves/cardinal.js";
 import { catmullRomSpline } from "../curves/catmullRom.js";
 import { kochanekBartelsSpline } from "../curves/kochanekBartels.js";
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
-import type { CurveSpec, PathSpec } from "./schema.js";
+import type { CurveSpec, PathSpec } from "../scene/schema.js";
 
 /** Builds the curve a path scene describes. */
 export function buildPathCurve(path: PathSpec, curveOverride?: CurveSpec): PiecewiseCubic {

@@ -2,8 +2,8 @@ import { segmentControlPoints } from "../curves/endpoints.js";
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { sampleCurve } from "../curves/sampling.js";
 import { type PointList, toNestedArrays } from "../geometry/pointList.js";
+import type { CurveSpec, PathScene } from "../scene/schema.js";
 import { buildPathCurve } from "./pathCurve.js";
-import type { CurveSpec, PathScene } from "./schema.js";
 
 /**
  * One segment of a path scene's curve as samplePathScene and samplePathSegment list it: its control
