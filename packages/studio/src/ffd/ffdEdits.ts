@@ -3,7 +3,7 @@ import { controlPointsBeforeDeformers, deformersAt, type FfdScene, LatticeAnimat
 // The FFD lab's edits that need core's FFD math (LatticeAnimation, the deformers' inverse). The
 // lab loads this module with its 3D view, so the 2D labs' first load carries no FFD kernel; the
 // edits that are plain scene changes are in ffdSceneEdits.ts (re-exported here).
-export { withDivisions, withLatticeReset, withMeshFile } from "./ffdSceneEdits.js";
+export * from "./ffdSceneEdits.js";
 
 /** Keyframe times closer than this are the same keyframe (seconds). */
 const SAME_TIME = 1e-6;
@@ -47,13 +47,15 @@ export function withControlPointMoved(
   };
   let keyframes: FfdScene["animation"]["keyframes"];
   if (keys.length === 0) keyframes = [{ time: 0, moves: add([]) }];
-  else if (keys.length === 1) keyframes = [{ time: keys[0]!.time, moves: add(keys[0]!.moves) }];
+  else if (keys.length === 1) keyframes = [{ ...keys[0]!, moves: add(keys[0]!.moves) }];
   else {
     const at = keys.findIndex((k) => Math.abs(k.time - time) < SAME_TIME);
-    if (at >= 0) keyframes = keys.map((k, i) => (i === at ? { time: k.time, moves: add(k.moves) } : k));
+    if (at >= 0) keyframes = keys.map((k, i) => (i === at ? { ...k, moves: add(k.moves) } : k));
     else {
       const state = interpolatedMoves(scene, positions, time);
-      const inserted = { time, moves: add(state) };
+      // The interval it splits keeps its ease on both halves.
+      const ease = keys.filter((k) => k.time < time).at(-1)?.ease;
+      const inserted = { time, moves: add(state), ...(ease ? { ease } : {}) };
       keyframes = [...keys.filter((k) => k.time < time), inserted, ...keys.filter((k) => k.time > time)];
     }
   }
@@ -123,6 +125,34 @@ export function withShownLatticeChange(
     delta: [0, 1, 2].map((a) => solved[3 * r + a]! - before[moved[r]! + a]!) as [number, number, number],
   }));
   return withLatticeChange(scene, positions, time, preChanges);
+}
+
+/**
+ * Add key: a lattice keyframe at `time` holding the keyframed lattice there (every control
+ * point's interpolated offset, before the deformers: the key reproduces the lattice shown at
+ * `time`); the interval it splits keeps its ease on both halves. Throws AnimlabInputError when a
+ * keyframe is already at `time` (within 1e-6 s).
+ */
+export function withKeyAdded(scene: FfdScene, positions: ArrayLike<number>, time: number): FfdScene {
+  const keys = scene.animation.keyframes;
+  const at = keys.findIndex((k) => Math.abs(k.time - time) < SAME_TIME);
+  if (at >= 0)
+    throw new Error(
+      `a key is already at t = ${keys[at]!.time} s (animation.keyframes[${at}]): move the time first`,
+    );
+  const ease = keys.filter((k) => k.time < time).at(-1)?.ease;
+  const inserted = {
+    time: roundTime(time),
+    moves: interpolatedMoves(scene, positions, time),
+    ...(ease ? { ease } : {}),
+  };
+  const keyframes = [...keys.filter((k) => k.time < time), inserted, ...keys.filter((k) => k.time > time)];
+  return { ...scene, animation: { ...scene.animation, keyframes } };
+}
+
+/** Key times as the panel writes them: to the microsecond (the same rule as the offsets' 1e-6). */
+function roundTime(time: number): number {
+  return Math.round(time * 1e6) / 1e6;
 }
 
 /** Every control point's keyframed offset at `time` (core's interpolation, without the deformers). */
