@@ -1,4 +1,5 @@
 import { type CurveSpec, type PathScene, type PathSegmentSample, samplePathSegment } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { cardinalEquivalentTau } from "../state/curveConversion.js";
 import { curveOfPath } from "../state/curveOfScene.js";
 import { formatIndex, formatNumber } from "../ui/format.js";
@@ -14,23 +15,23 @@ export function explainMatrix(curve: CurveSpec): MatrixExplanation {
   const tau = cardinalEquivalentTau(curve);
   switch (curve.type) {
     case "cardinal":
-      return { tau, note: `Cardinal spline, τ = ${formatNumber(curve.tension)}.` };
+      return { tau, note: t("path:explain.cardinal", { tau: formatNumber(curve.tension) }) };
     case "catmull-rom":
       return tau === undefined
         ? {
             tau,
-            note: `Catmull-Rom with α = ${formatNumber(curve.alpha)} has no single basis matrix: its tangents depend on the distances between the control points. With α = 0 (uniform) it is M(0.5).`,
+            note: t("path:explain.catmullRomNoMatrix", { alpha: formatNumber(curve.alpha) }),
           }
-        : { tau, note: "Uniform Catmull-Rom (α = 0) is the Cardinal spline with τ = 0.5." };
+        : { tau, note: t("path:explain.catmullRomUniform") };
     case "kochanek-bartels":
       return tau === undefined
         ? {
             tau,
-            note: "Kochanek-Bartels with continuity or bias ≠ 0 (or per-key values) has no single Cardinal matrix: the tangents in and out of each key differ.",
+            note: t("path:explain.kbNoMatrix"),
           }
         : {
             tau,
-            note: `Kochanek-Bartels with C = B = 0 is the Cardinal spline with τ = (1 − T) / 2 = ${formatNumber(tau)}.`,
+            note: t("path:explain.kbCardinal", { tau: formatNumber(tau) }),
           };
   }
 }
@@ -61,13 +62,15 @@ export function geometryRows(scene: PathScene, data: PathSegmentSample): Geometr
     let source = `P${index}`;
     let phantom = false;
     if (scene.path.closed) {
-      if (raw !== index) source = `P(${formatIndex(raw)}) = P${index} (wrapped: closed path)`;
+      if (raw !== index) source = t("path:explain.wrapped", { raw: formatIndex(raw), index });
     } else if (index < 0) {
       phantom = true;
-      source = reflect ? "P(−1) = 2·P0 − P1 (reflected)" : "P(−1) = P0 (duplicated)";
+      source = reflect ? t("path:explain.reflectedFirst") : t("path:explain.duplicatedFirst");
     } else if (index >= n) {
       phantom = true;
-      source = reflect ? `P(${n}) = 2·P${n - 1} − P${n - 2} (reflected)` : `P(${n}) = P${n - 1} (duplicated)`;
+      source = reflect
+        ? t("path:explain.reflectedLast", { n, last: n - 1, before: n - 2 })
+        : t("path:explain.duplicatedLast", { n, last: n - 1 });
     }
     return { role: ROLES[j]!, source, phantom, point };
   });

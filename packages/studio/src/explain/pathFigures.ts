@@ -6,6 +6,7 @@ import {
   projectPoints,
   tessellateCurve,
 } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { cardinalEquivalentTau } from "../state/curveConversion.js";
 import { curveOfPath } from "../state/curveOfScene.js";
 import { el } from "../ui/dom.js";
@@ -44,10 +45,7 @@ function concat(...parts: ArrayLike<number>[]): number[] {
  */
 export class PhantomFigure {
   readonly element: HTMLElement;
-  private readonly figure = new ExplainFigure(
-    "explain-phantom-figure",
-    "The curve with and without phantom points",
-  );
+  private readonly figure = new ExplainFigure("explain-phantom-figure", t("path:explain.phantomFigure"));
   private readonly note: HTMLElement;
   private readonly first: HTMLElement;
   private readonly last: HTMLElement;
@@ -58,11 +56,11 @@ export class PhantomFigure {
     this.last = el("span", { className: "value", testId: "explain-phantom-last" });
     this.element = el("div", { className: "explain-figure-block", testId: "explain-phantoms" }, [
       el("p", { className: "hint" }, [
-        "Segment i needs P(i−1) … P(i+2). ",
+        t("path:explain.phantomNeeds"),
         el("span", { className: "legend-swatch inner" }),
-        " without phantom points the curve runs from P1 to P(n−2) only; ",
+        t("path:explain.phantomWithout"),
         el("span", { className: "legend-swatch ends" }),
-        " the phantom points ◇ P(−1) and P(n) give the first and last segments.",
+        t("path:explain.phantomEnds"),
       ]),
       this.figure.element,
       el("dl", { className: "readout" }, [
@@ -87,8 +85,7 @@ export class PhantomFigure {
       this.last.textContent = "—";
       delete this.first.dataset.value;
       delete this.last.dataset.value;
-      this.note.textContent =
-        "A closed path has no phantom points: its indices wrap around (P(−1) = P(n−1), P(n) = P0), so every segment has its four points.";
+      this.note.textContent = t("path:explain.phantomClosed");
       return;
     }
     this.first.textContent = formatPoint(phantoms.first);
@@ -97,8 +94,8 @@ export class PhantomFigure {
     this.last.dataset.value = JSON.stringify(Array.from(phantoms.last));
     const reflect = path.endpoints === "reflect";
     this.note.textContent = reflect
-      ? `Reflected: P(−1) = 2·P0 − P1 and P(${n}) = 2·P${n - 1} − P${n - 2}, so the end tangents are 2τ(P1 − P0) and 2τ(P${n - 1} − P${n - 2}).`
-      : `Duplicated (the course's jd[0] = x[0], jd[np+1] = x[np−1]): P(−1) = P0 and P(${n}) = P${n - 1}, so the curve starts along P0→P1 with tangent τ(P1 − P0).`;
+      ? t("path:explain.phantomReflected", { n, last: n - 1, before: n - 2 })
+      : t("path:explain.phantomDuplicated", { n, last: n - 1 });
 
     const curve = curveOfPath(path);
     const steps = stepsFor(curve.segmentCount);
@@ -138,7 +135,7 @@ export class PhantomFigure {
       f.text(at[0]!, at[1]!, label, "fig-label fig-phantom-label", which === "first" ? 8 : -34, 16);
     }
     if (!inner) {
-      this.note.textContent += ` With ${n} points there is no segment whose four points all exist: without phantom points there would be no curve at all.`;
+      this.note.textContent += t("path:explain.phantomNoInner", { n });
     }
   }
 }
@@ -150,7 +147,7 @@ export class PhantomFigure {
  */
 export class TangentFigure {
   readonly element: HTMLElement;
-  private readonly figure = new ExplainFigure("explain-tangent-figure", "Tangents at the control points");
+  private readonly figure = new ExplainFigure("explain-tangent-figure", t("path:explain.tangentFigure"));
   private readonly formula: HTMLElement;
   private readonly body: HTMLTableSectionElement;
   private readonly showInView: CheckboxField | null;
@@ -160,7 +157,7 @@ export class TangentFigure {
     this.showInView = onShowInView
       ? new CheckboxField({
           testId: "explain-show-tangents",
-          label: "Draw the tangents in the view too",
+          label: t("path:explain.tangentsInView"),
           onChange: onShowInView,
         })
       : null;
@@ -181,7 +178,7 @@ export class TangentFigure {
       ]),
       el("p", {
         className: "hint",
-        text: "The arrows are the full tangents dP/du. In the view the same lines are drawn a third as long on each side (the Bézier handles P ± P′/3).",
+        text: t("path:explain.tangentArrows"),
       }),
       this.showInView?.element,
     ]);
@@ -195,14 +192,18 @@ export class TangentFigure {
     this.showInView?.setChecked(display.showTangents);
     const tau = cardinalEquivalentTau(path.curve);
     const ends = path.closed
-      ? "The path is closed: the indices wrap around."
+      ? t("path:explain.tangentClosed")
       : path.endpoints === "reflect"
-        ? "At the ends the reflected phantom points give 2τ(P1 − P0)."
-        : "At the ends the duplicated phantom points give τ(P1 − P0).";
+        ? t("path:explain.tangentReflected")
+        : t("path:explain.tangentDuplicated");
     this.formula.textContent =
       tau === undefined
-        ? `The tangent dP/du leaving each control point (this curve type has no single τ: its tangents also depend on ${path.curve.type === "catmull-rom" ? "the distances between the points" : "continuity and bias"}).`
-        : `P′(i) = τ (P(i+1) − P(i−1)), τ = ${formatNumber(tau)}: a larger τ gives longer tangents and a rounder curve. ${ends}`;
+        ? t(
+            path.curve.type === "catmull-rom"
+              ? "path:explain.tangentNoTauCatmullRom"
+              : "path:explain.tangentNoTauKb",
+          )
+        : t("path:explain.tangentFormula", { tau: formatNumber(tau), ends });
     this.formula.dataset.tau = tau === undefined ? "" : String(tau);
 
     const count = lengths.length;
@@ -246,7 +247,10 @@ export class TangentFigure {
       );
     }
     if (count > rows.length) {
-      const listed = `${rows.length} of ${count} control points listed${stride > 1 ? ` (every ${stride}th)` : ""}`;
+      const listed =
+        stride > 1
+          ? t("path:explain.tangentsListedEvery", { shown: rows.length, count, stride })
+          : t("path:explain.tangentsListed", { shown: rows.length, count });
       rows.push(el("tr", {}, [el("td", { text: listed, attrs: { colspan: "3" } })]));
     }
     this.body.replaceChildren(...rows);

@@ -19,7 +19,7 @@
  * i18next is initialized synchronously when this module is first imported, so module-level
  * code may call `t` as well.
  */
-import i18next, { type TFunction } from "i18next";
+import i18next from "i18next";
 import { initialLanguage, rememberLanguage, type StudioLanguage } from "./language.js";
 import * as en from "./locales/en/index.js";
 import * as zhCN from "./locales/zh-CN/index.js";
@@ -57,7 +57,7 @@ void i18next.init({
 });
 
 /** Translates a message key (`"namespace:key.path"`, or a `shell` key without a namespace). */
-export const t: TFunction = i18next.t.bind(i18next);
+export const t: typeof i18next.t = i18next.t.bind(i18next);
 
 /** The language the studio speaks now. */
 export function currentLanguage(): StudioLanguage {

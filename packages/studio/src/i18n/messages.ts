@@ -4,3 +4,8 @@
  * an extra key is a type error.
  */
 export type Messages<T> = { readonly [K in keyof T]: T[K] extends string ? string : Messages<T[K]> };
+
+/** "control point" -> "Control point": a glossary term at the start of an English label. */
+export function capitalized(term: string): string {
+  return term.charAt(0).toUpperCase() + term.slice(1);
+}

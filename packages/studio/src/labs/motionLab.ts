@@ -31,6 +31,7 @@ import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 import "../motion/motion.css";
+import { t } from "../i18n/index.js";
 import { LazyView } from "./lazyView.js";
 
 /** A straight two-point motion with core's defaults, should the bundled examples be unusable. */
@@ -100,8 +101,8 @@ export function createMotionLab(context: LabContext): LabStartup {
     readout,
   });
   const numbers = new MotionExplainPanel(actions, readout);
-  const pathExplain = new ExplainPanel("Path curve", (show) =>
-    actions.edit(show ? "Show tangents" : "Hide tangents", (scene) =>
+  const pathExplain = new ExplainPanel(t("motion:pathExplainTitle"), (show) =>
+    actions.edit(show ? t("path:showTangents") : t("path:hideTangents"), (scene) =>
       withDisplay(scene, { showTangents: show }),
     ),
   );
@@ -123,10 +124,7 @@ export function createMotionLab(context: LabContext): LabStartup {
       changed.emit();
     },
     (error) =>
-      status.error(
-        `The 3D view is unavailable: ${errorMessage(error)}`,
-        "Use the 2D view, or turn on hardware acceleration (WebGL) in the browser and reload.",
-      ),
+      status.error(t("path:view3dUnavailable", { message: errorMessage(error) }), t("motion:view3dFix")),
   );
 
   const render = () => {
@@ -185,7 +183,7 @@ export function createMotionLab(context: LabContext): LabStartup {
     ...speed.plotElements,
     numbers.arcLengthPlot,
   ]);
-  const dock = new PlotsDock(stage, "Speed curve and plots", [speed.element, plotsArea], readout.element);
+  const dock = new PlotsDock(stage, t("motion:dockTitle"), [speed.element, plotsArea], readout.element);
   stage.append(dock.bar, dock.element);
 
   // The left column: the path's controls (the Path lab's panel) and the motion's own, each in a
@@ -194,7 +192,7 @@ export function createMotionLab(context: LabContext): LabStartup {
   const pathGroup = panelSection(
     {
       id: "motion.group.path",
-      title: "Path · curve, tension, grain, points",
+      title: t("motion:pathGroup"),
       closed: true,
       testId: "motion-path-group",
       className: "panel-group",
@@ -202,12 +200,12 @@ export function createMotionLab(context: LabContext): LabStartup {
     [pathParameters.element],
   );
   const parameters = el("div", { className: "parameter-panel lab-parameters motion-parameters" }, [
-    el("h2", { text: "Parameters" }),
+    el("h2", { text: t("path:parameters.heading") }),
     pathGroup,
     panelSection(
       {
         id: "motion.group.motion",
-        title: "Motion · timing, markers, object",
+        title: t("motion:motionGroup"),
         testId: "motion-settings-group",
         className: "panel-group",
       },
@@ -218,9 +216,9 @@ export function createMotionLab(context: LabContext): LabStartup {
   const lab = sceneLab(
     {
       kind: "motion",
-      title: "Motion lab",
-      summary: "Arc-length parameterization, speed curves, an object moving along a path",
-      hint: "Space: play or pause · ←/→: one frame · drag the path's points to reshape it · ?: shortcuts",
+      title: t("labs.motion.title"),
+      summary: t("labs.motion.summary"),
+      hint: t("motion:hint"),
       playback: clockPlayback(clock, () => store.scene.motion.fps),
       panels: {
         parameters,

@@ -7,6 +7,7 @@ import {
   segmentCountFor,
 } from "@animlab/core";
 import { StudioActions } from "../app/actions.js";
+import { t } from "../i18n/index.js";
 import { curveOfPath } from "../state/curveOfScene.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
@@ -15,6 +16,7 @@ import { withDisplay } from "../state/sceneEdits.js";
 import type { SceneModel } from "../state/sceneModel.js";
 import { el } from "../ui/dom.js";
 import { ExplainPanel } from "../ui/explainPanel.js";
+import { formatCount } from "../ui/format.js";
 import { ParameterPanel } from "../ui/parameterPanel.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { GridPreference } from "../view2d/gridPreference.js";
@@ -81,8 +83,8 @@ export function createPathLab(context: LabContext): LabStartup {
   const grid = new GridPreference();
   grid.changed.on(() => changed.emit());
   const parameters = new ParameterPanel(actions, "path", grid);
-  const explain = new ExplainPanel("Explain", (show) =>
-    actions.edit(show ? "Show tangents" : "Hide tangents", (scene) =>
+  const explain = new ExplainPanel(t("path:explain.heading"), (show) =>
+    actions.edit(show ? t("path:showTangents") : t("path:hideTangents"), (scene) =>
       withDisplay(scene, { showTangents: show }),
     ),
   );
@@ -101,7 +103,7 @@ export function createPathLab(context: LabContext): LabStartup {
       refit3d = true; // frame the camera on first show
       changed.emit();
     },
-    (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
+    (error) => status.error(t("path:view3dUnavailable", { message: errorMessage(error) })),
   );
 
   let lastView = store.view;
@@ -143,16 +145,16 @@ export function createPathLab(context: LabContext): LabStartup {
     explain.update(scene, hover);
     const shown = sampleCount(segments, scene.path.grain, scene.path.closed);
     if (scene.display.showSamples && shown > MANY_SAMPLES && status.kind === null) {
-      status.warning(`${shown} grain points are drawn; hide “Grain points” if the view gets slow.`);
+      status.warning(t("path:manySamples", { shown: formatCount(shown) }));
     }
   };
 
   const lab = sceneLab(
     {
       kind: "path",
-      title: "Path lab",
-      summary: "Cardinal, Catmull-Rom and Kochanek-Bartels paths in 2D and 3D",
-      hint: "Click: add a point · Shift+click: insert · Drag: move · Delete: remove the selected point · ?: shortcuts",
+      title: t("labs.path.title"),
+      summary: t("labs.path.summary"),
+      hint: t("path:hint"),
       panels: { parameters: parameters.element, stage: viewHost, explain: explain.element },
       commands: actions,
       store,

@@ -2,6 +2,7 @@ import type { MotionSample, MotionScene, SceneMotion } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
 import { ArcLengthFigure } from "../explain/arcLengthFigure.js";
 import { InversionTraceTable } from "../explain/inversionTraceTable.js";
+import { currentLanguage, t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
@@ -66,7 +67,7 @@ export class MotionExplainPanel {
     this.plot = new ArcLengthFigure(
       actions
         ? (show) =>
-            actions.edit(show ? "Show markers" : "Hide markers", (scene) =>
+            actions.edit(show ? t("motion:explain.showMarkers") : t("motion:explain.hideMarkers"), (scene) =>
               withMotionDisplay(scene, { showUniformMarkers: show, showArcLengthMarkers: show }),
             )
         : undefined,
@@ -75,23 +76,23 @@ export class MotionExplainPanel {
     this.arcLengthPlot = this.plot.plot.element;
     this.profile = el("p", { className: "hint", testId: "motion-profile-formula" });
     this.element = el("div", { className: "explain-panel motion-explain", testId: "motion-explain" }, [
-      el("h2", { text: "Explain" }),
-      panelSection({ id: "motion.explain.time-to-position", title: "From time to position" }, [
+      el("h2", { text: t("motion:explain.heading") }),
+      panelSection({ id: "motion.explain.time-to-position", title: t("motion:explain.timeToPosition") }, [
         el("p", { className: "formula" }, [
           el("span", { text: "s(t) = s₀ + D · f(t / T)" }),
           el("span", { text: "u = A⁻¹(s),  A(u) = ∫ |Q′(v)| dv" }),
-          el("span", { text: "position = Q(u)" }),
+          el("span", { text: t("motion:explain.position") }),
         ]),
         this.profile,
       ]),
-      panelSection({ id: "motion.explain.now", title: "At the current time" }, [this.now.element]),
-      panelSection({ id: "motion.explain.length", title: "Arc length A(u)" }, [this.length.element]),
+      panelSection({ id: "motion.explain.now", title: t("motion:explain.now") }, [this.now.element]),
+      panelSection({ id: "motion.explain.length", title: t("motion:explain.length") }, [this.length.element]),
       this.trace.element,
       this.plot.element,
-      panelSection({ id: "motion.explain.naive", title: "Naive equal steps of u, same time" }, [
+      panelSection({ id: "motion.explain.naive", title: t("motion:explain.naive") }, [
         el("p", {
           className: "hint",
-          text: "Stepping u evenly is not stepping distance evenly: compare A there with s above.",
+          text: t("motion:explain.naiveHint"),
         }),
         this.naive.element,
       ]),
@@ -100,7 +101,12 @@ export class MotionExplainPanel {
 
   update(scene: MotionScene, built: SceneMotion, sample: MotionSample): void {
     const preset = presetOf(scene.motion.profile.type);
-    this.profile.textContent = `Profile f (${preset.label.toLowerCase()}): ${preset.formula}. D = ${formatNumber(built.motion.toLength - built.motion.fromLength, 2)}, T = ${formatNumber(built.motion.duration)} s.`;
+    this.profile.textContent = t("motion:explain.profile", {
+      label: preset.label.toLocaleLowerCase(currentLanguage()),
+      formula: preset.formula,
+      D: formatNumber(built.motion.toLength - built.motion.fromLength, 2),
+      T: formatNumber(built.motion.duration),
+    });
     this.now.show(motionReadout(scene, built, sample));
     this.length.show(lengthRows(built));
     this.naive.show(naiveRows(built, sample.time / built.motion.duration));

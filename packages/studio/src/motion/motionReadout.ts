@@ -1,4 +1,5 @@
 import type { MotionSample, MotionScene, SceneMotion } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
 
 /** One line of the Motion lab's numbers panel. */
@@ -33,16 +34,25 @@ export function motionReadout(scene: MotionScene, built: SceneMotion, sample: Mo
     {
       id: "time",
       label: "t",
-      text: `${formatFixed(sample.time, 3)} s (frame ${Math.round(sample.time * fps)} of ${Math.round(motion.duration * fps)})`,
+      text: t("motion:readout.time", {
+        time: formatFixed(sample.time, 3),
+        frame: Math.round(sample.time * fps),
+        frames: Math.round(motion.duration * fps),
+      }),
       value: sample.time,
     },
     {
       id: "s",
-      label: "s (arc length)",
+      label: t("motion:readout.s"),
       text: `${formatNumber(sample.s, 2)} / ${formatNumber(L, 2)} (${formatFixed(L > 0 ? (100 * sample.s) / L : 0, 1)} %)`,
       value: sample.s,
     },
-    { id: "segment", label: "segment i", text: segmentName(scene, sample.segment), value: sample.segment },
+    {
+      id: "segment",
+      label: t("motion:readout.segment"),
+      text: segmentName(scene, sample.segment),
+      value: sample.segment,
+    },
     { id: "u", label: "u = A⁻¹(s)", text: formatFixed(sample.u, 4), value: sample.u },
   ];
   const a = arc.arcLengthAt(sample.segment, sample.u);
@@ -53,21 +63,34 @@ export function motionReadout(scene: MotionScene, built: SceneMotion, sample: Mo
     value: a,
   });
   rows.push(
-    { id: "speed", label: "speed v", text: `${formatNumber(sample.speed, 3)} units/s`, value: sample.speed },
+    {
+      id: "speed",
+      label: t("motion:readout.speed"),
+      text: t("motion:readout.speedValue", { value: formatNumber(sample.speed, 3), unit: t("motion:units") }),
+      value: sample.speed,
+    },
     {
       id: "acceleration",
-      label: "acceleration a",
-      text: `${formatNumber(sample.acceleration, 3)} units/s²`,
+      label: t("motion:readout.acceleration"),
+      text: t("motion:readout.accelerationValue", {
+        value: formatNumber(sample.acceleration, 3),
+        unit: t("motion:units"),
+      }),
       value: sample.acceleration,
     },
   );
   if (sample.heading !== undefined) {
     const heading = sample.heading * DEGREES;
-    rows.push({ id: "heading", label: "heading", text: `${formatFixed(heading, 1)}°`, value: heading });
+    rows.push({
+      id: "heading",
+      label: t("motion:readout.heading"),
+      text: `${formatFixed(heading, 1)}°`,
+      value: heading,
+    });
   }
   if (sample.bank !== undefined) {
     const bank = sample.bank * DEGREES;
-    rows.push({ id: "bank", label: "bank", text: `${formatFixed(bank, 1)}°`, value: bank });
+    rows.push({ id: "bank", label: t("motion:readout.bank"), text: `${formatFixed(bank, 1)}°`, value: bank });
   }
   return rows;
 }
@@ -84,7 +107,7 @@ export function lengthRows(built: SceneMotion): ReadoutRow[] {
     },
     {
       id: "segments",
-      label: "segments",
+      label: t("motion:readout.segments"),
       text: String(built.curve.segmentCount),
       value: built.curve.segmentCount,
     },
@@ -101,7 +124,12 @@ export function naiveRows(built: SceneMotion, x: number): ReadoutRow[] {
   const { segment, u } = curve.locate(Math.min(1, Math.max(0, x)) * curve.segmentCount, { segment: 0, u: 0 });
   const s = arc.arcLengthAt(segment, u);
   return [
-    { id: "naive-u", label: "segment, u", text: `${segment}, ${formatFixed(u, 4)}`, value: segment + u },
-    { id: "naive-s", label: "A there", text: formatNumber(s, 3), value: s },
+    {
+      id: "naive-u",
+      label: t("motion:readout.naiveSegment"),
+      text: `${segment}, ${formatFixed(u, 4)}`,
+      value: segment + u,
+    },
+    { id: "naive-s", label: t("motion:readout.naiveA"), text: formatNumber(s, 3), value: s },
   ];
 }

@@ -5,6 +5,7 @@ import {
   parseSceneOfKind,
   SceneValidationError,
 } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import type { SceneModel } from "../state/sceneModel.js";
 import type { SceneMotionCache } from "./sceneMotionCache.js";
 
@@ -24,7 +25,10 @@ export function motionSceneModel(cache: SceneMotionCache): SceneModel<MotionScen
       } catch (error) {
         if (!(error instanceof AnimlabInputError)) throw error;
         const path = error.field.startsWith("motion.") ? error.field : `motion.profile.${error.field}`;
-        throw new SceneValidationError([{ path, message: `must be ${error.allowed}` }], source);
+        throw new SceneValidationError(
+          [{ path, message: t("motion:errors.mustBe", { allowed: error.allowed }) }],
+          source,
+        );
       }
       return scene;
     },

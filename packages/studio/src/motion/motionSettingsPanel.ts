@@ -1,5 +1,6 @@
 import type { InversionMode, MotionScene, MotionSpec, SceneMotion } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
 import { formatNumber } from "../ui/format.js";
@@ -14,9 +15,9 @@ function section(id: string, title: string, children: (Node | null)[], testId?: 
 }
 
 const INVERSIONS: readonly { value: InversionMode; label: string }[] = [
-  { value: "table", label: "table (real-time, one Newton step)" },
-  { value: "newton", label: "Newton-bisection" },
-  { value: "bisection", label: "bisection (the course)" },
+  { value: "table", label: t("motion:settings.inversions.table") },
+  { value: "newton", label: t("motion:settings.inversions.newton") },
+  { value: "bisection", label: t("motion:settings.inversions.bisection") },
 ];
 
 /**
@@ -57,7 +58,10 @@ export class MotionSettingsPanel {
         label,
         ...range,
         ...(hint ? { hint } : {}),
-        onInput: (value) => edit(`${label} = ${formatNumber(value)}`, testId, (scene) => make(scene, value)),
+        onInput: (value) =>
+          edit(t("motion:settings.sliderEdit", { label, value: formatNumber(value) }), testId, (scene) =>
+            make(scene, value),
+          ),
         onEnd: end,
       });
     const distance = (scene: MotionScene, changes: Partial<Distance>) =>
@@ -65,108 +69,111 @@ export class MotionSettingsPanel {
 
     this.duration = slider(
       "duration",
-      "Duration (s)",
+      t("motion:settings.duration"),
       { min: 0.5, max: 30, step: 0.1, numberMax: 3600 },
       (scene, v) => withMotion(scene, { duration: v }),
     );
-    this.fps = slider("fps", "Frames per second", { min: 1, max: 60, step: 1, numberMax: 240 }, (scene, v) =>
-      withMotion(scene, { fps: v }),
+    this.fps = slider(
+      "fps",
+      t("motion:settings.fps"),
+      { min: 1, max: 60, step: 1, numberMax: 240 },
+      (scene, v) => withMotion(scene, { fps: v }),
     );
     this.from = slider(
       "distance-from",
-      "Start at (fraction of the path)",
+      t("motion:settings.from"),
       { min: 0, max: 1, step: 0.01 },
       (scene, v) => distance(scene, { from: v }),
     );
-    this.to = slider(
-      "distance-to",
-      "Stop at (fraction of the path)",
-      { min: 0, max: 1, step: 0.01 },
-      (scene, v) => distance(scene, { to: v }),
+    this.to = slider("distance-to", t("motion:settings.to"), { min: 0, max: 1, step: 0.01 }, (scene, v) =>
+      distance(scene, { to: v }),
     );
     this.distanceNote = el("p", { className: "hint", testId: "distance-note" });
     this.inversion = new SelectField<InversionMode>({
       testId: "inversion",
-      label: "Solve u = A⁻¹(s) by",
+      label: t("motion:settings.inversion"),
       options: INVERSIONS,
-      onChange: (inversion) => actions.edit("Inversion", (scene) => withMotion(scene, { inversion })),
+      onChange: (inversion) =>
+        actions.edit(t("motion:settings.inversionEdit"), (scene) => withMotion(scene, { inversion })),
     });
     this.model = new SelectField<"car" | "arrow">({
       testId: "object-model",
-      label: "Model",
+      label: t("motion:settings.model"),
       options: [
-        { value: "car", label: "car" },
-        { value: "arrow", label: "arrow" },
+        { value: "car", label: t("motion:settings.modelCar") },
+        { value: "arrow", label: t("motion:settings.modelArrow") },
       ],
-      onChange: (model) => actions.edit("Object", (scene) => withObject(scene, { model })),
+      onChange: (model) =>
+        actions.edit(t("motion:settings.objectEdit"), (scene) => withObject(scene, { model })),
     });
     this.size = slider(
       "object-size",
-      "Object length (0 = 6% of the path's extent)",
+      t("motion:settings.size"),
       { min: 0, max: 200, step: 1, numberMax: 1e6 },
       (scene, v) => withObject(scene, { size: v }),
     );
     this.orientationMode = new SelectField<"rmf" | "up">({
       testId: "orientation-mode",
-      label: "Frame",
+      label: t("motion:settings.frame"),
       options: [
-        { value: "rmf", label: "rotation-minimizing (no twist)" },
-        { value: "up", label: "stay upright (up vector)" },
+        { value: "rmf", label: t("motion:settings.frameRmf") },
+        { value: "up", label: t("motion:settings.frameUp") },
       ],
-      onChange: (mode) => actions.edit("Frame", (scene) => withOrientation(scene, { mode })),
+      onChange: (mode) =>
+        actions.edit(t("motion:settings.frame"), (scene) => withOrientation(scene, { mode })),
     });
     this.banking = slider(
       "banking",
-      "Banking",
+      t("motion:settings.banking"),
       { min: 0, max: 1, step: 0.01 },
       (scene, v) => withOrientation(scene, { banking: v }),
-      "Roll into turns by atan(banking · v² κ / g)",
+      t("motion:settings.bankingHint"),
     );
     this.orientationSection = section(
       "orientation",
-      "Orientation (3D)",
+      t("motion:settings.sections.orientation"),
       [this.orientationMode.element, this.banking.element],
       "orientation-section",
     );
     this.arcMarkers = new CheckboxField({
       testId: "show-arc-length-markers",
-      label: "The object at equal time steps (arc length)",
+      label: t("motion:settings.arcMarkers"),
       onChange: (checked) =>
-        actions.edit("Arc-length markers", (scene) =>
+        actions.edit(t("motion:settings.arcMarkersEdit"), (scene) =>
           withMotionDisplay(scene, { showArcLengthMarkers: checked }),
         ),
     });
     this.uniformMarkers = new CheckboxField({
       testId: "show-uniform-markers",
-      label: "Equal steps of u (naive sampling)",
+      label: t("motion:settings.uniformMarkers"),
       onChange: (checked) =>
-        actions.edit("Uniform-u markers", (scene) =>
+        actions.edit(t("motion:settings.uniformMarkersEdit"), (scene) =>
           withMotionDisplay(scene, { showUniformMarkers: checked }),
         ),
     });
     this.markerCount = slider(
       "marker-count",
-      "Markers of each kind",
+      t("motion:settings.markerCount"),
       { min: 2, max: 100, step: 1, numberMax: 500 },
       (scene, v) => withMotionDisplay(scene, { markerCount: v }),
     );
 
     // No heading of its own: the lab shows it in its "Motion" group (labs/motionLab.ts).
     this.element = el("div", { className: "parameter-panel motion-settings", testId: "motion-settings" }, [
-      section("timing", "Timing", [
+      section("timing", t("motion:settings.sections.timing"), [
         this.duration.element,
         this.fps.element,
         this.from.element,
         this.to.element,
         this.distanceNote,
       ]),
-      section("markers", "Markers", [
+      section("markers", t("motion:settings.sections.markers"), [
         this.arcMarkers.element,
         this.uniformMarkers.element,
         this.markerCount.element,
       ]),
-      section("arc-length", "Arc length", [this.inversion.element]),
-      section("object", "Object", [this.model.element, this.size.element]),
+      section("arc-length", t("motion:settings.sections.arcLength"), [this.inversion.element]),
+      section("object", t("motion:settings.sections.object"), [this.model.element, this.size.element]),
       this.orientationSection,
     ]);
   }
@@ -183,7 +190,14 @@ export class MotionSettingsPanel {
       this.to.setValue(motion.distance.to ?? 1);
     }
     const { fromLength, toLength } = built.motion;
-    this.distanceNote.textContent = `Travels from s = ${formatNumber(fromLength, 2)} to s = ${formatNumber(toLength, 2)} of L = ${formatNumber(built.arc.totalLength, 2)}${fraction ? "" : " (absolute lengths: edit them in the scene file)"}.`;
+    this.distanceNote.textContent = t(
+      fraction ? "motion:settings.distanceNote" : "motion:settings.distanceNoteAbsolute",
+      {
+        from: formatNumber(fromLength, 2),
+        to: formatNumber(toLength, 2),
+        total: formatNumber(built.arc.totalLength, 2),
+      },
+    );
     this.inversion.setValue(motion.inversion);
     this.model.setValue(motion.object.model);
     this.size.setValue(motion.object.size);

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 
 /** One value of the readout: "v = 174.63 units/s", its raw value in data-value. */
@@ -11,7 +12,7 @@ export interface ReadoutValue {
   unit?: string;
 }
 
-const IDLE = "Hover a plot to read its values · click or drag on s, v or a to move the time there";
+const IDLE = t("motion:plots.idle");
 
 /**
  * The line of values under the pointer, in the plots area's bar: t, s, v, a while a time plot

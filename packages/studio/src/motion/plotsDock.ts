@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import { type Child, el } from "../ui/dom.js";
 
 /** Where the dock's height and enlarged state are remembered (one JSON object). */
@@ -67,8 +68,8 @@ export class PlotsDock {
         role: "separator",
         tabindex: "0",
         "aria-orientation": "horizontal",
-        "aria-label": "Resize the plots area (drag, or ↑/↓)",
-        title: "Drag to resize the plots area",
+        "aria-label": t("motion:plots.resizeLabel"),
+        title: t("motion:plots.resizeTitle"),
       },
     });
     this.enlarge = el("button", {
@@ -145,7 +146,7 @@ export class PlotsDock {
     if (height === null) this.stage.style.removeProperty("--motion-dock-height");
     else this.stage.style.setProperty("--motion-dock-height", `${height}px`);
     this.stage.dataset.plots = enlarged ? "enlarged" : "normal";
-    this.enlarge.textContent = enlarged ? "Shrink plots" : "Enlarge plots";
+    this.enlarge.textContent = enlarged ? t("motion:plots.shrink") : t("motion:plots.enlarge");
     this.enlarge.setAttribute("aria-pressed", String(enlarged));
     this.handle.setAttribute("aria-valuenow", String(Math.round(this.currentHeight())));
     this.handle.setAttribute("aria-valuemin", String(MIN_DOCK_HEIGHT));

@@ -1,4 +1,5 @@
 import type { DistanceTimeFunction, DistanceTimeKey, SpeedProfileSpec } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { setSvgAttributes, svgEl, svgText } from "../ui/svg.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "../view2d/pointerMapping.js";
 import { LinearScale, polylinePoints } from "./plotScale.js";
@@ -92,13 +93,13 @@ export class SpeedCurveEditor {
       );
     }
     labels.append(
-      svgText("t / T  (time)", {
+      svgText(t("motion:speed.axisTime"), {
         x: (left + right) / 2,
         y: HEIGHT - 6,
         "text-anchor": "middle",
         class: "axis-title",
       }),
-      svgText("s / D  (distance)", {
+      svgText(t("motion:speed.axisDistance"), {
         x: 0,
         y: 0,
         "text-anchor": "middle",
@@ -134,8 +135,7 @@ export class SpeedCurveEditor {
         role: "application",
         tabindex: 0,
         "data-testid": "speed-editor",
-        "aria-label":
-          "Distance-time curve s(t). Velocity curve: drag a key to move it, click to add one, Delete removes the selected key, arrow keys nudge it. Eased profiles: drag the handles along t.",
+        "aria-label": t("motion:speed.editorLabel"),
       },
       [
         svgEl("defs", {}, [clip]),

@@ -7,6 +7,7 @@ import {
   VelocityCurve,
 } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { NumberField, SelectField, SliderField } from "../ui/fields.js";
 import { formatNumber } from "../ui/format.js";
@@ -28,12 +29,12 @@ type EasedType = "sine-cruise" | "accelerate-cruise-decelerate";
 /** The two ease-time fields of each eased profile: scene field (test id) and label. */
 const EASE_FIELDS: Record<EasedType, [[string, string], [string, string]]> = {
   "sine-cruise": [
-    ["ease-in", "t₁: ease in ends"],
-    ["ease-out", "t₂: ease out starts"],
+    ["ease-in", t("motion:speed.easeIn")],
+    ["ease-out", t("motion:speed.easeOut")],
   ],
   "accelerate-cruise-decelerate": [
-    ["accelerate-until", "t₁: acceleration ends"],
-    ["decelerate-from", "t₂: deceleration starts"],
+    ["accelerate-until", t("motion:speed.accelerateUntil")],
+    ["decelerate-from", t("motion:speed.decelerateFrom")],
   ],
 };
 
@@ -88,19 +89,25 @@ export class SpeedPanel {
 
     this.preset = new SelectField<ProfileType>({
       testId: "speed-preset",
-      label: "Speed profile",
+      label: t("motion:speed.preset"),
       options: SPEED_PRESETS.map(({ type, label }) => ({ value: type, label })),
       onChange: (type) => {
         this.selectedKey = null;
-        profileEdit(`Speed profile: ${presetOf(type).label}`, (profile) => presetProfile(type, profile));
+        profileEdit(t("motion:speed.presetEdit", { label: presetOf(type).label }), (profile) =>
+          presetProfile(type, profile),
+        );
       },
     });
 
     this.editor = new SpeedCurveEditor({
       moveKey: (index, key, mergeKey) =>
-        this.tryEdit(`Move key ${index}`, (scene) => withKeyMoved(scene, index, key), mergeKey),
+        this.tryEdit(
+          t("motion:speed.moveKey", { index }),
+          (scene) => withKeyMoved(scene, index, key),
+          mergeKey,
+        ),
       addKey: (key) => {
-        const inserted = this.tryEdit(`Add key at t = ${formatNumber(key.t, 3)}`, (scene) =>
+        const inserted = this.tryEdit(t("motion:speed.addKey", { t: formatNumber(key.t, 3) }), (scene) =>
           withKeyInserted(scene, key),
         );
         if (inserted) {
@@ -110,10 +117,10 @@ export class SpeedPanel {
       },
       deleteKey: (index) => this.deleteKeyAt(index),
       selectKey: (index) => this.select(index),
-      moveHandle: (handle, t, mergeKey) =>
+      moveHandle: (handle, time, mergeKey) =>
         profileEdit(
-          `Ease time t${handle + 1} = ${formatNumber(t)}`,
-          (profile) => withEase(profile, handle, t),
+          t("motion:speed.easeEdit", { handle: handle + 1, value: formatNumber(time) }),
+          (profile) => withEase(profile, handle, time),
           mergeKey,
         ),
       endGesture: end,
@@ -130,7 +137,7 @@ export class SpeedPanel {
             step: 0.01,
             onInput: (value) =>
               profileEdit(
-                `${label} = ${formatNumber(value)}`,
+                t("motion:settings.sliderEdit", { label, value: formatNumber(value) }),
                 (profile) => withEase(profile, handle as EaseHandle, value),
                 testId,
               ),
@@ -153,13 +160,13 @@ export class SpeedPanel {
 
     this.tension = new SliderField({
       testId: "velocity-tension",
-      label: "Tension τ of the (t, s) spline",
+      label: t("motion:speed.tension"),
       min: 0,
       max: 1,
       step: 0.01,
       onInput: (value) =>
         profileEdit(
-          `Velocity-curve tension τ = ${formatNumber(value)}`,
+          t("motion:speed.tensionEdit", { value: formatNumber(value) }),
           (profile) => (profile.type === "velocity-curve" ? { ...profile, tension: value } : profile),
           "velocity-tension",
         ),
@@ -175,7 +182,7 @@ export class SpeedPanel {
           const key = index === null ? undefined : velocityCurveOf(actions.store.scene)?.keys[index];
           if (index === null || !key) return true;
           return this.tryEdit(
-            `Key ${index}: ${axis} = ${formatNumber(value, 3)}`,
+            t("motion:speed.keyEdit", { index, axis, value: formatNumber(value, 3) }),
             (scene) => withKeyMoved(scene, index, { ...key, [axis]: value }),
             `key-${index}-${axis}`,
           );
@@ -187,9 +194,9 @@ export class SpeedPanel {
     this.keySummary = el("p", { className: "hint", testId: "speed-key-summary" });
     this.deleteKey = el("button", {
       className: "button danger small",
-      text: "Delete key",
+      text: t("motion:speed.deleteKey"),
       testId: "delete-speed-key",
-      attrs: { type: "button", title: "Delete the selected key (Delete, with the graph focused)" },
+      attrs: { type: "button", title: t("motion:speed.deleteKeyTitle") },
     });
     this.deleteKey.addEventListener("click", () => {
       if (this.selectedKey !== null) this.deleteKeyAt(this.selectedKey);
@@ -213,7 +220,11 @@ export class SpeedPanel {
     this.plotElements = this.plots.elements;
     this.element = el(
       "section",
-      { className: "speed-panel", testId: "speed-panel", attrs: { "aria-label": "Speed curve" } },
+      {
+        className: "speed-panel",
+        testId: "speed-panel",
+        attrs: { "aria-label": t("motion:speed.ariaLabel") },
+      },
       [
         el("div", { className: "speed-controls" }, [
           this.preset.element,
@@ -254,12 +265,11 @@ export class SpeedPanel {
   private deleteKeyAt(index: number): void {
     const keys = velocityCurveOf(this.actions.store.scene)?.keys ?? [];
     if (isEndKey(keys, index)) {
-      this.actions.status.warning(
-        "The first and last keys hold the curve at t = 0 and t = 1; they cannot be deleted.",
-      );
+      this.actions.status.warning(t("motion:speed.endKeys"));
       return;
     }
-    if (this.tryEdit(`Delete key ${index}`, (scene) => withKeyDeleted(scene, index))) this.selectedKey = null;
+    if (this.tryEdit(t("motion:speed.deleteKeyEdit", { index }), (scene) => withKeyDeleted(scene, index)))
+      this.selectedKey = null;
   }
 
   /** Shows the scene's profile (after every change of the scene). */
@@ -280,7 +290,7 @@ export class SpeedPanel {
     this.preset.select.title = presetOf(profile.type).formula;
     this.editor.render({ profile, fn, selectedKey: this.selectedKey });
     const series = speedSeries(built.motion, SERIES_SAMPLES);
-    this.plots.render(series, built.motion);
+    this.plots.render(series, built.motion, t("motion:units"));
 
     const D = built.motion.toLength - built.motion.fromLength;
     const T = built.motion.duration;
@@ -295,13 +305,23 @@ export class SpeedPanel {
     this.cruise.hidden = ease === null;
     if (profile.type === "accelerate-cruise-decelerate") {
       const v0 = cruiseSpeed(profile.accelerateUntil, profile.decelerateFrom);
-      this.cruise.textContent = `Cruise v₀ = ${formatNumber((v0 * D) / T, 2)} units/s`;
-      this.cruise.title = `v₀ = 2 / (t₂ − t₁ + 1) · D / T = ${formatNumber(v0, 4)} × ${formatNumber(D, 2)} / ${formatNumber(T)} s`;
+      this.cruise.textContent = t("motion:speed.cruiseV0", {
+        value: formatNumber((v0 * D) / T, 2),
+        unit: t("motion:units"),
+      });
+      this.cruise.title = t("motion:speed.cruiseV0Title", {
+        v0: formatNumber(v0, 4),
+        D: formatNumber(D, 2),
+        T: formatNumber(T),
+      });
       this.cruise.dataset.value = String((v0 * D) / T);
     } else if (profile.type === "sine-cruise") {
       const v = fn.velocity((profile.easeIn + profile.easeOut) / 2);
-      this.cruise.textContent = `Cruise v = ${formatNumber((v * D) / T, 2)} units/s`;
-      this.cruise.title = `the speed between t₁ and t₂: ${formatNumber(v, 4)} · D / T`;
+      this.cruise.textContent = t("motion:speed.cruiseV", {
+        value: formatNumber((v * D) / T, 2),
+        unit: t("motion:units"),
+      });
+      this.cruise.title = t("motion:speed.cruiseVTitle", { v: formatNumber(v, 4) });
       this.cruise.dataset.value = String((v * D) / T);
     } else {
       delete this.cruise.dataset.value;
@@ -319,8 +339,11 @@ export class SpeedPanel {
       this.deleteKey.disabled = key === undefined || isEndKey(keys, index!);
       this.keySummary.textContent =
         key === undefined
-          ? `${keys.length} keys. Click the graph to add one; click a key to select it.`
-          : `Key ${index} of ${keys.length} selected${isEndKey(keys, index!) ? " (an end key: its time is fixed)" : ""}.`;
+          ? t("motion:speed.keysSummary", { count: keys.length })
+          : t(isEndKey(keys, index!) ? "motion:speed.endKeySelected" : "motion:speed.keySelected", {
+              index: index ?? 0,
+              count: keys.length,
+            });
     }
 
     const backwards = fn instanceof VelocityCurve ? fn.backwardSegments() : [];
@@ -328,7 +351,9 @@ export class SpeedPanel {
     this.warning.textContent =
       backwards.length === 0
         ? ""
-        : `The object moves backwards between ${backwards.map((i) => `keys ${i} and ${i + 1}`).join(", ")}: the spline's distance dips there. Move the keys further apart in time or lower the tension.`;
+        : t("motion:speed.backwards", {
+            pairs: backwards.map((i) => t("motion:speed.backwardsPair", { from: i, to: i + 1 })).join(", "),
+          });
   }
 
   /** Moves the cursors to time `time` (seconds). */

@@ -1,4 +1,5 @@
 import type { Motion, PlotSpec, SpeedSeries } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
 import { InteractivePlot } from "./interactivePlot.js";
 import type { PlotReadout, ReadoutValue } from "./plotReadout.js";
@@ -20,11 +21,11 @@ interface PlotKind {
 
 /** The course's colours for the three curves (distance blue, speed sky blue, acceleration vermilion). */
 const PLOTS: readonly PlotKind[] = [
-  { name: "s", title: "s(t) distance", unit: (l) => l, color: "#1f4e9c", values: (s) => s.distance },
-  { name: "v", title: "v(t) speed", unit: (l) => `${l}/s`, color: "#0072b2", values: (s) => s.speed },
+  { name: "s", title: t("motion:plots.s"), unit: (l) => l, color: "#1f4e9c", values: (s) => s.distance },
+  { name: "v", title: t("motion:plots.v"), unit: (l) => `${l}/s`, color: "#0072b2", values: (s) => s.speed },
   {
     name: "a",
-    title: "a(t) acceleration",
+    title: t("motion:plots.a"),
     unit: (l) => `${l}/s²`,
     color: "#d55e00",
     values: (s) => s.acceleration,
@@ -84,7 +85,11 @@ export class SpeedPlots {
       };
       this.plots
         .get(kind.name)!
-        .setSpec(spec, [0, duration], `${kind.title} in ${unit} over ${formatNumber(duration)} s`);
+        .setSpec(
+          spec,
+          [0, duration],
+          t("motion:plots.label", { title: kind.title, unit, duration: formatNumber(duration) }),
+        );
     }
     if (this.hoverTime !== null) this.hover(this.hoverTime);
   }

@@ -1,4 +1,5 @@
 import { type SpeedProfileSpec, speedProfileFunction } from "@animlab/core";
+import { t } from "../i18n/index.js";
 
 export type ProfileType = SpeedProfileSpec["type"];
 
@@ -9,25 +10,22 @@ export interface SpeedPreset {
   formula: string;
 }
 
+/** The preset of `type`, its label and formula from the motion catalog. */
+function preset(type: ProfileType): SpeedPreset {
+  return {
+    type,
+    label: t(`motion:speed.presets.${type}.label`),
+    formula: t(`motion:speed.presets.${type}.formula`),
+  };
+}
+
 /** The speed profiles of core's scene format, in the order the preset menu lists them. */
 export const SPEED_PRESETS: readonly SpeedPreset[] = [
-  { type: "constant", label: "Constant speed", formula: "s(t) = t" },
-  { type: "sine", label: "Sine ease in / out", formula: "s(t) = (1 − cos πt) / 2" },
-  {
-    type: "sine-cruise",
-    label: "Sine ease + cruise",
-    formula: "sine ease in to t₁, cruise, sine ease out from t₂",
-  },
-  {
-    type: "accelerate-cruise-decelerate",
-    label: "Accel – cruise – decel",
-    formula: "constant acceleration to t₁, cruise at v₀, constant deceleration from t₂",
-  },
-  {
-    type: "velocity-curve",
-    label: "Velocity curve (keys)",
-    formula: "a Cardinal spline V(u) = (T(u), s(u)) through (t, s) keys",
-  },
+  preset("constant"),
+  preset("sine"),
+  preset("sine-cruise"),
+  preset("accelerate-cruise-decelerate"),
+  preset("velocity-curve"),
 ];
 
 /** Times at which a new velocity curve takes its keys from the previous profile. */

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import type { PlaybackClock } from "../state/playbackClock.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { formatFixed } from "../ui/format.js";
@@ -22,7 +23,7 @@ export class Timeline {
     this.play = el("button", {
       className: "button play-button",
       testId: "play",
-      attrs: { type: "button", title: "Play / pause (Space, with the timeline focused)" },
+      attrs: { type: "button", title: t("motion:timeline.playTitle") },
     });
     this.play.addEventListener("click", () => clock.toggle());
 
@@ -37,7 +38,7 @@ export class Timeline {
         max: "1",
         step: "any",
         value: "0",
-        "aria-label": "Time",
+        "aria-label": t("motion:timeline.timeLabel"),
       },
     });
     this.scrubber.addEventListener("input", () => clock.seek(this.scrubber.valueAsNumber));
@@ -58,14 +59,18 @@ export class Timeline {
 
     this.element = el(
       "div",
-      { className: "timeline", testId: "timeline", attrs: { role: "group", "aria-label": "Timeline" } },
+      {
+        className: "timeline",
+        testId: "timeline",
+        attrs: { role: "group", "aria-label": t("motion:timeline.ariaLabel") },
+      },
       [
         this.play,
         this.scrubber,
         el("div", { className: "time-readout" }, [this.time, this.frame]),
         el("div", { className: "field checkbox-field loop-field" }, [
           this.loop,
-          el("label", { text: "Loop", attrs: { for: loopId } }),
+          el("label", { text: t("motion:timeline.loop"), attrs: { for: loopId } }),
         ]),
       ],
     );
@@ -103,20 +108,32 @@ export class Timeline {
   update(): void {
     const { clock } = this;
     const playing = clock.playing;
-    this.play.textContent = playing ? "❚❚ Pause" : "▶ Play";
-    this.play.setAttribute("aria-label", playing ? "Pause" : "Play");
+    this.play.textContent = playing ? t("motion:timeline.pause") : t("motion:timeline.play");
+    this.play.setAttribute(
+      "aria-label",
+      playing ? t("motion:timeline.pauseLabel") : t("motion:timeline.playLabel"),
+    );
     this.play.setAttribute("aria-pressed", String(playing));
     const max = String(clock.duration);
     if (this.scrubber.max !== max) this.scrubber.max = max;
     if (this.scrubber.valueAsNumber !== clock.time) this.scrubber.value = String(clock.time);
     this.scrubber.setAttribute(
       "aria-valuetext",
-      `${formatFixed(clock.time, 2)} seconds of ${formatFixed(clock.duration, 2)}`,
+      t("motion:timeline.valueText", {
+        time: formatFixed(clock.time, 2),
+        duration: formatFixed(clock.duration, 2),
+      }),
     );
-    this.time.textContent = `${formatFixed(clock.time, 2)} s / ${formatFixed(clock.duration, 2)} s`;
+    this.time.textContent = t("motion:timeline.time", {
+      time: formatFixed(clock.time, 2),
+      duration: formatFixed(clock.duration, 2),
+    });
     this.time.dataset.value = String(clock.time);
     const fps = this.fps();
-    this.frame.textContent = `frame ${Math.round(clock.time * fps)} of ${Math.round(clock.duration * fps)}`;
+    this.frame.textContent = t("motion:timeline.frame", {
+      frame: Math.round(clock.time * fps),
+      frames: Math.round(clock.duration * fps),
+    });
     this.loop.checked = clock.loop;
   }
 }

@@ -1,6 +1,7 @@
 import { cardinalMatrix, type PathScene } from "@animlab/core";
 import { explainMatrix, geometryRows, segmentOf } from "../explain/explainModel.js";
 import { PhantomFigure, TangentFigure } from "../explain/pathFigures.js";
+import { t } from "../i18n/index.js";
 import type { Hover } from "../state/interaction.js";
 import { pointDragInProgress } from "../view2d/dragActivity.js";
 import { el } from "./dom.js";
@@ -47,7 +48,11 @@ export class ExplainPanel {
    * `onShowTangents`: lets the tangent section draw the tangents in the lab's view (a scene edit).
    * `sectionPrefix`: the first part of the collapsible sections' ids (their open state is remembered).
    */
-  constructor(title = "Explain", onShowTangents?: (show: boolean) => void, sectionPrefix = "path.explain") {
+  constructor(
+    title: string = t("path:explain.heading"),
+    onShowTangents?: (show: boolean) => void,
+    sectionPrefix = "path.explain",
+  ) {
     this.tangents = new TangentFigure(onShowTangents);
     this.tauCaption = el("caption", { text: "M(τ)" });
     const head = el("thead", {}, [
@@ -76,10 +81,10 @@ export class ExplainPanel {
 
     this.segment = el("span", { className: "value", testId: "explain-segment", text: "—" });
     this.u = el("span", { className: "value", testId: "explain-u", text: "—" });
-    this.hint = el("p", { className: "hint", text: "Move the pointer over the curve to inspect a segment." });
+    this.hint = el("p", { className: "hint", text: t("path:explain.hoverHint") });
     this.geometryBody = el("tbody");
     const geometry = el("table", { className: "geometry", testId: "explain-controls" }, [
-      el("caption", { text: "Geometry vector G" }),
+      el("caption", { text: t("path:explain.geometryCaption") }),
       this.geometryBody,
     ]);
     this.coefficientTable = el("table", { className: "coefficients", testId: "explain-coefficients" });
@@ -88,7 +93,7 @@ export class ExplainPanel {
 
     this.element = el("div", { className: "explain-panel", testId: "explain" }, [
       el("h2", { text: title }),
-      panelSection({ id: `${sectionPrefix}.matrix`, title: "Cardinal matrix form" }, [
+      panelSection({ id: `${sectionPrefix}.matrix`, title: t("path:explain.matrixSection") }, [
         el("p", { className: "formula", testId: "explain-formula" }, [
           el("span", { text: "P(u) = [u³ u² u 1] · M(τ) · " }),
           el("span", { className: "continued", text: "[P(i−1) P(i) P(i+1) P(i+2)]ᵀ" }),
@@ -96,9 +101,9 @@ export class ExplainPanel {
         this.matrixNote,
         this.matrixBlock,
       ]),
-      panelSection({ id: `${sectionPrefix}.segment`, title: "Segment under the pointer" }, [
+      panelSection({ id: `${sectionPrefix}.segment`, title: t("path:explain.segmentSection") }, [
         el("dl", { className: "readout" }, [
-          el("dt", { text: "Segment i" }),
+          el("dt", { text: t("path:explain.segmentLabel") }),
           el("dd", {}, [this.segment]),
           el("dt", { text: "u" }),
           el("dd", {}, [this.u]),
@@ -106,10 +111,10 @@ export class ExplainPanel {
         this.hint,
         this.detail,
       ]),
-      panelSection({ id: `${sectionPrefix}.tangents`, title: "What τ does to the tangents" }, [
+      panelSection({ id: `${sectionPrefix}.tangents`, title: t("path:explain.tangentsSection") }, [
         this.tangents.element,
       ]),
-      panelSection({ id: `${sectionPrefix}.phantoms`, title: "Why the end points are duplicated" }, [
+      panelSection({ id: `${sectionPrefix}.phantoms`, title: t("path:explain.phantomsSection") }, [
         this.phantoms.element,
       ]),
     ]);
@@ -151,7 +156,7 @@ export class ExplainPanel {
     const compared = scene.display.compareTensions;
     this.matrixNote.textContent =
       compared && compared.length > 0
-        ? `${note} The view overlays Cardinal curves at τ = ${compared.map((t) => formatNumber(t)).join(", ")}, faded, under the scene's own curve (bold); the segment readout follows the scene's own curve.`
+        ? t("path:explain.compared", { note, taus: compared.map((tau) => formatNumber(tau)).join(", ") })
         : note;
     this.matrixBlock.hidden = tau === undefined;
     if (tau === undefined) return;
@@ -177,7 +182,7 @@ export class ExplainPanel {
     }
     const i = hover.segment;
     const next = scene.path.closed ? (i + 1) % scene.path.points.length : i + 1;
-    this.segment.textContent = `${i} (from P${i} to P${next})`;
+    this.segment.textContent = t("path:explain.segmentValue", { index: i, next });
     this.segment.dataset.value = String(i);
     this.u.textContent = formatFixed(hover.u, 3);
     this.u.dataset.value = String(hover.u);
@@ -195,7 +200,7 @@ export class ExplainPanel {
 
     const dim = scene.path.dimension;
     this.coefficientTable.replaceChildren(
-      el("caption", { text: "Power form P(u) = a u³ + b u² + c u + d" }),
+      el("caption", { text: t("path:explain.powerForm") }),
       el("thead", {}, [
         el("tr", {}, [
           el("th"),

@@ -1,6 +1,26 @@
-/** Number formatting for the panels: a true minus sign, trailing zeros trimmed. */
+/**
+ * Number formatting for the panels, in the studio's language (i18n/index.ts): its
+ * Intl.NumberFormat's decimal separator and, for counts, its digit grouping; a true minus sign,
+ * trailing zeros trimmed. Measured values have no digit grouping: they are the numbers a
+ * student compares with (or copies into) their own program's output.
+ */
+import { currentLanguage } from "../i18n/index.js";
 
 const MINUS = "\u2212";
+
+/**
+ * The language's decimal separator, from its Intl.NumberFormat ("." in both en and zh-CN). The
+ * digits themselves come from toFixed / String: the exact decimal rounding the CLI's numbers use
+ * too (Intl rounds the shortest decimal form, which differs on ties such as 1.005).
+ */
+let decimalSeparator: string | undefined;
+function localized(text: string): string {
+  decimalSeparator ??=
+    new Intl.NumberFormat(currentLanguage()).formatToParts(1.5).find((part) => part.type === "decimal")
+      ?.value ?? ".";
+  const signed = text.startsWith("-") ? MINUS + text.slice(1) : text;
+  return decimalSeparator === "." ? signed : signed.replace(".", decimalSeparator);
+}
 
 /** `-0.3` -> `−0.3`; at most `decimals` decimals, no trailing zeros, never `−0`. */
 export function formatNumber(value: number, decimals = 4): string {
@@ -8,15 +28,21 @@ export function formatNumber(value: number, decimals = 4): string {
   const factor = 10 ** decimals;
   let rounded = Math.round(value * factor) / factor;
   if (Object.is(rounded, -0)) rounded = 0;
-  const text = String(rounded);
-  return text.startsWith("-") ? MINUS + text.slice(1) : text;
+  return localized(String(rounded));
 }
 
-/** A fixed number of decimals (u = 0.250), with a true minus sign. */
+/** A fixed number of decimals (u = 0.250), with a true minus sign, never `−0.000`. */
 export function formatFixed(value: number, decimals: number): string {
   let text = value.toFixed(decimals);
   if (/^-0\.?0*$/.test(text)) text = text.slice(1);
-  return text.startsWith("-") ? MINUS + text.slice(1) : text;
+  return localized(text);
+}
+
+let countFormat: Intl.NumberFormat | undefined;
+/** An integer count in the language's format (with its digit grouping: 12,345). */
+export function formatCount(value: number): string {
+  countFormat ??= new Intl.NumberFormat(currentLanguage(), { maximumFractionDigits: 0 });
+  return countFormat.format(value).replace("-", MINUS);
 }
 
 /** `(40, 120)` or `(3, 0, −2.121)`. */

@@ -1,5 +1,6 @@
 import { type CurveSpec, MAX_GRAIN, type PathDisplay, sampleCount, segmentCountFor } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
+import { t } from "../i18n/index.js";
 import { CURVE_TYPES, type CurveType, convertCurve } from "../state/curveConversion.js";
 import type { EditableScene } from "../state/editableScene.js";
 import {
@@ -34,11 +35,19 @@ type DisplayToggle =
   | "showLabels";
 
 const DISPLAY_TOGGLES: readonly { key: DisplayToggle; testId: string; label: string }[] = [
-  { key: "showControlPoints", testId: "show-control-points", label: "Control points" },
-  { key: "showSamples", testId: "show-samples", label: "Grain points" },
-  { key: "showControlPolygon", testId: "show-control-polygon", label: "Control polygon" },
-  { key: "showTangents", testId: "show-tangents", label: "Tangents" },
-  { key: "showLabels", testId: "show-labels", label: "Labels" },
+  {
+    key: "showControlPoints",
+    testId: "show-control-points",
+    label: t("path:parameters.toggles.showControlPoints"),
+  },
+  { key: "showSamples", testId: "show-samples", label: t("path:parameters.toggles.showSamples") },
+  {
+    key: "showControlPolygon",
+    testId: "show-control-polygon",
+    label: t("path:parameters.toggles.showControlPolygon"),
+  },
+  { key: "showTangents", testId: "show-tangents", label: t("path:parameters.toggles.showTangents") },
+  { key: "showLabels", testId: "show-labels", label: t("path:parameters.toggles.showLabels") },
 ];
 
 /**
@@ -88,30 +97,35 @@ export class ParameterPanel<S extends EditableScene> {
 
     this.title = new TextField({
       testId: "title",
-      label: "Title",
+      label: t("path:parameters.title"),
       maxLength: 200,
-      onInput: (value) => edit("Title", "title", (scene) => withTitle(scene, value)),
+      onInput: (value) => edit(t("path:parameters.title"), "title", (scene) => withTitle(scene, value)),
       onEnd: end,
     });
 
     this.curveType = new SelectField<CurveType>({
       testId: "curve-type",
-      label: "Curve type",
-      options: CURVE_TYPES.map(({ type, label }) => ({ value: type, label })),
+      label: t("path:parameters.curveType"),
+      options: CURVE_TYPES.map(({ type }) => ({
+        value: type,
+        label: t(`path:parameters.curveTypes.${type}`),
+      })),
       onChange: (type) => {
-        actions.edit("Curve type", (scene) => withCurve(scene, convertCurve(scene.path.curve, type)));
+        actions.edit(t("path:parameters.curveType"), (scene) =>
+          withCurve(scene, convertCurve(scene.path.curve, type)),
+        );
       },
     });
 
     this.tau = new SliderField({
       testId: "tau",
-      label: "Tension τ",
+      label: t("path:parameters.tau"),
       min: 0,
       max: 1,
       step: 0.01,
-      hint: "0: straight segments · 0.5: Catmull-Rom · 1: roundest",
+      hint: t("path:parameters.tauHint"),
       onInput: (value) =>
-        curveEdit(`Tension τ = ${formatNumber(value)}`, "tau", (curve) =>
+        curveEdit(t("path:parameters.tauEdit", { value: formatNumber(value) }), "tau", (curve) =>
           curve.type === "cardinal" ? { ...curve, tension: value } : curve,
         ),
       onEnd: end,
@@ -119,30 +133,40 @@ export class ParameterPanel<S extends EditableScene> {
 
     this.alpha = new SliderField({
       testId: "alpha",
-      label: "Knot exponent α",
+      label: t("path:parameters.alpha"),
       min: 0,
       max: 1,
       step: 0.01,
       onInput: (value) =>
-        curveEdit(`Alpha α = ${formatNumber(value)}`, "alpha", (curve) =>
+        curveEdit(t("path:parameters.alphaEdit", { value: formatNumber(value) }), "alpha", (curve) =>
           curve.type === "catmull-rom" ? { ...curve, alpha: value } : curve,
         ),
       onEnd: end,
     });
     this.alphaPresets = new SegmentedControl({
-      label: "Alpha presets",
+      label: t("path:parameters.alphaPresets"),
       options: [
-        { value: 0, label: "uniform", testId: "alpha-uniform", ariaLabel: "Alpha 0 (uniform)" },
+        {
+          value: 0,
+          label: t("path:parameters.alphaUniform"),
+          testId: "alpha-uniform",
+          ariaLabel: t("path:parameters.alphaUniformLabel"),
+        },
         {
           value: 0.5,
-          label: "centripetal",
+          label: t("path:parameters.alphaCentripetal"),
           testId: "alpha-centripetal",
-          ariaLabel: "Alpha 0.5 (centripetal)",
+          ariaLabel: t("path:parameters.alphaCentripetalLabel"),
         },
-        { value: 1, label: "chordal", testId: "alpha-chordal", ariaLabel: "Alpha 1 (chordal)" },
+        {
+          value: 1,
+          label: t("path:parameters.alphaChordal"),
+          testId: "alpha-chordal",
+          ariaLabel: t("path:parameters.alphaChordalLabel"),
+        },
       ],
       onSelect: (value) => {
-        actions.edit(`Alpha α = ${value}`, (scene) =>
+        actions.edit(t("path:parameters.alphaEdit", { value: formatNumber(value) }), (scene) =>
           withCurve(scene, { type: "catmull-rom", alpha: value }),
         );
       },
@@ -156,24 +180,26 @@ export class ParameterPanel<S extends EditableScene> {
         max: 1,
         step: 0.01,
         onInput: (value) =>
-          curveEdit(`${label} = ${formatNumber(value)}`, `kb-${key}`, (curve) =>
-            curve.type === "kochanek-bartels" ? { ...curve, [key]: value } : curve,
+          curveEdit(
+            t("path:parameters.kbEdit", { label, value: formatNumber(value) }),
+            `kb-${key}`,
+            (curve) => (curve.type === "kochanek-bartels" ? { ...curve, [key]: value } : curve),
           ),
         onEnd: end,
       });
     this.kb = {
-      tension: kbField("tension", "Tension T"),
-      continuity: kbField("continuity", "Continuity C"),
-      bias: kbField("bias", "Bias B"),
+      tension: kbField("tension", t("path:parameters.kbTension")),
+      continuity: kbField("continuity", t("path:parameters.kbContinuity")),
+      bias: kbField("bias", t("path:parameters.kbBias")),
     };
     const clearKeys = el("button", {
       className: "chip",
-      text: "Use these T, C, B for every key",
+      text: t("path:parameters.kbClearKeys"),
       testId: "kb-clear-keys",
       attrs: { type: "button" },
     });
     clearKeys.addEventListener("click", () => {
-      actions.edit("Kochanek-Bartels keys", (scene) => {
+      actions.edit(t("path:parameters.kbKeysEdit"), (scene) => {
         const curve = scene.path.curve;
         if (curve.type !== "kochanek-bartels") return scene;
         const { keys: _dropped, ...rest } = curve;
@@ -182,7 +208,7 @@ export class ParameterPanel<S extends EditableScene> {
     });
     this.kbKeysNote = el("div", { className: "note" }, [
       el("p", {
-        text: "This scene sets T, C, B per control point (curve.keys); the sliders apply once the per-key values are dropped.",
+        text: t("path:parameters.kbKeysNote"),
       }),
       clearKeys,
     ]);
@@ -203,33 +229,40 @@ export class ParameterPanel<S extends EditableScene> {
 
     this.grain = new SliderField({
       testId: "grain",
-      label: "Grain (points per segment)",
+      label: t("path:parameters.grain"),
       min: 1,
       max: 100,
       step: 1,
       numberMax: MAX_GRAIN,
-      onInput: (value) => edit(`Grain = ${value}`, "grain", (scene) => withPath(scene, { grain: value })),
+      onInput: (value) =>
+        edit(t("path:parameters.grainEdit", { value }), "grain", (scene) =>
+          withPath(scene, { grain: value }),
+        ),
       onEnd: end,
     });
     this.grainNote = el("p", { className: "hint", testId: "grain-note" });
 
     this.closed = new CheckboxField({
       testId: "closed",
-      label: "Closed path",
+      label: t("path:parameters.closed"),
       onChange: (closed) => {
-        if (!actions.edit(closed ? "Close path" : "Open path", (scene) => withPath(scene, { closed })))
+        if (
+          !actions.edit(closed ? t("path:parameters.closePath") : t("path:parameters.openPath"), (scene) =>
+            withPath(scene, { closed }),
+          )
+        )
           this.closed.setChecked(actions.store.scene.path.closed);
       },
     });
     this.endpoints = new SelectField<"duplicate" | "reflect">({
       testId: "endpoints",
-      label: "End points (open path)",
+      label: t("path:parameters.endpoints"),
       options: [
-        { value: "duplicate", label: "duplicate: P(−1) = P0 (course)" },
-        { value: "reflect", label: "reflect: P(−1) = 2P0 − P1" },
+        { value: "duplicate", label: t("path:parameters.endpointsDuplicate") },
+        { value: "reflect", label: t("path:parameters.endpointsReflect") },
       ],
       onChange: (endpoints) => {
-        actions.edit("End points", (scene) => withPath(scene, { endpoints }));
+        actions.edit(t("path:parameters.endpointsEdit"), (scene) => withPath(scene, { endpoints }));
       },
     });
 
@@ -248,9 +281,9 @@ export class ParameterPanel<S extends EditableScene> {
     );
     this.compare = new CheckboxField({
       testId: "compare-tensions",
-      label: `Compare tensions (τ = ${COMPARE_TAUS.join(", ")})`,
+      label: t("path:parameters.compare", { taus: COMPARE_TAUS.map((tau) => formatNumber(tau)).join(", ") }),
       onChange: (checked) => {
-        actions.edit("Compare tensions", (scene) =>
+        actions.edit(t("path:parameters.compareEdit"), (scene) =>
           withCompareTensions(scene, checked ? [...COMPARE_TAUS] : null),
         );
       },
@@ -259,12 +292,12 @@ export class ParameterPanel<S extends EditableScene> {
     if (grid) {
       this.gridShown = new CheckboxField({
         testId: "show-grid",
-        label: "Grid and axes (points snap to it)",
+        label: t("path:parameters.grid"),
         onChange: (checked) => grid.setEnabled(checked),
       });
       this.gridStep = new NumberField({
         testId: "grid-step",
-        label: "Grid step",
+        label: t("path:parameters.gridStep"),
         step: 1,
         onInput: (value) => grid.setStep(value),
         onEnd: () => {},
@@ -281,8 +314,10 @@ export class ParameterPanel<S extends EditableScene> {
           if (index === null) return true;
           const point = [...actions.store.scene.path.points[index]!];
           point[axis] = value;
-          return edit(`P${index}.${name} = ${formatNumber(value)}`, `point-${index}-${name}`, (scene) =>
-            withPointMoved(scene, index, point),
+          return edit(
+            t("path:parameters.pointEdit", { index, axis: name, value: formatNumber(value) }),
+            `point-${index}-${name}`,
+            (scene) => withPointMoved(scene, index, point),
           );
         },
         onEnd: end,
@@ -291,29 +326,29 @@ export class ParameterPanel<S extends EditableScene> {
     this.pointSummary = el("p", { className: "hint", testId: "point-summary" });
     this.deleteButton = el("button", {
       className: "button danger",
-      text: "Delete point",
+      text: t("path:parameters.deletePoint"),
       testId: "delete-point",
-      attrs: { type: "button", title: "Delete the selected control point (Delete / Backspace)" },
+      attrs: { type: "button", title: t("path:parameters.deletePointTitle") },
     });
     this.deleteButton.addEventListener("click", () => actions.deleteSelected());
 
     this.element = el("div", { className: "parameter-panel", testId: "parameters" }, [
-      el("h2", { text: "Parameters" }),
-      section("curve", "Curve", [
+      el("h2", { text: t("path:parameters.heading") }),
+      section("curve", t("path:parameters.sections.curve"), [
         this.curveType.element,
         this.groups.cardinal,
         this.groups["catmull-rom"],
         this.groups["kochanek-bartels"],
       ]),
-      section("sampling", "Sampling", [this.grain.element, this.grainNote]),
-      section("path", "Path", [this.closed.element, this.endpoints.element]),
-      section("display", "Display", [
+      section("sampling", t("path:parameters.sections.sampling"), [this.grain.element, this.grainNote]),
+      section("path", t("path:parameters.sections.path"), [this.closed.element, this.endpoints.element]),
+      section("display", t("path:parameters.sections.display"), [
         ...[...this.toggles.values()].map((t) => t.element),
         this.compare.element,
         this.gridShown?.element ?? null,
         this.gridStep?.element ?? null,
       ]),
-      section("point", "Control point", [
+      section("point", t("path:parameters.sections.point"), [
         this.pointSummary,
         el(
           "div",
@@ -322,7 +357,7 @@ export class ParameterPanel<S extends EditableScene> {
         ),
         this.deleteButton,
       ]),
-      section("scene", "Scene", [this.title.element]),
+      section("scene", t("path:parameters.sections.scene"), [this.title.element]),
     ]);
   }
 
@@ -349,7 +384,12 @@ export class ParameterPanel<S extends EditableScene> {
     this.grain.setValue(path.grain);
     const segments = segmentCountFor(path.points.length, path.closed);
     const samples = sampleCount(segments, path.grain, path.closed);
-    this.grainNote.textContent = `${segments} segments × ${path.grain} + ${path.closed ? 0 : 1} = ${samples} grain points`;
+    this.grainNote.textContent = t("path:parameters.grainNote", {
+      segments,
+      grain: path.grain,
+      end: path.closed ? 0 : 1,
+      samples,
+    });
     this.closed.setChecked(path.closed);
     this.endpoints.setValue(path.endpoints);
     this.endpoints.setDisabled(path.closed);
@@ -371,7 +411,7 @@ export class ParameterPanel<S extends EditableScene> {
     this.deleteButton.disabled = point === undefined;
     this.pointSummary.textContent =
       point === undefined
-        ? `${path.points.length} control points. Click one in the view to select it.`
-        : `P${selected} selected (of ${path.points.length} control points).`;
+        ? t("path:parameters.pointsNone", { count: path.points.length })
+        : t("path:parameters.pointSelected", { index: selected ?? 0, count: path.points.length });
   }
 }

@@ -1,1 +1,132 @@
-export const path = {} as const;
+/** The Path lab: its parameter panel, its Explain panel and figures, its hints and messages. */
+import { courseTerms } from "@animlab/core";
+import { capitalized } from "../../messages.js";
+
+const { grain, tension, controlPoint } = courseTerms;
+
+export const path = {
+  hint: "Click: add a point · Shift+click: insert · Drag: move · Delete: remove the selected point · ?: shortcuts",
+  view3dUnavailable: "The 3D view is unavailable: {{message}}",
+  manySamples: `{{shown}} ${grain.en} points are drawn; hide “${capitalized(grain.en)} points” if the view gets slow.`,
+  showTangents: "Show tangents",
+  hideTangents: "Hide tangents",
+  parameters: {
+    heading: "Parameters",
+    sections: {
+      curve: "Curve",
+      sampling: "Sampling",
+      path: "Path",
+      display: "Display",
+      point: capitalized(controlPoint.en),
+      scene: "Scene",
+    },
+    title: "Title",
+    curveType: "Curve type",
+    curveTypes: {
+      cardinal: "Cardinal (course matrix)",
+      "catmull-rom": "Catmull-Rom (alpha)",
+      "kochanek-bartels": "Kochanek-Bartels (TCB)",
+    },
+    tau: `${capitalized(tension.en)} τ`,
+    tauHint: "0: straight segments · 0.5: Catmull-Rom · 1: roundest",
+    tauEdit: `${capitalized(tension.en)} τ = {{value}}`,
+    alpha: "Knot exponent α",
+    alphaEdit: "Alpha α = {{value}}",
+    alphaPresets: "Alpha presets",
+    alphaUniform: "uniform",
+    alphaUniformLabel: "Alpha 0 (uniform)",
+    alphaCentripetal: "centripetal",
+    alphaCentripetalLabel: "Alpha 0.5 (centripetal)",
+    alphaChordal: "chordal",
+    alphaChordalLabel: "Alpha 1 (chordal)",
+    kbTension: "Tension T",
+    kbContinuity: "Continuity C",
+    kbBias: "Bias B",
+    kbEdit: "{{label}} = {{value}}",
+    kbClearKeys: "Use these T, C, B for every key",
+    kbKeysEdit: "Kochanek-Bartels keys",
+    kbKeysNote:
+      "This scene sets T, C, B per control point (curve.keys); the sliders apply once the per-key values are dropped.",
+    grain: `${capitalized(grain.en)} (points per segment)`,
+    grainEdit: `${capitalized(grain.en)} = {{value}}`,
+    grainNote: `{{segments}} segments × {{grain}} + {{end}} = {{samples}} ${grain.en} points`,
+    closed: "Closed path",
+    closePath: "Close path",
+    openPath: "Open path",
+    endpoints: "End points (open path)",
+    endpointsDuplicate: "duplicate: P(−1) = P0 (course)",
+    endpointsReflect: "reflect: P(−1) = 2P0 − P1",
+    endpointsEdit: "End points",
+    toggles: {
+      showControlPoints: `${capitalized(controlPoint.en)}s`,
+      showSamples: `${capitalized(grain.en)} points`,
+      showControlPolygon: "Control polygon",
+      showTangents: "Tangents",
+      showLabels: "Labels",
+    },
+    compare: `Compare ${tension.en}s (τ = {{taus}})`,
+    compareEdit: `Compare ${tension.en}s`,
+    grid: "Grid and axes (points snap to it)",
+    gridStep: "Grid step",
+    pointEdit: "P{{index}}.{{axis}} = {{value}}",
+    deletePoint: "Delete point",
+    deletePointTitle: "Delete the selected control point (Delete / Backspace)",
+    pointsNone_one: "{{count}} control point. Click one in the view to select it.",
+    pointsNone_other: "{{count}} control points. Click one in the view to select it.",
+    pointSelected_one: "P{{index}} selected (of {{count}} control point).",
+    pointSelected_other: "P{{index}} selected (of {{count}} control points).",
+  },
+  explain: {
+    heading: "Explain",
+    matrixSection: "Cardinal matrix form",
+    segmentSection: "Segment under the pointer",
+    tangentsSection: "What τ does to the tangents",
+    phantomsSection: "Why the end points are duplicated",
+    segmentLabel: "Segment i",
+    hoverHint: "Move the pointer over the curve to inspect a segment.",
+    geometryCaption: "Geometry vector G",
+    powerForm: "Power form P(u) = a u³ + b u² + c u + d",
+    segmentValue: "{{index}} (from P{{index}} to P{{next}})",
+    compared:
+      "{{note}} The view overlays Cardinal curves at τ = {{taus}}, faded, under the scene's own curve (bold); the segment readout follows the scene's own curve.",
+    cardinal: "Cardinal spline, τ = {{tau}}.",
+    catmullRomNoMatrix:
+      "Catmull-Rom with α = {{alpha}} has no single basis matrix: its tangents depend on the distances between the control points. With α = 0 (uniform) it is M(0.5).",
+    catmullRomUniform: "Uniform Catmull-Rom (α = 0) is the Cardinal spline with τ = 0.5.",
+    kbNoMatrix:
+      "Kochanek-Bartels with continuity or bias ≠ 0 (or per-key values) has no single Cardinal matrix: the tangents in and out of each key differ.",
+    kbCardinal: "Kochanek-Bartels with C = B = 0 is the Cardinal spline with τ = (1 − T) / 2 = {{tau}}.",
+    wrapped: "P({{raw}}) = P{{index}} (wrapped: closed path)",
+    reflectedFirst: "P(−1) = 2·P0 − P1 (reflected)",
+    duplicatedFirst: "P(−1) = P0 (duplicated)",
+    reflectedLast: "P({{n}}) = 2·P{{last}} − P{{before}} (reflected)",
+    duplicatedLast: "P({{n}}) = P{{last}} (duplicated)",
+    phantomFigure: "The curve with and without phantom points",
+    phantomNeeds: "Segment i needs P(i−1) … P(i+2). ",
+    phantomWithout: " without phantom points the curve runs from P1 to P(n−2) only; ",
+    phantomEnds: " the phantom points ◇ P(−1) and P(n) give the first and last segments.",
+    phantomClosed:
+      "A closed path has no phantom points: its indices wrap around (P(−1) = P(n−1), P(n) = P0), so every segment has its four points.",
+    phantomReflected:
+      "Reflected: P(−1) = 2·P0 − P1 and P({{n}}) = 2·P{{last}} − P{{before}}, so the end tangents are 2τ(P1 − P0) and 2τ(P{{last}} − P{{before}}).",
+    phantomDuplicated:
+      "Duplicated (the course's jd[0] = x[0], jd[np+1] = x[np−1]): P(−1) = P0 and P({{n}}) = P{{last}}, so the curve starts along P0→P1 with tangent τ(P1 − P0).",
+    phantomNoInner:
+      " With {{n}} points there is no segment whose four points all exist: without phantom points there would be no curve at all.",
+    tangentFigure: `Tangents at the ${controlPoint.en}s`,
+    tangentsInView: "Draw the tangents in the view too",
+    tangentArrows:
+      "The arrows are the full tangents dP/du. In the view the same lines are drawn a third as long on each side (the Bézier handles P ± P′/3).",
+    tangentClosed: "The path is closed: the indices wrap around.",
+    tangentReflected: "At the ends the reflected phantom points give 2τ(P1 − P0).",
+    tangentDuplicated: "At the ends the duplicated phantom points give τ(P1 − P0).",
+    tangentNoTauCatmullRom:
+      "The tangent dP/du leaving each control point (this curve type has no single τ: its tangents also depend on the distances between the points).",
+    tangentNoTauKb:
+      "The tangent dP/du leaving each control point (this curve type has no single τ: its tangents also depend on continuity and bias).",
+    tangentFormula:
+      "P′(i) = τ (P(i+1) − P(i−1)), τ = {{tau}}: a larger τ gives longer tangents and a rounder curve. {{ends}}",
+    tangentsListed: "{{shown}} of {{count}} control points listed",
+    tangentsListedEvery: "{{shown}} of {{count}} control points listed (every {{stride}}th)",
+  },
+} as const;
