@@ -17,6 +17,10 @@ export interface CourseTerm {
   readonly symbol?: string;
 }
 
+/**
+ * The course's terms by key: each with its English words, its 简体中文 as the guide writes it, and
+ * its symbol where the guide gives one (τ, u, A(u), P_ijk, …).
+ */
 export const courseTerms = {
   // Path curves (路径控制曲线, guide §2.1, §3.1)
   pathCurve: { en: "path curve", zh: "路径控制曲线" },
