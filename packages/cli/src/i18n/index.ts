@@ -31,6 +31,8 @@ import type { Messages } from "./messages.js";
 
 /** The English catalogs: the source of the message keys. */
 export const enCatalogs = { ...en };
+/** A namespace of the catalogs. */
+export type Namespace = keyof typeof enCatalogs;
 /** The 简体中文 catalogs: same namespaces, same keys. */
 export const zhCatalogs: { readonly [N in keyof typeof enCatalogs]: Messages<(typeof enCatalogs)[N]> } = {
   ...zhCN,
@@ -61,7 +63,7 @@ i18n.services.formatter?.add("number", (value: number, lng: string | undefined) 
 );
 
 /** Translates a message key (`"namespace:key.path"`, or a `messages` key without a namespace). */
-export const t: TFunction = i18n.t.bind(i18n);
+export const t: TFunction<Namespace[]> = i18n.t.bind(i18n);
 
 /** The language the CLI speaks now. */
 export function currentLanguage(): Language {

@@ -7,9 +7,9 @@ export const help = {
   program: {
     description: "Render, sample and validate animlab scene files.",
     lang: "language of messages and help: en or zh-CN (default: from LC_ALL, LC_MESSAGES or LANG; zh_CN.UTF-8 and other zh locales are zh-CN, anything else en)",
-    version: "print the version number",
+    version: "output the version number",
     help: "display help for command",
-    helpCommand: "display help for a command",
+    helpCommand: "display help for command",
   },
   headings: {
     usage: "Usage:",

@@ -17,7 +17,7 @@ export const messages = {
     invalidSceneMore_other: " (and {{count, number}} more)",
     issue: "{{path}}: {{detail}}",
     issueDocument: "{{detail}}",
-    input: "{{detail}}",
+    input: "{{field}} must be {{allowed}}; got {{value}}",
     option: "{{option}}: {{detail}}",
   },
   file: {

@@ -31,7 +31,7 @@ export const help: Messages<typeof en.help> = {
     unknownOption: "错误：未知选项 '{{flag}}'",
     unknownCommand: "错误：未知命令 '{{name}}'",
     didYouMean_one: "（你是不是想用 {{candidates}}？）",
-    didYouMean_other: "（你是不是想用 {{candidates}} 之一？）",
+    didYouMean_other: "（你是不是想用 {{candidates}}？）",
     missingArgument: "错误：缺少必需的参数 '{{name}}'",
     optionMissingArgument: "错误：选项 '{{flags}}' 缺少取值",
     missingMandatoryOptionValue: "错误：未给出必需的选项 '{{flags}}'",

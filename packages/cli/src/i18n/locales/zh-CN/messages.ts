@@ -19,7 +19,7 @@ export const messages: Messages<typeof en.messages> = {
     invalidSceneMore_other: "（另有 {{count, number}} 个问题）",
     issue: "字段 {{path}}：{{detail}}",
     issueDocument: "{{detail}}",
-    input: "输入不合要求：{{detail}}",
+    input: "{{field}} 必须是 {{allowed}}；实际为 {{value}}",
     option: "{{option}}：{{detail}}",
   },
   file: {
