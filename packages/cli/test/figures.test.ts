@@ -186,12 +186,17 @@ describe("animlab figures", () => {
     ])
       expect(report).toContain(` ${field} |`);
     const headings = [...report.matchAll(/^## (.+)$/gm)].map((m) => m[1]);
+    // The course guide's parts (§4 文档要求): overall design, module design, other documents, sources.
     expect(headings).toEqual([
-      "1 总体设计 Overall design",
-      "2 模块设计 Module design",
-      "3 测试 Tests",
-      "4 小结 Summary",
+      "1 总体设计报告 Overall design report",
+      "2 模块设计报告 Module design report",
+      "3 其他设计开发文档 Other design documents",
+      "4 源代码文件 Source files",
     ]);
+    const subheadings = [...report.matchAll(/^### (\d\.\d) (.+)$/gm)].map((m) => m[2]);
+    expect(subheadings).toContain("组内分工 Division of work in the group");
+    for (const part of ["测试报告 Test report", "开发体会 Development notes", "小结 Summary"])
+      expect(subheadings).toContain(part);
     const images = [...report.matchAll(/!\[[^\]]*\]\(([^)]+)\)/g)].map((m) => m[1]!);
     expect(images.sort()).toEqual([...PICTURES.map((p) => `${p}.png`), ...Object.keys(GIFS)].sort());
     for (const image of images) expect(existsSync(join(first, image))).toBe(true);

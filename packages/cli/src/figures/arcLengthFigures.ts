@@ -13,9 +13,10 @@ import {
   type SpeedProfileSpec,
   speedSeries,
 } from "@animlab/core";
-import { type AnimationSettings, findSceneAnimation } from "@animlab/core/animation";
+import { type AnimationSettings, drawingFrameSource, type FrameSource } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
 import { type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
+import { type FiguresMessages, translateCoreTexts } from "./locales/index.js";
 
 /** The car GIF: 8 frames per second over the scene's duration at this size. */
 export const CAR_GIF = { fps: 8, width: 480, height: 360 } as const;
@@ -31,28 +32,27 @@ export function carGifFrames(scene: MotionScene): number {
 }
 
 /** Lab 4, arc length: uniform u against arc length, s/v/a of each profile, the car, the error table. */
-export function arcLengthSection(examples: string): FigureSection {
+export function arcLengthSection(examples: string, m: FiguresMessages): FigureSection {
   const uniform = readExample(examples, "motion-uniform-vs-arclength.json", "motion");
   const car = readExample(examples, "motion-car-road.json", "motion");
   const drawn = readExample(examples, "motion-velocity-curve.json", "motion");
   const flight = readExample(examples, "motion-flight-3d.json", "motion");
   const drawnProfile = drawn.motion.profile;
   const profiles: { name: string; label: string; profile: SpeedProfileSpec }[] = [
-    { name: "constant", label: "constant speed", profile: { type: "constant" } },
-    { name: "sine", label: "sine ease in / ease out", profile: { type: "sine" } },
+    { name: "constant", label: m.arclength.profileConstant, profile: { type: "constant" } },
+    { name: "sine", label: m.arclength.profileSine, profile: { type: "sine" } },
     {
       name: "sine-cruise",
-      label: "sine ease with cruise (0.2, 0.8)",
+      label: m.arclength.profileSineCruise,
       profile: { type: "sine-cruise", easeIn: 0.2, easeOut: 0.8 },
     },
     {
       name: "accelerate-cruise-decelerate",
-      label: "accelerate, cruise, decelerate (0.25, 0.75)",
+      label: m.arclength.profileAccelerate,
       profile: { type: "accelerate-cruise-decelerate", accelerateUntil: 0.25, decelerateFrom: 0.75 },
     },
-    { name: "velocity-curve", label: "drawn distance–time curve", profile: drawnProfile },
+    { name: "velocity-curve", label: m.arclength.profileDrawn, profile: drawnProfile },
   ];
-  const carAnimation = findSceneAnimation(car, "motion");
   const settings: AnimationSettings = {
     width: CAR_GIF.width,
     height: CAR_GIF.height,
@@ -62,69 +62,95 @@ export function arcLengthSection(examples: string): FigureSection {
   };
   return {
     id: "arclength",
-    title: "Arc-length parameterization and speed control",
-    reportTitle: "路径曲线弧长参数化 Arc-length parameterization",
-    discuss: [
-      "Why equal steps of the curve parameter u are not equal distances (the markers bunch where the curve is slow in u).",
-      "How s = A(u) is integrated (adaptive Gauss–Legendre) and inverted (bisection or Newton), with the corrected signs of the course's formulas.",
-      "What each speed profile does to s(t), v(t) and a(t), and how large the arc-length errors are.",
-    ],
+    title: m.arclength.title,
+    reportTitle: m.arclength.reportTitle,
+    discuss: m.arclength.discuss,
     figures: [
       {
         kind: "picture",
         name: "arclength/uniform-vs-arclength",
-        title: uniform.title,
-        caption: `${uniform.title}: on the same path, ${uniform.display.markerCount} markers at equal steps of u (orange rings) and the object at ${uniform.display.markerCount} equal time steps at constant speed, which are equal arc-length steps (blue dots).`,
-        draw: () => motionSceneDrawing(uniform),
+        title: m.sceneTitle(uniform.title),
+        caption: m.arclength.uniformCaption(m.sceneTitle(uniform.title), String(uniform.display.markerCount)),
+        draw: () => translateCoreTexts(motionSceneDrawing(uniform), m),
       },
       {
         kind: "picture",
         name: "arclength/arc-length-function",
-        title: "The arc length A(u) against the curve parameter u",
-        caption: `${uniform.title}: the arc length A(U) from the start against the global curve parameter U = i + u (segment i), from animlab's adaptive Gauss–Legendre integral, with the straight line A = L·U/n that equal steps of u would need. Where A is steeper than the line, a step of u covers more distance.`,
-        draw: () => arcLengthFunctionPlot(uniform),
+        title: m.arclength.functionTitle,
+        caption: m.arclength.functionCaption(m.sceneTitle(uniform.title)),
+        draw: () => arcLengthFunctionPlot(uniform, m),
       },
       ...profiles.map(({ name, label, profile }) => ({
         kind: "picture" as const,
         name: `arclength/speed-${name}`,
-        title: `s(t), v(t), a(t): ${label}`,
-        caption: `Speed profile “${label}” on the car's road (${car.motion.duration} s): distance s(t), speed v(t) and acceleration a(t), from the motion computed by animlab (${PLOT_SAMPLES} samples).`,
-        draw: () => speedPlots({ ...car, motion: { ...car.motion, profile } }, label),
+        title: m.arclength.speedTitle(label),
+        caption: m.arclength.speedCaption(label, String(car.motion.duration), String(PLOT_SAMPLES)),
+        draw: () => speedPlots({ ...car, motion: { ...car.motion, profile } }, label, m),
       })),
       {
         kind: "animation",
         name: "arclength/car",
-        title: car.title,
-        caption: `${car.title}: the car animation, ${car.motion.duration} s at ${CAR_GIF.fps} fps (${CAR_GIF.width} × ${CAR_GIF.height} px).`,
+        title: m.sceneTitle(car.title),
+        caption: m.arclength.carCaption(
+          m.sceneTitle(car.title),
+          String(car.motion.duration),
+          String(CAR_GIF.fps),
+          String(CAR_GIF.width),
+          String(CAR_GIF.height),
+        ),
         frameCount: carGifFrames(car),
-        source: () => carAnimation.create(car, settings),
+        source: () => motionFrameSource(car, settings, m),
       },
     ],
-    tables: [arcLengthErrorTable([car, uniform, drawn, flight])],
+    tables: [arcLengthErrorTable([car, uniform, drawn, flight], m)],
   };
 }
 
+/**
+ * A motion scene's animation as core's motionAnimation draws it (the motion built once, one view
+ * fitted at time 0, content time over the scene's duration), with core's legend texts in the
+ * catalog's language.
+ */
+export function motionFrameSource(
+  scene: MotionScene,
+  settings: AnimationSettings,
+  m: FiguresMessages,
+): FrameSource {
+  const sized: MotionScene = {
+    ...scene,
+    display: { ...scene.display, width: settings.width, height: settings.height },
+  };
+  const built = buildSceneMotion(sized);
+  const { view } = motionSceneDrawing(sized, { built, time: 0 });
+  const timeScale = scene.motion.duration / settings.duration;
+  return drawingFrameSource({
+    settings,
+    title: m.sceneTitle(scene.title),
+    draw: (time) => translateCoreTexts(motionSceneDrawing(sized, { built, view, time: time * timeScale }), m),
+  });
+}
+
 /** s(t), v(t), a(t) of a motion, sampled from core's Motion (real units). */
-function speedPlots(scene: MotionScene, label: string) {
+export function speedPlots(scene: MotionScene, label: string, m: FiguresMessages) {
   const series = speedSeries(buildSceneMotion(scene).motion, PLOT_SAMPLES);
   const plot = (title: string, yLabel: string, values: Float64Array): PlotSpec => ({
     title,
-    xLabel: "t (s)",
+    xLabel: m.arclength.axisTime,
     yLabel,
     series: [{ x: series.times, y: values }],
   });
   return plotDrawing(
     [
-      plot(`s(t): distance along the path — ${label}`, "s (units)", series.distance),
-      plot("v(t): speed", "v (units/s)", series.speed),
-      plot("a(t): acceleration", "a (units/s²)", series.acceleration),
+      plot(m.arclength.plotDistance(label), m.arclength.axisDistance, series.distance),
+      plot(m.arclength.plotSpeed, m.arclength.axisSpeed, series.speed),
+      plot(m.arclength.plotAcceleration, m.arclength.axisAcceleration, series.acceleration),
     ],
     { width: 640, panelHeight: 190 },
   );
 }
 
 /** A(U) against U = i + u for a motion's path, beside the line a uniform parameterization would be. */
-function arcLengthFunctionPlot(scene: MotionScene) {
+function arcLengthFunctionPlot(scene: MotionScene, m: FiguresMessages) {
   const arc = new ArcLengthParameterization(buildPathCurve(scene.path));
   const samples = arcLengthSamples(arc, 64);
   const u: number[] = [];
@@ -137,15 +163,15 @@ function arcLengthFunctionPlot(scene: MotionScene) {
   return plotDrawing(
     [
       {
-        title: "A(U): arc length against the curve parameter",
-        xLabel: `U = i + u (segment i of ${n})`,
-        yLabel: "A (units)",
+        title: m.arclength.functionPlotTitle,
+        xLabel: m.arclength.functionAxisU(String(n)),
+        yLabel: m.arclength.functionAxisA,
         series: [
-          { x: u, y: a, label: "A(U), adaptive Gauss–Legendre" },
+          { x: u, y: a, label: m.arclength.functionSeries },
           {
             x: [0, n],
             y: [0, arc.totalLength],
-            label: "L·U / n (if u were arc length)",
+            label: m.arclength.functionLine,
             dash: "6 4",
             color: "#9a9a9a",
           },
@@ -157,7 +183,11 @@ function arcLengthFunctionPlot(scene: MotionScene) {
 }
 
 /** Per path: L, its error estimate, chord tables against L, and max |A(u(s)) − s| per inversion mode. */
-function arcLengthErrorTable(scenes: MotionScene[]): FigureTable {
+export function arcLengthErrorTable(
+  scenes: MotionScene[],
+  m: FiguresMessages,
+  id = "arclength-error",
+): FigureTable {
   const location: CurveLocation = { segment: 0, u: 0 };
   const rows = scenes.map((scene) => {
     const curve = buildPathCurve(scene.path);
@@ -176,18 +206,22 @@ function arcLengthErrorTable(scenes: MotionScene[]): FigureTable {
       }
       return formatNumber(worst / L, 3);
     });
-    return [scene.title, formatNumber(L, 7), formatNumber(arc.lengthError, 3), ...chords, ...inversion];
+    return [
+      m.sceneTitle(scene.title),
+      formatNumber(L, 7),
+      formatNumber(arc.lengthError, 3),
+      ...chords,
+      ...inversion,
+    ];
   });
   return {
-    id: "arclength-error",
-    title: "Arc-length error",
-    caption: `For each example path: the length L = A(1) by adaptive Gauss–Legendre quadrature and its error estimate; the relative error (L − L_table) / L of a chord table (a polyline of ${CHORD_TABLES.join(", ")} chords per segment), and the largest |A(u(s)) − s| / L over ${INVERSION_CHECKS} evenly spaced s by each inversion of u = A⁻¹(s).`,
+    id,
+    title: m.arclength.errorTitle,
+    caption: m.arclength.errorCaption(CHORD_TABLES.join(", "), String(INVERSION_CHECKS)),
     header: [
-      "path",
-      "L (adaptive GL)",
-      "error estimate of L",
-      ...CHORD_TABLES.map((n) => `chord table, ${n}/segment: (L − L_n) / L`),
-      ...INVERSION_MODES.map((mode) => `max |A(u(s)) − s| / L, ${mode}`),
+      ...m.arclength.errorHeaderStart,
+      ...CHORD_TABLES.map((n) => m.arclength.errorHeaderChord(String(n))),
+      ...INVERSION_MODES.map((mode) => m.arclength.errorHeaderInversion(mode)),
     ],
     rows,
   };

@@ -6,10 +6,11 @@ import { readExample } from "./examples.js";
 import { type FfdLineModel, ffdLineModel, ffdLinePicture } from "./ffdLineDrawing.js";
 import { type Figure, type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
+import type { FiguresMessages } from "./locales/index.js";
 
 export const FFD_EXAMPLES = [
-  { file: "ffd-twisting-rod.json", name: "twisting-rod", label: "Twisting rod" },
-  { file: "ffd-teapot-squash.json", name: "teapot", label: "Teapot" },
+  { file: "ffd-twisting-rod.json", name: "twisting-rod", label: "exampleTwistingRod" },
+  { file: "ffd-teapot-squash.json", name: "teapot", label: "exampleTeapot" },
 ] as const;
 
 const PANEL = { width: 420, height: 360 };
@@ -36,32 +37,63 @@ function fitTimes(duration: number): number[] {
 }
 
 /** Lab 3, free-form deformation: lattice and mesh before and after, the GIF, local coordinates. */
-export function ffdSection(examples: string): FigureSection {
+export function ffdSection(examples: string, m: FiguresMessages): FigureSection {
   const figures: Figure[] = [];
   const tables: FigureTable[] = [];
-  const models = new Map<string, FfdModel>();
-  const modelOf = (file: string, scene: FfdScene) => {
-    let model = models.get(file);
-    if (!model) {
-      model = ffdModel(scene, join(examples, file));
-      models.set(file, model);
-    }
-    return model;
-  };
   for (const { file, name, label } of FFD_EXAMPLES) {
     const scene = readExample(examples, file, "ffd");
-    const [l, m, n] = scene.lattice.divisions;
-    const camera = scene.display.camera;
-    const end = scene.animation.duration;
-    const lattice = `${l + 1} × ${m + 1} × ${n + 1}`;
-    figures.push({
+    const part = ffdFigures(`ffd/${name}`, m.ffd[label], scene, join(examples, file), m, m.ffd.gifCaption);
+    figures.push(...part.figures);
+    tables.push(part.table);
+  }
+  return {
+    id: "ffd",
+    title: m.ffd.title,
+    reportTitle: m.ffd.reportTitle,
+    discuss: m.ffd.discuss,
+    figures,
+    tables,
+  };
+}
+
+/**
+ * One FFD scene's figures: lattice and mesh before and after (`<name>-before-after`), the GIF
+ * (`<name>`) and the local-coordinate table (id `ffd-<last part of name>-local`). The mesh is
+ * read (relative to `sceneFile`) once, when the first of them is built.
+ */
+export function ffdFigures(
+  name: string,
+  label: string,
+  scene: FfdScene,
+  sceneFile: string,
+  m: FiguresMessages,
+  gifCaption: (title: string, end: string, fps: string) => string,
+): { figures: Figure[]; table: FigureTable } {
+  let cached: FfdModel | undefined;
+  const model = () => {
+    cached ??= ffdModel(scene, sceneFile);
+    return cached;
+  };
+  const [l, mm, n] = scene.lattice.divisions;
+  const camera = scene.display.camera;
+  const end = scene.animation.duration;
+  const lattice = `${l + 1} × ${mm + 1} × ${n + 1}`;
+  const title = m.sceneTitle(scene.title);
+  const figures: Figure[] = [
+    {
       kind: "picture",
-      name: `ffd/${name}-before-after`,
-      title: `${label}: lattice and mesh before and after`,
-      caption: `${scene.title}: the ${lattice} ${scene.lattice.basis === "bernstein" ? "Bernstein" : "B-spline"} lattice (red) and the mesh's wire edges (blue) at rest (t = 0) and deformed (t = ${end} s), orthographic view from azimuth ${camera.azimuth}°, elevation ${camera.elevation}°.`,
+      name: `${name}-before-after`,
+      title: m.ffd.beforeAfterTitle(label),
+      caption: m.ffd.beforeAfterCaption(
+        title,
+        lattice,
+        scene.lattice.basis === "bernstein" ? m.ffd.bernstein : m.ffd.bspline,
+        String(end),
+        String(camera.azimuth),
+        String(camera.elevation),
+      ),
       draw: () => {
-        const model = modelOf(file, scene);
-        const states = [model.stateAt(0), model.stateAt(end)];
+        const states = [model().stateAt(0), model().stateAt(end)];
         const view = ffdFitView(
           states.flatMap((s) => [s.controlPoints, s.positions]),
           camera,
@@ -70,51 +102,49 @@ export function ffdSection(examples: string): FigureSection {
         );
         return panelGrid(
           states.map((state, index) => ({
-            drawing: ffdLinePicture(model, state, PANEL, { view }),
-            caption: index === 0 ? "before (t = 0)" : `after (t = ${end} s)`,
+            drawing: ffdLinePicture(model(), state, PANEL, { view }),
+            caption: index === 0 ? m.ffd.before : m.ffd.after(String(end)),
           })),
         );
       },
-    });
-    figures.push({
+    },
+    {
       kind: "animation",
-      name: `ffd/${name}`,
-      title: `${label}: the FFD animation`,
-      caption: `${scene.title}: the example animation, ${end} s at ${FFD_GIF_FPS} fps; the lattice moves and the mesh follows.`,
+      name,
+      title: m.ffd.gifTitle(label),
+      caption: gifCaption(title, String(end), String(FFD_GIF_FPS)),
       frameCount: ffdGifFrames(scene),
       source: () => {
-        const model = modelOf(file, scene);
         const all = fitTimes(end).flatMap((t) => {
-          const state = model.stateAt(t);
+          const state = model().stateAt(t);
           return [state.controlPoints, state.positions];
         });
         const view = ffdFitView(all, camera, CLIP.width, CLIP.height);
         return drawingFrameSource({
           settings: { ...CLIP, fps: FFD_GIF_FPS, duration: end, loop: false },
-          title: `${label}: the FFD animation`,
+          title: m.ffd.gifTitle(label),
           draw: (time) =>
-            ffdLinePicture(model, model.stateAt(time), CLIP, { view, caption: `t = ${time.toFixed(2)} s` }),
+            ffdLinePicture(model(), model().stateAt(time), CLIP, {
+              view,
+              caption: m.ffd.frameCaption(time.toFixed(2)),
+            }),
         });
       },
-    });
-    tables.push(localCoordinateTable(name, label, modelOf(file, scene), end));
-  }
-  return {
-    id: "ffd",
-    title: "Free-form deformation",
-    reportTitle: "三维 Free Form Deformation (FFD)",
-    discuss: [
-      "How the local coordinates (s, t, u) of a vertex are found from the lattice frame X0 + sS + tT + uU.",
-      "How a deformed vertex is the Bernstein-weighted sum of the moved control points, and why a vertex with s, t, u in [0, 1] stays inside their convex hull.",
-      "How the animation is designed (which control points move, and when).",
-    ],
-    figures,
-    tables,
-  };
+    },
+  ];
+  const tableName = name.slice(name.lastIndexOf("/") + 1);
+  return { figures, table: localCoordinateTable(tableName, label, model, end, m) };
 }
 
 /** (s, t, u) of a few vertices spread over the mesh, with their rest and deformed positions. */
-function localCoordinateTable(name: string, label: string, model: FfdModel, end: number): FigureTable {
+function localCoordinateTable(
+  name: string,
+  label: string,
+  modelOf: () => FfdModel,
+  end: number,
+  m: FiguresMessages,
+): FigureTable {
+  const model = modelOf();
   const { mesh } = model;
   const count = mesh.positions.length / 3;
   const binding = model.animation.ffd.bind(mesh.positions);
@@ -128,9 +158,9 @@ function localCoordinateTable(name: string, label: string, model: FfdModel, end:
   }
   return {
     id: `ffd-${name}-local`,
-    title: `${label}: local coordinates of ${TABLE_VERTICES} vertices`,
-    caption: `${label} (${count} vertices): the rest position X, the local coordinates (s, t, u) with X = X0 + sS + tT + uU, and the deformed position at t = ${end} s.`,
-    header: ["vertex", "rest X (x, y, z)", "(s, t, u)", `deformed at t = ${end} s`],
+    title: m.ffd.localTitle(label, String(TABLE_VERTICES)),
+    caption: m.ffd.localCaption(label, String(count), String(end)),
+    header: m.ffd.localHeader(String(end)),
     rows,
   };
 }

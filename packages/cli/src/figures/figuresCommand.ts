@@ -1,6 +1,6 @@
 import { existsSync, mkdirSync, readdirSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
 import { basename, dirname, join, relative, resolve } from "node:path";
-import { drawingToSvg } from "@animlab/core";
+import { drawingToSvg, type Language } from "@animlab/core";
 import { gifWriter } from "../animation/gifWriter.js";
 import { type ProgressMode, progressReporter } from "../animation/progress.js";
 import { runOnWorkers } from "../batch/workerQueue.js";
@@ -11,9 +11,11 @@ import { examplesDirectory } from "./examples.js";
 import { ffdSection } from "./ffdFigures.js";
 import { type Figure, type FigureSection, figureFiles, figureWork } from "./figureSet.js";
 import { indexHtml } from "./indexHtml.js";
+import { FIGURES_CATALOGS, figuresLanguage } from "./locales/index.js";
 import { morphSection } from "./morphFigures.js";
 import { pathSection } from "./pathFigures.js";
 import { reportMarkdown } from "./reportMarkdown.js";
+import { readStudentScenes, withStudentScenes } from "./sceneFigures.js";
 
 export interface FiguresOptions {
   out: string;
@@ -32,9 +34,24 @@ export interface FiguresResult {
   files: string[];
 }
 
-/** Every section of the set, built from the examples in `examples` (nothing is rendered yet). */
-export function figureSections(examples: string): FigureSection[] {
-  return [pathSection(examples), morphSection(examples), ffdSection(examples), arcLengthSection(examples)];
+/**
+ * Every section of the set in `language`, built from the examples in `examples`, with the
+ * student's scene files joined (nothing is rendered yet).
+ */
+export function figureSections(
+  examples: string,
+  language: Language = "en",
+  scenes: readonly string[] = [],
+): FigureSection[] {
+  const m = FIGURES_CATALOGS[language];
+  const students = readStudentScenes(scenes);
+  const sections = [
+    pathSection(examples, m),
+    morphSection(examples, m),
+    ffdSection(examples, m),
+    arcLengthSection(examples, m),
+  ];
+  return students.length > 0 ? withStudentScenes(sections, students, m) : sections;
 }
 
 /** Every file the set writes, relative to the output directory, in index order. */
@@ -65,11 +82,9 @@ export async function figuresCommand(
       EXIT_BAD_INPUT,
     );
   }
-  if ((options.scenes ?? []).length > 0)
-    throw new CliError(`--scene ${options.scenes![0]}: not available yet in this build`, EXIT_BAD_INPUT);
-  if (options.lang !== undefined && options.lang !== "en")
-    throw new CliError(`--lang ${options.lang}: not available yet in this build (en only)`, EXIT_BAD_INPUT);
-  const sections = figureSections(examplesDirectory());
+  const language = figuresLanguage(options.lang);
+  const scenes = (options.scenes ?? []).map((file) => resolve(file));
+  const sections = figureSections(examplesDirectory(), language, options.scenes ?? []);
   const files = figureSetFiles(sections);
   const figures = sections.flatMap((s) => s.figures);
   if (!empty) checkTargets(out, files);
@@ -94,6 +109,7 @@ export async function figuresCommand(
     if (workers > 1) {
       await writeFiguresOnWorkers(
         figures,
+        { language, scenes },
         temporary,
         workers,
         () => progress.update(++done),
@@ -107,8 +123,8 @@ export async function figuresCommand(
         });
       }
     }
-    writeFileSync(join(temporary, "index.html"), indexHtml(sections, files));
-    writeFileSync(join(temporary, "report.md"), reportMarkdown(sections));
+    writeFileSync(join(temporary, "index.html"), indexHtml(sections, files, FIGURES_CATALOGS[language]));
+    writeFileSync(join(temporary, "report.md"), reportMarkdown(sections, { language }));
     await checkInterrupt();
     commit(temporary, out, files, empty);
   } catch (error) {
@@ -130,6 +146,7 @@ export async function figuresCommand(
  */
 async function writeFiguresOnWorkers(
   figures: readonly Figure[],
+  set: { language: Language; scenes: string[] },
   directory: string,
   count: number,
   step: () => void,
@@ -146,7 +163,7 @@ async function writeFiguresOnWorkers(
   try {
     await runOnWorkers<number, null>({
       script: new URL("./figuresWorker.js", import.meta.url),
-      workerData: { examples: examplesDirectory(), directory },
+      workerData: { examples: examplesDirectory(), directory, ...set },
       tasks: order,
       count,
       onProgress: step,

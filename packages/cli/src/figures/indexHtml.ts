@@ -1,5 +1,6 @@
 import { escapeXml } from "@animlab/core";
 import { type Figure, type FigureSection, type FigureTable, figureFiles } from "./figureSet.js";
+import type { FiguresMessages } from "./locales/index.js";
 
 /** Numbers every figure and table once, in order, for the index and the report. */
 export function numbering(sections: FigureSection[]): {
@@ -31,7 +32,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; } ul.discuss { f
   .links { display: none; }
 }`;
 
-function figureHtml(figure: Figure, number: number): string {
+function figureHtml(figure: Figure, number: number, m: FiguresMessages): string {
   const files = figureFiles(figure);
   // Pictures are shown as SVG, so a PDF printed from the page keeps them as vectors.
   const shown = figure.kind === "picture" ? `${figure.name}.svg` : `${figure.name}.gif`;
@@ -41,16 +42,16 @@ function figureHtml(figure: Figure, number: number): string {
   return [
     `<figure id="${escapeXml(figure.name)}">`,
     `<a href="${escapeXml(shown)}"><img src="${escapeXml(shown)}" alt="${escapeXml(figure.title)}"></a>`,
-    `<figcaption><b>Figure ${number}.</b> ${escapeXml(figure.caption)} <span class="links">[${links}]</span></figcaption>`,
+    `<figcaption><b>${escapeXml(m.index.figure(String(number)))}</b> ${escapeXml(figure.caption)} <span class="links">[${links}]</span></figcaption>`,
     "</figure>",
   ].join("\n");
 }
 
-function tableHtml(table: FigureTable, number: number): string {
+function tableHtml(table: FigureTable, number: number, m: FiguresMessages): string {
   const numeric = (cell: string) => /^[−\d]/.test(cell);
   return [
     `<table id="${escapeXml(table.id)}">`,
-    `<caption><b>Table ${number}. ${escapeXml(table.title)}.</b> ${escapeXml(table.caption)}</caption>`,
+    `<caption><b>${escapeXml(m.index.table(String(number), table.title))}</b> ${escapeXml(table.caption)}</caption>`,
     `<thead><tr>${table.header.map((h) => `<th>${escapeXml(h)}</th>`).join("")}</tr></thead>`,
     "<tbody>",
     ...table.rows.map(
@@ -67,35 +68,35 @@ function tableHtml(table: FigureTable, number: number): string {
  * tables, and a list linking every file. Self-contained (no script, font or style from
  * elsewhere) and printable to PDF: A4 pages, one lab per page, figures not split.
  */
-export function indexHtml(sections: FigureSection[], files: string[]): string {
+export function indexHtml(sections: FigureSection[], files: string[], m: FiguresMessages): string {
   const { figure, table } = numbering(sections);
   const parts = [
     "<!doctype html>",
-    '<html lang="en">',
+    `<html lang="${m.htmlLang}">`,
     "<head>",
     '<meta charset="utf-8">',
     '<meta name="viewport" content="width=device-width, initial-scale=1">',
-    "<title>animlab figures: the lab report's figures</title>",
+    `<title>${escapeXml(m.index.title)}</title>`,
     `<style>${STYLE}\n</style>`,
     "</head>",
     "<body>",
-    "<h1>animlab figures: the lab report's figures</h1>",
-    '<p>Every figure, animation and table for the four computer-animation labs, made by <code>animlab figures</code> from the built-in example scenes. Pictures are SVG (vector) with a PNG beside each; animations are GIF. The same command writes the same files every time. The report skeleton is <a href="report.md">report.md</a>.</p>',
+    `<h1>${escapeXml(m.index.title)}</h1>`,
+    `<p>${m.index.intro}</p>`,
     "<nav><ul>",
     ...sections.map((s) => `<li><a href="#${s.id}">${escapeXml(s.title)}</a></li>`),
-    '<li><a href="#files">All files</a></li>',
+    `<li><a href="#files">${escapeXml(m.index.allFiles)}</a></li>`,
     "</ul></nav>",
   ];
   for (const section of sections) {
     parts.push(`<section id="${section.id}">`, `<h2>${escapeXml(section.title)}</h2>`);
-    parts.push('<p>For the report, discuss:</p><ul class="discuss">');
+    parts.push(`<p>${escapeXml(m.index.discuss)}</p><ul class="discuss">`);
     for (const point of section.discuss) parts.push(`<li>${escapeXml(point)}</li>`);
     parts.push("</ul>");
-    for (const f of section.figures) parts.push(figureHtml(f, figure.get(f)!));
-    for (const t of section.tables) parts.push(tableHtml(t, table.get(t)!));
+    for (const f of section.figures) parts.push(figureHtml(f, figure.get(f)!, m));
+    for (const t of section.tables) parts.push(tableHtml(t, table.get(t)!, m));
     parts.push("</section>");
   }
-  parts.push('<section id="files">', "<h2>All files</h2>", '<ul class="files">');
+  parts.push('<section id="files">', `<h2>${escapeXml(m.index.allFiles)}</h2>`, '<ul class="files">');
   for (const file of files) parts.push(`<li><a href="${escapeXml(file)}">${escapeXml(file)}</a></li>`);
   parts.push("</ul>", "</section>", "</body>", "</html>");
   return `${parts.join("\n")}\n`;

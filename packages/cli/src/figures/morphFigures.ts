@@ -12,22 +12,26 @@ import { drawingFrameSource } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
 import { type Figure, type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
+import type { FiguresMessages } from "./locales/index.js";
 
-/** The course's shape pairs: example file and short name. */
+/** The course's shape pairs: example file, short name and the catalog key of its label. */
 export const MORPH_PAIRS = [
-  { file: "morph-rectangles.json", name: "rectangles", label: "Rectangles at two angles" },
-  { file: "morph-car.json", name: "car", label: "Car" },
-  { file: "morph-pencil.json", name: "pencil", label: "Pencil" },
-  { file: "morph-pencil-flipped.json", name: "pencil-flipped", label: "Pencil facing the other way" },
-  { file: "morph-convex-concave.json", name: "convex-concave", label: "Convex and concave polygon" },
-  { file: "morph-arm.json", name: "arm", label: "Rotating arm" },
+  { file: "morph-rectangles.json", name: "rectangles", label: "pairRectangles" },
+  { file: "morph-car.json", name: "car", label: "pairCar" },
+  { file: "morph-pencil.json", name: "pencil", label: "pairPencil" },
+  { file: "morph-pencil-flipped.json", name: "pencil-flipped", label: "pairPencilFlipped" },
+  { file: "morph-convex-concave.json", name: "convex-concave", label: "pairConvexConcave" },
+  { file: "morph-arm.json", name: "arm", label: "pairArm" },
 ] as const;
 
-export const MORPH_METHODS: readonly { method: MorphMethodName; label: string }[] = [
-  { method: "linear", label: "linear" },
-  { method: "vector", label: "vector (polar)" },
-  { method: "intrinsic", label: "intrinsic" },
-];
+/** The three methods, left to right in every morph figure, with their labels. */
+export function morphMethods(m: FiguresMessages): readonly { method: MorphMethodName; label: string }[] {
+  return [
+    { method: "linear", label: m.morph.methodLinear },
+    { method: "vector", label: m.morph.methodVector },
+    { method: "intrinsic", label: m.morph.methodIntrinsic },
+  ];
+}
 
 /** Onion-skin panels and GIF panels, in pixels. */
 const ONION = { width: 380, height: 330 };
@@ -43,8 +47,12 @@ interface MethodMorph {
 }
 
 /** The scene redone with each method (same keyframes, correspondence and options). */
-function methodMorphs(scene: MorphScene, size: { width: number; height: number }): MethodMorph[] {
-  return MORPH_METHODS.map(({ method, label }) => {
+function methodMorphs(
+  scene: MorphScene,
+  size: { width: number; height: number },
+  m: FiguresMessages,
+): MethodMorph[] {
+  return morphMethods(m).map(({ method, label }) => {
     const variant: MorphScene = {
       ...scene,
       morph: { ...scene.morph, method },
@@ -67,80 +75,92 @@ function sharedView(morphs: MethodMorph[], size: { width: number; height: number
 }
 
 /** Lab 2, keyframe interpolation: each pair's onion skins and GIF, and the quality table. */
-export function morphSection(examples: string): FigureSection {
-  const pairs = MORPH_PAIRS.map((pair) => ({ ...pair, scene: readExample(examples, pair.file, "morph") }));
-  const figures: Figure[] = [];
-  for (const { name, label, scene } of pairs) {
-    figures.push({
-      kind: "picture",
-      name: `morph/${name}-onion`,
-      title: `${label}: linear, vector and intrinsic interpolation`,
-      caption: `${label} (${scene.title}): the start shape (pink), the M − 1 = ${scene.morph.steps - 1} in-betweens at t = j/M, M = ${scene.morph.steps} (grey) and the end shape (blue) by linear, vector and intrinsic interpolation, side by side in one scale.`,
-      draw: () => {
-        const morphs = methodMorphs(scene, ONION);
-        const view = sharedView(morphs, ONION);
-        return panelGrid(
-          morphs.map((m) => ({
-            drawing: morphSceneDrawing(m.scene, { built: m.morph, view }),
-            caption: m.label,
-          })),
-        );
-      },
-    });
-    figures.push({
-      kind: "animation",
-      name: `morph/${name}`,
-      title: `${label}: the three methods animated`,
-      caption: `${label}: the in-between at each frame by the three methods (left to right: ${MORPH_METHODS.map((m) => m.label).join(", ")}), keyframes dashed; ${MORPH_GIF.duration} s at ${MORPH_GIF.fps} fps.`,
-      frameCount: MORPH_GIF_FRAMES,
-      source: () => {
-        const morphs = methodMorphs(scene, CLIP);
-        const view = sharedView(morphs, CLIP);
-        const t0 = scene.keyframes[0]!.time;
-        const span = scene.keyframes[scene.keyframes.length - 1]!.time - t0;
-        const first = panelGrid(
-          morphs.map((m) => ({
-            drawing: morphSceneDrawing(m.scene, { built: m.morph, view, time: t0 }),
-            caption: m.label,
-          })),
-        );
-        return drawingFrameSource({
-          settings: { width: first.width, height: first.height, ...MORPH_GIF, loop: false },
-          title: `${label}: the three methods animated`,
-          draw: (time) =>
-            panelGrid(
-              morphs.map((m) => ({
-                drawing: morphSceneDrawing(m.scene, {
-                  built: m.morph,
-                  view,
-                  time: t0 + (span * time) / MORPH_GIF.duration,
-                }),
-                caption: m.label,
-              })),
-            ),
-        });
-      },
-    });
-  }
+export function morphSection(examples: string, m: FiguresMessages): FigureSection {
+  const pairs = MORPH_PAIRS.map((pair) => ({
+    name: pair.name,
+    label: m.morph[pair.label],
+    scene: readExample(examples, pair.file, "morph"),
+  }));
+  const figures = pairs.flatMap(({ name, label, scene }) => morphFigures(`morph/${name}`, label, scene, m));
   return {
     id: "morph",
-    title: "Keyframe interpolation: linear, vector and intrinsic",
-    reportTitle: "关键帧动画系统 Keyframe animation (linear and vector interpolation)",
-    discuss: [
-      "Why linear interpolation shrinks a rotating shape (the pencil at t = 0.5 is cos 45° of its length; turned by 180° it collapses to a point).",
-      "What vector (polar) interpolation keeps (edge lengths and directions) and why its chain of edges may not close (the closure gap).",
-      "How the intrinsic method closes the outline exactly, and what the quality table says for each pair.",
-    ],
+    title: m.morph.title,
+    reportTitle: m.morph.reportTitle,
+    discuss: m.morph.discuss,
     figures,
-    tables: [qualityTable(pairs)],
+    tables: [qualityTable(pairs, m)],
   };
 }
 
+/**
+ * The onion-skin picture (`<name>-onion`) and the GIF (`<name>`) of one shape pair by the three
+ * methods side by side; `label` names the pair in titles and captions.
+ */
+export function morphFigures(name: string, label: string, scene: MorphScene, m: FiguresMessages): Figure[] {
+  const methods = morphMethods(m);
+  const title = m.morph.gifTitle(label);
+  const panels = (morphs: MethodMorph[], view: ViewTransform, time?: number) =>
+    panelGrid(
+      morphs.map((k) => ({
+        drawing: morphSceneDrawing(k.scene, {
+          built: k.morph,
+          view,
+          ...(time !== undefined ? { time } : {}),
+        }),
+        caption: k.label,
+      })),
+    );
+  const onion: Figure = {
+    kind: "picture",
+    name: `${name}-onion`,
+    title: m.morph.onionTitle(label),
+    caption: m.morph.onionCaption(
+      label,
+      m.sceneTitle(scene.title),
+      String(scene.morph.steps - 1),
+      String(scene.morph.steps),
+    ),
+    draw: () => {
+      const morphs = methodMorphs(scene, ONION, m);
+      return panels(morphs, sharedView(morphs, ONION));
+    },
+  };
+  const animation: Figure = {
+    kind: "animation",
+    name,
+    title,
+    caption: m.morph.gifCaption(
+      label,
+      methods.map((method) => method.label).join(m.morph.listSeparator),
+      String(MORPH_GIF.duration),
+      String(MORPH_GIF.fps),
+    ),
+    frameCount: MORPH_GIF_FRAMES,
+    source: () => {
+      const morphs = methodMorphs(scene, CLIP, m);
+      const view = sharedView(morphs, CLIP);
+      const t0 = scene.keyframes[0]!.time;
+      const span = scene.keyframes[scene.keyframes.length - 1]!.time - t0;
+      const first = panels(morphs, view, t0);
+      return drawingFrameSource({
+        settings: { width: first.width, height: first.height, ...MORPH_GIF, loop: false },
+        title,
+        draw: (time) => panels(morphs, view, t0 + (span * time) / MORPH_GIF.duration),
+      });
+    },
+  };
+  return [onion, animation];
+}
+
 /** Closure gap, edge-length deviation, area and self-intersections of the in-betweens. */
-function qualityTable(pairs: { label: string; scene: MorphScene }[]): FigureTable {
+export function qualityTable(
+  pairs: { label: string; scene: MorphScene }[],
+  m: FiguresMessages,
+  id = "morph-quality",
+): FigureTable {
   const rows: string[][] = [];
   for (const { label, scene } of pairs) {
-    for (const { label: methodLabel, scene: variant, morph } of methodMorphs(scene, ONION)) {
+    for (const { label: methodLabel, scene: variant, morph } of methodMorphs(scene, ONION, m)) {
       const inbetweens = morphFrameTimes(variant).filter((f) => f.keyframe === null);
       let gap = 0;
       let deviation = 0;
@@ -156,28 +176,19 @@ function qualityTable(pairs: { label: string; scene: MorphScene }[]): FigureTabl
       rows.push([
         label,
         methodLabel,
-        scene.closed ? formatNumber(gap, 3) : "— (open)",
+        scene.closed ? formatNumber(gap, 3) : m.morph.open,
         formatNumber(deviation, 3),
-        scene.closed ? formatNumber(Math.abs(middle.area), 5) : "— (open)",
-        scene.closed ? formatNumber(Math.abs(middle.interpolatedArea), 5) : "— (open)",
+        scene.closed ? formatNumber(Math.abs(middle.area), 5) : m.morph.open,
+        scene.closed ? formatNumber(Math.abs(middle.interpolatedArea), 5) : m.morph.open,
         String(crossings),
       ]);
     }
   }
   return {
-    id: "morph-quality",
-    title: "Quality of the in-betweens",
-    caption:
-      "For each pair and method, over its in-betweens: the largest closure gap (how far the chain of interpolated edges misses its start, a fraction of the perimeter), the largest edge-length deviation (|L_i − ((1 − t) L_Ai + t L_Bi)| over the mean edge length), the area at t = ½ against the interpolated area (1 − t) A_A + t A_B, and the most self-intersections of any in-between.",
-    header: [
-      "pair",
-      "method",
-      "closure gap (max)",
-      "edge-length deviation (max)",
-      "area at t = ½",
-      "interpolated area at t = ½",
-      "self-intersections (max)",
-    ],
+    id,
+    title: m.morph.qualityTitle,
+    caption: m.morph.qualityCaption,
+    header: m.morph.qualityHeader,
     rows,
   };
 }

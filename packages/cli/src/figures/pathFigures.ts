@@ -11,60 +11,58 @@ import {
 import { readExample } from "./examples.js";
 import type { FigureSection } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
+import type { FiguresMessages } from "./locales/index.js";
 
 /** The grains of the coarse-to-fine figure (points emitted per segment). */
 export const GRAINS = [1, 3, 6, 12] as const;
-/** The knot exponents of the Catmull–Rom figure. */
-const ALPHAS = [
-  { alpha: 0, label: "uniform (α = 0)" },
-  { alpha: 0.5, label: "centripetal (α = 0.5)" },
-  { alpha: 1, label: "chordal (α = 1)" },
-] as const;
+/** The knot exponents of the Catmull–Rom figure, with their legend labels. */
+function alphas(m: FiguresMessages) {
+  return [
+    { alpha: 0, label: m.path.alphaUniform },
+    { alpha: 0.5, label: m.path.alphaCentripetal },
+    { alpha: 1, label: m.path.alphaChordal },
+  ] as const;
+}
 
 /** Lab 1, path curves: the reference curve, the tension sweep, Catmull–Rom α, grain. */
-export function pathSection(examples: string): FigureSection {
+export function pathSection(examples: string, m: FiguresMessages): FigureSection {
   const reference = readExample(examples, "path-reference.json", "path");
   const sweep = readExample(examples, "path-tension-sweep.json", "path");
   const uneven = readExample(examples, "path-uneven-centripetal.json", "path");
   const points = reference.path.points.length;
   return {
     id: "path",
-    title: "Path curves: Cardinal splines",
-    reportTitle: "路径控制曲线 Path curves (Cardinal splines)",
-    discuss: [
-      "How the matrix M(τ) of the Cardinal spline maps to the code (which entry multiplies which control point).",
-      "What τ does to the shape: τ = 0 gives straight segments, larger τ rounder curves and longer tangents.",
-      "Why the first and last control points are duplicated (the phantom points) and what the grain changes.",
-    ],
+    title: m.path.title,
+    reportTitle: m.path.reportTitle,
+    discuss: m.path.discuss,
     figures: [
       {
         kind: "picture",
         name: "path/reference",
-        title: reference.title,
-        caption: `The reference curve: a Cardinal spline at τ = ${tauOf(reference)} through ${points} control points (red, numbered), the grain = ${reference.path.grain} points the algorithm emits per segment (black dots) and the control polygon (dashed).`,
+        title: m.sceneTitle(reference.title),
+        caption: m.path.referenceCaption(tauOf(reference), String(points), String(reference.path.grain)),
         draw: () => pathSceneDrawing(reference),
       },
       {
         kind: "picture",
         name: "path/tension-sweep",
-        title: sweep.title,
-        caption: `The tension sweep: the same control points with the Cardinal spline at τ = ${(sweep.display.compareTensions ?? []).join(", ")} overlaid. τ = 0 joins the points with straight segments; the tangents, and the roundness, grow with τ.`,
+        title: m.sceneTitle(sweep.title),
+        caption: m.path.sweepCaption((sweep.display.compareTensions ?? []).join(", ")),
         draw: () => pathSceneDrawing(sweep),
       },
       {
         kind: "picture",
         name: "path/catmull-rom-alpha",
-        title: "Uniform, centripetal and chordal Catmull–Rom on unevenly spaced points",
-        caption:
-          "Catmull–Rom splines through unevenly spaced control points with knot exponent α = 0 (uniform: overshoots and loops where the points crowd), α = 0.5 (centripetal: no cusps or self-intersections) and α = 1 (chordal).",
-        draw: () => catmullRomComparison(uneven),
+        title: m.path.catmullRomTitle,
+        caption: m.path.catmullRomCaption,
+        draw: () => catmullRomComparison(uneven, m),
       },
       {
         kind: "picture",
         name: "path/grain",
-        title: "Grain from coarse to fine",
-        caption: `The reference curve emitted with grain = ${GRAINS.join(", ")} points per segment: the same spline, sampled more finely; a coarse grain shows the polyline a program would draw.`,
-        draw: () => grainFigure(reference),
+        title: m.path.grainTitle,
+        caption: m.path.grainCaption(GRAINS.join(", ")),
+        draw: () => grainFigure(reference, m),
       },
     ],
     tables: [],
@@ -76,7 +74,8 @@ function tauOf(scene: PathScene): string {
 }
 
 /** The three Catmull–Rom parameterizations overlaid in one view, with a legend. */
-function catmullRomComparison(scene: PathScene) {
+function catmullRomComparison(scene: PathScene, m: FiguresMessages) {
+  const ALPHAS = alphas(m);
   const { width, height } = scene.display;
   const curves = ALPHAS.map(
     ({ alpha }) =>
@@ -123,7 +122,7 @@ function catmullRomComparison(scene: PathScene) {
 }
 
 /** The reference curve at each grain, 2 × 2 panels of half the scene's size in one view. */
-function grainFigure(scene: PathScene) {
+function grainFigure(scene: PathScene, m: FiguresMessages) {
   const width = Math.round(scene.display.width / 2);
   const height = Math.round(scene.display.height / 2);
   const small = (grain: number): PathScene => ({
@@ -135,7 +134,7 @@ function grainFigure(scene: PathScene) {
   return panelGrid(
     GRAINS.map((grain) => ({
       drawing: pathSceneDrawing(small(grain), { view }),
-      caption: `grain = ${grain}`,
+      caption: m.path.grainPanel(String(grain)),
     })),
     2,
   );

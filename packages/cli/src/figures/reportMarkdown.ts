@@ -1,31 +1,39 @@
+import type { Language } from "@animlab/core";
+import { REPORT_CATALOGS, type ReportMessages } from "../report/locales/index.js";
 import type { FigureSection, FigureTable } from "./figureSet.js";
 import { numbering } from "./indexHtml.js";
 
-/** The cover fields of the course's report (实验报告封面), Chinese and English. */
+/** The cover fields of 浙江大学本科实验报告, in the printed cover's order. */
 export const COVER_FIELDS = [
-  ["课程名称", "Course"],
-  ["姓名", "Name"],
-  ["学院", "College"],
-  ["系", "Department"],
-  ["专业", "Major"],
-  ["学号", "Student number"],
-  ["指导教师", "Instructor"],
-  ["日期", "Date"],
-] as const;
+  "course",
+  "name",
+  "college",
+  "department",
+  "major",
+  "studentNumber",
+  "instructor",
+  "date",
+] as const satisfies readonly (keyof ReportMessages["cover"])[];
 
-/** The report's sections after the cover, as the course guide lists them (§4 文档要求). */
-export const REPORT_SECTIONS = [
-  "1 总体设计 Overall design",
-  "2 模块设计 Module design",
-  "3 测试 Tests",
-  "4 小结 Summary",
-] as const;
+/** What the report knows of the student and their work (`animlab report`); all optional. */
+export interface ReportDetails {
+  language: Language;
+  /** 学号 and 姓名, written into the cover. */
+  studentNumber?: string;
+  name?: string;
+  /** Where the figures are, relative to the report ("figures/"); default beside it. */
+  figuresPrefix?: string;
+  /** The source files (relative, `/`-separated) under `sourceDirectory`, listed in section 4. */
+  sources?: { directory: string; files: readonly string[] };
+}
 
 const cell = (text: string) => text.replace(/\|/g, "\\|");
+/** A file path as a Markdown link target (spaces and brackets escaped; CJK kept as is). */
+const target = (path: string) => path.replace(/[ ()<>]/g, (c) => encodeURIComponent(c));
 
-function tableMarkdown(table: FigureTable, number: number): string[] {
+function tableMarkdown(table: FigureTable, number: number, r: ReportMessages): string[] {
   return [
-    `**Table ${number}. ${table.title}.** ${table.caption}`,
+    r.tableCaption(String(number), table.title, table.caption),
     "",
     `| ${table.header.map(cell).join(" | ")} |`,
     `| ${table.header.map(() => "---").join(" | ")} |`,
@@ -35,59 +43,100 @@ function tableMarkdown(table: FigureTable, number: number): string[] {
 }
 
 /**
- * report.md: a skeleton of the course's lab report in Markdown — the cover fields, then overall
- * design, module design (one part per lab with its figures and tables already placed and the
- * questions to discuss), tests and summary — for the student to complete in their own words.
- * Figures are linked relative to the report, so it renders in place.
+ * report.md: the skeleton of the course's lab report in Markdown, in the guide's structure (§4
+ * 文档要求): the cover of 浙江大学本科实验报告, 1 总体设计报告 (with 组内分工), 2 模块设计报告
+ * (one part per lab with its figures and tables already placed and the questions to discuss),
+ * 3 其他设计开发文档 (测试报告, 开发体会, 小结) and 4 源代码文件 — for the student to complete in
+ * their own words. Figures are linked relative to the report, so it renders in place.
  */
-export function reportMarkdown(sections: FigureSection[]): string {
+export function reportMarkdown(sections: FigureSection[], details: ReportDetails): string {
+  const r = REPORT_CATALOGS[details.language];
+  const prefix = details.figuresPrefix ?? "";
   const { figure, table } = numbering(sections);
+  const value = (field: (typeof COVER_FIELDS)[number]): string => {
+    if (field === "course") return r.courseName;
+    if (field === "name") return details.name ?? "";
+    if (field === "studentNumber") return details.studentNumber ?? "";
+    return "";
+  };
   const lines: string[] = [
-    "# 计算机动画 实验报告 · Computer Animation lab report",
+    `# ${r.title}`,
     "",
-    "<!-- Made by `animlab figures`. Fill in the cover, then replace every _(…)_ with your own text. -->",
+    r.madeBy,
     "",
-    "| 封面 Cover | |",
+    `| ${r.coverHeading} | |`,
     "| --- | --- |",
-    ...COVER_FIELDS.map(([zh, en]) =>
-      zh === "课程名称" ? `| ${zh} ${en} | 计算机动画 Computer Animation |` : `| ${zh} ${en} | |`,
-    ),
+    ...COVER_FIELDS.map((field) => `| ${r.cover[field]} | ${cell(value(field))} |`),
     "",
-    `## ${REPORT_SECTIONS[0]}`,
+    `## ${r.overall}`,
     "",
-    "_(The design of the whole system — the same for everyone in the group. State the division of work in the group (组内分工), the program's structure and data flow, and the tools used.)_",
+    r.overallText,
     "",
-    `## ${REPORT_SECTIONS[1]}`,
+    `### ${r.division}`,
     "",
-    "_(The part you built yourself: for each lab, the algorithm, the data structures and the main functions. The figures below were made by animlab from the built-in examples; replace or extend them with your own program's results.)_",
+    `| ${r.divisionHeader.join(" | ")} |`,
+    `| ${r.divisionHeader.map(() => "---").join(" | ")} |`,
+    `| ${cell(details.name ?? "")} | ${cell(details.studentNumber ?? "")} | |`,
+    "| | | |",
+    "",
+    `### ${r.structure}`,
+    "",
+    r.toWrite,
+    "",
+    `### ${r.tools}`,
+    "",
+    r.toWrite,
+    "",
+    `## ${r.module}`,
+    "",
+    r.moduleText,
     "",
   ];
   sections.forEach((section, index) => {
-    lines.push(`### 2.${index + 1} ${section.reportTitle}`, "");
-    lines.push("_(Describe the algorithm and how your code implements it.)_", "");
+    lines.push(`### ${r.labHeading(String(index + 1), section.reportTitle)}`, "");
+    lines.push(r.algorithm, "");
     for (const f of section.figures) {
       const file = f.kind === "picture" ? `${f.name}.png` : `${f.name}.gif`;
+      const n = String(figure.get(f));
       lines.push(
-        `![Figure ${figure.get(f)}. ${f.title}](${file})`,
+        `![${r.figureAlt(n, f.title).replace(/[[\]]/g, "")}](${target(prefix + file)})`,
         "",
-        `_Figure ${figure.get(f)}._ ${f.caption}`,
+        r.figureCaption(n, f.caption),
         "",
       );
     }
-    for (const t of section.tables) lines.push(...tableMarkdown(t, table.get(t)!));
-    lines.push("Discuss (讨论):", "");
-    for (const point of section.discuss) lines.push(`- ${point} _(…)_`);
+    for (const t of section.tables) lines.push(...tableMarkdown(t, table.get(t)!, r));
+    lines.push(r.discuss, "");
+    for (const point of section.discuss) lines.push(`- ${point} ${r.toWrite}`);
     lines.push("");
   });
   lines.push(
-    `## ${REPORT_SECTIONS[2]}`,
+    `## ${r.other}`,
     "",
-    "_(The test report: what you tested, with which inputs, the expected and the observed results — for example the degenerate inputs, the closure gap, the arc-length error in the tables above.)_",
+    `### ${r.tests}`,
     "",
-    `## ${REPORT_SECTIONS[3]}`,
+    r.testsText,
     "",
-    "_(开发体会、小结: what you learned, what was hard, what you would do differently.)_",
+    `### ${r.experience}`,
+    "",
+    r.experienceText,
+    "",
+    `### ${r.summary}`,
+    "",
+    r.summaryText,
+    "",
+    `## ${r.sources}`,
+    "",
+    r.sourcesText,
     "",
   );
+  if (details.sources) {
+    const { directory, files } = details.sources;
+    lines.push(r.sourcesListed(directory, String(files.length)), "");
+    for (const file of files) lines.push(`- [\`${file}\`](${target(`${directory}/${file}`)})`);
+    lines.push("");
+  } else {
+    lines.push(r.sourcesToList, "");
+  }
   return lines.join("\n");
 }
