@@ -67,7 +67,8 @@ export class FfdSettingsPanel {
   private readonly selection = el("p", { testId: "ffd-selection", className: "hint" });
   private readonly performance: FfdPerformanceSection;
 
-  constructor(actions: FfdPanelActions) {
+  /** `animate`: the Keyframes and Deformers sections, shown after Lattice. */
+  constructor(actions: FfdPanelActions, animate: readonly HTMLElement[] = []) {
     this.divisions = (["l", "m", "n"] as const).map(
       (name, axis) =>
         new NumberField({
@@ -158,6 +159,7 @@ export class FfdSettingsPanel {
         this.outside.element,
         button("ffd-reset", "Reset lattice", () => actions.resetLattice()),
       ]),
+      ...animate,
       panelSection({ id: "ffd.drag", title: "Drag" }, [
         this.dragMode.element,
         this.selection,

@@ -1,9 +1,11 @@
 import { el } from "../ui/dom.js";
 import type { FfdPanelActions } from "./ffdSettingsPanel.js";
+import { type KeyMark, type KeyMarkActions, KeyMarks } from "./keyMarks.js";
 
 /**
  * Play / pause and a time slider over the FFD scene's lattice animation, with the time and the
- * frame (styled as the Motion lab's timeline: .play-button, .scrubber, .time-readout).
+ * frame (styled as the Motion lab's timeline: .play-button, .scrubber, .time-readout), and the
+ * keys' marks over the slider (keyMarks.ts: drag one to retime its key).
  */
 export class FfdTimeline {
   readonly element: HTMLElement;
@@ -12,7 +14,9 @@ export class FfdTimeline {
   private readonly readout = el("span", { testId: "ffd-time-readout", className: "time-display" });
   private readonly frame = el("span", { testId: "ffd-frame-readout", className: "frame-display" });
 
-  constructor(actions: Pick<FfdPanelActions, "togglePlay" | "seek">) {
+  private readonly marks: KeyMarks;
+
+  constructor(actions: Pick<FfdPanelActions, "togglePlay" | "seek"> & KeyMarkActions) {
     this.play = el("button", {
       className: "button play-button",
       testId: "ffd-play",
@@ -26,6 +30,7 @@ export class FfdTimeline {
       attrs: { type: "range", min: "0", max: "1", step: "any", "aria-label": "Time" },
     });
     this.slider.addEventListener("input", () => actions.seek(Number(this.slider.value)));
+    this.marks = new KeyMarks(actions);
     this.element = el(
       "div",
       {
@@ -33,11 +38,22 @@ export class FfdTimeline {
         testId: "ffd-timeline",
         attrs: { role: "group", "aria-label": "Timeline" },
       },
-      [this.play, this.slider, el("div", { className: "time-readout" }, [this.readout, this.frame])],
+      [
+        this.play,
+        el("div", { className: "ffd-scrub" }, [this.slider, this.marks.element]),
+        el("div", { className: "time-readout" }, [this.readout, this.frame]),
+      ],
     );
   }
 
-  update(time: number, duration: number, playing: boolean, fps: number): void {
+  update(
+    time: number,
+    duration: number,
+    playing: boolean,
+    fps: number,
+    marks: readonly KeyMark[] = [],
+  ): void {
+    this.marks.update(marks, duration);
     this.play.textContent = playing ? "Pause" : "Play";
     this.play.setAttribute("aria-pressed", String(playing));
     this.slider.max = String(duration);

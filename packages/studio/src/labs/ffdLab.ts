@@ -3,6 +3,8 @@ import { validateAnimationSettings } from "@animlab/core/animation";
 import { editScene, loadScene, saveSceneFile } from "../app/sceneActions.js";
 import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
+import { authoringActions, keyMarksOf } from "../ffd/authoringActions.js";
+import { DeformersPanel } from "../ffd/deformersPanel.js";
 import "../ffd/ffd.css";
 import { FfdExplainPanel } from "../ffd/ffdExplainPanel.js";
 import { withDivisions, withLatticeReset, withMeshFile } from "../ffd/ffdSceneEdits.js";
@@ -10,6 +12,7 @@ import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
 import { type FfdPanelActions, FfdSettingsPanel } from "../ffd/ffdSettingsPanel.js";
 import { FfdTimeline } from "../ffd/ffdTimeline.js";
 import type { FfdView } from "../ffd/ffdView.js";
+import { KeyframesPanel } from "../ffd/keyframesPanel.js";
 import { meshFileFormat } from "../ffd/meshFileNames.js";
 import type { MeshStore } from "../ffd/meshStore.js";
 import { downloadBlob } from "../io/download.js";
@@ -325,8 +328,21 @@ export function createFfdLab(context: LabContext): LabStartup {
     },
   };
 
-  const settings = new FfdSettingsPanel(panelActions);
-  const timeline = new FfdTimeline(panelActions);
+  // Keyframes, Deformers and the timeline's key marks (ffd/authoringActions.ts): scene edits
+  // through `edit`, one undo step per entry or drag.
+  const authoring = authoringActions({
+    edit,
+    scene: () => store.scene,
+    time: () => clock.time,
+    seek: (t) => panelActions.seek(t),
+    closeGroup: () => store.closeGroup(),
+    restPositions: () => view.loaded?.restPositions ?? null,
+    error: (message) => status.error(message),
+  });
+  const keyframes = new KeyframesPanel(authoring);
+  const deformers = new DeformersPanel(authoring);
+  const settings = new FfdSettingsPanel(panelActions, [keyframes.element, deformers.element]);
+  const timeline = new FfdTimeline({ ...panelActions, ...authoring, seek: panelActions.seek });
   const explain = new FfdExplainPanel();
   const viewHost = el("div", { className: "view-host", testId: "ffd-view-host" });
   // A mesh file dropped on the view opens as the lab's mesh (other files go on to the page's drop).
@@ -382,7 +398,9 @@ export function createFfdLab(context: LabContext): LabStartup {
     const scene = store.scene;
     const duration = scene.animation.duration;
     settings.update(scene, directMode);
-    timeline.update(clock.time, duration, clock.playing, scene.animation.fps);
+    keyframes.update(scene, clock.time);
+    deformers.update(scene, clock.time);
+    timeline.update(clock.time, duration, clock.playing, scene.animation.fps, keyMarksOf(scene));
     if (!meshReady(scene)) return;
     const target = view.get();
     if (!target) return;
