@@ -29,7 +29,7 @@ export function editScene<S extends Scene>(
   }
   const result = store.propose(candidate, options);
   if (!result.ok) {
-    status.error(`${what} refused: ${result.error.message}`);
+    status.error(t("status.refused", { what, message: result.error.message }));
     return false;
   }
   status.clear("error");

@@ -9,6 +9,7 @@ import {
   type SceneMotion,
   UNIFORM_MARKER_COLOR,
 } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { InteractivePlot } from "../motion/interactivePlot.js";
 import type { PlotReadout } from "../motion/plotReadout.js";
 import { el } from "../ui/dom.js";
@@ -61,13 +62,13 @@ export class ArcLengthFigure {
     this.showMarkers = onShowMarkers
       ? new CheckboxField({
           testId: "explain-show-markers",
-          label: "Show both kinds of markers in the view",
+          label: t("explain:arcLength.showMarkers"),
           onChange: onShowMarkers,
         })
       : null;
     this.plot = new InteractivePlot({
       testId: "motion-au-plot",
-      label: "Arc length A against u",
+      label: t("explain:arcLength.plotLabel"),
       hover: (U) => readout?.show(U === null ? null : this.valuesAt(U)),
     });
     this.markers = svgEl("g", { class: "au-markers" });
@@ -82,19 +83,19 @@ export class ArcLengthFigure {
     this.element = panelSection(
       {
         id: "motion.explain.arc-length-plot",
-        title: "A(u) against u, and why equal u steps are not equal distances",
+        title: t("explain:arcLength.section"),
         testId: "motion-arc-length-plot",
       },
       [
         el("p", {
           className: "hint",
-          text: "The A(u) plot is in the plots area under the view: the orange dots are equal steps of u, the blue ones equal steps of s; the dashed line is what A would be if u were arc length.",
+          text: t("explain:arcLength.plotNote"),
         }),
         this.spacing,
         this.showMarkers?.element,
         el("p", {
           className: "hint",
-          text: "In the view the orange markers are these equal steps of u; the blue ones are the object at equal time steps, equal steps of s when the speed profile is constant.",
+          text: t("explain:arcLength.viewNote"),
         }),
       ],
     );
@@ -123,7 +124,7 @@ export class ArcLengthFigure {
       { key: "U", label: "U = i + u", value: U, text: formatFixed(U, PARAMETER_DECIMALS) },
       { key: "segment", label: "i", value: location.segment, text: String(location.segment) },
       { key: "u", label: "u", value: location.u, text: formatFixed(location.u, PARAMETER_DECIMALS) },
-      { key: "A", label: "A(u)", value: A, text: formatNumber(A, LENGTH_DECIMALS), unit: "units" },
+      { key: "A", label: "A(u)", value: A, text: formatNumber(A, LENGTH_DECIMALS), unit: t("motion:units") },
     ];
   }
 
@@ -139,7 +140,7 @@ export class ArcLengthFigure {
       A[k] = pairs[2 * k + 1]!;
     }
     const spec: PlotSpec = {
-      title: "A(U) (units)",
+      title: t("explain:arcLength.plotTitle", { unit: t("motion:units") }),
       xLabel: "",
       yLabel: "",
       xRange: parameterRange(n),
@@ -148,11 +149,7 @@ export class ArcLengthFigure {
         { x: [0, n], y: [0, L], color: "#9a9a9a", dash: "6 4" },
       ],
     };
-    this.plot.setSpec(
-      spec,
-      [0, n],
-      `Arc length A against U = i + u over ${n} segments, L = ${formatNumber(L, 2)}`,
-    );
+    this.plot.setSpec(spec, [0, n], t("explain:arcLength.plotAria", { n, L: formatNumber(L, 2) }));
     this.plot.svg.dataset.samples = String(U.length);
 
     // Equal steps of U, and of s, with the view's marker colours.
@@ -182,7 +179,12 @@ export class ArcLengthFigure {
     this.spacing.dataset.even = String(even);
     this.spacing.textContent =
       count > 1
-        ? `${count} equal steps of u (orange, the view's uniform-u markers) cover between ${formatNumber(shortest, 2)} and ${formatNumber(longest, 2)} of path each (ticks on the A axis); ${count} equal steps of s (blue) cover ${formatNumber(even, 2)} each, at unequal u (ticks on the u axis). A(u) is not a straight line: its slope is the speed |Q′(u)|, which changes along the curve.`
+        ? t("explain:arcLength.spacing", {
+            count,
+            shortest: formatNumber(shortest, 2),
+            longest: formatNumber(longest, 2),
+            even: formatNumber(even, 2),
+          })
         : "";
   }
 

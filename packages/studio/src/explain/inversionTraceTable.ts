@@ -1,25 +1,12 @@
 import { type InversionStepKind, type MotionSample, type SceneMotion, traceInversion } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 
-const KIND: Record<InversionStepKind, string> = {
-  start: "start (linear guess)",
-  newton: "Newton",
-  bisection: "bisection",
-  polish: "last Newton",
-  table: "table (Hermite)",
-  correction: "Newton correction",
-};
+const KIND = (kind: InversionStepKind): string => t(`explain:inversion.kinds.${kind}`);
 
-const METHOD = {
-  newton:
-    "safeguarded Newton–bisection: u ← u − (A(u) − s) / |Q′(u)| while it stays in the bracket, else the midpoint",
-  bisection:
-    "bisection (the course's method): halve the bracket [lo, hi] until |A(u) − s| is within the tolerance",
-  table:
-    "real-time table: the cubic Hermite model of u(s) on the table interval holding s, then one Newton correction",
-} as const;
+const METHOD = (mode: "newton" | "bisection" | "table"): string => t(`explain:inversion.methods.${mode}`);
 
 /**
  * The current frame's inversion u = A⁻¹(s), step by step (core's traceInversion, which repeats
@@ -41,7 +28,7 @@ export class InversionTraceTable {
       el("thead", {}, [
         el("tr", {}, [
           el("th", { text: "k", attrs: { scope: "col" } }),
-          el("th", { text: "step", attrs: { scope: "col" } }),
+          el("th", { text: t("explain:inversion.step"), attrs: { scope: "col" } }),
           el("th", { text: "u_k", attrs: { scope: "col" } }),
           el("th", { text: "A(u_k) − s", attrs: { scope: "col" } }),
         ]),
@@ -51,7 +38,7 @@ export class InversionTraceTable {
     this.element = panelSection(
       {
         id: "motion.explain.inversion",
-        title: "This frame's inversion u = A⁻¹(s)",
+        title: t("explain:inversion.section"),
         testId: "motion-inversion",
       },
       [this.method, this.table, this.final],
@@ -61,12 +48,16 @@ export class InversionTraceTable {
   update(built: SceneMotion, sample: MotionSample): void {
     const mode = built.motion.inversion;
     const trace = traceInversion(built.arc, sample.s, mode);
-    this.method.textContent = `${METHOD[mode]}. Segment ${trace.segment}, s = ${formatNumber(trace.s, 4)}.`;
+    this.method.textContent = t("explain:inversion.method", {
+      method: METHOD(mode),
+      segment: trace.segment,
+      s: formatNumber(trace.s, 4),
+    });
     this.body.replaceChildren(
       ...trace.steps.map((step, k) => {
         const row = el("tr", {}, [
           el("td", { text: String(k) }),
-          el("td", { text: KIND[step.kind], className: "step-kind" }),
+          el("td", { text: KIND(step.kind), className: "step-kind" }),
           el("td", { text: formatFixed(step.u, 9) }),
           el("td", { text: step.residual.toExponential(2).replace(/-/g, "−") }),
         ]);
@@ -80,8 +71,14 @@ export class InversionTraceTable {
     const ok = Math.abs(trace.finalResidual) <= trace.tolerance;
     this.final.textContent =
       trace.steps.length === 0
-        ? `s is at an end of the path: u = ${trace.u} exactly, no iteration.`
-        : `${trace.steps.length} steps: u = ${formatFixed(trace.u, 9)}, |A(u) − s| = ${Math.abs(trace.finalResidual).toExponential(2)} ${ok ? "≤" : ">"} tolerance ${trace.tolerance.toExponential(2)}.`;
+        ? t("explain:inversion.atEnd", { u: formatNumber(trace.u, 12) })
+        : t("explain:inversion.final", {
+            count: trace.steps.length,
+            u: formatFixed(trace.u, 9),
+            residual: Math.abs(trace.finalResidual).toExponential(2),
+            relation: ok ? "≤" : ">",
+            tolerance: trace.tolerance.toExponential(2),
+          });
     this.final.dataset.u = String(trace.u);
     this.final.dataset.segment = String(trace.segment);
     this.final.dataset.residual = String(trace.finalResidual);

@@ -1,4 +1,5 @@
 import { type Morph, type MorphMethodName, type MorphScene, perimeter } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { formatFixed, formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
@@ -28,17 +29,21 @@ interface Built {
  * relates to it.
  */
 function gapText(method: MorphMethodName, time: number, edges: number, gap: number, percent: number): string {
-  const at = `t = ${formatFixed(time, 3)}`;
-  const chain = `the chain of ${edges} edges ends ${formatNumber(gap, 3)} from P0 (${formatFixed(percent, 2)} % of the perimeter)`;
+  const at = t("explain:morphPaths.at", { time: formatFixed(time, 3) });
+  const chain = t("explain:morphPaths.chain", {
+    edges,
+    gap: formatNumber(gap, 3),
+    percent: formatFixed(percent, 2),
+  });
   switch (method) {
     case "vector":
-      return `Vector method at ${at}: ${chain}. The intrinsic method removes it by adjusting the edge lengths; linear interpolation has none (its points are interpolated directly).`;
+      return t("explain:morphPaths.gapVector", { at, chain });
     case "intrinsic":
-      return `Intrinsic method (shown) at ${at}: its edges are adjusted by least squares so the outline closes, with no gap. Drawn for comparison is the vector method's in-between: ${chain}.`;
+      return t("explain:morphPaths.gapIntrinsic", { at, chain });
     case "linear":
-      return `Linear method (shown) at ${at}: its points are interpolated directly, so the outline stays closed, with no gap. Drawn for comparison is the vector method's in-between: ${chain}.`;
+      return t("explain:morphPaths.gapLinear", { at, chain });
     case "feature-spline":
-      return `Feature points + spline (shown) at ${at}: its feature polygon is interpolated like the vector method, so it can have a gap too. Drawn is the vector method on every point: ${chain}.`;
+      return t("explain:morphPaths.gapFeature", { at, chain });
   }
 }
 
@@ -58,12 +63,7 @@ function flat(paths: readonly Float64Array[], ...more: ArrayLike<number>[]): num
  */
 export class MorphPathFigure {
   readonly element: HTMLElement;
-  private readonly figure = new ExplainFigure(
-    "morph-vertex-paths",
-    "Vertex paths: linear chords and vector arcs",
-    280,
-    200,
-  );
+  private readonly figure = new ExplainFigure("morph-vertex-paths", t("explain:morphPaths.figure"), 280, 200);
   private readonly gap: HTMLElement;
   private readonly note: HTMLElement;
   private built: Built | null = null;
@@ -77,21 +77,21 @@ export class MorphPathFigure {
     this.element = panelSection(
       {
         id: "morph.explain.paths",
-        title: "Vertex paths: why linear shrinks a turning shape",
+        title: t("explain:morphPaths.section"),
         testId: "morph-paths",
       },
       [
         el("p", { className: "hint" }, [
           el("span", { className: "legend-swatch chord" }),
-          " linear: each vertex on the straight chord from start to end, so a turning edge is cut short in the middle; ",
+          t("explain:morphPaths.legendLinear"),
           el("span", { className: "legend-swatch" }),
-          " vector: edge lengths and angles interpolated, the vertices swing round on arcs and the edges keep their length.",
+          t("explain:morphPaths.legendVector"),
         ]),
         this.figure.element,
         this.note,
         el("p", { className: "hint" }, [
           el("span", { className: "legend-swatch gap" }),
-          " closure gap: the vector in-between (grey) chains its n edges from P0; for a closed outline the chain's end misses P0 by this much.",
+          t("explain:morphPaths.legendGap"),
         ]),
         this.gap,
       ],
@@ -106,7 +106,7 @@ export class MorphPathFigure {
     this.element.dataset.stale = String(Boolean(options.stale));
     if (options.stale) {
       this.note.hidden = false;
-      this.note.textContent = "Updated when you release the point (a large outline).";
+      this.note.textContent = t("explain:morphPaths.deferred");
       return;
     }
     let built: Built;
@@ -116,13 +116,19 @@ export class MorphPathFigure {
       // A scene valid for its own method that the linear or vector method refuses.
       this.figure.element.style.display = "none";
       this.note.hidden = true;
-      this.gap.textContent = `No vertex paths: ${error instanceof Error ? error.message : String(error)}`;
+      this.gap.textContent = t("explain:morphPaths.failed", {
+        message: error instanceof Error ? error.message : String(error),
+      });
       return;
     }
     const drawnPaths = built.linearPaths.vertices.length;
     const count = built.linear.pointCount;
     this.note.hidden = drawnPaths === count;
-    this.note.textContent = `The paths of ${drawnPaths} of the ${count} vertices (one in ${Math.ceil(count / drawnPaths)}).`;
+    this.note.textContent = t("explain:morphPaths.sampled", {
+      drawn: drawnPaths,
+      count,
+      every: Math.ceil(count / drawnPaths),
+    });
     this.figure.element.style.display = "";
     const f = this.figure;
     const closeRing = (xy: Float64Array) => (scene.closed ? flat([xy], [xy[0]!, xy[1]!]) : xy);
@@ -167,9 +173,7 @@ export class MorphPathFigure {
       this.gap.textContent = gapText(scene.morph.method, time, n, gap, length > 0 ? (100 * gap) / length : 0);
     } else {
       delete this.gap.dataset.value;
-      this.gap.textContent = scene.closed
-        ? ""
-        : "An open outline has no closure gap: nothing has to meet the start again.";
+      this.gap.textContent = scene.closed ? "" : t("explain:morphPaths.openOutline");
     }
   }
 

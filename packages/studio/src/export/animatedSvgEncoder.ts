@@ -1,5 +1,6 @@
 import { animatedSceneSvg, type Scene } from "@animlab/core";
 import type { AnimationSettings } from "@animlab/core/animation";
+import { t } from "../i18n/index.js";
 import type { EncoderFactory } from "./animationEncoder.js";
 
 /**
@@ -11,7 +12,7 @@ import type { EncoderFactory } from "./animationEncoder.js";
 export function animatedSvgEncoderFactory(scene: Scene, settings: AnimationSettings): EncoderFactory {
   return async () => {
     if (scene.kind !== "morph" && scene.kind !== "motion")
-      throw new Error(`an animated SVG shows a morph or a motion; this is a ${scene.kind} scene`);
+      throw new Error(t("export:errors.animatedSvgKind", { kind: scene.kind }));
     const { svg } = animatedSceneSvg(scene, settings);
     return {
       addFrame: async () => {},

@@ -2,7 +2,6 @@ import { AnimlabInputError, type Scene } from "@animlab/core";
 import {
   ANIMATION_DEFAULTS,
   type AnimationSettings,
-  describeTimeLeft,
   gifTimingWarning,
   sceneAnimations,
   validateAnimationSettings,
@@ -12,6 +11,8 @@ import { fileStem } from "../io/fileName.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { errorMessage } from "../ui/statusBar.js";
 import "./animationDialog.css";
+import { t } from "../i18n/index.js";
+import { formatNumber } from "../ui/format.js";
 import { animatedSvgEncoderFactory } from "./animatedSvgEncoder.js";
 import type { EncoderFactory, ExportFrameSource } from "./animationEncoder.js";
 import { ANIMATION_FORMATS, type AnimationFormat, formatInfo } from "./animationFormats.js";
@@ -36,6 +37,27 @@ type NumberFieldName = "fps" | "duration" | "width" | "height";
  * cannot encode is named and its export disabled. A cancelled or failed export downloads
  * nothing.
  */
+/** The export's animations by id in the studio's language (core's own label for any other). */
+function animationLabel(id: string, fallback: string): string {
+  return id === "tension" || id === "motion" || id === "morph" ? t(`export:animations.${id}`) : fallback;
+}
+
+/**
+ * "about 3 s left", "about 2 min 5 s left", "less than 1 s left" in the studio's language, with
+ * the rounding of core's describeTimeLeft (the CLI's English line); "" for an unknown estimate.
+ */
+function timeLeft(seconds: number | null): string {
+  if (seconds === null || !Number.isFinite(seconds)) return "";
+  if (seconds < 1) return t("export:timeLeft.lessThanSecond");
+  const whole = Math.round(seconds);
+  if (whole < 60) return t("export:timeLeft.seconds", { seconds: whole });
+  const minutes = Math.floor(whole / 60);
+  const rest = whole % 60;
+  return rest === 0
+    ? t("export:timeLeft.minutes", { minutes })
+    : t("export:timeLeft.minutesSeconds", { minutes, seconds: rest });
+}
+
 export class AnimationDialog {
   readonly element: HTMLDialogElement;
   private scene: Scene | null = null;
@@ -62,7 +84,9 @@ export class AnimationDialog {
     this.formatSelect = el(
       "select",
       { testId: "animation-format", className: "control" },
-      ANIMATION_FORMATS.map((format) => el("option", { text: format.label, attrs: { value: format.id } })),
+      ANIMATION_FORMATS.map((format) =>
+        el("option", { text: t(`export:formats.${format.id}`), attrs: { value: format.id } }),
+      ),
     );
     const number = (name: NumberFieldName, step: string, min: string) =>
       el("input", {
@@ -93,13 +117,13 @@ export class AnimationDialog {
     });
     this.exportButton = el("button", {
       className: "button primary",
-      text: "Export",
+      text: t("export:export"),
       testId: "animation-export",
       attrs: { type: "button" },
     });
     this.cancelButton = el("button", {
       className: "button",
-      text: "Close",
+      text: t("export:close"),
       testId: "animation-cancel",
       attrs: { type: "button" },
     });
@@ -114,22 +138,22 @@ export class AnimationDialog {
       ]);
     };
     const sizeId = uniqueId("animation-size");
-    this.numbers.width.setAttribute("aria-label", "Width in pixels");
-    this.numbers.height.setAttribute("aria-label", "Height in pixels");
+    this.numbers.width.setAttribute("aria-label", t("export:width"));
+    this.numbers.height.setAttribute("aria-label", t("export:height"));
     this.fieldset = el("fieldset", { className: "animation-fields" }, [
-      row("Animation", this.animationSelect),
-      row("Format", this.formatSelect),
-      row("Frames per second", this.numbers.fps),
-      row("Duration (s)", this.numbers.duration),
+      row(t("export:animation"), this.animationSelect),
+      row(t("export:format"), this.formatSelect),
+      row(t("export:fps"), this.numbers.fps),
+      row(t("export:duration"), this.numbers.duration),
       el("div", { className: "animation-row" }, [
-        el("span", { className: "label", text: "Size (px)", attrs: { id: sizeId } }),
+        el("span", { className: "label", text: t("export:size"), attrs: { id: sizeId } }),
         el("span", { className: "animation-size", attrs: { role: "group", "aria-labelledby": sizeId } }, [
           this.numbers.width,
           "×",
           this.numbers.height,
         ]),
       ]),
-      row("Loop", this.loop, "cyclic: the end frame is left out; a GIF repeats forever"),
+      row(t("export:loop"), this.loop, t("export:loopHint")),
     ]);
 
     this.element = el(
@@ -140,7 +164,7 @@ export class AnimationDialog {
         attrs: { "aria-labelledby": "animation-title" },
       },
       [
-        el("h2", { text: "Export animation", attrs: { id: "animation-title" } }),
+        el("h2", { text: t("export:title"), attrs: { id: "animation-title" } }),
         this.fieldset,
         this.summary,
         this.codecNote,
@@ -183,7 +207,9 @@ export class AnimationDialog {
     const own = studioAnimations(scene);
     this.animations = [...sceneAnimations(scene).filter((a) => !own.some((o) => o.id === a.id)), ...own];
     this.animationSelect.replaceChildren(
-      ...this.animations.map((a) => el("option", { text: a.label, attrs: { value: a.id } })),
+      ...this.animations.map((a) =>
+        el("option", { text: animationLabel(a.id, a.label), attrs: { value: a.id } }),
+      ),
     );
     this.numbers.width.value = String(scene.display.width);
     this.numbers.height.value = String(scene.display.height);
@@ -227,7 +253,7 @@ export class AnimationDialog {
     const scene = this.scene;
     const animation = this.animations.find((a) => a.id === this.animationSelect.value);
     if (!scene || !animation)
-      return { problem: `A ${scene?.kind ?? "new"} scene has no animation to export yet.` };
+      return { problem: t("export:noAnimation", { kind: scene?.kind ?? t("export:newScene") }) };
     try {
       return { source: animation.create(scene, this.settings()) };
     } catch (error) {
@@ -254,8 +280,18 @@ export class AnimationDialog {
     }
     const { source } = result;
     const { timing } = validateAnimationSettings(this.settings());
-    const warning = this.format === "gif" ? gifTimingWarning(source.fps) : null;
-    this.summary.textContent = `${source.frameCount} frames · ${source.width} × ${source.height} px · ${timing.duration} s at ${source.fps} fps${warning ? `. ${warning}` : ""}`;
+    const warning =
+      this.format === "gif" && gifTimingWarning(source.fps) !== null
+        ? t("export:gifWarning", { fps: formatNumber(source.fps) })
+        : null;
+    const summary = t("export:summary", {
+      count: source.frameCount,
+      width: source.width,
+      height: source.height,
+      duration: formatNumber(timing.duration, 12),
+      fps: formatNumber(source.fps, 12),
+    });
+    this.summary.textContent = warning ? t("export:withWarning", { summary, warning }) : summary;
     this.summary.dataset.valid = "true";
     this.summary.dataset.frames = String(source.frameCount);
     const format = this.format;
@@ -293,7 +329,7 @@ export class AnimationDialog {
     const name = `${fileStem(scene.title)}-${animation}${info.extension}`;
     const controller = new AbortController();
     this.running = controller;
-    this.setState("running", `Exporting ${name}…`);
+    this.setState("running", t("export:exporting", { name }));
     this.resetProgress(source.frameCount);
     try {
       const blob = await exportAnimation(source, this.encoderFor(format), {
@@ -301,22 +337,29 @@ export class AnimationDialog {
         onProgress: ({ done, total, secondsLeft }) => {
           this.progress.value = done;
           this.progress.dataset.done = String(done);
-          const left = done < total ? describeTimeLeft(secondsLeft) : "";
-          this.progressText.textContent = `${done} / ${total} frames${left ? ` · ${left}` : ""}`;
+          const left = done < total ? timeLeft(secondsLeft) : "";
+          this.progressText.textContent = left
+            ? t("export:progressLeft", { done, total, left })
+            : t("export:progress", { done, total });
         },
       });
       if (controller.signal.aborted) throw new DOMException("cancelled", "AbortError");
       downloadBlob(blob, name);
-      const message = `Exported ${name} (${source.frameCount} frames, ${source.width} × ${source.height} px)`;
+      const message = t("export:exported", {
+        name,
+        count: source.frameCount,
+        width: source.width,
+        height: source.height,
+      });
       this.setState("done", message);
       this.onExported(message);
     } catch (error) {
-      if (isAbort(error)) this.setState("cancelled", "Export cancelled: nothing was downloaded.");
-      else this.setState("error", `Export failed: ${errorMessage(error)}`);
+      if (isAbort(error)) this.setState("cancelled", t("export:cancelled"));
+      else this.setState("error", t("export:failed", { message: errorMessage(error) }));
     } finally {
       this.running = null;
       this.fieldset.disabled = false;
-      this.cancelButton.textContent = "Close";
+      this.cancelButton.textContent = t("export:close");
       this.refresh();
     }
   }
@@ -352,7 +395,7 @@ export class AnimationDialog {
     this.statusText.textContent = message;
     const running = state === "running";
     this.fieldset.disabled = running;
-    this.cancelButton.textContent = running ? "Cancel" : "Close";
+    this.cancelButton.textContent = running ? t("export:cancel") : t("export:close");
     this.exportButton.disabled = running || this.exportButton.disabled;
   }
 }

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import type { AnimationEncoder, ExportFrameSource, FrameCanvas } from "./animationEncoder.js";
 import { AviWriter } from "./aviWriter.js";
 
@@ -21,16 +22,16 @@ export async function createAviEncoder(
     async addFrame() {
       const jpeg = await new Promise<Blob>((resolve, reject) => {
         canvas.toBlob(
-          (blob) => (blob ? resolve(blob) : reject(new Error("the canvas produced no JPEG"))),
+          (blob) => (blob ? resolve(blob) : reject(new Error(t("export:errors.noJpeg")))),
           "image/jpeg",
           AVI_JPEG_QUALITY,
         );
       });
-      if (!writer) throw new Error("the AVI export was cancelled");
+      if (!writer) throw new Error(t("export:errors.aviCancelled"));
       writer.addJpeg(new Uint8Array(await jpeg.arrayBuffer()));
     },
     async finish() {
-      if (!writer) throw new Error("the AVI export was cancelled");
+      if (!writer) throw new Error(t("export:errors.aviCancelled"));
       const bytes = writer.finish();
       writer = null;
       return new Blob([bytes], { type: "video/x-msvideo" });

@@ -1,3 +1,5 @@
+import { t } from "../i18n/index.js";
+
 /**
  * A Motion JPEG AVI file (the course's output mode 2, "images → AVI") from JPEG pictures, written
  * as Microsoft's AVI RIFF format lays it out (AVI 1.0 with an idx1 index, one video stream):
@@ -32,7 +34,8 @@ export interface AviSettings {
 
 /** The frame rate as AVI's dwRate / dwScale. */
 export function aviRate(fps: number): { rate: number; scale: number } {
-  if (!(fps > 0) || !Number.isFinite(fps)) throw new RangeError(`fps must be a positive number; got ${fps}`);
+  if (!(fps > 0) || !Number.isFinite(fps))
+    throw new RangeError(t("export:errors.aviFps", { fps: String(fps) }));
   return Number.isInteger(fps) ? { rate: fps, scale: 1 } : { rate: Math.round(fps * 1000), scale: 1000 };
 }
 
@@ -45,7 +48,7 @@ export class AviWriter {
     for (const field of ["width", "height"] as const) {
       const value = settings[field];
       if (!Number.isInteger(value) || value < 1 || value > 65535)
-        throw new RangeError(`${field} must be a whole number of pixels in [1, 65535]; got ${value}`);
+        throw new RangeError(t("export:errors.aviSize", { field, value: String(value) }));
     }
     aviRate(settings.fps);
   }
@@ -53,11 +56,10 @@ export class AviWriter {
   /** Adds one frame: a complete JPEG file (starting with the SOI marker FF D8). */
   addJpeg(jpeg: Uint8Array): void {
     if (jpeg.length < 4 || jpeg[0] !== 0xff || jpeg[1] !== 0xd8)
-      throw new Error(`frame ${this.frames.length} is not a JPEG picture (no FF D8 start marker)`);
+      throw new Error(t("export:errors.aviNotJpeg", { index: this.frames.length }));
     this.frames.push(jpeg);
     this.bytes += 8 + jpeg.length + (jpeg.length % 2) + 16;
-    if (this.bytes > MAX_RIFF_BYTES - 1024)
-      throw new Error("the AVI would pass 4 GiB, RIFF's limit: export fewer or smaller frames");
+    if (this.bytes > MAX_RIFF_BYTES - 1024) throw new Error(t("export:errors.aviTooLarge"));
   }
 
   get frameCount(): number {
@@ -159,7 +161,7 @@ export class AviWriter {
       u32(offsets[i]!);
       u32(frame.length);
     });
-    if (at !== total) throw new Error(`AVI layout error: wrote ${at} of ${total} bytes`);
+    if (at !== total) throw new Error(t("export:errors.aviLayout", { at, total }));
     return out;
   }
 }

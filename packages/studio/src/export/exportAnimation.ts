@@ -1,4 +1,5 @@
 import { estimateSecondsLeft } from "@animlab/core/animation";
+import { t } from "../i18n/index.js";
 import { drawSvg } from "../io/rasterize.js";
 import type { AnimationEncoder, EncoderFactory, ExportFrameSource, FrameCanvas } from "./animationEncoder.js";
 
@@ -95,7 +96,7 @@ function frameCanvas(width: number, height: number): FrameCanvas {
   canvas.height = height;
   // Read back every frame (GIF): keep the pixels on the CPU.
   const context = canvas.getContext("2d", { willReadFrequently: true });
-  if (!context) throw new Error("this browser gives no 2D canvas");
+  if (!context) throw new Error(t("export:errors.noCanvas"));
   return { canvas, context };
 }
 

@@ -1,5 +1,6 @@
 import { frameFileName } from "@animlab/core/animation";
 import { type Zippable, zipSync } from "fflate";
+import { t } from "../i18n/index.js";
 import type { EncoderFactory } from "./animationEncoder.js";
 
 /** A fixed date for the zip entries, so the same frames always give the same zip. */
@@ -16,7 +17,7 @@ export function pngZipEncoderFactory(firstFrame: number, totalFrames: number): E
       async addFrame(index) {
         const png = await new Promise<Blob>((resolve, reject) => {
           canvas.toBlob(
-            (blob) => (blob ? resolve(blob) : reject(new Error("the canvas produced no PNG"))),
+            (blob) => (blob ? resolve(blob) : reject(new Error(t("export:errors.noPng")))),
             "image/png",
           );
         });

@@ -8,13 +8,15 @@ import {
   type VideoCodec,
   WebMOutputFormat,
 } from "mediabunny";
+import { t } from "../i18n/index.js";
+import { formatNumber } from "../ui/format.js";
 import type { AnimationEncoder, ExportFrameSource, FrameCanvas } from "./animationEncoder.js";
 
 export type VideoFormat = "webm" | "mp4";
 
 const CODEC: Record<VideoFormat, { codec: VideoCodec; name: string }> = {
-  webm: { codec: "vp9", name: "WebM (VP9)" },
-  mp4: { codec: "avc", name: "MP4 (H.264)" },
+  webm: { codec: "vp9", name: t("export:formats.webm") },
+  mp4: { codec: "avc", name: t("export:formats.mp4") },
 };
 
 /** Whether this browser can encode the format at this size and rate, and if not, why. */
@@ -33,13 +35,13 @@ export async function videoSupport(
   if (typeof VideoEncoder === "undefined") {
     return {
       ok: false,
-      reason: `${name} is unavailable: this browser has no WebCodecs VideoEncoder. Export a GIF or PNG frames instead.`,
+      reason: t("export:errors.noWebCodecs", { name }),
     };
   }
   if (format === "mp4" && (size.width % 2 !== 0 || size.height % 2 !== 0)) {
     return {
       ok: false,
-      reason: `${name} needs an even width and height; ${size.width} × ${size.height} is not.`,
+      reason: t("export:errors.evenSize", { name, width: size.width, height: size.height }),
     };
   }
   const supported = await canEncodeVideo(codec, {
@@ -52,7 +54,13 @@ export async function videoSupport(
     ? { ok: true }
     : {
         ok: false,
-        reason: `${name} is unavailable: this browser's VideoEncoder does not support ${codec.toUpperCase()} at ${size.width} × ${size.height}, ${size.fps} fps.`,
+        reason: t("export:errors.codecUnsupported", {
+          name,
+          codec: codec.toUpperCase(),
+          width: size.width,
+          height: size.height,
+          fps: formatNumber(size.fps),
+        }),
       };
 }
 
@@ -76,7 +84,7 @@ export function videoEncoderFactory(format: VideoFormat) {
       },
       async finish() {
         await output.finalize();
-        if (!target.buffer) throw new Error(`the ${CODEC[format].name} muxer produced no file`);
+        if (!target.buffer) throw new Error(t("export:errors.noMuxerFile", { name: CODEC[format].name }));
         return new Blob([target.buffer], { type: format === "mp4" ? "video/mp4" : "video/webm" });
       },
       async cancel() {

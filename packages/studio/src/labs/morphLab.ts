@@ -6,6 +6,7 @@ import {
   parseSceneOfKind,
 } from "@animlab/core";
 import "../morph/morph.css";
+import { t } from "../i18n/index.js";
 import { MorphActions } from "../morph/morphActions.js";
 import { type ExplainedMorphs, MorphExplainPanel } from "../morph/morphExplainPanel.js";
 import { morphSceneModel, SceneMorphCache } from "../morph/morphSceneModel.js";
@@ -105,7 +106,7 @@ export function createMorphLab(context: LabContext): LabStartup {
   let atTimeTurnedOff = false;
   const atTimeBox = new CheckboxField({
     testId: "morph-at-time",
-    label: "Show the in-between at the timeline's time",
+    label: t("morph:atTime"),
     onChange: (checked) => {
       atTime = checked;
       if (!checked) atTimeTurnedOff = true;
@@ -116,9 +117,7 @@ export function createMorphLab(context: LabContext): LabStartup {
   clock.changed.on(() => {
     if (!atTime && !atTimeTurnedOff && (clock.playing || clock.time > 0)) {
       atTime = true;
-      status.info(
-        `${clock.playing ? "Playing" : "Scrubbing"}: the view shows one in-between. Untick "Show the in-between at the timeline's time" for the onion skin.`,
-      );
+      status.info(clock.playing ? t("morph:playingAtTime") : t("morph:scrubbingAtTime"));
     }
     changed.emit();
   });
@@ -177,8 +176,8 @@ export function createMorphLab(context: LabContext): LabStartup {
     const time = range(scene).t0 + clock.time;
     const options = { view: store.view, ...(atTime ? { time } : {}) };
     view.render(morphSceneDrawing(scene, { ...options, built }));
-    const shown = atTime ? `at t = ${formatFixed(time, 3)}` : "onion skin";
-    mainTitle.textContent = `${labelOf(scene.morph.method)} · ${shown}`;
+    const shown = atTime ? t("morph:shownAt", { time: formatFixed(time, 3) }) : t("morph:onionSkin");
+    mainTitle.textContent = t("morph:paneTitle", { method: labelOf(scene.morph.method), shown });
     mainTitle.dataset.method = scene.morph.method;
     comparePane.hidden = compare === "none";
     panes.dataset.panes = compare === "none" ? "1" : "2";
@@ -191,22 +190,22 @@ export function createMorphLab(context: LabContext): LabStartup {
           morphSceneDrawing(other.scene, { ...options, built: other.morph }),
           labelOf(compare),
         );
-        compareTitle.textContent = `${labelOf(compare)} · ${shown}`;
+        compareTitle.textContent = t("morph:paneTitle", { method: labelOf(compare), shown });
         explained = { method: compare, morph: other.morph };
       } else {
-        compareTitle.textContent = `${labelOf(compare)}: ${other.error}`;
+        compareTitle.textContent = t("morph:paneError", { method: labelOf(compare), error: other.error });
         explained = {
           method: compare,
-          error: `${labelOf(compare)} cannot morph these keyframes: ${other.error}`,
+          error: t("morph:cannotMorph", { method: labelOf(compare), error: other.error }),
         };
       }
     }
     atTimeBox.setChecked(atTime);
     atTimeNote.textContent = atTime
-      ? "The view shows one in-between; turn this off for the onion skin."
+      ? t("morph:atTimeOn")
       : atTimeTurnedOff
-        ? "Onion skin: the timeline moves the quality figures' time only."
-        : "Playing or scrubbing the timeline turns this on.";
+        ? t("morph:atTimeOff")
+        : t("morph:atTimeAuto");
     settings.update(scene);
     settings.compare.setValue(compare);
     timeline.update();
@@ -237,9 +236,9 @@ export function createMorphLab(context: LabContext): LabStartup {
   const lab = sceneLab(
     {
       kind: "morph",
-      title: "Morph lab",
-      summary: "Shape interpolation between keyframe outlines: linear, vector, intrinsic",
-      hint: "Drag a point to reshape the keyframe · click near its outline to add one · Space: play · ?: shortcuts",
+      title: t("labs.morph.title"),
+      summary: t("labs.morph.summary"),
+      hint: t("morph:hint"),
       playback: clockPlayback(clock, () => store.scene.morph.fps),
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),

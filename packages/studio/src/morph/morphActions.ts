@@ -1,5 +1,6 @@
 import type { Drawing, MorphScene } from "@animlab/core";
 import { SceneActions } from "../app/sceneActions.js";
+import { t } from "../i18n/index.js";
 import { Emitter } from "../state/emitter.js";
 import type { InteractionState } from "../state/interaction.js";
 import type { SceneStore } from "../state/sceneStore.js";
@@ -85,9 +86,7 @@ export class MorphActions extends SceneActions<MorphScene> {
     this.interaction.select(null);
     if (on) {
       const [a, b] = this.hintKeys;
-      this.status.info(
-        `Place hint: click a point of keyframe ${a + 1}, then the point of keyframe ${b + 1} it must match.`,
-      );
+      this.status.info(t("morph:actions.placeHint", { a: a + 1, b: b + 1 }));
     } else this.status.clear("info");
     this.keyChanged.emit();
   }
@@ -99,21 +98,19 @@ export class MorphActions extends SceneActions<MorphScene> {
     const pending = this.hint.pending;
     if (key === a) {
       this.hint.pending = index;
-      this.status.info(
-        `Hint: point ${index} of keyframe ${a + 1}; now click the matching point of keyframe ${b + 1}.`,
-      );
+      this.status.info(t("morph:actions.hintFirst", { index, a: a + 1, b: b + 1 }));
       this.keyChanged.emit();
       return;
     }
     if (key !== b || pending === null) {
-      this.status.info(`Click a point of keyframe ${a + 1} first.`);
+      this.status.info(t("morph:actions.clickFirst", { a: a + 1 }));
       return;
     }
     this.hint.pending = null;
     const letter = hintLetter(this.store.scene.morph.correspondence.hints.length);
-    const what = `Hint ${letter} (point ${pending} of keyframe ${a + 1} ↔ point ${index} of keyframe ${b + 1})`;
+    const what = t("morph:actions.hint", { letter, pending, index, a: a + 1, b: b + 1 });
     if (this.edit(what, (scene) => withHintAdded(scene, [pending, index])))
-      this.status.info(`${what} placed.`);
+      this.status.info(t("morph:actions.placed", { what }));
     this.keyChanged.emit();
   }
 
@@ -122,7 +119,7 @@ export class MorphActions extends SceneActions<MorphScene> {
     if (!this.hint) return;
     if (this.hint.pending !== null) {
       this.hint.pending = null;
-      this.status.info("Hint cancelled.");
+      this.status.info(t("morph:actions.cancelled"));
       this.keyChanged.emit();
     } else this.setHintMode(false);
   }
@@ -130,8 +127,9 @@ export class MorphActions extends SceneActions<MorphScene> {
   removeHint(h: number): void {
     const hint = this.store.scene.morph.correspondence.hints[h];
     if (!hint) return;
-    const what = `Remove hint ${hintLetter(h)} [${hint[0]}, ${hint[1]}]`;
-    if (this.edit(what, (scene) => withHintRemoved(scene, h))) this.status.info(`${what}.`);
+    const what = t("morph:actions.removeHint", { letter: hintLetter(h), i: hint[0], j: hint[1] });
+    if (this.edit(what, (scene) => withHintRemoved(scene, h)))
+      this.status.info(t("morph:actions.done", { what }));
   }
 
   /** A loaded scene is edited from its first keyframe, with no import or half-placed hint kept. */
@@ -147,15 +145,13 @@ export class MorphActions extends SceneActions<MorphScene> {
   }
 
   private get everyKeyNote(): string {
-    return this.store.scene.morph.correspondence.mode === "index"
-      ? " (in every keyframe: index correspondence)"
-      : "";
+    return this.store.scene.morph.correspondence.mode === "index" ? t("morph:actions.everyKey") : "";
   }
 
   movePoint(index: number, point: Point, mergeKey?: string): void {
     const key = this.activeKey;
     this.edit(
-      `Move point ${index} of keyframe ${key}`,
+      t("morph:actions.movePoint", { index, key }),
       (scene) => withKeyPointMoved(scene, key, index, point),
       mergeKey ? { mergeKey } : {},
     );
@@ -165,10 +161,13 @@ export class MorphActions extends SceneActions<MorphScene> {
   insertPoint(index: number, point: Point): void {
     const key = this.activeKey;
     const appended = index >= this.pointCount;
-    const what = `${appended ? "Add" : "Insert"} point ${index}${this.everyKeyNote}`;
+    const what = t(appended ? "morph:actions.addPoint" : "morph:actions.insertPoint", {
+      index,
+      every: this.everyKeyNote,
+    });
     if (this.edit(what, (scene) => withKeyPointInserted(scene, key, index, point))) {
       this.interaction.select(index);
-      this.status.info(`${what}.`);
+      this.status.info(t("morph:actions.done", { what }));
     }
   }
 
@@ -185,11 +184,15 @@ export class MorphActions extends SceneActions<MorphScene> {
         ? scene.keyframes.map((k) => k.shape.points.length)
         : [this.pointCount];
     if (Math.min(...counts) <= minimum) {
-      const kind = scene.closed ? "A closed outline" : "An open outline";
-      this.status.warning(`Cannot delete point ${index}: ${kind} needs at least ${minimum} points.`);
+      const key = scene.closed ? "morph:actions.tooFewClosed" : "morph:actions.tooFewOpen";
+      this.status.warning(t(key, { index, minimum }));
       return;
     }
-    if (this.edit(`Delete point ${index}${this.everyKeyNote}`, (s) => withKeyPointDeleted(s, key, index)))
+    if (
+      this.edit(t("morph:actions.deletePoint", { index, every: this.everyKeyNote }), (s) =>
+        withKeyPointDeleted(s, key, index),
+      )
+    )
       this.interaction.select(null);
   }
 
@@ -204,15 +207,15 @@ export class MorphActions extends SceneActions<MorphScene> {
     try {
       chosen = await svgShapeFromFile(file);
     } catch (error) {
-      this.status.error(`${file.name}: ${errorMessage(error)}`);
+      this.status.error(t("morph:actions.fileError", { name: file.name, message: errorMessage(error) }));
       return false;
     }
     const box = boundingBox(this.store.scene.keyframes[key]!.shape.points);
     const which =
       chosen.of > 1
-        ? ` (the largest of ${chosen.of} shapes)`
+        ? t("morph:actions.largestOf", { count: chosen.of })
         : chosen.subpaths > 1
-          ? ` (its largest of ${chosen.subpaths} subpaths)`
+          ? t("morph:actions.largestSubpath", { count: chosen.subpaths })
           : "";
     if (!this.applyImported(file.name, key, box, chosen, which)) return false;
     this.lastImport = { fileName: file.name, key, box, candidates: chosen.candidates, index: chosen.index };
@@ -230,7 +233,7 @@ export class MorphActions extends SceneActions<MorphScene> {
     const last = this.lastImport;
     const candidate = last?.candidates[index];
     if (!last || !candidate || index === last.index) return;
-    const which = ` (shape ${index + 1} of ${last.candidates.length})`;
+    const which = t("morph:actions.shapeOf", { number: index + 1, count: last.candidates.length });
     if (this.applyImported(last.fileName, last.key, last.box, candidate, which)) last.index = index;
     this.keyChanged.emit();
   }
@@ -245,10 +248,10 @@ export class MorphActions extends SceneActions<MorphScene> {
     const scene = this.store.scene;
     const points = fitIntoBox(shape.outline.points, box);
     const notes: string[] = [];
-    if (shape.outline.closed && !scene.closed) notes.push("a closed outline, opened at its first point");
-    if (!shape.outline.closed && scene.closed) notes.push("an open outline, closed by the scene");
+    if (shape.outline.closed && !scene.closed) notes.push(t("morph:actions.closedOpened"));
+    if (!shape.outline.closed && scene.closed) notes.push(t("morph:actions.openClosed"));
     const name = `${fileName} ${shape.label}`.slice(0, 100);
-    const ok = this.edit(`Import ${shape.label} from ${fileName}`, (s) => {
+    const ok = this.edit(t("morph:actions.importEdit", { label: shape.label, file: fileName }), (s) => {
       const result = withKeyShapeImported(s, key, points, shape.outline.corners, name);
       notes.push(...result.notes);
       return result.scene;
@@ -256,7 +259,14 @@ export class MorphActions extends SceneActions<MorphScene> {
     if (!ok) return false;
     this.interaction.select(null);
     this.status.info(
-      `Imported ${shape.label}${which} from ${fileName} into keyframe ${key + 1}: ${points.length} points${notes.length > 0 ? `; ${notes.join("; ")}` : ""}.`,
+      t("morph:actions.imported", {
+        label: shape.label,
+        which,
+        file: fileName,
+        key: key + 1,
+        count: points.length,
+        notes: notes.length > 0 ? `; ${notes.join("; ")}` : "",
+      }),
     );
     return true;
   }

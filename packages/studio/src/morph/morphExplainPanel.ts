@@ -1,26 +1,23 @@
 import type { Morph, MorphMethodName, MorphQuality, MorphScene } from "@animlab/core";
 import { MorphPathFigure } from "../explain/morphPathFigure.js";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 
 const WHY: Record<MorphMethodName, string> = {
-  linear:
-    "Linear: every vertex moves on the straight chord from its start to its end position. Edges shrink while they turn, so a shape that turns (the flipped pencil) shrinks, and at half a turn collapses to a point.",
-  vector:
-    "Vector: edge lengths and edge angles are interpolated and the edges chained from the anchor. Lengths and angles stay right, so the shape keeps its size while it turns; but the chain need not close: the closure gap is how far its end misses its start.",
-  intrinsic:
-    "Intrinsic: lengths and turning angles are interpolated, then the edges are adjusted by least squares so the outline closes (Sederberg et al. 1993): no closure gap, at the price of small edge-length deviations.",
-  "feature-spline":
-    "Feature points + spline: only the feature points are interpolated; a Cardinal spline through them draws the outline.",
+  linear: t("morph:explain.whyText.linear"),
+  vector: t("morph:explain.whyText.vector"),
+  intrinsic: t("morph:explain.whyText.intrinsic"),
+  "feature-spline": t("morph:explain.whyText.feature-spline"),
 };
 
 /** Column headings of the quality table. */
 export const METHOD_SHORT_NAMES: Record<MorphMethodName, string> = {
-  linear: "Linear",
-  vector: "Vector",
-  intrinsic: "Intrinsic",
-  "feature-spline": "Feature + spline",
+  linear: t("morph:shortNames.linear"),
+  vector: t("morph:shortNames.vector"),
+  intrinsic: t("morph:shortNames.intrinsic"),
+  "feature-spline": t("morph:shortNames.feature-spline"),
 };
 
 /** The quality table's rows: test id, label, and how a figure of core's MorphQuality is shown. */
@@ -32,26 +29,31 @@ const ROWS: readonly {
 }[] = [
   {
     id: "closure-gap",
-    label: "Closure gap (of perimeter)",
+    label: t("morph:explain.rows.closureGap"),
     value: (q) => q.closureGap,
-    text: (v) => `${formatFixed(v * 100, 2)} %`,
+    text: (v) => t("morph:explain.percent", { value: formatFixed(v * 100, 2) }),
   },
   {
     id: "edge-deviation",
-    label: "Edge-length deviation",
+    label: t("morph:explain.rows.edgeDeviation"),
     value: (q) => q.edgeLengthDeviation,
-    text: (v) => `${formatFixed(v * 100, 2)} %`,
+    text: (v) => t("morph:explain.percent", { value: formatFixed(v * 100, 2) }),
   },
-  { id: "area", label: "Area", value: (q) => Math.abs(q.area), text: (v) => formatFixed(v, 1) },
+  {
+    id: "area",
+    label: t("morph:explain.rows.area"),
+    value: (q) => Math.abs(q.area),
+    text: (v) => formatFixed(v, 1),
+  },
   {
     id: "interpolated-area",
-    label: "Interpolated area",
+    label: t("morph:explain.rows.interpolatedArea"),
     value: (q) => Math.abs(q.interpolatedArea),
     text: (v) => formatFixed(v, 1),
   },
   {
     id: "self-intersections",
-    label: "Self-intersections",
+    label: t("morph:explain.rows.selfIntersections"),
     value: (q) => q.selfIntersections,
     text: (v) => String(v),
   },
@@ -105,23 +107,20 @@ export class MorphExplainPanel {
     this.why = el("p", { className: "explain-text", testId: "morph-why" });
     this.compareWhy = el("p", { className: "explain-text", testId: "morph-compare-why" });
     this.element = el("div", { className: "explain-panel morph-explain", testId: "morph-explain" }, [
-      el("h2", { text: "Explain" }),
+      el("h2", { text: t("morph:explain.heading") }),
       panelSection(
-        { id: "morph.explain.quality", title: "In-between quality", testId: "morph-quality-section" },
+        { id: "morph.explain.quality", title: t("morph:explain.quality"), testId: "morph-quality-section" },
         [
           el("p", { className: "hint morph-quality-time" }, [
-            "In-between at t = ",
+            t("morph:explain.qualityAt"),
             this.time,
-            " (the timeline's time)",
+            t("morph:explain.qualityAtEnd"),
           ]),
           this.table,
           this.compareNote,
         ],
       ),
-      panelSection({ id: "morph.explain.why", title: "Why the method behaves so" }, [
-        this.why,
-        this.compareWhy,
-      ]),
+      panelSection({ id: "morph.explain.why", title: t("morph:explain.why") }, [this.why, this.compareWhy]),
       this.paths.element,
     ]);
   }

@@ -7,6 +7,7 @@ import {
   parseSceneOfKind,
   SceneValidationError,
 } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import type { SceneModel } from "../state/sceneModel.js";
 import { onlyPointsMoved } from "./movedPoints.js";
 
@@ -47,7 +48,10 @@ export function morphSceneModel(cache: SceneMorphCache): SceneModel<MorphScene> 
         cache.get(scene);
       } catch (error) {
         if (!(error instanceof AnimlabInputError)) throw error;
-        throw new SceneValidationError([{ path: error.field, message: `must be ${error.allowed}` }], source);
+        throw new SceneValidationError(
+          [{ path: error.field, message: t("morph:actions.mustBe", { allowed: error.allowed }) }],
+          source,
+        );
       }
       accepted = scene;
       return scene;

@@ -1,16 +1,18 @@
 import { MAX_MORPH_STEPS, type MorphMethodName, type MorphScene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
 import { hiddenFileInput } from "../ui/fileInput.js";
+import { formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import type { MorphActions } from "./morphActions.js";
 import { hintLetter, withDisplay, withMorph } from "./morphEdits.js";
 
 export const MORPH_METHODS: readonly { value: MorphMethodName; label: string }[] = [
-  { value: "linear", label: "Linear (points on chords)" },
-  { value: "vector", label: "Vector (edge lengths and angles)" },
-  { value: "intrinsic", label: "Intrinsic (closed by least squares)" },
-  { value: "feature-spline", label: "Feature points + spline" },
+  { value: "linear", label: t("morph:methods.linear") },
+  { value: "vector", label: t("morph:methods.vector") },
+  { value: "intrinsic", label: t("morph:methods.intrinsic") },
+  { value: "feature-spline", label: t("morph:methods.feature-spline") },
 ];
 
 export type CompareMethod = MorphMethodName | "none";
@@ -43,14 +45,14 @@ export class MorphSettingsPanel {
   ) {
     this.keyframe = new SelectField<string>({
       testId: "morph-keyframe",
-      label: "Edit keyframe",
+      label: t("morph:settings.editKeyframe"),
       options: [],
       onChange: (key) => actions.setActiveKey(Number(key)),
     });
     const svgInput = hiddenFileInput(
       "morph-import-svg-input",
       ".svg,image/svg+xml",
-      "SVG file to import",
+      t("morph:settings.svgInput"),
       (file) => {
         void actions.importSvgShape(file);
       },
@@ -58,89 +60,89 @@ export class MorphSettingsPanel {
     const importButton = el("button", {
       testId: "morph-import-svg",
       className: "button small",
-      text: "Import SVG shape…",
+      text: t("morph:settings.importSvg"),
       attrs: {
         type: "button",
-        title:
-          "Replace the edited keyframe's outline by a path, polygon or basic shape of an SVG file (the largest one), fitted into the keyframe's box; you can also drop an .svg file on the view",
+        title: t("morph:settings.importSvgTitle"),
       },
     });
     importButton.addEventListener("click", () => svgInput.click());
     this.importChoice = new SelectField<string>({
       testId: "morph-import-choice",
-      label: "Imported shape",
+      label: t("morph:settings.importedShape"),
       options: [],
       onChange: (index) => actions.chooseImportedShape(Number(index)),
     });
     this.placeHint = el("button", {
       testId: "morph-place-hint",
       className: "button small morph-place-hint",
-      text: "Place hint",
+      text: t("morph:settings.placeHint"),
       attrs: {
         type: "button",
         "aria-pressed": "false",
-        title:
-          "Correspondence hints (like shape hints): click a point of the edited keyframe, then the point of the next keyframe it must match",
+        title: t("morph:settings.placeHintTitle"),
       },
     });
     this.placeHint.addEventListener("click", () => actions.setHintMode(!actions.hintMode));
     this.hintList = el("ul", { className: "morph-hints", testId: "morph-hints" });
     this.method = new SelectField({
       testId: "morph-method",
-      label: "Method",
+      label: t("morph:settings.method"),
       options: MORPH_METHODS,
-      onChange: (method) => this.apply("Method", (s) => withMorph(s, { method })),
+      onChange: (method) => this.apply(t("morph:settings.method"), (s) => withMorph(s, { method })),
     });
     this.inbetweens = new SliderField({
       testId: "morph-inbetweens",
-      label: "Steps M",
+      label: t("morph:settings.steps"),
       min: 1,
       max: 30,
       step: 1,
       numberMax: MAX_MORPH_STEPS,
-      hint: "The course's M: in-betweens at t = j/M, j = 1 … M − 1 (M − 1 shapes between two keyframes, the onion skin)",
+      hint: t("morph:settings.stepsHint"),
       onInput: (steps) =>
-        actions.edit("Steps M", (s) => withMorph(s, { steps }), { mergeKey: "morph-inbetweens" }),
+        actions.edit(t("morph:settings.steps"), (s) => withMorph(s, { steps }), {
+          mergeKey: "morph-inbetweens",
+        }),
       onEnd: () => actions.store.closeGroup(),
     });
     this.anchor = new SelectField({
       testId: "morph-anchor",
-      label: "Anchor",
+      label: t("morph:settings.anchor"),
       options: [
-        { value: "first", label: "First point" },
-        { value: "centroid", label: "Centroid" },
+        { value: "first", label: t("morph:settings.anchorFirst") },
+        { value: "centroid", label: t("morph:settings.anchorCentroid") },
       ],
-      onChange: (anchor) => this.apply("Anchor", (s) => withMorph(s, { anchor })),
+      onChange: (anchor) => this.apply(t("morph:settings.anchor"), (s) => withMorph(s, { anchor })),
     });
     this.turn = new SelectField({
       testId: "morph-turn",
-      label: "Turn",
+      label: t("morph:settings.turn"),
       options: [
-        { value: "auto", label: "Auto (shortest)" },
-        { value: "flip", label: "Flip (the other way round)" },
+        { value: "auto", label: t("morph:settings.turnAuto") },
+        { value: "flip", label: t("morph:settings.turnFlip") },
       ],
-      onChange: (turn) => this.apply("Turn", (s) => withMorph(s, { turn })),
+      onChange: (turn) => this.apply(t("morph:settings.turn"), (s) => withMorph(s, { turn })),
     });
     this.correspondence = new SelectField({
       testId: "morph-correspondence",
-      label: "Correspondence",
+      label: t("morph:settings.correspondence"),
       options: [
-        { value: "index", label: "Index (point i ↔ point i)" },
-        { value: "auto", label: "Automatic (resampled)" },
+        { value: "index", label: t("morph:settings.correspondenceIndex") },
+        { value: "auto", label: t("morph:settings.correspondenceAuto") },
       ],
       onChange: (mode) =>
-        this.apply("Correspondence", (s) =>
+        this.apply(t("morph:settings.correspondence"), (s) =>
           withMorph(s, { correspondence: { ...s.morph.correspondence, mode } }),
         ),
     });
     this.timing = new SelectField({
       testId: "morph-timing",
-      label: "Timing (three or more keyframes)",
+      label: t("morph:settings.timing"),
       options: [
-        { value: "linear", label: "Linear" },
-        { value: "smooth", label: "Smooth (C1 through the keys)" },
+        { value: "linear", label: t("morph:settings.timingLinear") },
+        { value: "smooth", label: t("morph:settings.timingSmooth") },
       ],
-      onChange: (timing) => this.apply("Timing", (s) => withMorph(s, { timing })),
+      onChange: (timing) => this.apply(t("morph:settings.timing"), (s) => withMorph(s, { timing })),
     });
     const toggle = (
       testId: string,
@@ -152,61 +154,65 @@ export class MorphSettingsPanel {
         label,
         onChange: (checked) => this.apply(label, (s) => withDisplay(s, { [field]: checked })),
       });
-    this.showPoints = toggle("morph-show-points", "Points", "showPoints");
+    this.showPoints = toggle("morph-show-points", t("morph:settings.showPoints"), "showPoints");
     this.showCorrespondence = toggle(
       "morph-show-correspondence",
-      "Correspondence lines",
+      t("morph:settings.showCorrespondence"),
       "showCorrespondence",
     );
-    this.showVertexPaths = toggle("morph-show-vertex-paths", "Vertex paths", "showVertexPaths");
+    this.showVertexPaths = toggle(
+      "morph-show-vertex-paths",
+      t("morph:settings.showVertexPaths"),
+      "showVertexPaths",
+    );
     this.compare = new SelectField<CompareMethod>({
       testId: "morph-compare",
-      label: "Compare with",
-      options: [{ value: "none", label: "— none —" }, ...MORPH_METHODS],
+      label: t("morph:settings.compareWith"),
+      options: [{ value: "none", label: t("morph:settings.compareNone") }, ...MORPH_METHODS],
       onChange: onCompare,
     });
     this.element = el("div", { className: "parameter-panel morph-settings", testId: "morph-settings" }, [
-      el("h2", { text: "Parameters" }),
-      panelSection({ id: "morph.keyframes", title: "Keyframes" }, [
+      el("h2", { text: t("morph:settings.heading") }),
+      panelSection({ id: "morph.keyframes", title: t("morph:settings.sections.keyframes") }, [
         this.keyframe.element,
         el("p", {
           className: "hint",
-          text: "Drag a point to move it. Click near the outline to insert a point into that edge (away from an open outline: add one at its end); Shift+click inserts into the nearest edge; Delete removes the selected point. With index correspondence every keyframe gets or loses the point at the same index.",
+          text: t("morph:settings.keyframesHint"),
         }),
         el("div", { className: "morph-button-row" }, [importButton, svgInput]),
         this.importChoice.element,
       ]),
-      panelSection({ id: "morph.method", title: "Method" }, [
+      panelSection({ id: "morph.method", title: t("morph:settings.sections.method") }, [
         this.method.element,
         this.inbetweens.element,
         this.anchor.element,
         this.turn.element,
         this.timing.element,
       ]),
-      panelSection({ id: "morph.correspondence", title: "Correspondence" }, [
+      panelSection({ id: "morph.correspondence", title: t("morph:settings.sections.correspondence") }, [
         this.correspondence.element,
         el("p", {
           className: "hint",
-          text: "Hints pin a point of one keyframe to a point of the next (like shape hints).",
+          text: t("morph:settings.hintsHint"),
         }),
         el("div", { className: "morph-button-row" }, [this.placeHint]),
         this.hintList,
       ]),
-      panelSection({ id: "morph.display", title: "Show" }, [
+      panelSection({ id: "morph.display", title: t("morph:settings.sections.display") }, [
         this.showPoints.element,
         this.showCorrespondence.element,
         this.showVertexPaths.element,
         el("p", {
           className: "hint morph-legend",
           testId: "morph-legend",
-          text: "Colours: start keyframe pink, middle keyframes violet, end keyframe blue, in-betweens grey.",
+          text: t("morph:settings.legend"),
         }),
       ]),
-      panelSection({ id: "morph.compare", title: "Compare" }, [
+      panelSection({ id: "morph.compare", title: t("morph:settings.sections.compare") }, [
         this.compare.element,
         el("p", {
           className: "hint",
-          text: "A second pane draws the same keyframes with another method; the Explain panel gives both methods' quality figures side by side.",
+          text: t("morph:settings.compareHint"),
         }),
       ]),
     ]);
@@ -224,7 +230,13 @@ export class MorphSettingsPanel {
     this.keyframe.setOptions(
       scene.keyframes.map((k, i) => ({
         value: String(i),
-        label: `Keyframe ${i + 1} (t = ${k.time}${k.shape.name ? `, ${k.shape.name}` : ""})`,
+        label: k.shape.name
+          ? t("morph:settings.keyframeOptionNamed", {
+              number: i + 1,
+              time: formatNumber(k.time),
+              name: k.shape.name,
+            })
+          : t("morph:settings.keyframeOption", { number: i + 1, time: formatNumber(k.time) }),
       })),
     );
     this.keyframe.setValue(String(key));
@@ -242,13 +254,15 @@ export class MorphSettingsPanel {
       this.importChoice.setOptions(
         imported.candidates.map((c, i) => ({
           value: String(i),
-          label: `${c.label} (${c.outline.points.length} points)`,
+          label: t("morph:settings.importedOption", { label: c.label, count: c.outline.points.length }),
         })),
       );
       this.importChoice.setValue(String(imported.index));
     }
     this.placeHint.setAttribute("aria-pressed", String(this.actions.hintMode));
-    this.placeHint.textContent = this.actions.hintMode ? "Placing hints (click to stop)" : "Place hint";
+    this.placeHint.textContent = this.actions.hintMode
+      ? t("morph:settings.placingHints")
+      : t("morph:settings.placeHint");
     const [a, b] = this.actions.hintKeys;
     const items = morph.correspondence.hints.map(([i, j], h) => `${hintLetter(h)}: ${i} ↔ ${j}`);
     const shown = [...this.hintList.children].map((li) => li.firstChild?.textContent ?? "");
@@ -261,8 +275,8 @@ export class MorphSettingsPanel {
             text: "×",
             attrs: {
               type: "button",
-              "aria-label": `Remove hint ${hintLetter(h)}`,
-              title: "Remove this hint",
+              "aria-label": t("morph:settings.removeHintLabel", { letter: hintLetter(h) }),
+              title: t("morph:settings.removeHintTitle"),
             },
           });
           remove.addEventListener("click", () => this.actions.removeHint(h));
@@ -270,7 +284,7 @@ export class MorphSettingsPanel {
         }),
       );
     }
-    this.hintList.title = `Point of keyframe ${a + 1} ↔ point of keyframe ${b + 1} (the same pair of indices for every pair of consecutive keyframes)`;
+    this.hintList.title = t("morph:settings.hintListTitle", { a: a + 1, b: b + 1 });
     this.showPoints.setChecked(display.showPoints);
     this.showCorrespondence.setChecked(display.showCorrespondence);
     this.showVertexPaths.setChecked(display.showVertexPaths);

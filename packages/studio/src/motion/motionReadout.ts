@@ -101,7 +101,7 @@ export function lengthRows(built: SceneMotion): ReadoutRow[] {
   return [
     {
       id: "length",
-      label: "L = A(end)",
+      label: t("motion:readout.length"),
       text: `${formatNumber(arc.totalLength, 4)} (± ${arc.lengthError.toExponential(1)})`,
       value: arc.totalLength,
     },

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import { el, uniqueId } from "./dom.js";
 import { fieldText } from "./format.js";
 
@@ -46,7 +47,7 @@ export class SliderField {
         min: String(options.min),
         max: String(options.numberMax ?? options.max),
         step: String(options.step),
-        "aria-label": `${options.label} (number)`,
+        "aria-label": t("toast.numberBox", { label: options.label }),
         inputmode: "decimal",
       },
     });

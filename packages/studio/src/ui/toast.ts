@@ -79,7 +79,7 @@ export class Toast {
     this.fixLine.hidden = fix === undefined;
     this.element.title = t("toast.titled", {
       kind: t(`toast.${kind}`),
-      text: `${text}${fix ? ` ${fix}` : ""}`,
+      text: fix ? `${text} ${fix}` : text,
     });
     if (kind === "info" && !this.held) this.startExpiry();
   }

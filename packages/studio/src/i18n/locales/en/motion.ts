@@ -128,6 +128,7 @@ export const motion = {
     frame: "frame {{frame}} of {{frames}}",
   },
   readout: {
+    length: "L = A(end)",
     time: "{{time}} s (frame {{frame}} of {{frames}})",
     s: `s (${arcLength.en})`,
     segment: "segment i",

@@ -113,6 +113,7 @@ export const shell = {
     },
   },
   toast: {
+    numberBox: "{{label}} (number)",
     info: "Note",
     warning: "Warning",
     error: "Error",
@@ -121,6 +122,7 @@ export const shell = {
     titled: "{{kind}}: {{text}}",
   },
   status: {
+    refused: "{{what}} refused: {{message}}",
     unexpected: "Unexpected error: {{message}}",
     drawFailed: "Could not draw the scene: {{message}}",
     restored: "Restored your last session (autosaved in this browser).",

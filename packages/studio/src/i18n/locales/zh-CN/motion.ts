@@ -124,6 +124,7 @@ export const motion: Messages<typeof en> = {
     frame: "第 {{frame}} 帧，共 {{frames}} 帧",
   },
   readout: {
+    length: "L = A(终点)",
     time: "{{time}} 秒（第 {{frame}} 帧，共 {{frames}} 帧）",
     s: `s（${arcLength.zh}）`,
     segment: "曲线段 i",

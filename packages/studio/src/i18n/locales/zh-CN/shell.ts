@@ -113,6 +113,7 @@ export const shell: Messages<typeof en> = {
     },
   },
   toast: {
+    numberBox: "{{label}}（数值）",
     info: "提示",
     warning: "警告",
     error: "错误",
@@ -121,6 +122,7 @@ export const shell: Messages<typeof en> = {
     titled: "{{kind}}：{{text}}",
   },
   status: {
+    refused: "{{what}}被拒绝：{{message}}",
     unexpected: "意外错误：{{message}}",
     drawFailed: "无法绘制场景：{{message}}",
     restored: "已恢复上次的工作（自动保存在此浏览器中）。",
