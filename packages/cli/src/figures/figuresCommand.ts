@@ -32,6 +32,9 @@ export interface FiguresOptions {
 export interface FiguresResult {
   out: string;
   files: string[];
+  /** The set's sections (what report.md and index.html show). */
+  sections: FigureSection[];
+  language: Language;
 }
 
 /**
@@ -136,7 +139,7 @@ export async function figuresCommand(
     process.off("SIGINT", onSignal);
     process.off("SIGTERM", onSignal);
   }
-  return { out: options.out, files };
+  return { out: options.out, files, sections, language };
 }
 
 /**

@@ -45,6 +45,8 @@ export const en = {
   experienceText: "_(What you learned, what was hard, what you would do differently.)_",
   summary: "3.3 小结 Summary",
   summaryText: "_(A short summary of the work.)_",
+  /** The archive's directory of the student's source files. */
+  sourceDirectory: "source",
   sources: "4 源代码文件 Source files",
   sourcesText:
     "_(The group leader hands in all the source code; every other member only the modules they wrote.)_",

@@ -41,6 +41,7 @@ export const zhCN: ReportMessages = {
   experienceText: "_（学到了什么、难点在哪里、下次会怎样做。）_",
   summary: "3.3 小结",
   summaryText: "_（对工作的简短总结。）_",
+  sourceDirectory: "源代码",
   sources: `4 ${courseTerms.sourceFiles.zh}`,
   sourcesText: "_（组长提供全部源代码，其余同学只包含自己开发的模块的源代码。）_",
   sourcesListed: (directory, count) => `打包在 \`${directory}/\` 下的 ${count} 个源代码文件：`,
