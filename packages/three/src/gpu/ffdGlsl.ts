@@ -77,8 +77,13 @@ export function ffdGlsl(shape: FfdGlslShape): string {
   if (shape.basis !== "bernstein" && shape.basis !== "bspline")
     throw new RangeError(`ffdGlsl: basis must be "bernstein" or "bspline", got ${String(shape.basis)}`);
   const degree = (d: number) => (shape.basis === "bspline" ? Math.min(3, d) : d);
+  const axes = [
+    { name: "S", d: shape.l },
+    { name: "T", d: shape.m },
+    { name: "U", d: shape.n },
+  ].map((axis) => ({ ...axis, p: degree(axis.d) }));
+  const [S, T, U] = axes as [(typeof axes)[0], (typeof axes)[0], (typeof axes)[0]];
   return `// animlab free-form deformation (${ffdGlslKey(shape)}), @animlab/three gpu/ffdGlsl.ts
-#define FFD_SIZE ${FFD_GLSL_MAX_DEGREE + 1}
 uniform highp sampler2D ${FFD_UNIFORMS.displacement};
 uniform mat3 ${FFD_UNIFORMS.localFromWorld};
 
@@ -89,21 +94,70 @@ float ffdKnot(int i, int count, int p) {
   if (i >= count) return 1.0;
   return float(i - p) / float(count - p);
 }
+${axes.map(axisFunction).join("")}
+void ffdDeform(vec3 rest, vec3 local, float influence, vec3 normal, out vec3 position, out vec3 deformedNormal) {
+  vec3 c = clamp(local, 0.0, 1.0);
+  // 1 along an axis the coordinate lies within the lattice, 0 where it was clamped.
+  vec3 inside = vec3(equal(c, local));
+  int fs; int ft; int fu;
+  float ws[${S.p + 1}]; float wt[${T.p + 1}]; float wu[${U.p + 1}];
+  float dws[${S.p + 1}]; float dwt[${T.p + 1}]; float dwu[${U.p + 1}];
+  ffdAxisS(c.x, fs, ws, dws);
+  ffdAxisT(c.y, ft, wt, dwt);
+  ffdAxisU(c.z, fu, wu, dwu);
+  vec3 sum = vec3(0.0);
+  vec3 ds = vec3(0.0);
+  vec3 dt = vec3(0.0);
+  vec3 du = vec3(0.0);
+  if (influence != 0.0) {
+    for (int a = 0; a <= ${S.p}; a++) {
+      for (int b = 0; b <= ${T.p}; b++) {
+        float bst = ws[a] * wt[b];
+        float dst = dws[a] * wt[b];
+        float sdt = ws[a] * dwt[b];
+        for (int e = 0; e <= ${U.p}; e++) {
+          vec3 dP = texelFetch(${FFD_UNIFORMS.displacement}, ivec2((ft + b) * ${shape.n + 1} + fu + e, fs + a), 0).xyz;
+          sum += (bst * wu[e]) * dP;
+          ds += (dst * wu[e]) * dP;
+          dt += (sdt * wu[e]) * dP;
+          du += (bst * dwu[e]) * dP;
+        }
+      }
+    }
+  }
+  position = rest + influence * sum;
+  // J = I + w sum_a D_a (outer) r_a; r_a is row a of localFromWorld (column a of its transpose).
+  mat3 rowsT = transpose(${FFD_UNIFORMS.localFromWorld});
+  mat3 jac = mat3(1.0) + influence * (
+      outerProduct(ds * inside.x, rowsT[0]) + outerProduct(dt * inside.y, rowsT[1]) + outerProduct(du * inside.z, rowsT[2]));
+  // cof(J) = det(J) J^-T: its columns are the cross products of J's columns.
+  deformedNormal = mat3(cross(jac[1], jac[2]), cross(jac[2], jac[0]), cross(jac[0], jac[1])) * normal;
+}
+`;
+}
 
-// The p + 1 non-zero weights of one axis at x in [0, 1] and their derivatives, into w[0..p] and
-// dw[0..p]: the weights of control planes first .. first + p. NURBS Book A2.2 (the triangle of
-// Cox-de Boor); the derivative from the degree p - 1 row (NURBS Book eq. 2.7):
-// N'_(i,p) = p N_(i,p-1) / (t_(i+p) - t_i) - p N_(i+1,p-1) / (t_(i+p+1) - t_(i+1)).
-void ffdAxis(int d, int p, float x, out int first, out float w[FFD_SIZE], out float dw[FFD_SIZE]) {
-  int count = d + 1;
-  int interior = count - p;
+/**
+ * One axis's basis: the p + 1 non-zero weights at x in [0, 1] and their derivatives, into
+ * w[0..p] and dw[0..p], the weights of control planes first .. first + p. NURBS Book A2.2 (the
+ * triangle of Cox–de Boor); the derivative from the degree p − 1 row (NURBS Book eq. 2.7):
+ * N'_(i,p) = p N_(i,p−1) / (t_(i+p) − t_i) − p N_(i+1,p−1) / (t_(i+p+1) − t_(i+1)). Written per
+ * axis with its degree as a constant, so every loop has constant bounds and every array its
+ * exact size: the compiler unrolls them and the arrays become registers (a shared function over
+ * arrays of the largest size ran 20–60× slower than the CPU in SwiftShader).
+ */
+function axisFunction({ name, d, p }: { name: string; d: number; p: number }): string {
+  return `
+void ffdAxis${name}(float x, out int first, out float w[${p + 1}], out float dw[${p + 1}]) {
+  const int count = ${d + 1};
+  const int p = ${p};
+  const int interior = ${d + 1 - p};
   int span = p + clamp(int(floor(x * float(interior))), 0, interior - 1);
   first = span - p;
-  float left[FFD_SIZE];
-  float right[FFD_SIZE];
-  float lower[FFD_SIZE];
-  for (int r = 0; r < FFD_SIZE; r++) { w[r] = 0.0; dw[r] = 0.0; lower[r] = 0.0; left[r] = 0.0; right[r] = 0.0; }
+  float left[${p + 1}];
+  float right[${p + 1}];
+  float lower[${p + 1}];
   w[0] = 1.0;
+  lower[0] = 1.0;
   for (int j = 1; j <= p; j++) {
     if (j == p) {
       for (int r = 0; r < p; r++) lower[r] = w[r];
@@ -124,45 +178,6 @@ void ffdAxis(int d, int p, float x, out int first, out float w[FFD_SIZE], out fl
     float b = r <= p - 1 ? lower[r] / (ffdKnot(i + p + 1, count, p) - ffdKnot(i + 1, count, p)) : 0.0;
     dw[r] = float(p) * (a - b);
   }
-}
-
-void ffdDeform(vec3 rest, vec3 local, float influence, vec3 normal, out vec3 position, out vec3 deformedNormal) {
-  vec3 c = clamp(local, 0.0, 1.0);
-  // 1 along an axis the coordinate lies within the lattice, 0 where it was clamped.
-  vec3 inside = vec3(equal(c, local));
-  int fs; int ft; int fu;
-  float ws[FFD_SIZE]; float wt[FFD_SIZE]; float wu[FFD_SIZE];
-  float dws[FFD_SIZE]; float dwt[FFD_SIZE]; float dwu[FFD_SIZE];
-  ffdAxis(${shape.l}, ${degree(shape.l)}, c.x, fs, ws, dws);
-  ffdAxis(${shape.m}, ${degree(shape.m)}, c.y, ft, wt, dwt);
-  ffdAxis(${shape.n}, ${degree(shape.n)}, c.z, fu, wu, dwu);
-  vec3 sum = vec3(0.0);
-  vec3 ds = vec3(0.0);
-  vec3 dt = vec3(0.0);
-  vec3 du = vec3(0.0);
-  if (influence != 0.0) {
-    for (int a = 0; a <= ${degree(shape.l)}; a++) {
-      for (int b = 0; b <= ${degree(shape.m)}; b++) {
-        float bst = ws[a] * wt[b];
-        float dst = dws[a] * wt[b];
-        float sdt = ws[a] * dwt[b];
-        for (int e = 0; e <= ${degree(shape.n)}; e++) {
-          vec3 dP = texelFetch(${FFD_UNIFORMS.displacement}, ivec2((ft + b) * ${shape.n + 1} + fu + e, fs + a), 0).xyz;
-          sum += (bst * wu[e]) * dP;
-          ds += (dst * wu[e]) * dP;
-          dt += (sdt * wu[e]) * dP;
-          du += (bst * dwu[e]) * dP;
-        }
-      }
-    }
-  }
-  position = rest + influence * sum;
-  // J = I + w sum_a D_a (outer) r_a; r_a is row a of localFromWorld (column a of its transpose).
-  mat3 rowsT = transpose(${FFD_UNIFORMS.localFromWorld});
-  mat3 jac = mat3(1.0) + influence * (
-      outerProduct(ds * inside.x, rowsT[0]) + outerProduct(dt * inside.y, rowsT[1]) + outerProduct(du * inside.z, rowsT[2]));
-  // cof(J) = det(J) J^-T: its columns are the cross products of J's columns.
-  deformedNormal = mat3(cross(jac[1], jac[2]), cross(jac[2], jac[0]), cross(jac[0], jac[1])) * normal;
 }
 `;
 }
