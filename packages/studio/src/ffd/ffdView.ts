@@ -141,6 +141,8 @@ export interface FfdTestHooks {
     moved: number;
     time: number;
   };
+  /** The shown vertices (float32) and core's double-precision deform of the shown scene at the shown time. */
+  shownPositions(): { time: number; shown: number[]; exact: number[] };
 }
 
 /** The last direct-manipulation drag, published for tests and tools (data-direct-drag). */
@@ -344,6 +346,17 @@ export class FfdView {
             moved++;
         }
         return { vertices: binding.count, mismatches, firstMismatch, moved, time: this.shownTime };
+      },
+      shownPositions: () => {
+        const { built, shownScene: scene } = this;
+        if (!built || !scene) throw new Error("the FFD view shows no mesh");
+        const animation = new LatticeAnimation(scene, built.mesh.positions);
+        animation.setTime(this.shownTime);
+        const exact = animation.ffd.deform(
+          animation.ffd.bind(built.mesh.positions),
+          new Float64Array(built.mesh.positions.length),
+        );
+        return { time: this.shownTime, shown: Array.from(this.positions), exact: Array.from(exact) };
       },
     };
   }
