@@ -8,7 +8,7 @@ import { renderAnimationCommand } from "./animation/renderAnimation.js";
 import { BATCH_FORMATS, renderBatchCommand } from "./batch/renderBatch.js";
 import { defaultWorkerCount } from "./batch/workerQueue.js";
 import { CHECK_KINDS, type CheckCommandOptions, checkCommand } from "./commands/check.js";
-import { EXPORT_FORMATS, exportCommand } from "./commands/export.js";
+import { exportCommand } from "./commands/export.js";
 import { renderCommand, renderFfdSvgIfAsked } from "./commands/render.js";
 import { sampleCommand } from "./commands/sample.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK, EXIT_RUNTIME } from "./exitCodes.js";
@@ -219,7 +219,7 @@ export function buildProgram(write: (text: string) => void, writeError: (text: s
     .command("export")
     .description(t("help:export.description"))
     .argument("<scene>", t("help:export.scene"))
-    .requiredOption("-o, --output <file>", t("help:export.output", { formats: EXPORT_FORMATS }))
+    .requiredOption("-o, --output <file>", t("help:export.output"))
     .option("--time <seconds>", t("help:export.time"))
     .option("--frame <index>", t("help:export.frame"))
     .option("--animation", t("help:export.animation"), false)

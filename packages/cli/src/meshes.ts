@@ -14,6 +14,7 @@ import {
   toTriangleMesh,
 } from "@animlab/three";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "./exitCodes.js";
+import { t } from "./i18n/index.js";
 
 /**
  * The CLI's side of mesh reading: the files. Reading itself (formats, checks, limits, the weld
@@ -59,7 +60,7 @@ export function readFfdVertices(
   const file = meshFile(spec.path, sceneFile);
   const format = meshFileFormat(file);
   if (format === "gltf" || format === "glb")
-    throw new CliError(`${file}: glTF meshes are read asynchronously (readFfdVerticesAsync)`, EXIT_RUNTIME);
+    throw new CliError(t("messages:mesh.gltfAsync", { file }), EXIT_RUNTIME);
   const bytes = readFileSync(file);
   return cliErrors(() => readMeshFileSync(file, bytes, { ...options, pointLists: true }));
 }
@@ -93,7 +94,7 @@ function checkWeld(options: MeshReadOptions): void {
   try {
     checkMeshReadOptions(options);
   } catch {
-    throw new CliError(`--weld must be a finite number >= 0; got ${options.weld}`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:mesh.weld", { value: String(options.weld) }), EXIT_BAD_INPUT);
   }
 }
 
@@ -104,7 +105,7 @@ function meshFile(path: string, sceneFile: string): string {
   try {
     size = statSync(file).size;
   } catch {
-    throw new CliError(`${sceneFile}: mesh.path: cannot read ${file}`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:mesh.cannotRead", { scene: sceneFile, file }), EXIT_BAD_INPUT);
   }
   cliErrors(() => checkMeshFileSize(file, size, true));
   return file;
@@ -120,7 +121,10 @@ function besideFile(file: string, uri: string): Uint8Array | null {
 }
 
 function toCliError(error: unknown): unknown {
-  return error instanceof MeshFileError ? new CliError(error.message, EXIT_BAD_INPUT) : error;
+  // @animlab/three's English sentence (it names the file and the limit), framed in the CLI's language.
+  return error instanceof MeshFileError
+    ? new CliError(t("messages:mesh.file", { detail: error.message }), EXIT_BAD_INPUT)
+    : error;
 }
 
 function cliErrors<T>(read: () => T): T {

@@ -1,6 +1,7 @@
 import { existsSync, mkdirSync, renameSync, rmSync, writeFileSync } from "node:fs";
 import { basename, dirname, extname, join } from "node:path";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "./exitCodes.js";
+import { t } from "./i18n/index.js";
 
 export type OutputFormat = "svg" | "png";
 
@@ -10,7 +11,7 @@ export function outputFormat(file: string): OutputFormat {
   if (extension === ".svg") return "svg";
   if (extension === ".png") return "png";
   throw new CliError(
-    `-o ${file}: unsupported output type "${extension || "(none)"}"; use .svg or .png (an animation: .gif, .mp4, .webm or a directory/)`,
+    t("messages:file.unsupportedPicture", { file, extension: extension || t("messages:file.noExtension") }),
     EXIT_BAD_INPUT,
   );
 }
@@ -22,7 +23,7 @@ export function outputFormat(file: string): OutputFormat {
  */
 export function writeFileAtomic(file: string, data: string | Uint8Array, force: boolean): void {
   if (existsSync(file) && !force) {
-    throw new CliError(`${file} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:file.exists", { file }), EXIT_BAD_INPUT);
   }
   const directory = dirname(file);
   const temporary = join(directory, `.${basename(file)}.${process.pid}.${Date.now()}.tmp`);
@@ -32,6 +33,9 @@ export function writeFileAtomic(file: string, data: string | Uint8Array, force: 
     renameSync(temporary, file);
   } catch (error) {
     rmSync(temporary, { force: true });
-    throw new CliError(`${file}: cannot write output: ${(error as Error).message}`, EXIT_RUNTIME);
+    throw new CliError(
+      t("messages:file.cannotWrite", { file, reason: (error as Error).message }),
+      EXIT_RUNTIME,
+    );
   }
 }

@@ -1,6 +1,8 @@
 import { readFileSync, statSync } from "node:fs";
-import { formatIssue, parseSceneText, type Scene, SceneValidationError } from "@animlab/core";
+import { parseSceneText, type Scene, SceneValidationError } from "@animlab/core";
 import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
+import { invalidSceneText, issueText } from "./i18n/coreErrors.js";
+import { t } from "./i18n/index.js";
 
 /** Scene files larger than this are refused before they are read (they are hand-edited JSON). */
 export const MAX_SCENE_BYTES = 64 * 1024 * 1024;
@@ -12,7 +14,7 @@ export function readSceneFile(file: string): Scene {
     const size = statSync(file).size;
     if (size > MAX_SCENE_BYTES)
       throw new CliError(
-        `${file}: scene file too large (${size} bytes, limit ${MAX_SCENE_BYTES})`,
+        t("messages:file.sceneTooLarge", { file, size, limit: MAX_SCENE_BYTES }),
         EXIT_BAD_INPUT,
       );
     text = readFileSync(file, "utf8");
@@ -20,13 +22,18 @@ export function readSceneFile(file: string): Scene {
     if (error instanceof CliError) throw error;
     const code = (error as NodeJS.ErrnoException).code;
     const reason =
-      code === "ENOENT" ? "no such file" : code === "EISDIR" ? "is a directory" : (error as Error).message;
-    throw new CliError(`${file}: cannot read scene file: ${reason}`, EXIT_BAD_INPUT);
+      code === "ENOENT"
+        ? t("messages:file.noSuchFile")
+        : code === "EISDIR"
+          ? t("messages:file.isDirectory")
+          : (error as Error).message;
+    throw new CliError(t("messages:file.cannotReadScene", { file, reason }), EXIT_BAD_INPUT);
   }
   try {
     return parseSceneText(text, file);
   } catch (error) {
-    if (error instanceof SceneValidationError) throw new CliError(error.message, EXIT_BAD_INPUT);
+    if (error instanceof SceneValidationError)
+      throw new CliError(invalidSceneText(error, file), EXIT_BAD_INPUT);
     throw error;
   }
 }
@@ -43,7 +50,9 @@ export function sceneFileProblems(file: string): string[] {
         parseSceneText(readFileSync(file, "utf8"), file);
       } catch (inner) {
         if (inner instanceof SceneValidationError)
-          return inner.issues.map((issue) => `${file}: ${formatIssue(issue)}`);
+          return inner.issues.map((issue) =>
+            t("messages:core.problemLine", { file, issue: issueText(issue) }),
+          );
       }
       return [error.message];
     }

@@ -1,6 +1,8 @@
 import { AnimlabInputError, describeValue } from "@animlab/core";
 import { ANIMATION_DEFAULTS, type AnimationSettings, type FrameSource } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
+import { inputErrorText, optionErrorText } from "../i18n/coreErrors.js";
+import { t } from "../i18n/index.js";
 
 /** The animation options of `animlab render` as commander gives them (unparsed text). */
 export interface AnimationOptionText {
@@ -16,14 +18,42 @@ export interface AnimationOptionText {
  * typed it (its name, and its text when the field's own name is not the option's), and the field
  * in words ("--frames 36:36: the first frame must be …", not "firstFrame must be …").
  */
-const OPTION_OF_FIELD: Record<string, { option: string; text: keyof AnimationOptionText; words?: string }> = {
+const OPTION_OF_FIELD: Record<
+  string,
+  { option: string; text: keyof AnimationOptionText; words?: () => string; bare?: () => string }
+> = {
   fps: { option: "--fps", text: "fps" },
   duration: { option: "--duration", text: "duration" },
-  firstFrame: { option: "--frames", text: "frames", words: "the first frame" },
-  lastFrame: { option: "--frames", text: "frames", words: "the last frame" },
-  frame: { option: "--frames", text: "frames", words: "the frame" },
-  width: { option: "--size", text: "size", words: "the width" },
-  height: { option: "--size", text: "size", words: "the height" },
+  firstFrame: {
+    option: "--frames",
+    text: "frames",
+    words: () => t("messages:options.fieldFirstFrame"),
+    bare: () => t("messages:options.bareFirstFrame"),
+  },
+  lastFrame: {
+    option: "--frames",
+    text: "frames",
+    words: () => t("messages:options.fieldLastFrame"),
+    bare: () => t("messages:options.bareLastFrame"),
+  },
+  frame: {
+    option: "--frames",
+    text: "frames",
+    words: () => t("messages:options.fieldFrame"),
+    bare: () => t("messages:options.bareFrame"),
+  },
+  width: {
+    option: "--size",
+    text: "size",
+    words: () => t("messages:options.fieldWidth"),
+    bare: () => t("messages:options.bareWidth"),
+  },
+  height: {
+    option: "--size",
+    text: "size",
+    words: () => t("messages:options.fieldHeight"),
+    bare: () => t("messages:options.bareHeight"),
+  },
   loop: { option: "--loop", text: "loop" },
 };
 
@@ -50,7 +80,7 @@ export function parseAnimationOptions(
   };
   if (options.size !== undefined) {
     const match = /^(\d+)[x×](\d+)$/i.exec(options.size.trim());
-    if (!match) throw badOption("--size", options.size, "WIDTHxHEIGHT in pixels, like 640x480");
+    if (!match) throw badOption("--size", options.size, t("messages:options.sizeShape"));
     settings.width = Number(match[1]);
     settings.height = Number(match[2]);
   }
@@ -58,11 +88,7 @@ export function parseAnimationOptions(
     const text = options.frames.trim();
     const match = /^(\d*):(\d*)$/.exec(text) ?? /^(\d+)$/.exec(text);
     if (!match || (match[1] === "" && match[2] === "")) {
-      throw badOption(
-        "--frames",
-        options.frames,
-        "first:last frame numbers like 0:23 (either may be left out), or one frame",
-      );
+      throw badOption("--frames", options.frames, t("messages:options.framesShape"));
     }
     const first = match[1]!;
     const last = match[2] ?? first;
@@ -94,27 +120,30 @@ export function buildSource(build: () => FrameSource, options: AnimationOptionTe
  */
 export function animationOptionError(error: AnimlabInputError, options: AnimationOptionText): CliError {
   const known = OPTION_OF_FIELD[error.field];
-  if (!known) return new CliError(error.message, EXIT_BAD_INPUT);
+  if (!known) return new CliError(inputErrorText(error), EXIT_BAD_INPUT);
   const typed = options[known.text];
-  if (known.words === undefined) return new CliError(`${known.option}: ${error.message}`, EXIT_BAD_INPUT);
-  const got = `got ${describeValue(error.value)}`;
+  if (known.words === undefined) return new CliError(optionErrorText(known.option, error), EXIT_BAD_INPUT);
+  const facts = { allowed: error.allowed, value: describeValue(error.value) };
   if (typeof typed !== "string")
     return new CliError(
-      `the scene's display: ${known.words.slice(4)} must be ${error.allowed}; ${got}`,
+      t("messages:options.displayMustBe", { field: known.bare?.() ?? known.words(), ...facts }),
       EXIT_BAD_INPUT,
     );
   return new CliError(
-    `${known.option} ${typed}: ${known.words} must be ${error.allowed}; ${got}`,
+    t("messages:options.mustBe", { option: known.option, typed, field: known.words(), ...facts }),
     EXIT_BAD_INPUT,
   );
 }
 
 function number(option: string, text: string): number {
   const value = text.trim() === "" ? Number.NaN : Number(text);
-  if (!Number.isFinite(value)) throw badOption(option, text, "a number");
+  if (!Number.isFinite(value)) throw badOption(option, text, t("messages:options.aNumber"));
   return value;
 }
 
 function badOption(option: string, text: string, expected: string): CliError {
-  return new CliError(`${option}: expected ${expected}; got ${JSON.stringify(text)}`, EXIT_BAD_INPUT);
+  return new CliError(
+    t("messages:options.expected", { option, expected, value: JSON.stringify(text) }),
+    EXIT_BAD_INPUT,
+  );
 }

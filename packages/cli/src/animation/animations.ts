@@ -1,6 +1,7 @@
 import type { Scene } from "@animlab/core";
 import { defaultSceneAnimation, type SceneAnimation, sceneAnimations } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
+import { t } from "../i18n/index.js";
 
 /**
  * The animation `--animate` names, or the scene kind's default (core's registry of scene
@@ -8,21 +9,29 @@ import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
  */
 export function selectAnimation(scene: Scene, animate: string | undefined, output: string): SceneAnimation {
   const animations = sceneAnimations(scene);
-  const offers = animations.map((a) => `--animate ${a.id} (${a.description})`);
+  // The animations' descriptions are core's (English) registry text.
+  const offers = animations.map((a) => t("messages:render.offer", { id: a.id, description: a.description }));
   if (animate === undefined) {
     const animation = defaultSceneAnimation(scene);
     if (animation) return animation;
-    const how =
+    const facts = { file: output, kind: scene.kind };
+    throw new CliError(
       offers.length === 0
-        ? "has no animation yet; write .svg or .png"
-        : `is a still picture; animate it with ${offers.join(" or ")}, or write .svg or .png`;
-    throw new CliError(`-o ${output}: a ${scene.kind} scene ${how}`, EXIT_BAD_INPUT);
+        ? t("messages:render.noAnimation", facts)
+        : t("messages:render.stillScene", { ...facts, offers: offers.join(t("messages:render.or")) }),
+      EXIT_BAD_INPUT,
+    );
   }
   const selected = animations.find((a) => a.id === animate);
   if (!selected) {
-    const offer = offers.length === 0 ? "has no animation yet" : `offers ${offers.join(", ")}`;
+    const facts = { value: JSON.stringify(animate), kind: scene.kind };
     throw new CliError(
-      `--animate: unknown animation ${JSON.stringify(animate)}; a ${scene.kind} scene ${offer}`,
+      offers.length === 0
+        ? t("messages:render.unknownAnimationNone", facts)
+        : t("messages:render.unknownAnimation", {
+            ...facts,
+            offers: offers.join(t("messages:render.listSeparator")),
+          }),
       EXIT_BAD_INPUT,
     );
   }

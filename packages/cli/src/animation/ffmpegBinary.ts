@@ -2,6 +2,7 @@ import { accessSync, constants, statSync } from "node:fs";
 import { createRequire } from "node:module";
 import { delimiter, join } from "node:path";
 import { CliError, EXIT_RUNTIME } from "../exitCodes.js";
+import { t } from "../i18n/index.js";
 
 const require = createRequire(import.meta.url);
 
@@ -14,7 +15,7 @@ export function findFfmpeg(): string {
   const override = process.env.ANIMLAB_FFMPEG;
   if (override !== undefined && override !== "") {
     if (isExecutable(override)) return override;
-    throw new CliError(`ANIMLAB_FFMPEG=${override}: not an executable file`, EXIT_RUNTIME);
+    throw new CliError(t("messages:render.ffmpegOverride", { value: override }), EXIT_RUNTIME);
   }
   const shipped = installerBinary();
   if (shipped && isExecutable(shipped)) return shipped;
@@ -24,7 +25,7 @@ export function findFfmpeg(): string {
     if (isExecutable(candidate)) return candidate;
   }
   throw new CliError(
-    `MP4, WebM and AVI output need ffmpeg: @ffmpeg-installer/ffmpeg has no binary for ${process.platform}-${process.arch} here and there is no ffmpeg on PATH (install ffmpeg, or set ANIMLAB_FFMPEG to one)`,
+    t("messages:render.noFfmpeg", { platform: `${process.platform}-${process.arch}` }),
     EXIT_RUNTIME,
   );
 }

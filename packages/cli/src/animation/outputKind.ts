@@ -4,8 +4,6 @@ import { extname, sep } from "node:path";
 /** The animated outputs of `animlab render`. */
 export type AnimationOutputKind = "gif" | "mp4" | "webm" | "avi" | "frames";
 
-export const ANIMATION_OUTPUTS = ".gif, .mp4, .webm or a directory/ of PNG frames, or .avi (Motion JPEG)";
-
 /**
  * The animated output `-o` names, or null for a still picture: a .gif, .mp4, .webm or .avi file, or
  * a PNG sequence when the path ends with a slash or is an existing directory.

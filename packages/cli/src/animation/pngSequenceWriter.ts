@@ -2,6 +2,7 @@ import { existsSync, mkdirSync, readdirSync, renameSync, rmSync, statSync, write
 import { dirname, join } from "node:path";
 import { FRAME_FILE_PATTERN, frameFileName } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
+import { t } from "../i18n/index.js";
 import { type FrameWriter, temporaryBeside } from "./frameWriter.js";
 
 /**
@@ -12,17 +13,17 @@ import { type FrameWriter, temporaryBeside } from "./frameWriter.js";
 export function checkFramesDirectory(directory: string, force: boolean): void {
   if (!existsSync(directory)) return;
   if (!statSync(directory).isDirectory()) {
-    throw new CliError(`-o ${directory}: exists and is not a directory`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:render.framesNotDirectory", { directory }), EXIT_BAD_INPUT);
   }
   const entries = readdirSync(directory);
   if (entries.length === 0) return;
   if (!force) {
-    throw new CliError(`${directory} is not empty; pass --force to replace its frames`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:render.framesNotEmpty", { directory }), EXIT_BAD_INPUT);
   }
   const other = entries.find((entry) => !FRAME_FILE_PATTERN.test(entry));
   if (other !== undefined) {
     throw new CliError(
-      `${directory} holds ${JSON.stringify(other)}, not only frame-NNNN.png files; it is not replaced even with --force (choose a new or empty directory)`,
+      t("messages:render.framesForeign", { directory, name: JSON.stringify(other) }),
       EXIT_BAD_INPUT,
     );
   }
@@ -41,8 +42,8 @@ export function pngSequenceWriter(
   const target = directory.replace(/[\\/]+$/, "") || directory;
   const temporary = temporaryBeside(target, "tmp");
   let created = false;
-  const fail = (what: string, error: unknown) =>
-    new CliError(`${directory}: cannot ${what}: ${(error as Error).message}`, EXIT_RUNTIME);
+  const fail = (what: "framesCannotWrite" | "framesCannotMove", error: unknown) =>
+    new CliError(t(`messages:render.${what}`, { directory, reason: (error as Error).message }), EXIT_RUNTIME);
   return {
     async write(frame, index) {
       try {
@@ -54,7 +55,7 @@ export function pngSequenceWriter(
         const name = frameFileName(frames.firstFrame + index, frames.totalFrames);
         writeFileSync(join(temporary, name), frame.asPng());
       } catch (error) {
-        throw fail("write frames", error);
+        throw fail("framesCannotWrite", error);
       }
     },
     async commit() {
@@ -69,7 +70,7 @@ export function pngSequenceWriter(
           throw error;
         }
       } catch (error) {
-        throw fail("move the frames into place", error);
+        throw fail("framesCannotMove", error);
       }
       created = false;
       if (previous) rmSync(previous, { recursive: true, force: true });

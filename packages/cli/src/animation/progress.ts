@@ -1,5 +1,6 @@
-import { describeTimeLeft, estimateSecondsLeft } from "@animlab/core/animation";
+import { estimateSecondsLeft } from "@animlab/core/animation";
 import cliProgress from "cli-progress";
+import { t } from "../i18n/index.js";
 
 /** Reports rendering progress: frames done of the total, with an estimate of the time left. */
 export interface ProgressReporter {
@@ -36,7 +37,8 @@ function barReporter(label: string): ProgressReporter {
   const bar = new cliProgress.SingleBar(
     {
       stream: process.stderr,
-      format: `${label} {bar} {value}/{total} frames | {percentage}% | ETA {eta_formatted}`,
+      // cli-progress's own {placeholders} pass through i18next untouched (single braces).
+      format: t("messages:render.progressBar", { label }),
       hideCursor: true,
       clearOnComplete: true,
       etaBuffer: 20,
@@ -48,6 +50,22 @@ function barReporter(label: string): ProgressReporter {
     update: (done) => bar.update(done),
     stop: () => bar.stop(),
   };
+}
+
+/**
+ * The time left in words, as core's describeTimeLeft words it in English ("about 3 s left",
+ * "about 2 min 5 s left", "less than 1 s left"), in the CLI's language; "" when unknown.
+ */
+function timeLeft(seconds: number | null): string {
+  if (seconds === null || !Number.isFinite(seconds)) return "";
+  if (seconds < 1) return t("messages:render.lessThanSecond");
+  const whole = Math.round(seconds);
+  if (whole < 60) return t("messages:render.aboutSeconds", { seconds: whole });
+  const minutes = Math.floor(whole / 60);
+  const rest = whole % 60;
+  return rest === 0
+    ? t("messages:render.aboutMinutes", { minutes })
+    : t("messages:render.aboutMinutesSeconds", { minutes, seconds: rest });
 }
 
 /** "rendering sweep.gif: 8/73 frames (10%), about 3 s left", at each tenth and at the end. */
@@ -65,10 +83,9 @@ function lineReporter(writeError: (text: string) => void, label: string): Progre
       if (total === 0 || done * 10 < nextTenth * total) return;
       while (nextTenth * total <= done * 10) nextTenth += 1;
       const percent = Math.floor((100 * done) / total);
-      const left = describeTimeLeft(estimateSecondsLeft(done, total, (performance.now() - started) / 1000));
-      writeError(
-        `${label}: ${done}/${total} frames (${percent}%)${done < total && left ? `, ${left}` : ""}\n`,
-      );
+      const left = timeLeft(estimateSecondsLeft(done, total, (performance.now() - started) / 1000));
+      const line = t("messages:render.progressLine", { label, done, total, percent });
+      writeError(`${done < total && left ? t("messages:render.progressLeft", { line, left }) : line}\n`);
     },
     stop() {},
   };

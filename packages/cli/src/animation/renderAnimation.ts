@@ -1,6 +1,7 @@
 import { existsSync } from "node:fs";
 import { gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
+import { t } from "../i18n/index.js";
 import { rasterizeSvg } from "../rasterize.js";
 import { readSceneFile } from "../sceneFile.js";
 import { type AnimationOptionText, buildSource, parseAnimationOptions } from "./animationOptions.js";
@@ -50,12 +51,15 @@ export async function renderAnimationCommand(
   if (kind === "frames") {
     checkFramesDirectory(output, force);
   } else if (existsSync(output) && !force) {
-    throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:file.exists", { file: output }), EXIT_BAD_INPUT);
   }
   if (kind === "mp4" || kind === "webm") checkVideoSize(kind, source.width, source.height);
   if (kind === "gif") {
-    const warning = gifTimingWarning(source.fps);
-    if (warning && options.progress !== "quiet") writeError(`animlab: warning: ${warning}\n`);
+    // Core's warning condition; its sentence in the CLI's language.
+    if (gifTimingWarning(source.fps) !== null && options.progress !== "quiet")
+      writeError(
+        `${t("messages:warning", { message: t("messages:render.gifTiming", { fps: source.fps }) })}\n`,
+      );
   }
 
   const writer = createWriter(kind, output, force, source, timing);
@@ -63,7 +67,7 @@ export async function renderAnimationCommand(
     source.frameCount,
     async (index) => rasterizeSvg(source.frameSvg(index)),
     writer,
-    progressReporter(options.progress, writeError, `rendering ${output}`),
+    progressReporter(options.progress, writeError, t("messages:render.rendering", { file: output })),
   );
   return {
     output,
@@ -114,7 +118,8 @@ export async function renderFrames(
   try {
     for (let index = 0; index < frameCount; index++) {
       await new Promise<void>((resolve) => setImmediate(resolve));
-      if (interrupted) throw new CliError(`interrupted (${interrupted}); nothing was written`, EXIT_RUNTIME);
+      if (interrupted)
+        throw new CliError(t("messages:render.interrupted", { signal: interrupted }), EXIT_RUNTIME);
       const frame = await renderFrame(index);
       await writer.write(frame, index);
       progress.update(index + 1);

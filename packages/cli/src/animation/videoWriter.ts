@@ -2,6 +2,7 @@ import { type ChildProcess, spawn } from "node:child_process";
 import { existsSync, mkdirSync, renameSync, rmSync } from "node:fs";
 import { dirname } from "node:path";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
+import { t } from "../i18n/index.js";
 import { findFfmpeg } from "./ffmpegBinary.js";
 import { type FrameWriter, temporaryBeside } from "./frameWriter.js";
 
@@ -60,10 +61,7 @@ const CODEC_ARGUMENTS: Record<VideoFormat, string[]> = {
 /** H.264 in 4:2:0 needs an even width and height; checked before any frame is rendered. */
 export function checkVideoSize(format: VideoFormat, width: number, height: number): void {
   if (format === "mp4" && (width % 2 !== 0 || height % 2 !== 0)) {
-    throw new CliError(
-      `--size ${width}x${height}: MP4 (H.264, 4:2:0) needs an even width and height`,
-      EXIT_BAD_INPUT,
-    );
+    throw new CliError(t("messages:render.evenSize", { width, height }), EXIT_BAD_INPUT);
   }
 }
 
@@ -104,8 +102,14 @@ export function videoWriter(
   let stderr = "";
   let exited: Promise<number | null> = Promise.resolve(null);
   const failure = (what: string) => {
+    // ffmpeg's last line of stderr, as ffmpeg wrote it.
     const reason = stderr.trim().split("\n").pop() ?? "";
-    return new CliError(`${output}: ffmpeg ${what}${reason ? `: ${reason}` : ""}`, EXIT_RUNTIME);
+    return new CliError(
+      reason
+        ? t("messages:render.ffmpegFailedBecause", { file: output, what, reason })
+        : t("messages:render.ffmpegFailed", { file: output, what }),
+      EXIT_RUNTIME,
+    );
   };
   const start = (): ChildProcess => {
     mkdirSync(dirname(output), { recursive: true });
@@ -118,7 +122,12 @@ export function videoWriter(
     encoder.stdin?.on("error", () => {});
     exited = new Promise((resolve, reject) => {
       encoder.once("error", (error) =>
-        reject(new CliError(`${output}: cannot run ${ffmpeg}: ${error.message}`, EXIT_RUNTIME)),
+        reject(
+          new CliError(
+            t("messages:render.cannotRun", { file: output, program: ffmpeg, reason: error.message }),
+            EXIT_RUNTIME,
+          ),
+        ),
       );
       encoder.once("close", (code) => resolve(code));
     });
@@ -129,30 +138,34 @@ export function videoWriter(
     async write(frame) {
       child ??= start();
       const stdin = child.stdin;
-      if (!stdin || stdin.destroyed) throw failure("stopped");
+      if (!stdin || stdin.destroyed) throw failure(t("messages:render.ffmpegStopped"));
       if (!stdin.write(frame.pixels)) {
         // Wait for ffmpeg to take the frame, or to exit (a failed encoder never drains).
         const drained = new Promise<"drained">((resolve) => stdin.once("drain", () => resolve("drained")));
-        if ((await Promise.race([drained, exited])) !== "drained") throw failure("stopped");
+        if ((await Promise.race([drained, exited])) !== "drained")
+          throw failure(t("messages:render.ffmpegStopped"));
       }
     },
     async commit() {
-      if (!child?.stdin) throw failure("received no frames");
+      if (!child?.stdin) throw failure(t("messages:render.ffmpegNoFrames"));
       child.stdin.end();
       const code = await exited;
       if (code !== 0) {
         removeTemporary();
-        throw failure(`exited with code ${code}`);
+        throw failure(t("messages:render.ffmpegExit", { code: String(code) }));
       }
       if (!force && existsSync(output)) {
         removeTemporary();
-        throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+        throw new CliError(t("messages:file.exists", { file: output }), EXIT_BAD_INPUT);
       }
       try {
         renameSync(temporary, output);
       } catch (error) {
         removeTemporary();
-        throw new CliError(`${output}: cannot write output: ${(error as Error).message}`, EXIT_RUNTIME);
+        throw new CliError(
+          t("messages:file.cannotWrite", { file: output, reason: (error as Error).message }),
+          EXIT_RUNTIME,
+        );
       }
     },
     async abort() {

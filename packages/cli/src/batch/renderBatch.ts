@@ -1,6 +1,7 @@
 import { existsSync, mkdirSync, statSync } from "node:fs";
 import { basename, extname, join } from "node:path";
 import { CliError, EXIT_BAD_INPUT, EXIT_OK } from "../exitCodes.js";
+import { t } from "../i18n/index.js";
 import { runOnWorkers } from "./workerQueue.js";
 
 /** What each scene of a batch may be written as (`--format`). */
@@ -20,18 +21,21 @@ export interface RenderBatchOptions {
 /** The file each scene is written to: `<dir>/<scene file's name without .json>.<format>`. */
 export function batchOutputs(scenes: readonly string[], out: string, format: string): string[] {
   if (!(BATCH_FORMATS as readonly string[]).includes(format))
-    throw new CliError(`--format ${format}: expected one of ${BATCH_FORMATS.join(", ")}`, EXIT_BAD_INPUT);
-  if (existsSync(out) && !statSync(out).isDirectory())
     throw new CliError(
-      `-o ${out}: several scenes are written into a directory; ${out} is a file`,
+      t("messages:batch.format", { value: format, formats: BATCH_FORMATS.join(", ") }),
       EXIT_BAD_INPUT,
     );
+  if (existsSync(out) && !statSync(out).isDirectory())
+    throw new CliError(t("messages:batch.outIsFile", { directory: out }), EXIT_BAD_INPUT);
   const outputs = scenes.map((scene) => join(out, `${basename(scene, extname(scene))}.${format}`));
   const seen = new Map<string, string>();
   scenes.forEach((scene, i) => {
     const earlier = seen.get(outputs[i]!);
     if (earlier !== undefined)
-      throw new CliError(`${earlier} and ${scene} would both be written to ${outputs[i]}`, EXIT_BAD_INPUT);
+      throw new CliError(
+        t("messages:batch.sameOutput", { first: earlier, second: scene, file: outputs[i]! }),
+        EXIT_BAD_INPUT,
+      );
     seen.set(outputs[i]!, scene);
   });
   return outputs;
@@ -62,7 +66,11 @@ export async function renderBatchCommand(
     count: options.workers,
     onDone: (task, result) => {
       lines[task] =
-        result.code === EXIT_OK ? (options.quiet ? "" : `wrote ${outputs[task]}\n`) : result.stderr;
+        result.code === EXIT_OK
+          ? options.quiet
+            ? ""
+            : `${t("messages:render.wrote", { file: outputs[task]! })}\n`
+          : result.stderr;
       while (printed < lines.length && lines[printed] !== undefined) writeError(lines[printed++]!);
     },
   });
@@ -70,9 +78,8 @@ export async function renderBatchCommand(
   if (!options.quiet) {
     const seconds = ((performance.now() - started) / 1000).toFixed(1);
     const workers = Math.min(options.workers, scenes.length);
-    writeError(
-      `rendered ${scenes.length - failed} of ${scenes.length} scenes into ${options.out} in ${seconds} s on ${workers} worker thread${workers === 1 ? "" : "s"}\n`,
-    );
+    const facts = { done: scenes.length - failed, total: scenes.length, directory: options.out, seconds };
+    writeError(`${t("messages:batch.summary", { ...facts, count: workers })}\n`);
   }
   return results.find((r) => r.code !== EXIT_OK)?.code ?? EXIT_OK;
 }

@@ -1,5 +1,6 @@
 import { availableParallelism } from "node:os";
 import { Worker } from "node:worker_threads";
+import { currentLanguage, t } from "../i18n/index.js";
 
 /** Messages a queue worker sends: progress while a task runs, then its result. */
 export type QueueWorkerMessage<R> =
@@ -42,7 +43,11 @@ export async function runOnWorkers<T, R>(options: {
         { length: count },
         () =>
           new Promise<void>((resolve, reject) => {
-            const worker = new Worker(script, { workerData: options.workerData });
+            // The worker speaks the CLI's language: `--lang`'s choice goes on as its LC_ALL.
+            const worker = new Worker(script, {
+              workerData: options.workerData,
+              env: { ...process.env, LC_ALL: currentLanguage() },
+            });
             workers.push(worker);
             let finished = false;
             const feed = () => {
@@ -72,7 +77,7 @@ export async function runOnWorkers<T, R>(options: {
             worker.on("exit", (code) =>
               finished && code === 0
                 ? resolve()
-                : reject(new Error(`a worker thread exited with code ${code}`)),
+                : reject(new Error(t("messages:runtime.workerExit", { code: String(code) }))),
             );
             feed();
           }),

@@ -18,6 +18,8 @@ import {
   type Scene,
 } from "@animlab/core";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
+import { inputErrorText } from "../i18n/coreErrors.js";
+import { t } from "../i18n/index.js";
 import { loadFfdMesh } from "../meshes.js";
 import { readSceneFile } from "../sceneFile.js";
 
@@ -59,7 +61,12 @@ export function prepareCheck(settings: CheckSettings): PreparedCheck {
   const allowed = SCENE_KINDS[settings.kind];
   if (!allowed.includes(scene.kind)) {
     throw new CliError(
-      `${settings.sceneFile}: check ${settings.kind} needs a ${allowed.join(" or ")} scene, got a ${scene.kind} scene`,
+      t("messages:check.sceneKind", {
+        file: settings.sceneFile,
+        kind: settings.kind,
+        allowed: allowed.join(t("messages:render.or")),
+        got: scene.kind,
+      }),
       EXIT_BAD_INPUT,
     );
   }
@@ -67,10 +74,7 @@ export function prepareCheck(settings: CheckSettings): PreparedCheck {
     const path: PathSpec = { ...scene.path };
     if (settings.tension !== undefined) {
       if (path.curve.type !== "cardinal") {
-        throw new CliError(
-          `--tension applies to a Cardinal path; this one is ${path.curve.type}`,
-          EXIT_BAD_INPUT,
-        );
+        throw new CliError(t("messages:check.cardinalOnly", { type: path.curve.type }), EXIT_BAD_INPUT);
       }
       path.curve = { ...path.curve, tension: settings.tension };
     }
@@ -91,7 +95,7 @@ export function readOutputFile(file: string): string {
     const size = statSync(file).size;
     if (size > MAX_OUTPUT_BYTES) {
       throw new CliError(
-        `${file}: output too large (${size} bytes, limit ${MAX_OUTPUT_BYTES})`,
+        t("messages:check.outputTooLarge", { file, size, limit: MAX_OUTPUT_BYTES }),
         EXIT_BAD_INPUT,
       );
     }
@@ -100,8 +104,12 @@ export function readOutputFile(file: string): string {
     if (error instanceof CliError) throw error;
     const code = (error as NodeJS.ErrnoException).code;
     const reason =
-      code === "ENOENT" ? "no such file" : code === "EISDIR" ? "is a directory" : (error as Error).message;
-    throw new CliError(`${file}: cannot read the output to check: ${reason}`, EXIT_BAD_INPUT);
+      code === "ENOENT"
+        ? t("messages:file.noSuchFile")
+        : code === "EISDIR"
+          ? t("messages:file.isDirectory")
+          : (error as Error).message;
+    throw new CliError(t("messages:check.cannotReadOutput", { file, reason }), EXIT_BAD_INPUT);
   }
 }
 
@@ -128,7 +136,7 @@ export function checkText(prepared: PreparedCheck, text: string, source: string)
         });
     }
   } catch (error) {
-    if (error instanceof AnimlabInputError) throw new CliError(error.message, EXIT_BAD_INPUT);
+    if (error instanceof AnimlabInputError) throw new CliError(inputErrorText(error), EXIT_BAD_INPUT);
     throw error;
   }
 }
@@ -137,12 +145,20 @@ function parseJson(text: string, source: string): unknown {
   try {
     return JSON.parse(text);
   } catch (error) {
-    throw new CliError(`${source}: not valid JSON: ${(error as Error).message}`, EXIT_BAD_INPUT);
+    throw new CliError(
+      t("messages:check.notJson", { file: source, reason: (error as Error).message }),
+      EXIT_BAD_INPUT,
+    );
   }
 }
 
 /** Rows of numbers from JSON: [[x, y], …], a flat [x, y, x, y, …] or {points | positions: …}. */
-function jsonRows(value: unknown, dim: number, source: string, field = "(top level)"): number[][] {
+function jsonRows(
+  value: unknown,
+  dim: number,
+  source: string,
+  field: string = t("messages:check.topLevel"),
+): number[][] {
   let v = value;
   if (v && typeof v === "object" && !Array.isArray(v)) {
     const o = v as Record<string, unknown>;
@@ -154,11 +170,11 @@ function jsonRows(value: unknown, dim: number, source: string, field = "(top lev
         : undefined);
   }
   if (!Array.isArray(v))
-    throw new CliError(`${source}: ${field}: expected an array of points`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:check.notPoints", { file: source, field }), EXIT_BAD_INPUT);
   if (v.every((x) => typeof x === "number")) {
     if (v.length % dim !== 0)
       throw new CliError(
-        `${source}: a flat list of ${v.length} numbers is not points of ${dim} coordinates`,
+        t("messages:check.flatList", { file: source, count: v.length, dim }),
         EXIT_BAD_INPUT,
       );
     return Array.from({ length: v.length / dim }, (_, i) => v.slice(i * dim, (i + 1) * dim) as number[]);
@@ -166,7 +182,12 @@ function jsonRows(value: unknown, dim: number, source: string, field = "(top lev
   return v.map((row, i) => {
     if (!Array.isArray(row) || !row.every((x) => typeof x === "number" && Number.isFinite(x))) {
       throw new CliError(
-        `${source}: ${field}[${i}]: expected an array of numbers, got ${JSON.stringify(row)?.slice(0, 60)}`,
+        t("messages:check.notNumbers", {
+          file: source,
+          field,
+          index: i,
+          value: JSON.stringify(row)?.slice(0, 60) ?? String(row),
+        }),
         EXIT_BAD_INPUT,
       );
     }
@@ -188,7 +209,7 @@ function morphInput(text: string, pointCount: number, source: string): Float64Ar
     const value = parseJson(text, source);
     const frames = Array.isArray(value) ? value : (value as { frames?: unknown }).frames;
     if (!Array.isArray(frames))
-      throw new CliError(`${source}: expected an array of frames (each an array of [x, y])`, EXIT_BAD_INPUT);
+      throw new CliError(t("messages:check.notFrames", { file: source }), EXIT_BAD_INPUT);
     return frames.map((frame, f) => flatten(jsonRows(frame, 2, source, `frames[${f}]`), 2));
   }
   return morphFramesFromTable(parseNumberTable(text, source), pointCount, source);
@@ -199,7 +220,7 @@ function arcLengthInput(text: string, dim: number, source: string): ArcLengthOut
     const value = parseJson(text, source) as Record<string, unknown>;
     const length = value.length;
     if (length !== undefined && typeof length !== "number")
-      throw new CliError(`${source}: length: expected a number`, EXIT_BAD_INPUT);
+      throw new CliError(t("messages:check.lengthNumber", { file: source }), EXIT_BAD_INPUT);
     return {
       ...(typeof length === "number" ? { length } : {}),
       table: value.table === undefined ? [] : jsonRows(value.table, 2, source, "table"),

@@ -1,4 +1,5 @@
 import { parentPort, workerData } from "node:worker_threads";
+import { t } from "../i18n/index.js";
 import { checkText, type PreparedCheck, prepareCheck, readOutputFile } from "./checkInput.js";
 import { csvRow } from "./formatReport.js";
 
@@ -23,7 +24,8 @@ port.on("message", (message: { index: number; file: string; name: string } | nul
   }
   const { index, file, name } = message;
   if (prepared === null) {
-    port.postMessage({ index, row: csvRow(name, null, setupError ?? "scene not loaded"), result: "error" });
+    const reason = setupError ?? t("messages:check.sceneNotLoaded");
+    port.postMessage({ index, row: csvRow(name, null, reason), result: "error" });
     return;
   }
   try {

@@ -1,36 +1,52 @@
 import type { CheckReport } from "@animlab/core";
+import { t } from "../i18n/index.js";
 
 function num(x: number): string {
   if (!Number.isFinite(x)) return String(x);
   return String(Number(x.toPrecision(10)));
 }
 
+/** A list of numbers as the report prints it (at most 8, then the count). */
 function values(v: number[] | null): string {
   return v === null
-    ? "(none)"
+    ? t("check:none")
     : v.length > 8
-      ? `[${v.slice(0, 8).map(num).join(", ")}, … ${v.length} numbers]`
+      ? t("check:manyValues", { first: v.slice(0, 8).map(num).join(", "), count: v.length })
       : v.map(num).join(", ");
 }
 
-/** The human-readable report of one check, as `animlab check` prints it. */
+/**
+ * The human-readable report of one check, as `animlab check` prints it, in the CLI's language.
+ * Core's report is data; the mismatch's label and each diagnosis's message are core's English
+ * (zh-CN names each diagnosis by its code and a short Chinese name, then core's explanation).
+ */
 export function formatReport(report: CheckReport, source: string): string {
-  const lines = [
-    `check ${report.kind} ${source}: ${report.pass ? "PASS" : "FAIL"} at tolerance ${report.tolerance} (${report.expectedCount} expected, ${report.gotCount} got, max error ${num(report.maxError)})`,
+  const lines: string[] = [
+    t("check:headline", {
+      kind: report.kind,
+      source,
+      verdict: report.pass ? t("check:pass") : t("check:fail"),
+      tolerance: report.tolerance,
+      expected: report.expectedCount,
+      got: report.gotCount,
+      maxError: num(report.maxError),
+    }),
   ];
   const m = report.firstMismatch;
   if (m) {
-    lines.push(`first mismatch: ${m.label}`);
-    lines.push(`  expected ${values(m.expected)}`);
-    lines.push(`  got      ${values(m.got)}${Number.isFinite(m.error) ? ` (off by ${num(m.error)})` : ""}`);
+    lines.push(t("check:firstMismatch", { label: m.label }));
+    lines.push(t("check:expected", { values: values(m.expected) }));
+    const got = t("check:got", { values: values(m.got) });
+    lines.push(Number.isFinite(m.error) ? t("check:offBy", { line: got, error: num(m.error) }) : got);
   }
   if (report.diagnoses.length > 0) {
-    lines.push("diagnosis:");
-    for (const d of report.diagnoses) lines.push(`  - ${d.code}: ${d.message}`);
+    lines.push(t("check:diagnosisHeading"));
+    for (const d of report.diagnoses)
+      lines.push(t("check:diagnosisItem", { code: d.code, message: d.message }));
   } else if (!report.pass) {
-    lines.push("diagnosis: none of the usual causes reproduces these numbers");
+    lines.push(t("check:diagnosisNone"));
   }
-  for (const note of report.notes) lines.push(`note: ${note}`);
+  for (const note of report.notes) lines.push(t("check:note", { note }));
   return `${lines.join("\n")}\n`;
 }
 
@@ -40,7 +56,11 @@ export function reportJson(report: CheckReport, source: string): Record<string, 
   return { source, ...rest };
 }
 
-/** Header of the teacher's CSV summary. */
+/**
+ * Header of the teacher's CSV summary. The CSV is data for a spreadsheet or a script: its column
+ * names and its result values (pass, fail, error) are the same in every language; only the
+ * `message` of an unreadable file is in the CLI's language.
+ */
 export const CSV_HEADER = [
   "file",
   "result",

@@ -3,6 +3,7 @@ import { availableParallelism } from "node:os";
 import { join } from "node:path";
 import { Worker } from "node:worker_threads";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
+import { currentLanguage, t } from "../i18n/index.js";
 import type { CheckSettings } from "./checkInput.js";
 import { CSV_HEADER } from "./formatReport.js";
 
@@ -23,19 +24,21 @@ export function submissionFiles(directory: string): string[] {
     names = readdirSync(directory);
   } catch (error) {
     const code = (error as NodeJS.ErrnoException).code;
-    const reason =
+    throw new CliError(
       code === "ENOENT"
-        ? "no such directory"
+        ? t("messages:check.submissionsNoDirectory", { directory })
         : code === "ENOTDIR"
-          ? "not a directory"
-          : (error as Error).message;
-    throw new CliError(`--submissions ${directory}: ${reason}`, EXIT_BAD_INPUT);
+          ? t("messages:check.submissionsNotDirectory", { directory })
+          : t("messages:check.submissionsUnreadable", { directory, reason: (error as Error).message }),
+      EXIT_BAD_INPUT,
+    );
   }
   const files = names
     .filter((name) => !name.startsWith("."))
     .filter((name) => statSync(join(directory, name)).isFile())
     .sort();
-  if (files.length === 0) throw new CliError(`--submissions ${directory}: no files to check`, EXIT_BAD_INPUT);
+  if (files.length === 0)
+    throw new CliError(t("messages:check.submissionsEmpty", { directory }), EXIT_BAD_INPUT);
   return files;
 }
 
@@ -60,7 +63,11 @@ export async function checkSubmissions(
       { length: count },
       () =>
         new Promise<void>((resolve, reject) => {
-          const worker = new Worker(url, { workerData: settings });
+          // The worker speaks the CLI's language (its CSV's error column): LC_ALL as chosen here.
+          const worker = new Worker(url, {
+            workerData: settings,
+            env: { ...process.env, LC_ALL: currentLanguage() },
+          });
           const feed = (): void => {
             if (next >= files.length) {
               worker.postMessage(null);
@@ -76,7 +83,9 @@ export async function checkSubmissions(
           });
           worker.on("error", reject);
           worker.on("exit", (code) =>
-            code === 0 ? resolve() : reject(new Error(`a check worker exited with code ${code}`)),
+            code === 0
+              ? resolve()
+              : reject(new Error(t("messages:runtime.checkWorkerExit", { code: String(code) }))),
           );
           feed();
         }),

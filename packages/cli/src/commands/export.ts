@@ -5,6 +5,8 @@ import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
 import { type DeformedFrame, DeformedMesh, ffdTiming } from "../ffd/deformedFrames.js";
 import { ffdGltfDocument, gltfToGlb, gltfToJson } from "../ffd/gltfExport.js";
 import { meshToObj } from "../ffd/objExport.js";
+import { optionErrorText } from "../i18n/coreErrors.js";
+import { t } from "../i18n/index.js";
 import { loadFfdMeshAsync } from "../meshes.js";
 import { writeFileAtomic } from "../output.js";
 import { readSceneFile } from "../sceneFile.js";
@@ -35,8 +37,6 @@ export interface ExportResult {
   triangles: number;
 }
 
-export const EXPORT_FORMATS = ".obj, .glb or .gltf";
-
 /** Largest export written: 1 GiB (positions and normals of every frame, and the weights). */
 export const MAX_EXPORT_BYTES = 2 ** 30;
 
@@ -45,7 +45,10 @@ function exportFormat(output: string): ExportFormat {
   if (extension === ".obj" || extension === ".glb" || extension === ".gltf")
     return extension.slice(1) as ExportFormat;
   throw new CliError(
-    `-o ${output}: unsupported export type "${extension || "(none)"}"; use ${EXPORT_FORMATS}`,
+    t("messages:export.unsupported", {
+      file: output,
+      extension: extension || t("messages:file.noExtension"),
+    }),
     EXIT_BAD_INPUT,
   );
 }
@@ -67,34 +70,28 @@ export async function exportCommand(
   const { output, force } = options;
   const format = exportFormat(output);
   if (options.time !== undefined && options.frame !== undefined)
-    throw new CliError("--time and --frame choose the same thing; give one of them", EXIT_BAD_INPUT);
+    throw new CliError(t("messages:export.timeAndFrame"), EXIT_BAD_INPUT);
   if (options.animation) {
     if (format === "obj")
-      throw new CliError(
-        `-o ${output}: OBJ holds one mesh, not an animation; write .glb or .gltf with --animation, or drop --animation`,
-        EXIT_BAD_INPUT,
-      );
+      throw new CliError(t("messages:export.objNoAnimation", { file: output }), EXIT_BAD_INPUT);
     if (options.time !== undefined || options.frame !== undefined)
-      throw new CliError("--animation exports every frame; --time and --frame pick one", EXIT_BAD_INPUT);
+      throw new CliError(t("messages:export.animationAllFrames"), EXIT_BAD_INPUT);
   } else if (options.frame === undefined) {
     for (const [name, value] of [
       ["--fps", options.fps],
       ["--duration", options.duration],
     ] as const)
       if (value !== undefined)
-        throw new CliError(`${name} applies to --animation or --frame only`, EXIT_BAD_INPUT);
+        throw new CliError(t("messages:export.animationOrFrame", { option: name }), EXIT_BAD_INPUT);
   }
   const fps = optionalNumber("--fps", options.fps);
   const duration = optionalNumber("--duration", options.duration);
   const scene = read;
   if (scene.kind !== "ffd")
-    throw new CliError(
-      `${sceneFile}: a ${scene.kind} scene has no mesh to export; export works on FFD scenes (use render or sample)`,
-      EXIT_BAD_INPUT,
-    );
+    throw new CliError(t("messages:export.noMesh", { file: sceneFile, kind: scene.kind }), EXIT_BAD_INPUT);
   const times = exportTimes(scene, options, fps, duration);
   if (existsSync(output) && !force)
-    throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:file.exists", { file: output }), EXIT_BAD_INPUT);
 
   const mesh = await loadFfdMeshAsync(scene.mesh, sceneFile);
   const deformed = new DeformedMesh(scene, mesh);
@@ -102,7 +99,12 @@ export async function exportCommand(
   const bytes = times.length * deformed.vertexCount * 24 + (times.length > 1 ? times.length ** 2 * 4 : 0);
   if (bytes > MAX_EXPORT_BYTES)
     throw new CliError(
-      `--animation: ${times.length} frames of ${deformed.vertexCount} vertices make about ${Math.ceil(bytes / 2 ** 20)} MiB (limit ${MAX_EXPORT_BYTES / 2 ** 20} MiB); lower --fps or --duration`,
+      t("messages:export.tooLarge", {
+        frames: times.length,
+        vertices: deformed.vertexCount,
+        size: Math.ceil(bytes / 2 ** 20),
+        limit: MAX_EXPORT_BYTES / 2 ** 20,
+      }),
       EXIT_BAD_INPUT,
     );
   const frames: DeformedFrame[] = Array.from(times, (time) => deformed.at(time));
@@ -145,7 +147,12 @@ function exportTimes(
       const frame = Number(options.frame);
       if (!Number.isInteger(frame) || frame < 0 || frame >= timing.frameCount)
         throw new CliError(
-          `--frame: expected a frame number in [0, ${timing.frameCount - 1}] (${timing.frameCount} frames at ${timing.fps} fps); got ${JSON.stringify(options.frame)}`,
+          t("messages:export.frameRange", {
+            last: timing.frameCount - 1,
+            count: timing.frameCount,
+            fps: timing.fps,
+            value: JSON.stringify(options.frame),
+          }),
           EXIT_BAD_INPUT,
         );
       return Float64Array.of(timing.frameTime(frame));
@@ -157,13 +164,20 @@ function exportTimes(
     const time = options.time.trim() === "" ? Number.NaN : Number(options.time);
     if (!Number.isFinite(time) || time < 0 || time > end)
       throw new CliError(
-        `--time ${options.time}: expected seconds from 0 to ${end} (the scene's animation runs from 0 to its duration, ${end} s)${Number.isFinite(time) && time > end ? "; that is past the end" : ""}; got ${JSON.stringify(options.time)}`,
+        t(Number.isFinite(time) && time > end ? "messages:export.timePastEnd" : "messages:export.timeRange", {
+          time: options.time,
+          end,
+          value: JSON.stringify(options.time),
+        }),
         EXIT_BAD_INPUT,
       );
     return Float64Array.of(time);
   } catch (error) {
     if (error instanceof AnimlabInputError)
-      throw new CliError(`--${error.field === "fps" ? "fps" : "duration"}: ${error.message}`, EXIT_BAD_INPUT);
+      throw new CliError(
+        optionErrorText(error.field === "fps" ? "--fps" : "--duration", error),
+        EXIT_BAD_INPUT,
+      );
     throw error;
   }
 }
@@ -172,6 +186,13 @@ function optionalNumber(option: string, text: string | undefined): number | unde
   if (text === undefined) return undefined;
   const value = text.trim() === "" ? Number.NaN : Number(text);
   if (!Number.isFinite(value))
-    throw new CliError(`${option}: expected a number; got ${JSON.stringify(text)}`, EXIT_BAD_INPUT);
+    throw new CliError(
+      t("messages:options.expected", {
+        option,
+        expected: t("messages:options.aNumber"),
+        value: JSON.stringify(text),
+      }),
+      EXIT_BAD_INPUT,
+    );
   return value;
 }

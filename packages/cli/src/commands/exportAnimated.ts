@@ -13,6 +13,8 @@ import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
 import { gltfToGlb, gltfToJson } from "../ffd/gltfExport.js";
 import { morphGltfDocument } from "../gltf/morphGltf.js";
 import { motionGltfDocument, type TranslationInterpolation } from "../gltf/motionGltf.js";
+import { optionErrorText } from "../i18n/coreErrors.js";
+import { t } from "../i18n/index.js";
 import { writeFileAtomic } from "../output.js";
 
 /** The options `animlab export` takes for a morph or motion scene. */
@@ -42,7 +44,14 @@ function numberOption(option: string, text: string | undefined): number | undefi
   if (text === undefined) return undefined;
   const value = text.trim() === "" ? Number.NaN : Number(text);
   if (!Number.isFinite(value))
-    throw new CliError(`${option}: expected a number; got ${JSON.stringify(text)}`, EXIT_BAD_INPUT);
+    throw new CliError(
+      t("messages:options.expected", {
+        option,
+        expected: t("messages:options.aNumber"),
+        value: JSON.stringify(text),
+      }),
+      EXIT_BAD_INPUT,
+    );
   return value;
 }
 
@@ -62,7 +71,11 @@ export async function exportAnimatedScene(
   const extension = extname(output).toLowerCase();
   if (extension !== ".svg" && extension !== ".glb" && extension !== ".gltf")
     throw new CliError(
-      `-o ${output}: unsupported export type "${extension || "(none)"}" for a ${scene.kind} scene; use .svg (animated SVG), .glb or .gltf (glTF animation)`,
+      t("messages:export.animatedUnsupported", {
+        file: output,
+        extension: extension || t("messages:file.noExtension"),
+        kind: scene.kind,
+      }),
       EXIT_BAD_INPUT,
     );
   const format = extension.slice(1) as AnimatedExportResult["format"];
@@ -71,21 +84,15 @@ export async function exportAnimatedScene(
     ["--frame", options.frame],
   ] as const)
     if (value !== undefined)
-      throw new CliError(
-        `${name} picks one pose of an FFD mesh; a ${scene.kind} scene exports its whole animation (use render for one frame)`,
-        EXIT_BAD_INPUT,
-      );
+      throw new CliError(t("messages:export.posePicks", { option: name, kind: scene.kind }), EXIT_BAD_INPUT);
   const interpolation = (options.interpolation ?? "linear").toLowerCase();
   if (interpolation !== "linear" && interpolation !== "cubic")
     throw new CliError(
-      `--interpolation: expected linear or cubic; got ${JSON.stringify(options.interpolation)}`,
+      t("messages:export.interpolation", { value: JSON.stringify(options.interpolation) }),
       EXIT_BAD_INPUT,
     );
   if (interpolation === "cubic" && (scene.kind !== "motion" || format === "svg"))
-    throw new CliError(
-      "--interpolation cubic applies to the glTF export of a motion scene (its translation channel)",
-      EXIT_BAD_INPUT,
-    );
+    throw new CliError(t("messages:export.cubicMotionOnly"), EXIT_BAD_INPUT);
   const fps = numberOption("--fps", options.fps);
   const duration = numberOption("--duration", options.duration);
   const settings: AnimationSettings = {
@@ -94,7 +101,7 @@ export async function exportAnimatedScene(
     ...(duration !== undefined ? { duration } : {}),
   };
   if (existsSync(output) && !force)
-    throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:file.exists", { file: output }), EXIT_BAD_INPUT);
   try {
     if (format === "svg") {
       const { svg, frames } = animatedSceneSvg(scene, settings);
@@ -103,7 +110,7 @@ export async function exportAnimatedScene(
         output,
         format,
         frames,
-        summary: `animated SVG, ${frames} frames over ${settings.duration} s, looping`,
+        summary: t("messages:export.animatedSvg", { frames, duration: settings.duration }),
       };
     }
     const frames = Math.round(settings.duration * settings.fps) + 1;
@@ -111,7 +118,11 @@ export async function exportAnimatedScene(
     const bytes = scene.kind === "morph" ? frames * frames * 4 + frames * points * 12 * 4 : frames * 80;
     if (bytes > MAX_BYTES)
       throw new CliError(
-        `${frames} frames make about ${Math.ceil(bytes / 2 ** 20)} MiB (limit ${MAX_BYTES / 2 ** 20} MiB); lower --fps or --duration`,
+        t("messages:export.animatedTooLarge", {
+          frames,
+          size: Math.ceil(bytes / 2 ** 20),
+          limit: MAX_BYTES / 2 ** 20,
+        }),
         EXIT_BAD_INPUT,
       );
     const document =
@@ -125,19 +136,21 @@ export async function exportAnimatedScene(
     writeFileAtomic(output, format === "glb" ? await gltfToGlb(document) : await gltfToJson(document), force);
     const what =
       scene.kind === "motion"
-        ? `translation (${interpolation === "cubic" ? "CUBICSPLINE" : "LINEAR"}) and rotation channels`
-        : "one morph target per frame, LINEAR weights";
+        ? t("messages:export.gltfMotion", {
+            interpolation: interpolation === "cubic" ? "CUBICSPLINE" : "LINEAR",
+          })
+        : t("messages:export.gltfMorph");
     return {
       output,
       format,
       frames,
-      summary: `glTF animation, ${frames} frames over ${settings.duration} s: ${what}`,
+      summary: t("messages:export.gltfAnimation", { frames, duration: settings.duration, what }),
     };
   } catch (error) {
     if (error instanceof AnimlabInputError) {
       const option =
         error.field === "fps" ? "--fps" : error.field === "duration" ? "--duration" : error.field;
-      throw new CliError(`${option}: ${error.message}`, EXIT_BAD_INPUT);
+      throw new CliError(optionErrorText(option, error), EXIT_BAD_INPUT);
     }
     throw error;
   }

@@ -7,9 +7,9 @@ import {
   animationOptionError,
   parseAnimationOptions,
 } from "../animation/animationOptions.js";
-import { ANIMATION_OUTPUTS } from "../animation/outputKind.js";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
 import { ffdLineModel, ffdLinePicture } from "../figures/ffdLineDrawing.js";
+import { t } from "../i18n/index.js";
 import { loadFfdMeshAsync } from "../meshes.js";
 import { outputFormat, writeFileAtomic } from "../output.js";
 import { svgToPng } from "../rasterize.js";
@@ -49,9 +49,10 @@ export async function renderFfdSvgIfAsked(
     options,
     (option) => command.getOptionValueSource(option) === "cli",
   );
-  if (!options.quiet)
-    writeError(`wrote ${done.output} (line drawing at t = ${done.time} s, ${done.width} × ${done.height} px)
-`);
+  if (!options.quiet) {
+    const { output: file, time, width, height } = done;
+    writeError(`${t("messages:render.wroteLineDrawing", { file, time, width, height })}\n`);
+  }
   return true;
 }
 
@@ -77,25 +78,14 @@ export async function renderFfdSvgCommand(
   options: AnimationOptionText & { output: string; force: boolean },
   given: (option: "scale" | "animate" | "loop" | "fps" | "duration") => boolean,
 ): Promise<RenderedFfdSvg> {
-  if (given("animate"))
-    throw new CliError(
-      "--animate: an FFD scene is animated by its own lattice keyframes and deformers; leave --animate out",
-      EXIT_BAD_INPUT,
-    );
-  if (given("scale"))
-    throw new CliError("--scale applies to .png pictures; an SVG has no pixels", EXIT_BAD_INPUT);
+  if (given("animate")) throw new CliError(t("messages:render.ffdAnimate"), EXIT_BAD_INPUT);
+  if (given("scale")) throw new CliError(t("messages:render.scaleNoPixels"), EXIT_BAD_INPUT);
   const single = options.frames !== undefined && /^\s*\d+\s*$/.test(options.frames);
   if (options.frames !== undefined && !single)
-    throw new CliError(
-      `--frames ${options.frames}: an .svg is one frame; give one frame number (or write ${ANIMATION_OUTPUTS})`,
-      EXIT_BAD_INPUT,
-    );
+    throw new CliError(t("messages:render.svgOneFrame", { frames: options.frames }), EXIT_BAD_INPUT);
   const timingOption = (["fps", "duration", "loop"] as const).find((name) => given(name));
   if (timingOption && (!single || timingOption === "loop"))
-    throw new CliError(
-      `--${timingOption} applies to an animated output (${ANIMATION_OUTPUTS}) or to an .svg with --frames N only`,
-      EXIT_BAD_INPUT,
-    );
+    throw new CliError(t("messages:render.svgTiming", { option: timingOption }), EXIT_BAD_INPUT);
   const settings = parseAnimationOptions(options, scene.display, {
     fps: scene.animation.fps,
     duration: scene.animation.duration,

@@ -1,6 +1,8 @@
 import { resolve } from "node:path";
 import { AnimlabInputError, sampleFfdScene, samplePathQueries, sampleScene } from "@animlab/core";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
+import { optionErrorText } from "../i18n/coreErrors.js";
+import { t } from "../i18n/index.js";
 import { readFfdVerticesAsync } from "../meshes.js";
 import { readSceneFile } from "../sceneFile.js";
 
@@ -50,7 +52,7 @@ export async function sampleCommand(
   if (options.atParameters || options.atLengths) {
     if (scene.kind !== "path" && scene.kind !== "motion") {
       throw new CliError(
-        `${sceneFile}: --at-t and --at-s sample a path; this is a "${scene.kind}" scene`,
+        t("messages:sample.pathOnly", { file: sceneFile, kind: scene.kind }),
         EXIT_BAD_INPUT,
       );
     }
@@ -60,12 +62,16 @@ export async function sampleCommand(
     } catch (error) {
       if (!(error instanceof AnimlabInputError)) throw error;
       const option = error.field.startsWith("t[") ? "--at-t" : "--at-s";
-      throw new CliError(`${option}: ${error.message}`, EXIT_BAD_INPUT);
+      throw new CliError(optionErrorText(option, error), EXIT_BAD_INPUT);
     }
   }
   if (scene.kind !== "ffd" && (options.points !== undefined || options.weld !== undefined)) {
     throw new CliError(
-      `${sceneFile}: ${options.points !== undefined ? "--points" : "--weld"} applies to an FFD scene; this is a "${scene.kind}" scene`,
+      t("messages:sample.ffdOnly", {
+        file: sceneFile,
+        option: options.points !== undefined ? "--points" : "--weld",
+        kind: scene.kind,
+      }),
       EXIT_BAD_INPUT,
     );
   }

@@ -1,6 +1,7 @@
 import { accessSync, constants, statSync } from "node:fs";
 import { type Browser, chromium } from "playwright-core";
 import { CliError, EXIT_RUNTIME } from "../exitCodes.js";
+import { t } from "../i18n/index.js";
 
 /** Where Chromium is looked for when CHROMIUM_PATH is not set. */
 export const DEFAULT_CHROMIUM = "/usr/bin/chromium";
@@ -33,10 +34,7 @@ export function findChromium(): string {
     // reported below
   }
   const source = configured ? `CHROMIUM_PATH=${configured}` : DEFAULT_CHROMIUM;
-  throw new CliError(
-    `FFD scenes are rendered by three.js in headless Chromium, and there is no Chromium at ${source}: install it (apt-get install chromium, or npx playwright install chromium) and set CHROMIUM_PATH to its executable`,
-    EXIT_RUNTIME,
-  );
+  throw new CliError(t("messages:render.noChromium", { source }), EXIT_RUNTIME);
 }
 
 /** Launches headless Chromium (a fresh temporary profile, deleted on close). Close it in a finally. */
@@ -55,6 +53,9 @@ export async function launchChromium(): Promise<Browser> {
     });
   } catch (error) {
     const reason = ((error as Error).message ?? String(error)).split("\n")[0];
-    throw new CliError(`cannot start Chromium (${executablePath}): ${reason}`, EXIT_RUNTIME);
+    throw new CliError(
+      t("messages:render.cannotStartChromium", { path: executablePath, reason: reason ?? "" }),
+      EXIT_RUNTIME,
+    );
   }
 }

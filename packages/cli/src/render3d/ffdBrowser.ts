@@ -6,6 +6,7 @@ import type { Browser, Page } from "playwright-core";
 import type { FrameImage } from "../animation/frameWriter.js";
 import { CliError, EXIT_RUNTIME } from "../exitCodes.js";
 import type { DeformedFrame } from "../ffd/deformedFrames.js";
+import { t } from "../i18n/index.js";
 import { launchChromium } from "./chromium.js";
 import type { FfdPageFrame, FfdPagePicture, FfdPageSetup } from "./ffdPage.js";
 
@@ -68,20 +69,22 @@ export class FfdBrowserRenderer {
         await page.waitForFunction(() => "animlabFfd" in window, null, { timeout: 30_000 });
       } catch {
         throw new CliError(
-          `the FFD renderer page did not start in Chromium${problems.length ? `: ${problems[0]}` : ""}`,
+          problems.length
+            ? t("messages:render.pageDidNotStartBecause", { reason: problems[0]! })
+            : t("messages:render.pageDidNotStart"),
           EXIT_RUNTIME,
         );
       }
       const config: FfdPageSetup = { ...setup, indices: toBase64(setup.indices) };
       await page.evaluate((c) => (window as unknown as PageApi).animlabFfd.setup(c), config);
       const version = await page.evaluate(() => (window as unknown as PageApi).animlabFfd.webgl());
-      if (!version) throw new CliError("Chromium gave no WebGL context to draw the FFD scene", EXIT_RUNTIME);
+      if (!version) throw new CliError(t("messages:render.noWebgl"), EXIT_RUNTIME);
       return new FfdBrowserRenderer(browser, page, setup.width, setup.height);
     } catch (error) {
       await browser.close().catch(() => {});
       if (error instanceof CliError) throw error;
       throw new CliError(
-        `the FFD renderer failed in Chromium: ${(error as Error).message.split("\n")[0]}`,
+        t("messages:render.rendererFailed", { reason: (error as Error).message.split("\n")[0] ?? "" }),
         EXIT_RUNTIME,
       );
     }

@@ -8,13 +8,14 @@ import {
   animationOptionError,
   parseAnimationOptions,
 } from "../animation/animationOptions.js";
-import { ANIMATION_OUTPUTS, type AnimationOutputKind, animationOutputKind } from "../animation/outputKind.js";
+import { type AnimationOutputKind, animationOutputKind } from "../animation/outputKind.js";
 import { checkFramesDirectory } from "../animation/pngSequenceWriter.js";
 import { type ProgressMode, progressMode, progressReporter } from "../animation/progress.js";
 import { createWriter, renderFrames } from "../animation/renderAnimation.js";
 import { checkVideoSize } from "../animation/videoWriter.js";
 import { CliError, EXIT_BAD_INPUT } from "../exitCodes.js";
 import { DeformedMesh } from "../ffd/deformedFrames.js";
+import { t } from "../i18n/index.js";
 import { loadFfdMeshAsync } from "../meshes.js";
 import { writeFileAtomic } from "../output.js";
 import { readSceneFile } from "../sceneFile.js";
@@ -40,8 +41,6 @@ export interface RenderedFfd {
   fps: number;
 }
 
-export const FFD_OUTPUTS = `.png or ${ANIMATION_OUTPUTS}`;
-
 /**
  * `animlab render <ffd scene> -o out.png|out.gif|out.mp4|out.webm|frames/`: the deformed mesh
  * and its lattice drawn by three.js in headless Chromium (FfdBrowserRenderer), every frame's
@@ -60,32 +59,18 @@ export async function renderFfdCommand(
   const { output, force } = options;
   const kind = animationOutputKind(output);
   if (kind === null && extname(output).toLowerCase() !== ".png") {
-    throw new CliError(
-      `-o ${output}: FFD scenes are drawn in 3D (three.js in headless Chromium); write ${FFD_OUTPUTS}`,
-      EXIT_BAD_INPUT,
-    );
+    throw new CliError(t("messages:render.ffdOutputs", { file: output }), EXIT_BAD_INPUT);
   }
-  if (options.given("animate"))
-    throw new CliError(
-      "--animate: an FFD scene is animated by its own lattice keyframes and deformers; leave --animate out",
-      EXIT_BAD_INPUT,
-    );
-  if (options.given("scale"))
-    throw new CliError("--scale applies to 2D pictures; use --size for an FFD picture", EXIT_BAD_INPUT);
+  if (options.given("animate")) throw new CliError(t("messages:render.ffdAnimate"), EXIT_BAD_INPUT);
+  if (options.given("scale")) throw new CliError(t("messages:render.ffdScale"), EXIT_BAD_INPUT);
   if (kind === null) {
     // A picture is frame 0, or the one frame `--frames N` names (at the scene's or --fps rate).
     const single = options.frames !== undefined && /^\s*\d+\s*$/.test(options.frames);
     if (options.frames !== undefined && !single)
-      throw new CliError(
-        `--frames ${options.frames}: a .png is one frame; give one frame number (or write ${ANIMATION_OUTPUTS})`,
-        EXIT_BAD_INPUT,
-      );
+      throw new CliError(t("messages:render.pngOneFrame", { frames: options.frames }), EXIT_BAD_INPUT);
     const given = (["fps", "duration", "loop"] as const).find((name) => options.given(name));
     if (given && (!single || given === "loop"))
-      throw new CliError(
-        `--${given} applies to an animated output (${ANIMATION_OUTPUTS}) or to a .png with --frames N only`,
-        EXIT_BAD_INPUT,
-      );
+      throw new CliError(t("messages:render.pngTiming", { option: given }), EXIT_BAD_INPUT);
   }
   const settings = parseAnimationOptions(options, scene.display, {
     fps: scene.animation.fps,
@@ -101,11 +86,14 @@ export async function renderFfdCommand(
   const { width, height, timing } = resolved;
   if (kind === "frames") checkFramesDirectory(output, force);
   else if (existsSync(output) && !force)
-    throw new CliError(`${output} exists; pass --force to overwrite it`, EXIT_BAD_INPUT);
+    throw new CliError(t("messages:file.exists", { file: output }), EXIT_BAD_INPUT);
   if (kind === "mp4" || kind === "webm") checkVideoSize(kind, width, height);
   if (kind === "gif") {
-    const warning = gifTimingWarning(timing.fps);
-    if (warning && options.progress !== "quiet") writeError(`animlab: warning: ${warning}\n`);
+    // Core's warning condition; its sentence in the CLI's language.
+    if (gifTimingWarning(timing.fps) !== null && options.progress !== "quiet")
+      writeError(
+        `${t("messages:warning", { message: t("messages:render.gifTiming", { fps: timing.fps }) })}\n`,
+      );
   }
   const mesh = await loadFfdMeshAsync(scene.mesh, sceneFile);
   const deformed = new DeformedMesh(scene, mesh);
@@ -145,7 +133,7 @@ export async function renderFfdCommand(
       timing.frameCount,
       (index) => renderer.draw(deformed.at(timing.frameTime(index), foldOver), kind === "frames"),
       writer,
-      progressReporter(options.progress, writeError, `rendering ${output}`),
+      progressReporter(options.progress, writeError, t("messages:render.rendering", { file: output })),
     );
     return { output, kind, frameCount: timing.frameCount, width, height, fps: timing.fps };
   } finally {
@@ -175,11 +163,15 @@ export async function renderIfFfd(
     },
     writeError,
   );
-  if (!options.quiet)
+  if (!options.quiet) {
+    const { output: file, frameCount: count, width, height, fps } = done;
     writeError(
-      done.kind === null
-        ? `wrote ${done.output} (${done.width} × ${done.height} px)\n`
-        : `wrote ${done.output} (${done.frameCount} frames, ${done.width} × ${done.height} px, ${done.fps} fps)\n`,
+      `${
+        done.kind === null
+          ? t("messages:render.wrotePicture", { file, width, height })
+          : t("messages:render.wroteAnimation", { file, count, width, height, fps })
+      }\n`,
     );
+  }
   return true;
 }

@@ -80,7 +80,7 @@ export const help = {
     description:
       "Write an FFD scene's deformed mesh (OBJ, GLB or glTF, with normals) at one time, or its whole animation as a glTF with one morph target per frame. A morph or motion scene: its animation as a self-contained animated SVG (.svg, SMIL, no script) or a glTF animation (.glb/.gltf: a motion's translation and rotation channels, a morph's morph targets).",
     scene: "FFD, morph or motion scene file (.json)",
-    output: "output: {{formats}} (morph or motion: .svg, .glb or .gltf)",
+    output: "output: $t(messages:export.formats) (morph or motion: .svg, .glb or .gltf)",
     time: "the deformed mesh at this time (default 0)",
     frame: "the deformed mesh at this frame (from 0, at the scene's fps or --fps)",
     animation:

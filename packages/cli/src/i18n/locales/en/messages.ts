@@ -15,6 +15,7 @@ export const messages = {
     invalidScene: "{{file}}: invalid scene: {{issue}}{{more}}",
     invalidSceneMore_one: " (and {{count, number}} more)",
     invalidSceneMore_other: " (and {{count, number}} more)",
+    problemLine: "{{file}}: {{issue}}",
     issue: "{{path}}: {{detail}}",
     issueDocument: "{{detail}}",
     input: "{{field}} must be {{allowed}}; got {{value}}",
@@ -46,6 +47,11 @@ export const messages = {
     fieldFrame: "the frame",
     fieldWidth: "the width",
     fieldHeight: "the height",
+    bareFirstFrame: "first frame",
+    bareLastFrame: "last frame",
+    bareFrame: "frame",
+    bareWidth: "width",
+    bareHeight: "height",
     mustBe: "{{option}} {{typed}}: {{field}} must be {{allowed}}; got {{value}}",
     displayMustBe: "the scene's display: {{field}} must be {{allowed}}; got {{value}}",
     animationOnly: "{{option}} applies to an animated output ($t(messages:animationOutputs)) only",
@@ -67,7 +73,8 @@ export const messages = {
       "--frames {{frames}}: an .svg is one frame; give one frame number (or write $t(messages:animationOutputs))",
     svgTiming:
       "--{{option}} applies to an animated output ($t(messages:animationOutputs)) or to an .svg with --frames N only",
-    ffdOutputs: "-o {{file}}: FFD scenes are drawn in 3D (three.js in headless Chromium); write {{outputs}}",
+    ffdOutputs:
+      "-o {{file}}: FFD scenes are drawn in 3D (three.js in headless Chromium); write .png or $t(messages:animationOutputs)",
     ffdScale: "--scale applies to 2D pictures; use --size for an FFD picture",
     pngOneFrame:
       "--frames {{frames}}: a .png is one frame; give one frame number (or write $t(messages:animationOutputs))",
@@ -92,7 +99,7 @@ export const messages = {
     aboutMinutesSeconds: "about {{minutes, number}} min {{seconds, number}} s left",
     gifTiming:
       "GIF players show frames shorter than 20 ms ({{fps}} fps) at about 100 ms each; use at most 50 fps for a GIF, or a video format",
-    evenSize: "--size {{width}}x{{height}}: {{format}} (H.264, 4:2:0) needs an even width and height",
+    evenSize: "--size {{width}}x{{height}}: MP4 (H.264, 4:2:0) needs an even width and height",
     ffmpegFailed: "{{file}}: ffmpeg {{what}}",
     ffmpegFailedBecause: "{{file}}: ffmpeg {{what}}: {{reason}}",
     ffmpegStopped: "stopped",
@@ -143,7 +150,8 @@ export const messages = {
     wrote_one: "wrote {{file}} ({{count, number}} file)",
   },
   export: {
-    unsupported: '-o {{file}}: unsupported export type "{{extension}}"; use {{formats}}',
+    formats: ".obj, .glb or .gltf",
+    unsupported: '-o {{file}}: unsupported export type "{{extension}}"; use $t(messages:export.formats)',
     timeAndFrame: "--time and --frame choose the same thing; give one of them",
     objNoAnimation:
       "-o {{file}}: OBJ holds one mesh, not an animation; write .glb or .gltf with --animation, or drop --animation",
@@ -170,10 +178,8 @@ export const messages = {
       "{{frames, number}} frames make about {{size, number}} MiB (limit {{limit, number}} MiB); lower --fps or --duration",
     animatedSvg: "animated SVG, {{frames, number}} frames over {{duration}} s, looping",
     gltfAnimation: "glTF animation, {{frames, number}} frames over {{duration}} s: {{what}}",
-    gltfMotion: "translation and rotation channels",
-    gltfMotionCubic: "CUBICSPLINE translation and rotation channels",
-    gltfMorph_one: "{{count, number}} morph target",
-    gltfMorph_other: "{{count, number}} morph targets",
+    gltfMotion: "translation ({{interpolation}}) and rotation channels",
+    gltfMorph: "one morph target per frame, LINEAR weights",
     wroteSummary: "wrote {{file}} ({{summary}})",
     wroteMesh: "wrote {{file}} ({{vertices, number}} vertices, {{triangles, number}} triangles, {{what}})",
     meshFrames: "{{count, number}} frames as morph targets",

@@ -76,7 +76,7 @@ export const help: Messages<typeof en.help> = {
     description:
       "写出 FFD 场景在某一时刻变形后的网格模型（OBJ、GLB 或 glTF，含法向），或把整段动画写成每帧一个形变目标的 glTF。变形或运动场景：把动画写成自包含的 SVG 动画（.svg，SMIL，无脚本）或 glTF 动画（.glb/.gltf：运动的平移和旋转通道，变形的形变目标）。",
     scene: "FFD、变形或运动场景文件（.json）",
-    output: "输出：{{formats}}（变形或运动：.svg、.glb 或 .gltf）",
+    output: "输出：$t(messages:export.formats)（变形或运动：.svg、.glb 或 .gltf）",
     time: "取这一时刻变形后的网格模型（默认 0）",
     frame: "取这一帧变形后的网格模型（从 0 起，按场景的 fps 或 --fps）",
     animation: "把每一帧写成 glTF 动画（.glb 或 .gltf）：形变目标由 STEP 权重通道逐个显示",
