@@ -19,6 +19,7 @@ import { ExplainPanel } from "../ui/explainPanel.js";
 import { formatCount } from "../ui/format.js";
 import { ParameterPanel } from "../ui/parameterPanel.js";
 import { errorMessage } from "../ui/statusBar.js";
+import { DeferredWhileDragging } from "../view2d/dragActivity.js";
 import { GridPreference } from "../view2d/gridPreference.js";
 import { PathView2d } from "../view2d/pathView2d.js";
 import { SelectedPointButton } from "../view2d/selectedPointButton.js";
@@ -106,6 +107,8 @@ export function createPathLab(context: LabContext): LabStartup {
     (error) => status.error(t("path:view3dUnavailable", { message: errorMessage(error) })),
   );
 
+  // The panels follow a point drag when it ends, not on each move (view2d/dragActivity.ts).
+  const panels = new DeferredWhileDragging();
   let lastView = store.view;
   // While points move, only the changed segments' part of the picture is built again (core).
   const drawings = new PathDrawingBuilder();
@@ -141,8 +144,10 @@ export function createPathLab(context: LabContext): LabStartup {
       lastView = view;
     }
     deletePoint.update(selected, !is3d);
-    parameters.update(scene, selected);
-    explain.update(scene, hover);
+    panels.run(() => {
+      parameters.update(scene, selected);
+      explain.update(scene, hover);
+    });
     const shown = sampleCount(segments, scene.path.grain, scene.path.closed);
     if (scene.display.showSamples && shown > MANY_SAMPLES && status.kind === null) {
       status.warning(t("path:manySamples", { shown: formatCount(shown) }));

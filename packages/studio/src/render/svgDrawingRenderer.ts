@@ -67,6 +67,11 @@ export class SvgDrawingRenderer {
   /** Live elements by role, then tag, in drawing order. */
   private families = new Map<string, Partial<Record<Tag, Rendered[]>>>();
   private dense: DenseCanvasLayer | null = null;
+  /**
+   * The last drawing's SVG shapes (its shapes from `from` on) and their entries in drawing
+   * order, for the in-place update (updateInPlace).
+   */
+  private shown: { shapes: readonly Shape[]; from: number; entries: Rendered[] } | null = null;
 
   /**
    * `options.denseLayer`: paint a large drawing's dense layers on a canvas placed just before
@@ -124,8 +129,10 @@ export class SvgDrawingRenderer {
     }
     // The canvas under the SVG shows the background (and the dense shapes).
     setAttribute(this.background, "fill", denseCount > 0 ? "none" : drawing.background);
+    if (this.updateInPlace(shapes, denseCount)) return;
 
     const used = new Map<Rendered[], number>();
+    const entries: Rendered[] = [];
     let cursor: ChildNode | null = this.firstShapeAfter.nextSibling;
     for (let s = denseCount; s < shapes.length; s++) {
       const shape = shapes[s]!;
@@ -142,7 +149,9 @@ export class SvgDrawingRenderer {
       }
       if (entry.element !== cursor) svg.insertBefore(entry.element, cursor);
       cursor = entry.element.nextSibling;
+      entries.push(entry);
     }
+    this.shown = { shapes, from: denseCount, entries };
     // Elements of keys this drawing does not have any more.
     for (const tags of this.families.values()) {
       for (const list of Object.values(tags)) {
@@ -151,6 +160,30 @@ export class SvgDrawingRenderer {
         list.length = keep;
       }
     }
+  }
+
+  /**
+   * The update of a drawing whose SVG shapes have, position by position, the role and tag of the
+   * last one's (a point drag: the same list with a few shapes moved): each shape's element is
+   * then the one at its position, the DOM order stays, and only the shapes that are not the last
+   * drawing's own objects are compared (a drawing builder keeps the unchanged ones), with no DOM
+   * access for the others. Returns false, having changed nothing the full update would not,
+   * when the drawing's shape list differs in length or kinds (the keyed update then runs).
+   */
+  private updateInPlace(shapes: readonly Shape[], from: number): boolean {
+    const { shown } = this;
+    if (!shown || shown.from !== from || shown.shapes.length !== shapes.length) return false;
+    const before = shown.shapes;
+    for (let s = from; s < shapes.length; s++) {
+      const a = before[s]!;
+      const b = shapes[s]!;
+      if (a === b) continue;
+      if (a.role !== b.role || tagOf(a) !== tagOf(b)) return false;
+      const entry = shown.entries[s - from]!;
+      if (!sameShape(entry.shape, b)) updateShape(entry, b);
+    }
+    shown.shapes = shapes;
+    return true;
   }
 
   private listOf(role: string, tag: Tag): Rendered[] {

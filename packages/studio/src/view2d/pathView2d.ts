@@ -79,6 +79,11 @@ export class PathView2d<S extends EditableScene> {
   private pinch: Pinch | null = null;
   /** The kind of pointer of the last press ("mouse", "pen", "touch"), for the grab radius. */
   private pressedWith = "mouse";
+  /**
+   * The drawing position of the current point drag's last move (null before its first), where
+   * the hover is looked for once the drag ends.
+   */
+  private dragLast: [number, number] | null = null;
 
   constructor(
     private readonly actions: StudioActions<S>,
@@ -100,6 +105,7 @@ export class PathView2d<S extends EditableScene> {
       centreOf: (index) => this.centreOf(index),
       dragStarted: (index) => {
         pointDragStarted();
+        this.dragLast = null;
         this.hideHoverMarks();
         this.actions.interaction.select(index);
         this.element.classList.add("dragging");
@@ -109,9 +115,14 @@ export class PathView2d<S extends EditableScene> {
         this.actions.movePoint(index, this.placed(scenePoint), mergeKey);
       },
       dragEnded: () => {
-        pointDragEnded();
+        const last = this.dragLast;
+        this.dragLast = null;
         this.actions.store.closeGroup();
         this.element.classList.remove("dragging");
+        // No hover search ran during the drag (a search over every segment per move): the hover
+        // is looked for once, where the pointer last moved to, as that move's search would have.
+        if (last && this.scene.path.dimension === 2) this.updateHover(last, null);
+        pointDragEnded();
       },
       clicked: (at, shift) => this.onClick(at, shift),
     });
@@ -232,7 +243,8 @@ export class PathView2d<S extends EditableScene> {
         return;
       }
     }
-    if (this.gesture.move(event, at)) this.updateHover(at, null);
+    // A drag's own moves look for no hover (a search over every segment): dragEnded does, once.
+    if (this.gesture.move(event, at)) this.dragLast = at;
     else if (this.scene.path.dimension === 2)
       this.updateHover(at, event.pointerType === "touch" ? null : { x: event.clientX, y: event.clientY });
   }

@@ -26,21 +26,29 @@ export class SelectedPointButton {
     this.element.addEventListener("click", onDelete);
   }
 
-  /** Places the button on the drawing `view` (its box changes with the host's size). */
+  /**
+   * Places the button on the drawing `view` (its box changes with the host's size). The place is
+   * read from the layout only when the button is shown or the view or its host is resized, never
+   * on an update that only changes the selected point (a layout read after the render's writes
+   * would force a layout on every pointer move of a drag).
+   */
   attachTo(view: Element): void {
     this.view = view;
     this.resized.observe(view);
+    if (view.parentElement) this.resized.observe(view.parentElement);
   }
 
   /** Shows the button for control point `selected` (hidden for none, or in a 3D view). */
   update(selected: number | null, shown: boolean): void {
     const hidden = selected === null || !shown;
+    const appearing = this.element.hidden && !hidden;
     this.element.hidden = hidden;
     if (hidden) return;
     const label = `Delete P${selected}`;
     if (this.element.textContent !== label) this.element.textContent = label;
-    this.element.title = `Delete the selected control point P${selected} (Delete / Backspace)`;
-    this.place();
+    const title = `Delete the selected control point P${selected} (Delete / Backspace)`;
+    if (this.element.title !== title) this.element.title = title;
+    if (appearing) this.place();
   }
 
   /** Puts the button INSET_PX inside the drawing's top-right corner, in its host's coordinates. */
