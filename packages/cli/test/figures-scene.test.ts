@@ -103,7 +103,7 @@ describe("animlab figures --scene, in 简体中文 from LANG", () => {
     for (const part of ["1.1 组内分工", "3.1 测试报告", "3.2 开发体会", "3.3 小结"])
       expect(report).toContain(`### ${part}`);
     expect(report).toMatch(/^!\[图 1\. [^\]]+\]\(path\/reference\.png\)$/m);
-    expect(report).toMatch(/^_图 1\._ 参考曲线：张力参数 τ = 0\.5 的Cardinal 样条曲线/m);
+    expect(report).toMatch(/^_图 1\._ 参考曲线：张力参数 τ = 0\.5 的 Cardinal 样条曲线/m);
   });
 });
 

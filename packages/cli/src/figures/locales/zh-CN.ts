@@ -41,9 +41,9 @@ export const zhCN: FiguresMessages = {
     alphaCentripetal: "向心（α = 0.5）",
     alphaChordal: "弦长（α = 1）",
     referenceCaption: (tau, points, grain) =>
-      `参考曲线：${t("tension")} τ = ${tau} 的${t("cardinalSpline")}，经过 ${points} 个${t("controlPoint")}（红色，带编号）；${t("grain")} = ${grain}，即算法每段输出的点数（黑点）；虚线为控制多边形。`,
+      `参考曲线：${t("tension")} τ = ${tau} 的 ${t("cardinalSpline")}，经过 ${points} 个${t("controlPoint")}（红色，带编号）；${t("grain")} = ${grain}，即算法每段输出的点数（黑点）；虚线为控制多边形。`,
     sweepCaption: (taus) =>
-      `${t("tension")}对比：同一组${t("controlPoint")}上叠画 τ = ${taus} 的${t("cardinalSpline")}。τ = 0 时各点以直线段相连；τ 越大，切线越长，曲线越圆。`,
+      `${t("tension")}对比：同一组${t("controlPoint")}上叠画 τ = ${taus} 的 ${t("cardinalSpline")}。τ = 0 时各点以直线段相连；τ 越大，切线越长，曲线越圆。`,
     catmullRomTitle: "间距不均的控制点上的均匀、向心与弦长 Catmull–Rom 样条",
     catmullRomCaption: `经过间距不均的${t("controlPoint")}的 Catmull–Rom 样条，节点指数 α = 0（均匀：点密集处冲过头并打圈）、α = 0.5（向心：无尖点、无自交）和 α = 1（弦长）。`,
     grainTitle: `${t("grain")}由粗到细`,
@@ -52,7 +52,7 @@ export const zhCN: FiguresMessages = {
     grainPanel: (grain) => `${t("grain")} = ${grain}`,
     sceneCaption: (title, curve, points, grain) =>
       `${title}：经过 ${points} 个${t("controlPoint")}（红色，带编号）的${curve}，${t("grain")} = ${grain}（每段输出的点数）。`,
-    cardinalCurve: (tau) => `${t("tension")} τ = ${tau} 的${t("cardinalSpline")}`,
+    cardinalCurve: (tau) => `${t("tension")} τ = ${tau} 的 ${t("cardinalSpline")}`,
     catmullRomCurve: (alpha) => `α = ${alpha} 的 Catmull–Rom 样条`,
     kochanekBartelsCurve: "Kochanek–Bartels 样条",
   },
