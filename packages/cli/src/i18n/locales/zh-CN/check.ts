@@ -17,7 +17,7 @@ export const check: Messages<typeof en.check> = {
   note: "注：{{note}}",
   none: "（无）",
   manyValues: "[{{first}}, … 共 {{count, number}} 个数]",
-  overlayTitle: "animlab check {{kind}}",
+  overlayTitle: "animlab 检查 {{kind}}：参考结果与输出",
   diagnosis: {
     "last-point-missing": "漏掉了最后一个点",
     "read-past-array": "越过$t(terms:controlPoint)数组读取",
