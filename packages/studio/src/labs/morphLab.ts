@@ -22,6 +22,7 @@ import { CheckboxField } from "../ui/fields.js";
 import { installLabFileDrop } from "../ui/fileDrop.js";
 import { formatFixed } from "../ui/format.js";
 import { errorMessage } from "../ui/statusBar.js";
+import { DeferredWhileDragging } from "../view2d/dragActivity.js";
 import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
@@ -167,6 +168,7 @@ export function createMorphLab(context: LabContext): LabStartup {
     return compared.result;
   };
 
+  const panels = new DeferredWhileDragging();
   const render = () => {
     const scene = store.scene;
     syncDuration();
@@ -206,12 +208,15 @@ export function createMorphLab(context: LabContext): LabStartup {
       : atTimeTurnedOff
         ? t("morph:atTimeOff")
         : t("morph:atTimeAuto");
-    settings.update(scene);
-    settings.compare.setValue(compare);
     timeline.update();
-    // While a large outline is dragged, the vertex-path figure waits for the release.
-    const stale = view.dragging && built.pointCount > LIVE_FIGURE_POINTS;
-    explain.update({ scene, morph: built, compare: explained }, time, { stalePaths: stale });
+    // The panels and quality figures follow a point drag when it ends (view2d/dragActivity.ts).
+    panels.run(() => {
+      settings.update(scene);
+      settings.compare.setValue(compare);
+      // While a large outline is dragged, the vertex-path figure waits for the release.
+      const stale = view.dragging && built.pointCount > LIVE_FIGURE_POINTS;
+      explain.update({ scene, morph: built, compare: explained }, time, { stalePaths: stale });
+    });
   };
 
   // An .svg file dropped on the stage is imported into the edited keyframe (other files go on

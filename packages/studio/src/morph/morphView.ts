@@ -1,6 +1,7 @@
 import { type Drawing, HIGHLIGHT_COLOR, nearestEdge, type Shape, toScene, toView } from "@animlab/core";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import { SVG_NS } from "../ui/svg.js";
+import { pointDragEnded, pointDragStarted } from "../view2d/dragActivity.js";
 import { editorSvg, grabRadius, PointDragGesture, pointWithinGrab } from "../view2d/pointDrag.js";
 import { clientToDrawing } from "../view2d/pointerMapping.js";
 import type { MorphActions } from "./morphActions.js";
@@ -39,7 +40,10 @@ export class MorphView {
       pointAt: (x, y) =>
         pointWithinGrab(this.element, this.points.length, (index) => this.centreOf(index), x, y),
       centreOf: (index) => this.centreOf(index),
-      dragStarted: (index) => this.actions.interaction.select(index),
+      dragStarted: (index) => {
+        pointDragStarted();
+        this.actions.interaction.select(index);
+      },
       dragged: (index, centre, mergeKey) => {
         const point = toScene(this.view, centre[0], centre[1]);
         this.actions.movePoint(index, this.round(point), mergeKey);
@@ -47,6 +51,7 @@ export class MorphView {
       dragEnded: () => {
         this.actions.store.closeGroup();
         this.onDragEnd();
+        pointDragEnded();
       },
       clicked: (at, shift) => this.onClick(at, shift),
     });

@@ -175,8 +175,9 @@ export class DenseCanvasLayer {
     for (let i = 0; dirty && i < shapes.length; i++) {
       const a = this.shapes[i]!;
       const b = shapes[i]!;
-      const change = a.role === b.role ? changedBox(a, b) : null;
       // An unchanged shape (the same object, when core's drawing builder kept it) adds nothing.
+      if (a === b) continue;
+      const change = a.role === b.role ? changedBox(a, b) : null;
       if (change !== EMPTY) dirty = change ? union(dirty, change) : null;
     }
     this.shapes = shapes;
