@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import { countPixels, decodeImage, readCanvas } from "./canvasPixels.js";
-import { expect, test } from "./fixtures.js";
+import { expect, openSceneFile, test } from "./fixtures.js";
 
 /**
  * The dark theme follows prefers-color-scheme from the design tokens (styles.css): page,
@@ -143,4 +143,58 @@ test("prefers-color-scheme: dark darkens page, panels, canvas and views, with re
   const light = await colours(page);
   expect(rgb(light.page)).toEqual(LIGHT.page);
   expect(rgb(light.viewBackground)).toEqual(LIGHT.canvas);
+});
+
+/**
+ * A 1,000-point open path (a serpentine of 25 rows of 40 points, 20 units apart, grain 2, so
+ * the curve shows between the grain points): its curve and 1,999 grain points are painted on
+ * the view's dense canvas (over 2,000 shapes with the control points and labels).
+ */
+function densePathScene() {
+  const points = Array.from({ length: 1000 }, (_, i) => {
+    const row = Math.floor(i / 40);
+    const step = i % 40;
+    return [(row % 2 === 0 ? step : 39 - step) * 20, row * 24];
+  });
+  return { version: 1, kind: "path", title: "dense", path: { points, grain: 2 } };
+}
+
+test("dark theme: a dense path's canvas paints core's colours as the SVG shows them, no light-palette pixel left", async ({
+  studio: page,
+}) => {
+  test.setTimeout(120_000);
+  await page.emulateMedia({ colorScheme: "dark" });
+  await openSceneFile(page, "dense.json", densePathScene());
+  await expect(page.locator("circle.control-point")).toHaveCount(1000);
+  const canvas = page.getByTestId("path-view-dense");
+  await expect(canvas).toBeVisible();
+  await expect(page.locator("circle.sample")).toHaveCount(0);
+  const SAMPLE: Rgb = [34, 34, 34]; // core's SAMPLE_COLOR #222222 (the dark theme's #d0d7de on screen)
+  const GRAIN_DARK: Rgb = [208, 215, 222];
+  const check = async () => {
+    const image = await readCanvas(canvas);
+    const corner = 4 * (3 * image.width + 3);
+    return {
+      corner: [image.rgba[corner], image.rgba[corner + 1], image.rgba[corner + 2]],
+      lightCurve: countPixels(image.rgba, near(LIGHT.curve, 12)),
+      white: countPixels(image.rgba, (r, g, b) => r > 245 && g > 245 && b > 245),
+      lightGrain: countPixels(image.rgba, near(SAMPLE, 4)),
+      darkCurve: countPixels(image.rgba, near(DARK.curve, 12)),
+      darkGrain: countPixels(image.rgba, near(GRAIN_DARK, 12)),
+    };
+  };
+  const dark = await check();
+  expect(dark.corner).toEqual(DARK.canvas);
+  expect(dark.lightCurve).toBe(0);
+  expect(dark.white).toBe(0);
+  expect(dark.lightGrain).toBe(0);
+  expect(dark.darkCurve).toBeGreaterThan(1000);
+  expect(dark.darkGrain).toBeGreaterThan(1000);
+
+  // The light theme again: the canvas repaints in core's own colours.
+  await page.emulateMedia({ colorScheme: "light" });
+  await expect.poll(async () => (await check()).corner).toEqual(LIGHT.canvas);
+  const light = await check();
+  expect(light.lightCurve).toBeGreaterThan(1000);
+  expect(light.darkCurve).toBe(0);
 });

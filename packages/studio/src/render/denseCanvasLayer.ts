@@ -1,4 +1,5 @@
 import type { CircleShape, PolylineShape } from "@animlab/core";
+import type { ScreenColours } from "./screenColours.js";
 
 /** The shapes a dense layer draws: circles and polylines (no text). */
 export type DenseShape = CircleShape | PolylineShape;
@@ -133,7 +134,8 @@ function changedBox(a: DenseShape, b: DenseShape): Box | null {
  * that moved (before and after), clipped, with every shape that overlaps it redrawn in order
  * (a "dirty rectangle"). Dragging one point of a 1,000-point path repaints the few segments
  * around it. The shapes are painted as core's SVG serialiser writes them: round joins and
- * caps, the same colours, widths and dashes.
+ * caps, the same widths and dashes, and the colours the screen shows core's SVG elements in
+ * (ScreenColours: core's palette in the light theme, styles.css's dark counterparts in the dark).
  */
 export class DenseCanvasLayer {
   readonly canvas: HTMLCanvasElement;
@@ -145,7 +147,16 @@ export class DenseCanvasLayer {
   /** The canvas's 2D context, asked for once (getContext on every repaint cost milliseconds). */
   private context: CanvasRenderingContext2D | null = null;
 
-  constructor() {
+  /** Core's colours as the screen shows them (the dark theme's mapping of the SVG layer). */
+  private readonly colours: ScreenColours;
+
+  /** `colours`: the on-screen colours of the view's SVG, over the canvas, which the canvas takes. */
+  constructor(colours: ScreenColours) {
+    this.colours = colours;
+    // Another colour scheme: every colour is read again, the whole canvas repainted.
+    this.colours.onChange = () => {
+      if (this.size.width > 0) this.paint({ x0: 0, y0: 0, x1: this.size.width, y1: this.size.height });
+    };
     this.canvas = document.createElement("canvas");
     this.canvas.className = "path-view-dense";
     this.canvas.dataset.testid = "path-view-dense";
@@ -230,31 +241,32 @@ export class DenseCanvasLayer {
     context.rect(x0, y0, x1 - x0, y1 - y0);
     context.clip();
     context.clearRect(x0, y0, x1 - x0, y1 - y0);
-    context.fillStyle = this.background;
+    const { colours } = this;
+    context.fillStyle = colours.fill(this.background);
     context.fillRect(x0, y0, x1 - x0, y1 - y0);
     context.setTransform(sx, 0, 0, sy, 0, 0);
     context.lineJoin = "round";
     context.lineCap = "round";
     for (const shape of this.shapes) {
       if (shape.type === "circle") {
-        if (circleMeets(shape, clip)) paintCircle(context, shape);
+        if (circleMeets(shape, clip)) paintCircle(context, shape, colours);
       } else {
-        paintPolyline(context, shape, clip);
+        paintPolyline(context, shape, clip, colours);
       }
     }
     context.restore();
   }
 }
 
-function paintCircle(context: CanvasRenderingContext2D, c: CircleShape): void {
+function paintCircle(context: CanvasRenderingContext2D, c: CircleShape, colours: ScreenColours): void {
   context.beginPath();
   context.arc(c.cx, c.cy, c.r, 0, 2 * Math.PI);
   if (c.fill !== "none") {
-    context.fillStyle = c.fill;
+    context.fillStyle = colours.fill(c.fill);
     context.fill();
   }
   if (c.stroke) {
-    context.strokeStyle = c.stroke;
+    context.strokeStyle = colours.stroke(c.stroke);
     context.lineWidth = c.strokeWidth ?? 1;
     context.stroke();
   }
@@ -264,7 +276,12 @@ function paintCircle(context: CanvasRenderingContext2D, c: CircleShape): void {
  * Strokes the chords of `line` that reach into `clip` (a dashed, filled or closed line is drawn
  * whole, so its dash phase and fill stay those of the SVG element).
  */
-function paintPolyline(context: CanvasRenderingContext2D, line: PolylineShape, clip: Box): void {
+function paintPolyline(
+  context: CanvasRenderingContext2D,
+  line: PolylineShape,
+  clip: Box,
+  colours: ScreenColours,
+): void {
   const p = line.points;
   const count = p.length >> 1;
   if (count === 0) return;
@@ -298,10 +315,10 @@ function paintPolyline(context: CanvasRenderingContext2D, line: PolylineShape, c
   }
   if (whole && line.closed) context.closePath();
   if (line.fill && line.fill !== "none") {
-    context.fillStyle = line.fill;
+    context.fillStyle = colours.fill(line.fill);
     context.fill();
   }
-  context.strokeStyle = line.stroke;
+  context.strokeStyle = colours.stroke(line.stroke);
   context.lineWidth = line.strokeWidth;
   context.setLineDash(line.dash ? line.dash.split(/[\s,]+/).map(Number) : []);
   context.stroke();

@@ -8,6 +8,7 @@ import {
   svgNumber,
 } from "@animlab/core";
 import { DenseCanvasLayer, type DenseShape } from "./denseCanvasLayer.js";
+import { ScreenColours } from "./screenColours.js";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 
@@ -67,6 +68,8 @@ export class SvgDrawingRenderer {
   /** Live elements by role, then tag, in drawing order. */
   private families = new Map<string, Partial<Record<Tag, Rendered[]>>>();
   private dense: DenseCanvasLayer | null = null;
+  /** The on-screen colours of core's palette, for the dense canvas (made with the first one). */
+  private colours: ScreenColours | null = null;
   /**
    * The last drawing's SVG shapes (its shapes from `from` on) and their entries in drawing
    * order, for the in-place update (updateInPlace).
@@ -112,7 +115,8 @@ export class SvgDrawingRenderer {
     if (this.options.denseLayer && shapes.length > DENSE_SHAPE_COUNT)
       while (denseCount < shapes.length && isDense(shapes[denseCount]!)) denseCount++;
     if (denseCount > 0) {
-      this.dense ??= new DenseCanvasLayer();
+      this.colours ??= new ScreenColours(svg);
+      this.dense ??= new DenseCanvasLayer(this.colours);
       const { canvas } = this.dense;
       if (svg.previousSibling !== canvas) svg.before(canvas);
       svg.classList.add("dense");
