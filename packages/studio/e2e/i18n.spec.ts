@@ -141,7 +141,7 @@ async function openLab(page: Page, lab: "path" | "motion" | "morph"): Promise<vo
 async function switchLanguage(page: Page): Promise<void> {
   const button = page.getByTestId("language");
   if (!(await button.isVisible())) await page.getByTestId("toolbar-more").click();
-  await expect(button).toHaveText(message(zhCatalogs, "shell:language.label"));
+  await expect(button).toHaveAttribute("aria-label", message(zhCatalogs, "shell:language.label"));
   await Promise.all([page.waitForEvent("load"), button.click()]);
   await expect(page.locator("circle.control-point")).toHaveCount(8);
 }

@@ -56,6 +56,7 @@ describe("catalogs: en and zh-CN", () => {
     const sameInBoth = new Set([
       "shell:brand",
       "shell:language.label",
+      "shell:language.short",
       "shell:toolbar.help",
       "shell:shortcuts.keys.arrows",
       "shell:shortcuts.keys.homeEnd",

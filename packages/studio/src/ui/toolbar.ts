@@ -18,9 +18,15 @@ function button(testId: string, text: string, title: string, onClick: () => void
  */
 function languageButton(refused: () => void): HTMLButtonElement {
   const next = currentLanguage() === "zh-CN" ? "en" : "zh-CN";
-  const node = button("language", t("language.label"), t("language.title"), () => {
+  const node = button("language", "", t("language.title"), () => {
     if (!switchLanguage(next)) refused();
   });
+  // The full label, and a short one for a full toolbar row (styles.css); both in both scripts.
+  node.replaceChildren(
+    el("span", { className: "language-full", text: t("language.label") }),
+    el("span", { className: "language-short", text: t("language.short"), attrs: { "aria-hidden": "true" } }),
+  );
+  node.setAttribute("aria-label", t("language.label"));
   node.dataset.next = next;
   return node;
 }

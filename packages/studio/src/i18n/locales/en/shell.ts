@@ -68,6 +68,7 @@ export const shell = {
   },
   language: {
     label: "中文 / English",
+    short: "中/EN",
     title: "Language: 简体中文 or English (your work is kept)",
     refused: "The language cannot be switched: this browser refuses storage here.",
   },

@@ -70,6 +70,7 @@ export const shell: Messages<typeof en> = {
   },
   language: {
     label: "中文 / English",
+    short: "中/EN",
     title: "语言：简体中文或 English（当前的工作会保留）",
     refused: "无法切换语言：此浏览器在这里拒绝存储。",
   },
