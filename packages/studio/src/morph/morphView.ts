@@ -4,6 +4,7 @@ import { SVG_NS } from "../ui/svg.js";
 import { pointDragEnded, pointDragStarted } from "../view2d/dragActivity.js";
 import { editorSvg, grabRadius, PointDragGesture, pointWithinGrab } from "../view2d/pointDrag.js";
 import { clientToDrawing } from "../view2d/pointerMapping.js";
+import { TouchPinch } from "../view2d/touchPinch.js";
 import type { MorphActions } from "./morphActions.js";
 import { hintLetter } from "./morphEdits.js";
 
@@ -17,12 +18,16 @@ const EDGE_INSERT_FACTOR = 1.5;
  * points on top as handles (circle.control-point). Drag a handle to move the point (one undo
  * step per drag); a click off the points inserts one into the nearest edge of the edited
  * keyframe (a closed outline always, an open one when the click is near an edge or with Shift;
- * else it is appended). The view transform is held still while editing.
+ * else it is appended). The view transform is held still while editing; on a touch screen one
+ * finger drags a point and two fingers pinch to zoom and pan the view (core's pinchView, a
+ * change of the view transform, not of the scene).
  */
 export class MorphView {
   readonly element: SVGSVGElement;
   private readonly renderer: SvgDrawingRenderer;
   private readonly gesture: PointDragGesture;
+  /** The fingers on the view: two pinch to zoom and pan it (as in the Path and Motion labs). */
+  private readonly pinch = new TouchPinch();
 
   /** `onDragEnd`: a drag of a point ended (the lab redraws what it left stale during the drag). */
   constructor(
@@ -58,9 +63,15 @@ export class MorphView {
     svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
     svg.addEventListener("pointermove", (event) => {
       const at = clientToDrawing(this.element, event.clientX, event.clientY);
-      if (at) this.gesture.move(event, at);
+      if (!at) return;
+      const pinched = this.pinch.move(event, at);
+      if (pinched) this.actions.store.setView(pinched);
+      else this.gesture.move(event, at);
     });
-    svg.addEventListener("pointerup", (event) => this.gesture.up(event));
+    svg.addEventListener("pointerup", (event) => {
+      this.pinch.ended(event);
+      this.gesture.up(event);
+    });
     svg.addEventListener("keydown", (event) => {
       if (event.key === "Escape" && this.actions.hintMode) {
         this.actions.cancelHint();
@@ -68,7 +79,10 @@ export class MorphView {
         event.stopPropagation();
       }
     });
-    svg.addEventListener("pointercancel", (event) => this.gesture.cancel(event));
+    svg.addEventListener("pointercancel", (event) => {
+      this.pinch.ended(event);
+      this.gesture.cancel(event);
+    });
   }
 
   /** A point is being dragged. */
@@ -210,6 +224,12 @@ export class MorphView {
     const at = clientToDrawing(this.element, event.clientX, event.clientY);
     if (!at) return;
     this.element.focus({ preventScroll: true });
+    if (this.pinch.down(event, at, this.view)) {
+      // Two fingers are down: whatever the first one was doing is dropped, and the view follows both.
+      this.gesture.abandon();
+      event.preventDefault();
+      return;
+    }
     if (this.actions.hintMode) {
       const target = this.hintTargetAt(at[0], at[1]);
       if (target) this.actions.pickHintPoint(target[0], target[1]);

@@ -1,13 +1,4 @@
-import {
-  closestPointOnCurve,
-  type PathDrawing,
-  pinchView,
-  snapToGrid,
-  toScene,
-  toView,
-  type ViewPoint,
-  type ViewTransform,
-} from "@animlab/core";
+import { closestPointOnCurve, type PathDrawing, snapToGrid, toScene, toView } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import "./pathView2d.css";
@@ -28,6 +19,7 @@ import {
   TOUCH_GRAB_RADIUS_PX,
 } from "./pointDrag.js";
 import { clientToDrawing, drawingUnitsPerPixel } from "./pointerMapping.js";
+import { TouchPinch } from "./touchPinch.js";
 
 /** The Explain panel follows the curve while the pointer is this close to it (CSS px). */
 const HOVER_RADIUS_PX = 24;
@@ -49,13 +41,6 @@ export interface PathView2dOptions {
   readonly grid?: GridPreference;
 }
 
-/** A two-finger gesture on the view: its fingers, where they started, and the view then. */
-interface Pinch {
-  readonly ids: readonly [number, number];
-  readonly start: readonly [ViewPoint, ViewPoint];
-  readonly view: ViewTransform;
-}
-
 /**
  * The 2D path view: core's drawing as live SVG (a path scene's, or a motion scene's with its
  * markers and moving object), and the editing gestures on the path. Click on empty
@@ -74,9 +59,8 @@ export class PathView2d<S extends EditableScene> {
   private readonly tooltip = new HoverTooltip("hover-tooltip");
   private readonly hoverDot: SVGCircleElement;
   private readonly gridLayer: GridLayer | null;
-  /** The touch points on the view, in drawing coordinates, by pointer id. */
-  private readonly touches = new Map<number, ViewPoint>();
-  private pinch: Pinch | null = null;
+  /** The fingers on the view: two pinch to zoom and pan it. */
+  private readonly pinch = new TouchPinch();
   /** The kind of pointer of the last press ("mouse", "pen", "touch"), for the grab radius. */
   private pressedWith = "mouse";
   /**
@@ -129,11 +113,11 @@ export class PathView2d<S extends EditableScene> {
     svg.addEventListener("pointerdown", (event) => this.onPointerDown(event));
     svg.addEventListener("pointermove", (event) => this.onPointerMove(event));
     svg.addEventListener("pointerup", (event) => {
-      this.touchEnded(event);
+      this.pinch.ended(event);
       this.gesture.up(event);
     });
     svg.addEventListener("pointercancel", (event) => {
-      this.touchEnded(event);
+      this.pinch.ended(event);
       this.gesture.cancel(event);
     });
     svg.addEventListener("pointerleave", () => {
@@ -205,43 +189,23 @@ export class PathView2d<S extends EditableScene> {
     if (!at) return;
     this.element.focus({ preventScroll: true });
     this.pressedWith = event.pointerType;
-    if (event.pointerType === "touch") {
-      this.touches.set(event.pointerId, at);
-      if (this.touches.size === 2 && !this.pinch) this.startPinch();
-      if (this.touches.size > 1) {
-        event.preventDefault();
-        return;
-      }
+    if (this.pinch.down(event, at, this.view)) {
+      // Two fingers are down: whatever the first one was doing is dropped, and the view follows both.
+      this.gesture.abandon();
+      this.hideHoverMarks();
+      event.preventDefault();
+      return;
     }
     this.gesture.down(event, at);
-  }
-
-  /** Two fingers are down: whatever the first one was doing is dropped, and the view follows both. */
-  private startPinch(): void {
-    this.gesture.abandon();
-    this.hideHoverMarks();
-    const [a, b] = [...this.touches.entries()];
-    this.pinch = { ids: [a![0], b![0]], start: [a![1], b![1]], view: this.view };
-  }
-
-  private touchEnded(event: PointerEvent): void {
-    if (event.pointerType !== "touch") return;
-    this.touches.delete(event.pointerId);
-    if (this.pinch?.ids.includes(event.pointerId)) this.pinch = null;
   }
 
   private onPointerMove(event: PointerEvent): void {
     const at = clientToDrawing(this.element, event.clientX, event.clientY);
     if (!at) return;
-    if (event.pointerType === "touch" && this.touches.has(event.pointerId)) {
-      this.touches.set(event.pointerId, at);
-      const { pinch } = this;
-      if (pinch) {
-        const [a, b] = pinch.ids;
-        const now: [ViewPoint, ViewPoint] = [this.touches.get(a)!, this.touches.get(b)!];
-        this.actions.store.setView(pinchView(pinch.view, pinch.start, now));
-        return;
-      }
+    const pinched = this.pinch.move(event, at);
+    if (pinched) {
+      this.actions.store.setView(pinched);
+      return;
     }
     // A drag's own moves look for no hover (a search over every segment): dragEnded does, once.
     if (this.gesture.move(event, at)) this.dragLast = at;
