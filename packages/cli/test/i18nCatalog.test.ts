@@ -177,7 +177,7 @@ describe("commander's text in the CLI's language", () => {
           // A line is too wide only when it is one unbreakable chunk.
           if (displayWidth(line) > width)
             expect(line.trim()).not.toMatch(/\s|[\u4e00-\u9fff].*[\u4e00-\u9fff]/);
-          if (index > 0) expect(line).not.toMatch(/^[，。：；）]/);
+          if (index > 0) expect(line).not.toMatch(/^[，。、：；）]/);
         }
       }),
     );

@@ -151,11 +151,11 @@ export function displayWidth(text: string): number {
 
 /**
  * Chunks a line may break between: a run of non-wide, non-space characters, or one wide
- * character with the closing punctuation after it (a line never starts with ，。：）…), each
- * with the spaces before it.
+ * character, with the closing punctuation after it (a line never starts with ，。、：）…) and
+ * the spaces before it.
  */
 const CHUNK = new RegExp(
-  `\\s*(?:${WIDE.source}[，。、；：！？）」』”’]*|[^\\s\\u1100-\\u115F\\u2E80-\\uA4CF\\uAC00-\\uD7A3\\uF900-\\uFAFF\\uFE30-\\uFE4F\\uFF00-\\uFF60\\uFFE0-\\uFFE6]+)`,
+  `\\s*(?:${WIDE.source}|[^\\s\\u1100-\\u115F\\u2E80-\\uA4CF\\uAC00-\\uD7A3\\uF900-\\uFAFF\\uFE30-\\uFE4F\\uFF00-\\uFF60\\uFFE0-\\uFFE6]+)[，。、；：！？）」』]*`,
   "gu",
 );
 
