@@ -86,9 +86,10 @@ for (const [editor, first, second] of COMBINATIONS) {
 }
 
 /**
- * Both tabs edit while the context's clock is paused (no autosave timer can run), then time
- * goes on: both save at once, one of them first, and the other (whose change is unsaved, or
- * whose write met the newer revision) asks. Returns the asking tab and what each had.
+ * Both tabs edit while the context's clock is paused (no autosave timer can run), one of them
+ * completes its edit (saved at once) while the other's is still unsaved, and that one (or, if
+ * the save and the write cross, the one whose write met the newer revision) asks. Returns the
+ * asking tab and what each had.
  */
 async function conflict(
   context: BrowserContext,
@@ -99,8 +100,12 @@ async function conflict(
   await setTau(a, 0.3);
   await expect.poll(() => tauOf(b)).toBe(0.3);
   await context.clock.pauseAt((await a.evaluate(() => Date.now())) + 1000);
-  await setTau(b, 0.5);
-  await setTau(a, 0.7);
+  // Both type a value and stay in the box: an edit in progress each, which autosave writes only
+  // on its timer (paused) or when the edit is complete. Then B leaves the box: its edit is
+  // complete and saved at once, and reaches A while A's change is unsaved.
+  await b.getByTestId("tau-number").fill("0.5");
+  await a.getByTestId("tau-number").fill("0.7");
+  await b.getByTestId("tau-number").blur();
   await context.clock.resume();
   const dialogs = async () =>
     (await a.getByTestId("conflict-dialog").count()) + 2 * (await b.getByTestId("conflict-dialog").count());

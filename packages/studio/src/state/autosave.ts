@@ -99,8 +99,9 @@ interface Head {
 }
 
 /**
- * Writes a lab's scene to the studio's storage after every change (debounced by 250 ms; at once
- * when the page is hidden or unloaded), as revisions shared by every tab of the browser:
+ * Writes a lab's scene to the studio's storage after every complete edit at once (one click,
+ * one typed value, the end of a drag, an undo; SceneStore.settled), inside a gesture at most
+ * every 250 ms, and at once when the page is hidden or unloaded, as revisions shared by every tab of the browser:
  *
  * - every save carries the next revision of the lab and is written only if the stored revision
  *   is still the one this tab's scene came from (IndexedDbStorage.writeGuarded, one
@@ -128,6 +129,8 @@ export class Autosave<S extends Scene> {
   /** Another tab's save waiting for the user's choice (autosave pauses meanwhile). */
   private conflict: Head | null = null;
   private failing = false;
+  /** Another tab's scene is being taken (follow): that change is stored already, not ours to write. */
+  private following = false;
   private readonly delayMs: number;
 
   constructor(
@@ -144,6 +147,11 @@ export class Autosave<S extends Scene> {
     this.savedScene = restoredScene;
     this.savedView = readItem(storage, this.viewKey);
     store.changed.on((snapshot) => this.schedule(snapshot));
+    // A complete edit is written at once, so a crash can lose at most the edit being saved;
+    // only the changes inside a gesture (a drag's moves) wait for the timer.
+    store.settled.on(() => {
+      if (!this.following) this.flush();
+    });
     if (storage instanceof IndexedDbStorage) {
       storage.failed.on((error) => this.health(false, error));
       // A copy that lost at start-up (another tab's unconfirmed save) is kept as a version.
@@ -331,7 +339,13 @@ export class Autosave<S extends Scene> {
       );
       return false;
     }
-    const result = this.store.propose(json);
+    this.following = true;
+    let result: ReturnType<SceneStore<S>["propose"]>;
+    try {
+      result = this.store.propose(json);
+    } finally {
+      this.following = false;
+    }
     if (!result.ok) {
       this.options.onError(
         new Error(`Another tab's ${this.options.labTitle} scene was refused: ${result.error.message}`),

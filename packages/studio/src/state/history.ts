@@ -50,6 +50,11 @@ export class History<T> {
     this.current = next;
   }
 
+  /** A merge group is open: the last commit had a merge key and no closeGroup followed. */
+  get groupOpen(): boolean {
+    return this.openKey !== undefined;
+  }
+
   closeGroup(): void {
     this.openKey = undefined;
   }

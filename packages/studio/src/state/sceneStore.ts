@@ -27,6 +27,12 @@ export class SceneStore<S extends Scene> {
   private readonly history: History<Snapshot<S>>;
   /** Fires after every change of the present snapshot (edit, undo, redo, view). */
   readonly changed = new Emitter<Snapshot<S>>();
+  /**
+   * Fires when an edit is complete: a change without a merge key (one click, one typed value),
+   * the end of a gesture (closeGroup after merged changes: a drag, a scrubbed number), an undo
+   * or a redo. Autosave writes at once then, and only debounces the changes inside a gesture.
+   */
+  readonly settled = new Emitter<Snapshot<S>>();
 
   constructor(
     initial: Snapshot<S>,
@@ -66,12 +72,15 @@ export class SceneStore<S extends Scene> {
     const view = options.refit ? this.model.fittedView(scene) : this.view;
     this.history.commit({ scene, view }, options);
     this.changed.emit(this.snapshot);
+    if (options.mergeKey === undefined) this.settled.emit(this.snapshot);
     return { ok: true, scene };
   }
 
   /** Ends the current merge group: the next commit is a new undo step. */
   closeGroup(): void {
+    const open = this.history.groupOpen;
     this.history.closeGroup();
+    if (open) this.settled.emit(this.snapshot);
   }
 
   fitView(): void {
@@ -87,13 +96,19 @@ export class SceneStore<S extends Scene> {
 
   undo(): boolean {
     const done = this.history.undo();
-    if (done) this.changed.emit(this.snapshot);
+    if (done) {
+      this.changed.emit(this.snapshot);
+      this.settled.emit(this.snapshot);
+    }
     return done;
   }
 
   redo(): boolean {
     const done = this.history.redo();
-    if (done) this.changed.emit(this.snapshot);
+    if (done) {
+      this.changed.emit(this.snapshot);
+      this.settled.emit(this.snapshot);
+    }
     return done;
   }
 }
