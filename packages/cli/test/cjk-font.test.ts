@@ -91,8 +91,8 @@ describe("the CJK font subset (packages/cli/fonts)", () => {
       value !== null && typeof value === "object" && !Array.isArray(value)
         ? Object.entries(value).flatMap(([k, v]) => keys(v, `${prefix}${k}.`))
         : [prefix];
-    expect(keys(figuresZh)).toEqual(keys(figuresEn));
-    expect(keys(reportZh)).toEqual(keys(reportEn));
+    expect(keys(figuresZh).sort()).toEqual(keys(figuresEn).sort());
+    expect(keys(reportZh).sort()).toEqual(keys(reportEn).sort());
   });
 
   it("a Chinese caption rendered to PNG has glyphs that DejaVu alone cannot draw (no tofu)", () => {

@@ -11,7 +11,7 @@ import { examplesDirectory } from "./examples.js";
 import { ffdSection } from "./ffdFigures.js";
 import { type Figure, type FigureSection, figureFiles, figureWork } from "./figureSet.js";
 import { indexHtml } from "./indexHtml.js";
-import { FIGURES_CATALOGS, figuresLanguage } from "./locales/index.js";
+import { FIGURES_CATALOGS, type FiguresMessages, figuresLanguage } from "./locales/index.js";
 import { morphSection } from "./morphFigures.js";
 import { pathSection } from "./pathFigures.js";
 import { reportMarkdown } from "./reportMarkdown.js";
@@ -73,24 +73,22 @@ export async function figuresCommand(
   options: FiguresOptions,
   writeError: (text: string) => void,
 ): Promise<FiguresResult> {
+  const language = figuresLanguage(options.lang);
+  const m = FIGURES_CATALOGS[language];
   const out = resolve(options.out);
   const existing = existsSync(out);
   if (existing && !statSync(out).isDirectory()) {
-    throw new CliError(`--out ${options.out}: exists and is not a directory`, EXIT_BAD_INPUT);
+    throw new CliError(m.errors.notDirectory(options.out), EXIT_BAD_INPUT);
   }
   const empty = !existing || readdirSync(out).length === 0;
   if (!empty && !options.force) {
-    throw new CliError(
-      `--out ${options.out}: the directory is not empty; pass --force to write the figures into it`,
-      EXIT_BAD_INPUT,
-    );
+    throw new CliError(m.errors.notEmpty(options.out), EXIT_BAD_INPUT);
   }
-  const language = figuresLanguage(options.lang);
   const scenes = (options.scenes ?? []).map((file) => resolve(file));
   const sections = figureSections(examplesDirectory(), language, options.scenes ?? []);
   const files = figureSetFiles(sections);
   const figures = sections.flatMap((s) => s.figures);
-  if (!empty) checkTargets(out, files);
+  if (!empty) checkTargets(out, files, m);
 
   const temporary = join(dirname(out), `.${basename(out)}.${process.pid}.figures.tmp`);
   let interrupted: NodeJS.Signals | null = null;
@@ -102,7 +100,7 @@ export async function figuresCommand(
   const progress = progressReporter(options.progress, writeError, `writing ${options.out}`);
   const checkInterrupt = async () => {
     await new Promise<void>((done) => setImmediate(done));
-    if (interrupted) throw new CliError(`interrupted (${interrupted}); nothing was written`, EXIT_RUNTIME);
+    if (interrupted) throw new CliError(m.errors.interrupted(interrupted), EXIT_RUNTIME);
   };
   let done = 0;
   progress.start(figures.reduce((sum, f) => sum + figureWork(f), 0));
@@ -117,6 +115,7 @@ export async function figuresCommand(
         workers,
         () => progress.update(++done),
         () => interrupted,
+        m,
       );
     } else {
       for (const figure of figures) {
@@ -126,14 +125,14 @@ export async function figuresCommand(
         });
       }
     }
-    writeFileSync(join(temporary, "index.html"), indexHtml(sections, files, FIGURES_CATALOGS[language]));
+    writeFileSync(join(temporary, "index.html"), indexHtml(sections, files, m));
     writeFileSync(join(temporary, "report.md"), reportMarkdown(sections, { language }));
     await checkInterrupt();
-    commit(temporary, out, files, empty);
+    commit(temporary, out, files, empty, m);
   } catch (error) {
     rmSync(temporary, { recursive: true, force: true });
     if (error instanceof CliError) throw error;
-    throw new CliError(`figures: ${(error as Error).message}`, EXIT_RUNTIME);
+    throw new CliError(m.errors.failed((error as Error).message), EXIT_RUNTIME);
   } finally {
     progress.stop();
     process.off("SIGINT", onSignal);
@@ -154,6 +153,7 @@ async function writeFiguresOnWorkers(
   count: number,
   step: () => void,
   interrupted: () => NodeJS.Signals | null,
+  m: FiguresMessages,
 ): Promise<void> {
   const order = figures
     .map((_, i) => i)
@@ -161,7 +161,7 @@ async function writeFiguresOnWorkers(
   const stop = new AbortController();
   const poll = setInterval(() => {
     const signal = interrupted();
-    if (signal) stop.abort(new CliError(`interrupted (${signal}); nothing was written`, EXIT_RUNTIME));
+    if (signal) stop.abort(new CliError(m.errors.interrupted(signal), EXIT_RUNTIME));
   }, 100);
   try {
     await runOnWorkers<number, null>({
@@ -210,25 +210,22 @@ export async function writeFigure(
 }
 
 /** Every file of the set can go into `out`: no directory where a file goes, no file where a directory goes. */
-function checkTargets(out: string, files: string[]): void {
+function checkTargets(out: string, files: string[], m: FiguresMessages): void {
   for (const file of files) {
     const target = join(out, file);
     if (existsSync(target) && !statSync(target).isFile()) {
-      throw new CliError(`--out ${out}: ${file} is in the way (not a file)`, EXIT_RUNTIME);
+      throw new CliError(m.errors.inTheWayFile(out, file), EXIT_RUNTIME);
     }
     for (let dir = dirname(target); dir.length > out.length; dir = dirname(dir)) {
       if (existsSync(dir) && !statSync(dir).isDirectory()) {
-        throw new CliError(
-          `--out ${out}: ${relative(out, dir)} is in the way (not a directory)`,
-          EXIT_RUNTIME,
-        );
+        throw new CliError(m.errors.inTheWayDirectory(out, relative(out, dir)), EXIT_RUNTIME);
       }
     }
   }
 }
 
 /** Moves the finished set into place: the whole directory, or (with --force) file by file. */
-function commit(temporary: string, out: string, files: string[], empty: boolean): void {
+function commit(temporary: string, out: string, files: string[], empty: boolean, m: FiguresMessages): void {
   try {
     if (empty) {
       if (existsSync(out)) rmSync(out, { recursive: true });
@@ -237,7 +234,7 @@ function commit(temporary: string, out: string, files: string[], empty: boolean)
       return;
     }
     // Checked again before anything moves: nothing is moved unless everything can be.
-    checkTargets(out, files);
+    checkTargets(out, files, m);
     for (const file of files) {
       mkdirSync(dirname(join(out, file)), { recursive: true });
       renameSync(join(temporary, file), join(out, file));
@@ -245,6 +242,6 @@ function commit(temporary: string, out: string, files: string[], empty: boolean)
     rmSync(temporary, { recursive: true, force: true });
   } catch (error) {
     if (error instanceof CliError) throw error;
-    throw new CliError(`--out ${out}: cannot write the figures: ${(error as Error).message}`, EXIT_RUNTIME);
+    throw new CliError(m.errors.cannotWrite(out, (error as Error).message), EXIT_RUNTIME);
   }
 }

@@ -144,8 +144,8 @@ export function withStudentScenes(
 ): FigureSection[] {
   const owner = new Map<string, string>();
   for (const section of sections) {
-    for (const f of section.figures) owner.set(f.name, "the built-in examples");
-    for (const t of section.tables) owner.set(`table:${t.id}`, "the built-in examples");
+    for (const f of section.figures) owner.set(f.name, m.errors.builtInExamples);
+    for (const t of section.tables) owner.set(`table:${t.id}`, m.errors.builtInExamples);
   }
   const added = new Map<FigureSection["id"], { figures: Figure[]; tables: FigureTable[] }>();
   for (const student of scenes) {
@@ -155,11 +155,11 @@ export function withStudentScenes(
       const other = owner.get(name);
       if (other !== undefined) {
         throw new CliError(
-          `--scene ${student.file}: its figure ${name.replace(/^table:/, "table ")} has the same name as one of ${other}; rename the file`,
+          m.errors.sceneClash(student.file, name.replace(/^table:/, ""), other),
           EXIT_BAD_INPUT,
         );
       }
-      owner.set(name, `--scene ${student.file}`);
+      owner.set(name, m.errors.otherScene(student.file));
     }
     const id = SECTION_OF[student.scene.kind];
     const into = added.get(id) ?? { figures: [], tables: [] };

@@ -5,6 +5,7 @@ import { type Zippable, zipSync } from "fflate";
 import type { ProgressMode } from "../animation/progress.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
 import { figuresCommand } from "../figures/figuresCommand.js";
+import { figuresLanguage } from "../figures/locales/index.js";
 import { reportMarkdown } from "../figures/reportMarkdown.js";
 import { REPORT_CATALOGS } from "./locales/index.js";
 
@@ -74,28 +75,22 @@ export async function reportCommand(
   options: ReportOptions,
   writeError: (text: string) => void,
 ): Promise<ReportResult> {
+  const { errors } = REPORT_CATALOGS[figuresLanguage(options.lang)];
   const student = options.student?.trim();
-  if (options.student === undefined || !student)
-    throw new CliError(
-      `--student is required: your 学号姓名 (student number and name), e.g. --student 3200101234张三${options.student === undefined ? "" : `; got "${options.student}"`}`,
-      EXIT_BAD_INPUT,
-    );
+  if (!student) throw new CliError(errors.studentRequired, EXIT_BAD_INPUT);
   if (/[/\\\0]/.test(student) || student === "." || student === "..")
-    throw new CliError(`--student ${student}: must be a plain name (no / or \\)`, EXIT_BAD_INPUT);
-  if (options.source === undefined)
-    throw new CliError("--source is required: the directory of your program's source files", EXIT_BAD_INPUT);
+    throw new CliError(errors.studentPlain(student), EXIT_BAD_INPUT);
+  if (options.source === undefined) throw new CliError(errors.sourceRequired, EXIT_BAD_INPUT);
   const source = resolve(options.source);
-  if (!existsSync(source))
-    throw new CliError(`--source ${options.source}: no such file or directory`, EXIT_BAD_INPUT);
+  if (!existsSync(source)) throw new CliError(errors.sourceMissing(options.source), EXIT_BAD_INPUT);
   const sources = sourceFiles(source);
-  if (sources.length === 0)
-    throw new CliError(`--source ${options.source}: the directory holds no source files`, EXIT_BAD_INPUT);
+  if (sources.length === 0) throw new CliError(errors.sourceEmpty(options.source), EXIT_BAD_INPUT);
   const outputName = options.output ?? `${student}.zip`;
   const output = resolve(outputName);
   if (existsSync(output) && !options.force)
-    throw new CliError(`-o ${outputName}: the file exists; pass --force to replace it`, EXIT_BAD_INPUT);
+    throw new CliError(errors.outputExists(outputName), EXIT_BAD_INPUT);
   if (existsSync(output) && !statSync(output).isFile())
-    throw new CliError(`-o ${outputName}: exists and is not a file`, EXIT_BAD_INPUT);
+    throw new CliError(errors.outputNotFile(outputName), EXIT_BAD_INPUT);
 
   const work = mkdtempSync(join(tmpdir(), "animlab-report-"));
   try {
@@ -137,7 +132,7 @@ export async function reportCommand(
     return { output: outputName, entries };
   } catch (error) {
     if (error instanceof CliError) throw error;
-    throw new CliError(`report: ${(error as Error).message}`, EXIT_RUNTIME);
+    throw new CliError(errors.failed((error as Error).message), EXIT_RUNTIME);
   } finally {
     rmSync(work, { recursive: true, force: true });
   }

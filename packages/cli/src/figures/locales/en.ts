@@ -180,6 +180,24 @@ export const en = {
     "equal steps of u (naive)": "equal steps of u (naive)",
     "the object at equal time steps (arc length)": "the object at equal time steps (arc length)",
   } as Record<string, string>,
+  /** The command's refusals and failures. */
+  errors: {
+    language: (option: string): string => `--lang ${option}: expected en or zh-CN`,
+    notDirectory: (out: string): string => `--out ${out}: exists and is not a directory`,
+    notEmpty: (out: string): string =>
+      `--out ${out}: the directory is not empty; pass --force to write the figures into it`,
+    interrupted: (signal: string): string => `interrupted (${signal}); nothing was written`,
+    failed: (message: string): string => `figures: ${message}`,
+    inTheWayFile: (out: string, file: string): string => `--out ${out}: ${file} is in the way (not a file)`,
+    inTheWayDirectory: (out: string, directory: string): string =>
+      `--out ${out}: ${directory} is in the way (not a directory)`,
+    cannotWrite: (out: string, message: string): string =>
+      `--out ${out}: cannot write the figures: ${message}`,
+    sceneClash: (file: string, name: string, other: string): string =>
+      `--scene ${file}: its figure ${name} has the same name as one of ${other}; rename the file`,
+    builtInExamples: "the built-in examples",
+    otherScene: (file: string): string => `--scene ${file}`,
+  },
   index: {
     title: "animlab figures: the lab report's figures",
     intro:

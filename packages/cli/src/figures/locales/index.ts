@@ -29,7 +29,7 @@ export function figuresLanguage(
 ): Language {
   if (option === undefined) return languageOfEnvironment(env);
   if (option === "en" || option === "zh-CN") return option;
-  throw new CliError(`--lang ${option}: expected en or zh-CN`, EXIT_BAD_INPUT);
+  throw new CliError(FIGURES_CATALOGS[languageOfEnvironment(env)].errors.language(option), EXIT_BAD_INPUT);
 }
 
 /**

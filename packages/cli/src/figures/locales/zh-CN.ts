@@ -175,6 +175,19 @@ export const zhCN: FiguresMessages = {
     "equal steps of u (naive)": "u 等间隔（朴素做法）",
     "the object at equal time steps (arc length)": `等时间间隔处的物体（${t("arcLength")}）`,
   },
+  errors: {
+    language: (option) => `--lang ${option}：应为 en 或 zh-CN`,
+    notDirectory: (out) => `--out ${out}：已存在且不是目录`,
+    notEmpty: (out) => `--out ${out}：目录不为空；加 --force 才会把插图写进去`,
+    interrupted: (signal) => `已中断（${signal}）；没有写出任何文件`,
+    failed: (message) => `figures：${message}`,
+    inTheWayFile: (out, file) => `--out ${out}：${file} 挡住了去路（不是文件）`,
+    inTheWayDirectory: (out, directory) => `--out ${out}：${directory} 挡住了去路（不是目录）`,
+    cannotWrite: (out, message) => `--out ${out}：无法写出插图：${message}`,
+    sceneClash: (file, name, other) => `--scene ${file}：它的插图 ${name} 与${other}的插图同名；请给文件改名`,
+    builtInExamples: "内置示例",
+    otherScene: (file) => ` --scene ${file} `,
+  },
   index: {
     title: "animlab figures：实验报告的插图",
     intro:

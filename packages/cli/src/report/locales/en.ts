@@ -54,6 +54,18 @@ export const en = {
     `The ${count} source files packed under \`${directory}/\`:`,
   sourcesToList:
     "_(List your source files here; `animlab report --student 学号姓名 --source src/` lists and packs them.)_",
+  /** `animlab report`'s refusals and failures. */
+  errors: {
+    studentRequired:
+      "--student is required: your 学号姓名 (student number and name), e.g. --student 3200101234张三",
+    studentPlain: (student: string): string => `--student ${student}: must be a plain name (no / or \\)`,
+    sourceRequired: "--source is required: the directory of your program's source files",
+    sourceMissing: (source: string): string => `--source ${source}: no such file or directory`,
+    sourceEmpty: (source: string): string => `--source ${source}: the directory holds no source files`,
+    outputExists: (output: string): string => `-o ${output}: the file exists; pass --force to replace it`,
+    outputNotFile: (output: string): string => `-o ${output}: exists and is not a file`,
+    failed: (message: string): string => `report: ${message}`,
+  },
 };
 
 export type ReportMessages = typeof en;

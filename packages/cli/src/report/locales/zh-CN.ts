@@ -45,6 +45,16 @@ export const zhCN: ReportMessages = {
   sources: `4 ${courseTerms.sourceFiles.zh}`,
   sourcesText: "_（组长提供全部源代码，其余同学只包含自己开发的模块的源代码。）_",
   sourcesListed: (directory, count) => `打包在 \`${directory}/\` 下的 ${count} 个源代码文件：`,
+  errors: {
+    studentRequired: "缺少 --student：你的学号姓名，例如 --student 3200101234张三",
+    studentPlain: (student) => `--student ${student}：只能是学号姓名（不能含 / 或 \\）`,
+    sourceRequired: "缺少 --source：你的程序的源代码目录",
+    sourceMissing: (source) => `--source ${source}：没有这个文件或目录`,
+    sourceEmpty: (source) => `--source ${source}：目录里没有源代码文件`,
+    outputExists: (output) => `-o ${output}：文件已存在；加 --force 才会替换它`,
+    outputNotFile: (output) => `-o ${output}：已存在且不是文件`,
+    failed: (message) => `report：${message}`,
+  },
   sourcesToList:
     "_（在此列出源代码文件；`animlab report --student 学号姓名 --source src/` 会列出并打包它们。）_",
 };
