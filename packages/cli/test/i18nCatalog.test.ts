@@ -86,6 +86,18 @@ describe("the CLI's catalogs", () => {
     }
   });
 
+  it("types its keys: a wrong key or a missing variable is a type error (tsc checks the tests)", () => {
+    const wrong = () => [
+      // @ts-expect-error: there is no such key
+      t("messages:render.wrotte", { file: "x" }),
+      // @ts-expect-error: the variable is `file`, not `path`
+      t("messages:render.wrote", { path: "x" }),
+      // @ts-expect-error: a namespace the catalogs do not have
+      t("figures:caption"),
+    ];
+    expect(wrong).toBeTypeOf("function");
+  });
+
   it("translates with nesting, plurals and per-locale numbers", () => {
     setLanguage("zh-CN");
     expect(t("help:check.tension")).toBe(
