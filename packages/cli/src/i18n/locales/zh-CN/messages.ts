@@ -95,7 +95,7 @@ export const messages: Messages<typeof en.messages> = {
     aboutMinutes: "约剩 {{minutes, number}} 分钟",
     aboutMinutesSeconds: "约剩 {{minutes, number}} 分 {{seconds, number}} 秒",
     gifTiming:
-      "GIF 播放器会把短于 20 毫秒的帧（{{fps, number}} fps）按约 100 毫秒显示；GIF 请用不超过 50 fps，或改用视频格式",
+      "GIF 播放器会把短于 20 毫秒的帧（{{fps}} fps）按约 100 毫秒显示；GIF 请用不超过 50 fps，或改用视频格式",
     evenSize: "--size {{width}}x{{height}}：MP4（H.264，4:2:0）的宽和高必须是偶数",
     ffmpegFailed: "{{file}}：ffmpeg {{what}}",
     ffmpegFailedBecause: "{{file}}：ffmpeg {{what}}：{{reason}}",
