@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { enCatalogs, zhCatalogs } from "../src/i18n/index.js";
+import { enCatalogs, zhCatalogs } from "../src/i18n/catalogs.js";
 import { circleCentre, dragInDrawing, expect, test } from "./fixtures.js";
 
 // The studio in 简体中文 (issue 13 §1). A zh-CN browser (navigator.languages) gets the Chinese

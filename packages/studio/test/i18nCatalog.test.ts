@@ -10,7 +10,7 @@ import { readdirSync, readFileSync, statSync } from "node:fs";
 import { join, relative } from "node:path";
 import { fileURLToPath } from "node:url";
 import { describe, expect, it } from "vitest";
-import { enCatalogs, zhCatalogs } from "../src/i18n/index.js";
+import { enCatalogs, zhCatalogs } from "../src/i18n/catalogs.js";
 
 type Tree = { readonly [key: string]: string | Tree };
 

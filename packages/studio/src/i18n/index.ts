@@ -16,40 +16,39 @@
  * - The language is read once at start (language.ts); switching it remembers the choice and
  *   reloads the page: every lab autosaves on `pagehide`, so the open work comes back as it was.
  *
- * i18next is initialized synchronously when this module is first imported, so module-level
- * code may call `t` as well.
+ * i18next is initialized when this module is evaluated (after a top-level await for the shown
+ * language's catalogs, before any module importing it runs), so module-level code may call `t`
+ * too. Both languages' catalogs, for tests and tools: i18n/catalogs.ts.
  */
 import i18next from "i18next";
+import type { EnglishCatalogs, StudioCatalogs } from "./catalogs.js";
 import { initialLanguage, rememberLanguage, type StudioLanguage } from "./language.js";
-import * as en from "./locales/en/index.js";
-import * as zhCN from "./locales/zh-CN/index.js";
-import type { Messages } from "./messages.js";
 
 export type { StudioLanguage } from "./language.js";
-
-/** The English catalogs: the source of the message keys. */
-export const enCatalogs = { ...en };
-/** The 简体中文 catalogs: same namespaces, same keys. */
-export const zhCatalogs: { readonly [N in keyof typeof enCatalogs]: Messages<(typeof enCatalogs)[N]> } = {
-  ...zhCN,
-};
 
 declare module "i18next" {
   interface CustomTypeOptions {
     defaultNS: "shell";
-    resources: typeof enCatalogs;
+    resources: EnglishCatalogs;
   }
 }
 
 const language: StudioLanguage = initialLanguage();
 
+// Only the language shown is fetched (a chunk of its own): the first load carries one
+// language's catalogs, not both (the labs' load budget, e2e/load-budget.spec.ts).
+const catalogs: StudioCatalogs =
+  language === "zh-CN"
+    ? { ...(await import("./locales/zh-CN/index.js")) }
+    : { ...(await import("./locales/en/index.js")) };
+
 void i18next.init({
   lng: language,
   fallbackLng: false,
   supportedLngs: ["en", "zh-CN"],
-  ns: Object.keys(enCatalogs),
+  ns: Object.keys(catalogs),
   defaultNS: "shell",
-  resources: { en: enCatalogs, "zh-CN": zhCatalogs },
+  resources: { [language]: catalogs },
   initAsync: false,
   // Text goes through textContent, never innerHTML (ui/dom.ts): no HTML escaping.
   interpolation: { escapeValue: false },

@@ -2,7 +2,8 @@
  * The English catalogs, one namespace per area of the studio. Adding a namespace (e.g. `ffd`):
  * write `en/ffd.ts` and `zh-CN/ffd.ts` (typed `Messages<typeof en.ffd>`), then add one export
  * line here and the same line in `zh-CN/index.ts`. Nothing else changes: i18n/index.ts reads
- * the namespaces from these two objects, and the catalog test checks every namespace it finds.
+ * the namespaces from these two modules (catalogs.ts types zh-CN against en), and the catalog
+ * test checks every namespace it finds.
  */
 export { explain } from "./explain.js";
 export { exportDialog as export } from "./export.js";

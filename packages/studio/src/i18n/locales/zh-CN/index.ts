@@ -1,8 +1,10 @@
 /**
- * The 简体中文 catalogs (typed against the English ones), one namespace per area of the studio. Adding a namespace (e.g. `ffd`):
+ * The 简体中文 catalogs (typed against the English ones in catalogs.ts), one namespace per
+ * area of the studio. Adding a namespace (e.g. `ffd`):
  * write `en/ffd.ts` and `zh-CN/ffd.ts` (typed `Messages<typeof en.ffd>`), then add one export
  * line here and the same line in `en/index.ts`. Nothing else changes: i18n/index.ts reads
- * the namespaces from these two objects, and the catalog test checks every namespace it finds.
+ * the namespaces from these two modules (catalogs.ts types zh-CN against en), and the catalog
+ * test checks every namespace it finds.
  */
 export { explain } from "./explain.js";
 export { exportDialog as export } from "./export.js";
