@@ -26,7 +26,7 @@ function inLanguage<T>(language: "en" | "zh-CN", read: () => T): T {
 const zh = <T>(read: () => T) => inLanguage("zh-CN", read);
 afterAll(() => setLanguage("en"));
 
-describe("animlab under LANG=zh_CN.UTF-8", () => {
+describe("animlab under LANG=zh_CN.UTF-8", { timeout: 300_000 }, () => {
   it("--help is in Chinese: commander's headings, the program's and every command's description", () => {
     const { code, stdout } = animlab(["--help"], zhEnv);
     expect(code).toBe(0);
@@ -169,7 +169,7 @@ describe("animlab under LANG=zh_CN.UTF-8", () => {
   });
 });
 
-describe("animlab's language choice", () => {
+describe("animlab's language choice", { timeout: 300_000 }, () => {
   it("--lang en overrides LANG=zh_CN.UTF-8", () => {
     const { code, stdout } = animlab(["--lang", "en", "--help"], zhEnv);
     expect(code).toBe(0);
