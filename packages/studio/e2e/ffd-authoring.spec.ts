@@ -99,6 +99,8 @@ test("two keys, an ease and a keyed twist from the panels round-trip through ani
   await expect(page.getByTestId("ffd-deformer-0")).toBeVisible();
   await page.getByTestId("ffd-deformer-key-add-0").click();
   await expect(page.getByTestId("ffd-deformer-key-amount-0-1")).toBeVisible();
+  // Focused first: the number box shows its full value on focus (ui/fields.ts NumberField).
+  await page.getByTestId("ffd-deformer-key-amount-0-1").focus();
   await page.getByTestId("ffd-deformer-key-amount-0-1").fill("1.2");
   await page.getByTestId("ffd-deformer-key-amount-0-1").press("Enter");
   await page.getByTestId("ffd-deformer-key-ease-0-1").selectOption("ease-out");
@@ -111,7 +113,7 @@ test("two keys, an ease and a keyed twist from the panels round-trip through ani
     { time: 2, amount: 1.2, ease: "ease-out" },
     { time: 4, amount: 1.570796 },
   ]);
-  expect(execFileSync("node", [cli, "validate", path], { encoding: "utf8" })).toContain("valid");
+  expect(execFileSync("node", [cli, "validate", path], { encoding: "utf8" })).toMatch(/^ok /);
   const sampled = JSON.parse(
     execFileSync("node", [cli, "sample", path], { encoding: "utf8", maxBuffer: 1 << 30 }),
   ) as { frames: { time: number; positions: number[] }[] };

@@ -196,7 +196,7 @@ class DeformerCard {
       row.time.setValue(key.time);
       row.amount.setValue(key.amount);
       row.ease.setValue(key.ease ?? "smooth");
-      row.ease.setDisabled(k === deformer.keys!.length - 1);
+      row.ease.select.title = k === deformer.keys!.length - 1 ? KEYFRAME_STRINGS.lastEase : "";
       row.element.classList.toggle("ffd-current", Math.abs(key.time - time) < 1e-6);
     });
     const unit = DEFORMER_STRINGS.unit(deformer.type);

@@ -29,7 +29,7 @@ export const KEYFRAME_STRINGS = {
   timingSmooth: "Smooth (C1 spline)",
   time: "t (s)",
   ease: "Ease to next",
-  lastEase: "The last key starts no interval: its ease is not used",
+  lastEase: "The last key starts no interval: its ease is used once a key follows it",
   copy: "Copy",
   copyTitle: "Duplicate this key at the playhead (or halfway to the next key)",
   remove: "×",
@@ -143,7 +143,6 @@ export class KeyframesPanel {
       row.time.setValue(key.time);
       row.ease.setValue(key.ease ?? "linear");
       const last = i === keyframes.length - 1;
-      row.ease.setDisabled(last);
       row.ease.select.title = last ? KEYFRAME_STRINGS.lastEase : "";
       row.element.classList.toggle("ffd-current", Math.abs(key.time - time) < 1e-6);
     });
