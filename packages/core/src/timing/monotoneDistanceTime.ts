@@ -53,7 +53,7 @@ export class MonotoneDistanceTime implements DistanceTimeFunction {
 
   /** s(t), t clamped to [0, 1]. */
   distance(t: number): number {
-    const { h, x, s0, s1, m0, m1 } = this.locate(t);
+    const { x, s0, s1, m0, m1 } = this.locate(t);
     // Cubic Hermite basis: h00 = 2x³ − 3x² + 1, h10 = x³ − 2x² + x, h01 = −2x³ + 3x², h11 = x³ − x².
     const x2 = x * x;
     const x3 = x2 * x;
