@@ -334,7 +334,9 @@ describe("no user-visible text outside the catalogs", () => {
 
   it("would find one (the scanner is not blind)", () => {
     const probe = [
+      // biome-ignore lint/suspicious/noTemplateCurlyInString: the source text of a probe file
       "throw new CliError(`${x} is bad`, 2);",
+      // biome-ignore lint/suspicious/noTemplateCurlyInString: the source text of a probe file
       'writeError(`${t("messages:render.wrote", { file })}\\n`);',
       'writeError(quiet ? "" : "all done\\n");',
       'program.option("-q, --quiet", "print nothing");',
