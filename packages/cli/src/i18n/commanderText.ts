@@ -205,6 +205,8 @@ function withNotes(description: string, notes: string[]): string {
 /** `configureHelp`'s settings: headings, notes, widths and wrapping in the CLI's language. */
 export function localizedHelp(): Partial<Help> {
   return {
+    // A command's help lists the program's options too (--lang), under "Global Options:".
+    showGlobalOptions: true,
     styleTitle: (title: string) => HEADINGS[title]?.() ?? title,
     displayWidth,
     boxWrap(this: Help, text: string, width: number) {
