@@ -1,6 +1,13 @@
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { AnimlabInputError } from "../errors.js";
 import {
+  type ArcLengthOptions,
+  type CurveLocation,
+  INVERSION_MODES,
+  type InversionMode,
+  type OutOfRangePolicy,
+} from "./arcLengthOptions.js";
+import {
   adaptiveSpeedIntegral,
   gaussSpeedIntegral,
   integrateAcrossMinima,
@@ -9,55 +16,17 @@ import {
 import type { InversionStep } from "./inversionTrace.js";
 import { invertByBisection, invertByNewton, type SegmentArcLength } from "./invertArcLength.js";
 import { derivativeCoefficients, speedFromCoefficients } from "./segmentSpeed.js";
-import {
-  buildSegmentTable,
-  intervalAt,
-  type SegmentTable,
-  STRIDE,
-  tableLength,
-  tableNewtonStep,
-} from "./segmentTable.js";
+import { buildSegmentTable, type SegmentTable, STRIDE } from "./segmentTable.js";
 import { speedMinima } from "./speedMinima.js";
+import { invertInTable } from "./tableInversion.js";
 
-/**
- * How u = A^-1(s) is solved.
- * - `newton` (default): safeguarded Newton-bisection on the segment found from the cumulative
- *   lengths, with A evaluated by adaptive quadrature (exact to the tolerance; ~µs per query).
- * - `bisection`: the course's method (bisection on u, A by quadrature); a reference.
- * - `table`: real-time. A table of (u, s, du/ds, d2u/ds2) nodes per segment (segmentTable.ts,
- *   built on the segment's first query), quintic Hermite interpolation of u(s) with
- *   du/ds = 1/|Q'(u)|, then one Newton correction whose A is the node's exact length plus the
- *   integral of a degree-7 interpolant of the speed over the short interval (checked against
- *   the interval's exact length when the table is built; no square root per query); u(s) is C1
- *   (C2 inside a segment), so the speed of an object driven through it is continuous.
- */
-export type InversionMode = "newton" | "bisection" | "table";
-/**
- * Every InversionMode, ArcLengthParameterization's default (`newton`) first; a motion scene's
- * `inversion` takes the same values (default `table`).
- */
-export const INVERSION_MODES: readonly InversionMode[] = ["newton", "bisection", "table"];
-
-/** What a length outside [0, L] does: clamp to the ends, throw, or wrap around (loops). */
-export type OutOfRangePolicy = "clamp" | "reject" | "wrap";
-
-/** Options of an ArcLengthParameterization. */
-export interface ArcLengthOptions {
-  /**
-   * Absolute tolerance in length units for A(u) and for the inverse. Default: 1e-9 of the total
-   * length. Kept fixed by {@link ArcLengthParameterization.update}.
-   */
-  tolerance?: number;
-}
-
-/**
- * A point of a piecewise curve by its segment index and local parameter u in [0, 1] (what
- * parameterAtLength returns; the global parameter is segment + u).
- */
-export interface CurveLocation {
-  segment: number;
-  u: number;
-}
+export {
+  type ArcLengthOptions,
+  type CurveLocation,
+  INVERSION_MODES,
+  type InversionMode,
+  type OutOfRangePolicy,
+} from "./arcLengthOptions.js";
 
 /**
  * Shortest segment measured; shorter ones have length 0. Below it the squared speed is
@@ -262,7 +231,7 @@ export class ArcLengthParameterization {
 
   /**
    * Number of intervals in the real-time tables of all segments (a measure of their memory:
-   * STRIDE = 10 doubles each). Builds the tables not built yet.
+   * STRIDE = 21 doubles each). Builds the tables not built yet.
    */
   get tableSize(): number {
     let count = 0;
@@ -378,36 +347,7 @@ export class ArcLengthParameterization {
     out.segment = segment;
     const table = this.tables[segment] ?? this.tableOf(segment);
     const local = s - this.cumulativeLengths[segment]!;
-    const k = intervalAt(table, local);
-    const t = table.intervals;
-    const o = k * STRIDE;
-    const s0 = t[o]!;
-    const s1 = t[o + 1]!;
-    const u0 = t[o + 2]!;
-    const u1 = t[o + 3]!;
-    if (!(s1 > s0)) {
-      steps?.push({ kind: "table", u: u0, residual: s0 - local });
-      out.u = u0;
-      return out;
-    }
-    if (table.exact[k] === 1) {
-      out.u = invertByNewton(this.arcOf(segment), local, u0, u1, s0, s1, this.tolerance / 8, steps);
-      return out;
-    }
-    // Quintic Hermite model of u(s) on [s0, s1] (see segmentTable.ts), in power form.
-    const x = (local - s0) * t[o + 4]!;
-    let u = u0 + x * (t[o + 5]! + x * (t[o + 6]! + x * (t[o + 7]! + x * (t[o + 8]! + x * t[o + 9]!))));
-    if (u < u0) u = u0;
-    else if (u > u1) u = u1;
-    // One Newton correction: u <- u - (A(u) - s) / A'(u), A from the interval's polynomial
-    // (its speed interpolant's integral, exact to the table's tolerance).
-    const corrected = tableNewtonStep(t, o, u, local);
-    if (steps !== undefined) {
-      steps.push({ kind: "table", u, residual: tableLength(t, o, u) - local });
-      steps.push({ kind: "correction", u: corrected, residual: tableLength(t, o, corrected) - local });
-    }
-    u = corrected;
-    out.u = u;
+    out.u = invertInTable(table, local, this.arcOf(segment), this.tolerance / 8, steps);
     return out;
   }
 
