@@ -21,20 +21,27 @@ describe("growBounds", () => {
   });
 
   it("of two ranges grown into one array are the bounds of their union (property)", () => {
+    // The counterexample a CI run found (a -0 beside 0s), then random cases.
+    const cases = fc.array(value, { minLength: 3, maxLength: 300 });
     fc.assert(
-      fc.property(fc.array(value, { minLength: 3, maxLength: 300 }), fc.nat(), (values, cut) => {
+      fc.property(cases, fc.nat(), (values, cut) => {
         const positions = values.slice(0, values.length - (values.length % 3));
         const count = positions.length / 3;
         const split = cut % (count + 1);
         const parts = growBounds(positions, split, count, growBounds(positions, 0, split, emptyBounds()));
         const whole = growBounds(positions, 0, count, emptyBounds());
-        expect(Array.from(parts)).toEqual(Array.from(whole));
+        // Bounds compare as numbers: -0 and 0 are the same bound (Math.max(-0, 0) is 0, while
+        // growing from -0 keeps -0 since 0 > -0 is false), so the sign of a zero is not compared.
+        const sameNumbers = (x: ArrayLike<number>, y: ArrayLike<number>) =>
+          x.length === y.length && Array.from(x).every((v, i) => v === y[i]);
+        expect(sameNumbers(parts, whole), `${Array.from(parts)} vs ${Array.from(whole)}`).toBe(true);
         for (let a = 0; a < 3; a++) {
           const axis = positions.filter((_, i) => i % 3 === a);
-          expect(whole[a]).toBe(Math.min(...axis));
-          expect(whole[3 + a]).toBe(Math.max(...axis));
+          expect(whole[a] === Math.min(...axis), `min of axis ${a}`).toBe(true);
+          expect(whole[3 + a] === Math.max(...axis), `max of axis ${a}`).toBe(true);
         }
       }),
+      { examples: [[[-0, 0, 0, 0, 0, 0], 0]] },
     );
   });
 });
