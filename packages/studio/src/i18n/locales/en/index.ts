@@ -7,7 +7,11 @@
  */
 export { explain } from "./explain.js";
 export { exportDialog as export } from "./export.js";
+export { ffd } from "./ffd.js";
 export { morph } from "./morph.js";
+export { morphDraw } from "./morphDraw.js";
+export { morphStyle } from "./morphStyle.js";
 export { motion } from "./motion.js";
+export { motionKeys } from "./motionKeys.js";
 export { path } from "./path.js";
 export { shell } from "./shell.js";
