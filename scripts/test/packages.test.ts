@@ -129,6 +129,13 @@ describe("the packed packages in a blank project", () => {
       expect(manifest.engines.node).toBe(">=20.19");
       expect(manifest.keywords.length).toBeGreaterThan(3);
       expect(typeof manifest.sideEffects).toBe("boolean");
+      // Where the package's source lives: npm's page links it, and `npm repo` opens it.
+      expect(manifest.repository).toEqual({
+        type: "git",
+        url: "git+https://github.com/animlab/animlab.git",
+        directory: `packages/${dir}`,
+      });
+      expect(manifest.bugs.url).toBe("https://github.com/animlab/animlab/issues");
       expect(readFileSync(join(installed, "LICENSE"), "utf8")).toContain("MIT License");
       expect(readFileSync(join(installed, "README.md"), "utf8")).toContain(`# ${name}`);
       expect(existsSync(join(installed, "src")), `${dir} ships no sources`).toBe(false);
