@@ -1,4 +1,5 @@
 import { Morph } from "../morph/morph.js";
+import { type MorphStyle, MorphStyleTrack } from "../morph/morphStyle.js";
 import type { MorphScene } from "../scene/schema.js";
 
 /** The Morph a morph scene describes. */
@@ -44,4 +45,43 @@ export function morphFrameTimes(scene: MorphScene): { time: number; keyframe: nu
     }
   });
   return out;
+}
+
+/** The pen width of a keyframe that sets none (today's keyframe outline). */
+export const DEFAULT_KEY_STROKE_WIDTH = 2.5;
+
+/**
+ * The pens and brushes of a morph scene: every keyframe's resolved style in a MorphStyleTrack
+ * (stroke: its own, else its role colour, display.startColor / middleColor / endColor; width: its
+ * own, else 2.5; fill: its own, "none" and no fill alike being null), and which of the three any
+ * keyframe sets. A property no keyframe sets keeps the course's look for in-betweens (the grey
+ * display.inbetweenColor, 1.2 px, no fill); once a keyframe sets it, in-betweens blend it.
+ */
+export interface SceneMorphStyle {
+  track: MorphStyleTrack;
+  set: { stroke: boolean; strokeWidth: boolean; fill: boolean };
+}
+
+/** The pens and brushes of a morph scene (see SceneMorphStyle). */
+export function buildSceneMorphStyle(scene: MorphScene): SceneMorphStyle {
+  const { keyframes, display } = scene;
+  const last = keyframes.length - 1;
+  const styles: MorphStyle[] = keyframes.map((key, k) => ({
+    stroke:
+      key.stroke ?? (k === 0 ? display.startColor : k === last ? display.endColor : display.middleColor),
+    strokeWidth: key.strokeWidth ?? DEFAULT_KEY_STROKE_WIDTH,
+    fill: key.fill === undefined || key.fill === "none" ? null : key.fill,
+  }));
+  return {
+    track: new MorphStyleTrack(
+      keyframes.map((key) => key.time),
+      styles,
+      scene.morph.timing === "smooth",
+    ),
+    set: {
+      stroke: keyframes.some((key) => key.stroke !== undefined),
+      strokeWidth: keyframes.some((key) => key.strokeWidth !== undefined),
+      fill: keyframes.some((key) => key.fill !== undefined && key.fill !== "none"),
+    },
+  };
 }

@@ -1,5 +1,12 @@
-import { buildSceneMorph, morphFrameTimes } from "../build/morphBuild.js";
+import {
+  buildSceneMorph,
+  buildSceneMorphStyle,
+  DEFAULT_KEY_STROKE_WIDTH,
+  morphFrameTimes,
+  type SceneMorphStyle,
+} from "../build/morphBuild.js";
 import type { Morph } from "../morph/morph.js";
+import type { MorphStyle } from "../morph/morphStyle.js";
 import type { MorphScene } from "../scene/schema.js";
 import type { Drawing, Shape } from "./drawing.js";
 import { fitView, toViewFlat as mapToView, type ViewTransform } from "./viewTransform.js";
@@ -14,6 +21,8 @@ export interface MorphDrawingOptions {
   view?: ViewTransform;
   /** Reuse a built morph of this scene (buildSceneMorph) instead of building it again. */
   built?: Morph;
+  /** Reuse the scene's built pens and brushes (buildSceneMorphStyle). */
+  builtStyle?: SceneMorphStyle;
   /** Pixels kept free on each side when the view is fitted; default 40. */
   padding?: number;
 }
@@ -23,10 +32,22 @@ export interface MorphDrawing extends Drawing {
   view: ViewTransform;
 }
 
+/** The width of an in-between outline in the onion skin when no keyframe sets a width. */
+const INBETWEEN_STROKE_WIDTH = 1.2;
+/** The animation frame's outline when no keyframe sets a stroke. */
+const FRAME_STROKE = "#222222";
+
 /**
  * The course's figure: start shape (pink), in-betweens (grey), middle keyframes (violet) and end
  * shape (blue) in one picture — or, with `time`, the single shape of an animation frame with the keyframes faint
  * behind it. Correspondence lines and vertex paths on request (display options).
+ *
+ * Pens and brushes (keyframes' `stroke`, `strokeWidth`, `fill`; buildSceneMorphStyle): each
+ * keyframe is drawn with its own, each in-between and animation frame with the blend at its time
+ * (MorphStyleTrack: OKLab colours, linear width, in the morph's timing); a property no keyframe
+ * sets keeps the look above. In the onion skin every fill is painted first (in-betweens, then
+ * keyframes; shapes tagged "fill t = …" / "fill keyframe k") and every outline over them, so no
+ * fill hides an outline.
  */
 export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOptions = {}): MorphDrawing {
   const { display } = scene;
@@ -43,15 +64,31 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
   const toViewFlat = (points: ArrayLike<number>): number[] => mapToView(fixedView, points);
   const shapes: Shape[] = [];
   const lastKey = scene.keyframes.length - 1;
-  const colorOf = (keyframe: number | null) =>
-    keyframe === 0
-      ? display.startColor
-      : keyframe === lastKey
-        ? display.endColor
-        : keyframe === null
-          ? display.inbetweenColor
-          : display.middleColor;
-  const outline = (points: Float64Array, color: string, width: number, tag: string, dash?: string) => {
+  const style = options.builtStyle ?? buildSceneMorphStyle(scene);
+  const { set } = style;
+  /** The pen and brush of a keyframe (k) or of the in-between at `time` (k null). */
+  const styleOf = (time: number, keyframe: number | null, frame = false): MorphStyle => {
+    if (keyframe !== null && !frame) return style.track.keys[keyframe]!;
+    const blended = style.track.styleAt(time);
+    return {
+      stroke: set.stroke ? blended.stroke : frame ? FRAME_STROKE : display.inbetweenColor,
+      strokeWidth: set.strokeWidth
+        ? blended.strokeWidth
+        : frame
+          ? DEFAULT_KEY_STROKE_WIDTH
+          : INBETWEEN_STROKE_WIDTH,
+      // Only a closed outline has an inside to fill.
+      fill: set.fill && scene.closed ? blended.fill : null,
+    };
+  };
+  const outline = (
+    points: Float64Array,
+    color: string,
+    width: number,
+    tag: string,
+    dash?: string,
+    fill?: string | null,
+  ) => {
     shapes.push({
       type: "polyline",
       role: "curve",
@@ -61,6 +98,21 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
       strokeWidth: width,
       tag,
       ...(dash ? { dash } : {}),
+      ...(fill ? { fill } : {}),
+    });
+  };
+  /** A fill painted under every outline of the onion skin (no stroke of its own). */
+  const fillOnly = (points: Float64Array, fill: string | null, tag: string) => {
+    if (!fill) return;
+    shapes.push({
+      type: "polyline",
+      role: "curve",
+      points: toViewFlat(points),
+      closed: scene.closed,
+      stroke: "none",
+      strokeWidth: 0,
+      fill,
+      tag: `fill ${tag}`,
     });
   };
   if (display.showVertexPaths && options.time === undefined) {
@@ -102,18 +154,39 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
     }
   }
   if (options.time === undefined) {
-    // In-betweens first, keyframes on top.
-    times.forEach(({ keyframe }, f) => {
-      if (keyframe === null) outline(frames[f]!, display.inbetweenColor, 1.2, `t = ${round(times[f]!.time)}`);
-    });
-    times.forEach(({ keyframe }, f) => {
-      if (keyframe !== null) outline(frames[f]!, colorOf(keyframe), 2.5, `keyframe ${keyframe}`);
-    });
+    // In-betweens first, keyframes on top; every fill under every outline.
+    const styles = times.map(({ time, keyframe }) => styleOf(time, keyframe));
+    const tagOf = (f: number) => {
+      const { time, keyframe } = times[f]!;
+      return keyframe === null ? `t = ${round(time)}` : `keyframe ${keyframe}`;
+    };
+    if (set.fill) {
+      for (const inbetween of [true, false]) {
+        times.forEach(({ keyframe }, f) => {
+          if ((keyframe === null) === inbetween && scene.closed)
+            fillOnly(frames[f]!, styles[f]!.fill, tagOf(f));
+        });
+      }
+    }
+    for (const inbetween of [true, false]) {
+      times.forEach(({ keyframe }, f) => {
+        if ((keyframe === null) === inbetween)
+          outline(frames[f]!, styles[f]!.stroke, styles[f]!.strokeWidth, tagOf(f));
+      });
+    }
   } else {
     scene.keyframes.forEach((_, k) => {
-      outline(morph.keys[k]!.xy, colorOf(k), 1, `keyframe ${k}`, "4 4");
+      outline(morph.keys[k]!.xy, style.track.keys[k]!.stroke, 1, `keyframe ${k}`, "4 4");
     });
-    outline(morph.frameAt(options.time).points, "#222222", 2.5, `t = ${round(options.time)}`);
+    const current = styleOf(options.time, null, true);
+    outline(
+      morph.frameAt(options.time).points,
+      current.stroke,
+      current.strokeWidth,
+      `t = ${round(options.time)}`,
+      undefined,
+      current.fill,
+    );
   }
   if (display.showPoints) {
     const pointFrames =
@@ -129,7 +202,7 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
           cx: v[i]!,
           cy: v[i + 1]!,
           r: 2.5,
-          fill: keyframe === null ? "#222222" : colorOf(keyframe),
+          fill: keyframe === null ? "#222222" : style.track.keys[keyframe]!.stroke,
           index: i / 2,
         });
       }

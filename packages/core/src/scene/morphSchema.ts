@@ -37,9 +37,31 @@ export const morphShapeSchema = z
     });
   });
 
+/** Widest pen (`keyframes[i].strokeWidth`), in view pixels. */
+export const MAX_MORPH_STROKE_WIDTH = 64;
+
 export const morphKeyframeSchema = z.strictObject({
   time: finite.describe("Seconds (or any increasing unit); the first keyframe is the start shape."),
   shape: morphShapeSchema,
+  stroke: color
+    .optional()
+    .describe(
+      "Pen colour of this keyframe's outline (default its role colour: display.startColor, middleColor or endColor). Once any keyframe sets a stroke, the in-betweens blend the keys' strokes in OKLab instead of display.inbetweenColor.",
+    ),
+  strokeWidth: z
+    .number()
+    .min(0)
+    .max(MAX_MORPH_STROKE_WIDTH)
+    .optional()
+    .describe(
+      "Pen width in view pixels (default 2.5). Once any keyframe sets a width, the in-betweens interpolate it linearly in the morph's timing instead of the thin 1.2 px.",
+    ),
+  fill: z
+    .union([color, z.literal("none")])
+    .optional()
+    .describe(
+      'Brush: the fill colour inside this keyframe\'s closed outline, or "none" (the default; open outlines are not filled). In-betweens blend the fills in OKLab; a "none" end fades the other colour in or out (premultiplied alpha, as CSS color-mix).',
+    ),
 });
 
 export const morphSchema = z.strictObject({
