@@ -74,7 +74,9 @@ describe("MorphStyleTrack", () => {
         fc.boolean(),
         ([keyTimes, styles], smooth) => {
           const track = new MorphStyleTrack(keyTimes, styles, smooth);
-          keyTimes.forEach((time, k) => expect(track.styleAt(time)).toEqual(styles[k]));
+          keyTimes.forEach((time, k) => {
+            expect(track.styleAt(time)).toEqual(styles[k]);
+          });
           expect(track.styleAt(keyTimes[0]! - 1)).toEqual(styles[0]);
           expect(track.styleAt(keyTimes[keyTimes.length - 1]! + 1)).toEqual(styles[styles.length - 1]);
         },
