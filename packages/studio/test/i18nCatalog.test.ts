@@ -104,10 +104,6 @@ const SRC = fileURLToPath(new URL("../src/", import.meta.url));
 const NOT_YET_CONVERTED = [
   "ffd/", // the FFD lab's panels (being rebuilt)
   "labs/ffdLab.ts",
-  "view2d/", // the 2D view (drag optimisation in progress)
-  "render/",
-  "view3d/",
-  "state/", // autosave, tab sync and version messages
   "morph/morphView.ts",
   "morph/morphEdits.ts",
   "morph/svgShape.ts", // the SVG import's error details
@@ -115,7 +111,11 @@ const NOT_YET_CONVERTED = [
 ] as const;
 
 /** Literals that reach the page but are not language (or are programmer errors, not user text). */
-const ALLOWED = new Set(["animlab studio: #app element missing from index.html", "animlab studio: no labs"]);
+const ALLOWED = new Set([
+  "animlab studio: #app element missing from index.html",
+  "animlab studio: no labs",
+  'animlab studio: no lab opens "" scenes',
+]);
 
 function sources(dir: string): string[] {
   const out: string[] = [];

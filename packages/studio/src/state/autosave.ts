@@ -1,4 +1,5 @@
 import type { Scene, ViewTransform } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { type AutosaveRevision, parseRevision, revisionKey, textDigest } from "./autosaveRecord.js";
 import { type GuardedOutcome, IndexedDbStorage } from "./indexedDbStorage.js";
 import type { SceneModel } from "./sceneModel.js";
@@ -39,11 +40,11 @@ export function restoreAutosave<S extends Scene>(storage: Storage, model: SceneM
   } catch (error) {
     return {
       kind: "invalid",
-      error: new Error(`the autosaved scene is not valid JSON: ${asError(error).message}`),
+      error: new Error(t("studio:storage.autosaveNotJson", { message: asError(error).message })),
     };
   }
   try {
-    const scene = model.parse(json, "autosaved scene");
+    const scene = model.parse(json, t("studio:storage.autosavedScene"));
     return { kind: "restored", scene, view: readView(storage.getItem(viewStorageKey(model.kind))), text };
   } catch (error) {
     return { kind: "invalid", error: asError(error) };
@@ -160,7 +161,7 @@ export class Autosave<S extends Scene> {
           this.keep({
             scene: copy.scene,
             view: null,
-            label: "Not restored at start-up (an older copy)",
+            label: t("studio:versionLabels.olderCopy"),
             pinned: true,
           });
     }
@@ -258,7 +259,7 @@ export class Autosave<S extends Scene> {
     } catch (error) {
       return Promise.resolve({
         kind: "failed",
-        error: new Error(`localStorage write failed: ${describe(error)}`),
+        error: new Error(t("studio:storage.localStorageFailed", { message: describe(error) })),
       });
     }
   }
@@ -287,9 +288,7 @@ export class Autosave<S extends Scene> {
     const theirs = outcome.revision;
     if (theirs && theirs.tab === TAB_ID && theirs.digest === head.revision.digest) return; // ours after all
     if (!theirs) {
-      this.options.onError(
-        new Error(`The ${this.options.labTitle}'s stored revision is unreadable; saving again.`),
-      );
+      this.options.onError(new Error(t("studio:storage.revisionUnreadable", { lab: this.options.labTitle })));
       return;
     }
     const stored: Head = { scene: outcome.scene, view: null, revision: theirs };
@@ -335,7 +334,9 @@ export class Autosave<S extends Scene> {
       json = JSON.parse(theirs.scene);
     } catch (error) {
       this.options.onError(
-        new Error(`Another tab's ${this.options.labTitle} scene is not JSON: ${describe(error)}`),
+        new Error(
+          t("studio:storage.otherTabNotJson", { lab: this.options.labTitle, message: describe(error) }),
+        ),
       );
       return false;
     }
@@ -348,7 +349,9 @@ export class Autosave<S extends Scene> {
     }
     if (!result.ok) {
       this.options.onError(
-        new Error(`Another tab's ${this.options.labTitle} scene was refused: ${result.error.message}`),
+        new Error(
+          t("studio:storage.otherTabRefused", { lab: this.options.labTitle, message: result.error.message }),
+        ),
       );
       return false;
     }
@@ -367,7 +370,7 @@ export class Autosave<S extends Scene> {
     void this.keep({
       scene: JSON.stringify(mine.scene),
       view: JSON.stringify(mine.view),
-      label: "This tab's changes when another tab saved",
+      label: t("studio:versionLabels.mineWhenTheySaved"),
       pinned: true,
     });
     const ask =
@@ -390,14 +393,15 @@ export class Autosave<S extends Scene> {
       this.keep({
         scene: theirs.scene,
         view: theirs.view,
-        label: "The other tab's version (you kept yours)",
+        label: t("studio:versionLabels.theirsKept"),
         pinned: true,
       });
       this.pending = mine;
       this.flush();
       return;
     }
-    if (choice === "both") this.keep({ ...mineText, label: "Your copy (you kept both)", pinned: true });
+    if (choice === "both")
+      this.keep({ ...mineText, label: t("studio:versionLabels.yourCopy"), pinned: true });
     if (!this.follow(theirs)) {
       this.pending = mine; // theirs unreadable: keep mine
       this.flush();
@@ -409,7 +413,7 @@ export class Autosave<S extends Scene> {
       this.storage.setItem(this.viewKey, view);
       this.savedView = view;
     } catch (error) {
-      this.health(false, new Error(`Saving the view failed: ${describe(error)}`));
+      this.health(false, new Error(t("studio:storage.viewFailed", { message: describe(error) })));
     }
   }
 

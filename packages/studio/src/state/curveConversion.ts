@@ -2,10 +2,11 @@ import { type CurveSpec, cardinalTensionFromTau, tauFromCardinalTension } from "
 
 export type CurveType = CurveSpec["type"];
 
-export const CURVE_TYPES: readonly { type: CurveType; label: string }[] = [
-  { type: "cardinal", label: "Cardinal (course matrix)" },
-  { type: "catmull-rom", label: "Catmull-Rom (alpha)" },
-  { type: "kochanek-bartels", label: "Kochanek-Bartels (TCB)" },
+/** The curve types, in the order the Parameters panel offers them (their names: path:parameters.curveTypes). */
+export const CURVE_TYPES: readonly { type: CurveType }[] = [
+  { type: "cardinal" },
+  { type: "catmull-rom" },
+  { type: "kochanek-bartels" },
 ];
 
 /**

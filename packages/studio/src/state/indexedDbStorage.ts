@@ -1,4 +1,5 @@
 import { createStore, delMany, entries, setMany, type UseStore } from "idb-keyval";
+import { t } from "../i18n/index.js";
 import {
   type AutosaveRevision,
   chooseStartupCopy,
@@ -140,13 +141,15 @@ export class IndexedDbStorage implements Storage {
             tx.onabort = tx.onerror = () =>
               resolve({
                 kind: "failed",
-                error: new Error(`IndexedDB write failed: ${describeError(refused ?? tx.error)}`),
+                error: new Error(
+                  t("studio:storage.indexedDbFailed", { message: describeError(refused ?? tx.error) }),
+                ),
               });
           }),
       ).catch(
         (error: unknown): GuardedOutcome => ({
           kind: "failed",
-          error: new Error(`IndexedDB write failed: ${describeError(error)}`),
+          error: new Error(t("studio:storage.indexedDbFailed", { message: describeError(error) })),
         }),
       ),
     );
@@ -189,7 +192,7 @@ export class IndexedDbStorage implements Storage {
     this.queue = this.queue
       .then(write)
       .catch((error: unknown) => {
-        this.failed.emit(new Error(`IndexedDB write failed: ${asError(error).message}`));
+        this.failed.emit(new Error(t("studio:storage.indexedDbFailed", { message: asError(error).message })));
       })
       .finally(() => {
         this.pendingWrites--;
@@ -228,7 +231,7 @@ function asText(value: unknown): string | undefined {
 
 function timeout(ms: number): Promise<never> {
   return new Promise((_, reject) =>
-    setTimeout(() => reject(new Error(`IndexedDB did not open within ${ms} ms`)), ms),
+    setTimeout(() => reject(new Error(t("studio:storage.indexedDbTimeout", { ms }))), ms),
   );
 }
 

@@ -1,4 +1,5 @@
 import type { Scene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import type { Autosave, AutosaveConflict, ConflictChoice } from "./autosave.js";
 import type { LabKind } from "./editableScene.js";
 import { Emitter } from "./emitter.js";
@@ -8,10 +9,10 @@ import { IndexedDbVersionBackend, MemoryVersionBackend, VersionHistory } from ".
 
 /** The labs' names, as the conflict question and the warnings say them. */
 export const LAB_TITLES: Record<LabKind, string> = {
-  path: "Path lab",
-  motion: "Motion lab",
-  morph: "Morph lab",
-  ffd: "FFD lab",
+  path: t("shell:labs.path.title"),
+  motion: t("shell:labs.motion.title"),
+  morph: t("shell:labs.morph.title"),
+  ffd: t("shell:labs.ffd.title"),
 };
 
 /** A change of whether storage takes the studio's saves. */

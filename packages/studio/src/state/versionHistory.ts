@@ -1,4 +1,5 @@
 import { createStore, type UseStore } from "idb-keyval";
+import { t } from "../i18n/index.js";
 import { textDigest } from "./autosaveRecord.js";
 import { Emitter } from "./emitter.js";
 import {
@@ -68,7 +69,7 @@ export class VersionHistory {
         return id;
       },
       (error: unknown) => {
-        this.failed.emit(new Error(`Keeping a version failed: ${describe(error)}`));
+        this.failed.emit(new Error(t("studio:storage.versionFailed", { message: describe(error) })));
         return null;
       },
     );
@@ -193,7 +194,7 @@ export class IndexedDbVersionBackend implements VersionBackend {
           };
           tx.oncomplete = () => resolve();
           tx.onabort = tx.onerror = () =>
-            reject(refused ?? tx.error ?? new Error("the transaction was aborted"));
+            reject(refused ?? tx.error ?? new Error(t("studio:storage.transactionAborted")));
         }),
     );
   }

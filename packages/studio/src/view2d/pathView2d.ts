@@ -2,6 +2,7 @@ import { closestPointOnCurve, type PathDrawing, snapToGrid, toScene, toView } fr
 import type { StudioActions } from "../app/actions.js";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import "./pathView2d.css";
+import { t } from "../i18n/index.js";
 import { curveOfPath } from "../state/curveOfScene.js";
 import type { EditableScene } from "../state/editableScene.js";
 import type { Hover } from "../state/interaction.js";
@@ -73,11 +74,7 @@ export class PathView2d<S extends EditableScene> {
     private readonly actions: StudioActions<S>,
     private readonly options: PathView2dOptions = {},
   ) {
-    const svg = editorSvg(
-      "path-view",
-      "path-view",
-      "Path view. Click or tap to add a control point, Shift+click to insert one into the nearest segment, drag a point to move it, pinch with two fingers to zoom and pan, arrow keys nudge the selected point.",
-    );
+    const svg = editorSvg("path-view", "path-view", t("studio:view2d.ariaLabel"));
     this.element = svg;
     this.gridLayer = options.grid ? new GridLayer() : null;
     this.renderer = new SvgDrawingRenderer(svg, {

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 
 /** The button's distance from the drawing's top and right edges (CSS px). */
@@ -44,9 +45,9 @@ export class SelectedPointButton {
     const appearing = this.element.hidden && !hidden;
     this.element.hidden = hidden;
     if (hidden) return;
-    const label = `Delete P${selected}`;
+    const label = t("studio:view2d.deletePoint", { index: selected });
     if (this.element.textContent !== label) this.element.textContent = label;
-    const title = `Delete the selected control point P${selected} (Delete / Backspace)`;
+    const title = t("studio:view2d.deletePointTitle", { index: selected });
     if (this.element.title !== title) this.element.title = title;
     if (appearing) this.place();
   }

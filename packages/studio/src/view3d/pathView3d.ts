@@ -14,6 +14,7 @@ import {
 } from "three";
 import { CSS2DObject, CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
 import type { StudioActions } from "../app/actions.js";
+import { t } from "../i18n/index.js";
 import type { EditableScene } from "../state/editableScene.js";
 import { el } from "../ui/dom.js";
 import { disposeTree } from "./dispose.js";
@@ -57,7 +58,7 @@ export class PathView3d<S extends EditableScene> {
     this.canvas = el("canvas", {
       testId: "path-canvas-3d",
       attrs: {
-        "aria-label": "3D path view: drag to orbit, scroll to zoom, click a control point to move it",
+        "aria-label": t("studio:view3d.ariaLabel"),
       },
     });
     this.labels = new CSS2DRenderer();
@@ -65,7 +66,7 @@ export class PathView3d<S extends EditableScene> {
     this.legend = el("ul", {
       className: "legend-3d",
       testId: "legend-3d",
-      attrs: { "aria-label": "Legend" },
+      attrs: { "aria-label": t("studio:view3d.legend") },
     });
     this.element = el("div", { className: "path-view-3d", testId: "path-view-3d" }, [
       this.canvas,
@@ -73,7 +74,7 @@ export class PathView3d<S extends EditableScene> {
       this.legend,
       el("p", {
         className: "overlay-hint",
-        text: "Drag to orbit · right-drag to pan · scroll to zoom · click a point, then drag its arrows",
+        text: t("studio:view3d.hint"),
       }),
     ]);
     this.stage = new ThreeStage(this.canvas, this.element, {
@@ -101,7 +102,7 @@ export class PathView3d<S extends EditableScene> {
     this.canvas.addEventListener("pointerleave", () => this.actions.interaction.setHover(null));
     this.canvas.addEventListener("webglcontextlost", (event) => {
       event.preventDefault();
-      this.actions.status.error("The 3D view lost its WebGL context; reload the page to get it back.");
+      this.actions.status.error(t("studio:view3d.contextLost"));
     });
   }
 

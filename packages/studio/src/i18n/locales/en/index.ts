@@ -15,3 +15,4 @@ export { motion } from "./motion.js";
 export { motionKeys } from "./motionKeys.js";
 export { path } from "./path.js";
 export { shell } from "./shell.js";
+export { studio } from "./studio.js";
