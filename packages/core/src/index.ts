@@ -31,7 +31,13 @@ export {
   type SegmentArcLength,
 } from "./arclength/invertArcLength.js";
 export { buildSceneMorph, morphFrameTimes } from "./build/morphBuild.js";
-export { buildSceneMotion, type SceneMotion, speedProfileFunction } from "./build/motionBuild.js";
+export {
+  buildSceneMotion,
+  controlPointLength,
+  pathKeyLengths,
+  type SceneMotion,
+  speedProfileFunction,
+} from "./build/motionBuild.js";
 export { buildPathCurve } from "./build/pathCurve.js";
 export { type FfdSampleFrame, type FfdSampleResult, sampleFfdScene } from "./build/sampleFfd.js";
 export { type MorphSampleFrame, type MorphSampleResult, sampleMorphScene } from "./build/sampleMorph.js";
@@ -322,6 +328,8 @@ export {
 } from "./scene/schema.js";
 export { cubicBezierEase, EASE_NAMES, type EaseName, easeByName } from "./timing/cubicBezierEase.js";
 export type { DistanceTimeFunction, DistanceTimeKey } from "./timing/distanceTime.js";
+export { easeCurve } from "./timing/easeCurves.js";
+export { KeyedLengthTime, type LengthKey, type LengthTimeFunction } from "./timing/keyedLengthTime.js";
 export { MonotoneDistanceTime, pchipSlopes } from "./timing/monotoneDistanceTime.js";
 export {
   accelerateCruiseDecelerate,

@@ -4,6 +4,7 @@ import { AnimlabInputError, requireNumberInRange } from "../errors.js";
 import { rotateAbout, rotationMinimizingNormals } from "../frames/rotationMinimizingFrames.js";
 import { cross3 } from "../geometry/vec3.js";
 import type { DistanceTimeFunction } from "../timing/distanceTime.js";
+import type { LengthTimeFunction } from "../timing/keyedLengthTime.js";
 
 /** Standard gravity in scene units per second squared, for banking (tan(bank) = v^2 kappa / g). */
 export const STANDARD_GRAVITY = 9.81;
@@ -15,8 +16,18 @@ export const STANDARD_GRAVITY = 9.81;
 export interface MotionOptions {
   /** Duration of the motion in seconds (> 0). */
   duration: number;
-  /** The distance-time function (normalised), e.g. accelerateCruiseDecelerate(0.2, 0.8). */
-  profile: DistanceTimeFunction;
+  /**
+   * The distance-time function (normalised), e.g. accelerateCruiseDecelerate(0.2, 0.8);
+   * required unless `track` is given.
+   */
+  profile?: DistanceTimeFunction;
+  /**
+   * Timing in real units (seconds → arc length), e.g. keys tied to places on the path
+   * (KeyedLengthTime): when given, it replaces `profile`, `fromLength` and `toLength` (the
+   * motion then runs from track(0) to track(duration), and its heading follows the track's
+   * direction).
+   */
+  track?: LengthTimeFunction;
   /** Arc length where the motion starts and ends; default the whole path, 0 to L. */
   fromLength?: number;
   /**
@@ -77,6 +88,8 @@ export class Motion {
   readonly toLength: number;
   readonly inversion: InversionMode;
   private readonly profile: DistanceTimeFunction;
+  /** The real-unit timing, when the motion has one (MotionOptions.track). */
+  readonly track: LengthTimeFunction | undefined;
   private readonly banking: number;
   private readonly up: readonly [number, number, number];
   private readonly orientation: "rmf" | "up";
@@ -92,10 +105,18 @@ export class Motion {
     if (typeof this.duration !== "number" || !(this.duration > 0) || !Number.isFinite(this.duration)) {
       throw new AnimlabInputError("duration", options.duration, "a positive number of seconds");
     }
-    this.fromLength = requireNumberInRange("fromLength", options.fromLength ?? 0, 0, L);
-    this.toLength = requireNumberInRange("toLength", options.toLength ?? L, 0, L);
+    this.track = options.track;
+    const track = this.track;
+    this.fromLength = track
+      ? clampLength(track.distance(0), L)
+      : requireNumberInRange("fromLength", options.fromLength ?? 0, 0, L);
+    this.toLength = track
+      ? clampLength(track.distance(this.duration), L)
+      : requireNumberInRange("toLength", options.toLength ?? L, 0, L);
     this.inversion = options.inversion ?? "table";
-    this.profile = options.profile;
+    if (!track && !options.profile)
+      throw new AnimlabInputError("profile", options.profile, "a distance-time function (or a track)");
+    this.profile = track ? normalisedTrack(track, this.duration, L) : options.profile!;
     this.banking = requireNumberInRange("banking", options.banking ?? 0, 0, 1);
     this.orientation = options.orientation ?? "rmf";
     this.up = options.up ?? [0, 1, 0];
@@ -110,6 +131,15 @@ export class Motion {
    */
   kinematicsAt(time: number): MotionKinematics {
     const t = time <= 0 ? 0 : time >= this.duration ? this.duration : time;
+    const track = this.track;
+    if (track) {
+      return {
+        time: t,
+        s: clampLength(track.distance(t), this.arc.totalLength),
+        speed: track.velocity(t),
+        acceleration: track.acceleration(t),
+      };
+    }
     const x = t / this.duration;
     const span = this.toLength - this.fromLength;
     // At the end time the distance is exactly `to`, whatever rounding the profile has.
@@ -120,6 +150,14 @@ export class Motion {
     const speed = (span / this.duration) * this.profile.velocity(x);
     const acceleration = (span / (this.duration * this.duration)) * this.profile.acceleration(x);
     return { time: t, s, speed, acceleration };
+  }
+
+  /**
+   * The motion's timing as a normalised distance-time function, s/L against t/T for a track
+   * (what a graph of the whole path's 0..1 against 0..1 shows), the profile otherwise.
+   */
+  get normalisedProfile(): DistanceTimeFunction {
+    return this.profile;
   }
 
   /** The object at time t (clamped to [0, duration]). */
@@ -140,7 +178,8 @@ export class Motion {
       speed,
       acceleration,
     };
-    if (span < 0) for (let k = 0; k < dim; k++) tangent[k] = -tangent[k]!;
+    const backwards = this.track ? this.track.direction(t) < 0 : span < 0;
+    if (backwards) for (let k = 0; k < dim; k++) tangent[k] = -tangent[k]!;
     if (dim === 2) {
       sample.heading = Math.atan2(tangent[1]!, tangent[0]!);
     } else {
@@ -238,6 +277,19 @@ export class Motion {
     const initial = perpendicularPart(this.up, first) ?? perpendicularPart([1, 0, 0], first) ?? [0, 0, 1];
     this.frameNormals = rotationMinimizingNormals(points, tangents, initial, this.curve.closed, fractions);
   }
+}
+
+/**
+ * A real-unit track seen as a normalised profile over the whole path: f(x) = S(xT)/L,
+ * f'(x) = S'(xT) T/L, f''(x) = S''(xT) T²/L (for graphs; the motion itself uses the track).
+ */
+function normalisedTrack(track: LengthTimeFunction, T: number, L: number): DistanceTimeFunction {
+  const scale = L > 0 ? 1 / L : 0;
+  return {
+    distance: (x) => track.distance(x * T) * scale,
+    velocity: (x) => track.velocity(x * T) * T * scale,
+    acceleration: (x) => track.acceleration(x * T) * T * T * scale,
+  };
 }
 
 function clampLength(s: number, L: number): number {

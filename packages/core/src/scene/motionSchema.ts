@@ -4,7 +4,39 @@ import { AnimlabInputError } from "../errors.js";
 import { VelocityCurve } from "../motion/velocityCurve.js";
 import { MIN_PHASE } from "../timing/profiles.js";
 import { pathDisplaySchema, pathSchema } from "./pathSchema.js";
-import { finite, positiveSeconds, SCENE_FORMAT_VERSION, unit } from "./schemaCommon.js";
+import {
+  checkKeyTimes,
+  finite,
+  keyEase,
+  positiveSeconds,
+  SCENE_FORMAT_VERSION,
+  unit,
+} from "./schemaCommon.js";
+
+/**
+ * A timing key tied to the path: at `time` seconds the object is at control point `point` or
+ * at `distance` along the path (one of the two), and leaves towards the next key with `ease`.
+ */
+export const pathTimingKeySchema = z
+  .strictObject({
+    time: finite.min(0).describe("Seconds, from 0 to the motion's duration."),
+    point: z
+      .number()
+      .int({ message: "expected an integer" })
+      .min(0)
+      .optional()
+      .describe("Index of the control point to be at (the curve passes through it)."),
+    distance: finite
+      .min(0)
+      .optional()
+      .describe(
+        "Distance along the path to be at, in motion.distance.unit (a fraction of the length, or a length).",
+      ),
+    ease: keyEase
+      .optional()
+      .describe("Ease of the interval from this key to the next (absent: linear, constant speed)."),
+  })
+  .describe("At this time be at this control point (or distance); ease towards the next key.");
 
 export const speedProfileSchema = z.discriminatedUnion("type", [
   z.strictObject({ type: z.literal("constant") }).describe("Constant speed."),
@@ -33,8 +65,30 @@ export const speedProfileSchema = z.discriminatedUnion("type", [
         .min(2)
         .describe("Keys of the distance-time curve V(u) = (T(u), s(u)), from t = 0 to t = 1."),
       tension: unit("Cardinal tau of the distance-time spline.").default(0.5),
+      interpolation: z
+        .enum(["cardinal", "monotone"])
+        .optional()
+        .describe(
+          "cardinal (absent): the course's Cardinal spline V(u); monotone: Fritsch-Carlson, never runs backwards (tension unused).",
+        ),
     })
     .describe("The course's velocity curve: a spline through (time, distance) keys."),
+  z
+    .strictObject({ type: z.literal("ease"), ease: keyEase.describe("One of the standard eases.") })
+    .describe("A standard ease over the whole motion: s = ease(t) (CSS's keywords, linear, smooth)."),
+  z
+    .strictObject({
+      type: z.literal("path-keys"),
+      keys: z
+        .array(pathTimingKeySchema)
+        .min(1)
+        .describe(
+          "Increasing times; the object waits at the first key's place before it and at the last's after it.",
+        ),
+    })
+    .describe(
+      "Keys tied to the path: at time t be at control point i (or a distance), eased per key; motion.distance.from/to are not used.",
+    ),
 ]);
 
 export const motionSchema = z
@@ -128,7 +182,12 @@ export const motionSchema = z
         }
       }
     }
-    if (profile.type === "velocity-curve" && context.issues.length === 0) {
+    if (profile.type === "path-keys") checkPathKeys(profile.keys, motion.duration, distance.unit, context);
+    if (
+      profile.type === "velocity-curve" &&
+      profile.interpolation !== "monotone" &&
+      context.issues.length === 0
+    ) {
       // The spline through the keys must keep time increasing (VelocityCurve checks T'(u) > 0).
       try {
         new VelocityCurve(profile.keys, profile.tension);
@@ -188,6 +247,51 @@ export const motionSchema = z
     }
   });
 
+/**
+ * The rules of path timing keys that need only the motion: exactly one of point and distance,
+ * times increasing and within [0, duration], a fraction at most 1. (A point index beyond the
+ * path's points is refused by the scene, which knows the path: motionSceneSchema.)
+ */
+function checkPathKeys(
+  keys: readonly z.output<typeof pathTimingKeySchema>[],
+  duration: number,
+  unitOfDistance: "fraction" | "absolute",
+  context: z.RefinementCtx,
+): void {
+  const path = ["profile", "keys"] as const;
+  keys.forEach((key, k) => {
+    const hasPoint = key.point !== undefined;
+    const hasDistance = key.distance !== undefined;
+    if (hasPoint === hasDistance) {
+      context.addIssue({
+        code: "custom",
+        path: [...path, k],
+        message: hasPoint
+          ? "a key is at a control point (point) or at a distance (distance), not both"
+          : "a key needs a place: a control point (point) or a distance (distance)",
+        input: key,
+      });
+    }
+    if (key.time > duration) {
+      context.addIssue({
+        code: "custom",
+        path: [...path, k, "time"],
+        message: `a key must be within the motion's duration (${duration} s), got ${key.time}`,
+        input: key.time,
+      });
+    }
+    if (unitOfDistance === "fraction" && key.distance !== undefined && key.distance > 1) {
+      context.addIssue({
+        code: "custom",
+        path: [...path, k, "distance"],
+        message: `a fraction must be in [0, 1] (motion.distance.unit is "fraction"), got ${key.distance}`,
+        input: key.distance,
+      });
+    }
+  });
+  checkKeyTimes(keys, path, context);
+}
+
 export const motionDisplaySchema = pathDisplaySchema.extend({
   showArcLengthMarkers: z
     .boolean()
@@ -201,13 +305,30 @@ export const motionDisplaySchema = pathDisplaySchema.extend({
   showSamples: z.boolean().default(false),
 });
 
-export const motionSceneSchema = z.strictObject({
-  $schema: z.string().optional(),
-  version: z.literal(SCENE_FORMAT_VERSION),
-  kind: z.literal("motion"),
-  title: z.string().max(200).default("Untitled motion"),
-  description: z.string().max(4000).optional(),
-  path: pathSchema,
-  motion: motionSchema.default(motionSchema.parse({})),
-  display: motionDisplaySchema.default(motionDisplaySchema.parse({})),
-});
+export const motionSceneSchema = z
+  .strictObject({
+    $schema: z.string().optional(),
+    version: z.literal(SCENE_FORMAT_VERSION),
+    kind: z.literal("motion"),
+    title: z.string().max(200).default("Untitled motion"),
+    description: z.string().max(4000).optional(),
+    path: pathSchema,
+    motion: motionSchema.default(motionSchema.parse({})),
+    display: motionDisplaySchema.default(motionDisplaySchema.parse({})),
+  })
+  .superRefine((scene, context) => {
+    // A key's control point must be one of the path's points.
+    const { profile } = scene.motion;
+    if (profile.type !== "path-keys") return;
+    const count = scene.path.points.length;
+    profile.keys.forEach((key, k) => {
+      if (key.point !== undefined && key.point >= count) {
+        context.addIssue({
+          code: "custom",
+          path: ["motion", "profile", "keys", k, "point"],
+          message: `the path has ${count} control points (0 to ${count - 1}), got ${key.point}`,
+          input: key.point,
+        });
+      }
+    });
+  });
