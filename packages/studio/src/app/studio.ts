@@ -1,8 +1,10 @@
 import { loadExamples } from "../examples.js";
 import { t } from "../i18n/index.js";
+import { unrestorableAutosaves } from "../labs/autosaveCheck.js";
 import type { Lab } from "../labs/lab.js";
 import type { LabStartup } from "../labs/labContext.js";
-import { LAB_FACTORIES } from "../labs/registry.js";
+import { LabSet } from "../labs/labSet.js";
+import { LAB_ENTRIES } from "../labs/registry.js";
 import { LAB_KINDS, type LabKind } from "../state/editableScene.js";
 import { readOpenLab } from "../state/openLabMemory.js";
 import { studioPersistence } from "../state/persistence.js";
@@ -17,18 +19,23 @@ import { installShortcuts, ShortcutsSheet } from "../ui/shortcuts.js";
 import { errorMessage, StatusBar } from "../ui/statusBar.js";
 import { StorageWarning } from "../ui/storageWarning.js";
 import { Toolbar } from "../ui/toolbar.js";
-import { VersionsPanel } from "../ui/versionsPanel.js";
-import { PersistentCommands } from "./persistentCommands.js";
+import type { VersionsPanel } from "../ui/versionsPanel.js";
+import { LabCommands } from "./labCommands.js";
 import { installUnloadGuard } from "./unloadGuard.js";
 
 const WORKSPACE_ID = "lab-workspace";
 
 /**
  * Builds the studio into `root`: the header (lab switcher, toolbar), the open lab's panels
- * and the shared status line, and starts on the lab that was open last (or the Path lab), each
- * lab on its autosaved scene or its default example.
+ * and the shared status line, and starts on the lab that was open last (or the Path lab). Only
+ * that lab's code is fetched and built at start; each other lab is when first opened
+ * (labs/labSet.ts), each on its autosaved scene or its default example, and kept from then on.
  */
 export function startStudio(root: HTMLElement): void {
+  void openStudio(root);
+}
+
+async function openStudio(root: HTMLElement): Promise<void> {
   const status = new StatusBar();
   window.addEventListener("error", (event) =>
     status.error(t("status.unexpected", { message: event.message })),
@@ -42,13 +49,32 @@ export function startStudio(root: HTMLElement): void {
   // Tabs, versions, crashes and refused storage (issue 18): state/persistence.ts.
   const persistence = studioPersistence();
   persistence.resolveConflict = askConflict;
-  const startups: LabStartup[] = LAB_FACTORIES.map((create) => create({ status, storage, examples }));
-  const labs = startups.map((startup) => startup.lab);
+  const labSet = new LabSet(LAB_ENTRIES, { status, storage, examples });
   const initial: LabKind = (storage && readOpenLab(storage, LAB_KINDS)) || "path";
-  const commands = new PersistentCommands(persistence, labs, initial, status, storage);
-
   const titleOf = (kind: LabKind) => t(`labs.${kind}.title`);
-  const switcher = new LabSwitcher(labs, WORKSPACE_ID, (kind) => commands.switchTo(kind));
+  // Autosaves the schema refuses are reported at start, for the labs not built yet too.
+  const checked = storage
+    ? unrestorableAutosaves(
+        storage,
+        LAB_KINDS.filter((kind) => kind !== initial),
+      )
+    : [];
+  let opened: LabStartup;
+  try {
+    opened = await labSet.build(initial);
+  } catch (error) {
+    root.replaceChildren(status.element);
+    status.error(t("status.fromError", { from: titleOf(initial), message: errorMessage(error) }));
+    return;
+  }
+  const commands = new LabCommands(labSet, persistence, initial, status, storage);
+
+  const tabs = LAB_ENTRIES.map(({ kind }) => ({
+    kind,
+    title: titleOf(kind),
+    summary: t(`labs.${kind}.summary`),
+  }));
+  const switcher = new LabSwitcher(tabs, WORKSPACE_ID, (kind) => commands.switchTo(kind));
   const left = el("aside", {
     className: "side-panel left",
     attrs: { id: "panel-parameters", role: "tabpanel", "aria-label": t("panels.parameters") },
@@ -105,15 +131,28 @@ export function startStudio(root: HTMLElement): void {
   const storageWarning = new StorageWarning(() => commands.save());
   root.replaceChildren(layout, storageWarning.element);
   if (persistence.versions) {
-    const panel = new VersionsPanel(persistence.versions, (_kind, text, from) => {
-      try {
-        commands.load(JSON.parse(text), from);
-      } catch (error) {
-        status.error(t("status.restoreFailed", { from, message: errorMessage(error) }));
-      }
-    });
+    const versions = persistence.versions;
+    // The panel draws every kind of scene (core's sceneDrawing): fetched when first opened.
+    let panel: Promise<VersionsPanel> | undefined;
+    const openPanel = async () => {
+      const { VersionsPanel } = await import("../ui/versionsPanel.js");
+      return new VersionsPanel(versions, (_kind, text, from) => {
+        try {
+          commands.load(JSON.parse(text), from);
+        } catch (error) {
+          status.error(t("status.restoreFailed", { from, message: errorMessage(error) }));
+        }
+      });
+    };
     versionsButton.addEventListener("click", () => {
-      void panel.show(commands.lab.kind, titleOf(commands.lab.kind));
+      panel ??= openPanel();
+      panel.then(
+        (shown) => shown.show(commands.lab.kind, titleOf(commands.lab.kind)),
+        (error: unknown) => {
+          panel = undefined;
+          status.error(t("status.fromError", { from: t("toolbar.versions"), message: errorMessage(error) }));
+        },
+      );
     });
     persistence.versions.failed.on((error) => status.warning(error.message));
   } else versionsButton.hidden = true;
@@ -123,7 +162,7 @@ export function startStudio(root: HTMLElement): void {
   });
   persistence.followed.on((kind) => status.info(t("status.followed", { lab: titleOf(kind) })));
   // Without storage, any edit made is only in this tab.
-  installUnloadGuard(persistence, () => !storage && labs.some((lab) => lab.commands.store.canUndo));
+  installUnloadGuard(persistence, () => !storage && labSet.built.some((lab) => lab.commands.store.canUndo));
   installShortcuts(commands, sheet);
   installFileDrop(document.body, commands);
 
@@ -156,30 +195,41 @@ export function startStudio(root: HTMLElement): void {
   const scheduleRender = () => {
     if (frame === 0) frame = requestAnimationFrame(render);
   };
-  for (const lab of labs) {
+  // A lab built later whose own build refused its autosave (not the schema: reported at start)
+  // says so once it is shown.
+  const unrestored = new Map<LabKind, Error>();
+  const warnedAtStart = new Set(checked.map(({ kind }) => kind));
+  const wire = ({ lab, restored, restoreError }: LabStartup) => {
     lab.changed.on(() => {
       if (lab === commands.lab) scheduleRender();
     });
-  }
+    if (lab !== opened.lab && restored === "invalid" && !warnedAtStart.has(lab.kind))
+      unrestored.set(lab.kind, restoreError ?? new Error(""));
+  };
+  wire(opened);
+  labSet.added.on(wire);
   commands.switched.on((lab) => {
     show(lab);
     scheduleRender();
+    const error = unrestored.get(lab.kind);
+    if (!error) return;
+    unrestored.delete(lab.kind);
+    status.warning(t("status.restoreInvalid", { lab: titleOf(lab.kind), message: error.message }));
   });
 
   show(commands.lab);
   commands.lab.setActive(true);
   render();
 
-  const open = startups.find((startup) => startup.lab === commands.lab);
-  if (open?.restored === "restored") status.info(t("status.restored"));
-  for (const startup of startups) {
-    if (startup.restored !== "invalid") continue;
-    status.warning(
-      t("status.restoreInvalid", {
-        lab: titleOf(startup.lab.kind),
-        message: startup.restoreError?.message ?? "",
-      }),
-    );
+  if (opened.restored === "restored") status.info(t("status.restored"));
+  const invalid = [
+    ...(opened.restored === "invalid"
+      ? [{ kind: initial, error: opened.restoreError ?? new Error("") }]
+      : []),
+    ...checked,
+  ].sort((a, b) => LAB_KINDS.indexOf(a.kind) - LAB_KINDS.indexOf(b.kind));
+  for (const { kind, error } of invalid) {
+    status.warning(t("status.restoreInvalid", { lab: titleOf(kind), message: error.message }));
   }
   if (!storage) storageWarning.show(t("status.storageRefused"));
   if (!storage) status.warning(t("status.autosaveOff"));

@@ -1,16 +1,26 @@
-import { createFfdLab } from "./ffdLab.js";
+import type { LabKind } from "../state/editableScene.js";
 import type { LabFactory } from "./labContext.js";
-import { createMorphLab } from "./morphLab.js";
-import { createMotionLab } from "./motionLab.js";
-import { createPathLab } from "./pathLab.js";
 
 /**
- * The studio's labs, in switcher order. A new lab (Morph, FFD) is one module exporting a
- * LabFactory, its kind in state/editableScene.ts, and a line here.
+ * One lab of the studio as the shell knows it before the lab is built: its kind (the switcher's
+ * name, summary and icon come from the shell catalog, `labs.<kind>.*`) and how to fetch its code.
  */
-export const LAB_FACTORIES: readonly LabFactory[] = [
-  createPathLab,
-  createMotionLab,
-  createMorphLab,
-  createFfdLab,
+export interface LabEntry {
+  readonly kind: LabKind;
+  /** Fetches the lab's module (a chunk of its own, with its CSS) and gives its factory. */
+  readonly load: () => Promise<LabFactory>;
+}
+
+/**
+ * The studio's labs, in switcher order. Each lab's code is a dynamic import, so a first visit
+ * fetches the shell and the opened lab only (issue 17: the load budget,
+ * e2e/load-budget.spec.ts); the other labs are fetched and built when first opened
+ * (labs/labSet.ts). A new lab is one module exporting a LabFactory, its kind in
+ * state/editableScene.ts, and a line here.
+ */
+export const LAB_ENTRIES: readonly LabEntry[] = [
+  { kind: "path", load: async () => (await import("./pathLab.js")).createPathLab },
+  { kind: "motion", load: async () => (await import("./motionLab.js")).createMotionLab },
+  { kind: "morph", load: async () => (await import("./morphLab.js")).createMorphLab },
+  { kind: "ffd", load: async () => (await import("./ffdLab.js")).createFfdLab },
 ];
