@@ -7,10 +7,16 @@ import {
 } from "@animlab/core";
 import "../morph/morph.css";
 import { t } from "../i18n/index.js";
+import { DrawActions } from "../morph/drawActions.js";
+import { DrawToolbar } from "../morph/drawToolbar.js";
+import { featureSplineProblem } from "../morph/featureMarks.js";
+import { featureMarksModel, shownMorphScene } from "../morph/featureMarksModel.js";
+import { featureProblemText } from "../morph/featureMarksNotice.js";
 import { MorphActions } from "../morph/morphActions.js";
 import { type ExplainedMorphs, MorphExplainPanel } from "../morph/morphExplainPanel.js";
 import { morphSceneModel, SceneMorphCache } from "../morph/morphSceneModel.js";
 import { type CompareMethod, MORPH_METHODS, MorphSettingsPanel } from "../morph/morphSettingsPanel.js";
+import { MorphTimelineMarks } from "../morph/morphTimelineMarks.js";
 import { MorphCompareView, MorphView } from "../morph/morphView.js";
 import { isSvgFile } from "../morph/svgShapeImport.js";
 import { Timeline } from "../motion/timeline.js";
@@ -77,7 +83,9 @@ function minimalMorphScene(): MorphScene {
 export function createMorphLab(context: LabContext): LabStartup {
   const { status } = context;
   const cache = new SceneMorphCache();
-  const model = morphSceneModel(cache);
+  // A feature-spline scene whose feature points are still being marked is accepted and shown as
+  // its keyframes with a message (featureMarksModel.ts), never morphed by another method silently.
+  const model = featureMarksModel(morphSceneModel(cache));
   const { store, restored } = createLabStore(model, context, minimalMorphScene);
   const interaction = new InteractionState();
   const clock = new PlaybackClock();
@@ -93,7 +101,9 @@ export function createMorphLab(context: LabContext): LabStartup {
   const actions = new MorphActions(store, interaction, status, () =>
     morphSceneDrawing(store.scene, { view: store.view, built: cache.get(store.scene) }),
   );
+  const draw = new DrawActions(actions, () => range(store.scene).t0 + clock.time);
   const changed = new Emitter<void>();
+  draw.changed.on(() => changed.emit());
   store.changed.on(() => changed.emit());
   interaction.changed.on(() => changed.emit());
   actions.keyChanged.on(() => changed.emit());
@@ -128,7 +138,26 @@ export function createMorphLab(context: LabContext): LabStartup {
     compare = method;
     changed.emit();
   });
-  const view = new MorphView(actions, () => changed.emit());
+  const view = new MorphView(actions, draw, () => changed.emit());
+  const toolbar = new DrawToolbar(draw);
+  const marks = new MorphTimelineMarks({
+    retimeKeyframe: (key, time) => draw.retimeKeyframe(key, time),
+    endRetime: () => draw.endRetime(),
+    pickKeyframe: (key) => {
+      actions.setActiveKey(key);
+      clock.seek(store.scene.keyframes[key]!.time - range(store.scene).t0);
+    },
+  });
+  /** Why the feature-spline method cannot morph the keyframes yet, and what to do (hidden otherwise). */
+  const featureNotice = el("p", {
+    className: "morph-feature-notice",
+    testId: "morph-feature-notice",
+    attrs: { role: "status" },
+  });
+  const explainNotice = el("p", {
+    className: "morph-feature-notice",
+    testId: "morph-explain-feature-notice",
+  });
   const compareView = new MorphCompareView();
   const compareTitle = el("div", { className: "morph-pane-title", testId: "morph-compare-title" });
   const mainTitle = el("div", { className: "morph-pane-title", testId: "morph-main-title" });
@@ -143,6 +172,8 @@ export function createMorphLab(context: LabContext): LabStartup {
   const paneList = el("div", { className: "morph-pane-list" }, [mainPane, comparePane]);
   const panes = el("div", { className: "view-host morph-panes", testId: "view-host" }, [paneList]);
   const timeline = new Timeline(clock, () => store.scene.morph.fps);
+  const scrubber = timeline.element.querySelector<HTMLElement>('[data-testid="scrubber"]');
+  if (scrubber) marks.attach(scrubber);
   const explain = new MorphExplainPanel();
   const labelOf = (method: string) => MORPH_METHODS.find((m) => m.value === method)?.label ?? method;
 
@@ -157,9 +188,10 @@ export function createMorphLab(context: LabContext): LabStartup {
       // Only the method differs from a scene core accepted: the schema holds for it too, and
       // core's build says whether the method can morph these keyframes.
       const other: MorphScene = { ...scene, morph: { ...scene.morph, method } };
+      const problem = featureSplineProblem(other);
       let result: { scene: MorphScene; morph: Morph } | { error: string };
       try {
-        result = { scene: other, morph: cache.get(other) };
+        result = problem ? { error: featureProblemText(problem) } : { scene: other, morph: cache.get(other) };
       } catch (error) {
         result = { error: errorMessage(error) };
       }
@@ -172,15 +204,35 @@ export function createMorphLab(context: LabContext): LabStartup {
   const render = () => {
     const scene = store.scene;
     syncDuration();
-    const built = cache.get(scene);
+    // A feature-spline scene without usable feature points is drawn as its keyframes alone.
+    const problem = featureSplineProblem(scene);
+    const drawn = shownMorphScene(scene);
+    const built = cache.get(drawn);
     const key = actions.activeKey;
     interaction.clampTo(scene.keyframes[key]!.shape.points.length, scene.keyframes[key]!.shape.points.length);
     const time = range(scene).t0 + clock.time;
-    const options = { view: store.view, ...(atTime ? { time } : {}) };
-    view.render(morphSceneDrawing(scene, { ...options, built }));
+    const options = { view: store.view, ...(atTime && !problem ? { time } : {}) };
+    view.render(morphSceneDrawing(drawn, { ...options, built }));
     const shown = atTime ? t("morph:shownAt", { time: formatFixed(time, 3) }) : t("morph:onionSkin");
-    mainTitle.textContent = t("morph:paneTitle", { method: labelOf(scene.morph.method), shown });
+    const draft = draw.draft;
+    mainTitle.textContent =
+      draft?.kind === "scene"
+        ? t("morphDraw:titles.newScene", { key: draft.shapes.length + 1 })
+        : problem
+          ? t("morphDraw:titles.noFeatures", { method: labelOf(scene.morph.method) })
+          : t("morph:paneTitle", { method: labelOf(scene.morph.method), shown });
     mainTitle.dataset.method = scene.morph.method;
+    const problemText = problem ? featureProblemText(problem) : "";
+    featureNotice.hidden = !problem;
+    featureNotice.textContent = problemText;
+    explainNotice.hidden = !problem;
+    explainNotice.textContent = problemText;
+    explain.element.hidden = problem !== null;
+    toolbar.update(scene);
+    marks.update(
+      scene.keyframes.map((k) => k.time),
+      key,
+    );
     comparePane.hidden = compare === "none";
     panes.dataset.panes = compare === "none" ? "1" : "2";
     let explained: ExplainedMorphs["compare"] = null;
@@ -215,7 +267,7 @@ export function createMorphLab(context: LabContext): LabStartup {
       settings.compare.setValue(compare);
       // While a large outline is dragged, the vertex-path figure waits for the release.
       const stale = view.dragging && built.pointCount > LIVE_FIGURE_POINTS;
-      explain.update({ scene, morph: built, compare: explained }, time, { stalePaths: stale });
+      if (!problem) explain.update({ scene, morph: built, compare: explained }, time, { stalePaths: stale });
     });
   };
 
@@ -223,6 +275,8 @@ export function createMorphLab(context: LabContext): LabStartup {
   // to the page's drop handler, which opens scenes).
   const stage = el("div", { className: "morph-stage", testId: "morph-stage" }, [
     panes,
+    featureNotice,
+    toolbar.element,
     timeline.element,
     el("div", { className: "morph-at-time-field" }, [atTimeBox.element, atTimeNote]),
   ]);
@@ -248,7 +302,7 @@ export function createMorphLab(context: LabContext): LabStartup {
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),
         stage,
-        explain: el("div", { className: "lab-explain" }, [explain.element]),
+        explain: el("div", { className: "lab-explain" }, [explainNotice, explain.element]),
       },
       commands: actions,
       store,

@@ -41,6 +41,8 @@ export class MorphActions extends SceneActions<MorphScene> {
   } | null = null;
   /** Fires when the edited keyframe changes. */
   readonly keyChanged = new Emitter<void>();
+  /** Fires when a scene is loaded (an example, a file): the lab's drawing tools drop what they had. */
+  readonly sceneLoaded = new Emitter<void>();
 
   constructor(
     store: SceneStore<MorphScene>,
@@ -137,6 +139,7 @@ export class MorphActions extends SceneActions<MorphScene> {
     this.key = 0;
     this.lastImport = null;
     if (this.hint) this.hint.pending = null;
+    this.sceneLoaded.emit();
     this.keyChanged.emit();
   }
 

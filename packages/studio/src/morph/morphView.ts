@@ -5,6 +5,8 @@ import { pointDragEnded, pointDragStarted } from "../view2d/dragActivity.js";
 import { editorSvg, grabRadius, PointDragGesture, pointWithinGrab } from "../view2d/pointDrag.js";
 import { clientToDrawing } from "../view2d/pointerMapping.js";
 import { TouchPinch } from "../view2d/touchPinch.js";
+import type { DrawActions } from "./drawActions.js";
+import { featureMarkShapes, penShapes } from "./drawOverlay.js";
 import type { MorphActions } from "./morphActions.js";
 import { hintLetter } from "./morphEdits.js";
 
@@ -12,6 +14,8 @@ type Point = [number, number];
 
 /** A click within this many grab radii of an open outline's edge inserts into that edge. */
 const EDGE_INSERT_FACTOR = 1.5;
+/** A freehand stroke drops the points within this many screen pixels of its simplified line. */
+const FREEHAND_TOLERANCE_PX = 0.5;
 
 /**
  * The Morph lab's editing view: core's morph drawing as live SVG, with the edited keyframe's
@@ -21,6 +25,12 @@ const EDGE_INSERT_FACTOR = 1.5;
  * else it is appended). The view transform is held still while editing; on a touch screen one
  * finger drags a point and two fingers pinch to zoom and pan the view (core's pinchView, a
  * change of the view transform, not of the scene).
+ *
+ * With the drawing tools (drawActions.ts) a press does something else: the pen places a point
+ * (a click on the first point, or Enter, closes the outline; Backspace takes the last point back;
+ * Escape drops them), freehand draws while the pointer is down (simplified when it is lifted),
+ * and the feature tool marks or unmarks the point clicked. A new scene's canvas is blank until
+ * its keyframes are drawn.
  */
 export class MorphView {
   readonly element: SVGSVGElement;
@@ -28,10 +38,15 @@ export class MorphView {
   private readonly gesture: PointDragGesture;
   /** The fingers on the view: two pinch to zoom and pan it (as in the Path and Motion labs). */
   private readonly pinch = new TouchPinch();
+  /** The drawing last given to render (the overlays are redrawn over it as the pointer moves). */
+  private drawing: Drawing | null = null;
+  /** Where the pointer is over the view (drawing coordinates), for the pen's rubber band. */
+  private cursor: [number, number] | null = null;
 
   /** `onDragEnd`: a drag of a point ended (the lab redraws what it left stale during the drag). */
   constructor(
     private readonly actions: MorphActions,
+    private readonly draw: DrawActions,
     private readonly onDragEnd: () => void = () => {},
   ) {
     const svg = editorSvg(
@@ -66,21 +81,27 @@ export class MorphView {
       if (!at) return;
       const pinched = this.pinch.move(event, at);
       if (pinched) this.actions.store.setView(pinched);
-      else this.gesture.move(event, at);
+      else if (this.draw.tool === "pen") {
+        this.cursor = at;
+        if (this.draw.pen.length > 0) this.paint();
+      } else if (this.draw.tool === "freehand") {
+        if (this.draw.stroke) this.draw.extendStroke(this.round(toScene(this.view, at[0], at[1])));
+      } else this.gesture.move(event, at);
+    });
+    svg.addEventListener("pointerleave", () => {
+      this.cursor = null;
+      if (this.draw.pen.length > 0) this.paint();
     });
     svg.addEventListener("pointerup", (event) => {
       this.pinch.ended(event);
-      this.gesture.up(event);
+      if (this.draw.tool === "freehand" && this.draw.stroke)
+        this.draw.endStroke((FREEHAND_TOLERANCE_PX * grabRadius(this.element, 1)) / this.view.scale);
+      else this.gesture.up(event);
     });
-    svg.addEventListener("keydown", (event) => {
-      if (event.key === "Escape" && this.actions.hintMode) {
-        this.actions.cancelHint();
-        event.preventDefault();
-        event.stopPropagation();
-      }
-    });
+    svg.addEventListener("keydown", (event) => this.onKey(event));
     svg.addEventListener("pointercancel", (event) => {
       this.pinch.ended(event);
+      if (this.draw.stroke) this.draw.cancel();
       this.gesture.cancel(event);
     });
   }
@@ -90,7 +111,9 @@ export class MorphView {
     return this.gesture.dragging;
   }
 
+  /** The edited keyframe's points (none while a new scene's canvas is blank). */
   private get points(): readonly Point[] {
+    if (this.draw.draft?.kind === "scene") return [];
     const { scene } = this.actions.store;
     return scene.keyframes[this.actions.activeKey]!.shape.points as Point[];
   }
@@ -121,7 +144,22 @@ export class MorphView {
    * markers (circle.highlight, text.label) on both keyframes of the pair.
    */
   render(drawing: Drawing): void {
+    this.drawing = drawing;
+    this.paint();
+  }
+
+  /**
+   * The last drawing with the overlays on top: feature marks, hint markers, the edited
+   * keyframe's handles, and the pen's or freehand's outline in progress. A new scene's canvas
+   * shows only the outlines drawn for it so far.
+   */
+  private paint(): void {
+    const given = this.drawing;
+    if (!given) return;
     const { scene } = this.actions.store;
+    const draft = this.draw.draft;
+    const blank = draft?.kind === "scene";
+    const drawing: Drawing = blank ? { ...given, background: "#ffffff", shapes: [] } : given;
     const key = this.actions.activeKey;
     const selected = this.actions.interaction.selected;
     const handle = (
@@ -155,41 +193,89 @@ export class MorphView {
         ]
       : this.points.map((p, i) => handle(p, i, "control-point", this.colorOf(key), i === selected));
     const markers: Shape[] = [];
-    scene.morph.correspondence.hints.forEach(([i, j], h) => {
-      for (const [k, index] of [
-        [a, i],
-        [b, j],
-      ] as const) {
-        const p = pointsOf(k)[index];
-        if (!p) continue;
-        const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
+    if (!blank) {
+      scene.keyframes.forEach((k, index) => {
         markers.push(
-          {
-            type: "circle",
-            role: "highlight",
-            cx,
-            cy,
-            r: 8,
-            fill: "none",
-            stroke: HIGHLIGHT_COLOR,
-            strokeWidth: 2,
-            index: h,
-          },
-          {
-            type: "text",
-            role: "label",
-            x: cx + 9,
-            y: cy - 9,
-            text: hintLetter(h),
-            size: 14,
-            fill: "#c85a00",
-          },
+          ...featureMarkShapes(k.shape.points as Point[], k.shape.features ?? [], this.view, {
+            key: index,
+            edited: index === key,
+          }),
         );
-      }
+      });
+    }
+    const pen = penShapes(this.draw, this.view, {
+      cursor: this.cursor,
+      closing: this.closesPen(),
+      drafts: draft?.kind === "scene" ? draft.shapes : [],
+      colors: [scene.display.startColor, scene.display.endColor],
     });
-    this.renderer.render({ ...drawing, shapes: [...drawing.shapes, ...markers, ...handles] });
+    if (!blank)
+      scene.morph.correspondence.hints.forEach(([i, j], h) => {
+        for (const [k, index] of [
+          [a, i],
+          [b, j],
+        ] as const) {
+          const p = pointsOf(k)[index];
+          if (!p) continue;
+          const [cx, cy] = toView(this.view, p[0], p[1]) as [number, number];
+          markers.push(
+            {
+              type: "circle",
+              role: "highlight",
+              cx,
+              cy,
+              r: 8,
+              fill: "none",
+              stroke: HIGHLIGHT_COLOR,
+              strokeWidth: 2,
+              index: h,
+            },
+            {
+              type: "text",
+              role: "label",
+              x: cx + 9,
+              y: cy - 9,
+              text: hintLetter(h),
+              size: 14,
+              fill: "#c85a00",
+            },
+          );
+        }
+      });
+    this.renderer.render({ ...drawing, shapes: [...drawing.shapes, ...markers, ...handles, ...pen] });
     this.element.dataset.keyframe = String(key);
     this.element.dataset.mode = this.actions.hintMode ? "hint" : "edit";
+    this.element.dataset.tool = this.draw.tool;
+    this.element.dataset.draft = draft?.kind ?? "none";
+  }
+
+  /** The pen's outline can be closed, and the pointer is on its first point: a click there closes it. */
+  private closesPen(): boolean {
+    const first = this.draw.pen[0];
+    if (!first || !this.cursor || this.draw.pen.length < this.draw.minimumPoints) return false;
+    const [x, y] = toView(this.view, first[0], first[1]);
+    return Math.hypot(x! - this.cursor[0], y! - this.cursor[1]) <= grabRadius(this.element);
+  }
+
+  /** The drawing tools' keys: Enter closes the pen's outline, Backspace takes its last point back, Escape cancels. */
+  private onKey(event: KeyboardEvent): void {
+    let handled = false;
+    if (event.key === "Escape") {
+      if (this.draw.tool !== "edit" || this.draw.draft) handled = this.draw.cancel();
+      if (!handled && this.actions.hintMode) {
+        this.actions.cancelHint();
+        handled = true;
+      }
+    } else if (event.key === "Enter" && this.draw.tool === "pen") {
+      this.draw.closePen();
+      handled = true;
+    } else if (event.key === "Backspace" && this.draw.tool === "pen") {
+      handled = this.draw.removeLastPenPoint();
+    }
+    if (handled) {
+      event.preventDefault();
+      event.stopPropagation();
+    }
   }
 
   /** In hint mode: the nearest point of the hint pair's keyframes within grab distance. */
@@ -234,6 +320,26 @@ export class MorphView {
       const target = this.hintTargetAt(at[0], at[1]);
       if (target) this.actions.pickHintPoint(target[0], target[1]);
       event.preventDefault();
+      return;
+    }
+    const tool = this.draw.tool;
+    if (tool === "pen") {
+      event.preventDefault();
+      this.cursor = at;
+      if (this.closesPen()) this.draw.closePen();
+      else this.draw.placePenPoint(this.round(toScene(this.view, at[0], at[1])));
+      return;
+    }
+    if (tool === "freehand") {
+      event.preventDefault();
+      this.element.setPointerCapture?.(event.pointerId);
+      this.draw.beginStroke(this.round(toScene(this.view, at[0], at[1])));
+      return;
+    }
+    if (tool === "features") {
+      event.preventDefault();
+      const index = pointWithinGrab(this.element, this.points.length, (i) => this.centreOf(i), at[0], at[1]);
+      if (index !== null) this.draw.toggleFeature(index);
       return;
     }
     this.gesture.down(event, at);

@@ -1,0 +1,22 @@
+import { t } from "../i18n/index.js";
+import type { FeatureSplineProblem } from "./featureMarks.js";
+
+/**
+ * What the Morph lab says when the feature-spline method cannot use the keyframes' feature
+ * points (featureSplineProblem): what is wrong and what to do (mark them with the Feature points
+ * tool, the same number on every keyframe).
+ */
+export function featureProblemText(problem: FeatureSplineProblem): string {
+  switch (problem.kind) {
+    case "none":
+      return t("morphDraw:features.none", { minimum: problem.minimum });
+    case "few":
+      return t("morphDraw:features.few", { keys: problem.keys.join(", "), minimum: problem.minimum });
+    case "mismatch":
+      return t("morphDraw:features.mismatch", {
+        counts: problem.counts
+          .map((c, k) => t("morphDraw:features.count", { key: k + 1, count: c }))
+          .join(", "),
+      });
+  }
+}
