@@ -7,6 +7,7 @@ import { formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import type { MorphActions } from "./morphActions.js";
 import { hintLetter, withDisplay, withMorph } from "./morphEdits.js";
+import { MorphStylePanel } from "./morphStylePanel.js";
 
 export const MORPH_METHODS: readonly { value: MorphMethodName; label: string }[] = [
   { value: "linear", label: t("morph:methods.linear") },
@@ -38,6 +39,8 @@ export class MorphSettingsPanel {
   private readonly placeHint: HTMLButtonElement;
   private readonly importChoice: SelectField<string>;
   private readonly hintList: HTMLElement;
+  /** The edited keyframe's pen and brush. */
+  private readonly style: MorphStylePanel;
 
   constructor(
     private readonly actions: MorphActions,
@@ -171,6 +174,7 @@ export class MorphSettingsPanel {
       options: [{ value: "none", label: t("morph:settings.compareNone") }, ...MORPH_METHODS],
       onChange: onCompare,
     });
+    this.style = new MorphStylePanel(actions);
     this.element = el("div", { className: "parameter-panel morph-settings", testId: "morph-settings" }, [
       el("h2", { text: t("morph:settings.heading") }),
       panelSection({ id: "morph.keyframes", title: t("morph:settings.sections.keyframes") }, [
@@ -182,6 +186,7 @@ export class MorphSettingsPanel {
         el("div", { className: "morph-button-row" }, [importButton, svgInput]),
         this.importChoice.element,
       ]),
+      this.style.element,
       panelSection({ id: "morph.method", title: t("morph:settings.sections.method") }, [
         this.method.element,
         this.inbetweens.element,
@@ -240,6 +245,7 @@ export class MorphSettingsPanel {
       })),
     );
     this.keyframe.setValue(String(key));
+    this.style.update(scene);
     const { morph, display } = scene;
     this.method.setValue(morph.method);
     this.inbetweens.setValue(morph.steps);
