@@ -1,6 +1,7 @@
 import type { Page } from "@playwright/test";
 import { enCatalogs, zhCatalogs } from "../src/i18n/catalogs.js";
 import { circleCentre, dragInDrawing, expect, test } from "./fixtures.js";
+import { openStudio, setTau, storedTau, tauOf } from "./persistenceHelpers.js";
 
 // The studio in 简体中文 (issue 13 §1). A zh-CN browser (navigator.languages) gets the Chinese
 // catalogs; every check here reads the catalogs themselves, never a copy of their text.
@@ -25,10 +26,15 @@ function message(catalogs: typeof enCatalogs | typeof zhCatalogs, id: string): s
 }
 
 /** The namespaces whose text the Path, Motion and Morph labs show. */
-const SHOWN: Namespace[] = ["shell", "path", "motion", "morph", "explain"];
+const SHOWN: Namespace[] = ["shell", "path", "motion", "morph", "explain", "studio"];
 
-/** Every Chinese message, to recognise text that both languages share (names, formulas). */
-const ZH_TEXT = SHOWN.flatMap((ns) => flatten(zhCatalogs[ns] as Tree).map(([, m]) => m)).join("\n");
+/**
+ * Every Chinese message (of every namespace), to recognise text that both languages share (names,
+ * formulas, a key such as "Escape" named in a Chinese sentence).
+ */
+const ZH_TEXT = (Object.keys(zhCatalogs) as Namespace[])
+  .flatMap((ns) => flatten(zhCatalogs[ns] as Tree).map(([, m]) => m))
+  .join("\n");
 
 /**
  * The English pieces to look for: each catalogued message cut at its {{variables}}, keeping the
@@ -51,12 +57,10 @@ const ENGLISH = [
 
 /**
  * Elements whose words are not in the catalogs yet: they belong to folders another engineer is
- * changing now (view2d/, the 2D view; morph/morphView.ts), listed in test/i18nCatalog.test.ts as
- * not yet converted. This list may only shrink.
+ * changing now (morph/morphView.ts), listed in test/i18nHardcoded.test.ts as converted by other
+ * helpers this session. This list may only shrink.
  */
 const NOT_YET_CONVERTED = [
-  '[data-testid="path-view"]', // view2d/pathView2d.ts: the view's aria-label
-  '[data-testid="view-delete-point"]', // view2d/selectedPointButton.ts
   '[data-testid="morph-view"]', // morph/morphView.ts: the view's aria-label
 ];
 
@@ -216,4 +220,129 @@ test("plurals follow the language: the point summary is the catalog's Chinese pl
   await expect(grainNote).toContainText(
     message(zhCatalogs, "path:parameters.grainNote").split("{{samples}}")[1]!,
   );
+});
+
+/** The catalogued English found in `text`, as "ns:key: piece" (none is expected). */
+function englishIn(text: string): string[] {
+  return ENGLISH.filter(({ piece }) => text.includes(piece)).map(({ id, piece }) => `${id}: ${piece}`);
+}
+
+/**
+ * The user-visible text of one part of the page (its text, titles and accessible names), but for
+ * the Examples menu (the example scenes' titles are content, not the studio's words) and the
+ * elements not yet converted.
+ */
+async function textOf(page: Page, testId: string): Promise<string> {
+  return page.getByTestId(testId).evaluate((root, skipped) => {
+    const selector = ['[data-testid="examples"]', ...skipped].join(", ");
+    const parts: string[] = [];
+    const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
+    for (let node = walker.nextNode(); node; node = walker.nextNode())
+      if (!node.parentElement?.closest(selector)) parts.push(node.textContent ?? "");
+    for (const element of [root, ...root.querySelectorAll("*")]) {
+      if (element.closest(selector)) continue;
+      for (const name of ["title", "aria-label", "placeholder", "alt", "aria-valuetext"]) {
+        const value = element.getAttribute(name);
+        if (value) parts.push(value);
+      }
+    }
+    return parts.join("\n");
+  }, NOT_YET_CONVERTED);
+}
+
+test("the views, the toolbar, the status bar and Versions… speak Chinese in the Path, Motion and Morph labs", async ({
+  studio: page,
+}) => {
+  test.setTimeout(90_000);
+  // The Path lab's 2D view: its accessible name, and the selected point's Delete button.
+  await expect(page.getByTestId("path-view")).toHaveAttribute(
+    "aria-label",
+    message(zhCatalogs, "studio:view2d.ariaLabel"),
+  );
+  await page.locator('circle.control-point[data-index="3"]').click();
+  const deletePoint = page.getByTestId("view-delete-point");
+  await expect(deletePoint).toHaveText(
+    message(zhCatalogs, "studio:view2d.deletePoint").replace("{{index}}", "3"),
+  );
+  await expect(deletePoint).toHaveAttribute(
+    "title",
+    message(zhCatalogs, "studio:view2d.deletePointTitle").replace("{{index}}", "3"),
+  );
+  for (const lab of ["path", "motion", "morph"] as const) {
+    await openLab(page, lab);
+    for (const part of ["toolbar", "view-host", "status"]) {
+      const text = await textOf(page, part);
+      expect(englishIn(text), `${lab}: ${part}`).toEqual([]);
+      expect(text, `${lab}: ${part} has Chinese`).toMatch(/[\u4e00-\u9fff]/);
+    }
+    await expect(page.getByTestId("status-hint")).toHaveText(message(zhCatalogs, `${lab}:hint`));
+    // Versions…: the panel names the lab in Chinese; its summary is the catalog's plural.
+    await page.getByTestId("versions-button").click();
+    const panel = page.getByTestId("versions");
+    await expect(panel).toBeVisible();
+    const labTitle = message(zhCatalogs, `shell:labs.${lab}.title`);
+    await expect(panel).toContainText(
+      message(zhCatalogs, "shell:versions.titleOf").replace("{{lab}}", labTitle),
+    );
+    const panelText = await textOf(page, "versions");
+    expect(englishIn(panelText), `${lab}: versions`).toEqual([]);
+    await page.getByTestId("versions-close").click();
+    await expect(panel).toBeHidden();
+  }
+  // The 3D path view: its accessible name, legend and hint.
+  await openLab(page, "path");
+  await page.getByTestId("examples").selectOption("path-closed-3d");
+  await expect(page.getByTestId("path-canvas-3d")).toBeVisible();
+  await expect(page.getByTestId("path-canvas-3d")).toHaveAttribute(
+    "aria-label",
+    message(zhCatalogs, "studio:view3d.ariaLabel"),
+  );
+  await expect(page.getByTestId("legend-3d")).toHaveAttribute(
+    "aria-label",
+    message(zhCatalogs, "studio:view3d.legend"),
+  );
+  await expect(page.getByTestId("path-view-3d").locator(".overlay-hint")).toHaveText(
+    message(zhCatalogs, "studio:view3d.hint"),
+  );
+  expect(englishIn(await textOf(page, "view-host")), "3D view").toEqual([]);
+});
+
+test("the tab-conflict dialog and the copy it keeps are in Chinese", async ({ browser }) => {
+  test.setTimeout(120_000);
+  const context = await browser.newContext({ locale: "zh-CN" });
+  await context.clock.install();
+  const a = await openStudio(context);
+  const b = await openStudio(context);
+  await setTau(a, 0.3);
+  await expect.poll(() => tauOf(b)).toBe(0.3);
+  await context.clock.pauseAt((await a.evaluate(() => Date.now())) + 1000);
+  // An edit in progress in each tab; B completes its own (saved at once) while A's is unsaved.
+  await b.getByTestId("tau-number").fill("0.5");
+  await a.getByTestId("tau-number").fill("0.7");
+  await b.getByTestId("tau-number").blur();
+  await context.clock.resume();
+  const dialogs = async () =>
+    (await a.getByTestId("conflict-dialog").count()) + 2 * (await b.getByTestId("conflict-dialog").count());
+  await expect.poll(dialogs, { timeout: 20_000 }).not.toBe(0);
+  const mine = (await dialogs()) === 1 ? a : b;
+  const dialog = mine.getByTestId("conflict-dialog");
+  const labTitle = message(zhCatalogs, "shell:labs.path.title");
+  await expect(dialog).toContainText(
+    message(zhCatalogs, "shell:conflict.title").replaceAll("{{lab}}", labTitle),
+  );
+  await expect(mine.getByTestId("conflict-both")).toHaveText(message(zhCatalogs, "shell:conflict.both"));
+  await expect(mine.getByTestId("conflict-mine")).toHaveText(message(zhCatalogs, "shell:conflict.mine"));
+  await expect(mine.getByTestId("conflict-theirs")).toHaveText(message(zhCatalogs, "shell:conflict.theirs"));
+  expect(englishIn(await textOf(mine, "conflict-dialog")), "conflict dialog").toEqual([]);
+  await mine.getByTestId("conflict-both").click();
+  await expect(dialog).toHaveCount(0);
+  await expect.poll(() => storedTau(mine)).not.toBeNull();
+  // The copy Keep both kept is named in Chinese in Versions….
+  await mine.getByTestId("versions-button").click();
+  const copy = mine
+    .getByTestId("version-row")
+    .filter({ hasText: message(zhCatalogs, "studio:versionLabels.yourCopy") });
+  await expect(copy).toHaveCount(1);
+  expect(englishIn(await textOf(mine, "versions")), "versions after Keep both").toEqual([]);
+  await context.close();
 });

@@ -53,6 +53,7 @@ export const PROPERTY_SINKS = new Set([
   "question",
   "legend",
   "unit",
+  "name",
 ]);
 
 /** DOM properties whose assigned value is shown. */
@@ -106,17 +107,7 @@ export const CALL_SINKS = new Map<string, number>([
 export const ERROR_CONSTRUCTORS = new Set(["Error", "RangeError", "TypeError", "SyntaxError"]);
 
 /** Property names whose value is never text (classes, ids, selectors, keys). */
-const NOT_TEXT_PROPERTIES = new Set([
-  "className",
-  "class",
-  "testId",
-  "id",
-  "key",
-  "kind",
-  "type",
-  "role",
-  "name",
-]);
+const NOT_TEXT_PROPERTIES = new Set(["className", "class", "testId", "id", "key", "kind", "type", "role"]);
 
 /** Calls whose arguments are never text for the page. */
 const NOT_TEXT_CALLS = new Set([

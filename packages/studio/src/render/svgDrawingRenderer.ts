@@ -7,6 +7,7 @@ import {
   shapeSvgSpec,
   svgNumber,
 } from "@animlab/core";
+import { coreText } from "./coreTexts.js";
 import { DenseCanvasLayer, type DenseShape } from "./denseCanvasLayer.js";
 import { ScreenColours } from "./screenColours.js";
 
@@ -209,8 +210,8 @@ export class SvgDrawingRenderer {
 function writeShape(entry: Rendered, shape: Shape): void {
   const spec = shapeSvgSpec(shape);
   syncAttributes(entry.element, spec.attributes);
-  if (spec.text !== undefined && entry.element.textContent !== spec.text)
-    entry.element.textContent = spec.text;
+  const text = spec.text === undefined ? undefined : coreText(spec.text);
+  if (text !== undefined && entry.element.textContent !== text) entry.element.textContent = text;
   entry.shape = shape;
   entry.vertices = shape.type === "polyline" ? vertexTexts(shape.points) : undefined;
 }

@@ -100,7 +100,11 @@ export class Toolbar {
     });
     this.element = el(
       "header",
-      { className: "toolbar", attrs: { role: "toolbar", "aria-label": t("toolbar.ariaLabel") } },
+      {
+        className: "toolbar",
+        testId: "toolbar",
+        attrs: { role: "toolbar", "aria-label": t("toolbar.ariaLabel") },
+      },
       [
         el("div", { className: "brand" }, [el("strong", { text: t("brand") })]),
         labSwitcher,

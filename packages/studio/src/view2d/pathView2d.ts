@@ -263,7 +263,7 @@ export class PathView2d<S extends EditableScene> {
     curve.derivativeAt(segment, u, derivative);
     const speed = Math.hypot(...derivative.subarray(0, curve.dim));
     const rows: TooltipRow[] = [
-      { name: "segment i", value: String(segment), testId: "hover-tooltip-segment" },
+      { name: t("studio:view2d.tooltipSegment"), value: String(segment), testId: "hover-tooltip-segment" },
       { name: "u", value: formatFixed(u, 3), testId: "hover-tooltip-u", exact: String(u) },
       {
         name: "P(u)",

@@ -11,6 +11,7 @@ export const studio = {
     ariaLabel: `Path view. Click or tap to add a ${controlPoint.en}, Shift+click to insert one into the nearest segment, drag a point to move it, pinch with two fingers to zoom and pan, arrow keys nudge the selected point.`,
     deletePoint: "Delete P{{index}}",
     deletePointTitle: `Delete the selected ${controlPoint.en} P{{index}} (Delete / Backspace)`,
+    tooltipSegment: "segment i",
   },
   view3d: {
     ariaLabel: `3D path view: drag to orbit, scroll to zoom, click a ${controlPoint.en} to move it`,
@@ -36,5 +37,10 @@ export const studio = {
     mineWhenTheySaved: "This tab's changes when another tab saved",
     theirsKept: "The other tab's version (you kept yours)",
     yourCopy: "Your copy (you kept both)",
+  },
+  /** The English texts core's drawings write (motionSceneDrawing's legend), shown translated (render/coreTexts.ts). */
+  coreTexts: {
+    uniformMarkers: "equal steps of u (naive)",
+    arcLengthMarkers: `the object at equal time steps (${courseTerms.arcLength.en})`,
   },
 };

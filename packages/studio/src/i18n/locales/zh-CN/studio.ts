@@ -10,6 +10,7 @@ export const studio: Messages<typeof en> = {
     ariaLabel: `路径视图。单击或轻触添加${controlPoint.zh}，Shift+单击在最近的线段中插入一个，拖动点可移动它，双指捏合可缩放和平移，方向键微移选中的点。`,
     deletePoint: "删除 P{{index}}",
     deletePointTitle: `删除选中的${controlPoint.zh} P{{index}}（Delete / Backspace）`,
+    tooltipSegment: "曲线段 i",
   },
   view3d: {
     ariaLabel: `三维路径视图：拖动旋转视角，滚轮缩放，单击${controlPoint.zh}后可移动它`,
@@ -35,5 +36,9 @@ export const studio: Messages<typeof en> = {
     mineWhenTheySaved: "另一个标签页保存时此标签页的修改",
     theirsKept: "另一个标签页的版本（你保留了自己的）",
     yourCopy: "你的副本（两者都保留）",
+  },
+  coreTexts: {
+    uniformMarkers: "u 等间隔（朴素做法）",
+    arcLengthMarkers: `等时间间隔处的物体（${courseTerms.arcLength.zh}）`,
   },
 };

@@ -1,0 +1,21 @@
+/**
+ * Core's drawings write a few texts in English (motionSceneDrawing's legend: core has no
+ * language), and its drawing functions take no option for them. The studio shows them in its
+ * language: each English text is looked up in the `studio:coreTexts` catalog (by its English
+ * message) and replaced by the message in the language shown; any other text (point labels such
+ * as "P3", numbers) is shown as it is.
+ */
+import { t } from "../i18n/index.js";
+import { studio as english } from "../i18n/locales/en/studio.js";
+
+type CoreTextKey = keyof typeof english.coreTexts;
+
+const KEY_OF_ENGLISH = new Map<string, CoreTextKey>(
+  (Object.entries(english.coreTexts) as [CoreTextKey, string][]).map(([key, text]) => [text, key]),
+);
+
+/** `text` in the studio's language when it is one of core's English drawing texts, else `text`. */
+export function coreText(text: string): string {
+  const key = KEY_OF_ENGLISH.get(text);
+  return key === undefined ? text : t(`studio:coreTexts.${key}`);
+}
