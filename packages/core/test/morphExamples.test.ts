@@ -125,7 +125,7 @@ describe("the segment test", () => {
 });
 
 describe("examples/morph-*.json", () => {
-  it("has the lab's twelve example scenes", () => {
+  it("has the lab's thirteen example scenes", () => {
     expect(files).toEqual(
       [
         "morph-apple-jar.json",
@@ -133,6 +133,7 @@ describe("examples/morph-*.json", () => {
         "morph-car.json",
         "morph-convex-concave.json",
         "morph-elephant.json",
+        "morph-hand.json",
         "morph-horse.json",
         "morph-house-star.json",
         "morph-pencil-flipped.json",
@@ -209,6 +210,7 @@ describe("examples/morph-*.json", () => {
       "morph-stool.json",
       "morph-elephant.json",
       "morph-horse.json",
+      "morph-hand.json",
       "morph-walk-cycle.json",
     ]) {
       for (const key of load(file).keyframes) {
