@@ -4,7 +4,17 @@ import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import { mixColorsOklab } from "@animlab/core";
 import type { Page } from "@playwright/test";
-import { expect, savedScene, setRange, test } from "./fixtures.js";
+import { decodeGif } from "../../../scripts/test/media.js";
+import {
+  expect,
+  exportAnimation,
+  openAnimationDialog,
+  openSceneFile,
+  savedScene,
+  setAnimationSettings,
+  setRange,
+  test,
+} from "./fixtures.js";
 
 // The Morph lab's pen and brush panel on its default scene (the flipped pencil): a fill on both
 // keyframes, a pen colour and width; the in-between shown at t = 0.5 is filled with core's OKLab
@@ -139,6 +149,65 @@ test("a fill on two keyframes: the in-between at t = 0.5 has core's OKLab blend;
   const after = await savedScene<{ keyframes: Record<string, unknown>[] }>(page);
   expect(after.keyframes[0]!.stroke).toBeUndefined();
   expect(after.keyframes[0]!.fill).toBe("none");
+});
+
+test("Export SVG and Export animation carry the fills: the GIF's middle frame is filled with the OKLab blend", async ({
+  studio: page,
+}) => {
+  await openMorphLab(page);
+  // Two squares 300 apart, linear, M = 2: the in-between at t = 0.5 stands alone between them.
+  const square = (x: number) => [
+    [x, 0],
+    [x + 100, 0],
+    [x + 100, 100],
+    [x, 100],
+  ];
+  await openSceneFile(page, "squares.json", {
+    version: 2,
+    kind: "morph",
+    title: "Two filled squares",
+    keyframes: [
+      { time: 0, shape: { points: square(0) }, fill: "#ff0000" },
+      { time: 1, shape: { points: square(300) }, fill: "#0000ff" },
+    ],
+    morph: { method: "linear", steps: 2 },
+    display: { width: 500, height: 200 },
+  });
+  const blend = mixColorsOklab("#ff0000", "#0000ff", 0.5);
+  await expect(page.getByTestId("morph-view").locator('.curve[data-tag="fill t = 0.5"]')).toHaveAttribute(
+    "fill",
+    blend,
+  );
+  const [download] = await Promise.all([
+    page.waitForEvent("download"),
+    page.getByTestId("export-svg").click(),
+  ]);
+  const svg = readFileSync(await download.path(), "utf8");
+  expect(svg).toMatch(new RegExp(`data-tag="fill t = 0.5" points="[^"]+" fill="${blend}"`));
+  expect(svg).toMatch(/data-tag="fill keyframe 1" points="[^"]+" fill="#0000ff"/);
+
+  await openAnimationDialog(page, "morph");
+  await setAnimationSettings(page, {
+    format: "gif",
+    fps: 4,
+    duration: 1,
+    width: 500,
+    height: 200,
+    loop: false,
+  });
+  const gif = decodeGif((await exportAnimation(page)).bytes);
+  expect(gif.frames.length).toBe(5);
+  // The view fits the 400 × 100 drawing with 40 px padding: x → 40 + 1.05 x, the middle row y = 100.
+  const rgbAt = (frame: Uint8Array, x: number) => {
+    const at = 4 * (100 * gif.width + Math.round(40 + 1.05 * x));
+    return [frame[at]!, frame[at + 1]!, frame[at + 2]!];
+  };
+  const want = [1, 3, 5].map((i) => Number.parseInt(blend.slice(i, i + 2), 16));
+  rgbAt(gif.frames[2]!, 200).forEach((channel, c) => {
+    expect(Math.abs(channel - want[c]!)).toBeLessThanOrEqual(8); // the GIF palette's rounding
+  });
+  expect(rgbAt(gif.frames[0]!, 50)).toEqual([255, 0, 0]);
+  expect(rgbAt(gif.frames[4]!, 350)).toEqual([0, 0, 255]);
 });
 
 for (const [width, height] of [
