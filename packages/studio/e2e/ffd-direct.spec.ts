@@ -31,6 +31,12 @@ async function directDrag(page: Page): Promise<DirectDrag | null> {
 
 const distance3 = (a: Vec3, b: Vec3) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
+/** A number as the panels write it (ui/format.ts formatFixed): a true minus sign, never −0.000. */
+function panelFixed(value: number, decimals: number): string {
+  const text = value.toFixed(decimals);
+  return /^-0\.?0*$/.test(text) ? text.slice(1) : text.replace("-", "\u2212");
+}
+
 test("dragging a point of the mesh moves it with the cursor through the lattice (ΔP = B⁺ΔX); undo restores", async ({
   studio: page,
 }) => {
@@ -66,7 +72,7 @@ test("dragging a point of the mesh moves it with the cursor through the lattice 
   // The Explain panel explains the dragged vertex, at its new position.
   await expect(page.getByTestId("ffd-vertex")).toHaveText(`vertex ${drag.vertex}`);
   await expect(page.getByTestId("ffd-vertex-position")).toHaveText(
-    `X′ = (${drag.position.map((v) => (Math.abs(v) < 5e-13 ? 0 : v).toFixed(4)).join(", ")})`,
+    `X′ = (${drag.position.map((v) => panelFixed(v, 4)).join(", ")})`,
   );
 
   // (b) the lattice moved: the control points that weigh on the vertex, on screen.

@@ -128,5 +128,5 @@ test("a scene naming a mesh file this browser does not have says so", async ({ s
       `solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid s\n`,
     ),
   );
-  await expect(page.getByTestId("ffd-mesh-stats")).toHaveText("3 vertices, 1 triangles, 0 folded");
+  await expect(page.getByTestId("ffd-mesh-stats")).toHaveText("3 vertices, 1 triangle, 0 folded");
 });

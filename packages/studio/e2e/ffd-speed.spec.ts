@@ -44,7 +44,8 @@ interface Step {
 }
 
 async function lastStep(page: Page): Promise<Step> {
-  const text = (await page.getByTestId("ffd-step-time").textContent()) ?? "";
+  // The panel writes a true minus sign (ui/format.ts); the numbers are read with an ASCII one.
+  const text = ((await page.getByTestId("ffd-step-time").textContent()) ?? "").replaceAll("\u2212", "-");
   const match =
     /last step: ([\d.]+) ms = evaluate ([\d.]+) \+ normals ([\d.]+) \+ fold-over ([\d.]+) \+ colours ([\d.]+) \+ bounds ([\d.]+)/.exec(
       text,

@@ -101,7 +101,7 @@ describe("mesh files (three.js loaders, welded into the lab's indexed mesh)", ()
       ],
     ]);
     expect(await refused("cut.stl", stl.slice(0, 100))).toContain(
-      "truncated binary STL: the header gives 1 triangles (134 bytes), the file has 100 bytes",
+      "truncated binary STL: the header gives 1 triangle (134 bytes), the file has 100 bytes",
     );
     expect(await refused("range.ply", text(trianglePly("3 0 1 7")))).toContain(
       "triangle index 7 is out of range (3 vertices)",

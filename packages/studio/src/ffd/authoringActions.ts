@@ -1,5 +1,7 @@
 import { deformerAmountAt, type FfdScene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import type { ProposeOptions } from "../state/sceneStore.js";
+import { formatFixed } from "../ui/format.js";
 import type { DeformerActions } from "./deformersPanel.js";
 import {
   withDeformerAdded,
@@ -46,43 +48,55 @@ export function authoringActions(host: AuthoringHost): KeyframeActions & Deforme
     addKey() {
       const positions = host.restPositions();
       if (!positions) {
-        host.error("Add key: the 3D view is still loading");
+        host.error(t("ffd:edits.addKeyLoading"));
         return;
       }
       const time = host.time();
       void import("./ffdEdits.js").then(({ withKeyAdded }) =>
-        edit(`Add key at ${time.toFixed(2)} s`, (scene) => withKeyAdded(scene, positions, time)),
+        edit(t("ffd:edits.addKey", { time: formatFixed(time, 2) }), (scene) =>
+          withKeyAdded(scene, positions, time),
+        ),
       );
     },
     deleteKey(index) {
-      edit(`Delete key ${index + 1}`, (scene) => withKeyDeleted(scene, index));
+      edit(t("ffd:edits.deleteKey", { key: index + 1 }), (scene) => withKeyDeleted(scene, index));
     },
     duplicateKey(index) {
-      edit(`Duplicate key ${index + 1}`, (scene) => withKeyDuplicated(scene, index, host.time()));
+      edit(t("ffd:edits.duplicateKey", { key: index + 1 }), (scene) =>
+        withKeyDuplicated(scene, index, host.time()),
+      );
     },
     setKeyEase(index, ease) {
-      edit(`Ease of key ${index + 1}`, (scene) => withKeyEase(scene, index, ease));
+      edit(t("ffd:edits.keyEase", { key: index + 1 }), (scene) => withKeyEase(scene, index, ease));
     },
     setKeyTime(index, time) {
-      return edit(`Retime key ${index + 1}`, (scene) => withKeyRetimed(scene, index, time), {
-        mergeKey: `ffd-key-time-${index}`,
-      });
+      return edit(
+        t("ffd:edits.retimeKey", { key: index + 1 }),
+        (scene) => withKeyRetimed(scene, index, time),
+        {
+          mergeKey: `ffd-key-time-${index}`,
+        },
+      );
     },
     endKeyTime() {
       host.closeGroup();
     },
     setTiming(timing) {
-      edit("Timing between keys", (scene) => withTiming(scene, timing));
+      edit(t("ffd:edits.timing"), (scene) => withTiming(scene, timing));
     },
     retimeMark(mark, time) {
       if (mark.deformer === null) {
-        edit(`Retime key ${mark.key + 1}`, (scene) => withKeyRetimed(scene, mark.key, time), {
-          mergeKey: `ffd-key-mark-${mark.key}`,
-        });
+        edit(
+          t("ffd:edits.retimeKey", { key: mark.key + 1 }),
+          (scene) => withKeyRetimed(scene, mark.key, time),
+          {
+            mergeKey: `ffd-key-mark-${mark.key}`,
+          },
+        );
       } else {
         const d = mark.deformer;
         edit(
-          `Retime key ${mark.key + 1} of deformer ${d + 1}`,
+          t("ffd:edits.retimeDeformerKey", { key: mark.key + 1, deformer: d + 1 }),
           (scene) => withDeformerKey(scene, d, mark.key, { time }),
           { mergeKey: `ffd-deformer-key-mark-${d}-${mark.key}` },
         );
@@ -95,22 +109,35 @@ export function authoringActions(host: AuthoringHost): KeyframeActions & Deforme
       host.seek(time);
     },
     addDeformer(type) {
-      edit(`Add ${type}`, (scene) => withDeformerAdded(scene, type));
+      edit(t("ffd:edits.addDeformer", { type: t(`ffd:deformers.typeNames.${type}`) }), (scene) =>
+        withDeformerAdded(scene, type),
+      );
     },
     removeDeformer(index) {
-      edit(`Remove deformer ${index + 1}`, (scene) => withDeformerRemoved(scene, index));
+      edit(t("ffd:edits.removeDeformer", { deformer: index + 1 }), (scene) =>
+        withDeformerRemoved(scene, index),
+      );
     },
     moveDeformer(index, step) {
-      edit(`Reorder deformer ${index + 1}`, (scene) => withDeformerMoved(scene, index, step));
+      edit(t("ffd:edits.reorderDeformer", { deformer: index + 1 }), (scene) =>
+        withDeformerMoved(scene, index, step),
+      );
     },
     setDeformerType(index, type) {
-      edit(`Deformer ${index + 1} type`, (scene) => withDeformerType(scene, index, type));
+      edit(t("ffd:edits.deformerType", { deformer: index + 1 }), (scene) =>
+        withDeformerType(scene, index, type),
+      );
     },
     setDeformerAxis(index, axis) {
-      edit(`Deformer ${index + 1} axis`, (scene) => withDeformerAxis(scene, index, axis));
+      edit(t("ffd:edits.deformerAxis", { deformer: index + 1 }), (scene) =>
+        withDeformerAxis(scene, index, axis),
+      );
     },
     setDeformerEnd(index, end, amount) {
-      return edit(`Deformer ${index + 1} ${end}`, (scene) => withDeformerEnd(scene, index, end, amount), {
+      const what = t(end === "from" ? "ffd:edits.deformerFrom" : "ffd:edits.deformerTo", {
+        deformer: index + 1,
+      });
+      return edit(what, (scene) => withDeformerEnd(scene, index, end, amount), {
         mergeKey: `ffd-deformer-${end}-${index}`,
       });
     },
@@ -120,20 +147,25 @@ export function authoringActions(host: AuthoringHost): KeyframeActions & Deforme
       const deformer = scene.animation.deformers[index];
       if (!deformer) return;
       const amount = deformerAmountAt(deformer, scene.animation.duration, time);
-      edit(`Key deformer ${index + 1} at ${time.toFixed(2)} s`, (s) =>
+      edit(t("ffd:edits.keyDeformer", { deformer: index + 1, time: formatFixed(time, 2) }), (s) =>
         withDeformerKeyAdded(s, index, time, Math.round(amount * 1e9) / 1e9),
       );
     },
     setDeformerKey(index, key, change) {
-      const field = Object.keys(change)[0] ?? "key";
+      const field = change.time !== undefined ? "time" : change.amount !== undefined ? "amount" : "ease";
+      const what = {
+        time: "ffd:edits.deformerKeyTime",
+        amount: "ffd:edits.deformerKeyAmount",
+        ease: "ffd:edits.deformerKeyEase",
+      } as const;
       return edit(
-        `Deformer ${index + 1} key ${key + 1} ${field}`,
+        t(what[field], { deformer: index + 1, key: key + 1 }),
         (scene) => withDeformerKey(scene, index, key, change),
         { mergeKey: `ffd-deformer-key-${index}-${key}-${field}` },
       );
     },
     deleteDeformerKey(index, key) {
-      edit(`Delete key ${key + 1} of deformer ${index + 1}`, (scene) =>
+      edit(t("ffd:edits.deleteDeformerKey", { key: key + 1, deformer: index + 1 }), (scene) =>
         withDeformerKeyDeleted(scene, index, key),
       );
     },

@@ -1,10 +1,11 @@
-import { deformerAmountAt, EASE_NAMES, type FfdScene } from "@animlab/core";
+import { deformerAmountAt, type FfdScene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { NumberField, SegmentedControl, SelectField } from "../ui/fields.js";
-import { fieldText } from "../ui/format.js";
+import { formatFixed, formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import type { DeformerAxis, DeformerType, KeyEase } from "./ffdSceneEdits.js";
-import { KEYFRAME_STRINGS } from "./keyframesPanel.js";
+import { easeOptions } from "./keyframesPanel.js";
 
 type Deformer = FfdScene["animation"]["deformers"][number];
 
@@ -30,38 +31,12 @@ export interface DeformerActions {
   endDeformerEdit(): void;
 }
 
-/** The panel's strings (English for now; one place, to move to a catalog later). */
-export const DEFORMER_STRINGS = {
-  title: "Deformers",
-  add: "Add",
-  none: "No deformers. Add a twist, taper, squash or bend of the lattice (Barr 1984); they apply in order.",
-  types: { twist: "Twist", taper: "Taper", squash: "Squash", bend: "Bend" } satisfies Record<
-    DeformerType,
-    string
-  >,
-  type: "Type",
-  axis: "Axis",
-  axisLabel: (axis: string) => `Along ${axis.toUpperCase()}`,
-  unit: (type: DeformerType) => (type === "twist" || type === "bend" ? "rad" : "factor"),
-  from: (unit: string) => `from (${unit})`,
-  to: (unit: string) => `to (${unit})`,
-  endsHint: "Eased from `from` at 0 to `to` at the end (sine ease), unless keyed.",
-  keyAdd: "Key amount at playhead",
-  keyTime: "t (s)",
-  keyAmount: (unit: string) => `amount (${unit})`,
-  now: (amount: number, unit: string, time: number) =>
-    `At t = ${time.toFixed(2)} s: ${fieldText(amount)} ${unit}`,
-  up: "↑",
-  down: "↓",
-  remove: "×",
-  upLabel: (i: number) => `Move deformer ${i + 1} up (applied earlier)`,
-  downLabel: (i: number) => `Move deformer ${i + 1} down (applied later)`,
-  removeLabel: (i: number) => `Remove deformer ${i + 1}`,
-  keyRemoveLabel: (i: number, k: number) => `Delete key ${k + 1} of deformer ${i + 1}`,
-};
+/** The unit of a deformer's amount: an angle (twist, bend) or a factor (taper, squash). */
+function unitOf(type: DeformerType): string {
+  return t(type === "twist" || type === "bend" ? "ffd:deformers.units.angle" : "ffd:deformers.units.factor");
+}
 
 const TYPES: readonly DeformerType[] = ["twist", "taper", "squash", "bend"];
-const EASE_OPTIONS = EASE_NAMES.map((value) => ({ value, label: KEYFRAME_STRINGS.easeLabels[value] }));
 
 function button(testId: string, text: string, label: string, onClick: () => void): HTMLButtonElement {
   const node = el("button", {
@@ -82,34 +57,36 @@ class AmountKeyRow {
   readonly ease: SelectField<KeyEase>;
 
   constructor(index: number, key: number, unit: string, actions: DeformerActions) {
-    const s = DEFORMER_STRINGS;
     const id = `${index}-${key}`;
     this.time = new NumberField({
       testId: `ffd-deformer-key-time-${id}`,
-      label: s.keyTime,
+      label: t("ffd:deformers.keyTime"),
       step: 0.05,
       onInput: (time) => actions.setDeformerKey(index, key, { time }),
       onEnd: () => actions.endDeformerEdit(),
     });
     this.amount = new NumberField({
       testId: `ffd-deformer-key-amount-${id}`,
-      label: s.keyAmount(unit),
+      label: t("ffd:deformers.keyAmount", { unit }),
       step: 0.05,
       onInput: (amount) => actions.setDeformerKey(index, key, { amount }),
       onEnd: () => actions.endDeformerEdit(),
     });
     this.ease = new SelectField<KeyEase>({
       testId: `ffd-deformer-key-ease-${id}`,
-      label: KEYFRAME_STRINGS.ease,
-      options: EASE_OPTIONS,
+      label: t("ffd:keyframes.ease"),
+      options: easeOptions(),
       onChange: (ease) => actions.setDeformerKey(index, key, { ease }),
     });
     this.element = el("div", { className: "ffd-key-row ffd-amount-row", testId: `ffd-deformer-key-${id}` }, [
       this.time.element,
       this.amount.element,
       this.ease.element,
-      button(`ffd-deformer-key-delete-${id}`, s.remove, s.keyRemoveLabel(index, key), () =>
-        actions.deleteDeformerKey(index, key),
+      button(
+        `ffd-deformer-key-delete-${id}`,
+        "×",
+        t("ffd:deformers.keyRemoveLabel", { key: key + 1, deformer: index + 1 }),
+        () => actions.deleteDeformerKey(index, key),
       ),
     ]);
   }
@@ -126,21 +103,21 @@ class DeformerCard {
   private readonly now = el("p", { className: "hint" });
 
   constructor(index: number, deformer: Deformer, actions: DeformerActions) {
-    const s = DEFORMER_STRINGS;
-    const unit = s.unit(deformer.type);
+    const unit = unitOf(deformer.type);
+    const deformerNumber = { deformer: index + 1 };
     this.type = new SelectField<DeformerType>({
       testId: `ffd-deformer-type-${index}`,
-      label: s.type,
-      options: TYPES.map((value) => ({ value, label: s.types[value] })),
+      label: t("ffd:deformers.type"),
+      options: TYPES.map((value) => ({ value, label: t(`ffd:deformers.types.${value}`) })),
       onChange: (v) => actions.setDeformerType(index, v),
     });
     this.axis = new SegmentedControl<DeformerAxis>({
-      label: s.axis,
+      label: t("ffd:deformers.axis"),
       options: (["s", "t", "u"] as const).map((value) => ({
         value,
         label: value.toUpperCase(),
         testId: `ffd-deformer-axis-${index}-${value}`,
-        ariaLabel: s.axisLabel(value),
+        ariaLabel: t("ffd:deformers.axisLabel", { axis: value.toUpperCase() }),
       })),
       onSelect: (v) => actions.setDeformerAxis(index, v),
     });
@@ -152,7 +129,7 @@ class DeformerCard {
       const end = (which: "from" | "to") =>
         new NumberField({
           testId: `ffd-deformer-${which}-${index}`,
-          label: which === "from" ? s.from(unit) : s.to(unit),
+          label: t(which === "from" ? "ffd:deformers.from" : "ffd:deformers.to", { unit }),
           step: 0.05,
           onInput: (v) => actions.setDeformerEnd(index, which, v),
           onEnd: () => actions.endDeformerEdit(),
@@ -161,25 +138,34 @@ class DeformerCard {
       this.to = end("to");
       amount.push(
         el("div", { className: "ffd-ends" }, [this.from.element, this.to.element]),
-        el("p", { className: "hint", text: s.endsHint }),
+        el("p", { className: "hint", text: t("ffd:deformers.endsHint") }),
       );
     }
     this.element = el("div", { className: "ffd-deformer", testId: `ffd-deformer-${index}` }, [
       el("div", { className: "ffd-deformer-head" }, [
-        el("strong", { text: `${index + 1}. ${s.types[deformer.type]}` }),
-        button(`ffd-deformer-up-${index}`, s.up, s.upLabel(index), () => actions.moveDeformer(index, -1)),
-        button(`ffd-deformer-down-${index}`, s.down, s.downLabel(index), () =>
+        el("strong", {
+          text: t("ffd:deformers.card", {
+            number: index + 1,
+            type: t(`ffd:deformers.types.${deformer.type}`),
+          }),
+        }),
+        button(`ffd-deformer-up-${index}`, "↑", t("ffd:deformers.upLabel", deformerNumber), () =>
+          actions.moveDeformer(index, -1),
+        ),
+        button(`ffd-deformer-down-${index}`, "↓", t("ffd:deformers.downLabel", deformerNumber), () =>
           actions.moveDeformer(index, 1),
         ),
-        button(`ffd-deformer-remove-${index}`, s.remove, s.removeLabel(index), () =>
+        button(`ffd-deformer-remove-${index}`, "×", t("ffd:deformers.removeLabel", deformerNumber), () =>
           actions.removeDeformer(index),
         ),
       ]),
       this.type.element,
-      el("div", { className: "field" }, [el("label", { text: s.axis }), this.axis.element]),
+      el("div", { className: "field" }, [el("label", { text: t("ffd:deformers.axis") }), this.axis.element]),
       ...amount,
       el("div", { className: "button-row" }, [
-        button(`ffd-deformer-key-add-${index}`, s.keyAdd, s.keyAdd, () => actions.addDeformerKey(index)),
+        button(`ffd-deformer-key-add-${index}`, t("ffd:deformers.keyAdd"), t("ffd:deformers.keyAdd"), () =>
+          actions.addDeformerKey(index),
+        ),
       ]),
       this.now,
     ]);
@@ -196,11 +182,14 @@ class DeformerCard {
       row.time.setValue(key.time);
       row.amount.setValue(key.amount);
       row.ease.setValue(key.ease ?? "smooth");
-      row.ease.select.title = k === deformer.keys!.length - 1 ? KEYFRAME_STRINGS.lastEase : "";
+      row.ease.select.title = k === deformer.keys!.length - 1 ? t("ffd:keyframes.lastEase") : "";
       row.element.classList.toggle("ffd-current", Math.abs(key.time - time) < 1e-6);
     });
-    const unit = DEFORMER_STRINGS.unit(deformer.type);
-    this.now.textContent = DEFORMER_STRINGS.now(deformerAmountAt(deformer, duration, time), unit, time);
+    this.now.textContent = t("ffd:deformers.now", {
+      time: formatFixed(time, 2),
+      amount: formatNumber(deformerAmountAt(deformer, duration, time), 3),
+      unit: unitOf(deformer.type),
+    });
   }
 }
 
@@ -212,28 +201,33 @@ class DeformerCard {
 export class DeformersPanel {
   readonly element: HTMLElement;
   private readonly list = el("div", { className: "ffd-deformer-list", testId: "ffd-deformer-list" });
-  private readonly empty = el("p", { className: "hint", text: DEFORMER_STRINGS.none });
+  private readonly empty = el("p", { className: "hint", text: t("ffd:deformers.none") });
   private cards: DeformerCard[] = [];
   private signature = "";
 
   constructor(private readonly actions: DeformerActions) {
-    const s = DEFORMER_STRINGS;
-    this.element = panelSection({ id: "ffd.deformers", title: s.title, testId: "ffd-deformers" }, [
-      el("div", { className: "field" }, [
-        el("label", { text: s.add }),
-        el(
-          "div",
-          { className: "button-row" },
-          TYPES.map((type) =>
-            button(`ffd-deformer-add-${type}`, s.types[type], `${s.add} ${s.types[type]}`, () =>
-              actions.addDeformer(type),
+    this.element = panelSection(
+      { id: "ffd.deformers", title: t("ffd:deformers.title"), testId: "ffd-deformers" },
+      [
+        el("div", { className: "field" }, [
+          el("label", { text: t("ffd:deformers.add") }),
+          el(
+            "div",
+            { className: "button-row" },
+            TYPES.map((type) =>
+              button(
+                `ffd-deformer-add-${type}`,
+                t(`ffd:deformers.types.${type}`),
+                t("ffd:deformers.addType", { type: t(`ffd:deformers.typeNames.${type}`) }),
+                () => actions.addDeformer(type),
+              ),
             ),
           ),
-        ),
-      ]),
-      this.empty,
-      this.list,
-    ]);
+        ]),
+        this.empty,
+        this.list,
+      ],
+    );
   }
 
   update(scene: FfdScene, time: number): void {

@@ -1,4 +1,6 @@
 import { controlPointsBeforeDeformers, deformersAt, type FfdScene, LatticeAnimation } from "@animlab/core";
+import { t } from "../i18n/index.js";
+import { formatNumber } from "../ui/format.js";
 
 // The FFD lab's edits that need core's FFD math (LatticeAnimation, the deformers' inverse). The
 // lab loads this module with its 3D view, so the 2D labs' first load carries no FFD kernel; the
@@ -137,9 +139,7 @@ export function withKeyAdded(scene: FfdScene, positions: ArrayLike<number>, time
   const keys = scene.animation.keyframes;
   const at = keys.findIndex((k) => Math.abs(k.time - time) < SAME_TIME);
   if (at >= 0)
-    throw new Error(
-      `a key is already at t = ${keys[at]!.time} s (animation.keyframes[${at}]): move the time first`,
-    );
+    throw new Error(t("ffd:edits.keyExists", { time: formatNumber(keys[at]!.time, 6), index: at }));
   const ease = keys.filter((k) => k.time < time).at(-1)?.ease;
   const inserted = {
     time: roundTime(time),

@@ -1,8 +1,9 @@
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
+import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
+import { controlPointCount } from "./ffdCounts.js";
 import type { DeformStats, VertexInfo } from "./ffdView.js";
-
-const fmt = (v: number, digits = 3) => (Math.abs(v) < 5e-13 ? 0 : v).toFixed(digits);
 
 /** How many of a vertex's control-point weights the table lists (the largest). */
 const WEIGHT_ROWS = 8;
@@ -18,7 +19,7 @@ export class FfdExplainPanel {
   private readonly lattice = el("p", { testId: "ffd-explain-lattice" });
   private readonly hint = el("p", {
     className: "hint",
-    text: "Point at the mesh to explain a vertex (its (s, t, u) also shows beside the pointer).",
+    text: t("ffd:explain.hint"),
   });
   private readonly vertex = el("p", { testId: "ffd-vertex" });
   private readonly position = el("p", { testId: "ffd-vertex-position" });
@@ -33,26 +34,28 @@ export class FfdExplainPanel {
   private readonly weights = el("div", { className: "ffd-weight-figures" }, [
     this.weightSum,
     el("table", { testId: "ffd-weights", className: "ffd-weights" }, [
-      el("thead", {}, [el("tr", {}, [el("th", { text: "Pᵢⱼₖ" }), el("th", { text: "weight" })])]),
+      el("thead", {}, [
+        el("tr", {}, [el("th", { text: "Pᵢⱼₖ" }), el("th", { text: t("ffd:explain.weight") })]),
+      ]),
       this.weightRows,
     ]),
   ]);
-  private readonly weightsHint = el("p", { className: "hint", text: "No vertex explained yet." });
+  private readonly weightsHint = el("p", { className: "hint", text: t("ffd:explain.noVertex") });
 
   constructor() {
     const body = el("div", { testId: "ffd-explain-body" }, [
-      panelSection({ id: "ffd.explain.vertex", title: "The vertex under the pointer" }, [
+      panelSection({ id: "ffd.explain.vertex", title: t("ffd:explain.sections.vertex") }, [
         this.hint,
         this.vertexFigures,
       ]),
-      panelSection({ id: "ffd.explain.weights", title: "Weights of the control points" }, [
+      panelSection({ id: "ffd.explain.weights", title: t("ffd:explain.sections.weights") }, [
         this.weightsHint,
         this.weights,
       ]),
     ]);
     this.element = el("div", { className: "explain-panel ffd-explain", testId: "ffd-explain" }, [
-      el("h2", { text: "Explain" }),
-      panelSection({ id: "ffd.explain.lattice", title: "The lattice" }, [this.lattice]),
+      el("h2", { text: t("ffd:explain.heading") }),
+      panelSection({ id: "ffd.explain.lattice", title: t("ffd:explain.sections.lattice") }, [this.lattice]),
       body,
     ]);
     this.update(null, null);
@@ -61,22 +64,28 @@ export class FfdExplainPanel {
   update(info: VertexInfo | null, stats: DeformStats | null): void {
     if (stats) {
       const [a, b, c] = stats.lattice;
-      this.lattice.textContent = `Lattice ${a} x ${b} x ${c} = ${a * b * c} control points; X′ = X + w Σ bᵢ(s) bⱼ(t) bₖ(u) ΔPᵢⱼₖ`;
+      this.lattice.textContent = t("ffd:explain.lattice", { a, b, c, points: controlPointCount(a * b * c) });
     }
     this.hint.hidden = info !== null;
     this.vertexFigures.hidden = info === null;
     this.weightsHint.hidden = info !== null;
     this.weights.hidden = info === null;
     if (!info) return;
-    this.vertex.textContent = `vertex ${info.vertex}`;
-    this.position.textContent = `X′ = (${info.position.map((v) => fmt(v, 4)).join(", ")})`;
-    this.local.textContent = `(s, t, u) = (${info.local.map((v) => fmt(v, 4)).join(", ")})`;
-    this.weightSum.textContent = `${info.weights.length} control points with weight > 0; Σ w = ${info.weightSum.toFixed(4)}; largest:`;
+    this.vertex.textContent = t("ffd:view.vertex", { vertex: info.vertex });
+    this.position.textContent = `X′ = (${info.position.map((v) => formatFixed(v, 4)).join(", ")})`;
+    this.local.textContent = `(s, t, u) = (${info.local.map((v) => formatFixed(v, 4)).join(", ")})`;
+    this.weightSum.textContent = t("ffd:explain.weightSum", {
+      points: controlPointCount(info.weights.length),
+      sum: formatFixed(info.weightSum, 4),
+    });
     this.weightRows.replaceChildren(
       ...info.weights
         .slice(0, WEIGHT_ROWS)
         .map((w) =>
-          el("tr", {}, [el("td", { text: `P${w.point.join("")}` }), el("td", { text: w.weight.toFixed(4) })]),
+          el("tr", {}, [
+            el("td", { text: `P${w.point.join("")}` }),
+            el("td", { text: formatFixed(w.weight, 4) }),
+          ]),
         ),
     );
   }

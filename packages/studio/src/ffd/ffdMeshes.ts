@@ -1,5 +1,6 @@
 import type { FfdMeshSpec, TriangleMesh } from "@animlab/core";
 import { builtinMesh, toTriangleMesh } from "@animlab/three";
+import { t } from "../i18n/index.js";
 import { meshStore } from "./meshStore.js";
 
 /** What identifies the mesh `spec` names now: the spec, and for a file the hash of its content. */
@@ -17,10 +18,7 @@ export function ffdMeshKey(spec: FfdMeshSpec): string {
 export function ffdMesh(spec: FfdMeshSpec): TriangleMesh {
   if (spec.type === "file") {
     const file = meshStore.resolved(spec.path);
-    if (!file)
-      throw new Error(
-        `mesh.path: "${spec.path}" is not in this browser's mesh store; open the file with "Open mesh…"`,
-      );
+    if (!file) throw new Error(t("ffd:lab.meshNotStored", { path: spec.path }));
     return file.mesh;
   }
   return toTriangleMesh(builtinMesh(spec), spec.name);

@@ -1,6 +1,11 @@
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
+import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import type { DeformStats } from "./ffdView.js";
+
+/** Milliseconds as the section shows them: one decimal. */
+const ms = (value: number) => formatFixed(value, 1);
 
 /**
  * The FFD lab's "Performance" section (collapsed until the user opens it, then remembered):
@@ -18,28 +23,51 @@ export class FfdPerformanceSection {
   constructor(measure: () => void) {
     const button = el("button", {
       className: "button",
-      text: "Measure deform (teapot, bunny, 200k plane)",
+      text: t("ffd:performance.measure"),
       testId: "ffd-measure",
       attrs: { type: "button" },
     });
     button.addEventListener("click", measure);
     this.element = panelSection(
-      { id: "ffd.performance", title: "Performance", closed: true, testId: "ffd-performance" },
+      { id: "ffd.performance", title: t("ffd:performance.title"), closed: true, testId: "ffd-performance" },
       [this.deformTime, this.stepTime, button, this.measured],
     );
   }
 
   showStats(stats: DeformStats): void {
-    this.deformTime.textContent =
-      `deform: ${stats.deformMs.toFixed(1)} ms (${stats.kernel === "wasm-simd" ? "WebAssembly SIMD" : "JavaScript"})` +
-      (stats.dragMs === null ? "" : ` · last drag update: ${stats.dragMs.toFixed(1)} ms`);
+    const deform = [
+      t("ffd:performance.deform", {
+        ms: ms(stats.deformMs),
+        kernel: t(`ffd:performance.kernels.${stats.kernel}`),
+      }),
+    ];
+    if (stats.dragMs !== null) deform.push(t("ffd:performance.dragUpdate", { ms: ms(stats.dragMs) }));
+    this.deformTime.textContent = deform.join(" · ");
     const { step } = stats;
-    this.stepTime.textContent =
-      `last step: ${step.total.toFixed(1)} ms = evaluate ${step.evaluate.toFixed(1)} + normals ${step.normals.toFixed(1)} + fold-over ${step.foldOver.toFixed(1)} + colours ${step.colors.toFixed(1)} + bounds ${step.bounds.toFixed(1)}` +
-      (step.normalsWorker === null ? "" : ` · normals in a worker: ${step.normalsWorker.toFixed(1)} ms`) +
-      (step.split === null
-        ? ""
-        : ` · split: ${step.split.mainVertices} vertices here + ${step.split.workerVertices} in a worker (${step.split.workerEvaluate.toFixed(1)} ms there), complete after ${step.split.latency.toFixed(1)} ms (worker started after ${step.split.toWorker.toFixed(1)} ms, its reply waited ${step.split.back.toFixed(1)} ms)`);
+    const parts = [
+      t("ffd:performance.step", {
+        total: ms(step.total),
+        evaluate: ms(step.evaluate),
+        normals: ms(step.normals),
+        foldOver: ms(step.foldOver),
+        colors: ms(step.colors),
+        bounds: ms(step.bounds),
+      }),
+    ];
+    if (step.normalsWorker !== null)
+      parts.push(t("ffd:performance.normalsWorker", { ms: ms(step.normalsWorker) }));
+    if (step.split !== null)
+      parts.push(
+        t("ffd:performance.split", {
+          main: step.split.mainVertices,
+          worker: step.split.workerVertices,
+          workerMs: ms(step.split.workerEvaluate),
+          latency: ms(step.split.latency),
+          toWorker: ms(step.split.toWorker),
+          back: ms(step.split.back),
+        }),
+      );
+    this.stepTime.textContent = parts.join(" · ");
   }
 
   showMeasured(text: string): void {

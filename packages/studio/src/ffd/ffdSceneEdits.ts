@@ -1,4 +1,6 @@
 import type { FfdScene } from "@animlab/core";
+import { t } from "../i18n/index.js";
+import { formatNumber } from "../ui/format.js";
 
 // The FFD lab's edits that are plain scene changes (no FFD math): loaded with the lab at start-up.
 // The edits that need core's FFD evaluation are in ffdEdits.ts, loaded with the 3D view.
@@ -113,7 +115,8 @@ export function withKeyDuplicated(scene: FfdScene, index: number, time: number):
     time,
     scene.animation.duration,
   );
-  if (at === null) throw new Error(`no room after the key at t = ${keys[index]!.time} s for a copy`);
+  if (at === null)
+    throw new Error(t("ffd:edits.noRoomForCopy", { time: formatNumber(keys[index]!.time, 6) }));
   const copy = { ...keys[index]!, time: at };
   const keyframes = [...keys.filter((k) => k.time < at), copy, ...keys.filter((k) => k.time > at)];
   return withAnimation(scene, { keyframes });

@@ -1,7 +1,10 @@
 import type { FfdScene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField, NumberField, SelectField } from "../ui/fields.js";
+import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
+import { controlPointCount, triangleCount, vertexCount } from "./ffdCounts.js";
 import { FfdPerformanceSection } from "./ffdPerformanceSection.js";
 import type { DeformStats } from "./ffdView.js";
 import { MESH_FILE_ACCEPT } from "./meshFileNames.js";
@@ -33,8 +36,6 @@ type Basis = FfdScene["lattice"]["basis"];
 type Outside = FfdScene["lattice"]["outside"];
 type BuiltinMesh = "cylinder" | "plane" | "teapot" | "bunny";
 type DragMode = "points" | "mesh";
-
-const fmt = (v: number, digits = 3) => (Math.abs(v) < 5e-13 ? 0 : v).toFixed(digits);
 
 function button(testId: string, text: string, onClick: () => void): HTMLButtonElement {
   const node = el("button", { className: "button", text, testId, attrs: { type: "button" } });
@@ -82,45 +83,42 @@ export class FfdSettingsPanel {
     for (const [axis, field] of this.divisions.entries()) {
       field.input.min = "1";
       field.input.max = "6";
-      field.input.title = `Divisions along ${"STU"[axis]} (1 to 6)`;
+      field.input.title = t("ffd:settings.divisionTitle", { axis: "STU"[axis] });
     }
     this.basis = new SelectField<Basis>({
       testId: "ffd-basis",
-      label: "Basis",
+      label: t("ffd:settings.basis"),
       options: [
-        { value: "bernstein", label: "Bernstein" },
-        { value: "bspline", label: "B-spline" },
+        { value: "bernstein", label: t("ffd:settings.bases.bernstein") },
+        { value: "bspline", label: t("ffd:settings.bases.bspline") },
       ],
       onChange: (v) => actions.setLattice("basis", v),
     });
     this.outside = new SelectField<Outside>({
       testId: "ffd-outside",
-      label: "Outside the lattice",
-      options: [
-        { value: "unchanged", label: "unchanged" },
-        { value: "clamp", label: "clamp" },
-        { value: "falloff", label: "falloff" },
-      ],
+      label: t("ffd:settings.outside"),
+      options: (["unchanged", "clamp", "falloff"] as const).map((value) => ({
+        value,
+        label: t(`ffd:settings.outsides.${value}`),
+      })),
       onChange: (v) => actions.setLattice("outside", v),
     });
     this.dragMode = new SelectField<DragMode>({
       testId: "ffd-drag-mode",
-      label: "Drag",
+      label: t("ffd:settings.drag"),
       options: [
-        { value: "points", label: "Control points (gizmo)" },
-        { value: "mesh", label: "Points of the mesh (direct)" },
+        { value: "points", label: t("ffd:settings.dragModes.points") },
+        { value: "mesh", label: t("ffd:settings.dragModes.mesh") },
       ],
       onChange: (v) => actions.setDirectMode(v === "mesh"),
     });
     this.mesh = new SelectField<BuiltinMesh>({
       testId: "ffd-mesh",
-      label: "Mesh",
-      options: [
-        { value: "cylinder", label: "cylinder" },
-        { value: "plane", label: "plane" },
-        { value: "teapot", label: "teapot" },
-        { value: "bunny", label: "bunny" },
-      ],
+      label: t("ffd:settings.mesh"),
+      options: (["cylinder", "plane", "teapot", "bunny"] as const).map((value) => ({
+        value,
+        label: t(`ffd:settings.meshes.${value}`),
+      })),
       onChange: (v) => actions.setMesh(v),
     });
     this.mesh.select.append(this.fileOption);
@@ -135,20 +133,20 @@ export class FfdSettingsPanel {
     });
     this.showLattice = new CheckboxField({
       testId: "ffd-show-lattice",
-      label: "Show lattice",
+      label: t("ffd:settings.showLattice"),
       onChange: (v) => actions.setDisplay("showLattice", v),
     });
     this.showFoldOver = new CheckboxField({
       testId: "ffd-show-foldover",
-      label: "Show fold-over (det J ≤ 0 in red)",
+      label: t("ffd:settings.showFoldOver"),
       onChange: (v) => actions.setDisplay("showFoldOver", v),
     });
     this.performance = new FfdPerformanceSection(() => actions.measure());
 
     this.element = el("div", { className: "parameter-panel ffd-settings", testId: "ffd-settings" }, [
-      el("h2", { text: "Parameters" }),
-      panelSection({ id: "ffd.lattice", title: "Lattice" }, [
-        el("p", { className: "hint", text: "Divisions l, m, n along S, T, U (1 to 6 each)" }),
+      el("h2", { text: t("ffd:settings.heading") }),
+      panelSection({ id: "ffd.lattice", title: t("ffd:settings.sections.lattice") }, [
+        el("p", { className: "hint", text: t("ffd:settings.divisionsHint") }),
         el(
           "div",
           { className: "ffd-divisions" },
@@ -157,42 +155,42 @@ export class FfdSettingsPanel {
         this.summary,
         this.basis.element,
         this.outside.element,
-        button("ffd-reset", "Reset lattice", () => actions.resetLattice()),
+        button("ffd-reset", t("ffd:settings.reset"), () => actions.resetLattice()),
       ]),
       ...animate,
-      panelSection({ id: "ffd.drag", title: "Drag" }, [
+      panelSection({ id: "ffd.drag", title: t("ffd:settings.sections.drag") }, [
         this.dragMode.element,
         this.selection,
         el("p", {
           className: "hint",
-          text: "Dragging a point of the mesh (or Alt+drag in either mode) solves the smallest lattice change that moves it with the cursor: ΔP = B⁺ΔX (Hsu, Hughes, Kaufman 1992).",
+          text: t("ffd:settings.directHint"),
         }),
         el("p", {
           className: "hint",
-          text: "A drag is stored as a keyframe move at the current time (without keyframes, or with one: in that single, static keyframe); where deformers act, as the move before them that gives the dragged lattice.",
+          text: t("ffd:settings.dragStoredHint"),
         }),
       ]),
-      panelSection({ id: "ffd.mesh", title: "Mesh" }, [
+      panelSection({ id: "ffd.mesh", title: t("ffd:settings.sections.mesh") }, [
         this.mesh.element,
         el("div", { className: "button-row" }, [
-          button("ffd-open-mesh", "Open mesh…", () => this.meshInput.click()),
+          button("ffd-open-mesh", t("ffd:settings.openMesh"), () => this.meshInput.click()),
           this.meshInput,
         ]),
         el("p", {
           className: "hint",
-          text: "OBJ, STL, PLY, glTF or GLB (or drop one on the view); kept in this browser for the scene.",
+          text: t("ffd:settings.meshFilesHint"),
         }),
         this.stats,
         this.bounds,
       ]),
-      panelSection({ id: "ffd.display", title: "Display" }, [
+      panelSection({ id: "ffd.display", title: t("ffd:settings.sections.display") }, [
         this.showLattice.element,
         this.showFoldOver.element,
       ]),
-      panelSection({ id: "ffd.export", title: "Export" }, [
+      panelSection({ id: "ffd.export", title: t("ffd:settings.sections.export") }, [
         el("div", { className: "button-row" }, [
-          button("ffd-export-obj", "Export OBJ", () => actions.exportObj()),
-          button("ffd-export-glb", "Export GLB", () => actions.exportGlb()),
+          button("ffd-export-obj", t("ffd:settings.exportObj"), () => actions.exportObj()),
+          button("ffd-export-glb", t("ffd:settings.exportGlb"), () => actions.exportGlb()),
         ]),
       ]),
       this.performance.element,
@@ -206,20 +204,31 @@ export class FfdSettingsPanel {
     this.basis.setValue(lattice.basis);
     this.outside.setValue(lattice.outside);
     this.fileOption.hidden = mesh.type !== "file";
-    this.fileOption.textContent = mesh.type === "file" ? `file: ${mesh.path}` : "";
+    this.fileOption.textContent =
+      mesh.type === "file" ? t("ffd:settings.fileOption", { path: mesh.path }) : "";
     this.mesh.select.value = mesh.type === "builtin" ? mesh.name : "file";
     this.showLattice.setChecked(display.showLattice);
     this.showFoldOver.setChecked(display.showFoldOver);
     const [l, m, n] = lattice.divisions;
-    this.summary.textContent = `${l + 1} x ${m + 1} x ${n + 1} = ${(l + 1) * (m + 1) * (n + 1)} control points`;
+    this.summary.textContent = t("ffd:settings.summary", {
+      a: l + 1,
+      b: m + 1,
+      c: n + 1,
+      points: controlPointCount((l + 1) * (m + 1) * (n + 1)),
+    });
   }
 
   showStats(stats: DeformStats | null, selection: string): void {
     this.selection.textContent = selection;
     if (!stats) return;
-    this.stats.textContent = `${stats.vertices} vertices, ${stats.triangles} triangles, ${stats.folded} folded${stats.foldOverDeferred ? " (checked when the mesh is still)" : ""}`;
+    this.stats.textContent = t(stats.foldOverDeferred ? "ffd:settings.statsDeferred" : "ffd:settings.stats", {
+      vertices: vertexCount(stats.vertices),
+      triangles: triangleCount(stats.triangles),
+      folded: stats.folded,
+    });
     const [lo, hi] = stats.bounds;
-    this.bounds.textContent = `bounds: [${lo.map((v) => fmt(v)).join(", ")}] – [${hi.map((v) => fmt(v)).join(", ")}]`;
+    const corner = (p: readonly number[]) => p.map((v) => formatFixed(v, 3)).join(", ");
+    this.bounds.textContent = t("ffd:settings.bounds", { lo: corner(lo), hi: corner(hi) });
     this.performance.showStats(stats);
   }
 

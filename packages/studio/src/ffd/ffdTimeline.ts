@@ -1,4 +1,6 @@
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
+import { formatFixed } from "../ui/format.js";
 import type { FfdPanelActions } from "./ffdSettingsPanel.js";
 import { type KeyMark, type KeyMarkActions, KeyMarks } from "./keyMarks.js";
 
@@ -20,14 +22,14 @@ export class FfdTimeline {
     this.play = el("button", {
       className: "button play-button",
       testId: "ffd-play",
-      text: "Play",
-      attrs: { type: "button", title: "Play / pause (Space)" },
+      text: t("ffd:timeline.play"),
+      attrs: { type: "button", title: t("ffd:timeline.playTitle") },
     });
     this.play.addEventListener("click", () => actions.togglePlay());
     this.slider = el("input", {
       testId: "ffd-time",
       className: "scrubber",
-      attrs: { type: "range", min: "0", max: "1", step: "any", "aria-label": "Time" },
+      attrs: { type: "range", min: "0", max: "1", step: "any", "aria-label": t("ffd:timeline.time") },
     });
     this.slider.addEventListener("input", () => actions.seek(Number(this.slider.value)));
     this.marks = new KeyMarks(actions);
@@ -36,7 +38,7 @@ export class FfdTimeline {
       {
         className: "timeline ffd-timeline",
         testId: "ffd-timeline",
-        attrs: { role: "group", "aria-label": "Timeline" },
+        attrs: { role: "group", "aria-label": t("ffd:timeline.label") },
       },
       [
         this.play,
@@ -54,12 +56,16 @@ export class FfdTimeline {
     marks: readonly KeyMark[] = [],
   ): void {
     this.marks.update(marks, duration);
-    this.play.textContent = playing ? "Pause" : "Play";
+    this.play.textContent = t(playing ? "ffd:timeline.pause" : "ffd:timeline.play");
     this.play.setAttribute("aria-pressed", String(playing));
     this.slider.max = String(duration);
     if (document.activeElement !== this.slider || playing) this.slider.value = String(time);
-    this.slider.setAttribute("aria-valuetext", `${time.toFixed(2)} seconds of ${duration.toFixed(2)}`);
-    this.readout.textContent = `t = ${time.toFixed(2)} s / ${duration.toFixed(2)} s`;
-    this.frame.textContent = `frame ${Math.round(time * fps)} of ${Math.round(duration * fps)}`;
+    const seconds = { time: formatFixed(time, 2), duration: formatFixed(duration, 2) };
+    this.slider.setAttribute("aria-valuetext", t("ffd:timeline.valueText", seconds));
+    this.readout.textContent = t("ffd:timeline.readout", seconds);
+    this.frame.textContent = t("ffd:timeline.frame", {
+      frame: Math.round(time * fps),
+      frames: Math.round(duration * fps),
+    });
   }
 }

@@ -28,6 +28,7 @@ import {
 } from "three";
 import { GLTFExporter } from "three/addons/exporters/GLTFExporter.js";
 import { OBJExporter } from "three/addons/exporters/OBJExporter.js";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { viewBackground } from "../view3d/theme.js";
 import { ThreeStage } from "../view3d/threeStage.js";
@@ -262,7 +263,7 @@ export class FfdView {
   constructor(private readonly events: FfdViewEvents) {
     this.canvas = el("canvas", {
       testId: "ffd-canvas",
-      attrs: { "aria-label": "FFD view: drag to orbit, scroll to zoom, click a control point to move it" },
+      attrs: { "aria-label": t("ffd:view.ariaLabel") },
     });
     // How to use the view is the lab's hint line (labs/ffdLab.ts), not an overlay that repeats it.
     this.element = el("div", { className: "path-view-3d ffd-view", testId: "ffd-view" }, [this.canvas]);
@@ -321,7 +322,7 @@ export class FfdView {
       compareWithSynchronous: () => {
         const built = this.built;
         const scene = this.shownScene;
-        if (!built || !scene) throw new Error("the FFD view shows no mesh");
+        if (!built || !scene) throw new Error(t("ffd:view.noMesh"));
         const animation = new LatticeAnimation(scene, built.mesh.positions);
         animation.setTime(this.shownTime);
         const binding = animation.ffd.bind(built.mesh.positions);
@@ -349,7 +350,7 @@ export class FfdView {
       },
       shownPositions: () => {
         const { built, shownScene: scene } = this;
-        if (!built || !scene) throw new Error("the FFD view shows no mesh");
+        if (!built || !scene) throw new Error(t("ffd:view.noMesh"));
         const animation = new LatticeAnimation(scene, built.mesh.positions);
         animation.setTime(this.shownTime);
         const exact = animation.ffd.deform(
@@ -856,9 +857,7 @@ export class FfdView {
     event.preventDefault();
     this.settle();
     if (built.binding.influence[vertex] === 0) {
-      this.events.error(
-        `Vertex ${vertex} is outside the lattice and not deformed (outside: "${built.animation.ffd.outside}"); drag a vertex inside it`,
-      );
+      this.events.error(t("ffd:view.outsideVertex", { vertex, outside: built.animation.ffd.outside }));
       return;
     }
     const p = this.positions;
@@ -1091,11 +1090,14 @@ export class FfdView {
    * Times core's deform on the teapot, the bunny and a 200k-vertex plane (planeMesh(4, 447)) in
    * the scene's lattice at `time`: the median of 5 runs after 2 warm-ups (binding excluded).
    */
-  measure(scene: FfdScene, time: number): { mesh: string; vertices: number; deformMs: number }[] {
-    const cases: [string, () => TriangleMesh][] = [
+  measure(
+    scene: FfdScene,
+    time: number,
+  ): { mesh: "teapot" | "bunny" | "plane"; vertices: number; deformMs: number }[] {
+    const cases: ["teapot" | "bunny" | "plane", () => TriangleMesh][] = [
       ["teapot", () => ffdMesh({ type: "builtin", name: "teapot", resolution: 48 })],
       ["bunny", () => ffdMesh({ type: "builtin", name: "bunny", resolution: 48 })],
-      ["plane 448²", () => planeMesh(4, 447)],
+      ["plane", () => planeMesh(4, 447)],
     ];
     return cases.map(([name, make]) => {
       const mesh = make();
@@ -1146,7 +1148,7 @@ export class FfdView {
           this.exporting = false;
           this.hoveredPoint = hovered;
         }
-        if (!this.built) throw new Error("the FFD view has no mesh to draw");
+        if (!this.built) throw new Error(t("ffd:view.noMeshToDraw"));
         const helper = this.stage.transform.getHelper();
         const shown = [helper.visible, this.marker.visible] as const;
         helper.visible = false;
@@ -1167,7 +1169,7 @@ export class FfdView {
     this.renderNow();
     return new Promise((resolve, reject) =>
       this.canvas.toBlob(
-        (blob) => (blob ? resolve(blob) : reject(new Error("no PNG from the canvas"))),
+        (blob) => (blob ? resolve(blob) : reject(new Error(t("ffd:view.noPng")))),
         "image/png",
       ),
     );

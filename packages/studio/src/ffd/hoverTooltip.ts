@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import { formatFixed } from "../ui/format.js";
 import { Tooltip } from "../ui/tooltip.js";
 
@@ -26,17 +27,12 @@ export class HoverTooltip {
   /** The vertex `vertex` with lattice coordinates `local` = (s, t, u), beside the pointer at (clientX, clientY). */
   showVertex(vertex: number, local: readonly number[], clientX: number, clientY: number): void {
     const stu = local.map((v) => formatFixed(v, 3)).join(", ");
-    this.show(`vertex ${vertex}`, `(s, t, u) = (${stu})`, clientX, clientY);
+    this.show(t("ffd:view.vertex", { vertex }), `(s, t, u) = (${stu})`, clientX, clientY);
   }
 
   /** Control point `name` ("P141"), and what a click on it does. */
   showControlPoint(name: string, selected: boolean, clientX: number, clientY: number): void {
-    this.show(
-      name,
-      selected ? "selected · the arrows move it" : "click to select (Shift: add)",
-      clientX,
-      clientY,
-    );
+    this.show(name, t(selected ? "ffd:view.pointSelected" : "ffd:view.pointClick"), clientX, clientY);
   }
 
   hide(): void {

@@ -1,4 +1,6 @@
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
+import { formatFixed } from "../ui/format.js";
 
 /** One mark on the FFD timeline: a lattice key, or a key of a deformer's amount. */
 export interface KeyMark {
@@ -17,12 +19,14 @@ export interface KeyMarkActions {
   seek(time: number): void;
 }
 
-/** The marks' strings (English for now; one place, to move to a catalog later). */
-const STRINGS = {
-  latticeKey: (key: number, time: number) => `Lattice key ${key + 1} at ${time.toFixed(2)} s: drag to retime`,
-  deformerKey: (deformer: number, key: number, time: number) =>
-    `Deformer ${deformer + 1}, key ${key + 1} at ${time.toFixed(2)} s: drag to retime`,
-};
+/** A mark's tooltip: which key it is, its time, and that a drag retimes it. */
+function markTitle(mark: KeyMark): string {
+  const key = mark.key + 1;
+  const time = formatFixed(mark.time, 2);
+  return mark.deformer === null
+    ? t("ffd:timeline.latticeKey", { key, time })
+    : t("ffd:timeline.deformerKey", { deformer: mark.deformer + 1, key, time });
+}
 
 /** Pixels the pointer must travel before a press on a mark is a drag, not a click. */
 const DRAG_THRESHOLD = 3;
@@ -78,10 +82,7 @@ export class KeyMarks {
     const fraction = this.duration > 0 ? mark.time / this.duration : 0;
     node.style.left = `calc(${THUMB_HALF}px + (100% - ${2 * THUMB_HALF}px) * ${fraction})`;
     node.dataset.time = String(mark.time);
-    node.title =
-      mark.deformer === null
-        ? STRINGS.latticeKey(mark.key, mark.time)
-        : STRINGS.deformerKey(mark.deformer, mark.key, mark.time);
+    node.title = markTitle(mark);
     node.setAttribute("aria-label", node.title);
   }
 

@@ -1,4 +1,5 @@
 import { EASE_NAMES, type FfdScene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { NumberField, SegmentedControl, SelectField } from "../ui/fields.js";
 import { panelSection } from "../ui/panelSection.js";
@@ -19,33 +20,10 @@ export interface KeyframeActions {
   setTiming(timing: Timing): void;
 }
 
-/** The panel's strings (English for now; one place, to move to a catalog later). */
-export const KEYFRAME_STRINGS = {
-  title: "Keyframes",
-  add: "Add key at playhead",
-  none: "No lattice keys: Add key stores the lattice at the playhead (a drag stores one too).",
-  timing: "Between keys",
-  timingLinear: "Linear",
-  timingSmooth: "Smooth (C1 spline)",
-  time: "t (s)",
-  ease: "Ease to next",
-  lastEase: "The last key starts no interval: its ease is used once a key follows it",
-  copy: "Copy",
-  copyTitle: "Duplicate this key at the playhead (or halfway to the next key)",
-  remove: "×",
-  removeLabel: (key: number) => `Delete key ${key + 1}`,
-  hint: "Each key's ease shapes the interval that starts at it. Drag a key's mark on the timeline to retime it.",
-  easeLabels: {
-    linear: "linear",
-    smooth: "smooth (sine)",
-    ease: "ease",
-    "ease-in": "ease-in",
-    "ease-out": "ease-out",
-    "ease-in-out": "ease-in-out",
-  } satisfies Record<KeyEase, string>,
-};
-
-const EASE_OPTIONS = EASE_NAMES.map((value) => ({ value, label: KEYFRAME_STRINGS.easeLabels[value] }));
+/** The ease menus' entries (the Keyframes and the Deformers panel). */
+export function easeOptions(): { value: KeyEase; label: string }[] {
+  return EASE_NAMES.map((value) => ({ value, label: t(`ffd:keyframes.eases.${value}`) }));
+}
 
 /** One key's row: its time, its ease, duplicate and delete. */
 class KeyRow {
@@ -54,10 +32,9 @@ class KeyRow {
   readonly ease: SelectField<KeyEase>;
 
   constructor(index: number, actions: KeyframeActions) {
-    const s = KEYFRAME_STRINGS;
     this.time = new NumberField({
       testId: `ffd-key-time-${index}`,
-      label: s.time,
+      label: t("ffd:keyframes.time"),
       step: 0.05,
       onInput: (v) => actions.setKeyTime(index, v),
       onEnd: () => actions.endKeyTime(),
@@ -65,22 +42,23 @@ class KeyRow {
     this.time.input.min = "0";
     this.ease = new SelectField<KeyEase>({
       testId: `ffd-key-ease-${index}`,
-      label: s.ease,
-      options: EASE_OPTIONS,
+      label: t("ffd:keyframes.ease"),
+      options: easeOptions(),
       onChange: (v) => actions.setKeyEase(index, v),
     });
     const copy = el("button", {
       className: "button",
-      text: s.copy,
+      text: t("ffd:keyframes.copy"),
       testId: `ffd-key-duplicate-${index}`,
-      attrs: { type: "button", title: s.copyTitle },
+      attrs: { type: "button", title: t("ffd:keyframes.copyTitle") },
     });
     copy.addEventListener("click", () => actions.duplicateKey(index));
+    const removeLabel = t("ffd:keyframes.removeLabel", { key: index + 1 });
     const remove = el("button", {
       className: "button",
-      text: s.remove,
+      text: "×",
       testId: `ffd-key-delete-${index}`,
-      attrs: { type: "button", "aria-label": s.removeLabel(index), title: s.removeLabel(index) },
+      attrs: { type: "button", "aria-label": removeLabel, title: removeLabel },
     });
     remove.addEventListener("click", () => actions.deleteKey(index));
     this.element = el("div", { className: "ffd-key-row", testId: `ffd-key-${index}` }, [
@@ -101,33 +79,38 @@ export class KeyframesPanel {
   readonly element: HTMLElement;
   private readonly timing: SegmentedControl<Timing>;
   private readonly list = el("div", { className: "ffd-key-list", testId: "ffd-key-list" });
-  private readonly empty = el("p", { className: "hint", text: KEYFRAME_STRINGS.none });
+  private readonly empty = el("p", { className: "hint", text: t("ffd:keyframes.none") });
   private rows: KeyRow[] = [];
 
   constructor(private readonly actions: KeyframeActions) {
-    const s = KEYFRAME_STRINGS;
     this.timing = new SegmentedControl<Timing>({
-      label: s.timing,
+      label: t("ffd:keyframes.timing"),
       options: [
-        { value: "linear", label: s.timingLinear, testId: "ffd-timing-linear" },
-        { value: "smooth", label: s.timingSmooth, testId: "ffd-timing-smooth" },
+        { value: "linear", label: t("ffd:keyframes.timingLinear"), testId: "ffd-timing-linear" },
+        { value: "smooth", label: t("ffd:keyframes.timingSmooth"), testId: "ffd-timing-smooth" },
       ],
       onSelect: (v) => actions.setTiming(v),
     });
     const add = el("button", {
       className: "button",
-      text: s.add,
+      text: t("ffd:keyframes.add"),
       testId: "ffd-key-add",
       attrs: { type: "button" },
     });
     add.addEventListener("click", () => actions.addKey());
-    this.element = panelSection({ id: "ffd.keyframes", title: s.title, testId: "ffd-keyframes" }, [
-      el("div", { className: "field" }, [el("label", { text: s.timing }), this.timing.element]),
-      add,
-      this.empty,
-      this.list,
-      el("p", { className: "hint", text: s.hint }),
-    ]);
+    this.element = panelSection(
+      { id: "ffd.keyframes", title: t("ffd:keyframes.title"), testId: "ffd-keyframes" },
+      [
+        el("div", { className: "field" }, [
+          el("label", { text: t("ffd:keyframes.timing") }),
+          this.timing.element,
+        ]),
+        add,
+        this.empty,
+        this.list,
+        el("p", { className: "hint", text: t("ffd:keyframes.hint") }),
+      ],
+    );
   }
 
   update(scene: FfdScene, time: number): void {
@@ -143,7 +126,7 @@ export class KeyframesPanel {
       row.time.setValue(key.time);
       row.ease.setValue(key.ease ?? "linear");
       const last = i === keyframes.length - 1;
-      row.ease.select.title = last ? KEYFRAME_STRINGS.lastEase : "";
+      row.ease.select.title = last ? t("ffd:keyframes.lastEase") : "";
       row.element.classList.toggle("ffd-current", Math.abs(key.time - time) < 1e-6);
     });
   }

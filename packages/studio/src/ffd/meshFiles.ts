@@ -6,6 +6,9 @@ import { OBJLoader } from "three/addons/loaders/OBJLoader.js";
 import { PLYLoader } from "three/addons/loaders/PLYLoader.js";
 import { STLLoader } from "three/addons/loaders/STLLoader.js";
 import { mergeVertices } from "three/addons/utils/BufferGeometryUtils.js";
+import { t } from "../i18n/index.js";
+import { formatFixed } from "../ui/format.js";
+import { triangleCount, vertexCount } from "./ffdCounts.js";
 import { type MeshFileFormat, meshFileFormat } from "./meshFileNames.js";
 
 /** Mesh files larger than this are refused before they are read: @animlab/three's one limits table, as the CLI. */
@@ -28,12 +31,15 @@ export class MeshFileError extends Error {
 /** Refuses a file before reading it: unknown ending, empty, or over the size cap. */
 export function checkMeshFileSize(name: string, size: number): MeshFileFormat {
   const format = meshFileFormat(name);
-  if (!format) throw new MeshFileError(name, "not a mesh file (.obj, .stl, .ply, .gltf or .glb)");
-  if (size === 0) throw new MeshFileError(name, "the file is empty");
+  if (!format) throw new MeshFileError(name, t("ffd:meshFiles.notMeshFile"));
+  if (size === 0) throw new MeshFileError(name, t("ffd:meshFiles.empty"));
   if (size > MAX_MESH_FILE_BYTES)
     throw new MeshFileError(
       name,
-      `${(size / 2 ** 20).toFixed(1)} MiB is over the ${MAX_MESH_FILE_BYTES / 2 ** 20} MiB limit for mesh files`,
+      t("ffd:meshFiles.tooLarge", {
+        size: formatFixed(size / 2 ** 20, 1),
+        limit: MAX_MESH_FILE_BYTES / 2 ** 20,
+      }),
     );
   return format;
 }
@@ -54,7 +60,10 @@ export async function parseMeshFile(name: string, bytes: ArrayBuffer): Promise<T
   } catch (error) {
     if (error instanceof MeshFileError) throw error;
     const reason = error instanceof Error ? error.message : String(error);
-    throw new MeshFileError(name, `the ${format.toUpperCase()} loader failed: ${reason.split("\n")[0]}`);
+    throw new MeshFileError(
+      name,
+      t("ffd:meshFiles.loaderFailed", { format: format.toUpperCase(), reason: reason.split("\n")[0] }),
+    );
   }
   return toTriangleMesh(name, geometry);
 }
@@ -102,7 +111,11 @@ function checkObjFaces(name: string, text: string): void {
         if (!Number.isInteger(index) || index === 0 || resolved < 1 || resolved > vertices)
           throw new MeshFileError(
             name,
-            `line ${lineNumber}: face index ${token.split("/")[0]} is out of range (${vertices} vertices so far)`,
+            t("ffd:meshFiles.faceOutOfRange", {
+              line: lineNumber,
+              index: token.split("/")[0],
+              vertices: vertexCount(vertices),
+            }),
           );
       }
     }
@@ -114,13 +127,17 @@ function checkBinaryStl(name: string, bytes: ArrayBuffer): void {
   const head = new TextDecoder().decode(new Uint8Array(bytes, 0, Math.min(bytes.byteLength, 85)));
   if (/^\s*solid/.test(head)) return; // ASCII STL: the loader reads its facets
   if (bytes.byteLength < 84)
-    throw new MeshFileError(name, `truncated binary STL: ${bytes.byteLength} bytes, the header alone is 84`);
+    throw new MeshFileError(name, t("ffd:meshFiles.stlHeader", { bytes: bytes.byteLength }));
   const triangles = new DataView(bytes).getUint32(80, true);
   const expected = 84 + 50 * triangles;
   if (bytes.byteLength !== expected)
     throw new MeshFileError(
       name,
-      `truncated binary STL: the header gives ${triangles} triangles (${expected} bytes), the file has ${bytes.byteLength} bytes`,
+      t("ffd:meshFiles.stlTruncated", {
+        triangles: triangleCount(triangles),
+        expected,
+        bytes: bytes.byteLength,
+      }),
     );
 }
 
@@ -149,7 +166,11 @@ function mergedGeometry(name: string, root: Object3D): BufferGeometry {
       if (!(v < position.count))
         throw new MeshFileError(
           name,
-          `mesh "${mesh.name || "unnamed"}": index ${v} is out of range (${position.count} vertices)`,
+          t("ffd:meshFiles.meshIndexOutOfRange", {
+            mesh: mesh.name || t("ffd:meshFiles.unnamed"),
+            index: v,
+            vertices: vertexCount(position.count),
+          }),
         );
       indices.push(offset + v);
     }
@@ -163,19 +184,24 @@ function mergedGeometry(name: string, root: Object3D): BufferGeometry {
 /** Checks the loaded geometry and welds it into the lab's indexed triangle mesh. */
 function toTriangleMesh(name: string, loaded: BufferGeometry): TriangleMesh {
   const position = loaded.getAttribute("position");
-  if (!position || position.count === 0) throw new MeshFileError(name, "the file has no vertices");
+  if (!position || position.count === 0) throw new MeshFileError(name, t("ffd:meshFiles.noVertices"));
   const index = loaded.getIndex();
   const corners = index ? index.count : position.count;
-  if (corners < 3) throw new MeshFileError(name, "the file has no triangles");
-  if (corners % 3 !== 0)
-    throw new MeshFileError(name, `${corners} triangle corners is not a whole number of triangles`);
+  if (corners < 3) throw new MeshFileError(name, t("ffd:meshFiles.noTriangles"));
+  if (corners % 3 !== 0) throw new MeshFileError(name, t("ffd:meshFiles.corners", { corners }));
   if (corners / 3 > MAX_MESH_TRIANGLES)
-    throw new MeshFileError(name, `${corners / 3} triangles is over the limit of ${MAX_MESH_TRIANGLES}`);
+    throw new MeshFileError(
+      name,
+      t("ffd:meshFiles.tooManyTriangles", { count: corners / 3, limit: MAX_MESH_TRIANGLES }),
+    );
   if (index) {
     for (let i = 0; i < index.count; i++) {
       const v = index.getX(i);
       if (!(v >= 0 && v < position.count))
-        throw new MeshFileError(name, `triangle index ${v} is out of range (${position.count} vertices)`);
+        throw new MeshFileError(
+          name,
+          t("ffd:meshFiles.indexOutOfRange", { index: v, vertices: vertexCount(position.count) }),
+        );
     }
   }
   for (let v = 0; v < position.count; v++) {
@@ -183,10 +209,7 @@ function toTriangleMesh(name: string, loaded: BufferGeometry): TriangleMesh {
     const y = position.getY(v);
     const z = position.getZ(v);
     if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z))
-      throw new MeshFileError(
-        name,
-        `vertex ${v} has a coordinate that is not a finite number (${x}, ${y}, ${z})`,
-      );
+      throw new MeshFileError(name, t("ffd:meshFiles.notFinite", { vertex: v, x, y, z }));
   }
   const bare = new BufferGeometry();
   bare.setAttribute("position", position);
@@ -197,7 +220,7 @@ function toTriangleMesh(name: string, loaded: BufferGeometry): TriangleMesh {
   if (weldedPosition.count > MAX_MESH_VERTICES)
     throw new MeshFileError(
       name,
-      `${weldedPosition.count} vertices is over the limit of ${MAX_MESH_VERTICES}`,
+      t("ffd:meshFiles.tooManyVertices", { count: weldedPosition.count, limit: MAX_MESH_VERTICES }),
     );
   return {
     positions: Float32Array.from(weldedPosition.array as ArrayLike<number>),

@@ -5,6 +5,7 @@ import type { CanvasFrameSource } from "../export/animationEncoder.js";
 import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
 import { authoringActions, keyMarksOf } from "../ffd/authoringActions.js";
 import { DeformersPanel } from "../ffd/deformersPanel.js";
+import { triangleCount, vertexCount } from "../ffd/ffdCounts.js";
 import "../ffd/ffd.css";
 import { FfdExplainPanel } from "../ffd/ffdExplainPanel.js";
 import { withDivisions, withLatticeReset, withMeshFile } from "../ffd/ffdSceneEdits.js";
@@ -15,6 +16,7 @@ import type { FfdView } from "../ffd/ffdView.js";
 import { KeyframesPanel } from "../ffd/keyframesPanel.js";
 import { meshFileFormat } from "../ffd/meshFileNames.js";
 import type { MeshStore } from "../ffd/meshStore.js";
+import { t } from "../i18n/index.js";
 import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
 import { Emitter } from "../state/emitter.js";
@@ -23,11 +25,17 @@ import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
 import type { ProposeOptions } from "../state/sceneStore.js";
 import { el } from "../ui/dom.js";
 import { installLabFileDrop } from "../ui/fileDrop.js";
+import { formatFixed } from "../ui/format.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { type LabCommands, sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 import { LazyView } from "./lazyView.js";
+
+/** "P000, P121": control points by their indices i, j, k (the catalog's list separator). */
+function pointNames(points: readonly (readonly number[])[]): string {
+  return points.map((p) => `P${p.join("")}`).join(t("ffd:listSeparator"));
+}
 
 function minimalFfdScene(): FfdScene {
   return parseSceneOfKind({ version: 1, kind: "ffd" }, "ffd");
@@ -95,7 +103,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     if (meshes?.resolved(path)) return true;
     if (meshFiles.has(path)) return false;
     meshFiles.set(path, "loading");
-    status.info(`Loading mesh ${path}…`);
+    status.info(t("ffd:lab.loadingMesh", { path }));
     loadMeshStore()
       .then((store) => store.load(path))
       .then((file) => {
@@ -106,14 +114,12 @@ export function createFfdLab(context: LabContext): LabStartup {
           changed.emit();
         } else {
           meshFiles.set(path, "missing");
-          status.error(
-            `mesh.path: "${path}" is not in this browser's mesh store; open the file with "Open mesh…"`,
-          );
+          status.error(t("ffd:lab.meshNotStored", { path }));
         }
       })
       .catch((error: unknown) => {
         meshFiles.set(path, "failed");
-        status.error(`mesh.path: ${errorMessage(error)}`, 'Open the mesh file again with "Open mesh…".');
+        status.error(t("ffd:lab.meshFailed", { message: errorMessage(error) }), t("ffd:lab.meshFailedFix"));
       });
     return false;
   };
@@ -133,17 +139,21 @@ export function createFfdLab(context: LabContext): LabStartup {
       checkMeshScene(FFD_SCENE_MODEL.parse(withMeshFile(store.scene, file.name)), mesh.positions);
       await (await loadMeshStore()).add(file.name, bytes, mesh);
       meshFiles.delete(file.name);
-      if (edit(`Open mesh ${file.name}`, (scene) => withMeshFile(scene, file.name))) {
+      if (edit(t("ffd:edits.openMesh", { name: file.name }), (scene) => withMeshFile(scene, file.name))) {
         setSelection([]);
         hovered = null;
         refit = true;
         status.info(
-          `Opened ${file.name}: ${mesh.positions.length / 3} vertices, ${mesh.indices.length / 3} triangles`,
+          t("ffd:lab.openedMesh", {
+            name: file.name,
+            vertices: vertexCount(mesh.positions.length / 3),
+            triangles: triangleCount(mesh.indices.length / 3),
+          }),
         );
       }
       changed.emit();
     } catch (error) {
-      status.error(`Open mesh: ${errorMessage(error)}`);
+      status.error(t("ffd:lab.openMeshError", { message: errorMessage(error) }));
     }
   };
 
@@ -163,7 +173,7 @@ export function createFfdLab(context: LabContext): LabStartup {
         moved(indices, delta) {
           const target = view.loaded!;
           const points = indices.map((i) => target.pointIndex(i));
-          edit(`Move ${points.map((p) => `P${p.join("")}`).join(", ")}`, (scene) =>
+          edit(t("ffd:edits.move", { points: pointNames(points) }), (scene) =>
             withShownLatticeChange(
               scene,
               target.restPositions,
@@ -175,7 +185,7 @@ export function createFfdLab(context: LabContext): LabStartup {
         meshDragged(vertex, changes) {
           const target = view.loaded!;
           const moves = changes.map(({ index, delta }) => ({ point: target.pointIndex(index), delta }));
-          edit(`Drag vertex ${vertex}`, (scene) =>
+          edit(t("ffd:edits.dragVertex", { vertex }), (scene) =>
             withShownLatticeChange(scene, target.restPositions, clock.time, moves),
           );
           changed.emit(); // shows the stored scene (or the old one if the change was refused)
@@ -203,7 +213,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       refit = true;
       changed.emit();
     },
-    (error) => status.error(`The 3D view is unavailable: ${errorMessage(error)}`),
+    (error) => status.error(t("ffd:lab.viewUnavailable", { message: errorMessage(error) })),
   );
 
   /**
@@ -212,8 +222,8 @@ export function createFfdLab(context: LabContext): LabStartup {
    */
   const latticeAnimation: StudioAnimation = {
     id: "ffd",
-    label: "The lattice animation (keyframes and deformers)",
-    description: "the mesh deformed by the lattice's keyframes and deformers over the duration",
+    label: t("ffd:lab.animationLabel"),
+    description: t("ffd:lab.animationDescription"),
     defaults(scene) {
       if (scene.kind !== "ffd") throw new AnimlabInputError("scene.kind", scene.kind, '"ffd"');
       return { fps: scene.animation.fps, duration: scene.animation.duration, loop: false };
@@ -231,7 +241,7 @@ export function createFfdLab(context: LabContext): LabStartup {
         frameTime: (index) => timing.frameTime(index),
         async drawFrame(context, index) {
           const target = view.loaded;
-          if (!target) throw new Error("the FFD lab's 3D view is not loaded");
+          if (!target) throw new Error(t("ffd:lab.viewNotLoaded"));
           frames ??= target.frameRenderer(width, height);
           frames.draw(context, scene, timing.frameTime(index));
         },
@@ -248,7 +258,7 @@ export function createFfdLab(context: LabContext): LabStartup {
   const download = (blob: Blob, extension: string) => {
     const name = `${fileStem(store.scene.title)}.${extension}`;
     downloadBlob(blob, name);
-    status.info(`Exported ${name}`);
+    status.info(t("ffd:lab.exported", { name }));
   };
 
   const panelActions: FfdPanelActions = {
@@ -256,7 +266,7 @@ export function createFfdLab(context: LabContext): LabStartup {
       const divisions = [...store.scene.lattice.divisions] as [number, number, number];
       if (divisions[axis] === value) return true;
       divisions[axis] = value;
-      const ok = edit("Lattice divisions", (scene) => withDivisions(scene, divisions), {
+      const ok = edit(t("ffd:edits.divisions"), (scene) => withDivisions(scene, divisions), {
         mergeKey: `ffd-divisions-${axis}`,
       });
       if (ok) setSelection([]);
@@ -266,11 +276,19 @@ export function createFfdLab(context: LabContext): LabStartup {
       store.closeGroup();
     },
     setLattice(field, value) {
-      edit(`Lattice ${field}`, (scene) => ({ ...scene, lattice: { ...scene.lattice, [field]: value } }));
+      edit(t(field === "basis" ? "ffd:edits.basis" : "ffd:edits.outside"), (scene) => ({
+        ...scene,
+        lattice: { ...scene.lattice, [field]: value },
+      }));
     },
     setMesh(name) {
       const resolution = store.scene.mesh.type === "builtin" ? store.scene.mesh.resolution : 48;
-      if (edit("Mesh", (scene) => ({ ...scene, mesh: { type: "builtin", name, resolution } }) as FfdScene)) {
+      if (
+        edit(
+          t("ffd:edits.mesh"),
+          (scene) => ({ ...scene, mesh: { type: "builtin", name, resolution } }) as FfdScene,
+        )
+      ) {
         setSelection([]);
         hovered = null;
         refit = true;
@@ -285,10 +303,13 @@ export function createFfdLab(context: LabContext): LabStartup {
       void importMesh(file);
     },
     setDisplay(field, value) {
-      edit(`Display ${field}`, (scene) => ({ ...scene, display: { ...scene.display, [field]: value } }));
+      edit(t(field === "showLattice" ? "ffd:edits.showLattice" : "ffd:edits.showFoldOver"), (scene) => ({
+        ...scene,
+        display: { ...scene.display, [field]: value },
+      }));
     },
     resetLattice() {
-      edit("Reset lattice", withLatticeReset);
+      edit(t("ffd:edits.resetLattice"), withLatticeReset);
     },
     exportObj() {
       const target = view.loaded;
@@ -301,19 +322,31 @@ export function createFfdLab(context: LabContext): LabStartup {
       target
         .exportGlb()
         .then((buffer) => download(new Blob([buffer], { type: "model/gltf-binary" }), "glb"))
-        .catch((error: unknown) => status.error(`GLB export failed: ${errorMessage(error)}`));
+        .catch((error: unknown) => status.error(t("ffd:lab.glbFailed", { message: errorMessage(error) })));
     },
     measure() {
       const target = view.loaded;
       if (!target) return;
-      settings.showMeasured("measuring…");
+      settings.showMeasured(t("ffd:performance.measuring"));
       setTimeout(() => {
         const results = target.measure(store.scene, clock.time);
-        const [l, m, n] = store.scene.lattice.divisions;
+        const { divisions, basis } = store.scene.lattice;
+        const [l, m, n] = divisions;
         settings.showMeasured(
           [
-            `lattice ${l + 1} x ${m + 1} x ${n + 1}, ${store.scene.lattice.basis}`,
-            ...results.map((r) => `${r.mesh} (${r.vertices} vertices): deform ${r.deformMs.toFixed(1)} ms`),
+            t("ffd:performance.measuredLattice", {
+              a: l + 1,
+              b: m + 1,
+              c: n + 1,
+              basis: t(`ffd:settings.bases.${basis}`),
+            }),
+            ...results.map((r) =>
+              t("ffd:performance.measuredMesh", {
+                mesh: t(`ffd:performance.meshes.${r.mesh}`),
+                vertices: vertexCount(r.vertices),
+                ms: formatFixed(r.deformMs, 1),
+              }),
+            ),
           ].join("\n"),
         );
       }, 0);
@@ -356,18 +389,16 @@ export function createFfdLab(context: LabContext): LabStartup {
     interaction,
     store,
     undo() {
-      if (!store.undo()) status.info("Nothing to undo.");
+      if (!store.undo()) status.info(t("status.nothingToUndo"));
     },
     redo() {
-      if (!store.redo()) status.info("Nothing to redo.");
+      if (!store.redo()) status.info(t("status.nothingToRedo"));
     },
     save() {
       saveSceneFile(store.scene, status);
     },
     exportSvg() {
-      status.info(
-        "The FFD lab exports its picture as PNG and its mesh as OBJ or GLB (left panel); SVG is 2D only.",
-      );
+      status.info(t("ffd:lab.exportSvg"));
     },
     async exportPng() {
       const target = view.loaded;
@@ -375,24 +406,21 @@ export function createFfdLab(context: LabContext): LabStartup {
       try {
         download(await target.png(), "png");
       } catch (error) {
-        status.error(`PNG export failed: ${errorMessage(error)}`);
+        status.error(t("ffd:lab.pngFailed", { message: errorMessage(error) }));
       }
     },
     fitView() {
       view.loaded?.fit();
     },
     deleteSelected() {
-      status.info(
-        "Control points of a lattice cannot be deleted.",
-        "Change the divisions l, m, n (Lattice) for fewer points.",
-      );
+      status.info(t("ffd:lab.cannotDelete"), t("ffd:lab.cannotDeleteFix"));
     },
   };
 
   const selectionText = (target: FfdView) =>
     selection.length === 0
-      ? "No control point selected (click one; shift+click adds)"
-      : `Selected: ${selection.map((i) => `P${target.pointIndex(i).join("")}`).join(", ")}`;
+      ? t("ffd:lab.noSelection")
+      : t("ffd:lab.selected", { points: pointNames(selection.map((i) => target.pointIndex(i))) });
 
   const render = () => {
     const scene = store.scene;
@@ -413,11 +441,9 @@ export function createFfdLab(context: LabContext): LabStartup {
   const lab = sceneLab(
     {
       kind: "ffd",
-      title: "FFD lab",
-      summary: "Free-form deformation: a mesh in a lattice of control points, animated",
-      // One line at the stage's width from 1280 px (a hint that wraps grows the status area when
-      // a message expires, and the canvas shrinks under the user's pointer).
-      hint: "Click a point, drag its arrows · Shift+click: add · Drag: orbit · Alt+drag the mesh: pull it · ?: shortcuts",
+      title: t("ffd:title"),
+      summary: t("labs.ffd.summary"),
+      hint: t("ffd:hint"),
       panels: {
         parameters: el("div", { className: "lab-parameters" }, [settings.element]),
         stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),
