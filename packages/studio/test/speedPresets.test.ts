@@ -10,7 +10,21 @@ describe("speed presets", () => {
       "sine-cruise",
       "accelerate-cruise-decelerate",
       "velocity-curve",
+      "ease",
+      "path-keys",
     ]);
+  });
+
+  it("starts a standard ease at ease-in-out and timing keys from the seed it is given", () => {
+    expect(presetProfile("ease", { type: "constant" })).toEqual({ type: "ease", ease: "ease-in-out" });
+    const keys = [
+      { time: 0, point: 0 },
+      { time: 4, distance: 1 },
+    ];
+    expect(presetProfile("path-keys", { type: "sine" }, { seedKeys: () => keys })).toEqual({
+      type: "path-keys",
+      keys,
+    });
   });
 
   it("carries the two ease times between the eased profiles", () => {

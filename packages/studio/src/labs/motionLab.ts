@@ -15,6 +15,7 @@ import { PlotsDock } from "../motion/plotsDock.js";
 import { SceneMotionCache } from "../motion/sceneMotionCache.js";
 import { SpeedPanel } from "../motion/speedPanel.js";
 import { Timeline } from "../motion/timeline.js";
+import { TimingKeysPanel } from "../motion/timingKeysPanel.js";
 import { Emitter } from "../state/emitter.js";
 import { InteractionState } from "../state/interaction.js";
 import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
@@ -101,6 +102,7 @@ export function createMotionLab(context: LabContext): LabStartup {
     readout,
   });
   const numbers = new MotionExplainPanel(actions, readout);
+  const timingKeys = new TimingKeysPanel(actions, () => clock.time);
   const pathExplain = new ExplainPanel(t("motion:pathExplainTitle"), (show) =>
     actions.edit(show ? t("path:showTangents") : t("path:hideTangents"), (scene) =>
       withDisplay(scene, { showTangents: show }),
@@ -168,7 +170,11 @@ export function createMotionLab(context: LabContext): LabStartup {
       settings.update(scene, built);
       pathExplain.update(pathSceneOf(scene), hover);
     }
-    if (sceneChanged) speed.update(scene, built);
+    if (sceneChanged) {
+      speed.update(scene, built);
+      timingKeys.update(scene, built);
+    }
+    timingKeys.setTime(clock.time);
     speed.setTime(clock.time, built.motion.duration);
     timeline.update();
     numbers.update(scene, built, sample);
@@ -210,6 +216,15 @@ export function createMotionLab(context: LabContext): LabStartup {
         className: "panel-group",
       },
       [settings.element],
+    ),
+    panelSection(
+      {
+        id: "motion.group.timingKeys",
+        title: t("motionKeys:title"),
+        testId: "motion-timing-keys-group",
+        className: "panel-group",
+      },
+      [timingKeys.element],
     ),
   ]);
 

@@ -183,21 +183,22 @@ export class MotionSettingsPanel {
     this.duration.setValue(motion.duration);
     this.fps.setValue(motion.fps);
     const fraction = motion.distance.unit === "fraction";
-    this.from.element.hidden = !fraction;
-    this.to.element.hidden = !fraction;
+    // Timing keys place the object themselves: the stretch travelled is not used.
+    const keyed = motion.profile.type === "path-keys";
+    this.from.element.hidden = !fraction || keyed;
+    this.to.element.hidden = !fraction || keyed;
     if (fraction) {
       this.from.setValue(motion.distance.from);
       this.to.setValue(motion.distance.to ?? 1);
     }
     const { fromLength, toLength } = built.motion;
-    this.distanceNote.textContent = t(
-      fraction ? "motion:settings.distanceNote" : "motion:settings.distanceNoteAbsolute",
-      {
-        from: formatNumber(fromLength, 2),
-        to: formatNumber(toLength, 2),
-        total: formatNumber(built.arc.totalLength, 2),
-      },
-    );
+    this.distanceNote.textContent = keyed
+      ? t("motionKeys:distanceNote", { total: formatNumber(built.arc.totalLength, 2) })
+      : t(fraction ? "motion:settings.distanceNote" : "motion:settings.distanceNoteAbsolute", {
+          from: formatNumber(fromLength, 2),
+          to: formatNumber(toLength, 2),
+          total: formatNumber(built.arc.totalLength, 2),
+        });
     this.inversion.setValue(motion.inversion);
     this.model.setValue(motion.object.model);
     this.size.setValue(motion.object.size);

@@ -1,5 +1,7 @@
 import {
   cruiseSpeed,
+  EASE_NAMES,
+  type EaseName,
   type MotionScene,
   type SceneMotion,
   type SpeedProfileSpec,
@@ -22,7 +24,10 @@ import {
 import { type EaseHandle, easeTimes, SpeedCurveEditor } from "./speedCurveEditor.js";
 import { SpeedPlots, type SpeedPlotsOptions } from "./speedPlots.js";
 import { type ProfileType, presetOf, presetProfile, SPEED_PRESETS } from "./speedPresets.js";
-import { profileFunction, SERIES_SAMPLES } from "./speedSeries.js";
+import { SERIES_SAMPLES } from "./speedSeries.js";
+import { seedTimingKeys } from "./timingKeyEdits.js";
+
+type Interpolation = "cardinal" | "monotone";
 
 type EasedType = "sine-cruise" | "accelerate-cruise-decelerate";
 
@@ -62,6 +67,9 @@ export class SpeedPanel {
   private readonly ease: Record<EasedType, { fields: SliderField[]; group: HTMLElement }>;
   private readonly velocityGroup: HTMLElement;
   private readonly tension: SliderField;
+  private readonly interpolation: SelectField<Interpolation>;
+  private readonly easeName: SelectField<EaseName>;
+  private readonly easeGroup: HTMLElement;
   private readonly keyT: NumberField;
   private readonly keyS: NumberField;
   private readonly keySummary: HTMLElement;
@@ -93,8 +101,18 @@ export class SpeedPanel {
       options: SPEED_PRESETS.map(({ type, label }) => ({ value: type, label })),
       onChange: (type) => {
         this.selectedKey = null;
+        const built = this.built;
         profileEdit(t("motion:speed.presetEdit", { label: presetOf(type).label }), (profile) =>
-          presetProfile(type, profile),
+          presetProfile(
+            type,
+            profile,
+            built
+              ? {
+                  fn: built.motion.normalisedProfile,
+                  seedKeys: () => seedTimingKeys(actions.store.scene, built),
+                }
+              : {},
+          ),
         );
       },
     });
@@ -172,6 +190,33 @@ export class SpeedPanel {
         ),
       onEnd: end,
     });
+    this.interpolation = new SelectField<Interpolation>({
+      testId: "velocity-interpolation",
+      label: t("motionKeys:interpolation"),
+      options: (["cardinal", "monotone"] as const).map((value) => ({
+        value,
+        label: t(`motionKeys:interpolations.${value}`),
+      })),
+      onChange: (value) =>
+        profileEdit(
+          t("motionKeys:interpolationEdit", { label: t(`motionKeys:interpolations.${value}`) }),
+          (profile) => {
+            if (profile.type !== "velocity-curve") return profile;
+            const { interpolation: _old, ...rest } = profile;
+            return value === "monotone" ? { ...rest, interpolation: "monotone" } : rest;
+          },
+        ),
+    });
+    this.easeName = new SelectField<EaseName>({
+      testId: "profile-ease",
+      label: t("motionKeys:presetEase"),
+      options: EASE_NAMES.map((value) => ({ value, label: t(`motionKeys:eases.${value}`) })),
+      onChange: (ease) =>
+        profileEdit(t("motionKeys:presetEaseEdit", { ease: t(`motionKeys:eases.${ease}`) }), (profile) =>
+          profile.type === "ease" ? { ...profile, ease } : profile,
+        ),
+    });
+    this.easeGroup = el("div", { className: "speed-params", testId: "ease-params" }, [this.easeName.element]);
     const keyField = (axis: "t" | "s") =>
       new NumberField({
         testId: `key-${axis}`,
@@ -202,6 +247,7 @@ export class SpeedPanel {
       if (this.selectedKey !== null) this.deleteKeyAt(this.selectedKey);
     });
     this.velocityGroup = el("div", { className: "speed-params", testId: "velocity-params" }, [
+      this.interpolation.element,
       this.tension.element,
       this.keySummary,
       el("div", { className: "coordinates" }, [this.keyT.element, this.keyS.element, this.deleteKey]),
@@ -232,6 +278,7 @@ export class SpeedPanel {
           this.ease["sine-cruise"].group,
           this.ease["accelerate-cruise-decelerate"].group,
           this.velocityGroup,
+          this.easeGroup,
           this.warning,
           this.error,
         ]),
@@ -282,7 +329,7 @@ export class SpeedPanel {
       this.error.hidden = true;
     }
     const { profile } = scene.motion;
-    const fn = profileFunction(profile);
+    const fn = built.motion.normalisedProfile;
     const keys = profile.type === "velocity-curve" ? profile.keys : [];
     if (this.selectedKey !== null && this.selectedKey >= keys.length) this.selectedKey = null;
 
@@ -327,9 +374,14 @@ export class SpeedPanel {
       delete this.cruise.dataset.value;
     }
 
+    this.easeGroup.hidden = profile.type !== "ease";
+    if (profile.type === "ease") this.easeName.setValue(profile.ease);
     this.velocityGroup.hidden = profile.type !== "velocity-curve";
     if (profile.type === "velocity-curve") {
+      const monotone = profile.interpolation === "monotone";
+      this.interpolation.setValue(monotone ? "monotone" : "cardinal");
       this.tension.setValue(profile.tension);
+      this.tension.setDisabled(monotone);
       const index = this.selectedKey;
       const key = index === null ? undefined : keys[index];
       this.keyT.setValue(key?.t ?? Number.NaN);

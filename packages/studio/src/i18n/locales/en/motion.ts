@@ -70,6 +70,14 @@ export const motion = {
         label: `${capitalized(velocityCurve.en)} (keys)`,
         formula: "a Cardinal spline V(u) = (T(u), s(u)) through (t, s) keys",
       },
+      ease: {
+        label: "Standard ease",
+        formula: "s(t) = ease(t): linear, smooth, ease, ease-in, ease-out, ease-in-out (CSS)",
+      },
+      "path-keys": {
+        label: "Timing keys (on the path)",
+        formula: "at time tₖ be at control point i (or distance sₖ), eased to the next key",
+      },
     },
     easeIn: "t₁: ease in ends",
     easeOut: "t₂: ease out starts",

@@ -1,4 +1,53 @@
 /** The Motion lab's timing keys: keys tied to the path, eases, the moving objects. */
+import { courseTerms } from "@animlab/core";
+
+const { controlPoint } = courseTerms;
+
 export const motionKeys = {
   title: "Timing keys",
+  hintNone: `No timing keys: the speed profile sets the timing. Add a key to tie the object to the ${controlPoint.en} nearest to it at the current time.`,
+  hintKeys_one: "{{count}} key: the object is at its place at its time, and waits there before and after it.",
+  hintKeys_other:
+    "{{count}} keys: the object is at each key's place at its time; each key's ease shapes the way to the next.",
+  add: "Add key at {{time}} s",
+  addTitle: `A key at the current time, at the ${controlPoint.en} nearest to the object (a key already at this time moves to that point)`,
+  addEdit: "Timing key at {{time}} s at point {{point}}",
+  key: "Key {{index}}",
+  time: "t (s)",
+  place: "At",
+  point: "Point {{index}}",
+  distance: "Distance",
+  distanceValue: "s",
+  distanceFraction: "s (of L)",
+  ease: "Ease to next",
+  lastEase: "The last key starts no interval: its ease is used once a key follows it.",
+  delete: "Delete",
+  deleteTitle: "Delete key {{index}}",
+  deleteEdit: "Delete timing key {{index}}",
+  timeEdit: "Timing key {{index}}: t = {{value}} s",
+  pointEdit: "Timing key {{index}}: at point {{point}}",
+  distanceEdit: "Timing key {{index}}: s = {{value}}",
+  easeEdit: "Timing key {{index}}: ease {{ease}}",
+  lastKey: "A path-keys timing needs at least one key; choose another speed profile to drop them.",
+  current: "the object is here now",
+  distanceNote:
+    "The timing keys set where the object is (the distance from / to is not used); L = {{total}}.",
+  eases: {
+    linear: "linear",
+    smooth: "smooth (sine)",
+    ease: "ease",
+    "ease-in": "ease-in",
+    "ease-out": "ease-out",
+    "ease-in-out": "ease-in-out",
+  },
+  presetEase: "Ease",
+  presetEaseEdit: "Speed profile ease: {{ease}}",
+  interpolation: "Interpolation",
+  interpolationEdit: "Velocity-curve interpolation: {{label}}",
+  interpolations: {
+    cardinal: "Cardinal spline (τ)",
+    monotone: "Monotone (Fritsch–Carlson): never backwards",
+  },
+  keyMarksLabel: "Timing keys on the timeline",
+  keyMark: "Timing key {{index}} at {{time}} s",
 };

@@ -68,6 +68,14 @@ export const motion: Messages<typeof en> = {
         label: `${velocityCurve.zh}（关键点）`,
         formula: `经过 (t, s) 关键点的${cardinalSpline.zh} V(u) = (T(u), s(u))`,
       },
+      ease: {
+        label: "标准缓动",
+        formula: "s(t) = ease(t)：线性、平滑、ease、ease-in、ease-out、ease-in-out（CSS）",
+      },
+      "path-keys": {
+        label: "时间关键帧（路径上）",
+        formula: "在时刻 tₖ 位于控制点 i（或距离 sₖ），缓动到下一关键帧",
+      },
     },
     easeIn: "t₁：缓入结束",
     easeOut: "t₂：缓出开始",

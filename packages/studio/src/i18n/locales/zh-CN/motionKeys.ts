@@ -1,7 +1,54 @@
 /** 运动实验的时间关键帧：绑定在路径上的关键帧、缓动、运动物体。 */
+import { courseTerms } from "@animlab/core";
 import type { Messages } from "../../messages.js";
 import type { motionKeys as en } from "../en/motionKeys.js";
 
+const { controlPoint, keyframe } = courseTerms;
+
 export const motionKeys: Messages<typeof en> = {
-  title: "时间关键帧",
+  title: `时间${keyframe.zh}`,
+  hintNone: `没有时间${keyframe.zh}：由速度曲线决定时间。添加${keyframe.zh}，可把物体在当前时刻绑定到离它最近的${controlPoint.zh}。`,
+  hintKeys_one: "{{count}} 个关键帧：物体在该时刻位于该处，之前和之后都停在那里。",
+  hintKeys_other:
+    "{{count}} 个关键帧：物体在每个关键帧的时刻位于其位置；每个关键帧的缓动决定到下一个关键帧的运动方式。",
+  add: "在 {{time}} s 添加关键帧",
+  addTitle: "在当前时刻、离物体最近的控制点处添加关键帧（该时刻已有关键帧时，把它移到该点）",
+  addEdit: "在 {{time}} s、控制点 {{point}} 处的时间关键帧",
+  key: "关键帧 {{index}}",
+  time: "t（s）",
+  place: "位置",
+  point: `${controlPoint.zh} {{index}}`,
+  distance: "距离",
+  distanceValue: "s",
+  distanceFraction: "s（占 L 的比例）",
+  ease: "到下一帧的缓动",
+  lastEase: "最后一个关键帧不开始任何区间：后面有关键帧时才用到它的缓动。",
+  delete: "删除",
+  deleteTitle: "删除关键帧 {{index}}",
+  deleteEdit: "删除时间关键帧 {{index}}",
+  timeEdit: "时间关键帧 {{index}}：t = {{value}} s",
+  pointEdit: "时间关键帧 {{index}}：位于控制点 {{point}}",
+  distanceEdit: "时间关键帧 {{index}}：s = {{value}}",
+  easeEdit: "时间关键帧 {{index}}：缓动 {{ease}}",
+  lastKey: "路径关键帧至少要有一个关键帧；要去掉它们，请选择其他速度曲线。",
+  current: "物体此刻在这里",
+  distanceNote: "由时间关键帧决定物体的位置（不使用起止距离）；L = {{total}}。",
+  eases: {
+    linear: "线性",
+    smooth: "平滑（正弦）",
+    ease: "ease",
+    "ease-in": "缓入（ease-in）",
+    "ease-out": "缓出（ease-out）",
+    "ease-in-out": "缓入缓出（ease-in-out）",
+  },
+  presetEase: "缓动",
+  presetEaseEdit: "速度曲线缓动：{{ease}}",
+  interpolation: "插值",
+  interpolationEdit: "速度曲线插值：{{label}}",
+  interpolations: {
+    cardinal: "Cardinal 样条（τ）",
+    monotone: "单调（Fritsch–Carlson）：绝不后退",
+  },
+  keyMarksLabel: "时间轴上的时间关键帧",
+  keyMark: "时间关键帧 {{index}}，{{time}} s",
 };
