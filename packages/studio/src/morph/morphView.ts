@@ -29,8 +29,9 @@ const FREEHAND_TOLERANCE_PX = 0.5;
  * With the drawing tools (drawActions.ts) a press does something else: the pen places a point
  * (a click on the first point, or Enter, closes the outline; Backspace takes the last point back;
  * Escape drops them), freehand draws while the pointer is down (simplified when it is lifted),
- * and the feature tool marks or unmarks the point clicked. A new scene's canvas is blank until
- * its keyframes are drawn.
+ * and the feature tool marks or unmarks the point clicked. Feature points are drawn (green
+ * diamonds, numbered) with that tool or the feature-spline method. A new scene's canvas is blank
+ * until its keyframes are drawn.
  */
 export class MorphView {
   readonly element: SVGSVGElement;
@@ -193,7 +194,9 @@ export class MorphView {
         ]
       : this.points.map((p, i) => handle(p, i, "control-point", this.colorOf(key), i === selected));
     const markers: Shape[] = [];
-    if (!blank) {
+    // Feature points matter to the feature-point + spline method: shown with it, or while marking.
+    const showFeatures = !blank && (this.draw.tool === "features" || scene.morph.method === "feature-spline");
+    if (showFeatures) {
       scene.keyframes.forEach((k, index) => {
         markers.push(
           ...featureMarkShapes(k.shape.points as Point[], k.shape.features ?? [], this.view, {
