@@ -1,4 +1,5 @@
 import type { MorphScene } from "@animlab/core";
+import { t } from "../i18n/index.js";
 
 /**
  * Pure edits of a morph scene's keyframe shapes; each returns a new candidate scene for core to
@@ -154,11 +155,11 @@ export function withKeyShapeImported(
   const counts = scene.keyframes.map((k, i) => (i === key ? points.length : k.shape.points.length));
   if (correspondence.mode === "index" && counts.some((c) => c !== counts[0])) {
     correspondence = { ...correspondence, mode: "auto" };
-    notes.push("correspondence switched to automatic (the keyframes now have different point counts)");
+    notes.push(t("morphDraw:notes.correspondence-auto"));
   }
   if (correspondence.hints.length > 0) {
     correspondence = { ...correspondence, hints: [] };
-    notes.push("hints removed (they named points of the old outline)");
+    notes.push(t("morphDraw:notes.importHintsDropped"));
   }
   const keyframes = scene.keyframes.map((k, i) => {
     if (i !== key) return k;

@@ -1,4 +1,5 @@
 import { type Drawing, HIGHLIGHT_COLOR, nearestEdge, type Shape, toScene, toView } from "@animlab/core";
+import { t } from "../i18n/index.js";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import { SVG_NS } from "../ui/svg.js";
 import { pointDragEnded, pointDragStarted } from "../view2d/dragActivity.js";
@@ -50,11 +51,7 @@ export class MorphView {
     private readonly draw: DrawActions,
     private readonly onDragEnd: () => void = () => {},
   ) {
-    const svg = editorSvg(
-      "path-view morph-view",
-      "morph-view",
-      "Morph view. Drag a point of the edited keyframe to move it; click near its outline to insert a point into that edge, Shift+click to insert one into the nearest edge.",
-    );
+    const svg = editorSvg("path-view morph-view", "morph-view", t("morphDraw:viewLabel"));
     this.element = svg;
     this.renderer = new SvgDrawingRenderer(svg, { denseLayer: true });
     this.gesture = new PointDragGesture(svg, "morph-drag", {

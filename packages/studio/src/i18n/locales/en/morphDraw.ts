@@ -8,6 +8,8 @@ const Feature = capitalized(featurePoint.en);
 
 export const morphDraw = {
   title: "Draw",
+  viewLabel:
+    "Morph view. Drag a point of the edited keyframe to move it; click near its outline to insert a point into that edge, Shift+click to insert one into the nearest edge. With the pen, click to place points and Enter to close; with freehand, draw with the pointer held down; with the feature tool, click a point to mark it.",
   newTitle: "Untitled morph",
   bar: {
     new: "New",
@@ -73,6 +75,7 @@ export const morphDraw = {
   notes: {
     "correspondence-auto": `correspondence switched to automatic (the ${keyframe.en}s now have different point counts)`,
     "hints-dropped": "hints removed that named points an outline no longer has",
+    importHintsDropped: "hints removed (they named points of the old outline)",
   },
   status: {
     tool: {

@@ -7,6 +7,8 @@ const { keyframe, featurePoint } = courseTerms;
 
 export const morphDraw: Messages<typeof en> = {
   title: "绘制",
+  viewLabel:
+    "变形视图。拖动正在编辑的关键帧的点移动它；在轮廓附近点击把点插入那条边，Shift+点击插入最近的边。用钢笔时点击放置点、按 Enter 闭合；手绘时按住指针绘制；用特征点工具时点击一个点标记它。",
   newTitle: "未命名变形",
   bar: {
     new: "新建",
@@ -72,6 +74,7 @@ export const morphDraw: Messages<typeof en> = {
   notes: {
     "correspondence-auto": `对应方式改为自动（各${keyframe.zh}的点数现在不同）`,
     "hints-dropped": "已删除指向轮廓中不再存在的点的对应提示",
+    importHintsDropped: "已删除对应提示（它们指向旧轮廓的点）",
   },
   status: {
     tool: {
