@@ -74,5 +74,9 @@ export default defineConfig({
     outDir: process.env.ANIMLAB_STUDIO_OUTDIR ?? "dist",
     emptyOutDir: true,
     chunkSizeWarningLimit: 1000,
+    // Every browser the studio targets preloads modules itself (<link rel="modulepreload">:
+    // Chromium, Firefox 115+, Safari 17+); an older one just fetches a chunk's imports when it
+    // runs. The polyfill would be 0.5 kB more in every first load (e2e/load-budget.spec.ts).
+    modulePreload: { polyfill: false },
   },
 });

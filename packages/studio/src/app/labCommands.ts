@@ -1,5 +1,5 @@
 import type { Scene } from "@animlab/core";
-import { t } from "../i18n/index.js";
+import { loadNamespaces, type Namespace, t } from "../i18n/index.js";
 import type { LabSet } from "../labs/labSet.js";
 import { isLabKind, type LabKind } from "../state/editableScene.js";
 import type { StudioPersistence } from "../state/persistence.js";
@@ -7,12 +7,16 @@ import type { StatusBar } from "../ui/statusBar.js";
 import { errorMessage } from "../ui/statusBar.js";
 import { PersistentCommands } from "./persistentCommands.js";
 
+/** The catalog namespaces of the Export animation dialog, fetched when it first opens. */
+export const EXPORT_DIALOG_NAMESPACES = ["export"] as const satisfies readonly Namespace[];
+
 /**
  * The studio's commands over labs built when first opened (labs/labSet.ts): switching to a lab
  * not built yet, or opening a scene of its kind (a file, an example, a version), first fetches
  * and creates that lab, then does what it would have done had the lab been there from the
  * start (so opening a scene over the lab's restored work still keeps that work as a version).
- * Of several switches asked while a lab is being fetched, the last one wins.
+ * Of several switches asked while a lab is being fetched, the last one wins. The Export
+ * animation dialog's messages are fetched when it first opens.
  */
 export class LabCommands extends PersistentCommands {
   /** The lab a switch was last asked for (a slower fetch of an earlier one must not win). */
@@ -51,6 +55,13 @@ export class LabCommands extends PersistentCommands {
       super.load(scene, from);
     });
     return true;
+  }
+
+  override exportAnimation(): void {
+    loadNamespaces(EXPORT_DIALOG_NAMESPACES).then(
+      () => super.exportAnimation(),
+      (error: unknown) => this.status.error(t("status.exportUnavailable", { message: errorMessage(error) })),
+    );
   }
 
   private whenBuilt(kind: LabKind, then: () => void): void {

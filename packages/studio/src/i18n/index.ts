@@ -5,8 +5,10 @@
  *   `locales/zh-CN/<area>.ts`; the zh-CN module is typed `Messages<typeof en.<area>>`, so a
  *   missing key is a type error, and the English catalogs are declared as i18next's
  *   `CustomTypeOptions.resources` below, so `t("motion:wrong.key")` is a type error too.
- * - Adding a namespace (e.g. `ffd`) is a two-line change: one export line in
- *   `locales/en/index.ts` and the same in `locales/zh-CN/index.ts` (plus the two catalog files).
+ * - Adding a namespace (e.g. `ffd`): the two catalog files, one export line in
+ *   `locales/en/index.ts` and the same in `locales/zh-CN/index.ts`, and the namespace in the
+ *   `namespaces` of the labs whose code uses it (labs/registry.ts), or in START_NAMESPACES
+ *   when the shell's does.
  * - The course's terms are written once, in @animlab/core's glossary (`courseTerms.x.en/.zh`);
  *   the catalogs interpolate them into their sentences.
  * - Plurals use i18next's plural keys (`key_one`, `key_other`, chosen with `{ count }`); the
@@ -17,11 +19,19 @@
  *   reloads the page: every lab autosaves on `pagehide`, so the open work comes back as it was.
  *
  * i18next is initialized when this module is evaluated (after a top-level await for the shown
- * language's catalogs, before any module importing it runs), so module-level code may call `t`
- * too. Both languages' catalogs, for tests and tools: i18n/catalogs.ts.
+ * language's start namespaces, START_NAMESPACES, before any module importing it runs), so
+ * module-level code may call `t` too. Each lab's own namespaces are fetched with the lab
+ * (`loadNamespaces`, called by labs/labSet.ts with the namespaces labs/registry.ts lists), so a
+ * first visit carries one language's shell messages and the opened lab's, not every lab's
+ * (issue 17: the load budget, e2e/load-budget.spec.ts); `t` stays synchronous, for code that
+ * runs once its lab's namespaces are in. A key looked up in a namespace not loaded yet is
+ * logged as a console error (the e2e specs fail on those); test/labNamespaces.test.ts checks
+ * that every namespace the shell and each lab's code use is loaded with them. Without a
+ * document (the unit tests, in Node) every namespace is loaded at once. Both languages'
+ * catalogs, for tests and tools: i18n/catalogs.ts.
  */
 import i18next from "i18next";
-import type { EnglishCatalogs, StudioCatalogs } from "./catalogs.js";
+import type { EnglishCatalogs } from "./catalogs.js";
 import { initialLanguage, rememberLanguage, type StudioLanguage } from "./language.js";
 
 export type { StudioLanguage } from "./language.js";
@@ -33,27 +43,89 @@ declare module "i18next" {
   }
 }
 
+/** A catalog namespace: `locales/<language>/<namespace>.ts`. */
+export type Namespace = keyof EnglishCatalogs;
+
+/**
+ * The namespaces loaded before the studio starts: the shell's (toolbar, status, dialogs) and the
+ * stored state's (autosave, versions, storage). The labs' come with each lab
+ * (labs/registry.ts), the Export animation dialog's when it opens (app/labCommands.ts).
+ */
+export const START_NAMESPACES = ["shell", "studio"] as const satisfies readonly Namespace[];
+
 const language: StudioLanguage = initialLanguage();
 
-// Only the language shown is fetched (a chunk of its own): the first load carries one
-// language's catalogs, not both (the labs' load budget, e2e/load-budget.spec.ts).
-const catalogs: StudioCatalogs =
-  language === "zh-CN"
-    ? { ...(await import("./locales/zh-CN/index.js")) }
-    : { ...(await import("./locales/en/index.js")) };
+// One chunk per language and namespace: only the shown language's are fetched, each when needed.
+const catalogFiles = import.meta.glob<Record<string, unknown>>(["./locales/*/*.ts", "!./locales/*/index.ts"]);
+const prefix = `./locales/${language}/`;
+
+/** The shown language's catalog of `namespace` (the one export of its module). */
+async function fetchCatalog(namespace: string): Promise<Record<string, unknown>> {
+  const load = catalogFiles[`${prefix}${namespace}.ts`];
+  if (!load) throw new Error(`animlab studio: no ${language} catalog "${namespace}"`);
+  const exported = Object.values(await load());
+  const catalog = exported[0];
+  if (exported.length !== 1 || typeof catalog !== "object" || catalog === null)
+    throw new Error(`animlab studio: ${prefix}${namespace}.ts must export one catalog object`);
+  return catalog as Record<string, unknown>;
+}
+
+const startNamespaces: readonly string[] =
+  typeof document === "undefined"
+    ? Object.keys(catalogFiles)
+        .filter((file) => file.startsWith(prefix))
+        .map((file) => file.slice(prefix.length, -".ts".length))
+    : START_NAMESPACES;
+const startCatalogs = Object.fromEntries(
+  await Promise.all(
+    startNamespaces.map(async (namespace) => [namespace, await fetchCatalog(namespace)] as const),
+  ),
+);
 
 void i18next.init({
   lng: language,
   fallbackLng: false,
   supportedLngs: ["en", "zh-CN"],
-  ns: Object.keys(catalogs),
+  ns: [...startNamespaces],
   defaultNS: "shell",
-  resources: { [language]: catalogs },
+  resources: { [language]: startCatalogs },
   initAsync: false,
   // Text goes through textContent, never innerHTML (ui/dom.ts): no HTML escaping.
   interpolation: { escapeValue: false },
   returnNull: false,
+  // Only to report a lookup in a namespace not loaded yet (nothing is saved anywhere).
+  saveMissing: true,
+  missingKeyHandler: (_languages: readonly string[], namespace: string, key: string) => {
+    if (!i18next.hasResourceBundle(language, namespace))
+      console.error(
+        `animlab i18n: "${namespace}:${key}" was looked up before the "${namespace}" catalog was loaded (labs/registry.ts lists each lab's namespaces)`,
+      );
+  },
 });
+
+const loading = new Map<string, Promise<void>>();
+
+/**
+ * Fetches the shown language's catalogs of `namespaces` not loaded yet and adds them to
+ * i18next; resolves when all are in. A failed fetch is not remembered (the next call tries
+ * again).
+ */
+export function loadNamespaces(namespaces: readonly Namespace[]): Promise<void> {
+  return Promise.all(
+    namespaces.map((namespace) => {
+      if (i18next.hasResourceBundle(language, namespace)) return undefined;
+      let pending = loading.get(namespace);
+      if (!pending) {
+        pending = fetchCatalog(namespace).then((catalog) => {
+          i18next.addResourceBundle(language, namespace, catalog);
+        });
+        pending.catch(() => loading.delete(namespace));
+        loading.set(namespace, pending);
+      }
+      return pending;
+    }),
+  ).then(() => undefined);
+}
 
 /** Translates a message key (`"namespace:key.path"`, or a `shell` key without a namespace). */
 export const t: typeof i18next.t = i18next.t.bind(i18next);

@@ -1,3 +1,4 @@
+import { loadNamespaces } from "../i18n/index.js";
 import type { LabKind } from "../state/editableScene.js";
 import { Emitter } from "../state/emitter.js";
 import type { Lab } from "./lab.js";
@@ -37,12 +38,15 @@ export class LabSet {
     if (pending) return pending;
     const entry = this.entries.find((candidate) => candidate.kind === kind);
     if (!entry) return Promise.reject(new Error(`animlab studio: no lab opens "${kind}" scenes`));
-    const building = entry.load().then((create) => {
-      const startup = create(this.context);
-      this.built.push(startup.lab);
-      this.added.emit(startup);
-      return startup;
-    });
+    // The lab's messages first: its module-level code may look them up as it is evaluated.
+    const building = loadNamespaces(entry.namespaces)
+      .then(() => entry.load())
+      .then((create) => {
+        const startup = create(this.context);
+        this.built.push(startup.lab);
+        this.added.emit(startup);
+        return startup;
+      });
     building.catch(() => this.building.delete(kind));
     this.building.set(kind, building);
     return building;
