@@ -124,6 +124,17 @@ describe("animlab render of a styled morph", () => {
     expect(pixel(png.rgba, png.width, 40 + 1.05 * 50, 100)).toEqual([255, 255, 255, 255]);
   });
 
+  it("reports every frame's pen and brush in animlab sample", () => {
+    const run = animlab(["sample", file]);
+    expect(run.code).toBe(0);
+    const frames = (JSON.parse(run.stdout) as { frames: { time: number; style: unknown }[] }).frames;
+    expect(frames.map((f) => [f.time, f.style])).toEqual([
+      [0, { stroke: "#000000", strokeWidth: 4, fill: "#ff0000" }],
+      [0.5, { stroke: mixColorsOklab("#000000", "#2ca02c", 0.5), strokeWidth: 6, fill: blend }],
+      [1, { stroke: "#2ca02c", strokeWidth: 8, fill: "#0000ff" }],
+    ]);
+  });
+
   it("validates the styled file and refuses a bad pen with its JSON path", () => {
     expect(animlab(["validate", file]).code).toBe(0);
     const bad = join(dir, "bad.json");

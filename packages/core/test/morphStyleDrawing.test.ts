@@ -1,6 +1,7 @@
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
+import { sampleMorphScene } from "../src/build/sampleMorph.js";
 import { mixColorsOklab } from "../src/color/oklab.js";
 import { morphSceneDrawing } from "../src/render/morphDrawing.js";
 import { drawingToSvg } from "../src/render/svg.js";
@@ -143,6 +144,17 @@ describe("morphSceneDrawing with pens and brushes", () => {
     );
     expect(open.some((p) => p.fill !== undefined)).toBe(false);
     expect(open.filter((p) => p.role === "curve").every((p) => !p.tag?.startsWith("fill "))).toBe(true);
+  });
+
+  it("reports each frame's pen and brush in animlab sample when a keyframe sets one, and none otherwise", () => {
+    const styled = sampleMorphScene(scene([{ fill: "#ff0000", strokeWidth: 4 }, { fill: "#0000ff" }]));
+    expect(styled.frames.map((f) => f.style)).toEqual([
+      { stroke: "#e377c2", strokeWidth: 4, fill: "#ff0000" },
+      { stroke: "#8c8c8c", strokeWidth: 3.25, fill: "#8c53a2" },
+      { stroke: "#1f77b4", strokeWidth: 2.5, fill: "#0000ff" },
+    ]);
+    const plain = sampleMorphScene(scene([{}, {}]));
+    expect(plain.frames.every((f) => !("style" in f))).toBe(true);
   });
 
   it("refuses a bad pen in the scene file with its JSON path", () => {

@@ -49,6 +49,10 @@ export function morphFrameTimes(scene: MorphScene): { time: number; keyframe: nu
 
 /** The pen width of a keyframe that sets none (today's keyframe outline). */
 export const DEFAULT_KEY_STROKE_WIDTH = 2.5;
+/** The width of an in-between outline in the onion skin when no keyframe sets a width. */
+export const INBETWEEN_STROKE_WIDTH = 1.2;
+/** The animation frame's outline when no keyframe sets a stroke. */
+export const FRAME_STROKE = "#222222";
 
 /**
  * The pens and brushes of a morph scene: every keyframe's resolved style in a MorphStyleTrack
@@ -83,5 +87,34 @@ export function buildSceneMorphStyle(scene: MorphScene): SceneMorphStyle {
       strokeWidth: keyframes.some((key) => key.strokeWidth !== undefined),
       fill: keyframes.some((key) => key.fill !== undefined && key.fill !== "none"),
     },
+  };
+}
+
+/**
+ * The pen and brush a morph scene draws one outline with: keyframe `keyframe` of the onion skin
+ * with its own style; an in-between (keyframe null) with the blend at `time`, or, for a property
+ * no keyframe sets, the course's grey display.inbetweenColor at 1.2 px and no fill; the single
+ * outline of an animation frame (`frame`) with the blend, else #222222 at 2.5 px. Only a
+ * closed outline is filled.
+ */
+export function morphFrameStyle(
+  scene: MorphScene,
+  style: SceneMorphStyle,
+  time: number,
+  keyframe: number | null,
+  frame = false,
+): MorphStyle {
+  const { set, track } = style;
+  const own = keyframe !== null && !frame ? track.keys[keyframe]! : null;
+  const blended = own ?? track.styleAt(time);
+  return {
+    stroke: own || set.stroke ? blended.stroke : frame ? FRAME_STROKE : scene.display.inbetweenColor,
+    strokeWidth:
+      own || set.strokeWidth
+        ? blended.strokeWidth
+        : frame
+          ? DEFAULT_KEY_STROKE_WIDTH
+          : INBETWEEN_STROKE_WIDTH,
+    fill: scene.closed && (own || set.fill) ? blended.fill : null,
   };
 }

@@ -1,6 +1,7 @@
+import type { MorphStyle } from "../morph/morphStyle.js";
 import type { MorphQuality } from "../morph/quality.js";
 import type { MorphScene } from "../scene/schema.js";
-import { buildSceneMorph, morphFrameTimes } from "./morphBuild.js";
+import { buildSceneMorph, buildSceneMorphStyle, morphFrameStyle, morphFrameTimes } from "./morphBuild.js";
 
 /** One frame of sampleMorphScene: a keyframe or in-between outline with its quality figures. */
 export interface MorphSampleFrame extends MorphQuality {
@@ -10,6 +11,11 @@ export interface MorphSampleFrame extends MorphQuality {
   keyframe: number | null;
   /** The outline's points [x, y]. */
   points: number[][];
+  /**
+   * The pen and brush it is drawn with in the onion skin (morphFrameStyle: a keyframe's own, an
+   * in-between's OKLab blend), present when a keyframe of the scene sets a stroke, width or fill.
+   */
+  style?: MorphStyle;
 }
 
 /**
@@ -28,11 +34,19 @@ export interface MorphSampleResult {
 /** Every keyframe and in-between of a morph scene with its quality figures (`animlab sample`). */
 export function sampleMorphScene(scene: MorphScene): MorphSampleResult {
   const morph = buildSceneMorph(scene);
-  const frames = morphFrameTimes(scene).map(({ time, keyframe }) => {
+  const style = buildSceneMorphStyle(scene);
+  const styled = style.set.stroke || style.set.strokeWidth || style.set.fill;
+  const frames = morphFrameTimes(scene).map(({ time, keyframe }): MorphSampleFrame => {
     const { points } = morph.frameAt(time);
     const nested: number[][] = [];
     for (let i = 0; i < points.length; i += 2) nested.push([points[i]!, points[i + 1]!]);
-    return { time, keyframe, points: nested, ...morph.qualityAt(time) };
+    return {
+      time,
+      keyframe,
+      points: nested,
+      ...morph.qualityAt(time),
+      ...(styled ? { style: morphFrameStyle(scene, style, time, keyframe) } : {}),
+    };
   });
   return {
     kind: "morph",

@@ -1,12 +1,11 @@
 import {
   buildSceneMorph,
   buildSceneMorphStyle,
-  DEFAULT_KEY_STROKE_WIDTH,
+  morphFrameStyle,
   morphFrameTimes,
   type SceneMorphStyle,
 } from "../build/morphBuild.js";
 import type { Morph } from "../morph/morph.js";
-import type { MorphStyle } from "../morph/morphStyle.js";
 import type { MorphScene } from "../scene/schema.js";
 import type { Drawing, Shape } from "./drawing.js";
 import { fitView, toViewFlat as mapToView, type ViewTransform } from "./viewTransform.js";
@@ -31,11 +30,6 @@ export interface MorphDrawingOptions {
 export interface MorphDrawing extends Drawing {
   view: ViewTransform;
 }
-
-/** The width of an in-between outline in the onion skin when no keyframe sets a width. */
-const INBETWEEN_STROKE_WIDTH = 1.2;
-/** The animation frame's outline when no keyframe sets a stroke. */
-const FRAME_STROKE = "#222222";
 
 /**
  * The course's figure: start shape (pink), in-betweens (grey), middle keyframes (violet) and end
@@ -66,21 +60,8 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
   const lastKey = scene.keyframes.length - 1;
   const style = options.builtStyle ?? buildSceneMorphStyle(scene);
   const { set } = style;
-  /** The pen and brush of a keyframe (k) or of the in-between at `time` (k null). */
-  const styleOf = (time: number, keyframe: number | null, frame = false): MorphStyle => {
-    if (keyframe !== null && !frame) return style.track.keys[keyframe]!;
-    const blended = style.track.styleAt(time);
-    return {
-      stroke: set.stroke ? blended.stroke : frame ? FRAME_STROKE : display.inbetweenColor,
-      strokeWidth: set.strokeWidth
-        ? blended.strokeWidth
-        : frame
-          ? DEFAULT_KEY_STROKE_WIDTH
-          : INBETWEEN_STROKE_WIDTH,
-      // Only a closed outline has an inside to fill.
-      fill: set.fill && scene.closed ? blended.fill : null,
-    };
-  };
+  const styleOf = (time: number, keyframe: number | null, frame = false) =>
+    morphFrameStyle(scene, style, time, keyframe, frame);
   const outline = (
     points: Float64Array,
     color: string,
