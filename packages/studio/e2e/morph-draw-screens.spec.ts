@@ -33,5 +33,30 @@ for (const [width, height] of [
     expect(panes.height).toBeGreaterThan(200);
     const dir = process.env.ANIMLAB_SHOT_DIR ?? "test-results";
     await page.screenshot({ path: `${dir}/morph-draw-${width}x${height}.png` });
+
+    // Feature-spline with keyframe 1's marks cleared: the message under the view.
+    await page.keyboard.press("Escape");
+    await page.getByTestId("morph-method").selectOption("feature-spline");
+    await page.getByTestId("morph-tool-features").click();
+    for (const index of [0, 1]) await view.locator(`circle.control-point[data-index="${index}"]`).click();
+    await expect(page.getByTestId("morph-feature-notice")).toBeVisible();
+    await page.screenshot({ path: `${dir}/morph-draw-${width}x${height}-features.png` });
+
+    // New: the blank canvas with keyframe 1 drawn and keyframe 2 under way.
+    await page.getByTestId("morph-new").click();
+    const drawn = [
+      [0.2, 0.3],
+      [0.4, 0.3],
+      [0.4, 0.6],
+      [0.2, 0.6],
+      [0.2, 0.3],
+    ] as const;
+    const now = (await view.boundingBox())!;
+    for (const [fx, fy] of drawn) await page.mouse.click(now.x + now.width * fx, now.y + now.height * fy);
+    await expect(view.locator('polygon.control-polygon[data-tag="draft 0"]')).toHaveCount(1);
+    await page.mouse.click(now.x + now.width * 0.7, now.y + now.height * 0.3);
+    await page.mouse.click(now.x + now.width * 0.8, now.y + now.height * 0.5);
+    await page.mouse.move(now.x + now.width * 0.65, now.y + now.height * 0.6);
+    await page.screenshot({ path: `${dir}/morph-draw-${width}x${height}-new.png` });
   });
 }

@@ -223,7 +223,8 @@ export function createMorphLab(context: LabContext): LabStartup {
           : t("morph:paneTitle", { method: labelOf(scene.morph.method), shown });
     mainTitle.dataset.method = scene.morph.method;
     const problemText = problem ? featureProblemText(problem) : "";
-    featureNotice.hidden = !problem;
+    // A new scene's blank canvas is not the scene the message is about.
+    featureNotice.hidden = !problem || draft?.kind === "scene";
     featureNotice.textContent = problemText;
     explainNotice.hidden = !problem;
     explainNotice.textContent = problemText;

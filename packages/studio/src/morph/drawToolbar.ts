@@ -33,6 +33,7 @@ export class DrawToolbar {
   private readonly earlier: HTMLButtonElement;
   private readonly later: HTMLButtonElement;
   private readonly remove: HTMLButtonElement;
+  private readonly duplicate: HTMLButtonElement;
   private readonly hint = el("p", { className: "hint morph-draw-hint", testId: "morph-draw-hint" });
 
   constructor(private readonly draw: DrawActions) {
@@ -71,6 +72,12 @@ export class DrawToolbar {
     this.remove = button("morph-key-delete", t("morphDraw:bar.delete"), t("morphDraw:bar.deleteTitle"), () =>
       draw.deleteKeyframe(),
     );
+    this.duplicate = button(
+      "morph-key-duplicate",
+      t("morphDraw:bar.duplicate"),
+      t("morphDraw:bar.duplicateTitle"),
+      () => draw.duplicateKeyframe(),
+    );
     this.element = el("div", { className: "morph-draw-bar", testId: "morph-draw-bar" }, [
       el("div", { className: "morph-draw-row" }, [
         button("morph-new", t("morphDraw:bar.new"), t("morphDraw:bar.newTitle"), () => draw.newScene()),
@@ -88,9 +95,7 @@ export class DrawToolbar {
           button("morph-key-new", t("morphDraw:bar.newKey"), t("morphDraw:bar.newKeyTitle"), () =>
             draw.newKeyframe(),
           ),
-          button("morph-key-duplicate", t("morphDraw:bar.duplicate"), t("morphDraw:bar.duplicateTitle"), () =>
-            draw.duplicateKeyframe(),
-          ),
+          this.duplicate,
           this.remove,
           this.earlier,
           this.later,
@@ -108,10 +113,17 @@ export class DrawToolbar {
     this.tools.setValue(draw.tool);
     this.budget.element.hidden = draw.tool !== "freehand";
     this.budget.setValue(draw.budget);
-    this.keyLabel.textContent = t("morphDraw:bar.keyLabel", { key: key + 1, count });
+    const draft = draw.draft;
+    this.keyLabel.textContent =
+      draft?.kind === "scene"
+        ? t("morphDraw:bar.draftSceneLabel", { key: draft.shapes.length + 1 })
+        : draft?.kind === "keyframe"
+          ? t("morphDraw:bar.draftKeyLabel", { time: draft.time })
+          : t("morphDraw:bar.keyLabel", { key: key + 1, count });
     this.time.setValue(scene.keyframes[key]!.time);
-    const drafting = draw.draft !== null;
+    const drafting = draft !== null;
     this.time.setDisabled(drafting);
+    this.duplicate.disabled = drafting;
     this.earlier.disabled = drafting || key === 0;
     this.later.disabled = drafting || key === count - 1;
     this.remove.disabled = drafting || count <= 2;
@@ -124,11 +136,12 @@ export class DrawToolbar {
   private hintText(): string {
     const { draw } = this;
     const draft = draw.draft;
-    const how = t(`morphDraw:hints.${draw.tool}`, {
-      minimum: draw.minimumPoints,
-      budget: draw.budget,
-      key: draw.morph.activeKey + 1,
-    });
+    const options = { minimum: draw.minimumPoints, budget: draw.budget, key: draw.morph.activeKey + 1 };
+    // While a draft is drawn the outline makes a new keyframe; else it replaces the edited one's.
+    const how =
+      draft && (draw.tool === "pen" || draw.tool === "freehand")
+        ? t(draw.tool === "pen" ? "morphDraw:hints.penDraft" : "morphDraw:hints.freehandDraft", options)
+        : t(`morphDraw:hints.${draw.tool}`, options);
     if (draft?.kind === "scene")
       return t("morphDraw:hints.drawingScene", { key: draft.shapes.length + 1, how });
     if (draft?.kind === "keyframe") return t("morphDraw:hints.drawingKey", { time: draft.time, how });

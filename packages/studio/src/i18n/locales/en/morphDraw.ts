@@ -18,6 +18,8 @@ export const morphDraw = {
     budget: "Freehand points",
     keyframe: `The edited ${keyframe.en}`,
     keyLabel: `${Keyframe} {{key}} of {{count}}`,
+    draftSceneLabel: `New scene: ${keyframe.en} {{key}} of 2`,
+    draftKeyLabel: `New ${keyframe.en} at {{time}} s`,
     newKey: `+ ${Keyframe}`,
     newKeyTitle: `New ${keyframe.en} at the timeline's time, drawn on a blank outline with the pen or freehand`,
     duplicate: "Duplicate",
@@ -45,6 +47,10 @@ export const morphDraw = {
     pen: `Pen: click to place points (at least {{minimum}}), click the first point or press Enter to close; Backspace takes the last point back, Escape cancels. A finished outline replaces ${keyframe.en} {{key}}'s.`,
     freehand: `Freehand: hold the pointer down and draw; on release the stroke is simplified to at most {{budget}} points and replaces ${keyframe.en} {{key}}'s outline.`,
     features: `${Feature}s: click a point of ${keyframe.en} {{key}} to mark it (numbered in outline order) or unmark it. ${Feature} n of each ${keyframe.en} is interpolated with ${featurePoint.en} n of the next.`,
+    penDraft:
+      "Pen: click to place points (at least {{minimum}}), click the first point or press Enter to close; Backspace takes the last point back, Escape cancels.",
+    freehandDraft:
+      "Freehand: hold the pointer down and draw; on release the stroke is simplified to at most {{budget}} points.",
     drawingScene: `New scene, ${keyframe.en} {{key}} of 2 — {{how}}`,
     drawingKey: `New ${keyframe.en} at t = {{time}} s — {{how}}`,
   },

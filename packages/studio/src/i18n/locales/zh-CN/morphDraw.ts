@@ -17,6 +17,8 @@ export const morphDraw: Messages<typeof en> = {
     budget: "手绘点数",
     keyframe: `正在编辑的${keyframe.zh}`,
     keyLabel: `${keyframe.zh} {{key}} / {{count}}`,
+    draftSceneLabel: `新建场景：${keyframe.zh} {{key}} / 2`,
+    draftKeyLabel: `{{time}} 秒处的新${keyframe.zh}`,
     newKey: `+ ${keyframe.zh}`,
     newKeyTitle: `在时间轴当前时刻新建${keyframe.zh}，用钢笔或手绘画出空白轮廓`,
     duplicate: "复制",
@@ -44,6 +46,9 @@ export const morphDraw: Messages<typeof en> = {
     pen: `钢笔：点击放置点（至少 {{minimum}} 个），点击第一个点或按 Enter 闭合；Backspace 撤回最后一个点，Escape 取消。画完的轮廓替换${keyframe.zh} {{key}} 的轮廓。`,
     freehand: `手绘：按住指针绘制；松开后笔画简化为最多 {{budget}} 个点，并替换${keyframe.zh} {{key}} 的轮廓。`,
     features: `${featurePoint.zh}：点击${keyframe.zh} {{key}} 的点标记它（按轮廓顺序编号）或取消标记。每个${keyframe.zh}的第 n 个${featurePoint.zh}与下一个${keyframe.zh}的第 n 个插值。`,
+    penDraft:
+      "钢笔：点击放置点（至少 {{minimum}} 个），点击第一个点或按 Enter 闭合；Backspace 撤回最后一个点，Escape 取消。",
+    freehandDraft: "手绘：按住指针绘制；松开后笔画简化为最多 {{budget}} 个点。",
     drawingScene: `新建场景，${keyframe.zh} {{key}} / 2 — {{how}}`,
     drawingKey: `t = {{time}} 秒处的新${keyframe.zh} — {{how}}`,
   },
