@@ -1,5 +1,6 @@
 import { buildSceneMotion, type SceneMotion } from "../build/motionBuild.js";
 import { uniformParameterPositions } from "../build/sampleMotion.js";
+import type { MotionSample } from "../motion/motion.js";
 import type { MotionScene, PathScene } from "../scene/schema.js";
 import type { Shape } from "./drawing.js";
 import { type PathDrawing, type PathDrawingOptions, pathSceneDrawing } from "./pathDrawing.js";
@@ -96,31 +97,14 @@ export function motionSceneDrawing(scene: MotionScene, options: MotionDrawingOpt
     }
   }
   // The object at `time`, scaled to the scene (6% of the control points' extent by default).
-  const sample = motion.sampleAt(options.time ?? motion.duration);
-  const size = scene.motion.object.size > 0 ? scene.motion.object.size : 0.06 * extent(scene.path.points);
-  const outlines = scene.motion.object.model === "car" ? [CAR_BODY, CAR_WINDSCREEN] : [ARROW];
-  const forward = sample.tangent;
-  const side = dim === 2 ? [-forward[1]!, forward[0]!] : sample.binormal!;
-  outlines.forEach((outline, k) => {
-    const points: number[] = [];
-    for (let i = 0; i < outline.length; i += 2) {
-      const local = [outline[i]! * size, outline[i + 1]! * size];
-      const world = sample.position.map(
-        (c, axis) => c + local[0]! * forward[axis]! + local[1]! * side[axis]!,
-      );
-      points.push(...toViewPoint(world));
-    }
-    shapes.push({
-      type: "polyline",
-      role: "object",
-      points,
-      closed: true,
-      stroke: "#222222",
-      strokeWidth: 1.2,
-      fill: k === 0 ? OBJECT_COLOR : "#cfe3f2",
-    });
-  });
-  // Legend for the two kinds of markers.
+  const time = options.time ?? motion.duration;
+  const defaultSize = 0.06 * extent(scene.path.points);
+  // The first object's outlines come first (its body is the drawing's first object shape).
+  shapes.push(...objectShapes(scene.motion.object, motion.sampleAt(time), defaultSize, dim, toViewPoint));
+  for (const follower of scene.motion.followers ?? [])
+    shapes.push(
+      ...objectShapes(follower, motion.sampleAt(time - follower.offset), defaultSize, dim, toViewPoint),
+    );
   const legend: Shape[] = [];
   let row = 0;
   const addLegend = (marker: Shape, text: string) => {
@@ -152,6 +136,71 @@ export function motionSceneDrawing(scene: MotionScene, options: MotionDrawingOpt
   }
   drawing.shapes.push(...shapes, ...legend);
   return drawing;
+}
+
+type MovingObject = MotionScene["motion"]["object"];
+
+/**
+ * A custom outline in the object's frame, centred on its bounding box and scaled so that its
+ * x extent (its length along the path) is 1, as the car's and the arrow's are.
+ */
+export function normalisedOutline(outline: readonly (readonly number[])[]): number[] {
+  let xMin = Number.POSITIVE_INFINITY;
+  let xMax = Number.NEGATIVE_INFINITY;
+  let yMin = Number.POSITIVE_INFINITY;
+  let yMax = Number.NEGATIVE_INFINITY;
+  for (const [x, y] of outline) {
+    xMin = Math.min(xMin, x!);
+    xMax = Math.max(xMax, x!);
+    yMin = Math.min(yMin, y!);
+    yMax = Math.max(yMax, y!);
+  }
+  const length = xMax - xMin || yMax - yMin || 1;
+  const cx = (xMin + xMax) / 2;
+  const cy = (yMin + yMax) / 2;
+  return outline.flatMap(([x, y]) => [(x! - cx) / length, (y! - cy) / length]);
+}
+
+/**
+ * The object's outlines at a sample: each outline point (u, v) of the unit-length model goes
+ * to position + size (u T + v N), T the direction of travel and N its left normal (2D) or the
+ * frame's binormal (3D).
+ */
+function objectShapes(
+  object: MovingObject,
+  sample: MotionSample,
+  defaultSize: number,
+  dim: number,
+  toViewPoint: (point: ArrayLike<number>) => [number, number],
+): Shape[] {
+  const size = object.size > 0 ? object.size : defaultSize;
+  const outlines =
+    object.model === "car"
+      ? [CAR_BODY, CAR_WINDSCREEN]
+      : object.model === "custom" && object.outline
+        ? [normalisedOutline(object.outline)]
+        : [ARROW];
+  const forward = sample.tangent;
+  const side = dim === 2 ? [-forward[1]!, forward[0]!] : sample.binormal!;
+  return outlines.map((outline, k): Shape => {
+    const points: number[] = [];
+    for (let i = 0; i < outline.length; i += 2) {
+      const local = [outline[i]! * size, outline[i + 1]! * size];
+      const world = sample.position.map(
+        (c, axis) => c + local[0]! * forward[axis]! + local[1]! * side[axis]!,
+      );
+      points.push(...toViewPoint(world));
+    }
+    return {
+      type: "polyline",
+      role: "object",
+      points,
+      closed: true,
+      stroke: "#222222",
+      strokeWidth: 1.2,
+      fill: k === 0 ? OBJECT_COLOR : "#cfe3f2",
+    };
+  });
 }
 
 function extent(points: number[][]): number {

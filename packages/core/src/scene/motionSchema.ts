@@ -38,6 +38,42 @@ export const pathTimingKeySchema = z
   })
   .describe("At this time be at this control point (or distance); ease towards the next key.");
 
+/** Most objects that may follow the first one on the path (motion.followers). */
+export const MAX_FOLLOWERS = 20;
+/** Most points of a custom object's outline. */
+export const MAX_OUTLINE_POINTS = 2000;
+
+/**
+ * A moving object: the car, an arrow, or the user's own outline (an SVG shape, made a polygon),
+ * drawn `size` long along the path's tangent.
+ */
+export const movingObjectSchema = z
+  .strictObject({
+    model: z.enum(["car", "arrow", "custom"]).default("car"),
+    size: finite
+      .min(0)
+      .default(0)
+      .describe("Length of the object in scene units; 0 = 6% of the path's extent."),
+    outline: z
+      .array(z.tuple([finite, finite]))
+      .min(3)
+      .max(MAX_OUTLINE_POINTS)
+      .optional()
+      .describe(
+        "custom: the outline in the object's own frame, nose along +x, y up (scaled so its x extent is `size`).",
+      ),
+  })
+  .superRefine((object, context) => {
+    if (object.model === "custom" && object.outline === undefined) {
+      context.addIssue({
+        code: "custom",
+        path: ["outline"],
+        message: 'a "custom" object needs its outline (at least 3 points)',
+        input: undefined,
+      });
+    }
+  });
+
 export const speedProfileSchema = z.discriminatedUnion("type", [
   z.strictObject({ type: z.literal("constant") }).describe("Constant speed."),
   z.strictObject({ type: z.literal("sine") }).describe("Sine ease-in/ease-out: s = (1 - cos(pi t)) / 2."),
@@ -126,15 +162,18 @@ export const motionSchema = z
         banking: unit("Roll into turns: atan(banking * v^2 * kappa / g).").default(0),
       })
       .default({ mode: "rmf", up: [0, 1, 0], banking: 0 }),
-    object: z
-      .strictObject({
-        model: z.enum(["car", "arrow"]).default("car"),
-        size: finite
-          .min(0)
-          .default(0)
-          .describe("Length of the object in scene units; 0 = 6% of the path's extent."),
-      })
-      .default({ model: "car", size: 0 }),
+    object: movingObjectSchema.default({ model: "car", size: 0 }),
+    followers: z
+      .array(
+        movingObjectSchema.extend({
+          offset: finite.describe(
+            "Seconds behind the first object: it is where the first object was at t − offset (held at the ends).",
+          ),
+        }),
+      )
+      .max(MAX_FOLLOWERS)
+      .optional()
+      .describe("More objects on the same path, each with a time offset."),
   })
   .superRefine((motion, context) => {
     const { distance, profile } = motion;
