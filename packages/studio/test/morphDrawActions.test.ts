@@ -182,6 +182,11 @@ describe("keyframe commands", () => {
       [0, 1],
     ]);
     const beforeDrag = store.scene;
+    // A drag that leaves the time where it was is no undo step.
+    draw.retimeKeyframe(1, 0.5);
+    draw.retimeKeyframe(1, 0.50001);
+    draw.endRetime();
+    expect(store.scene).toBe(beforeDrag);
     for (const t of [0.45, 0.3, 0.2512]) draw.retimeKeyframe(1, t);
     draw.endRetime();
     expect(store.scene.keyframes[1]!.time).toBe(0.251);
@@ -203,6 +208,18 @@ describe("keyframe commands", () => {
     draw.deleteKeyframe();
     expect(store.scene.keyframes).toHaveLength(2);
     expect(log.at(-1)).toMatch(/^warning: A morph needs at least two keyframes/);
+  });
+
+  it("placing hints ends a drawing: the tool goes back to Edit", () => {
+    const { draw, morph } = lab();
+    draw.newKeyframe();
+    draw.placePenPoint([1, 1]);
+    morph.setHintMode(true);
+    expect(draw.tool).toBe("edit");
+    expect(draw.draft).toBeNull();
+    expect(draw.pen).toEqual([]);
+    draw.setTool("pen");
+    expect(morph.hintMode).toBe(false);
   });
 
   it("feature points: each click one undo step; feature-spline halfway marked is accepted", () => {

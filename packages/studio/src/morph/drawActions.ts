@@ -58,6 +58,16 @@ export class DrawActions {
     private readonly timelineTime: () => number,
   ) {
     morph.sceneLoaded.on(() => this.reset());
+    // Placing hints is a mode of the Edit tool: turning it on ends any drawing.
+    morph.keyChanged.on(() => {
+      if (morph.hintMode && (this.currentTool !== "edit" || this.currentDraft)) {
+        this.currentDraft = null;
+        this.currentTool = "edit";
+        this.penPoints = [];
+        this.strokeSamples = null;
+        this.changed.emit();
+      }
+    });
   }
 
   get tool(): DrawTool {
@@ -333,11 +343,12 @@ export class DrawActions {
 
   /** Live while keyframe `key`'s mark is dragged (clamped between its neighbours; one undo step per drag). */
   retimeKeyframe(key: number, time: number): void {
-    this.morph.edit(
-      t("morphDraw:edits.retime", { key: key + 1 }),
-      (scene) => withKeyframeRetimed(scene, key, time),
-      { mergeKey: `morph-retime-${key}` },
-    );
+    // A move that leaves the time as it is (clamped, rounded) is no edit: no empty undo step.
+    const retimed = withKeyframeRetimed(this.scene, key, time);
+    if (retimed === this.scene) return;
+    this.morph.edit(t("morphDraw:edits.retime", { key: key + 1 }), () => retimed, {
+      mergeKey: `morph-retime-${key}`,
+    });
   }
 
   endRetime(): void {
@@ -355,11 +366,11 @@ export class DrawActions {
       this.status.warning(t("morphDraw:status.timeRange", { key: key + 1, time }));
       return false;
     }
-    return this.morph.edit(
-      t("morphDraw:edits.retime", { key: key + 1 }),
-      (scene) => withKeyframeRetimed(scene, key, time),
-      { mergeKey: "morph-key-time" },
-    );
+    const retimed = withKeyframeRetimed(this.scene, key, time);
+    if (retimed === this.scene) return true;
+    return this.morph.edit(t("morphDraw:edits.retime", { key: key + 1 }), () => retimed, {
+      mergeKey: "morph-key-time",
+    });
   }
 
   /** A click on point `index` of the edited keyframe with the feature tool: marked, or unmarked. */
