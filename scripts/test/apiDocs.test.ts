@@ -1,3 +1,4 @@
+import { spawnSync } from "node:child_process";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import ts from "typescript";
@@ -128,4 +129,17 @@ describe("API documentation", () => {
       [],
     );
   }, 120_000);
+
+  it("npm run docs:api's TypeDoc finds nothing to warn about: members documented, every referenced type exported", () => {
+    // TypeDoc checks what the export list above cannot: class and interface members (a setter
+    // with no comment), and types a public signature uses but no entry point exports. Its
+    // configuration (typedoc.json) turns warnings into errors; --emit none writes no files.
+    const typedoc = join(root, "node_modules/typedoc/bin/typedoc");
+    const run = spawnSync(process.execPath, [typedoc, "--emit", "none"], { cwd: root, encoding: "utf8" });
+    const output = `${run.stdout}${run.stderr}`.replace(/\x1b\[[0-9;]*m/g, "");
+    // TypeDoc prints a "[warning]"/"[error]" line per finding (and a count only when there are some).
+    expect(output.split("\n").filter((line) => /^\[(warning|error)\]/.test(line))).toEqual([]);
+    expect(output).toContain("Merging converted projects");
+    expect(run.status, output).toBe(0);
+  }, 300_000);
 });

@@ -30,7 +30,7 @@ export {
   MAX_INVERSION_ITERATIONS,
   type SegmentArcLength,
 } from "./arclength/invertArcLength.js";
-export { buildSceneMorph, morphFrameTimes } from "./build/morphBuild.js";
+export { buildSceneMorph, morphFrameTimes, type SceneMorphStyle } from "./build/morphBuild.js";
 export {
   buildSceneMotion,
   controlPointLength,
@@ -107,6 +107,7 @@ export type {
   FfdAnimationSpec,
   FfdLatticeOptions,
   LatticeKeyframeSpec,
+  Triple,
 } from "./ffd/ffdAnimationSpec.js";
 export {
   type FfdBinding,
@@ -190,6 +191,7 @@ export {
   type MorphMethodName,
   type MorphOptions,
 } from "./morph/morph.js";
+export { type MorphStyle, MorphStyleTrack } from "./morph/morphStyle.js";
 export { edgePolar, perimeter, signedArea, vertexCentroid, wrapAngle } from "./morph/polygon.js";
 export { type MorphQuality, morphQuality } from "./morph/quality.js";
 export { meanRotation } from "./morph/rotationRule.js";

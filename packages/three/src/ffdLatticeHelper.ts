@@ -89,6 +89,10 @@ export class FfdLatticeHelper extends Object3D {
     return this.selection;
   }
 
+  /**
+   * Selects control point `index` (drawn in `selectedColor`), or none with null; a RangeError
+   * for anything but null or a control point index.
+   */
   set selected(index: number | null) {
     if (index !== null && !(Number.isInteger(index) && index >= 0 && index < this.ffd.controlPointCount))
       throw new RangeError(

@@ -9,7 +9,8 @@ import type { OutsidePolicy } from "./ffdBinding.js";
  * exactly these fields and is passed as it is; other callers can build one by hand.
  */
 
-type Triple = readonly [number, number, number];
+/** Three numbers: a lattice index (i, j, k), an offset (x, y, z) or the divisions (l, m, n). */
+export type Triple = readonly [number, number, number];
 
 /** One lattice keyframe: control-point offsets from rest at `time` (seconds). */
 export interface LatticeKeyframeSpec {
