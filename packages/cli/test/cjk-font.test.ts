@@ -7,6 +7,7 @@ import { openSync } from "fontkit";
 import { describe, expect, it } from "vitest";
 import { catalogText, distinctCharacters } from "../src/figures/locales/catalogText.js";
 import { en as figuresEn } from "../src/figures/locales/en.js";
+import { figuresMessages } from "../src/figures/locales/index.js";
 import { zhCN as figuresZh } from "../src/figures/locales/zh-CN.js";
 import { CJK_FONT_FILE, rasterizeSvg } from "../src/rasterize.js";
 import { en as reportEn } from "../src/report/locales/en.js";
@@ -96,7 +97,7 @@ describe("the CJK font subset (packages/cli/fonts)", () => {
   });
 
   it("a Chinese caption rendered to PNG has glyphs that DejaVu alone cannot draw (no tofu)", () => {
-    const caption = figuresZh.path.grainPanel("6"); // "粒度 = 6"
+    const caption = figuresMessages("zh-CN")("path.grainPanel", { grain: "6" }); // "粒度 = 6"
     expect(caption).toBe("粒度 = 6");
     const svg = captionSvg(caption);
     const withCjk = rasterizeSvg(svg).pixels;
@@ -116,7 +117,7 @@ describe("the CJK font subset (packages/cli/fonts)", () => {
 
   it("English text renders exactly as with DejaVu alone (the fallback is used only for missing glyphs)", () => {
     for (const text of [
-      figuresEn.path.grainPanel("6"),
+      figuresMessages("en")("path.grainPanel", { grain: "6" }),
       figuresEn.arclength.axisAcceleration,
       "τ = 0.5, α ≤ 1 × 2",
     ]) {

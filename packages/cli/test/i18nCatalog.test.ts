@@ -197,10 +197,10 @@ describe("commander's text in the CLI's language", () => {
 });
 
 /**
- * Files whose user-visible text is not yet in the catalogs: owned by another engineer this
- * session ("figures-report"), who keeps their own text (figures/locales) for now.
+ * Folders whose user-visible text is not yet in the catalogs (none: figures/ and report/ speak
+ * through the `figures` and `report` namespaces). This list may only shrink.
  */
-const NOT_YET_CONVERTED = ["figures", "report"];
+const NOT_YET_CONVERTED: readonly string[] = [];
 
 /**
  * Errors that no input can cause (a broken invariant of the CLI's own code, never shown for a
@@ -212,6 +212,8 @@ const ALLOWED: ReadonlyArray<readonly [file: string, text: string]> = [
   ["ffd/gltfExport.ts", "a glTF export needs at least one frame"],
   ["batch/workerQueue.ts", "this module runs as a worker thread of animlab"],
   ["check/checkWorker.ts", "checkWorker.js runs as a worker thread of animlab check"],
+  ["figures/figuresWorker.ts", "no figure "],
+  ["figures/figuresWorker.ts", " (the set has "],
 ];
 
 /** Calls whose arguments reach the user, and the arguments that are not text (flags, names). */
@@ -259,22 +261,52 @@ function sourceFiles(directory: string): string[] {
  */
 const WORDS = /[A-Za-z]{2,}\S*[^\S\n]+[A-Za-z(]|[\u4e00-\u9fff]/;
 
-/** The literal texts in `node` (outside t() calls, whose arguments are keys and values). */
-function literalTexts(node: ts.Node, found: string[]): void {
-  if (ts.isCallExpression(node) && ts.isIdentifier(node.expression) && node.expression.text === "t") return;
-  if (ts.isStringLiteral(node) || ts.isNoSubstitutionTemplateLiteral(node)) found.push(node.text);
+/**
+ * Object properties whose value is shown: a figure's title and caption, a table's header, a
+ * drawing's text shape, a legend entry, the report's headings.
+ */
+const TEXT_PROPERTIES = new Set([
+  "title",
+  "caption",
+  "reportTitle",
+  "label",
+  "text",
+  "header",
+  "discuss",
+  "legend",
+  "alt",
+  "heading",
+  "message",
+]);
+
+/** Calls whose arguments are keys and values, not text: t() and the fixed-language m() / r(). */
+const CATALOG_CALLS = new Set(["t", "m", "r"]);
+
+/** The literal texts in `node` (outside catalog calls, whose arguments are keys and values). */
+function literalTexts(node: ts.Node, found: ts.Node[]): void {
+  if (
+    ts.isCallExpression(node) &&
+    ts.isIdentifier(node.expression) &&
+    CATALOG_CALLS.has(node.expression.text)
+  )
+    return;
+  if (ts.isStringLiteral(node) || ts.isNoSubstitutionTemplateLiteral(node)) found.push(node);
   else if (ts.isTemplateExpression(node)) {
-    found.push(node.head.text);
+    found.push(node.head);
     for (const span of node.templateSpans) {
       literalTexts(span.expression, found);
-      found.push(span.literal.text);
+      found.push(span.literal);
     }
     return;
   }
   ts.forEachChild(node, (child) => literalTexts(child, found));
 }
 
-/** `name: text` for every user-visible literal passed to an output call in a source text. */
+function textOf(node: ts.Node): string {
+  return (node as ts.LiteralLikeNode).text;
+}
+
+/** `name:line: text` for every user-visible literal passed to an output call in a source text. */
 function untranslatedIn(name: string, text: string): string[] {
   const source = ts.createSourceFile(name, text, ts.ScriptTarget.Latest, true);
   const out: string[] = [];
@@ -292,19 +324,29 @@ function untranslatedIn(name: string, text: string): string[] {
     } else if (ts.isNewExpression(node) && ts.isIdentifier(node.expression)) {
       const known = OUTPUT_CONSTRUCTORS[node.expression.text];
       if (known) [skip, args] = [known.skip, node.arguments ?? []];
+    } else if (
+      ts.isPropertyAssignment(node) &&
+      (ts.isIdentifier(node.name) || ts.isStringLiteral(node.name)) &&
+      TEXT_PROPERTIES.has(node.name.text)
+    ) {
+      [skip, args] = [0, [node.initializer]];
     }
     args.forEach((arg, index) => {
       if (index < skip) return;
-      const texts: string[] = [];
+      const texts: ts.Node[] = [];
       literalTexts(arg, texts);
-      for (const text of texts)
-        if (WORDS.test(text) && !ALLOWED.some(([f, a]) => f === name && a === text))
-          out.push(`${name}: ${JSON.stringify(text)}`);
+      for (const literal of texts) {
+        const value = textOf(literal);
+        if (WORDS.test(value) && !ALLOWED.some(([f, a]) => f === name && a === value)) {
+          const { line } = source.getLineAndCharacterOfPosition(literal.getStart(source));
+          out.push(`${name}:${line + 1}: ${JSON.stringify(value)}`);
+        }
+      }
     });
     ts.forEachChild(node, visit);
   };
   visit(source);
-  return out;
+  return [...new Set(out)];
 }
 
 function untranslated(file: string): string[] {
@@ -322,9 +364,12 @@ describe("no user-visible text outside the catalogs", () => {
     });
   });
 
-  it("scans the CLI's sources (figures/ and report/ are listed as not yet converted)", () => {
+  it("scans the CLI's sources, figures/ and report/ included", () => {
     expect(files.length).toBeGreaterThan(40);
-    expect(files.map((f) => relative(src, f))).toContain("main.ts");
+    const names = files.map((f) => relative(src, f).replaceAll("\\", "/"));
+    expect(names).toContain("main.ts");
+    expect(names).toContain("figures/pathFigures.ts");
+    expect(names).toContain("report/reportCommand.ts");
     for (const dir of NOT_YET_CONVERTED) expect(statSync(join(src, dir)).isDirectory()).toBe(true);
   });
 
@@ -342,17 +387,23 @@ describe("no user-visible text outside the catalogs", () => {
       'program.option("-q, --quiet", "print nothing");',
       'new Option("--scale <f>", t("help:render.scale"));',
       'throw new Error("setup() first");',
+      'figures.push({ title: "Grain from coarse to fine", caption: m("path.grainCaption", { grains }) });',
+      'shapes.push({ type: "text", text: quiet ? m("coreTexts.arcLengthMarkers") : "the object at equal time steps" });',
+      'const table = { header: ["粒度", r("divisionHeader", { returnObjects: true }).join(" | ")] };',
     ].join("\n");
     expect(untranslatedIn("probe.ts", probe)).toEqual([
-      'probe.ts: " is bad"',
-      'probe.ts: "all done\\n"',
-      'probe.ts: "print nothing"',
-      'probe.ts: "setup() first"',
+      'probe.ts:1: " is bad"',
+      'probe.ts:3: "all done\\n"',
+      'probe.ts:4: "print nothing"',
+      'probe.ts:6: "setup() first"',
+      'probe.ts:7: "Grain from coarse to fine"',
+      'probe.ts:8: "the object at equal time steps"',
+      'probe.ts:9: "粒度"',
     ]);
   });
 
   it("keeps the allowlist small and true (each allowed text is still in its file)", () => {
-    expect(ALLOWED.length).toBeLessThanOrEqual(6);
+    expect(ALLOWED.length).toBeLessThanOrEqual(7);
     for (const [file, text] of ALLOWED) expect(readFileSync(join(src, file), "utf8")).toContain(text);
   });
 });

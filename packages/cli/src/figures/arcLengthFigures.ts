@@ -16,7 +16,7 @@ import {
 import { type AnimationSettings, drawingFrameSource, type FrameSource } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
 import { type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
-import { type FiguresMessages, translateCoreTexts } from "./locales/index.js";
+import { type FiguresMessages, sceneTitle, translateCoreTexts } from "./locales/index.js";
 
 /** The car GIF: 8 frames per second over the scene's duration at this size. */
 export const CAR_GIF = { fps: 8, width: 480, height: 360 } as const;
@@ -39,19 +39,19 @@ export function arcLengthSection(examples: string, m: FiguresMessages): FigureSe
   const flight = readExample(examples, "motion-flight-3d.json", "motion");
   const drawnProfile = drawn.motion.profile;
   const profiles: { name: string; label: string; profile: SpeedProfileSpec }[] = [
-    { name: "constant", label: m.arclength.profileConstant, profile: { type: "constant" } },
-    { name: "sine", label: m.arclength.profileSine, profile: { type: "sine" } },
+    { name: "constant", label: m("arclength.profileConstant"), profile: { type: "constant" } },
+    { name: "sine", label: m("arclength.profileSine"), profile: { type: "sine" } },
     {
       name: "sine-cruise",
-      label: m.arclength.profileSineCruise,
+      label: m("arclength.profileSineCruise"),
       profile: { type: "sine-cruise", easeIn: 0.2, easeOut: 0.8 },
     },
     {
       name: "accelerate-cruise-decelerate",
-      label: m.arclength.profileAccelerate,
+      label: m("arclength.profileAccelerate"),
       profile: { type: "accelerate-cruise-decelerate", accelerateUntil: 0.25, decelerateFrom: 0.75 },
     },
-    { name: "velocity-curve", label: m.arclength.profileDrawn, profile: drawnProfile },
+    { name: "velocity-curve", label: m("arclength.profileDrawn"), profile: drawnProfile },
   ];
   const settings: AnimationSettings = {
     width: CAR_GIF.width,
@@ -62,42 +62,49 @@ export function arcLengthSection(examples: string, m: FiguresMessages): FigureSe
   };
   return {
     id: "arclength",
-    title: m.arclength.title,
-    reportTitle: m.arclength.reportTitle,
-    discuss: m.arclength.discuss,
+    title: m("arclength.title"),
+    reportTitle: m("arclength.reportTitle"),
+    discuss: m("arclength.discuss", { returnObjects: true }),
     figures: [
       {
         kind: "picture",
         name: "arclength/uniform-vs-arclength",
-        title: m.sceneTitle(uniform.title),
-        caption: m.arclength.uniformCaption(m.sceneTitle(uniform.title), String(uniform.display.markerCount)),
+        title: sceneTitle(m, uniform.title),
+        caption: m("arclength.uniformCaption", {
+          title: sceneTitle(m, uniform.title),
+          markers: String(uniform.display.markerCount),
+        }),
         draw: () => translateCoreTexts(motionSceneDrawing(uniform), m),
       },
       {
         kind: "picture",
         name: "arclength/arc-length-function",
-        title: m.arclength.functionTitle,
-        caption: m.arclength.functionCaption(m.sceneTitle(uniform.title)),
+        title: m("arclength.functionTitle"),
+        caption: m("arclength.functionCaption", { title: sceneTitle(m, uniform.title) }),
         draw: () => arcLengthFunctionPlot(uniform, m),
       },
       ...profiles.map(({ name, label, profile }) => ({
         kind: "picture" as const,
         name: `arclength/speed-${name}`,
-        title: m.arclength.speedTitle(label),
-        caption: m.arclength.speedCaption(label, String(car.motion.duration), String(PLOT_SAMPLES)),
+        title: m("arclength.speedTitle", { label }),
+        caption: m("arclength.speedCaption", {
+          label,
+          duration: String(car.motion.duration),
+          samples: String(PLOT_SAMPLES),
+        }),
         draw: () => speedPlots({ ...car, motion: { ...car.motion, profile } }, label, m),
       })),
       {
         kind: "animation",
         name: "arclength/car",
-        title: m.sceneTitle(car.title),
-        caption: m.arclength.carCaption(
-          m.sceneTitle(car.title),
-          String(car.motion.duration),
-          String(CAR_GIF.fps),
-          String(CAR_GIF.width),
-          String(CAR_GIF.height),
-        ),
+        title: sceneTitle(m, car.title),
+        caption: m("arclength.carCaption", {
+          title: sceneTitle(m, car.title),
+          duration: String(car.motion.duration),
+          fps: String(CAR_GIF.fps),
+          width: String(CAR_GIF.width),
+          height: String(CAR_GIF.height),
+        }),
         frameCount: carGifFrames(car),
         source: () => motionFrameSource(car, settings, m),
       },
@@ -125,7 +132,7 @@ export function motionFrameSource(
   const timeScale = scene.motion.duration / settings.duration;
   return drawingFrameSource({
     settings,
-    title: m.sceneTitle(scene.title),
+    title: sceneTitle(m, scene.title),
     draw: (time) => translateCoreTexts(motionSceneDrawing(sized, { built, view, time: time * timeScale }), m),
   });
 }
@@ -135,15 +142,15 @@ export function speedPlots(scene: MotionScene, label: string, m: FiguresMessages
   const series = speedSeries(buildSceneMotion(scene).motion, PLOT_SAMPLES);
   const plot = (title: string, yLabel: string, values: Float64Array): PlotSpec => ({
     title,
-    xLabel: m.arclength.axisTime,
+    xLabel: m("arclength.axisTime"),
     yLabel,
     series: [{ x: series.times, y: values }],
   });
   return plotDrawing(
     [
-      plot(m.arclength.plotDistance(label), m.arclength.axisDistance, series.distance),
-      plot(m.arclength.plotSpeed, m.arclength.axisSpeed, series.speed),
-      plot(m.arclength.plotAcceleration, m.arclength.axisAcceleration, series.acceleration),
+      plot(m("arclength.plotDistance", { label }), m("arclength.axisDistance"), series.distance),
+      plot(m("arclength.plotSpeed"), m("arclength.axisSpeed"), series.speed),
+      plot(m("arclength.plotAcceleration"), m("arclength.axisAcceleration"), series.acceleration),
     ],
     { width: 640, panelHeight: 190 },
   );
@@ -163,15 +170,15 @@ function arcLengthFunctionPlot(scene: MotionScene, m: FiguresMessages) {
   return plotDrawing(
     [
       {
-        title: m.arclength.functionPlotTitle,
-        xLabel: m.arclength.functionAxisU(String(n)),
-        yLabel: m.arclength.functionAxisA,
+        title: m("arclength.functionPlotTitle"),
+        xLabel: m("arclength.functionAxisU", { segments: String(n) }),
+        yLabel: m("arclength.functionAxisA"),
         series: [
-          { x: u, y: a, label: m.arclength.functionSeries },
+          { x: u, y: a, label: m("arclength.functionSeries") },
           {
             x: [0, n],
             y: [0, arc.totalLength],
-            label: m.arclength.functionLine,
+            label: m("arclength.functionLine"),
             dash: "6 4",
             color: "#9a9a9a",
           },
@@ -207,7 +214,7 @@ export function arcLengthErrorTable(
       return formatNumber(worst / L, 3);
     });
     return [
-      m.sceneTitle(scene.title),
+      sceneTitle(m, scene.title),
       formatNumber(L, 7),
       formatNumber(arc.lengthError, 3),
       ...chords,
@@ -216,12 +223,15 @@ export function arcLengthErrorTable(
   });
   return {
     id,
-    title: m.arclength.errorTitle,
-    caption: m.arclength.errorCaption(CHORD_TABLES.join(", "), String(INVERSION_CHECKS)),
+    title: m("arclength.errorTitle"),
+    caption: m("arclength.errorCaption", {
+      chords: CHORD_TABLES.join(", "),
+      checks: String(INVERSION_CHECKS),
+    }),
     header: [
-      ...m.arclength.errorHeaderStart,
-      ...CHORD_TABLES.map((n) => m.arclength.errorHeaderChord(String(n))),
-      ...INVERSION_MODES.map((mode) => m.arclength.errorHeaderInversion(mode)),
+      ...m("arclength.errorHeaderStart", { returnObjects: true }),
+      ...CHORD_TABLES.map((n) => m("arclength.errorHeaderChord", { n: String(n) })),
+      ...INVERSION_MODES.map((mode) => m("arclength.errorHeaderInversion", { mode })),
     ],
     rows,
   };

@@ -3,7 +3,9 @@ import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import type { Scene } from "@animlab/core";
 import { CliError, EXIT_RUNTIME } from "../exitCodes.js";
+import { currentLanguage } from "../i18n/index.js";
 import { readSceneFile } from "../sceneFile.js";
+import { figuresMessages } from "./locales/index.js";
 
 /**
  * Where the built-in example scenes are. The figures are made from the repository's
@@ -20,7 +22,7 @@ export function examplesDirectory(): string {
     if (existsSync(join(candidate, "path-reference.json"))) return candidate;
   }
   throw new CliError(
-    `cannot find the built-in examples (looked in ${candidates.join(" and ")})`,
+    figuresMessages(currentLanguage())("errors.examplesMissing", { candidates: candidates.join(", ") }),
     EXIT_RUNTIME,
   );
 }
@@ -34,7 +36,10 @@ export function readExample<K extends Scene["kind"]>(
   const path = join(directory, file);
   const scene = readSceneFile(path);
   if (scene.kind !== kind) {
-    throw new CliError(`${path}: expected a ${kind} scene, found ${scene.kind}`, EXIT_RUNTIME);
+    throw new CliError(
+      figuresMessages(currentLanguage())("errors.exampleKind", { path, kind, found: scene.kind }),
+      EXIT_RUNTIME,
+    );
   }
   return scene as Extract<Scene, { kind: K }>;
 }

@@ -6,7 +6,7 @@ import { readExample } from "./examples.js";
 import { type FfdLineModel, ffdLineModel, ffdLinePicture } from "./ffdLineDrawing.js";
 import { type Figure, type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
-import type { FiguresMessages } from "./locales/index.js";
+import { type FiguresMessages, sceneTitle } from "./locales/index.js";
 
 export const FFD_EXAMPLES = [
   { file: "ffd-twisting-rod.json", name: "twisting-rod", label: "exampleTwistingRod" },
@@ -42,15 +42,22 @@ export function ffdSection(examples: string, m: FiguresMessages): FigureSection 
   const tables: FigureTable[] = [];
   for (const { file, name, label } of FFD_EXAMPLES) {
     const scene = readExample(examples, file, "ffd");
-    const part = ffdFigures(`ffd/${name}`, m.ffd[label], scene, join(examples, file), m, m.ffd.gifCaption);
+    const part = ffdFigures(
+      `ffd/${name}`,
+      m(`ffd.${label}`),
+      scene,
+      join(examples, file),
+      m,
+      (title, end, fps) => m("ffd.gifCaption", { title, end, fps }),
+    );
     figures.push(...part.figures);
     tables.push(part.table);
   }
   return {
     id: "ffd",
-    title: m.ffd.title,
-    reportTitle: m.ffd.reportTitle,
-    discuss: m.ffd.discuss,
+    title: m("ffd.title"),
+    reportTitle: m("ffd.reportTitle"),
+    discuss: m("ffd.discuss", { returnObjects: true }),
     figures,
     tables,
   };
@@ -78,20 +85,20 @@ export function ffdFigures(
   const camera = scene.display.camera;
   const end = scene.animation.duration;
   const lattice = `${l + 1} × ${mm + 1} × ${n + 1}`;
-  const title = m.sceneTitle(scene.title);
+  const title = sceneTitle(m, scene.title);
   const figures: Figure[] = [
     {
       kind: "picture",
       name: `${name}-before-after`,
-      title: m.ffd.beforeAfterTitle(label),
-      caption: m.ffd.beforeAfterCaption(
+      title: m("ffd.beforeAfterTitle", { label }),
+      caption: m("ffd.beforeAfterCaption", {
         title,
         lattice,
-        scene.lattice.basis === "bernstein" ? m.ffd.bernstein : m.ffd.bspline,
-        String(end),
-        String(camera.azimuth),
-        String(camera.elevation),
-      ),
+        basis: scene.lattice.basis === "bernstein" ? m("ffd.bernstein") : m("ffd.bspline"),
+        end: String(end),
+        azimuth: String(camera.azimuth),
+        elevation: String(camera.elevation),
+      }),
       draw: () => {
         const states = [model().stateAt(0), model().stateAt(end)];
         const view = ffdFitView(
@@ -103,7 +110,7 @@ export function ffdFigures(
         return panelGrid(
           states.map((state, index) => ({
             drawing: ffdLinePicture(model(), state, PANEL, { view }),
-            caption: index === 0 ? m.ffd.before : m.ffd.after(String(end)),
+            caption: index === 0 ? m("ffd.before") : m("ffd.after", { end: String(end) }),
           })),
         );
       },
@@ -111,7 +118,7 @@ export function ffdFigures(
     {
       kind: "animation",
       name,
-      title: m.ffd.gifTitle(label),
+      title: m("ffd.gifTitle", { label }),
       caption: gifCaption(title, String(end), String(FFD_GIF_FPS)),
       frameCount: ffdGifFrames(scene),
       source: () => {
@@ -122,11 +129,11 @@ export function ffdFigures(
         const view = ffdFitView(all, camera, CLIP.width, CLIP.height);
         return drawingFrameSource({
           settings: { ...CLIP, fps: FFD_GIF_FPS, duration: end, loop: false },
-          title: m.ffd.gifTitle(label),
+          title: m("ffd.gifTitle", { label }),
           draw: (time) =>
             ffdLinePicture(model(), model().stateAt(time), CLIP, {
               view,
-              caption: m.ffd.frameCaption(time.toFixed(2)),
+              caption: m("ffd.frameCaption", { time: time.toFixed(2) }),
             }),
         });
       },
@@ -158,9 +165,9 @@ function localCoordinateTable(
   }
   return {
     id: `ffd-${name}-local`,
-    title: m.ffd.localTitle(label, String(TABLE_VERTICES)),
-    caption: m.ffd.localCaption(label, String(count), String(end)),
-    header: m.ffd.localHeader(String(end)),
+    title: m("ffd.localTitle", { label, count: String(TABLE_VERTICES) }),
+    caption: m("ffd.localCaption", { label, count: String(count), end: String(end) }),
+    header: m("ffd.localHeader", { end: String(end), returnObjects: true }),
     rows,
   };
 }

@@ -5,13 +5,14 @@ import { gifWriter } from "../animation/gifWriter.js";
 import { type ProgressMode, progressReporter } from "../animation/progress.js";
 import { runOnWorkers } from "../batch/workerQueue.js";
 import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
+import { currentLanguage } from "../i18n/index.js";
 import { rasterizeSvg, svgToPng } from "../rasterize.js";
 import { arcLengthSection } from "./arcLengthFigures.js";
 import { examplesDirectory } from "./examples.js";
 import { ffdSection } from "./ffdFigures.js";
 import { type Figure, type FigureSection, figureFiles, figureWork } from "./figureSet.js";
 import { indexHtml } from "./indexHtml.js";
-import { FIGURES_CATALOGS, type FiguresMessages, figuresLanguage } from "./locales/index.js";
+import { type FiguresMessages, figuresLanguage, figuresMessages } from "./locales/index.js";
 import { morphSection } from "./morphFigures.js";
 import { pathSection } from "./pathFigures.js";
 import { reportMarkdown } from "./reportMarkdown.js";
@@ -46,7 +47,7 @@ export function figureSections(
   language: Language = "en",
   scenes: readonly string[] = [],
 ): FigureSection[] {
-  const m = FIGURES_CATALOGS[language];
+  const m = figuresMessages(language);
   const students = readStudentScenes(scenes);
   const sections = [
     pathSection(examples, m),
@@ -74,15 +75,15 @@ export async function figuresCommand(
   writeError: (text: string) => void,
 ): Promise<FiguresResult> {
   const language = figuresLanguage(options.lang);
-  const m = FIGURES_CATALOGS[language];
+  const m = figuresMessages(language);
   const out = resolve(options.out);
   const existing = existsSync(out);
   if (existing && !statSync(out).isDirectory()) {
-    throw new CliError(m.errors.notDirectory(options.out), EXIT_BAD_INPUT);
+    throw new CliError(m("errors.notDirectory", { out: options.out }), EXIT_BAD_INPUT);
   }
   const empty = !existing || readdirSync(out).length === 0;
   if (!empty && !options.force) {
-    throw new CliError(m.errors.notEmpty(options.out), EXIT_BAD_INPUT);
+    throw new CliError(m("errors.notEmpty", { out: options.out }), EXIT_BAD_INPUT);
   }
   const scenes = (options.scenes ?? []).map((file) => resolve(file));
   const sections = figureSections(examplesDirectory(), language, options.scenes ?? []);
@@ -100,7 +101,7 @@ export async function figuresCommand(
   const progress = progressReporter(options.progress, writeError, `writing ${options.out}`);
   const checkInterrupt = async () => {
     await new Promise<void>((done) => setImmediate(done));
-    if (interrupted) throw new CliError(m.errors.interrupted(interrupted), EXIT_RUNTIME);
+    if (interrupted) throw new CliError(m("errors.interrupted", { signal: interrupted }), EXIT_RUNTIME);
   };
   let done = 0;
   progress.start(figures.reduce((sum, f) => sum + figureWork(f), 0));
@@ -132,7 +133,7 @@ export async function figuresCommand(
   } catch (error) {
     rmSync(temporary, { recursive: true, force: true });
     if (error instanceof CliError) throw error;
-    throw new CliError(m.errors.failed((error as Error).message), EXIT_RUNTIME);
+    throw new CliError(m("errors.failed", { message: (error as Error).message }), EXIT_RUNTIME);
   } finally {
     progress.stop();
     process.off("SIGINT", onSignal);
@@ -161,7 +162,7 @@ async function writeFiguresOnWorkers(
   const stop = new AbortController();
   const poll = setInterval(() => {
     const signal = interrupted();
-    if (signal) stop.abort(new CliError(m.errors.interrupted(signal), EXIT_RUNTIME));
+    if (signal) stop.abort(new CliError(m("errors.interrupted", { signal }), EXIT_RUNTIME));
   }, 100);
   try {
     await runOnWorkers<number, null>({
@@ -194,7 +195,13 @@ export async function writeFigure(
   }
   const source = figure.source();
   if (source.frameCount !== figure.frameCount) {
-    throw new Error(`${figure.name}: ${source.frameCount} frames, expected ${figure.frameCount}`);
+    throw new Error(
+      figuresMessages(currentLanguage())("errors.frameCount", {
+        name: figure.name,
+        frames: String(source.frameCount),
+        expected: String(figure.frameCount),
+      }),
+    );
   }
   const writer = gifWriter(`${base}.gif`, false, source);
   try {
@@ -214,11 +221,14 @@ function checkTargets(out: string, files: string[], m: FiguresMessages): void {
   for (const file of files) {
     const target = join(out, file);
     if (existsSync(target) && !statSync(target).isFile()) {
-      throw new CliError(m.errors.inTheWayFile(out, file), EXIT_RUNTIME);
+      throw new CliError(m("errors.inTheWayFile", { out, file }), EXIT_RUNTIME);
     }
     for (let dir = dirname(target); dir.length > out.length; dir = dirname(dir)) {
       if (existsSync(dir) && !statSync(dir).isDirectory()) {
-        throw new CliError(m.errors.inTheWayDirectory(out, relative(out, dir)), EXIT_RUNTIME);
+        throw new CliError(
+          m("errors.inTheWayDirectory", { out, directory: relative(out, dir) }),
+          EXIT_RUNTIME,
+        );
       }
     }
   }
@@ -242,6 +252,6 @@ function commit(temporary: string, out: string, files: string[], empty: boolean,
     rmSync(temporary, { recursive: true, force: true });
   } catch (error) {
     if (error instanceof CliError) throw error;
-    throw new CliError(m.errors.cannotWrite(out, (error as Error).message), EXIT_RUNTIME);
+    throw new CliError(m("errors.cannotWrite", { out, message: (error as Error).message }), EXIT_RUNTIME);
   }
 }

@@ -42,7 +42,7 @@ function figureHtml(figure: Figure, number: number, m: FiguresMessages): string 
   return [
     `<figure id="${escapeXml(figure.name)}">`,
     `<a href="${escapeXml(shown)}"><img src="${escapeXml(shown)}" alt="${escapeXml(figure.title)}"></a>`,
-    `<figcaption><b>${escapeXml(m.index.figure(String(number)))}</b> ${escapeXml(figure.caption)} <span class="links">[${links}]</span></figcaption>`,
+    `<figcaption><b>${escapeXml(m("index.figure", { n: String(number) }))}</b> ${escapeXml(figure.caption)} <span class="links">[${links}]</span></figcaption>`,
     "</figure>",
   ].join("\n");
 }
@@ -51,7 +51,7 @@ function tableHtml(table: FigureTable, number: number, m: FiguresMessages): stri
   const numeric = (cell: string) => /^[−\d]/.test(cell);
   return [
     `<table id="${escapeXml(table.id)}">`,
-    `<caption><b>${escapeXml(m.index.table(String(number), table.title))}</b> ${escapeXml(table.caption)}</caption>`,
+    `<caption><b>${escapeXml(m("index.table", { n: String(number), title: table.title }))}</b> ${escapeXml(table.caption)}</caption>`,
     `<thead><tr>${table.header.map((h) => `<th>${escapeXml(h)}</th>`).join("")}</tr></thead>`,
     "<tbody>",
     ...table.rows.map(
@@ -72,31 +72,31 @@ export function indexHtml(sections: FigureSection[], files: string[], m: Figures
   const { figure, table } = numbering(sections);
   const parts = [
     "<!doctype html>",
-    `<html lang="${m.htmlLang}">`,
+    `<html lang="${m("htmlLang")}">`,
     "<head>",
     '<meta charset="utf-8">',
     '<meta name="viewport" content="width=device-width, initial-scale=1">',
-    `<title>${escapeXml(m.index.title)}</title>`,
+    `<title>${escapeXml(m("index.title"))}</title>`,
     `<style>${STYLE}\n</style>`,
     "</head>",
     "<body>",
-    `<h1>${escapeXml(m.index.title)}</h1>`,
-    `<p>${m.index.intro}</p>`,
+    `<h1>${escapeXml(m("index.title"))}</h1>`,
+    `<p>${m("index.intro")}</p>`,
     "<nav><ul>",
     ...sections.map((s) => `<li><a href="#${s.id}">${escapeXml(s.title)}</a></li>`),
-    `<li><a href="#files">${escapeXml(m.index.allFiles)}</a></li>`,
+    `<li><a href="#files">${escapeXml(m("index.allFiles"))}</a></li>`,
     "</ul></nav>",
   ];
   for (const section of sections) {
     parts.push(`<section id="${section.id}">`, `<h2>${escapeXml(section.title)}</h2>`);
-    parts.push(`<p>${escapeXml(m.index.discuss)}</p><ul class="discuss">`);
+    parts.push(`<p>${escapeXml(m("index.discuss"))}</p><ul class="discuss">`);
     for (const point of section.discuss) parts.push(`<li>${escapeXml(point)}</li>`);
     parts.push("</ul>");
     for (const f of section.figures) parts.push(figureHtml(f, figure.get(f)!, m));
     for (const t of section.tables) parts.push(tableHtml(t, table.get(t)!, m));
     parts.push("</section>");
   }
-  parts.push('<section id="files">', `<h2>${escapeXml(m.index.allFiles)}</h2>`, '<ul class="files">');
+  parts.push('<section id="files">', `<h2>${escapeXml(m("index.allFiles"))}</h2>`, '<ul class="files">');
   for (const file of files) parts.push(`<li><a href="${escapeXml(file)}">${escapeXml(file)}</a></li>`);
   parts.push("</ul>", "</section>", "</body>", "</html>");
   return `${parts.join("\n")}\n`;

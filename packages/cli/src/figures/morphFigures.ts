@@ -12,7 +12,7 @@ import { drawingFrameSource } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
 import { type Figure, type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
-import type { FiguresMessages } from "./locales/index.js";
+import { type FiguresMessages, sceneTitle } from "./locales/index.js";
 
 /** The course's shape pairs: example file, short name and the catalog key of its label. */
 export const MORPH_PAIRS = [
@@ -27,9 +27,9 @@ export const MORPH_PAIRS = [
 /** The three methods, left to right in every morph figure, with their labels. */
 export function morphMethods(m: FiguresMessages): readonly { method: MorphMethodName; label: string }[] {
   return [
-    { method: "linear", label: m.morph.methodLinear },
-    { method: "vector", label: m.morph.methodVector },
-    { method: "intrinsic", label: m.morph.methodIntrinsic },
+    { method: "linear", label: m("morph.methodLinear") },
+    { method: "vector", label: m("morph.methodVector") },
+    { method: "intrinsic", label: m("morph.methodIntrinsic") },
   ];
 }
 
@@ -78,15 +78,15 @@ function sharedView(morphs: MethodMorph[], size: { width: number; height: number
 export function morphSection(examples: string, m: FiguresMessages): FigureSection {
   const pairs = MORPH_PAIRS.map((pair) => ({
     name: pair.name,
-    label: m.morph[pair.label],
+    label: m(`morph.${pair.label}`),
     scene: readExample(examples, pair.file, "morph"),
   }));
   const figures = pairs.flatMap(({ name, label, scene }) => morphFigures(`morph/${name}`, label, scene, m));
   return {
     id: "morph",
-    title: m.morph.title,
-    reportTitle: m.morph.reportTitle,
-    discuss: m.morph.discuss,
+    title: m("morph.title"),
+    reportTitle: m("morph.reportTitle"),
+    discuss: m("morph.discuss", { returnObjects: true }),
     figures,
     tables: [qualityTable(pairs, m)],
   };
@@ -98,7 +98,7 @@ export function morphSection(examples: string, m: FiguresMessages): FigureSectio
  */
 export function morphFigures(name: string, label: string, scene: MorphScene, m: FiguresMessages): Figure[] {
   const methods = morphMethods(m);
-  const title = m.morph.gifTitle(label);
+  const title = m("morph.gifTitle", { label });
   const panels = (morphs: MethodMorph[], view: ViewTransform, time?: number) =>
     panelGrid(
       morphs.map((k) => ({
@@ -113,13 +113,13 @@ export function morphFigures(name: string, label: string, scene: MorphScene, m: 
   const onion: Figure = {
     kind: "picture",
     name: `${name}-onion`,
-    title: m.morph.onionTitle(label),
-    caption: m.morph.onionCaption(
+    title: m("morph.onionTitle", { label }),
+    caption: m("morph.onionCaption", {
       label,
-      m.sceneTitle(scene.title),
-      String(scene.morph.steps - 1),
-      String(scene.morph.steps),
-    ),
+      title: sceneTitle(m, scene.title),
+      inbetweens: String(scene.morph.steps - 1),
+      steps: String(scene.morph.steps),
+    }),
     draw: () => {
       const morphs = methodMorphs(scene, ONION, m);
       return panels(morphs, sharedView(morphs, ONION));
@@ -129,12 +129,12 @@ export function morphFigures(name: string, label: string, scene: MorphScene, m: 
     kind: "animation",
     name,
     title,
-    caption: m.morph.gifCaption(
+    caption: m("morph.gifCaption", {
       label,
-      methods.map((method) => method.label).join(m.morph.listSeparator),
-      String(MORPH_GIF.duration),
-      String(MORPH_GIF.fps),
-    ),
+      methods: methods.map((method) => method.label).join(m("morph.listSeparator")),
+      duration: String(MORPH_GIF.duration),
+      fps: String(MORPH_GIF.fps),
+    }),
     frameCount: MORPH_GIF_FRAMES,
     source: () => {
       const morphs = methodMorphs(scene, CLIP, m);
@@ -176,19 +176,19 @@ export function qualityTable(
       rows.push([
         label,
         methodLabel,
-        scene.closed ? formatNumber(gap, 3) : m.morph.open,
+        scene.closed ? formatNumber(gap, 3) : m("morph.open"),
         formatNumber(deviation, 3),
-        scene.closed ? formatNumber(Math.abs(middle.area), 5) : m.morph.open,
-        scene.closed ? formatNumber(Math.abs(middle.interpolatedArea), 5) : m.morph.open,
+        scene.closed ? formatNumber(Math.abs(middle.area), 5) : m("morph.open"),
+        scene.closed ? formatNumber(Math.abs(middle.interpolatedArea), 5) : m("morph.open"),
         String(crossings),
       ]);
     }
   }
   return {
     id,
-    title: m.morph.qualityTitle,
-    caption: m.morph.qualityCaption,
-    header: m.morph.qualityHeader,
+    title: m("morph.qualityTitle"),
+    caption: m("morph.qualityCaption"),
+    header: m("morph.qualityHeader", { returnObjects: true }),
     rows,
   };
 }

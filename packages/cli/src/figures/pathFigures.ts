@@ -11,16 +11,16 @@ import {
 import { readExample } from "./examples.js";
 import type { FigureSection } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
-import type { FiguresMessages } from "./locales/index.js";
+import { type FiguresMessages, sceneTitle } from "./locales/index.js";
 
 /** The grains of the coarse-to-fine figure (points emitted per segment). */
 export const GRAINS = [1, 3, 6, 12] as const;
 /** The knot exponents of the Catmull–Rom figure, with their legend labels. */
 function alphas(m: FiguresMessages) {
   return [
-    { alpha: 0, label: m.path.alphaUniform },
-    { alpha: 0.5, label: m.path.alphaCentripetal },
-    { alpha: 1, label: m.path.alphaChordal },
+    { alpha: 0, label: m("path.alphaUniform") },
+    { alpha: 0.5, label: m("path.alphaCentripetal") },
+    { alpha: 1, label: m("path.alphaChordal") },
   ] as const;
 }
 
@@ -32,36 +32,40 @@ export function pathSection(examples: string, m: FiguresMessages): FigureSection
   const points = reference.path.points.length;
   return {
     id: "path",
-    title: m.path.title,
-    reportTitle: m.path.reportTitle,
-    discuss: m.path.discuss,
+    title: m("path.title"),
+    reportTitle: m("path.reportTitle"),
+    discuss: m("path.discuss", { returnObjects: true }),
     figures: [
       {
         kind: "picture",
         name: "path/reference",
-        title: m.sceneTitle(reference.title),
-        caption: m.path.referenceCaption(tauOf(reference), String(points), String(reference.path.grain)),
+        title: sceneTitle(m, reference.title),
+        caption: m("path.referenceCaption", {
+          tau: tauOf(reference),
+          points: String(points),
+          grain: String(reference.path.grain),
+        }),
         draw: () => pathSceneDrawing(reference),
       },
       {
         kind: "picture",
         name: "path/tension-sweep",
-        title: m.sceneTitle(sweep.title),
-        caption: m.path.sweepCaption((sweep.display.compareTensions ?? []).join(", ")),
+        title: sceneTitle(m, sweep.title),
+        caption: m("path.sweepCaption", { taus: (sweep.display.compareTensions ?? []).join(", ") }),
         draw: () => pathSceneDrawing(sweep),
       },
       {
         kind: "picture",
         name: "path/catmull-rom-alpha",
-        title: m.path.catmullRomTitle,
-        caption: m.path.catmullRomCaption,
+        title: m("path.catmullRomTitle"),
+        caption: m("path.catmullRomCaption"),
         draw: () => catmullRomComparison(uneven, m),
       },
       {
         kind: "picture",
         name: "path/grain",
-        title: m.path.grainTitle,
-        caption: m.path.grainCaption(GRAINS.join(", ")),
+        title: m("path.grainTitle"),
+        caption: m("path.grainCaption", { grains: GRAINS.join(", ") }),
         draw: () => grainFigure(reference, m),
       },
     ],
@@ -134,7 +138,7 @@ function grainFigure(scene: PathScene, m: FiguresMessages) {
   return panelGrid(
     GRAINS.map((grain) => ({
       drawing: pathSceneDrawing(small(grain), { view }),
-      caption: m.path.grainPanel(String(grain)),
+      caption: m("path.grainPanel", { grain: String(grain) }),
     })),
     2,
   );

@@ -1,5 +1,6 @@
 import type { Language } from "@animlab/core";
-import { REPORT_CATALOGS, type ReportMessages } from "../report/locales/index.js";
+import type { report } from "../i18n/locales/en/report.js";
+import { type ReportMessages, reportMessages } from "../report/locales/index.js";
 import type { FigureSection, FigureTable } from "./figureSet.js";
 import { numbering } from "./indexHtml.js";
 
@@ -13,7 +14,7 @@ export const COVER_FIELDS = [
   "studentNumber",
   "instructor",
   "date",
-] as const satisfies readonly (keyof ReportMessages["cover"])[];
+] as const satisfies readonly (keyof typeof report.cover)[];
 
 /** What the report knows of the student and their work (`animlab report`); all optional. */
 export interface ReportDetails {
@@ -33,7 +34,7 @@ const target = (path: string) => path.replace(/[ ()<>]/g, (c) => encodeURICompon
 
 function tableMarkdown(table: FigureTable, number: number, r: ReportMessages): string[] {
   return [
-    r.tableCaption(String(number), table.title, table.caption),
+    r("tableCaption", { n: String(number), title: table.title, caption: table.caption }),
     "",
     `| ${table.header.map(cell).join(" | ")} |`,
     `| ${table.header.map(() => "---").join(" | ")} |`,
@@ -50,93 +51,95 @@ function tableMarkdown(table: FigureTable, number: number, r: ReportMessages): s
  * their own words. Figures are linked relative to the report, so it renders in place.
  */
 export function reportMarkdown(sections: FigureSection[], details: ReportDetails): string {
-  const r = REPORT_CATALOGS[details.language];
+  const r = reportMessages(details.language);
   const prefix = details.figuresPrefix ?? "";
   const { figure, table } = numbering(sections);
   const value = (field: (typeof COVER_FIELDS)[number]): string => {
-    if (field === "course") return r.courseName;
+    if (field === "course") return r("courseName");
     if (field === "name") return details.name ?? "";
     if (field === "studentNumber") return details.studentNumber ?? "";
     return "";
   };
   const lines: string[] = [
-    `# ${r.title}`,
+    `# ${r("title")}`,
     "",
-    r.madeBy,
+    r("madeBy"),
     "",
-    `| ${r.coverHeading} | |`,
+    `| ${r("coverHeading")} | |`,
     "| --- | --- |",
-    ...COVER_FIELDS.map((field) => `| ${r.cover[field]} | ${cell(value(field))} |`),
+    ...COVER_FIELDS.map((field) => `| ${r(`cover.${field}`)} | ${cell(value(field))} |`),
     "",
-    `## ${r.overall}`,
+    `## ${r("overall")}`,
     "",
-    r.overallText,
+    r("overallText"),
     "",
-    `### ${r.division}`,
+    `### ${r("division")}`,
     "",
-    `| ${r.divisionHeader.join(" | ")} |`,
-    `| ${r.divisionHeader.map(() => "---").join(" | ")} |`,
+    `| ${r("divisionHeader", { returnObjects: true }).join(" | ")} |`,
+    `| ${r("divisionHeader", { returnObjects: true })
+      .map(() => "---")
+      .join(" | ")} |`,
     `| ${cell(details.name ?? "")} | ${cell(details.studentNumber ?? "")} | |`,
     "| | | |",
     "",
-    `### ${r.structure}`,
+    `### ${r("structure")}`,
     "",
-    r.toWrite,
+    r("toWrite"),
     "",
-    `### ${r.tools}`,
+    `### ${r("tools")}`,
     "",
-    r.toWrite,
+    r("toWrite"),
     "",
-    `## ${r.module}`,
+    `## ${r("module")}`,
     "",
-    r.moduleText,
+    r("moduleText"),
     "",
   ];
   sections.forEach((section, index) => {
-    lines.push(`### ${r.labHeading(String(index + 1), section.reportTitle)}`, "");
-    lines.push(r.algorithm, "");
+    lines.push(`### ${r("labHeading", { number: String(index + 1), title: section.reportTitle })}`, "");
+    lines.push(r("algorithm"), "");
     for (const f of section.figures) {
       const file = f.kind === "picture" ? `${f.name}.png` : `${f.name}.gif`;
       const n = String(figure.get(f));
       lines.push(
-        `![${r.figureAlt(n, f.title).replace(/[[\]]/g, "")}](${target(prefix + file)})`,
+        `![${r("figureAlt", { n, title: f.title }).replace(/[[\]]/g, "")}](${target(prefix + file)})`,
         "",
-        r.figureCaption(n, f.caption),
+        r("figureCaption", { n, caption: f.caption }),
         "",
       );
     }
     for (const t of section.tables) lines.push(...tableMarkdown(t, table.get(t)!, r));
-    lines.push(r.discuss, "");
-    for (const point of section.discuss) lines.push(`- ${point} ${r.toWrite}`);
+    lines.push(r("discuss"), "");
+    for (const point of section.discuss) lines.push(`- ${point} ${r("toWrite")}`);
     lines.push("");
   });
   lines.push(
-    `## ${r.other}`,
+    `## ${r("other")}`,
     "",
-    `### ${r.tests}`,
+    `### ${r("tests")}`,
     "",
-    r.testsText,
+    r("testsText"),
     "",
-    `### ${r.experience}`,
+    `### ${r("experience")}`,
     "",
-    r.experienceText,
+    r("experienceText"),
     "",
-    `### ${r.summary}`,
+    `### ${r("summary")}`,
     "",
-    r.summaryText,
+    r("summaryText"),
     "",
-    `## ${r.sources}`,
+    `## ${r("sources")}`,
     "",
-    r.sourcesText,
+    r("sourcesText"),
     "",
   );
   if (details.sources) {
     const { directory, files } = details.sources;
-    lines.push(r.sourcesListed(directory, String(files.length)), "");
+    lines.push(r("sourcesListed", { directory, count: String(files.length) }), "");
     for (const file of files) lines.push(`- [\`${file}\`](${target(`${directory}/${file}`)})`);
     lines.push("");
   } else {
-    lines.push(r.sourcesToList, "");
+    lines.push(r("sourcesToList"), "");
   }
   return lines.join("\n");
 }

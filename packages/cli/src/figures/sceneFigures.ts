@@ -12,7 +12,7 @@ import {
 } from "./arcLengthFigures.js";
 import { ffdFigures } from "./ffdFigures.js";
 import type { Figure, FigureSection, FigureTable } from "./figureSet.js";
-import { type FiguresMessages, translateCoreTexts } from "./locales/index.js";
+import { type FiguresMessages, sceneTitle, translateCoreTexts } from "./locales/index.js";
 import { morphFigures, qualityTable } from "./morphFigures.js";
 
 /** Samples of the s(t), v(t), a(t) plot of a student's motion (as the examples'). */
@@ -60,38 +60,40 @@ function studentFigures(
   { file, scene, stem }: StudentScene,
   m: FiguresMessages,
 ): { figures: Figure[]; tables: FigureTable[] } {
-  const title = m.sceneTitle(scene.title);
+  const title = sceneTitle(m, scene.title);
   const label = basename(file);
   switch (scene.kind) {
     case "path": {
       const curve = scene.path.curve;
       const curveText =
         curve.type === "cardinal"
-          ? m.path.cardinalCurve(String(curve.tension))
+          ? m("path.cardinalCurve", { tau: String(curve.tension) })
           : curve.type === "catmull-rom"
-            ? m.path.catmullRomCurve(String(curve.alpha))
-            : m.path.kochanekBartelsCurve;
+            ? m("path.catmullRomCurve", { alpha: String(curve.alpha) })
+            : m("path.kochanekBartelsCurve");
       const picture: Figure = {
         kind: "picture",
         name: `path/${stem}`,
         title,
-        caption: m.path.sceneCaption(
+        caption: m("path.sceneCaption", {
           title,
-          curveText,
-          String(scene.path.points.length),
-          String(scene.path.grain),
-        ),
+          curve: curveText,
+          points: String(scene.path.points.length),
+          grain: String(scene.path.grain),
+        }),
         draw: () => pathSceneDrawing(scene),
       };
       return { figures: [picture], tables: [] };
     }
     case "morph":
       return {
-        figures: morphFigures(`morph/${stem}`, m.scene.morphLabel(label), scene, m),
+        figures: morphFigures(`morph/${stem}`, m("scene.morphLabel", { file: label }), scene, m),
         tables: [qualityTable([{ label, scene }], m, `morph-${stem}-quality`)],
       };
     case "ffd": {
-      const part = ffdFigures(`ffd/${stem}`, label, scene, resolve(file), m, m.scene.ffdGifCaption);
+      const part = ffdFigures(`ffd/${stem}`, label, scene, resolve(file), m, (title, end, fps) =>
+        m("scene.ffdGifCaption", { title, end, fps }),
+      );
       return { figures: part.figures, tables: [part.table] };
     }
     case "motion": {
@@ -108,21 +110,25 @@ function studentFigures(
           kind: "picture",
           name: `arclength/${stem}`,
           title,
-          caption: m.arclength.sceneCaption(title, duration, String(scene.display.markerCount)),
+          caption: m("arclength.sceneCaption", {
+            title,
+            duration,
+            markers: String(scene.display.markerCount),
+          }),
           draw: () => translateCoreTexts(motionSceneDrawing(scene), m),
         },
         {
           kind: "picture",
           name: `arclength/${stem}-speed`,
-          title: m.arclength.speedTitle(title),
-          caption: m.arclength.sceneSpeedCaption(title, duration, String(PLOT_SAMPLES)),
+          title: m("arclength.speedTitle", { label: title }),
+          caption: m("arclength.sceneSpeedCaption", { title, duration, samples: String(PLOT_SAMPLES) }),
           draw: () => speedPlots(scene, title, m),
         },
         {
           kind: "animation",
           name: `arclength/${stem}-motion`,
           title,
-          caption: m.arclength.sceneGifCaption(title, duration, String(CAR_GIF.fps)),
+          caption: m("arclength.sceneGifCaption", { title, duration, fps: String(CAR_GIF.fps) }),
           frameCount: carGifFrames(scene),
           source: () => motionFrameSource(scene, settings, m),
         },
@@ -144,8 +150,8 @@ export function withStudentScenes(
 ): FigureSection[] {
   const owner = new Map<string, string>();
   for (const section of sections) {
-    for (const f of section.figures) owner.set(f.name, m.errors.builtInExamples);
-    for (const t of section.tables) owner.set(`table:${t.id}`, m.errors.builtInExamples);
+    for (const f of section.figures) owner.set(f.name, m("errors.builtInExamples"));
+    for (const t of section.tables) owner.set(`table:${t.id}`, m("errors.builtInExamples"));
   }
   const added = new Map<FigureSection["id"], { figures: Figure[]; tables: FigureTable[] }>();
   for (const student of scenes) {
@@ -155,11 +161,11 @@ export function withStudentScenes(
       const other = owner.get(name);
       if (other !== undefined) {
         throw new CliError(
-          m.errors.sceneClash(student.file, name.replace(/^table:/, ""), other),
+          m("errors.sceneClash", { file: student.file, name: name.replace(/^table:/, ""), other }),
           EXIT_BAD_INPUT,
         );
       }
-      owner.set(name, m.errors.otherScene(student.file));
+      owner.set(name, m("errors.otherScene", { file: student.file }));
     }
     const id = SECTION_OF[student.scene.kind];
     const into = added.get(id) ?? { figures: [], tables: [] };

@@ -65,6 +65,14 @@ i18n.services.formatter?.add("number", (value: number, lng: string | undefined) 
 /** Translates a message key (`"namespace:key.path"`, or a `messages` key without a namespace). */
 export const t: TFunction<Namespace[]> = i18n.t.bind(i18n);
 
+/**
+ * The namespace `ns` in `language`, whatever the CLI speaks now: `animlab figures` and
+ * `animlab report` write their files in the language asked for (figures/locales/index.ts).
+ */
+export function fixedT<N extends Namespace>(language: Language, ns: N): TFunction<N> {
+  return i18n.getFixedT(language, ns);
+}
+
 /** The language the CLI speaks now. */
 export function currentLanguage(): Language {
   return i18n.language === "zh-CN" ? "zh-CN" : "en";

@@ -7,7 +7,7 @@ import { CliError, EXIT_BAD_INPUT, EXIT_RUNTIME } from "../exitCodes.js";
 import { figuresCommand } from "../figures/figuresCommand.js";
 import { figuresLanguage } from "../figures/locales/index.js";
 import { reportMarkdown } from "../figures/reportMarkdown.js";
-import { REPORT_CATALOGS } from "./locales/index.js";
+import { reportMessages } from "./locales/index.js";
 
 export interface ReportOptions {
   /** 学号姓名: the student number and name, also the archive's default name. */
@@ -75,22 +75,24 @@ export async function reportCommand(
   options: ReportOptions,
   writeError: (text: string) => void,
 ): Promise<ReportResult> {
-  const { errors } = REPORT_CATALOGS[figuresLanguage(options.lang)];
+  const r = reportMessages(figuresLanguage(options.lang));
   const student = options.student?.trim();
-  if (!student) throw new CliError(errors.studentRequired, EXIT_BAD_INPUT);
+  if (!student) throw new CliError(r("errors.studentRequired"), EXIT_BAD_INPUT);
   if (/[/\\\0]/.test(student) || student === "." || student === "..")
-    throw new CliError(errors.studentPlain(student), EXIT_BAD_INPUT);
-  if (options.source === undefined) throw new CliError(errors.sourceRequired, EXIT_BAD_INPUT);
+    throw new CliError(r("errors.studentPlain", { student }), EXIT_BAD_INPUT);
+  if (options.source === undefined) throw new CliError(r("errors.sourceRequired"), EXIT_BAD_INPUT);
   const source = resolve(options.source);
-  if (!existsSync(source)) throw new CliError(errors.sourceMissing(options.source), EXIT_BAD_INPUT);
+  if (!existsSync(source))
+    throw new CliError(r("errors.sourceMissing", { source: options.source }), EXIT_BAD_INPUT);
   const sources = sourceFiles(source);
-  if (sources.length === 0) throw new CliError(errors.sourceEmpty(options.source), EXIT_BAD_INPUT);
+  if (sources.length === 0)
+    throw new CliError(r("errors.sourceEmpty", { source: options.source }), EXIT_BAD_INPUT);
   const outputName = options.output ?? `${student}.zip`;
   const output = resolve(outputName);
   if (existsSync(output) && !options.force)
-    throw new CliError(errors.outputExists(outputName), EXIT_BAD_INPUT);
+    throw new CliError(r("errors.outputExists", { output: outputName }), EXIT_BAD_INPUT);
   if (existsSync(output) && !statSync(output).isFile())
-    throw new CliError(errors.outputNotFile(outputName), EXIT_BAD_INPUT);
+    throw new CliError(r("errors.outputNotFile", { output: outputName }), EXIT_BAD_INPUT);
 
   const work = mkdtempSync(join(tmpdir(), "animlab-report-"));
   try {
@@ -106,7 +108,7 @@ export async function reportCommand(
       },
       writeError,
     );
-    const r = REPORT_CATALOGS[figures.language];
+    const r = reportMessages(figures.language);
     const files: Zippable = {};
     const entries: string[] = [];
     const add = (name: string, data: Uint8Array) => {
@@ -118,7 +120,7 @@ export async function reportCommand(
       language: figures.language,
       ...splitStudent(student),
       figuresPrefix: "figures/",
-      sources: { directory: r.sourceDirectory, files: sources },
+      sources: { directory: r("sourceDirectory"), files: sources },
     });
     add("report.md", new TextEncoder().encode(report));
     // The set's own report.md is the same skeleton without the student: left out.
@@ -126,13 +128,13 @@ export async function reportCommand(
       if (file !== "report.md") add(`figures/${file}`, readFileSync(join(figuresDir, file)));
     const single = statSync(source).isFile();
     for (const file of sources)
-      add(`${r.sourceDirectory}/${file}`, readFileSync(single ? source : join(source, file)));
+      add(`${r("sourceDirectory")}/${file}`, readFileSync(single ? source : join(source, file)));
     // A fixed time stamp (the zip format's earliest, 1980-01-01): the same inputs, the same archive.
     writeFileSync(output, zipSync(files, { mtime: new Date(1980, 0, 1) }));
     return { output: outputName, entries };
   } catch (error) {
     if (error instanceof CliError) throw error;
-    throw new CliError(errors.failed((error as Error).message), EXIT_RUNTIME);
+    throw new CliError(r("errors.failed", { message: (error as Error).message }), EXIT_RUNTIME);
   } finally {
     rmSync(work, { recursive: true, force: true });
   }

@@ -1,25 +1,23 @@
-import type { Drawing, Language } from "@animlab/core";
-import { CliError, EXIT_BAD_INPUT } from "../../exitCodes.js";
-import { en, type FiguresMessages } from "./en.js";
-import { zhCN } from "./zh-CN.js";
-
-export type { FiguresMessages } from "./en.js";
-
-/** The figures' catalogs by language. */
-export const FIGURES_CATALOGS: Readonly<Record<Language, FiguresMessages>> = { en, "zh-CN": zhCN };
-
 /**
- * The language a POSIX locale (`zh_CN.UTF-8`, `en_US`, `C`) asks for: zh… is 简体中文, anything
- * else English. The first of LC_ALL, LC_MESSAGES and LANG that is set and not empty decides.
+ * The texts of `animlab figures` (captions, titles, legends, tables, index.html): the `figures`
+ * namespace of the CLI's catalogs (i18n/locales/en/figures.ts and zh-CN/figures.ts, one
+ * i18next instance with typed keys: i18n/index.ts). A figure module takes the namespace with
+ * its language fixed (`m("path.referenceCaption", { tau, points, grain })`), so a figure set is
+ * written in the language asked for whatever the process's language is.
  */
-export function languageOfEnvironment(env: Readonly<Record<string, string | undefined>>): Language {
-  for (const name of ["LC_ALL", "LC_MESSAGES", "LANG"] as const) {
-    const value = env[name];
-    if (value === undefined || value === "") continue;
-    const language = value.split(/[.@]/, 1)[0]!.replaceAll("_", "-").toLowerCase();
-    return language === "zh" || language.startsWith("zh-") ? "zh-CN" : "en";
-  }
-  return "en";
+import type { Drawing, Language } from "@animlab/core";
+import type { TFunction } from "i18next";
+import { CliError, EXIT_BAD_INPUT } from "../../exitCodes.js";
+import { fixedT } from "../../i18n/index.js";
+import { languageOfEnvironment, languageOfOption } from "../../i18n/language.js";
+import { figures as english } from "../../i18n/locales/en/figures.js";
+
+/** The figures' texts in one language: the `figures` namespace with that language fixed. */
+export type FiguresMessages = TFunction<"figures">;
+
+/** The figures' texts in `language`. */
+export function figuresMessages(language: Language): FiguresMessages {
+  return fixedT(language, "figures");
 }
 
 /** `--lang` as given (en or zh-CN), else the environment's language; another value is refused. */
@@ -28,23 +26,41 @@ export function figuresLanguage(
   env: Readonly<Record<string, string | undefined>> = process.env,
 ): Language {
   if (option === undefined) return languageOfEnvironment(env);
-  if (option === "en" || option === "zh-CN") return option;
-  throw new CliError(FIGURES_CATALOGS[languageOfEnvironment(env)].errors.language(option), EXIT_BAD_INPUT);
+  const language = languageOfOption(option);
+  if (language !== null) return language;
+  throw new CliError(
+    figuresMessages(languageOfEnvironment(env))("errors.language", { option }),
+    EXIT_BAD_INPUT,
+  );
 }
 
+type ExampleTitle = keyof typeof english.exampleTitles;
+const EXAMPLE_OF_TITLE = new Map<string, ExampleTitle>(
+  (Object.entries(english.exampleTitles) as [ExampleTitle, string][]).map(([id, title]) => [title, id]),
+);
+
+/** A scene's title as the figures show it: a built-in example's in `m`'s language, else as written. */
+export function sceneTitle(m: FiguresMessages, title: string): string {
+  const id = EXAMPLE_OF_TITLE.get(title);
+  return id === undefined ? title : m(`exampleTitles.${id}`);
+}
+
+type CoreText = keyof typeof english.coreTexts;
+const CORE_TEXT_KEY = new Map<string, CoreText>(
+  (Object.entries(english.coreTexts) as [CoreText, string][]).map(([key, text]) => [text, key]),
+);
+
 /**
- * The drawing with the English texts core draws (en.ts `coreTexts`) in the catalog's language.
- * Core's drawings take no option for these labels, so they are replaced in the display list;
- * in English the drawing is returned as it is.
+ * The drawing with the English texts core draws (the `coreTexts` messages, looked up by their
+ * English) in `m`'s language. Core's drawings take no option for these labels, so they are
+ * replaced in the display list; other texts (point labels, numbers) stay as they are.
  */
 export function translateCoreTexts<D extends Drawing>(drawing: D, m: FiguresMessages): D {
-  if (m === en) return drawing;
   return {
     ...drawing,
-    shapes: drawing.shapes.map((shape) =>
-      shape.type === "text" && Object.hasOwn(m.coreTexts, shape.text)
-        ? { ...shape, text: m.coreTexts[shape.text]! }
-        : shape,
-    ),
+    shapes: drawing.shapes.map((shape) => {
+      const key = shape.type === "text" ? CORE_TEXT_KEY.get(shape.text) : undefined;
+      return key === undefined ? shape : { ...shape, text: m(`coreTexts.${key}`) };
+    }),
   };
 }

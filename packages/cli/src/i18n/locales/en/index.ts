@@ -6,6 +6,8 @@
  * (test/i18nCatalog.test.ts) checks every namespace it finds.
  */
 export { check } from "./check.js";
+export { figures } from "./figures.js";
 export { help } from "./help.js";
 export { messages } from "./messages.js";
+export { report } from "./report.js";
 export { terms } from "./terms.js";

@@ -4,6 +4,8 @@
  * key is a type error).
  */
 export { check } from "./check.js";
+export { figures } from "./figures.js";
 export { help } from "./help.js";
 export { messages } from "./messages.js";
+export { report } from "./report.js";
 export { terms } from "./terms.js";
