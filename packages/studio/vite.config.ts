@@ -78,5 +78,18 @@ export default defineConfig({
     // Chromium, Firefox 115+, Safari 17+); an older one just fetches a chunk's imports when it
     // runs. The polyfill would be 0.5 kB more in every first load (e2e/load-budget.spec.ts).
     modulePreload: { polyfill: false },
+    rolldownOptions: {
+      output: {
+        codeSplitting: {
+          groups: [
+            {
+              name: "studio",
+              tags: ["$initial"],
+              test: (id) => !/[\\/](index\.html|src[\\/]main\.ts)$/.test(id),
+            },
+          ],
+        },
+      },
+    },
   },
 });
