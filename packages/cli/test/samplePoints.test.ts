@@ -145,6 +145,41 @@ describe("animlab sample on FFD point sets", () => {
     expect(JSON.parse(sampleIn(dir, { "m.obj": obj }, ["--weld", "1e-7"]).stdout).vertexCount).toBe(6);
   });
 
+  it("a PLY mesh keeps the precision its properties declare: double as doubles, float as float32", () => {
+    const ply = (type: string, format = "ascii") =>
+      [
+        "ply",
+        `format ${format} 1.0`,
+        "element vertex 4",
+        `property ${type} x`,
+        `property ${type} y`,
+        `property ${type} z`,
+        "element face 2",
+        "property list uchar int vertex_indices",
+        "end_header",
+        "0.1 0.2 0.3",
+        "0.9 0.2 0.3",
+        "0.1 0.8 0.3",
+        "0.1234567890123456 0.9876543210987654 0.5000000000000001",
+        "3 0 1 2",
+        "3 1 3 2",
+      ].join("\n");
+    const corners = [
+      [0.1, 0.2, 0.3],
+      [0.9, 0.2, 0.3],
+      [0.1, 0.8, 0.3],
+      [0.1234567890123456, 0.9876543210987654, 0.5000000000000001],
+    ];
+    const dir = scratch("ply");
+    const doubles = JSON.parse(sampleIn(dir, { "m.ply": ply("double") }).stdout);
+    expect(doubles.vertexCount).toBe(4);
+    expect(doubles.triangleCount).toBe(2);
+    // Every digit the file wrote: 0.1 is the double 0.1, not float32's 0.10000000149011612.
+    expect(doubles.frames[0].positions).toEqual(coreDeformed(corners));
+    const floats = JSON.parse(sampleIn(dir, { "f.ply": ply("float") }).stdout);
+    expect(floats.frames[0].positions).toEqual(coreDeformed(corners.map((p) => p.map(Math.fround))));
+  });
+
   it("an STL triangle soup joins identical corners only (a tetrahedron: 12 corners, 4 vertices)", () => {
     const corners = [
       [0, 0, 0],
