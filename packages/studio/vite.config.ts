@@ -78,6 +78,11 @@ export default defineConfig({
     // Chromium, Firefox 115+, Safari 17+); an older one just fetches a chunk's imports when it
     // runs. The polyfill would be 0.5 kB more in every first load (e2e/load-budget.spec.ts).
     modulePreload: { polyfill: false },
+    // Every module the start needs (the shell, i18next, core's scene schema, the examples, the
+    // stored state) in one chunk, not a dozen small ones: gzip compresses one file better, which
+    // is 3.5 kB less for each lab's first load. index.html and main.ts stay in the entry chunk
+    // (else it would be empty, and dropped after sw.js had listed it). Each lab and everything
+    // loaded later (3D views, exporters, catalogs) keep rolldown's automatic chunks.
     rolldownOptions: {
       output: {
         codeSplitting: {
