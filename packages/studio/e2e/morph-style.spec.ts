@@ -220,9 +220,11 @@ for (const [width, height] of [
     await page.getByTestId("lab-morph").click();
     await page.getByTestId("examples").selectOption("morph-apple-jar");
     const panel = page.getByTestId("morph-style");
-    // Narrow screens keep the panels in a drawer or below the canvas.
+    await expect(page.getByTestId("morph-keyframe")).toContainText("apple");
+    // A tablet keeps the panels in a drawer (opened with Panels); a phone puts them below the canvas.
     const panelsButton = page.getByTestId("drawer-toggle");
-    if (!(await panel.isVisible()) && (await panelsButton.isVisible())) await panelsButton.click();
+    if ((await panelsButton.isVisible()) && (await panelsButton.getAttribute("aria-expanded")) === "false")
+      await panelsButton.click();
     await panel.scrollIntoViewIfNeeded();
     await expect(panel).toBeVisible();
     const box = (await panel.boundingBox())!;

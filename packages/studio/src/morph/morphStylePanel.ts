@@ -6,35 +6,7 @@ import { formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import type { MorphActions } from "./morphActions.js";
 import "./morphStyle.css";
-
-type Keyframe = MorphScene["keyframes"][number];
-
-/** The pen and brush fields of a keyframe in the scene file. */
-export type KeyStylePatch = {
-  stroke?: string | undefined;
-  strokeWidth?: number | undefined;
-  fill?: string | undefined;
-};
-
-/**
- * Keyframe `key` with its pen and brush fields changed: a field given as `undefined` is removed
- * from the file (the keyframe falls back to the default: its role colour, 2.5 px, no fill);
- * the other keyframes are left as they are.
- */
-export function withKeyStyle(scene: MorphScene, key: number, patch: KeyStylePatch): MorphScene {
-  return {
-    ...scene,
-    keyframes: scene.keyframes.map((k, i) => {
-      if (i !== key) return k;
-      const next: Record<string, unknown> = { ...k };
-      for (const [field, value] of Object.entries(patch)) {
-        if (value === undefined) delete next[field];
-        else next[field] = value;
-      }
-      return next as Keyframe;
-    }),
-  };
-}
+import { type KeyStylePatch, withKeyStyle } from "./morphStyleEdits.js";
 
 /** The keyframe outline's width when the file sets none (core's DEFAULT_KEY_STROKE_WIDTH). */
 const DEFAULT_WIDTH = 2.5;
