@@ -115,6 +115,7 @@ const ALLOWED = new Set([
   "animlab studio: #app element missing from index.html",
   "animlab studio: no labs",
   'animlab studio: no lab opens "" scenes',
+  "animlab studio: a lab was built before the studio started",
 ]);
 
 function sources(dir: string): string[] {

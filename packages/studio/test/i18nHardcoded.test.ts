@@ -34,6 +34,7 @@ const ALLOWED: ReadonlyArray<readonly [file: string, text: string]> = [
   ["app/studioCommands.ts", "animlab studio: no labs"],
   // biome-ignore lint/suspicious/noTemplateCurlyInString: a template literal's text as the scanner writes it
   ["labs/labSet.ts", 'animlab studio: no lab opens "${…}" scenes'],
+  ["labs/labSet.ts", "animlab studio: a lab was built before the studio started"],
 ];
 
 function sources(dir: string): string[] {

@@ -4,6 +4,7 @@ import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
 import { svgToPng } from "../io/rasterize.js";
 import type { LabCommands } from "../labs/lab.js";
+import { translatedDrawing } from "../render/coreTexts.js";
 import type { InteractionState } from "../state/interaction.js";
 import type { ProposeOptions, SceneStore } from "../state/sceneStore.js";
 import { errorMessage, type StatusBar } from "../ui/statusBar.js";
@@ -135,7 +136,7 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
 
   exportSvg(): void {
     const { scene } = this.store;
-    const svg = drawingToSvg(this.exportDrawing(), scene.title);
+    const svg = drawingToSvg(translatedDrawing(this.exportDrawing()), scene.title);
     const name = `${fileStem(scene.title)}.svg`;
     downloadBlob(new Blob([svg], { type: "image/svg+xml" }), name);
     this.status.info(t("status.exported", { name }));
@@ -143,7 +144,7 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
 
   async exportPng(): Promise<void> {
     const { scene } = this.store;
-    const drawing = this.exportDrawing();
+    const drawing = translatedDrawing(this.exportDrawing());
     const name = `${fileStem(scene.title)}.png`;
     try {
       const png = await svgToPng(drawingToSvg(drawing, scene.title), drawing.width, drawing.height);

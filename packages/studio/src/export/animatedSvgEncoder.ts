@@ -1,6 +1,7 @@
 import { animatedSceneSvg, type Scene } from "@animlab/core";
 import type { AnimationSettings } from "@animlab/core/animation";
 import { t } from "../i18n/index.js";
+import { translatedSvg } from "../render/coreTexts.js";
 import type { EncoderFactory } from "./animationEncoder.js";
 
 /**
@@ -16,7 +17,7 @@ export function animatedSvgEncoderFactory(scene: Scene, settings: AnimationSetti
     const { svg } = animatedSceneSvg(scene, settings);
     return {
       addFrame: async () => {},
-      finish: async () => new Blob([svg], { type: "image/svg+xml" }),
+      finish: async () => new Blob([translatedSvg(svg)], { type: "image/svg+xml" }),
       cancel: async () => {},
     };
   };

@@ -1,6 +1,7 @@
 import { estimateSecondsLeft } from "@animlab/core/animation";
 import { t } from "../i18n/index.js";
 import { drawSvg } from "../io/rasterize.js";
+import { translatedSvg } from "../render/coreTexts.js";
 import type { AnimationEncoder, EncoderFactory, ExportFrameSource, FrameCanvas } from "./animationEncoder.js";
 
 export interface ExportProgress {
@@ -53,7 +54,7 @@ async function exportFrames(
       await nextTask();
       signal.throwIfAborted();
       if ("drawFrame" in source) await source.drawFrame(frame.context, index);
-      else await drawSvg(frame.context, source.frameSvg(index), source.width, source.height);
+      else await drawSvg(frame.context, translatedSvg(source.frameSvg(index)), source.width, source.height);
       signal.throwIfAborted();
       await encoder.addFrame(index);
       const done = index + 1;

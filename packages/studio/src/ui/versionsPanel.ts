@@ -1,4 +1,5 @@
 import { drawingToSvg, type Scene, sceneDrawing } from "@animlab/core";
+import { translatedDrawing } from "../render/coreTexts.js";
 import type { LabKind } from "../state/editableScene.js";
 import type { VersionHistory } from "../state/versionHistory.js";
 import type { VersionEntry } from "../state/versionRetention.js";
@@ -19,7 +20,7 @@ function versionTime(ms: number, now = Date.now()): string {
 function thumbnailUrl(sceneText: string): string | null {
   const scene = JSON.parse(sceneText) as Scene;
   if (scene.kind === "ffd") return null; // drawn in 3D only: no 2D still (core's sceneDrawing)
-  return `data:image/svg+xml;charset=utf-8,${encodeURIComponent(drawingToSvg(sceneDrawing(scene), scene.title))}`;
+  return `data:image/svg+xml;charset=utf-8,${encodeURIComponent(drawingToSvg(translatedDrawing(sceneDrawing(scene)), scene.title))}`;
 }
 
 /**
