@@ -253,6 +253,14 @@ test("keyframes on the timeline: duplicate, retime by dragging a mark, move, del
   await expect(page.getByTestId("morph-key-mark-1")).toHaveAttribute("data-time", "0.5");
   await page.getByTestId("redo").click();
   await expect(page.getByTestId("morph-key-mark-1")).toHaveAttribute("data-time", String(dragged));
+  // → on the focused mark: one frame (1/24 s) later, one undo step; the playhead stays.
+  await page.getByTestId("morph-key-mark-1").focus();
+  await page.keyboard.press("ArrowRight");
+  const nudged = Number((Math.round((dragged + 1 / 24) / 0.001) * 0.001).toFixed(3));
+  await expect(page.getByTestId("morph-key-mark-1")).toHaveAttribute("data-time", String(nudged));
+  await expect(page.getByTestId("time-display")).toHaveAttribute("data-value", "0.5");
+  await page.keyboard.press("Control+z");
+  await expect(page.getByTestId("morph-key-mark-1")).toHaveAttribute("data-time", String(dragged));
 
   // Move the copy one place later: the times stay, the outlines swap; the last is the copy.
   await page.getByTestId("morph-at-time").uncheck();

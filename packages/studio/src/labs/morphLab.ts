@@ -143,6 +143,10 @@ export function createMorphLab(context: LabContext): LabStartup {
   const marks = new MorphTimelineMarks({
     retimeKeyframe: (key, time) => draw.retimeKeyframe(key, time),
     endRetime: () => draw.endRetime(),
+    nudgeKeyframe: (key, by) => {
+      draw.retimeKeyframe(key, store.scene.keyframes[key]!.time + by / store.scene.morph.fps);
+      draw.endRetime();
+    },
     pickKeyframe: (key) => {
       actions.setActiveKey(key);
       clock.seek(store.scene.keyframes[key]!.time - range(store.scene).t0);

@@ -9,6 +9,8 @@ export interface MorphMarkActions {
   endRetime(): void;
   /** A click on mark `key` (no drag): edit that keyframe, the playhead at its time. */
   pickKeyframe(key: number): void;
+  /** ← / → on a focused mark: keyframe `key` one frame earlier (−1) or later (+1), one undo step. */
+  nudgeKeyframe(key: number, by: -1 | 1): void;
 }
 
 /** Pixels the pointer must travel before a press on a mark is a drag, not a click. */
@@ -23,7 +25,8 @@ const THUMB_HALF = 8;
  * The Morph keyframes' marks over the timeline's scrubber: one diamond per keyframe at
  * (t_k − t_0) / (t_n − t_0) of the track, in the keyframe's colour role (start, middle, end),
  * the edited one ringed. Dragging a mark retimes its keyframe live on the scale the drag began
- * with (the lab clamps it between its neighbours); a click edits that keyframe and seeks to it.
+ * with (the lab clamps it between its neighbours); a click (or Enter) edits that keyframe and
+ * seeks to it; ← / → on a focused mark move its keyframe by one frame.
  * `attach` puts the marks over a scrubber of another component's timeline.
  */
 export class MorphTimelineMarks {
@@ -72,11 +75,12 @@ export class MorphTimelineMarks {
     });
     node.addEventListener("pointerdown", (event) => this.press(event, node, key));
     node.addEventListener("keydown", (event) => {
-      if (event.key === "Enter" || event.key === " ") {
-        event.preventDefault();
-        event.stopPropagation();
-        this.actions.pickKeyframe(key);
-      }
+      const by = { ArrowLeft: -1, ArrowRight: 1 }[event.key] as -1 | 1 | undefined;
+      if (event.key === "Enter" || event.key === " ") this.actions.pickKeyframe(key);
+      else if (by !== undefined) this.actions.nudgeKeyframe(key, by);
+      else return;
+      event.preventDefault();
+      event.stopPropagation();
     });
     return node;
   }

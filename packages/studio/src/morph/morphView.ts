@@ -313,6 +313,7 @@ export class MorphView {
     if (this.pinch.down(event, at, this.view)) {
       // Two fingers are down: whatever the first one was doing is dropped, and the view follows both.
       this.gesture.abandon();
+      if (this.draw.stroke) this.draw.cancel();
       event.preventDefault();
       return;
     }
