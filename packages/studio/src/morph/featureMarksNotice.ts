@@ -7,16 +7,17 @@ import type { FeatureSplineProblem } from "./featureMarks.js";
  * tool, the same number on every keyframe).
  */
 export function featureProblemText(problem: FeatureSplineProblem): string {
+  const separator = t("morphDraw:features.separator");
   switch (problem.kind) {
     case "none":
       return t("morphDraw:features.none", { minimum: problem.minimum });
     case "few":
-      return t("morphDraw:features.few", { keys: problem.keys.join(", "), minimum: problem.minimum });
+      return t("morphDraw:features.few", { keys: problem.keys.join(separator), minimum: problem.minimum });
     case "mismatch":
       return t("morphDraw:features.mismatch", {
         counts: problem.counts
           .map((c, k) => t("morphDraw:features.count", { key: k + 1, count: c }))
-          .join(", "),
+          .join(separator),
       });
   }
 }

@@ -66,6 +66,7 @@ export const morphDraw = {
     few: `The ${featurePoint.en}s + spline method needs at least {{minimum}} ${featurePoint.en}s on every ${keyframe.en}: mark more on ${keyframe.en} {{keys}} with the ${Feature}s tool.`,
     mismatch: `The ${featurePoint.en}s + spline method pairs ${featurePoint.en} n of each ${keyframe.en} with ${featurePoint.en} n of the next, so every ${keyframe.en} needs the same number: {{counts}}. Mark or unmark points with the ${Feature}s tool until they agree.`,
     count: `${keyframe.en} {{key}} has {{count}}`,
+    separator: ", ",
   },
   edits: {
     newScene: "New scene",

@@ -64,6 +64,7 @@ export const morphDraw: Messages<typeof en> = {
     few: `${featurePoint.zh} + 样条方法要求每个${keyframe.zh}至少有 {{minimum}} 个${featurePoint.zh}：请用“${featurePoint.zh}”工具在${keyframe.zh} {{keys}} 上再标记一些。`,
     mismatch: `${featurePoint.zh} + 样条方法把每个${keyframe.zh}的第 n 个${featurePoint.zh}与下一个${keyframe.zh}的第 n 个配对，所以各${keyframe.zh}的数目必须相同：{{counts}}。请用“${featurePoint.zh}”工具标记或取消标记，直到数目一致。`,
     count: `${keyframe.zh} {{key}} 有 {{count}} 个`,
+    separator: "，",
   },
   edits: {
     newScene: "新建场景",
