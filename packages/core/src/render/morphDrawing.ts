@@ -144,8 +144,8 @@ export function morphSceneDrawing(scene: MorphScene, options: MorphDrawingOption
     if (set.fill) {
       for (const inbetween of [true, false]) {
         times.forEach(({ keyframe }, f) => {
-          if ((keyframe === null) === inbetween && scene.closed)
-            fillOnly(frames[f]!, styles[f]!.fill, tagOf(f));
+          // morphFrameStyle gives an open outline no fill.
+          if ((keyframe === null) === inbetween) fillOnly(frames[f]!, styles[f]!.fill, tagOf(f));
         });
       }
     }
