@@ -237,6 +237,7 @@ const OUTPUT_CALLS: Record<string, { skip: number }> = {
   version: { skip: 2 },
   badOption: { skip: 2 },
   failure: { skip: 0 },
+  progressReporter: { skip: 2 },
 };
 const OUTPUT_CONSTRUCTORS: Record<string, { skip: number }> = {
   CliError: { skip: 0 },
@@ -302,6 +303,17 @@ function literalTexts(node: ts.Node, found: ts.Node[]): void {
   ts.forEachChild(node, (child) => literalTexts(child, found));
 }
 
+/**
+ * Whether a literal is text: two words or Chinese (WORDS), or a word written next to a template's
+ * value (`writing ${out}`: a one-word sentence around a value). An option name (`--out ${out}`)
+ * or a file extension is not a word.
+ */
+function isText(literal: ts.Node, value: string): boolean {
+  if (WORDS.test(value)) return true;
+  const inTemplate = ts.isTemplateHead(literal) || ts.isTemplateMiddle(literal) || ts.isTemplateTail(literal);
+  return inTemplate && /(^|[^-.\w])[A-Za-z]{3,}\b/.test(value.replace(/--[\w-]+/g, ""));
+}
+
 function textOf(node: ts.Node): string {
   return (node as ts.LiteralLikeNode).text;
 }
@@ -337,7 +349,7 @@ function untranslatedIn(name: string, text: string): string[] {
       literalTexts(arg, texts);
       for (const literal of texts) {
         const value = textOf(literal);
-        if (WORDS.test(value) && !ALLOWED.some(([f, a]) => f === name && a === value)) {
+        if (isText(literal, value) && !ALLOWED.some(([f, a]) => f === name && a === value)) {
           const { line } = source.getLineAndCharacterOfPosition(literal.getStart(source));
           out.push(`${name}:${line + 1}: ${JSON.stringify(value)}`);
         }
@@ -390,6 +402,10 @@ describe("no user-visible text outside the catalogs", () => {
       'figures.push({ title: "Grain from coarse to fine", caption: m("path.grainCaption", { grains }) });',
       'shapes.push({ type: "text", text: quiet ? m("coreTexts.arcLengthMarkers") : "the object at equal time steps" });',
       'const table = { header: ["粒度", r("divisionHeader", { returnObjects: true }).join(" | ")] };',
+      // biome-ignore lint/suspicious/noTemplateCurlyInString: the source text of a probe file
+      "const progress = progressReporter(mode, writeError, `writing ${out}`);",
+      // biome-ignore lint/suspicious/noTemplateCurlyInString: the source text of a probe file
+      "throw new CliError(`--out ${out}: ${message}`, 2);",
     ].join("\n");
     expect(untranslatedIn("probe.ts", probe)).toEqual([
       'probe.ts:1: " is bad"',
@@ -399,6 +415,7 @@ describe("no user-visible text outside the catalogs", () => {
       'probe.ts:7: "Grain from coarse to fine"',
       'probe.ts:8: "the object at equal time steps"',
       'probe.ts:9: "粒度"',
+      'probe.ts:10: "writing "',
     ]);
   });
 

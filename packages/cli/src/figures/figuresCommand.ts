@@ -98,7 +98,7 @@ export async function figuresCommand(
   };
   process.once("SIGINT", onSignal);
   process.once("SIGTERM", onSignal);
-  const progress = progressReporter(options.progress, writeError, `writing ${options.out}`);
+  const progress = progressReporter(options.progress, writeError, m("progress", { out: options.out }));
   const checkInterrupt = async () => {
     await new Promise<void>((done) => setImmediate(done));
     if (interrupted) throw new CliError(m("errors.interrupted", { signal: interrupted }), EXIT_RUNTIME);

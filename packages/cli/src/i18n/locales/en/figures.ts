@@ -186,6 +186,8 @@ export const figures = {
     uniformMarkers: "equal steps of u (naive)",
     arcLengthMarkers: "the object at equal time steps (arc length)",
   },
+  /** The progress line while the set is written. */
+  progress: "writing {{out}}",
   /** The command's refusals and failures. */
   errors: {
     language: "--lang {{option}}: expected en or zh-CN",

@@ -159,6 +159,7 @@ export const figures: Messages<typeof en> = {
     uniformMarkers: "u 等间隔（朴素做法）",
     arcLengthMarkers: `等时间间隔处的物体（${t("arcLength")}）`,
   },
+  progress: "正在写出 {{out}}",
   errors: {
     language: "--lang {{option}}：应为 en 或 zh-CN",
     notDirectory: "--out {{out}}：已存在且不是目录",
