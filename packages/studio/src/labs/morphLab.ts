@@ -98,9 +98,11 @@ export function createMorphLab(context: LabContext): LabStartup {
     clock.setDuration(t1 - t0);
   };
   syncDuration();
-  const actions = new MorphActions(store, interaction, status, () =>
-    morphSceneDrawing(store.scene, { view: store.view, built: cache.get(store.scene) }),
-  );
+  // The exported picture is the one on screen: a feature-spline scene still being marked exports its keyframes.
+  const actions = new MorphActions(store, interaction, status, () => {
+    const shown = shownMorphScene(store.scene);
+    return morphSceneDrawing(shown, { view: store.view, built: cache.get(shown) });
+  });
   const draw = new DrawActions(actions, () => range(store.scene).t0 + clock.time);
   const changed = new Emitter<void>();
   draw.changed.on(() => changed.emit());
