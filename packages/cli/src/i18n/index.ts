@@ -5,7 +5,7 @@
  *   `locales/zh-CN/<namespace>.ts`; the zh-CN module is typed `Messages<typeof en.<namespace>>`
  *   (messages.ts), so a missing or extra key is a type error, and the English catalogs are
  *   i18next's `CustomTypeOptions.resources` below, so `t("check:wrong.key")` is a type error too.
- * - Adding a namespace (e.g. `report`) is a two-line change: one export line in
+ * - Adding a namespace (e.g. `gltf`) is a two-line change: one export line in
  *   `locales/en/index.ts` and the same in `locales/zh-CN/index.ts` (plus the two catalog files).
  *   The catalog test (test/i18nCatalog.test.ts) checks every namespace it finds.
  * - The course's terms come from @animlab/core's glossary (`courseTerms`): the `terms`

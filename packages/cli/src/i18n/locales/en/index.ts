@@ -1,6 +1,7 @@
 /**
- * The English catalogs of the `animlab` CLI, one namespace per area. Adding a namespace (e.g.
- * `report`): write `en/report.ts` and `zh-CN/report.ts` (typed `Messages<typeof en.report>`),
+ * The English catalogs of the `animlab` CLI, one namespace per area (`figures` and `report`: the
+ * texts of the files those commands write). Adding a namespace (e.g. `gltf`): write `en/gltf.ts`
+ * and `zh-CN/gltf.ts` (typed `Messages<typeof en.gltf>`),
  * then add one export line here and the same line in `zh-CN/index.ts`. Nothing else changes:
  * i18n/index.ts reads the namespaces from these two objects, and the catalog test
  * (test/i18nCatalog.test.ts) checks every namespace it finds.
