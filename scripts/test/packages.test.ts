@@ -1,4 +1,4 @@
-import { execFileSync } from "node:child_process";
+import { execFileSync, spawnSync } from "node:child_process";
 import {
   existsSync,
   mkdirSync,
@@ -6,6 +6,7 @@ import {
   readdirSync,
   readFileSync,
   rmSync,
+  symlinkSync,
   writeFileSync,
 } from "node:fs";
 import { tmpdir } from "node:os";
@@ -18,9 +19,10 @@ import { ArcLengthParameterization, cardinalSpline } from "../../packages/core/s
  * animlab in someone else's project: the public packages are packed (`npm pack`), installed
  * from their tarballs into a blank project (never from the registry: the cli's @animlab/core is
  * the packed one; the third-party dependencies come from npm's cache, which the suite's own
- * install filled, with only their metadata asked of the registry), a TypeScript consumer and the core
- * README's examples are type-checked against the shipped .d.ts files and run, and the installed
- * `animlab` bin renders a shipped example. Needs the packages built (`npm test` builds first).
+ * install filled, with only their metadata asked of the registry), a TypeScript consumer and the
+ * core and three READMEs' examples are type-checked against the shipped .d.ts files, the consumer
+ * is run, and every `npx animlab` command of the cli README runs with the installed bin. Needs
+ * the packages built (`npm test` builds first).
  */
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "../..");
@@ -144,6 +146,13 @@ describe("the packed packages in a blank project", () => {
     expect(core.sideEffects).toBe(false);
     expect(core.exports["."].types).toBe("./dist/index.d.ts");
     expect(existsSync(join(project, "node_modules/@animlab/core/dist/index.d.ts"))).toBe(true);
+    const three = JSON.parse(readFileSync(join(project, "node_modules/@animlab/three/package.json"), "utf8"));
+    expect(three.sideEffects).toBe(false);
+    expect(three.exports["."].types).toBe("./dist/index.d.ts");
+    expect(existsSync(join(project, "node_modules/@animlab/three/dist/index.d.ts"))).toBe(true);
+    // The cli is a command, not a library: its package exports only its manifest and the bin.
+    const cli = JSON.parse(readFileSync(join(project, "node_modules/@animlab/cli/package.json"), "utf8"));
+    expect(Object.keys(cli.bin)).toEqual(["animlab"]);
   });
 
   it("a TypeScript consumer type-checks against the shipped .d.ts and computes what core computes", () => {
@@ -228,4 +237,83 @@ describe("the packed packages in a blank project", () => {
       run(bin, ["validate", "node_modules/@animlab/cli/examples/path-reference.json"], project),
     ).toContain("ok");
   }, 120_000);
+
+  it("every npx animlab command of the cli README runs as printed, with the installed bin", () => {
+    const readme = readFileSync(join(root, "packages/cli/README.md"), "utf8");
+    const commands = [...readme.matchAll(/```sh\n([\s\S]*?)```/g)]
+      .flatMap((block) => block[1]!.split("\n"))
+      .map((line) => line.replace(/\s+#\s.*$/, "").trim())
+      .filter((line) => /^(\w+=\S+\s+)*npx animlab(\s|$)/.test(line));
+    // The README's commands, the install line aside (this project installed the tarballs).
+    expect(commands.length).toBeGreaterThanOrEqual(20);
+    // A directory of its own (the test above wrote sweep.svg), with the project's node_modules.
+    const user = join(work, "readme-user");
+    mkdirSync(user);
+    symlinkSync(join(project, "node_modules"), join(user, "node_modules"), "dir");
+    const examples = join(user, "node_modules/@animlab/cli/examples");
+    const example = (name: string) => readFileSync(join(examples, name), "utf8");
+    // The files the README names as the user's own: scenes, point lists, a student's output.
+    const sceneOfKind: Record<string, string> = {
+      path: "path-reference.json",
+      arclength: "path-reference.json",
+      morph: "morph-rectangles.json",
+      ffd: "ffd-twisting-rod.json",
+    };
+    // A student's output of each kind: the shipped passing one for path, readable failing ones
+    // (a square for the rectangles, two vertices for the rod, a wrong length) for the others.
+    const student = example("check/path-reference-student.txt");
+    const studentOutput: Record<string, string> = {
+      path: student,
+      morph: "0 0\n1 0\n1 1\n0 1\n",
+      ffd: "0 0 0\n1 1 1\n",
+      arclength: "785\n0 0\n1 785\n",
+    };
+    writeFileSync(join(user, "a.json"), example("path-reference.json"));
+    writeFileSync(join(user, "b.json"), example("path-tension-sweep.json"));
+    writeFileSync(join(user, "c.json"), example("path-closed-3d.json"));
+    writeFileSync(join(user, "ffd.json"), example("ffd-twisting-rod.json"));
+    writeFileSync(join(user, "points.csv"), "x,y,z\n0,0,0\n0.1,0.2,0.3\n");
+    writeFileSync(join(user, "points.json"), "[[0, 0, 0], [0.1, 0.2, 0.3]]");
+    mkdirSync(join(user, "class"), { recursive: true });
+    writeFileSync(join(user, "class/student-a.txt"), student);
+    writeFileSync(join(user, "class/student-b.txt"), student.split("\n").slice(0, 5).join("\n"));
+    const bin = join(user, "node_modules/.bin/animlab");
+    for (const command of commands) {
+      const words = command.split(/\s+/);
+      const env: Record<string, string> = {};
+      while (/^\w+=/.test(words[0]!)) {
+        const [name, value] = words.shift()!.split("=");
+        env[name!] = value!;
+      }
+      const args = words.slice(2);
+      // A check's scene is of the kind it checks; its output file is a student's (a pass or a fail).
+      const kind = args[0] === "check" ? args[1]! : "path";
+      writeFileSync(join(user, "scene.json"), example(sceneOfKind[kind]!));
+      writeFileSync(join(user, "out.txt"), studentOutput[kind]!);
+      const result = spawnSync(bin, args, {
+        cwd: user,
+        encoding: "utf8",
+        env: { ...process.env, ...env },
+        timeout: 240_000,
+        maxBuffer: 512 * 1024 * 1024, // sample prints every vertex of every frame
+      });
+      const said = `${command}\nexit ${result.status} ${result.error ?? ""}\n${result.stderr}${result.stdout.slice(0, 2000)}`;
+      // A check of a wrong output exits 1 with its report; everything else exits 0.
+      expect(args[0] === "check" ? [0, 1] : [0], said).toContain(result.status);
+      expect(`${result.stdout}${result.stderr}`.trim().length, said).toBeGreaterThan(0);
+    }
+    // What the commands wrote, where they said.
+    for (const file of [
+      "sweep.svg",
+      "car.gif",
+      "rod.glb",
+      "car.svg",
+      "out/a.png",
+      "out/c.png",
+      "overlay.png",
+      "summary.csv",
+    ])
+      expect(existsSync(join(user, file)), file).toBe(true);
+    expect(readdirSync(join(user, "figures")).length).toBeGreaterThan(3);
+  }, 900_000);
 });
