@@ -3,7 +3,7 @@ import { el } from "../ui/dom.js";
 import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import { controlPointCount } from "./ffdCounts.js";
-import type { DeformStats, VertexInfo } from "./ffdView.js";
+import type { DeformStats, VertexInfo } from "./ffdViewTypes.js";
 
 /** How many of a vertex's control-point weights the table lists (the largest). */
 const WEIGHT_ROWS = 8;

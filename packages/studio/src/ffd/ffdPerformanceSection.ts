@@ -2,7 +2,7 @@ import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
-import type { DeformStats } from "./ffdView.js";
+import type { DeformStats } from "./ffdViewTypes.js";
 
 /** Milliseconds as the section shows them: one decimal. */
 const ms = (value: number) => formatFixed(value, 1);

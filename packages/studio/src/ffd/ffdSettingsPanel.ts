@@ -6,7 +6,7 @@ import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import { controlPointCount, triangleCount, vertexCount } from "./ffdCounts.js";
 import { FfdPerformanceSection } from "./ffdPerformanceSection.js";
-import type { DeformStats } from "./ffdView.js";
+import type { DeformStats } from "./ffdViewTypes.js";
 import { MESH_FILE_ACCEPT } from "./meshFileNames.js";
 
 /** What the FFD panels ask of the lab. */
