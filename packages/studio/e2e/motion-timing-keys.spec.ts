@@ -154,6 +154,8 @@ test("timing keys screens at 390x844, 1024x768 and 1440x900", async ({ studio: p
   await scrubTo(page, 2);
   await page.getByTestId("timing-key-add").click();
   await expect(page.locator('[data-testid^="timing-key-time-"]')).toHaveCount(3);
+  await page.getByTestId("follower-add").click();
+  await expect(page.getByTestId("follower-0")).toBeVisible();
   for (const [width, height] of [
     [390, 844],
     [1024, 768],
@@ -172,5 +174,60 @@ test("timing keys screens at 390x844, 1024x768 and 1440x900", async ({ studio: p
     const list = await page.getByTestId("timing-key-list").boundingBox();
     expect(list!.x + list!.width).toBeLessThanOrEqual(box.x + box.width + 1);
     await page.screenshot({ path: join(out, `timing-keys-${width}x${height}.png`) });
+    const objects = page.getByTestId("followers-panel");
+    await objects.scrollIntoViewIfNeeded();
+    const objectsBox = (await objects.boundingBox())!;
+    const followers = (await page.getByTestId("follower-list").boundingBox())!;
+    expect(followers.x + followers.width).toBeLessThanOrEqual(objectsBox.x + objectsBox.width + 1);
+    await page.screenshot({ path: join(out, `objects-${width}x${height}.png`) });
   }
+});
+
+test("several objects: a follower 0.6 s behind, and the user's own SVG shape as the object; the file validates", async ({
+  studio: page,
+}) => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await openMotionLab(page);
+  await scrubTo(page, 3);
+  // The car: body and windscreen.
+  await expect(page.locator("polygon.object")).toHaveCount(2);
+  await page.getByTestId("follower-add").click();
+  await expect(page.getByTestId("follower-0")).toHaveAttribute("data-offset", "0.6");
+  await expect(page.locator("polygon.object")).toHaveCount(4);
+  // The follower is where the car was 0.6 s before.
+  const follower = await page.locator("polygon.object").nth(2).getAttribute("points");
+  await page.getByTestId("undo").click();
+  await expect(page.locator("polygon.object")).toHaveCount(2);
+  await scrubTo(page, 2.4);
+  const earlier = await page.locator("polygon.object").first().getAttribute("points");
+  expect(follower).toBe(earlier);
+  await page.getByTestId("redo").click();
+  await expect(page.locator("polygon.object")).toHaveCount(4);
+
+  // The user's own shape: a triangle from an SVG file (y down in SVG, nose to the right).
+  await page.getByTestId("object-svg-input").setInputFiles({
+    name: "dart.svg",
+    mimeType: "image/svg+xml",
+    buffer: Buffer.from(
+      '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 40 20"><polygon points="0,0 40,10 0,20 8,10"/></svg>',
+    ),
+  });
+  await expect(page.getByTestId("object-model")).toHaveValue("custom");
+  // The dart (one outline) and the follower's car (two).
+  await expect(page.locator("polygon.object")).toHaveCount(3);
+  await expect(page.locator("polygon.object").first()).toHaveAttribute("points", /^(\S+\s){3}\S+$/);
+
+  const { path, scene } = await save(page);
+  const motion = scene.motion as unknown as {
+    object: { outline?: number[][] };
+    followers?: { offset: number; model: string }[];
+  };
+  expect(motion.object.outline).toEqual([
+    [0, 0],
+    [40, -10],
+    [0, -20],
+    [8, -10],
+  ]);
+  expect(motion.followers).toEqual([{ model: "car", size: 0, offset: 0.6 }]);
+  expect(execFileSync("node", [cli, "validate", path], { encoding: "utf8" })).toMatch(/^ok /);
 });

@@ -11,6 +11,11 @@ import { lengthRows, motionReadout, naiveRows, type ReadoutRow } from "./motionR
 import type { PlotReadout } from "./plotReadout.js";
 import { presetOf } from "./speedPresets.js";
 
+/** The distance of a profile-driven motion (Parent §3.2). */
+const PROFILE_FORMULA = "s(t) = s₀ + D · f(t / T)";
+/** The distance of timing keys: key k's place, eased to key k + 1 (core's KeyedLengthTime). */
+const KEYS_FORMULA = "s(t) = sₖ + (sₖ₊₁ − sₖ) · eₖ((t − tₖ) / (tₖ₊₁ − tₖ))";
+
 /** A definition list of readout rows, updated in place (each value has test id `motion-<id>`). */
 class Readout {
   readonly element: HTMLDListElement;
@@ -58,6 +63,7 @@ export class MotionExplainPanel {
   /** The A(u) plot's element (the lab puts it in its plots area, beside s, v, a). */
   readonly arcLengthPlot: HTMLElement;
   private readonly trace = new InversionTraceTable();
+  private readonly formula: HTMLElement;
 
   /**
    * With `actions`, the A(u) explanation can show both kinds of markers in the view; `readout`
@@ -75,11 +81,12 @@ export class MotionExplainPanel {
     );
     this.arcLengthPlot = this.plot.plot.element;
     this.profile = el("p", { className: "hint", testId: "motion-profile-formula" });
+    this.formula = el("span", { text: PROFILE_FORMULA, testId: "motion-distance-formula" });
     this.element = el("div", { className: "explain-panel motion-explain", testId: "motion-explain" }, [
       el("h2", { text: t("motion:explain.heading") }),
       panelSection({ id: "motion.explain.time-to-position", title: t("motion:explain.timeToPosition") }, [
         el("p", { className: "formula" }, [
-          el("span", { text: "s(t) = s₀ + D · f(t / T)" }),
+          this.formula,
           el("span", { text: "u = A⁻¹(s),  A(u) = ∫ |Q′(v)| dv" }),
           el("span", { text: t("motion:explain.position") }),
         ]),
@@ -101,12 +108,21 @@ export class MotionExplainPanel {
 
   update(scene: MotionScene, built: SceneMotion, sample: MotionSample): void {
     const preset = presetOf(scene.motion.profile.type);
-    this.profile.textContent = t("motion:explain.profile", {
-      label: preset.label.toLocaleLowerCase(currentLanguage()),
-      formula: preset.formula,
-      D: formatNumber(built.motion.toLength - built.motion.fromLength, 2),
-      T: formatNumber(built.motion.duration),
-    });
+    const { profile } = scene.motion;
+    this.formula.textContent = profile.type === "path-keys" ? KEYS_FORMULA : PROFILE_FORMULA;
+    this.profile.textContent =
+      profile.type === "path-keys"
+        ? t("motionKeys:explainProfile", {
+            count: profile.keys.length,
+            L: formatNumber(built.arc.totalLength, 2),
+            T: formatNumber(built.motion.duration),
+          })
+        : t("motion:explain.profile", {
+            label: preset.label.toLocaleLowerCase(currentLanguage()),
+            formula: preset.formula,
+            D: formatNumber(built.motion.toLength - built.motion.fromLength, 2),
+            T: formatNumber(built.motion.duration),
+          });
     this.now.show(motionReadout(scene, built, sample));
     this.length.show(lengthRows(built));
     this.naive.show(naiveRows(built, sample.time / built.motion.duration));

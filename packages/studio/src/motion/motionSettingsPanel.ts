@@ -6,6 +6,7 @@ import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
 import { formatNumber } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import { withMotion, withMotionDisplay, withObject, withOrientation } from "./motionEdits.js";
+import { ObjectsPanel } from "./objectsPanel.js";
 
 type Distance = MotionSpec["distance"];
 
@@ -33,7 +34,7 @@ export class MotionSettingsPanel {
   private readonly to: SliderField;
   private readonly distanceNote: HTMLElement;
   private readonly inversion: SelectField<InversionMode>;
-  private readonly model: SelectField<"car" | "arrow">;
+  private readonly objects: ObjectsPanel;
   private readonly size: SliderField;
   private readonly orientationSection: HTMLElement;
   private readonly orientationMode: SelectField<"rmf" | "up">;
@@ -96,16 +97,7 @@ export class MotionSettingsPanel {
       onChange: (inversion) =>
         actions.edit(t("motion:settings.inversionEdit"), (scene) => withMotion(scene, { inversion })),
     });
-    this.model = new SelectField<"car" | "arrow">({
-      testId: "object-model",
-      label: t("motion:settings.model"),
-      options: [
-        { value: "car", label: t("motion:settings.modelCar") },
-        { value: "arrow", label: t("motion:settings.modelArrow") },
-      ],
-      onChange: (model) =>
-        actions.edit(t("motion:settings.objectEdit"), (scene) => withObject(scene, { model })),
-    });
+    this.objects = new ObjectsPanel(actions);
     this.size = slider(
       "object-size",
       t("motion:settings.size"),
@@ -173,7 +165,11 @@ export class MotionSettingsPanel {
         this.markerCount.element,
       ]),
       section("arc-length", t("motion:settings.sections.arcLength"), [this.inversion.element]),
-      section("object", t("motion:settings.sections.object"), [this.model.element, this.size.element]),
+      section("object", t("motion:settings.sections.object"), [
+        this.objects.element,
+        this.size.element,
+        this.objects.followersElement,
+      ]),
       this.orientationSection,
     ]);
   }
@@ -200,7 +196,7 @@ export class MotionSettingsPanel {
           total: formatNumber(built.arc.totalLength, 2),
         });
     this.inversion.setValue(motion.inversion);
-    this.model.setValue(motion.object.model);
+    this.objects.update(scene);
     this.size.setValue(motion.object.size);
     this.orientationSection.hidden = scene.path.dimension !== 3;
     this.orientationMode.setValue(motion.orientation.mode);

@@ -22,6 +22,11 @@ export interface SpeedCurveEditorOptions {
   addKey(key: DistanceTimeKey): void;
   deleteKey(index: number): void;
   selectKey(index: number | null): void;
+  /**
+   * Retimes timing key `index` (path keys) to normalised time `t` (one undo step per
+   * `mergeKey`); false when refused.
+   */
+  moveTimingKey(index: number, t: number, mergeKey: string): boolean;
   /** Moves the end of the ease in (0) or the start of the ease out (1) to time `t`. */
   moveHandle(handle: EaseHandle, t: number, mergeKey: string): boolean;
   /** A drag or a run of key presses ended: the next edit is a new undo step. */
@@ -33,6 +38,11 @@ export interface SpeedCurveState {
   /** core's distance-time function of the profile. */
   fn: DistanceTimeFunction;
   selectedKey: number | null;
+  /**
+   * Path keys: each key's place on the graph, (t_k / T, s_k / L); dragged along t only (a
+   * key's place is a control point or a distance, edited in the Timing keys panel).
+   */
+  timingKeys?: readonly DistanceTimeKey[];
 }
 
 type Drag =
@@ -182,12 +192,13 @@ export class SpeedCurveEditor {
         ]),
       ),
     );
-    const keys = state.profile.type === "velocity-curve" ? state.profile.keys : [];
+    const keys = this.keys();
+    const timing = this.timingMode();
     this.keyLayer.replaceChildren(
       ...keys.map((key, index) =>
         svgEl("circle", {
-          class: index === state.selectedKey ? "speed-key selected" : "speed-key",
-          "data-testid": `speed-key-${index}`,
+          class: `${index === state.selectedKey ? "speed-key selected" : "speed-key"}${timing ? " timing" : ""}`,
+          "data-testid": timing ? `speed-timing-key-${index}` : `speed-key-${index}`,
           "data-index": index,
           "data-t": key.t,
           "data-s": key.s,
@@ -210,7 +221,13 @@ export class SpeedCurveEditor {
 
   private keys(): readonly DistanceTimeKey[] {
     const profile = this.state?.profile;
+    if (profile?.type === "path-keys") return this.state?.timingKeys ?? [];
     return profile?.type === "velocity-curve" ? profile.keys : [];
+  }
+
+  /** True when the keys shown are path timing keys (retimed by dragging, nothing added by clicks). */
+  private timingMode(): boolean {
+    return this.state?.profile.type === "path-keys";
   }
 
   private grabRadius(): number {
@@ -304,6 +321,11 @@ export class SpeedCurveEditor {
       const keys = this.keys();
       const current = keys[drag.index];
       if (!current) return;
+      if (this.timingMode()) {
+        const t = clamp01(this.x.invert(at[0] - drag.offset[0]));
+        if (t !== current.t) this.options.moveTimingKey(drag.index, t, drag.mergeKey);
+        return;
+      }
       const isEnd = drag.index === 0 || drag.index === keys.length - 1;
       const t = isEnd ? current.t : round(clamp01(this.x.invert(at[0] - drag.offset[0])), 3);
       const s = round(clamp01(this.y.invert(at[1] - drag.offset[1])), 3);
@@ -325,7 +347,7 @@ export class SpeedCurveEditor {
     if (!press || press.pointerId !== event.pointerId) return;
     if (Math.hypot(event.clientX - press.clientX, event.clientY - press.clientY) > CLICK_SLOP_PX) return;
     const at = clientToDrawing(this.element, event.clientX, event.clientY);
-    if (!at || this.keys().length === 0) {
+    if (!at || this.keys().length === 0 || this.timingMode()) {
       this.options.selectKey(null);
       return;
     }
@@ -348,6 +370,14 @@ export class SpeedCurveEditor {
     const keys = this.keys();
     const key = index === null ? undefined : keys[index];
     if (index === null || !key) return;
+    if (this.timingMode()) {
+      const step = (event.shiftKey ? 0.05 : 0.01) * (event.key === "ArrowLeft" ? -1 : 1);
+      if (event.key !== "ArrowLeft" && event.key !== "ArrowRight") return;
+      event.preventDefault();
+      event.stopPropagation();
+      this.options.moveTimingKey(index, clamp01(key.t + step), `speed-timing-nudge:${index}`);
+      return;
+    }
     if (event.key === "Delete" || event.key === "Backspace") {
       event.preventDefault();
       event.stopPropagation(); // not the path's "delete the selected control point"

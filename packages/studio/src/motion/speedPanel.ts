@@ -25,7 +25,7 @@ import { type EaseHandle, easeTimes, SpeedCurveEditor } from "./speedCurveEditor
 import { SpeedPlots, type SpeedPlotsOptions } from "./speedPlots.js";
 import { type ProfileType, presetOf, presetProfile, SPEED_PRESETS } from "./speedPresets.js";
 import { SERIES_SAMPLES } from "./speedSeries.js";
-import { seedTimingKeys } from "./timingKeyEdits.js";
+import { roundTime, seedTimingKeys, timingKeysOf, withTimingKeyChanged } from "./timingKeyEdits.js";
 
 type Interpolation = "cardinal" | "monotone";
 
@@ -132,6 +132,15 @@ export class SpeedPanel {
           const keys = velocityCurveOf(actions.store.scene)?.keys ?? [];
           this.select(keys.findIndex((k) => k.t === key.t && k.s === key.s));
         }
+      },
+      moveTimingKey: (index, x, mergeKey) => {
+        const T = actions.store.scene.motion.duration;
+        const time = roundTime(x * T);
+        return this.tryEdit(
+          t("motionKeys:timeEdit", { index, value: formatNumber(time, 3) }),
+          (scene) => withTimingKeyChanged(scene, index, { time }),
+          mergeKey,
+        );
       },
       deleteKey: (index) => this.deleteKeyAt(index),
       selectKey: (index) => this.select(index),
@@ -302,7 +311,8 @@ export class SpeedPanel {
   }
 
   private select(index: number | null): void {
-    const keys = velocityCurveOf(this.actions.store.scene)?.keys ?? [];
+    const scene = this.actions.store.scene;
+    const keys = velocityCurveOf(scene)?.keys ?? timingKeysOf(scene) ?? [];
     const next = index !== null && index >= 0 && index < keys.length ? index : null;
     if (next === this.selectedKey) return;
     this.selectedKey = next;
@@ -331,11 +341,25 @@ export class SpeedPanel {
     const { profile } = scene.motion;
     const fn = built.motion.normalisedProfile;
     const keys = profile.type === "velocity-curve" ? profile.keys : [];
-    if (this.selectedKey !== null && this.selectedKey >= keys.length) this.selectedKey = null;
+    const keyCount = profile.type === "path-keys" ? profile.keys.length : keys.length;
+    if (this.selectedKey !== null && this.selectedKey >= keyCount) this.selectedKey = null;
 
     this.preset.setValue(profile.type);
     this.preset.select.title = presetOf(profile.type).formula;
-    this.editor.render({ profile, fn, selectedKey: this.selectedKey });
+    const timingKeys = timingKeysOf(scene);
+    this.editor.render({
+      profile,
+      fn,
+      selectedKey: this.selectedKey,
+      ...(timingKeys
+        ? {
+            timingKeys: timingKeys.map((key) => ({
+              t: key.time / built.motion.duration,
+              s: fn.distance(key.time / built.motion.duration),
+            })),
+          }
+        : {}),
+    });
     const series = speedSeries(built.motion, SERIES_SAMPLES);
     this.plots.render(series, built.motion, t("motion:units"));
 

@@ -50,4 +50,26 @@ export const motionKeys = {
   },
   keyMarksLabel: "Timing keys on the timeline",
   keyMark: "Timing key {{index}} at {{time}} s",
+  explainProfile_one:
+    "{{count}} timing key: sₖ is the arc length of its control point (core's A) or its distance, eₖ its ease. L = {{L}}, T = {{T}} s.",
+  explainProfile_other:
+    "{{count}} timing keys: sₖ is the arc length of key k's control point (core's A) or its distance, eₖ its ease; before the first key and after the last the object waits. L = {{L}}, T = {{T}} s.",
+  objects: {
+    custom: "Your own (SVG file)…",
+    svgInput: "An SVG file whose largest shape is the object (nose to the right)",
+    openSvg: "Open SVG…",
+    openSvgTitle:
+      "Replace the object's outline with the largest shape of an SVG file (drawn nose to the right)",
+    svgEdit: "Object outline from {{name}}",
+    svgError: "{{name}}: {{message}}",
+    followersHint: "More objects on the same path, each a time offset behind the first.",
+    add: "Add an object",
+    addTitle: "Another object on the path, following the first one",
+    addEdit: "Add an object {{offset}} s behind",
+    follower: "Object {{index}}",
+    offset: "Behind by (s)",
+    offsetEdit: "Object {{index}}: {{value}} s behind",
+    deleteTitle: "Remove object {{index}}",
+    deleteEdit: "Remove object {{index}}",
+  },
 };

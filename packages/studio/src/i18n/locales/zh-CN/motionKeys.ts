@@ -36,7 +36,7 @@ export const motionKeys: Messages<typeof en> = {
   eases: {
     linear: "线性",
     smooth: "平滑（正弦）",
-    ease: "ease",
+    ease: "缓动（ease）",
     "ease-in": "缓入（ease-in）",
     "ease-out": "缓出（ease-out）",
     "ease-in-out": "缓入缓出（ease-in-out）",
@@ -51,4 +51,25 @@ export const motionKeys: Messages<typeof en> = {
   },
   keyMarksLabel: "时间轴上的时间关键帧",
   keyMark: "时间关键帧 {{index}}，{{time}} s",
+  explainProfile_one:
+    "{{count}} 个时间关键帧：sₖ 是其控制点的弧长（core 的 A）或其距离，eₖ 是其缓动。L = {{L}}，T = {{T}} s。",
+  explainProfile_other:
+    "{{count}} 个时间关键帧：sₖ 是关键帧 k 的控制点的弧长（core 的 A）或其距离，eₖ 是其缓动；第一个关键帧之前和最后一个之后物体停着。L = {{L}}，T = {{T}} s。",
+  objects: {
+    custom: "自定义（SVG 文件）…",
+    svgInput: "以其中最大图形作为物体的 SVG 文件（车头朝右）",
+    openSvg: "打开 SVG…",
+    openSvgTitle: "用 SVG 文件中最大的图形替换物体轮廓（车头朝右绘制）",
+    svgEdit: "来自 {{name}} 的物体轮廓",
+    svgError: "{{name}}：{{message}}",
+    followersHint: "同一路径上的更多物体，每个比第一个晚一段时间。",
+    add: "添加物体",
+    addTitle: "路径上跟随第一个物体的另一个物体",
+    addEdit: "添加晚 {{offset}} s 的物体",
+    follower: "物体 {{index}}",
+    offset: "晚（s）",
+    offsetEdit: "物体 {{index}}：晚 {{value}} s",
+    deleteTitle: "移除物体 {{index}}",
+    deleteEdit: "移除物体 {{index}}",
+  },
 };
