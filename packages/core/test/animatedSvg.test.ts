@@ -52,6 +52,36 @@ describe("animatedSceneSvg: a self-contained SMIL animation", () => {
     );
   });
 
+  it("morph with pens and brushes: stroke, width and fill animate with the outline (OKLab colours, linear width)", () => {
+    const plain = scene("morph-house-star.json") as MorphScene;
+    const styled = parseScene({
+      ...JSON.parse(readFileSync(join(examples, "morph-house-star.json"), "utf8")),
+      keyframes: plain.keyframes.map((key, k) => ({
+        time: key.time,
+        shape: key.shape,
+        ...(k === 0 ? { stroke: "#ff0000", strokeWidth: 2, fill: "#ff0000" } : {}),
+        ...(k === 1 ? { stroke: "#0000ff", strokeWidth: 6, fill: "#0000ff" } : {}),
+      })),
+    }) as MorphScene;
+    // 11 frames over the 1 s: frame 5 is t = 0.5, the middle of the linear timing.
+    const { svg, frames } = animatedSceneSvg(styled, { ...animatedSvgSettings(styled), fps: 10 });
+    expect(frames).toBe(11);
+    const animated = (attribute: string) =>
+      (new RegExp(`<animate attributeName="${attribute}" values="([^"]*)"`).exec(svg)?.[1] ?? "").split(";");
+    const stroke = animated("stroke");
+    const width = animated("stroke-width").map(Number);
+    const fill = animated("fill");
+    for (const values of [stroke, width, fill]) expect(values).toHaveLength(frames);
+    expect([stroke[0], stroke[10], fill[0], fill[10]]).toEqual(["#ff0000", "#0000ff", "#ff0000", "#0000ff"]);
+    // The OKLab midpoint of red and blue (computed independently: #8c53a2), not sRGB's #800080.
+    expect([stroke[5], fill[5]]).toEqual(["#8c53a2", "#8c53a2"]);
+    width.forEach((w, i) => expect(w).toBeCloseTo(2 + 0.4 * i, 12));
+    // A scene without pens and brushes animates the outline only, as before.
+    expect(animatedSceneSvg(plain, { ...animatedSvgSettings(plain), fps: 10 }).svg).not.toContain(
+      'attributeName="fill"',
+    );
+  });
+
   it("motion: animateMotion positions are the arc-length-timed positions, headings unwrapped", () => {
     const motion = scene("motion-car-road.json") as MotionScene;
     const settings = animatedSvgSettings(motion);

@@ -1,4 +1,4 @@
-import { buildSceneMorph } from "../build/morphBuild.js";
+import { buildSceneMorph, buildSceneMorphStyle, morphFrameStyle } from "../build/morphBuild.js";
 import { buildSceneMotion } from "../build/motionBuild.js";
 import { AnimlabInputError } from "../errors.js";
 import { wrapAngle } from "../morph/polygon.js";
@@ -117,12 +117,28 @@ function morphSvg(scene: MorphScene, settings: AnimationSettings, times: Float64
   );
   const stroke = moving?.stroke ?? "#222222";
   const width = moving?.strokeWidth ?? 2.5;
+  const fill = moving?.fill ?? "none";
   const body = still.map(shapeToSvg);
   body.push(
-    `<path class="morph-shape" d="${values[0]}" fill="none" stroke="${escapeXml(stroke)}" stroke-width="${svgNumber(width)}" stroke-linejoin="round" stroke-linecap="round">`,
+    `<path class="morph-shape" d="${values[0]}" fill="${escapeXml(fill)}" stroke="${escapeXml(stroke)}" stroke-width="${svgNumber(width)}" stroke-linejoin="round" stroke-linecap="round">`,
     `<animate attributeName="d" values="${values.join(";")}" ${timingAttributes(times, settings)}/>`,
-    "</path>",
   );
+  // Pens and brushes: the frame's stroke, width and fill (core's OKLab blend), animated only
+  // where a keyframe sets them, with the same key times as the outline.
+  const style = buildSceneMorphStyle(sized);
+  const styles = Array.from(times, (time) => morphFrameStyle(sized, style, contentTime(time), null, true));
+  const animated: [string, boolean, (s: (typeof styles)[number]) => string][] = [
+    ["stroke", style.set.stroke, (s) => s.stroke],
+    ["stroke-width", style.set.strokeWidth, (s) => svgNumber(s.strokeWidth)],
+    ["fill", style.set.fill && scene.closed, (s) => s.fill ?? "none"],
+  ];
+  for (const [attribute, set, value] of animated) {
+    if (!set) continue;
+    body.push(
+      `<animate attributeName="${attribute}" values="${styles.map((s) => escapeXml(value(s))).join(";")}" ${timingAttributes(times, settings)}/>`,
+    );
+  }
+  body.push("</path>");
   return { svg: documentSvg(first, scene.title, body), frames: times.length, duration: settings.duration };
 }
 
