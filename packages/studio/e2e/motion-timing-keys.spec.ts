@@ -231,3 +231,31 @@ test("several objects: a follower 0.6 s behind, and the user's own SVG shape as 
   expect(motion.followers).toEqual([{ model: "car", size: 0, offset: 0.6 }]);
   expect(execFileSync("node", [cli, "validate", path], { encoding: "utf8" })).toMatch(/^ok /);
 });
+
+test("a timing key dragged along t on the s(t) graph is retimed (one undo step for the drag)", async ({
+  studio: page,
+}) => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  await openMotionLab(page);
+  await scrubTo(page, 2);
+  await page.getByTestId("timing-key-add").click();
+  const dot = page.getByTestId("speed-timing-key-1");
+  await expect(dot).toBeVisible();
+  const box = (await dot.boundingBox())!;
+  const graph = (await page.getByTestId("speed-editor").boundingBox())!;
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  // About a quarter of the graph's width to the right, in several moves: t grows by ~1.5 s of 6.
+  for (let i = 1; i <= 5; i++) await page.mouse.move(x + (i * graph.width) / 20, y);
+  await page.mouse.up();
+  const retimed = Number(await page.getByTestId("timing-key-1").getAttribute("data-time"));
+  expect(retimed).toBeGreaterThan(2.5);
+  expect(retimed).toBeLessThan(4);
+  // The place is still the key's control point: only the time changed.
+  const point = await page.getByTestId("timing-key-1").getAttribute("data-point");
+  await page.getByTestId("undo").click();
+  await expect(page.getByTestId("timing-key-1")).toHaveAttribute("data-time", "2");
+  await expect(page.getByTestId("timing-key-1")).toHaveAttribute("data-point", point!);
+});
