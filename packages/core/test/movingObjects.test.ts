@@ -57,7 +57,7 @@ describe("moving objects", () => {
       [11, 12],
       [10, 12],
     ];
-    const s = scene({ object: { model: "custom", size: 40, outline } });
+    const s = scene({ object: { model: "arrow", size: 40, outline } });
     const { shapes, scale } = objects(s, 2);
     expect(shapes).toHaveLength(1);
     expect(shapes[0]).toHaveLength(12);
@@ -87,9 +87,17 @@ describe("moving objects", () => {
     expect(motion.sampleAt(-1).s).toBe(0);
   });
 
-  it("refuses a custom object without an outline, naming the field, and keeps old files as they were", () => {
+  it("refuses an outline of fewer than 3 points, naming the field, and keeps old files as they were", () => {
     try {
-      scene({ object: { model: "custom", size: 10 } });
+      scene({
+        object: {
+          size: 10,
+          outline: [
+            [0, 0],
+            [1, 0],
+          ],
+        },
+      });
       throw new Error("accepted");
     } catch (error) {
       expect(error).toBeInstanceOf(SceneValidationError);

@@ -174,12 +174,11 @@ function objectShapes(
   toViewPoint: (point: ArrayLike<number>) => [number, number],
 ): Shape[] {
   const size = object.size > 0 ? object.size : defaultSize;
-  const outlines =
-    object.model === "car"
+  const outlines = object.outline
+    ? [normalisedOutline(object.outline)]
+    : object.model === "car"
       ? [CAR_BODY, CAR_WINDSCREEN]
-      : object.model === "custom" && object.outline
-        ? [normalisedOutline(object.outline)]
-        : [ARROW];
+      : [ARROW];
   const forward = sample.tangent;
   const side = dim === 2 ? [-forward[1]!, forward[0]!] : sample.binormal!;
   return outlines.map((outline, k): Shape => {

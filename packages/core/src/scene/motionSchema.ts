@@ -44,35 +44,24 @@ export const MAX_FOLLOWERS = 20;
 export const MAX_OUTLINE_POINTS = 2000;
 
 /**
- * A moving object: the car, an arrow, or the user's own outline (an SVG shape, made a polygon),
- * drawn `size` long along the path's tangent.
+ * A moving object: the car, an arrow, or (2D) the user's own outline (an SVG shape, made a
+ * polygon), drawn `size` long along the path's tangent.
  */
-export const movingObjectSchema = z
-  .strictObject({
-    model: z.enum(["car", "arrow", "custom"]).default("car"),
-    size: finite
-      .min(0)
-      .default(0)
-      .describe("Length of the object in scene units; 0 = 6% of the path's extent."),
-    outline: z
-      .array(z.tuple([finite, finite]))
-      .min(3)
-      .max(MAX_OUTLINE_POINTS)
-      .optional()
-      .describe(
-        "custom: the outline in the object's own frame, nose along +x, y up (scaled so its x extent is `size`).",
-      ),
-  })
-  .superRefine((object, context) => {
-    if (object.model === "custom" && object.outline === undefined) {
-      context.addIssue({
-        code: "custom",
-        path: ["outline"],
-        message: 'a "custom" object needs its outline (at least 3 points)',
-        input: undefined,
-      });
-    }
-  });
+export const movingObjectSchema = z.strictObject({
+  model: z.enum(["car", "arrow"]).default("car").describe("The model; 3D views always draw it."),
+  size: finite
+    .min(0)
+    .default(0)
+    .describe("Length of the object in scene units; 0 = 6% of the path's extent."),
+  outline: z
+    .array(z.tuple([finite, finite]))
+    .min(3)
+    .max(MAX_OUTLINE_POINTS)
+    .optional()
+    .describe(
+      "2D: the user's own outline in the object's frame, nose along +x, y up (scaled so its x extent is `size`); replaces the model's picture.",
+    ),
+});
 
 export const speedProfileSchema = z.discriminatedUnion("type", [
   z.strictObject({ type: z.literal("constant") }).describe("Constant speed."),
