@@ -318,6 +318,9 @@ function paintPolyline(
     context.fillStyle = colours.fill(line.fill);
     context.fill();
   }
+  // A fill-only shape (stroke "none" or width 0, as the Morph lab's brush fills are): the SVG
+  // draws no outline, while a canvas would keep its last pen (it ignores "none" and a 0 width).
+  if (line.stroke === "none" || !(line.strokeWidth > 0)) return;
   context.strokeStyle = colours.stroke(line.stroke);
   context.lineWidth = line.strokeWidth;
   context.setLineDash(line.dash ? line.dash.split(/[\s,]+/).map(Number) : []);
