@@ -1,3 +1,4 @@
+import { readFile } from "node:fs/promises";
 import type { Page } from "@playwright/test";
 import { enCatalogs, zhCatalogs } from "../src/i18n/catalogs.js";
 import { circleCentre, dragInDrawing, expect, test } from "./fixtures.js";
@@ -345,4 +346,20 @@ test("the tab-conflict dialog and the copy it keeps are in Chinese", async ({ br
   await expect(copy).toHaveCount(1);
   expect(englishIn(await textOf(mine, "versions")), "versions after Keep both").toEqual([]);
   await context.close();
+});
+
+test("the Motion lab's legend (core's English drawing texts) is Chinese on screen and in Export SVG", async ({
+  studio: page,
+}) => {
+  await openLab(page, "motion");
+  const legend = Object.values(zhCatalogs.studio.coreTexts);
+  const english = Object.values(enCatalogs.studio.coreTexts);
+  const view = page.getByTestId("view-host");
+  for (const text of legend) await expect(view.locator("text", { hasText: text })).toHaveCount(1);
+  const exportSvg = page.getByTestId("export-svg");
+  if (!(await exportSvg.isVisible())) await page.getByTestId("toolbar-more").click();
+  const [download] = await Promise.all([page.waitForEvent("download"), exportSvg.click()]);
+  const svg = await readFile((await download.path())!, "utf8");
+  for (const text of legend) expect(svg).toContain(`>${text}</text>`);
+  for (const text of english) expect(svg).not.toContain(text);
 });

@@ -1,5 +1,6 @@
 import { createStore, delMany, entries, setMany, type UseStore } from "idb-keyval";
 import { t } from "../i18n/index.js";
+import { formatCount } from "../ui/format.js";
 import {
   type AutosaveRevision,
   chooseStartupCopy,
@@ -231,7 +232,7 @@ function asText(value: unknown): string | undefined {
 
 function timeout(ms: number): Promise<never> {
   return new Promise((_, reject) =>
-    setTimeout(() => reject(new Error(t("studio:storage.indexedDbTimeout", { ms }))), ms),
+    setTimeout(() => reject(new Error(t("studio:storage.indexedDbTimeout", { ms: formatCount(ms) }))), ms),
   );
 }
 
