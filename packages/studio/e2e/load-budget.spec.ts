@@ -25,6 +25,8 @@ interface Visit {
   scripts: { url: string; gzipBytes: number }[];
   gzipBytes: number;
   firstFrameMs: number;
+  /** The studio's language (`<html lang>`). */
+  language: string;
 }
 
 /**
@@ -108,31 +110,39 @@ async function visit(context: BrowserContext, lab: LabKind): Promise<Visit> {
     expect(countPixels((await readCanvas(canvas)).rgba, meshBlue)).toBeGreaterThan(500);
   }
   const gzipBytes = scripts.reduce((sum, script) => sum + script.gzipBytes, 0);
-  return { lab, scripts, gzipBytes, firstFrameMs: frame.ms };
+  const language = await page.evaluate(() => document.documentElement.lang);
+  return { lab, scripts, gzipBytes, firstFrameMs: frame.ms, language };
 }
 
 const kB = (bytes: number) => `${(bytes / 1024).toFixed(1)} kB`;
 
-for (const lab of LABS) {
-  test(`the ${lab} lab's first visit: gzipped JavaScript fetched and time to its first frame`, async ({
+// Each 2D lab in both languages (a zh-CN browser fetches the Chinese catalogs instead); FFD in English.
+const VISITS = LABS.flatMap((lab) =>
+  (lab === "ffd" ? ["en"] : ["en", "zh-CN"]).map((locale) => ({ lab, locale })),
+);
+
+for (const { lab, locale } of VISITS) {
+  test(`the ${lab} lab's first visit (${locale}): gzipped JavaScript fetched and time to its first frame`, async ({
     browser,
   }) => {
     test.setTimeout(120_000);
     const context = await browser.newContext({
       baseURL: test.info().project.use.baseURL,
       serviceWorkers: "block",
+      locale,
     });
     try {
       const result = await visit(context, lab);
       console.log(
-        `load ${lab}: ${kB(result.gzipBytes)} gzipped JavaScript in ${result.scripts.length} files, first interactive frame ${result.firstFrameMs.toFixed(0)} ms after navigation\n` +
+        `load ${lab} (${locale}): ${kB(result.gzipBytes)} gzipped JavaScript in ${result.scripts.length} files, first interactive frame ${result.firstFrameMs.toFixed(0)} ms after navigation\n` +
           result.scripts.map((script) => `  ${script.url} ${kB(script.gzipBytes)}`).join("\n"),
       );
       test.info().annotations.push({
         type: "first load",
-        description: `${lab}: ${kB(result.gzipBytes)}, ${result.scripts.length} files, first frame ${result.firstFrameMs.toFixed(0)} ms`,
+        description: `${lab} (${locale}): ${kB(result.gzipBytes)}, ${result.scripts.length} files, first frame ${result.firstFrameMs.toFixed(0)} ms`,
       });
       const urls = result.scripts.map((script) => script.url);
+      expect(result.language).toBe(locale);
       expect(urls.some((url) => url.startsWith(`${lab}Lab-`))).toBe(true);
       // The other labs' code is not fetched (each lab is built when first opened).
       for (const other of LABS.filter((kind) => kind !== lab))

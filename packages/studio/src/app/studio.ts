@@ -44,13 +44,16 @@ async function openStudio(root: HTMLElement): Promise<void> {
     status.error(t("status.unexpected", { message: errorMessage(event.reason) })),
   );
 
-  const { examples, errors } = loadExamples();
   const storage = browserStorage();
+  const initial: LabKind = (storage && readOpenLab(storage, LAB_KINDS)) || "path";
+  const labSet = new LabSet(LAB_ENTRIES);
+  // The opened lab's code and messages are fetched while the examples are parsed below.
+  labSet.fetch(initial).catch(() => undefined); // a failure is reported by the build below
+  const { examples, errors } = loadExamples();
+  labSet.start({ status, storage, examples });
   // Tabs, versions, crashes and refused storage (issue 18): state/persistence.ts.
   const persistence = studioPersistence();
   persistence.resolveConflict = askConflict;
-  const labSet = new LabSet(LAB_ENTRIES, { status, storage, examples });
-  const initial: LabKind = (storage && readOpenLab(storage, LAB_KINDS)) || "path";
   const titleOf = (kind: LabKind) => t(`labs.${kind}.title`);
   // Autosaves the schema refuses are reported at start, for the labs not built yet too.
   const checked = storage
