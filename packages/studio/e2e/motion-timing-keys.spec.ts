@@ -68,6 +68,12 @@ test("tie the car to control point 2 at t = 2 s: the CLI puts it there at t = 2 
   await expect(page.getByTestId("timing-key-1")).toHaveAttribute("data-point", "2");
   await expect(page.getByTestId("timing-key-ease-1")).toHaveValue("ease-out");
   await expect(page.getByTestId("timing-key-1")).toHaveClass(/here/);
+  // The keys are marked on the timeline; a mark seeks to its key's time.
+  await expect(page.locator(".timeline-mark")).toHaveCount(3);
+  await page.getByTestId("timeline-key-mark-2").click();
+  await expect(page.getByTestId("time-display")).toHaveAttribute("data-value", "6");
+  await page.getByTestId("timeline-key-mark-1").click();
+  await expect(page.getByTestId("time-display")).toHaveAttribute("data-value", "2");
 
   // The studio shows the car on control point 2 at t = 2 s (within a pixel of the drawing).
   const points = await controlPoints(page);
@@ -180,6 +186,16 @@ test("timing keys screens at 390x844, 1024x768 and 1440x900", async ({ studio: p
     const followers = (await page.getByTestId("follower-list").boundingBox())!;
     expect(followers.x + followers.width).toBeLessThanOrEqual(objectsBox.x + objectsBox.width + 1);
     await page.screenshot({ path: join(out, `objects-${width}x${height}.png`) });
+    // The key marks sit under the scrubber, inside the timeline.
+    const timeline = page.getByTestId("timeline");
+    await timeline.scrollIntoViewIfNeeded();
+    const bar = (await timeline.boundingBox())!;
+    for (const mark of await page.locator(".timeline-mark").all()) {
+      const m = (await mark.boundingBox())!;
+      expect(m.y + m.height).toBeLessThanOrEqual(bar.y + bar.height + 1);
+      expect(m.x).toBeGreaterThanOrEqual(bar.x);
+    }
+    await timeline.screenshot({ path: join(out, `timeline-${width}x${height}.png`) });
   }
 });
 

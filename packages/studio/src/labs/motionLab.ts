@@ -173,6 +173,9 @@ export function createMotionLab(context: LabContext): LabStartup {
     if (sceneChanged) {
       speed.update(scene, built);
       timingKeys.update(scene, built);
+      timeline.setKeyTimes(
+        scene.motion.profile.type === "path-keys" ? scene.motion.profile.keys.map((key) => key.time) : [],
+      );
     }
     timingKeys.setTime(clock.time);
     speed.setTime(clock.time, built.motion.duration);

@@ -15,6 +15,9 @@ export class Timeline {
   private readonly time: HTMLOutputElement;
   private readonly frame: HTMLElement;
   private readonly loop: HTMLInputElement;
+  /** Marks of the timing keys under the scrubber (motion/timingKeysPanel.ts's keys). */
+  private readonly marks: HTMLElement;
+  private keyTimes: readonly number[] = [];
 
   constructor(
     private readonly clock: PlaybackClock,
@@ -74,6 +77,14 @@ export class Timeline {
         ]),
       ],
     );
+    this.marks = el("div", {
+      className: "timeline-marks",
+      testId: "timeline-key-marks",
+      attrs: { role: "group", "aria-label": t("motionKeys:keyMarksLabel") },
+    });
+    this.marks.hidden = true;
+    this.element.append(this.marks);
+    new ResizeObserver(() => this.placeMarks()).observe(this.scrubber);
     this.element.addEventListener("keydown", (event) => {
       if (
         event.key === " " &&
@@ -104,6 +115,55 @@ export class Timeline {
     event.preventDefault();
   }
 
+  /**
+   * The timing keys' times (seconds; none for a motion without keys): one mark each under the
+   * scrubber, which seeks there when clicked.
+   */
+  setKeyTimes(times: readonly number[]): void {
+    if (times.length === this.keyTimes.length && times.every((time, i) => time === this.keyTimes[i])) return;
+    this.keyTimes = [...times];
+    this.marks.replaceChildren(
+      ...times.map((time, index) => {
+        const mark = el("button", {
+          className: "timeline-mark",
+          testId: `timeline-key-mark-${index}`,
+          attrs: {
+            type: "button",
+            "data-time": String(time),
+            title: t("motionKeys:keyMark", { index, time: formatFixed(time, 2) }),
+            "aria-label": t("motionKeys:keyMark", { index, time: formatFixed(time, 2) }),
+          },
+        });
+        mark.addEventListener("click", () => {
+          this.clock.pause();
+          this.clock.seek(time);
+        });
+        return mark;
+      }),
+    );
+    this.marks.hidden = times.length === 0;
+    this.placeMarks();
+  }
+
+  /**
+   * Puts the marks under the scrubber: the range's thumb (about 16 px) travels over its width
+   * less one thumb, so time t is at thumb/2 + (t / T)(width − thumb).
+   */
+  private placeMarks(): void {
+    if (this.keyTimes.length === 0) return;
+    const { offsetLeft, offsetTop, offsetWidth, offsetHeight } = this.scrubber;
+    const thumb = 16;
+    this.marks.style.left = `${offsetLeft}px`;
+    this.marks.style.top = `${offsetTop + offsetHeight - 3}px`;
+    this.marks.style.width = `${offsetWidth}px`;
+    const duration = this.clock.duration || 1;
+    this.keyTimes.forEach((time, i) => {
+      const mark = this.marks.children[i] as HTMLElement | undefined;
+      if (mark)
+        mark.style.left = `${thumb / 2 + (Math.min(time, duration) / duration) * (offsetWidth - thumb)}px`;
+    });
+  }
+
   /** Shows the clock (after every change of it). */
   update(): void {
     const { clock } = this;
@@ -115,7 +175,10 @@ export class Timeline {
     );
     this.play.setAttribute("aria-pressed", String(playing));
     const max = String(clock.duration);
-    if (this.scrubber.max !== max) this.scrubber.max = max;
+    if (this.scrubber.max !== max) {
+      this.scrubber.max = max;
+      this.placeMarks();
+    }
     if (this.scrubber.valueAsNumber !== clock.time) this.scrubber.value = String(clock.time);
     this.scrubber.setAttribute(
       "aria-valuetext",
