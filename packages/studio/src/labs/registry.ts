@@ -38,7 +38,7 @@ export const LAB_ENTRIES: readonly LabEntry[] = [
   },
   {
     kind: "morph",
-    namespaces: ["morph", "morphDraw", "morphStyle", "motion", "explain"],
+    namespaces: ["morph", "morphDraw", "morphStyle", "motion", "motionKeys", "explain"],
     load: async () => (await import("./morphLab.js")).createMorphLab,
   },
   {
