@@ -7,12 +7,12 @@
  */
 import type { Drawing } from "@animlab/core";
 import { t } from "../i18n/index.js";
-import { studio as english } from "../i18n/locales/en/studio.js";
+import { studioCoreTexts } from "../i18n/locales/en/studioCoreTexts.js";
 
-type CoreTextKey = keyof typeof english.coreTexts;
+type CoreTextKey = keyof typeof studioCoreTexts;
 
 const KEY_OF_ENGLISH = new Map<string, CoreTextKey>(
-  (Object.entries(english.coreTexts) as [CoreTextKey, string][]).map(([key, text]) => [text, key]),
+  (Object.entries(studioCoreTexts) as [CoreTextKey, string][]).map(([key, text]) => [text, key]),
 );
 
 /** `text` in the studio's language when it is one of core's English drawing texts, else `text`. */

@@ -3,6 +3,7 @@
  * messages of autosave, tab sync and the version history (state/).
  */
 import { courseTerms } from "@animlab/core";
+import { studioCoreTexts } from "./studioCoreTexts.js";
 
 const { controlPoint } = courseTerms;
 
@@ -39,8 +40,5 @@ export const studio = {
     yourCopy: "Your copy (you kept both)",
   },
   /** The English texts core's drawings write (motionSceneDrawing's legend), shown translated (render/coreTexts.ts). */
-  coreTexts: {
-    uniformMarkers: "equal steps of u (naive)",
-    arcLengthMarkers: `the object at equal time steps (${courseTerms.arcLength.en})`,
-  },
+  coreTexts: studioCoreTexts,
 };
