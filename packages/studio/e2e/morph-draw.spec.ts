@@ -247,8 +247,9 @@ test("keyframes on the timeline: duplicate, retime by dragging a mark, move, del
   const target = marks.x + 8 + (marks.width - 16) * 0.25;
   await page.mouse.move(target, mark.y + mark.height / 2, { steps: 8 });
   await page.mouse.up();
-  const dragged = Number(await page.getByTestId("morph-key-mark-1").getAttribute("data-time"));
-  expect(Math.abs(dragged - 0.25)).toBeLessThan(0.01);
+  const markTime = async () => Number(await page.getByTestId("morph-key-mark-1").getAttribute("data-time"));
+  await expect.poll(async () => Math.abs((await markTime()) - 0.25)).toBeLessThan(0.01);
+  const dragged = await markTime();
   await page.getByTestId("undo").click();
   await expect(page.getByTestId("morph-key-mark-1")).toHaveAttribute("data-time", "0.5");
   await page.getByTestId("redo").click();
