@@ -109,6 +109,7 @@ describe("no user-visible string literal in the studio outside the catalogs", ()
       'const label = "Delete point"; button(label);',
       'svgText("Time", { "text-anchor": "middle" });',
       'hint.setHint("路径视图");',
+      'rows.push({ name: "segment i", value: String(segment) });',
       'el("p", { text: t("studio:view3d.hint", { lab: "Path" }) });',
     ].join("\n");
     expect(hardcodedTexts("probe.ts", probe).map(describeFinding)).toEqual([
@@ -127,6 +128,7 @@ describe("no user-visible string literal in the studio outside the catalogs", ()
       'probe.ts:10: "Delete point"',
       'probe.ts:11: "Time"',
       'probe.ts:12: "路径视图"',
+      'probe.ts:13: "segment i"',
     ]);
   });
 
@@ -143,6 +145,9 @@ describe("no user-visible string literal in the studio outside the catalogs", ()
       'const map = { "Some key": 1 }; map["Other key"];',
       'status.info(t("path:parameters.title", { count: 2 }));',
       'node.textContent = "×";',
+      'const mesh = ffdMesh({ type: "builtin", name: "teapot" });',
+      'new Tooltip({ root: "ffd-tooltip", title: "ffd-tooltip-title", note: "ffd-tooltip-body" });',
+      'el("span", { text: "u = A⁻¹(s),  A(u) = ∫ |Q′(v)| dv" });',
     ].join("\n");
     expect(hardcodedTexts("probe.ts", probe).map(describeFinding)).toEqual([]);
   });

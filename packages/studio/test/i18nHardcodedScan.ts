@@ -159,10 +159,22 @@ const NOT_TEXT_CALLS = new Set([
   "toLocaleString",
 ]);
 
-/** Text for a person: a Latin word of two or more letters, or Chinese. */
+/**
+ * Text for a person: a Latin word of two or more letters, or Chinese; not a formula (an "=" with
+ * no word of three letters: "u = A⁻¹(s), A(u) = ∫ |Q′(v)| dv") and not a class list.
+ */
 export function isText(text: string): boolean {
-  return /[A-Za-z]{2,}|[\u3400-\u9fff]/.test(text);
+  if (/[\u3400-\u9fff]/.test(text)) return true;
+  if (!/[A-Za-z]{2,}/.test(text)) return false;
+  if (text.includes("=") && !/[A-Za-z]{3,}/.test(text)) return false;
+  return !isMarkup(text);
 }
+
+/**
+ * Properties whose name is also used for identifiers (`name: "teapot"`, a built-in mesh): their
+ * value is text only when it reads as words (a space, a capital first, or Chinese).
+ */
+const WEAK_PROPERTY_SINKS = new Set(["name"]);
 
 /**
  * A sentence or a label: two words with a space between them ("Drag to orbit"), a capitalized
@@ -277,7 +289,13 @@ function isStructural(node: Literal): boolean {
 
 /** Sink expressions in `node`'s subtree: the expressions whose literals reach the page. */
 function sinkExpressions(node: ts.Node): ts.Node[] {
-  if (ts.isPropertyAssignment(node) && PROPERTY_SINKS.has(propertyName(node.name))) return [node.initializer];
+  if (ts.isPropertyAssignment(node) && PROPERTY_SINKS.has(propertyName(node.name))) {
+    if (WEAK_PROPERTY_SINKS.has(propertyName(node.name))) {
+      const value = node.initializer;
+      if (isLiteral(value) && !/\s|^[A-Z]|[\u3400-\u9fff]/.test(literalText(value))) return [];
+    }
+    return [node.initializer];
+  }
   if (
     ts.isBinaryExpression(node) &&
     (node.operatorToken.kind === ts.SyntaxKind.EqualsToken ||
