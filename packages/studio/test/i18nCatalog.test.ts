@@ -160,7 +160,7 @@ const SINKS: RegExp[] = [
   new RegExp(String.raw`svgText\(\s*${LITERAL}`, "g"),
   new RegExp(String.raw`(?:confirm|alert|prompt)\(\s*${LITERAL}`, "g"),
   // A sentence anywhere else (a child of el(…), a positional label): two words with a space.
-  new RegExp(String.raw`${LITERAL}`, "g"),
+  new RegExp(LITERAL, "g"),
 ];
 
 function leftovers(file: string): string[] {
