@@ -131,7 +131,7 @@ export class DrawActions {
     this.penPoints = [];
     this.strokeSamples = null;
     if (tool !== "edit") this.morph.setHintMode(false);
-    this.status.info(t(`morphDraw:status.tool.${tool}`, { key: this.morph.activeKey + 1 }));
+    // What the tool does is the drawing bar's hint line; the status line stays for results.
     this.changed.emit();
   }
 

@@ -85,15 +85,9 @@ export const morphDraw = {
     importHintsDropped: "hints removed (they named points of the old outline)",
   },
   status: {
-    tool: {
-      edit: `Edit: drag the points of ${keyframe.en} {{key}}.`,
-      pen: `Pen: click to place points of ${keyframe.en} {{key}}'s new outline; click the first point or press Enter to close.`,
-      freehand: `Freehand: draw ${keyframe.en} {{key}}'s new outline with the pointer held down.`,
-      features: `${Feature}s: click points of ${keyframe.en} {{key}} to mark or unmark them.`,
-    },
-    newScene: `New scene: draw ${keyframe.en} 1 on the blank canvas (click to place points, click the first point or press Enter to close).`,
+    newScene: `New scene: draw ${keyframe.en} 1.`,
     drawKey: `Drawing the new scene: draw ${keyframe.en} {{key}}.`,
-    newKeyframe: `New ${keyframe.en} at t = {{time}} s: draw its outline (Escape cancels).`,
+    newKeyframe: `New ${keyframe.en} at t = {{time}} s: draw its outline.`,
     draftCancelled: "Drawing cancelled; the scene is as it was.",
     penCancelled: "Outline cancelled.",
     tooFewPen: "An outline needs at least {{minimum}} points; {{count}} placed so far.",

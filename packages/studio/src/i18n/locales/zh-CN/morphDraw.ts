@@ -83,15 +83,9 @@ export const morphDraw: Messages<typeof en> = {
     importHintsDropped: "已删除对应提示（它们指向旧轮廓的点）",
   },
   status: {
-    tool: {
-      edit: `编辑：拖动${keyframe.zh} {{key}} 的点。`,
-      pen: `钢笔：点击放置${keyframe.zh} {{key}} 新轮廓的点；点击第一个点或按 Enter 闭合。`,
-      freehand: `手绘：按住指针画出${keyframe.zh} {{key}} 的新轮廓。`,
-      features: `${featurePoint.zh}：点击${keyframe.zh} {{key}} 的点标记或取消标记。`,
-    },
-    newScene: `新建场景：在空白画布上画${keyframe.zh} 1（点击放置点，点击第一个点或按 Enter 闭合）。`,
+    newScene: `新建场景：请画${keyframe.zh} 1。`,
     drawKey: `正在绘制新场景：请画${keyframe.zh} {{key}}。`,
-    newKeyframe: `t = {{time}} 秒处的新${keyframe.zh}：请画出它的轮廓（Escape 取消）。`,
+    newKeyframe: `t = {{time}} 秒处的新${keyframe.zh}：请画出它的轮廓。`,
     draftCancelled: "已取消绘制；场景保持原样。",
     penCancelled: "已取消轮廓。",
     tooFewPen: "轮廓至少需要 {{minimum}} 个点；目前放置了 {{count}} 个。",
