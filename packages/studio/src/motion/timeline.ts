@@ -77,11 +77,9 @@ export class Timeline {
         ]),
       ],
     );
-    this.marks = el("div", {
-      className: "timeline-marks",
-      testId: "timeline-key-marks",
-      attrs: { role: "group", "aria-label": t("motionKeys:keyMarksLabel") },
-    });
+    // Labelled when there are marks (setKeyTimes): the Morph lab's timeline has none, and its
+    // lab does not load the motionKeys catalog.
+    this.marks = el("div", { className: "timeline-marks", testId: "timeline-key-marks" });
     this.marks.hidden = true;
     this.element.append(this.marks);
     new ResizeObserver(() => this.placeMarks()).observe(this.scrubber);
@@ -122,6 +120,10 @@ export class Timeline {
   setKeyTimes(times: readonly number[]): void {
     if (times.length === this.keyTimes.length && times.every((time, i) => time === this.keyTimes[i])) return;
     this.keyTimes = [...times];
+    if (times.length > 0) {
+      this.marks.setAttribute("role", "group");
+      this.marks.setAttribute("aria-label", t("motionKeys:keyMarksLabel"));
+    }
     this.marks.replaceChildren(
       ...times.map((time, index) => {
         const mark = el("button", {
