@@ -2,6 +2,7 @@ import type { Scene } from "@animlab/core";
 import { loadNamespaces, type Namespace, t } from "../i18n/index.js";
 import type { LabSet } from "../labs/labSet.js";
 import { isLabKind, type LabKind } from "../state/editableScene.js";
+import { Emitter } from "../state/emitter.js";
 import type { StudioPersistence } from "../state/persistence.js";
 import type { StatusBar } from "../ui/statusBar.js";
 import { errorMessage } from "../ui/statusBar.js";
@@ -21,6 +22,8 @@ export const EXPORT_DIALOG_NAMESPACES = ["export"] as const satisfies readonly N
 export class LabCommands extends PersistentCommands {
   /** The lab a switch was last asked for (a slower fetch of an earlier one must not win). */
   private wanted: LabKind | null = null;
+  /** The lab being fetched for a switch or an open (the studio shows it is busy), then null. */
+  readonly loading = new Emitter<LabKind | null>();
 
   constructor(
     private readonly labSet: LabSet,
@@ -35,6 +38,7 @@ export class LabCommands extends PersistentCommands {
   override switchTo(kind: LabKind, keepMessage = false): void {
     this.wanted = kind;
     if (this.labSet.get(kind)) {
+      this.loading.emit(null); // a lab still being fetched is no longer waited for
       super.switchTo(kind, keepMessage);
       return;
     }
@@ -65,12 +69,18 @@ export class LabCommands extends PersistentCommands {
   }
 
   private whenBuilt(kind: LabKind, then: () => void): void {
-    this.labSet
-      .build(kind)
-      .then(then, (error: unknown) =>
+    this.loading.emit(kind);
+    this.labSet.build(kind).then(
+      () => {
+        if (this.wanted === kind) this.loading.emit(null);
+        then();
+      },
+      (error: unknown) => {
+        if (this.wanted === kind) this.loading.emit(null);
         this.status.error(
           t("status.fromError", { from: t(`labs.${kind}.title`), message: errorMessage(error) }),
-        ),
-      );
+        );
+      },
+    );
   }
 }

@@ -211,6 +211,12 @@ async function openStudio(root: HTMLElement): Promise<void> {
   };
   wire(opened);
   labSet.added.on(wire);
+  // While a lab's code is fetched (its first opening) the workspace says it is busy.
+  commands.loading.on((kind) => {
+    if (kind) workspace.setAttribute("aria-busy", "true");
+    else workspace.removeAttribute("aria-busy");
+    layout.style.cursor = kind ? "progress" : "";
+  });
   commands.switched.on((lab) => {
     show(lab);
     scheduleRender();
