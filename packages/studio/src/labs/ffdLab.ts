@@ -1,10 +1,10 @@
-import { AnimlabInputError, type FfdScene, parseSceneOfKind, type Scene } from "@animlab/core";
-import { validateAnimationSettings } from "@animlab/core/animation";
-import { editScene, loadScene, saveSceneFile } from "../app/sceneActions.js";
-import type { CanvasFrameSource } from "../export/animationEncoder.js";
-import { registerStudioAnimations, type StudioAnimation } from "../export/studioAnimations.js";
+import { type FfdScene, parseSceneOfKind } from "@animlab/core";
+import { editScene, loadScene } from "../app/sceneActions.js";
+import { registerStudioAnimations } from "../export/studioAnimations.js";
 import { authoringActions, keyMarksOf } from "../ffd/authoringActions.js";
 import { DeformersPanel } from "../ffd/deformersPanel.js";
+import { ffdLatticeAnimation } from "../ffd/ffdAnimationExport.js";
+import { FfdCommands } from "../ffd/ffdCommands.js";
 import { triangleCount, vertexCount } from "../ffd/ffdCounts.js";
 import "../ffd/ffd.css";
 import { FfdExplainPanel } from "../ffd/ffdExplainPanel.js";
@@ -27,7 +27,7 @@ import { el } from "../ui/dom.js";
 import { installLabFileDrop } from "../ui/fileDrop.js";
 import { formatFixed } from "../ui/format.js";
 import { errorMessage } from "../ui/statusBar.js";
-import { type LabCommands, sceneLab } from "./lab.js";
+import { sceneLab } from "./lab.js";
 import type { LabContext, LabStartup } from "./labContext.js";
 import { createLabStore } from "./labStore.js";
 import { LazyView } from "./lazyView.js";
@@ -216,44 +216,12 @@ export function createFfdLab(context: LabContext): LabStartup {
     (error) => status.error(t("ffd:lab.viewUnavailable", { message: errorMessage(error) })),
   );
 
-  /**
-   * "Export animation…" of an FFD scene: its lattice animation (keyframes and deformers), each
-   * frame rendered by the lab's WebGL view at the frame's time (FfdView.frameRenderer).
-   */
-  const latticeAnimation: StudioAnimation = {
-    id: "ffd",
-    label: t("ffd:lab.animationLabel"),
-    description: t("ffd:lab.animationDescription"),
-    defaults(scene) {
-      if (scene.kind !== "ffd") throw new AnimlabInputError("scene.kind", scene.kind, '"ffd"');
-      return { fps: scene.animation.fps, duration: scene.animation.duration, loop: false };
-    },
-    create(scene: Scene, settings): CanvasFrameSource {
-      if (scene.kind !== "ffd") throw new AnimlabInputError("scene.kind", scene.kind, '"ffd"');
-      const { width, height, timing } = validateAnimationSettings(settings);
-      let frames: ReturnType<FfdView["frameRenderer"]> | null = null;
-      return {
-        frameCount: timing.frameCount,
-        width,
-        height,
-        fps: timing.fps,
-        loop: timing.loop,
-        frameTime: (index) => timing.frameTime(index),
-        async drawFrame(context, index) {
-          const target = view.loaded;
-          if (!target) throw new Error(t("ffd:lab.viewNotLoaded"));
-          frames ??= target.frameRenderer(width, height);
-          frames.draw(context, scene, timing.frameTime(index));
-        },
-        dispose() {
-          frames?.dispose();
-          frames = null;
-          changed.emit(); // the view shows the lab's own time again
-        },
-      };
-    },
-  };
-  registerStudioAnimations("ffd", () => [latticeAnimation]);
+  registerStudioAnimations("ffd", () => [
+    ffdLatticeAnimation(
+      () => view.loaded,
+      () => changed.emit(),
+    ),
+  ]);
 
   const download = (blob: Blob, extension: string) => {
     const name = `${fileStem(store.scene.title)}.${extension}`;
@@ -385,37 +353,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     (file) => void importMesh(file),
   );
 
-  const commands: LabCommands = {
-    interaction,
-    store,
-    undo() {
-      if (!store.undo()) status.info(t("status.nothingToUndo"));
-    },
-    redo() {
-      if (!store.redo()) status.info(t("status.nothingToRedo"));
-    },
-    save() {
-      saveSceneFile(store.scene, status);
-    },
-    exportSvg() {
-      status.info(t("ffd:lab.exportSvg"));
-    },
-    async exportPng() {
-      const target = view.loaded;
-      if (!target) return;
-      try {
-        download(await target.png(), "png");
-      } catch (error) {
-        status.error(t("ffd:lab.pngFailed", { message: errorMessage(error) }));
-      }
-    },
-    fitView() {
-      view.loaded?.fit();
-    },
-    deleteSelected() {
-      status.info(t("ffd:lab.cannotDelete"), t("ffd:lab.cannotDeleteFix"));
-    },
-  };
+  const commands = new FfdCommands(store, interaction, status, () => view.loaded, download);
 
   const selectionText = (target: FfdView) =>
     selection.length === 0
