@@ -5,6 +5,7 @@ import {
   motionSceneDrawing,
   parseScene,
   SceneValidationError,
+  sampleMotionScene,
 } from "../src/index.js";
 
 // The moving objects of a motion scene (issue 15): the car, an arrow or the user's own outline,
@@ -106,5 +107,19 @@ describe("moving objects", () => {
     const plain = scene({});
     expect(plain.motion.object).toEqual({ model: "car", size: 0 });
     expect(plain.motion.followers).toBeUndefined();
+  });
+
+  it("samples each follower per frame where the first object was offset seconds before", () => {
+    const s = scene({ fps: 4, followers: [{ model: "arrow", size: 0, offset: 1.5 }] });
+    const result = sampleMotionScene(s);
+    expect(result.followers).toHaveLength(1);
+    const [follower] = result.followers!;
+    expect(follower!.offset).toBe(1.5);
+    expect(follower!.frames).toHaveLength(result.frames.length);
+    // Frame 10 is t = 2.5: the follower is where the first object was at t = 1 (frame 4).
+    expect(follower!.frames[10]!.position).toEqual(result.frames[4]!.position);
+    // Before it starts it waits at the start.
+    expect(follower!.frames[2]!.s).toBe(0);
+    expect(sampleMotionScene(scene({})).followers).toBeUndefined();
   });
 });

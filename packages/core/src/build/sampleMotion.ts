@@ -36,6 +36,12 @@ export interface MotionSampleResult {
    * steps of the global curve parameter (segment + u), which are not equal distances.
    */
   uniformParameterPositions: number[][];
+  /**
+   * The scene's followers (motion.followers), when it has some: each one's offset and, per frame
+   * of the motion, where it is: the first object's sample at t − offset (its `time`), held at
+   * the ends.
+   */
+  followers?: { offset: number; frames: MotionFrameSample[] }[];
 }
 
 /** Every frame of a motion scene (what `animlab sample` prints for a motion scene). */
@@ -44,6 +50,12 @@ export function sampleMotionScene(scene: MotionScene): MotionSampleResult {
   const timing = frameTiming({ duration: scene.motion.duration, fps: scene.motion.fps });
   const times = frameTimes(timing);
   const frames = motion.sampleFrames(times).map((sample, frame) => ({ frame, ...sample }));
+  const followers = scene.motion.followers?.map(({ offset }) => ({
+    offset,
+    frames: motion
+      .sampleFrames(Array.from(times, (time) => time - offset))
+      .map((sample, frame) => ({ frame, ...sample })),
+  }));
   return {
     kind: "motion",
     title: scene.title,
@@ -57,6 +69,7 @@ export function sampleMotionScene(scene: MotionScene): MotionSampleResult {
     toLength: motion.toLength,
     frames,
     uniformParameterPositions: uniformParameterPositions(curve, timing.frameCount),
+    ...(followers ? { followers } : {}),
   };
 }
 
