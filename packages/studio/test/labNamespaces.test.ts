@@ -11,7 +11,7 @@ import { existsSync, readdirSync, readFileSync } from "node:fs";
 import { dirname, join, relative, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { describe, expect, it } from "vitest";
-import { EXPORT_DIALOG_NAMESPACES } from "../src/app/labCommands.js";
+import { EXPORT_DIALOG_NAMESPACES } from "../src/app/lazyStudioCommands.js";
 import { START_NAMESPACES } from "../src/i18n/index.js";
 import { LAB_ENTRIES } from "../src/labs/registry.js";
 

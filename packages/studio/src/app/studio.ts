@@ -20,7 +20,7 @@ import { errorMessage, StatusBar } from "../ui/statusBar.js";
 import { StorageWarning } from "../ui/storageWarning.js";
 import { Toolbar } from "../ui/toolbar.js";
 import type { VersionsPanel } from "../ui/versionsPanel.js";
-import { LabCommands } from "./labCommands.js";
+import { LazyStudioCommands } from "./lazyStudioCommands.js";
 import { installUnloadGuard } from "./unloadGuard.js";
 
 const WORKSPACE_ID = "lab-workspace";
@@ -70,7 +70,7 @@ async function openStudio(root: HTMLElement): Promise<void> {
     status.error(t("status.fromError", { from: titleOf(initial), message: errorMessage(error) }));
     return;
   }
-  const commands = new LabCommands(labSet, persistence, initial, status, storage);
+  const commands = new LazyStudioCommands(labSet, persistence, initial, status, storage);
 
   const tabs = LAB_ENTRIES.map(({ kind }) => ({
     kind,

@@ -49,7 +49,7 @@ export type Namespace = keyof EnglishCatalogs;
 /**
  * The namespaces loaded before the studio starts: the shell's (toolbar, status, dialogs) and the
  * stored state's (autosave, versions, storage). The labs' come with each lab
- * (labs/registry.ts), the Export animation dialog's when it opens (app/labCommands.ts).
+ * (labs/registry.ts), the Export animation dialog's when it opens (app/lazyStudioCommands.ts).
  */
 export const START_NAMESPACES = ["shell", "studio"] as const satisfies readonly Namespace[];
 

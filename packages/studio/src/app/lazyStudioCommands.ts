@@ -19,7 +19,7 @@ export const EXPORT_DIALOG_NAMESPACES = ["export"] as const satisfies readonly N
  * Of several switches asked while a lab is being fetched, the last one wins. The Export
  * animation dialog's messages are fetched when it first opens.
  */
-export class LabCommands extends PersistentCommands {
+export class LazyStudioCommands extends PersistentCommands {
   /** The lab a switch was last asked for (a slower fetch of an earlier one must not win). */
   private wanted: LabKind | null = null;
   /** The lab being fetched for a switch or an open (the studio shows it is busy), then null. */
