@@ -38,7 +38,20 @@ function listFiles(dir: string): string[] {
 }
 
 // What issue 6 §1 lists, by file.
-const MORPH_PAIRS = ["rectangles", "car", "pencil", "pencil-flipped", "convex-concave", "arm"];
+const MORPH_PAIRS = [
+  "rectangles",
+  "car",
+  "pencil",
+  "pencil-flipped",
+  "convex-concave",
+  "arm",
+  // The course's input shapes and its hand (issue 15).
+  "apple-jar",
+  "stool",
+  "elephant",
+  "horse",
+  "hand",
+];
 const PROFILES = ["constant", "sine", "sine-cruise", "accelerate-cruise-decelerate", "velocity-curve"];
 const PICTURES = [
   "path/reference",

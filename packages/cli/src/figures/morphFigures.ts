@@ -22,6 +22,12 @@ export const MORPH_PAIRS = [
   { file: "morph-pencil-flipped.json", name: "pencil-flipped", label: "pairPencilFlipped" },
   { file: "morph-convex-concave.json", name: "convex-concave", label: "pairConvexConcave" },
   { file: "morph-arm.json", name: "arm", label: "pairArm" },
+  // The course's input shapes (issue 15) and the hand it suggests.
+  { file: "morph-apple-jar.json", name: "apple-jar", label: "pairAppleJar" },
+  { file: "morph-stool.json", name: "stool", label: "pairStool" },
+  { file: "morph-elephant.json", name: "elephant", label: "pairElephant" },
+  { file: "morph-horse.json", name: "horse", label: "pairHorse" },
+  { file: "morph-hand.json", name: "hand", label: "pairHand" },
 ] as const;
 
 /** The three methods, left to right in every morph figure, with their labels. */
