@@ -69,6 +69,8 @@ test("each lab has its own hint line, and a message is cleared by a switch of la
   const hints: string[] = [];
   for (const lab of ["path", "motion", "morph", "ffd"]) {
     await page.getByTestId(`lab-${lab}`).click();
+    // A lab's first opening fetches and builds it: its hint shows once the studio is in it.
+    await expect(page.locator(".studio")).toHaveAttribute("data-lab", lab);
     hints.push((await hint.textContent()) ?? "");
   }
   expect(new Set(hints).size).toBe(4);
