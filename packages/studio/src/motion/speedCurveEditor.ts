@@ -77,6 +77,8 @@ export class SpeedCurveEditor {
   private readonly keyLayer: SVGGElement;
   private readonly cursor: SVGLineElement;
   private readonly cursorDot: SVGCircleElement;
+  /** "s / D": the profile's share of the stretch travelled; "s / L" for path keys (the whole path). */
+  private readonly distanceAxis: SVGTextElement;
   private state: SpeedCurveState | null = null;
   private drag: Drag | null = null;
   /**
@@ -95,6 +97,13 @@ export class SpeedCurveEditor {
         svgEl("line", { x1: left, x2: right, y1: this.y.map(v), y2: this.y.map(v) }),
       );
     }
+    this.distanceAxis = svgText(t("motion:speed.axisDistance"), {
+      x: 0,
+      y: 0,
+      "text-anchor": "middle",
+      class: "axis-title",
+      transform: `translate(9 ${(top + bottom) / 2}) rotate(-90)`,
+    });
     const labels = svgEl("g", { class: "plot-labels" });
     for (const v of [0, 0.5, 1]) {
       labels.append(
@@ -109,13 +118,7 @@ export class SpeedCurveEditor {
         "text-anchor": "middle",
         class: "axis-title",
       }),
-      svgText(t("motion:speed.axisDistance"), {
-        x: 0,
-        y: 0,
-        "text-anchor": "middle",
-        class: "axis-title",
-        transform: `translate(9 ${(top + bottom) / 2}) rotate(-90)`,
-      }),
+      this.distanceAxis,
     );
     const clipId = `speed-clip-${Math.random().toString(36).slice(2)}`;
     const clip = svgEl("clipPath", { id: clipId }, [
@@ -182,6 +185,8 @@ export class SpeedCurveEditor {
     }
     setSvgAttributes(this.curve, { points: polylinePoints(xs, ys) });
     this.element.dataset.profile = state.profile.type;
+    this.distanceAxis.textContent =
+      state.profile.type === "path-keys" ? t("motionKeys:axisDistance") : t("motion:speed.axisDistance");
 
     const ease = easeTimes(state.profile);
     this.handleLayer.replaceChildren(

@@ -54,6 +54,7 @@ export const motionKeys = {
     "{{count}} timing key: sₖ is the arc length of its control point (core's A) or its distance, eₖ its ease. L = {{L}}, T = {{T}} s.",
   explainProfile_other:
     "{{count}} timing keys: sₖ is the arc length of key k's control point (core's A) or its distance, eₖ its ease; before the first key and after the last the object waits. L = {{L}}, T = {{T}} s.",
+  axisDistance: "s / L  (distance)",
   objects: {
     custom: "Your own (SVG file)…",
     svgInput: "An SVG file whose largest shape is the object (nose to the right)",

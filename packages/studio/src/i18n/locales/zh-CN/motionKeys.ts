@@ -55,6 +55,7 @@ export const motionKeys: Messages<typeof en> = {
     "{{count}} 个时间关键帧：sₖ 是其控制点的弧长（core 的 A）或其距离，eₖ 是其缓动。L = {{L}}，T = {{T}} s。",
   explainProfile_other:
     "{{count}} 个时间关键帧：sₖ 是关键帧 k 的控制点的弧长（core 的 A）或其距离，eₖ 是其缓动；第一个关键帧之前和最后一个之后物体停着。L = {{L}}，T = {{T}} s。",
+  axisDistance: "s / L（距离）",
   objects: {
     custom: "自定义（SVG 文件）…",
     svgInput: "以其中最大图形作为物体的 SVG 文件（车头朝右）",
