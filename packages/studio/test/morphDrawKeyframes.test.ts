@@ -144,6 +144,25 @@ describe("adding, duplicating, deleting, moving keyframes", () => {
     expect(withKeyframeMoved(moved, 1, -1).scene.keyframes).toEqual(base.keyframes);
   });
 
+  it("the pen and brush go with the outline: a duplicate copies them, a move takes them along", () => {
+    const base = scene([0, 1, 3]);
+    const styled: MorphScene = {
+      ...base,
+      keyframes: base.keyframes.map((k, i) =>
+        i === 1 ? { ...k, stroke: "#ff0000", strokeWidth: 6, fill: "#00ff00" } : k,
+      ),
+    };
+    const { scene: added } = withKeyframeDuplicated(styled, 1, 2);
+    expect(added.keyframes[2]).toMatchObject({ time: 2, stroke: "#ff0000", strokeWidth: 6, fill: "#00ff00" });
+    accept(added);
+    const { scene: moved } = withKeyframeMoved(styled, 1, 1);
+    expect(moved.keyframes.map((k) => k.time)).toEqual([0, 1, 3]);
+    expect(moved.keyframes[2]).toMatchObject({ time: 3, stroke: "#ff0000", strokeWidth: 6, fill: "#00ff00" });
+    expect(moved.keyframes[1]!.fill).toBeUndefined();
+    expect(moved.keyframes[1]!.shape).toBe(styled.keyframes[2]!.shape);
+    expect(withKeyframeMoved(moved, 2, -1).scene.keyframes).toEqual(styled.keyframes);
+  });
+
   it("a drawn outline replaces the keyframe's points and drops its feature points and name", () => {
     const base = scene([0, 1]);
     const { scene: drawn, notes } = withKeyShapeDrawn(base, 0, triangle);

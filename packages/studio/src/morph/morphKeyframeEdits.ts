@@ -125,23 +125,31 @@ export function newMorphScene(
  * A point count unlike the others switches index correspondence to "auto"; hints the new
  * outline cannot hold are dropped.
  */
-export function withKeyframeInserted(scene: MorphScene, time: number, shape: Shape): KeyframeEdit {
+export function withKeyframeInserted(
+  scene: MorphScene,
+  time: number,
+  shape: Shape,
+  penAndBrush: Omit<Keyframe, "time" | "shape"> = {},
+): KeyframeEdit {
   const later = scene.keyframes.findIndex((k) => k.time > time);
   const key = later < 0 ? scene.keyframes.length : later;
   const keyframes = [...scene.keyframes];
-  keyframes.splice(key, 0, { time, shape });
+  keyframes.splice(key, 0, { ...penAndBrush, time, shape });
   return settled({ ...scene, keyframes }, key);
 }
 
-/** A copy of keyframe `key`'s outline (its points, feature points and name) as a new keyframe at `time`. */
+/**
+ * A copy of keyframe `key` as a new keyframe at `time`: its outline (points, feature points and
+ * name) and its pen and brush (stroke, strokeWidth, fill).
+ */
 export function withKeyframeDuplicated(scene: MorphScene, key: number, time: number): KeyframeEdit {
-  const { shape } = scene.keyframes[key]!;
+  const { shape, time: _time, ...penAndBrush } = scene.keyframes[key]!;
   const copy: Shape = {
     ...shape,
     points: shape.points.map((p) => [p[0], p[1]]),
     ...(shape.features ? { features: [...shape.features] } : {}),
   };
-  return withKeyframeInserted(scene, time, copy);
+  return withKeyframeInserted(scene, time, copy, penAndBrush);
 }
 
 /** Keyframe `key` removed (the caller keeps at least two); hints that named its points only stay if still valid. */
@@ -157,11 +165,12 @@ export function withKeyframeDeleted(scene: MorphScene, key: number): KeyframeEdi
 export function withKeyframeMoved(scene: MorphScene, key: number, by: -1 | 1): KeyframeEdit {
   const other = key + by;
   if (other < 0 || other >= scene.keyframes.length) return { scene, key, notes: [] };
+  // Everything but the time goes with the outline: its pen and brush too.
   const keyframes = scene.keyframes.map((k, i) =>
     i === key
-      ? { ...k, shape: scene.keyframes[other]!.shape }
+      ? { ...scene.keyframes[other]!, time: k.time }
       : i === other
-        ? { ...k, shape: scene.keyframes[key]!.shape }
+        ? { ...scene.keyframes[key]!, time: k.time }
         : k,
   );
   return settled({ ...scene, keyframes }, other);
