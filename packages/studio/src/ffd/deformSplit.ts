@@ -1,9 +1,11 @@
 /**
  * How the FFD lab splits a large mesh's deformation step between the main thread and a worker
  * (deformPipeline.ts): the vertex ranges, the order of the steps (which results are shown and
- * which are dropped); each range's bounds are core's growBounds. Pure: no DOM, no Worker; unit-tested in
+ * which are dropped); each range's bounds are core's growBounds. No DOM, no Worker; unit-tested in
  * packages/studio/test/ffdDeformSplit.test.ts.
  */
+
+import { t } from "../i18n/index.js";
 
 /** Meshes with more vertices than this split core's evaluation between the main thread and a worker. */
 export const SPLIT_DEFORM_VERTICES = 50_000;
@@ -14,9 +16,8 @@ export const SPLIT_DEFORM_VERTICES = 50_000;
  * once, in order. Part 0 is the main thread's, the others the workers'.
  */
 export function splitRanges(count: number, parts: number): [number, number][] {
-  if (!Number.isInteger(count) || count < 0) throw new RangeError(`count: ${count} is not a vertex count`);
-  if (!Number.isInteger(parts) || parts < 1)
-    throw new RangeError(`parts: ${parts} is not a positive integer`);
+  if (!Number.isInteger(count) || count < 0) throw new RangeError(t("ffd:split.vertexCount", { count }));
+  if (!Number.isInteger(parts) || parts < 1) throw new RangeError(t("ffd:split.parts", { parts }));
   const ranges: [number, number][] = [];
   const size = Math.floor(count / parts);
   const extra = count - size * parts;

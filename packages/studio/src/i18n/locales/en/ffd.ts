@@ -67,6 +67,11 @@ export const ffd = {
     keyExists: "a key is already at t = {{time}} s (animation.keyframes[{{index}}]): move the time first",
     noRoomForCopy: "no room after the key at t = {{time}} s for a copy",
   },
+  /** Arguments the view's split of a large mesh refuses (deformSplit.ts). */
+  split: {
+    vertexCount: "count: {{count}} is not a vertex count",
+    parts: "parts: {{parts}} is not a positive integer",
+  },
   /** Counts, each with its plural. */
   counts: {
     vertices_one: `{{count}} ${vertex.en}`,

@@ -65,6 +65,10 @@ export const ffd: Messages<typeof en> = {
     keyExists: `t = {{time}} 秒处已有${keyframe.zh}（animation.keyframes[{{index}}]）：请先移动时间`,
     noRoomForCopy: `t = {{time}} 秒处的${keyframe.zh}之后没有放副本的位置`,
   },
+  split: {
+    vertexCount: "count：{{count}} 不是顶点数",
+    parts: "parts：{{parts}} 不是正整数",
+  },
   counts: {
     vertices_one: `{{count}} 个${vertex.zh}`,
     vertices_other: `{{count}} 个${vertex.zh}`,
