@@ -2,7 +2,6 @@ import { type Drawing, drawingToSvg, type Scene } from "@animlab/core";
 import { t } from "../i18n/index.js";
 import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
-import { svgToPng } from "../io/rasterize.js";
 import type { LabCommands } from "../labs/lab.js";
 import { translatedDrawing } from "../render/coreTexts.js";
 import type { InteractionState } from "../state/interaction.js";
@@ -147,6 +146,8 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
     const drawing = translatedDrawing(this.exportDrawing());
     const name = `${fileStem(scene.title)}.png`;
     try {
+      // The rasterizer is fetched on the first Export PNG, not with the lab (the 150 kB budget).
+      const { svgToPng } = await import("../io/rasterize.js");
       const png = await svgToPng(drawingToSvg(drawing, scene.title), drawing.width, drawing.height);
       downloadBlob(png, name);
       this.status.info(t("status.exportedPng", { name, width: drawing.width, height: drawing.height }));

@@ -1,7 +1,6 @@
 import type { MotionScene, MotionSpec } from "@animlab/core";
 import type { StudioActions } from "../app/actions.js";
 import { t } from "../i18n/index.js";
-import { svgShapeFromFile } from "../morph/svgShapeImport.js";
 import { el } from "../ui/dom.js";
 import { NumberField, SelectField } from "../ui/fields.js";
 import { hiddenFileInput } from "../ui/fileInput.js";
@@ -124,6 +123,9 @@ export class ObjectsPanel {
   /** Reads an SVG file's largest shape (the Morph lab's import) as the object's outline. */
   private async importSvg(file: File): Promise<void> {
     try {
+      // The SVG reader (the Morph lab's) is fetched when a file is chosen: it is not part of
+      // the Motion lab's first load (e2e/load-budget.spec.ts, 150 kB).
+      const { svgShapeFromFile } = await import("../morph/svgShapeImport.js");
       const chosen = await svgShapeFromFile(file);
       const outline = objectOutlineFromSvgPoints(chosen.outline.points);
       this.actions.edit(t("motionKeys:objects.svgEdit", { name: file.name }), (scene) =>

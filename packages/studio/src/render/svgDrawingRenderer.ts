@@ -8,8 +8,28 @@ import {
   svgNumber,
 } from "@animlab/core";
 import { coreText } from "./coreTexts.js";
-import { DenseCanvasLayer, type DenseShape } from "./denseCanvasLayer.js";
-import { ScreenColours } from "./screenColours.js";
+import type { DenseCanvasLayer, DenseShape } from "./denseCanvasLayer.js";
+import type { ScreenColours } from "./screenColours.js";
+
+/**
+ * The dense canvas layer's code, fetched with the first drawing that needs it (more than
+ * DENSE_SHAPE_COUNT shapes): most scenes never do, so it is not part of a lab's first load
+ * (e2e/load-budget.spec.ts). Until it is here, such a drawing is drawn as SVG only.
+ */
+let denseCode: { DenseCanvasLayer: typeof DenseCanvasLayer; ScreenColours: typeof ScreenColours } | null =
+  null;
+let denseCodeLoading: Promise<void> | null = null;
+function loadDenseCode(): Promise<void> {
+  denseCodeLoading ??= Promise.all([import("./denseCanvasLayer.js"), import("./screenColours.js")]).then(
+    ([layer, colours]) => {
+      denseCode = { DenseCanvasLayer: layer.DenseCanvasLayer, ScreenColours: colours.ScreenColours };
+    },
+    () => {
+      denseCodeLoading = null; // offline before the chunk was cached: try again with the next drawing
+    },
+  );
+  return denseCodeLoading;
+}
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 
@@ -71,6 +91,8 @@ export class SvgDrawingRenderer {
   private dense: DenseCanvasLayer | null = null;
   /** The on-screen colours of core's palette, for the dense canvas (made with the first one). */
   private colours: ScreenColours | null = null;
+  /** The drawing shown last (a drawing waiting for the dense layer's code is redrawn if still shown). */
+  private lastDrawing: Drawing | null = null;
   /**
    * The last drawing's SVG shapes (its shapes from `from` on) and their entries in drawing
    * order, for the in-place update (updateInPlace).
@@ -115,9 +137,18 @@ export class SvgDrawingRenderer {
     let denseCount = 0;
     if (this.options.denseLayer && shapes.length > DENSE_SHAPE_COUNT)
       while (denseCount < shapes.length && isDense(shapes[denseCount]!)) denseCount++;
-    if (denseCount > 0) {
-      this.colours ??= new ScreenColours(svg);
-      this.dense ??= new DenseCanvasLayer(this.colours);
+    if (denseCount > 0 && !denseCode) {
+      // Drawn as SVG this once; redrawn with the canvas when its code has come (if still shown).
+      this.lastDrawing = drawing;
+      void loadDenseCode().then(() => {
+        if (denseCode && this.lastDrawing === drawing) this.render(drawing);
+      });
+      denseCount = 0;
+    }
+    this.lastDrawing = drawing;
+    if (denseCount > 0 && denseCode) {
+      this.colours ??= new denseCode.ScreenColours(svg);
+      this.dense ??= new denseCode.DenseCanvasLayer(this.colours);
       const { canvas } = this.dense;
       if (svg.previousSibling !== canvas) svg.before(canvas);
       svg.classList.add("dense");
