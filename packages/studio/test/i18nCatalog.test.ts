@@ -102,10 +102,6 @@ const SRC = fileURLToPath(new URL("../src/", import.meta.url));
  * else under src/ outside i18n/ is checked.
  */
 const NOT_YET_CONVERTED = [
-  "ffd/", // the FFD lab's panels (being rebuilt)
-  "labs/ffdLab.ts",
-  "morph/morphView.ts",
-  "morph/morphEdits.ts",
   "morph/svgShape.ts", // the SVG import's error details
   "morph/svgShapeImport.ts",
 ] as const;
@@ -113,6 +109,9 @@ const NOT_YET_CONVERTED = [
 /** Literals that reach the page but are not language (or are programmer errors, not user text). */
 const ALLOWED = new Set([
   "animlab studio: #app element missing from index.html",
+  // Test ids of the FFD tooltip's parts, passed as Tooltip's { title, note } (not text).
+  "ffd-tooltip-title",
+  "ffd-tooltip-body",
   "animlab studio: no labs",
   'animlab studio: no lab opens "" scenes',
   "animlab studio: a lab was built before the studio started",

@@ -12,18 +12,10 @@ import { type Finding, hardcodedTexts } from "./i18nHardcodedScan.js";
 const SRC = fileURLToPath(new URL("../src/", import.meta.url));
 
 /**
- * Converted by other helpers this session (issue 13 §1, in progress at the same time): the lead
- * removes an entry once its conversion has landed, and the check then covers it too. This list
- * may only shrink.
+ * Not yet converted: the SVG import's error details (issue 13 §1). The lead removes an entry
+ * once its conversion has landed, and the check then covers it too. This list may only shrink.
  */
-const CONVERTED_BY_OTHER_HELPERS_THIS_SESSION = [
-  "ffd/", // helper "ffdlab"
-  "labs/ffdLab.ts", // helper "ffdlab"
-  "morph/", // helpers "morphdraw" and "morphstyle"
-  "labs/morphLab.ts", // helpers "morphdraw" and "morphstyle"
-  "motion/", // helper "motionkeys"
-  "labs/motionLab.ts", // helper "motionkeys"
-] as const;
+const CONVERTED_BY_OTHER_HELPERS_THIS_SESSION = ["morph/svgShape.ts", "morph/svgShapeImport.ts"] as const;
 
 /**
  * Texts that reach the page but are not for the user: a broken invariant of the studio's own
