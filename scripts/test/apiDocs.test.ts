@@ -136,9 +136,10 @@ describe("API documentation", () => {
     // configuration (typedoc.json) turns warnings into errors; --emit none writes no files.
     const typedoc = join(root, "node_modules/typedoc/bin/typedoc");
     const run = spawnSync(process.execPath, [typedoc, "--emit", "none"], { cwd: root, encoding: "utf8" });
-    const output = `${run.stdout}${run.stderr}`.replace(/\x1b\[[0-9;]*m/g, "");
-    // TypeDoc prints a "[warning]"/"[error]" line per finding (and a count only when there are some).
-    expect(output.split("\n").filter((line) => /^\[(warning|error)\]/.test(line))).toEqual([]);
+    const output = `${run.stdout}${run.stderr}`;
+    // TypeDoc prints a "[warning]"/"[error]" line per finding, in colour on a terminal (and a
+    // count only when there are some).
+    expect(output.split("\n").filter((line) => /\[(warning|error)\]/.test(line))).toEqual([]);
     expect(output).toContain("Merging converted projects");
     expect(run.status, output).toBe(0);
   }, 300_000);

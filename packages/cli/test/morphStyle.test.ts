@@ -99,12 +99,12 @@ describe("animlab render of a styled morph", () => {
     // Frame 2 of 5 is t = 0.5: one square at x = 150 … 250 (its centre x = 200).
     const [r, g, b] = pixel(gif.frames[2]!, gif.width, 40 + 1.05 * 200, 100);
     const expected = rgbOf(blend);
-    for (const [got, want] of [
+    const pairs: [number, number][] = [
       [r!, expected[0]!],
       [g!, expected[1]!],
       [b!, expected[2]!],
-    ])
-      expect(Math.abs(got - want)).toBeLessThanOrEqual(8);
+    ];
+    for (const [got, want] of pairs) expect(Math.abs(got - want)).toBeLessThanOrEqual(8);
     expect(pixel(gif.frames[0]!, gif.width, 40 + 1.05 * 50, 100).slice(0, 3)).toEqual([255, 0, 0]);
   });
 

@@ -75,7 +75,7 @@ describe("animatedSceneSvg: a self-contained SMIL animation", () => {
     expect([stroke[0], stroke[10], fill[0], fill[10]]).toEqual(["#ff0000", "#0000ff", "#ff0000", "#0000ff"]);
     // The OKLab midpoint of red and blue (computed independently: #8c53a2), not sRGB's #800080.
     expect([stroke[5], fill[5]]).toEqual(["#8c53a2", "#8c53a2"]);
-    width.forEach((w, i) => expect(w).toBeCloseTo(2 + 0.4 * i, 12));
+    for (const [i, w] of width.entries()) expect(w).toBeCloseTo(2 + 0.4 * i, 12);
     // A scene without pens and brushes animates the outline only, as before.
     expect(animatedSceneSvg(plain, { ...animatedSvgSettings(plain), fps: 10 }).svg).not.toContain(
       'attributeName="fill"',
