@@ -33,6 +33,8 @@ const run = (command: string, args: string[], cwd: string) =>
   execFileSync(command, args, { cwd, encoding: "utf8", stdio: ["ignore", "pipe", "pipe"] });
 
 let tarballs: string[] = [];
+/** What npm printed installing the tarballs (its warnings). */
+let installOutput = "";
 
 beforeAll(() => {
   for (const pkg of ["core", "three", "cli"]) {
@@ -61,7 +63,7 @@ beforeAll(() => {
     join(project, "package.json"),
     JSON.stringify({ name: "consumer", private: true, type: "module" }),
   );
-  run(
+  const install = spawnSync(
     "npm",
     [
       "install",
@@ -72,8 +74,10 @@ beforeAll(() => {
       "three@0.187.0",
       "@types/three@0.187.0",
     ],
-    project,
+    { cwd: project, encoding: "utf8" },
   );
+  if (install.status !== 0) throw new Error(`npm install failed:\n${install.stderr}`);
+  installOutput = `${install.stdout}${install.stderr}`;
 }, 300_000);
 
 afterAll(() => rmSync(work, { recursive: true, force: true }));
@@ -151,6 +155,9 @@ describe("the packed packages in a blank project", () => {
     expect(three.exports["."].types).toBe("./dist/index.d.ts");
     expect(existsSync(join(project, "node_modules/@animlab/three/dist/index.d.ts"))).toBe(true);
     // The cli is a command, not a library: its package exports only its manifest and the bin.
+    // Every dependency runs on the engines the packages declare (node >= 20.19): npm warns
+    // EBADENGINE otherwise (i18next 27 wants node 22, so the cli uses 26).
+    expect(installOutput).not.toContain("EBADENGINE");
     const cli = JSON.parse(readFileSync(join(project, "node_modules/@animlab/cli/package.json"), "utf8"));
     expect(Object.keys(cli.bin)).toEqual(["animlab"]);
   });
