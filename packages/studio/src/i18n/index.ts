@@ -31,6 +31,7 @@
  * catalogs, for tests and tools: i18n/catalogs.ts.
  */
 import i18next from "i18next";
+import { setNumberLanguage } from "../ui/format.js";
 import type { EnglishCatalogs } from "./catalogs.js";
 import { initialLanguage, rememberLanguage, type StudioLanguage } from "./language.js";
 
@@ -54,6 +55,7 @@ export type Namespace = keyof EnglishCatalogs;
 export const START_NAMESPACES = ["shell", "studio"] as const satisfies readonly Namespace[];
 
 const language: StudioLanguage = initialLanguage();
+setNumberLanguage(language);
 
 // One chunk per language and namespace: only the shown language's are fetched, each when needed.
 const catalogFiles = import.meta.glob<Record<string, unknown>>(["./locales/*/*.ts", "!./locales/*/index.ts"]);

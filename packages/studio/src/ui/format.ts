@@ -4,9 +4,21 @@
  * trailing zeros trimmed. Measured values have no digit grouping: they are the numbers a
  * student compares with (or copies into) their own program's output.
  */
-import { currentLanguage } from "../i18n/index.js";
-
 const MINUS = "\u2212";
+
+/**
+ * The language numbers are formatted in: set once at start by i18n/index.ts (English until
+ * then). Kept here rather than read from i18n, so that this module has no dependency on the
+ * studio's start-up (the e2e specs format their expected numbers with it, in Node).
+ */
+let numberLanguage = "en";
+
+/** Formats numbers in `language` from now on (i18n/index.ts calls it with the studio's language). */
+export function setNumberLanguage(language: string): void {
+  numberLanguage = language;
+  decimalSeparator = undefined;
+  countFormat = undefined;
+}
 
 /**
  * The language's decimal separator, from its Intl.NumberFormat ("." in both en and zh-CN). The
@@ -16,8 +28,8 @@ const MINUS = "\u2212";
 let decimalSeparator: string | undefined;
 function localized(text: string): string {
   decimalSeparator ??=
-    new Intl.NumberFormat(currentLanguage()).formatToParts(1.5).find((part) => part.type === "decimal")
-      ?.value ?? ".";
+    new Intl.NumberFormat(numberLanguage).formatToParts(1.5).find((part) => part.type === "decimal")?.value ??
+    ".";
   const signed = text.startsWith("-") ? MINUS + text.slice(1) : text;
   return decimalSeparator === "." ? signed : signed.replace(".", decimalSeparator);
 }
@@ -41,7 +53,7 @@ export function formatFixed(value: number, decimals: number): string {
 let countFormat: Intl.NumberFormat | undefined;
 /** An integer count in the language's format (with its digit grouping: 12,345). */
 export function formatCount(value: number): string {
-  countFormat ??= new Intl.NumberFormat(currentLanguage(), { maximumFractionDigits: 0 });
+  countFormat ??= new Intl.NumberFormat(numberLanguage, { maximumFractionDigits: 0 });
   return countFormat.format(value).replace("-", MINUS);
 }
 
