@@ -24,6 +24,17 @@ describe("animlab sample at chosen t and s", () => {
     expect(printed.segmentLengths).toHaveLength(7);
   });
 
+  it("a plain sample of a path lists every segment's arc length and L, bit for bit core's", () => {
+    const run = animlab(["sample", referenceFile]);
+    expect(run.code).toBe(0);
+    const printed = JSON.parse(run.stdout);
+    const exact = samplePathQueries(reference.path);
+    expect(printed.segmentLengths).toEqual(exact.segmentLengths);
+    expect(printed.totalLength).toBe(exact.totalLength);
+    expect(printed.lengthError).toBe(exact.lengthError);
+    expect(printed.segmentLengths).toHaveLength(printed.segments.length);
+  });
+
   it("samples a motion scene's path too", () => {
     const run = animlab(["sample", "examples/motion-car-road.json", "--at-s", "10"]);
     expect(run.code).toBe(0);

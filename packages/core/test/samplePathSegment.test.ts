@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { parseSceneOfKind, samplePathScene, samplePathSegment } from "../src/index.js";
+import { parseSceneOfKind, samplePathQueries, samplePathScene, samplePathSegment } from "../src/index.js";
 
 const points = [
   [0, 0],
@@ -50,5 +50,31 @@ describe("samplePathSegment", () => {
       [2, 1],
       [4, 2],
     ]);
+  });
+});
+
+describe("samplePathScene's lengths", () => {
+  it("each segment's arc length, adding up to L; straight segments (τ = 0) are their chords", () => {
+    // Cardinal τ = 0: every tangent is zero, so each segment is the straight chord P(i) P(i+1)
+    // (traversed with a varying speed): its length is |P(i+1) − P(i)| exactly.
+    const straight = parseSceneOfKind(
+      { version: 2, kind: "path", path: { points, curve: { type: "cardinal", tension: 0 } } },
+      "path",
+    );
+    const sample = samplePathScene(straight);
+    expect(sample.segmentLengths).toHaveLength(points.length - 1);
+    for (const [i, length] of sample.segmentLengths.entries()) {
+      const [x0, y0] = points[i]!;
+      const [x1, y1] = points[i + 1]!;
+      expect(Math.abs(length - Math.hypot(x1! - x0!, y1! - y0!))).toBeLessThan(1e-12);
+    }
+    const sum = sample.segmentLengths.reduce((a, b) => a + b, 0);
+    expect(Math.abs(sum - sample.totalLength)).toBeLessThan(1e-12 * sample.totalLength);
+    expect(sample.lengthError).toBeLessThan(1e-9 * sample.totalLength);
+    // A curved path: the same lengths as the arc-length queries report.
+    const curvedScene = parseSceneOfKind({ version: 2, kind: "path", path: { points } }, "path");
+    expect(samplePathScene(curvedScene).segmentLengths).toEqual(
+      samplePathQueries(curvedScene.path).segmentLengths,
+    );
   });
 });

@@ -1,3 +1,4 @@
+import { ArcLengthParameterization } from "../arclength/arcLengthParameterization.js";
 import { segmentControlPoints } from "../curves/endpoints.js";
 import type { PiecewiseCubic } from "../curves/piecewiseCubic.js";
 import { sampleCurve } from "../curves/sampling.js";
@@ -27,7 +28,7 @@ export interface PathSegmentSample {
 
 /**
  * What `animlab sample` reports for a path scene (samplePathScene): the curve's settings, the
- * sampled points and every segment.
+ * sampled points, every segment, and the arc length of each segment and of the whole path.
  */
 export interface PathSample {
   kind: "path";
@@ -42,6 +43,12 @@ export interface PathSample {
   /** The emitted points in order: grain per segment, then the last control point if open. */
   points: number[][];
   segments: PathSegmentSample[];
+  /** L, the curve's arc length (adaptive Gauss–Legendre, as `sample --at-t` reports it). */
+  totalLength: number;
+  /** The estimated absolute error of L. */
+  lengthError: number;
+  /** The arc length of each segment, in segment order (they add up to L). */
+  segmentLengths: number[];
 }
 
 /**
@@ -106,6 +113,7 @@ export function samplePathScene(scene: PathScene): PathSample {
   for (let segment = 0; segment < curve.segmentCount; segment++) {
     segments.push(segmentSample(scene, curve, points, segment));
   }
+  const arc = new ArcLengthParameterization(curve);
   return {
     kind: "path",
     title: scene.title,
@@ -118,5 +126,8 @@ export function samplePathScene(scene: PathScene): PathSample {
     sampleCount: samples.count,
     points: toNestedArrays(samples),
     segments,
+    totalLength: arc.totalLength,
+    lengthError: arc.lengthError,
+    segmentLengths: Array.from(arc.segmentLengths),
   };
 }

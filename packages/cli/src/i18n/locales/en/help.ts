@@ -64,7 +64,7 @@ export const help = {
   },
   sample: {
     description:
-      "Print the evaluated geometry of a scene as JSON: a path's emitted points and segments, a motion's frames (t, u, s, position, tangent or frame), a morph's in-betweens with quality figures, an FFD's lattice and deformed vertices per frame.",
+      "Print the evaluated geometry of a scene as JSON: a path's emitted points, segments and their arc lengths, a motion's frames (t, u, s, position, tangent or frame), a morph's in-betweens with quality figures, an FFD's lattice and deformed vertices per frame.",
     scene: "scene file (.json)",
     pretty: "indent the JSON",
     summary: "FFD: per frame only the bounds and fold-over count, not every vertex",

@@ -61,7 +61,7 @@ export const help: Messages<typeof en.help> = {
   },
   sample: {
     description:
-      "以 JSON 输出场景求值后的几何数据：路径输出的点和各段数据，运动的每一帧（t、u、s、位置、切向或标架），变形的每个$t(terms:inbetween)及其质量指标，FFD 每一帧的$t(terms:lattice)和变形后的$t(terms:vertex)。",
+      "以 JSON 输出场景求值后的几何数据：路径输出的点、各段数据及其弧长，运动的每一帧（t、u、s、位置、切向或标架），变形的每个$t(terms:inbetween)及其质量指标，FFD 每一帧的$t(terms:lattice)和变形后的$t(terms:vertex)。",
     scene: "场景文件（.json）",
     pretty: "缩进 JSON",
     summary: "FFD：每帧只给出包围盒和翻折数，不列出每个$t(terms:vertex)",
