@@ -1,5 +1,6 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
+import { validateBytes } from "gltf-validator";
 import { countPixels, readCanvas } from "./canvasPixels.js";
 import { controlPoint, controlPoints, meshBlue, openFfdExample, openPerformance } from "./ffdHelpers.js";
 import { expect, test } from "./fixtures.js";
@@ -96,6 +97,12 @@ test("Export OBJ has one v line per vertex; Export GLB is binary glTF", async ({
   expect(glb.suggestedFilename()).toMatch(/\.glb$/);
   const bytes = readFileSync((await glb.path())!);
   expect(bytes.subarray(0, 4).toString("latin1")).toBe("glTF");
+  // The Khronos validator, as the CLI's exports are checked (cli/test/animated-export.test.ts).
+  const report = await validateBytes(new Uint8Array(bytes));
+  const errors = report.issues.messages.filter((m) => m.severity === 0);
+  expect(errors.map((m) => `${m.code} at ${m.pointer}: ${m.message}`)).toEqual([]);
+  expect(report.issues.numErrors).toBe(0);
+  expect(report.issues.numWarnings).toBe(0);
 });
 
 test("the deform step is measured in the browser (teapot, bunny, 200k-vertex plane)", async ({
