@@ -1,4 +1,7 @@
-import { readFileSync } from "node:fs";
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, readFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
 import type { Browser, Page } from "@playwright/test";
 import { expect, exportAnimation, openAnimationDialog, setAnimationSettings, test } from "./fixtures.js";
 import { openMotionLab } from "./motionHelpers.js";
@@ -125,5 +128,42 @@ test("Motion lab: the animated SVG moves and turns the car along the file's arc-
     seen.push([m[2]!, m[3]!]);
   }
   expect(Math.hypot(seen[1]![0]! - seen[0]![0]!, seen[1]![1]! - seen[0]![1]!)).toBeGreaterThan(20);
+  await alone.close();
+});
+
+test("the CLI's animated SVG (animlab export morph.json -o x.svg) plays on its own too: the outline at 0 s and 0.5 s", async ({
+  browser,
+}) => {
+  const root = join(import.meta.dirname, "../../..");
+  const path = join(mkdtempSync(join(tmpdir(), "animlab-cli-svg-")), "house-star.svg");
+  execFileSync(process.execPath, [
+    join(root, "packages/cli/dist/bin.js"),
+    "export",
+    join(root, "examples/morph-house-star.json"),
+    "-o",
+    path,
+    "--fps",
+    "10",
+  ]);
+  const svg = readFileSync(path, "utf8");
+  expect(svg).not.toMatch(/<script|\son[a-z]+=/i);
+  const frames = values(svg, "animate");
+  // The example's 1 s at 10 frames per second: frames at 0, 0.1, …, 1 s.
+  expect(frames).toHaveLength(11);
+  expect(boxOf(frames[0]!)).not.toEqual(boxOf(frames[5]!));
+  const alone = await openAlone(browser, path);
+  for (const [seconds, frame] of [
+    [0, 0],
+    [0.5, 5],
+  ] as const) {
+    await seek(alone, seconds);
+    const box = await alone.evaluate(() => {
+      const b = (document.querySelector("path.morph-shape") as SVGPathElement).getBBox();
+      return { x: b.x, y: b.y, width: b.width, height: b.height };
+    });
+    const expected = boxOf(frames[frame]!);
+    for (const key of ["x", "y", "width", "height"] as const)
+      expect(Math.abs(box[key] - expected[key])).toBeLessThan(0.01);
+  }
   await alone.close();
 });
