@@ -33,6 +33,7 @@ const FOREIGN: Readonly<Record<string, string>> = {
   getPointAt: "three.js Curve API",
   getTangent: "three.js Curve API",
   getPoints: "three.js Curve API",
+  codeSplitting: "a rolldown output option (packages/studio/vite.config.ts)",
 };
 
 const docs = tracked.filter(
