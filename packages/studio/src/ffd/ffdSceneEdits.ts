@@ -19,6 +19,39 @@ export function withDivisions(scene: FfdScene, divisions: [number, number, numbe
   };
 }
 
+/**
+ * The lattice presets of the Lattice section (issue 15): the course's example, a lattice of
+ * (l + 1)(m + 1)(n + 1) = 2 × 3 × 4 control points (l = 1, m = 2, n = 3), and the cubes of
+ * 2³ … 5³ control points. Divisions l, m, n per preset.
+ */
+export const LATTICE_PRESETS = {
+  course: [1, 2, 3],
+  cube2: [1, 1, 1],
+  cube3: [2, 2, 2],
+  cube4: [3, 3, 3],
+  cube5: [4, 4, 4],
+} as const satisfies Record<string, readonly [number, number, number]>;
+
+/** A preset's name. */
+export type LatticePreset = keyof typeof LATTICE_PRESETS;
+
+/** The preset whose divisions the scene's lattice has, or null. */
+export function latticePresetOf(scene: FfdScene): LatticePreset | null {
+  const [l, m, n] = scene.lattice.divisions;
+  for (const [name, divisions] of Object.entries(LATTICE_PRESETS))
+    if (divisions[0] === l && divisions[1] === m && divisions[2] === n) return name as LatticePreset;
+  return null;
+}
+
+/**
+ * Fit to the mesh: the lattice becomes the mesh's axis-aligned box grown by the fit's margin
+ * (0.05 of each side unless the scene says otherwise), an explicit frame X0, S, T, U dropped.
+ */
+export function withLatticeFitted(scene: FfdScene): FfdScene {
+  const { frame: _frame, ...lattice } = scene.lattice;
+  return { ...scene, lattice: { ...lattice, fit: lattice.fit ?? { margin: 0.05 } } };
+}
+
 /** Reset lattice: no keyframes and no deformers (the rest lattice). */
 export function withLatticeReset(scene: FfdScene): FfdScene {
   return { ...scene, animation: { ...scene.animation, keyframes: [], deformers: [] } };

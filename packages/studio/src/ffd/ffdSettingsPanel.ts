@@ -6,6 +6,7 @@ import { formatFixed } from "../ui/format.js";
 import { panelSection } from "../ui/panelSection.js";
 import { controlPointCount, triangleCount, vertexCount } from "./ffdCounts.js";
 import { FfdPerformanceSection } from "./ffdPerformanceSection.js";
+import { LATTICE_PRESETS, type LatticePreset, latticePresetOf } from "./ffdSceneEdits.js";
 import type { DeformStats } from "./ffdViewTypes.js";
 import { MESH_FILE_ACCEPT } from "./meshFileNames.js";
 
@@ -17,6 +18,10 @@ export interface FfdPanelActions {
    */
   setDivision(axis: 0 | 1 | 2, value: number): boolean;
   endDivision(): void;
+  /** A lattice preset: its divisions l, m, n in one undo step. */
+  setPreset(preset: LatticePreset): void;
+  /** Fit the lattice to the mesh (its box plus the margin; an explicit frame is dropped). */
+  fitLattice(): void;
   setLattice(field: "basis" | "outside", value: string): void;
   setMesh(name: string): void;
   /** Open mesh…: an OBJ, STL, PLY, glTF or GLB file as the lab's mesh. */
@@ -53,6 +58,7 @@ function button(testId: string, text: string, onClick: () => void): HTMLButtonEl
 export class FfdSettingsPanel {
   readonly element: HTMLElement;
   private readonly divisions: NumberField[];
+  private readonly preset: SelectField<LatticePreset | "">;
   private readonly basis: SelectField<Basis>;
   private readonly outside: SelectField<Outside>;
   private readonly mesh: SelectField<BuiltinMesh>;
@@ -85,6 +91,20 @@ export class FfdSettingsPanel {
       field.input.max = "6";
       field.input.title = t("ffd:settings.divisionTitle", { axis: "STU"[axis] });
     }
+    this.preset = new SelectField<LatticePreset | "">({
+      testId: "ffd-preset",
+      label: t("ffd:settings.preset"),
+      options: [
+        { value: "", label: t("ffd:settings.presets.none") },
+        ...(Object.keys(LATTICE_PRESETS) as LatticePreset[]).map((value) => ({
+          value,
+          label: t(`ffd:settings.presets.${value}`),
+        })),
+      ],
+      onChange: (v) => {
+        if (v) actions.setPreset(v);
+      },
+    });
     this.basis = new SelectField<Basis>({
       testId: "ffd-basis",
       label: t("ffd:settings.basis"),
@@ -153,9 +173,13 @@ export class FfdSettingsPanel {
           this.divisions.map((field) => field.element),
         ),
         this.summary,
+        this.preset.element,
         this.basis.element,
         this.outside.element,
-        button("ffd-reset", t("ffd:settings.reset"), () => actions.resetLattice()),
+        el("div", { className: "button-row" }, [
+          button("ffd-fit", t("ffd:settings.fit"), () => actions.fitLattice()),
+          button("ffd-reset", t("ffd:settings.reset"), () => actions.resetLattice()),
+        ]),
       ]),
       ...animate,
       panelSection({ id: "ffd.drag", title: t("ffd:settings.sections.drag") }, [
@@ -201,6 +225,7 @@ export class FfdSettingsPanel {
     this.dragMode.setValue(directMode ? "mesh" : "points");
     const { lattice, mesh, display } = scene;
     for (const [axis, field] of this.divisions.entries()) field.setValue(lattice.divisions[axis]!);
+    this.preset.setValue(latticePresetOf(scene) ?? "");
     this.basis.setValue(lattice.basis);
     this.outside.setValue(lattice.outside);
     this.fileOption.hidden = mesh.type !== "file";

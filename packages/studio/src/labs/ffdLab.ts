@@ -8,7 +8,13 @@ import { FfdCommands } from "../ffd/ffdCommands.js";
 import { triangleCount, vertexCount } from "../ffd/ffdCounts.js";
 import "../ffd/ffd.css";
 import { FfdExplainPanel } from "../ffd/ffdExplainPanel.js";
-import { withDivisions, withLatticeReset, withMeshFile } from "../ffd/ffdSceneEdits.js";
+import {
+  LATTICE_PRESETS,
+  withDivisions,
+  withLatticeFitted,
+  withLatticeReset,
+  withMeshFile,
+} from "../ffd/ffdSceneEdits.js";
 import { FFD_SCENE_MODEL } from "../ffd/ffdSceneModel.js";
 import { type FfdPanelActions, FfdSettingsPanel } from "../ffd/ffdSettingsPanel.js";
 import { FfdTimeline } from "../ffd/ffdTimeline.js";
@@ -242,6 +248,16 @@ export function createFfdLab(context: LabContext): LabStartup {
     },
     endDivision() {
       store.closeGroup();
+    },
+    setPreset(preset) {
+      const divisions = [...LATTICE_PRESETS[preset]] as [number, number, number];
+      const ok = edit(t("ffd:edits.preset", { preset: t(`ffd:settings.presets.${preset}`) }), (scene) =>
+        withDivisions(scene, divisions),
+      );
+      if (ok) setSelection([]);
+    },
+    fitLattice() {
+      if (edit(t("ffd:edits.fit"), withLatticeFitted)) refit = true;
     },
     setLattice(field, value) {
       edit(t(field === "basis" ? "ffd:edits.basis" : "ffd:edits.outside"), (scene) => ({
