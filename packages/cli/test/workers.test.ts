@@ -75,14 +75,14 @@ describe("animlab render a.json b.json … -o dir/ on worker threads", () => {
 });
 
 describe("animlab figures on worker threads", () => {
-  it("--workers 2 writes the same 49 files, byte for byte, as --workers 1", () => {
+  it("--workers 2 writes the same 64 files, byte for byte, as --workers 1", () => {
     const dir = scratch("figures-workers");
     for (const workers of ["1", "2"]) {
       const run = animlab(["figures", "-o", join(dir, workers), "--workers", workers, "-q"]);
       expect(run.code, run.stderr).toBe(0);
     }
     const files = filesUnder(join(dir, "1"));
-    expect(files.length).toBe(49);
+    expect(files.length).toBe(64);
     expect(filesUnder(join(dir, "2"))).toEqual(files);
     for (const name of files)
       expect(readFileSync(join(dir, "2", name)).equals(readFileSync(join(dir, "1", name))), name).toBe(true);
