@@ -29,7 +29,13 @@ export class LabSwitcher {
           {
             className: "lab-tab",
             testId: `lab-${lab.kind}`,
-            attrs: { type: "button", role: "tab", title: summary, "aria-controls": panelId },
+            attrs: {
+              type: "button",
+              role: "tab",
+              title: summary,
+              "aria-controls": panelId,
+              "data-kind": lab.kind,
+            },
           },
           [name, el("span", { className: "lab-tab-suffix", text: t("labs.suffix") })],
         );

@@ -30,7 +30,7 @@ export const shell: Messages<typeof en> = {
     ffd: {
       name: "FFD",
       title: "FFD 实验",
-      summary: `${courseTerms.freeFormDeformation.zh}：${courseTerms.lattice.zh}中的网格模型，可动画`,
+      summary: `${courseTerms.freeFormDeformation.zh}：${courseTerms.lattice.zh}中的模型，可动画`,
     },
   },
   toolbar: {
@@ -85,7 +85,7 @@ export const shell: Messages<typeof en> = {
     path: `从这里开始：拖动一个红色${controlPoint.zh}，看 Cardinal 曲线跟着变，再试试左边的 τ。`,
     motion: "从这里开始：按“播放”（或空格键）：小车匀速前进；再在下面换一种速度曲线。",
     morph: "从这里开始：拖动图形下方的时间滑块查看中间帧；再比较线性插值与矢量线性插值。",
-    ffd: `从这里开始：点击一个红色${controlPoint.zh}，拖动它的箭头使网格弯曲；“播放”显示动画。`,
+    ffd: `从这里开始：点击一个红色${controlPoint.zh}，拖动它的箭头使模型弯曲；“播放”显示动画。`,
     dismissLabel: "关闭此提示",
     dismiss: "关闭",
   },
