@@ -23,7 +23,18 @@ function ownsKey(target: EventTarget | null): boolean {
 }
 
 /** The shortcuts, as the `?` sheet lists them. */
-const SHORTCUT_IDS = ["space", "arrows", "homeEnd", "delete", "undo", "redo", "escape", "help"] as const;
+const SHORTCUT_IDS = [
+  "space",
+  "arrows",
+  "homeEnd",
+  "delete",
+  "undo",
+  "redo",
+  "escape",
+  "penClose",
+  "penBack",
+  "help",
+] as const;
 
 export const SHORTCUTS: readonly { keys: string; what: string }[] = SHORTCUT_IDS.map((id) => ({
   keys: t(`shortcuts.keys.${id}`),

@@ -100,6 +100,8 @@ export const shell = {
       undo: "Ctrl+Z",
       redo: "Ctrl+Shift+Z or Ctrl+Y",
       escape: "Escape",
+      penClose: "Enter",
+      penBack: "Backspace",
       help: "?",
     },
     what: {
@@ -110,6 +112,8 @@ export const shell = {
       undo: "undo",
       redo: "redo",
       escape: "leave the current mode, clear the selection, close a menu or sheet",
+      penClose: "Morph lab, pen: close the outline (or click its first point)",
+      penBack: "Morph lab, pen: take the last point back",
       help: "show this list",
     },
   },

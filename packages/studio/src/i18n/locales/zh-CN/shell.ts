@@ -100,6 +100,8 @@ export const shell: Messages<typeof en> = {
       undo: "Ctrl+Z",
       redo: "Ctrl+Shift+Z 或 Ctrl+Y",
       escape: "Esc",
+      penClose: "Enter",
+      penBack: "Backspace",
       help: "?",
     },
     what: {
@@ -110,6 +112,8 @@ export const shell: Messages<typeof en> = {
       undo: "撤销",
       redo: "重做",
       escape: "退出当前模式、取消选择、关闭菜单或表格",
+      penClose: "变形实验，钢笔：闭合轮廓（或点击第一个点）",
+      penBack: "变形实验，钢笔：撤回最后一个点",
       help: "显示此列表",
     },
   },
