@@ -80,6 +80,8 @@ describe("catalogs: en and zh-CN", () => {
       "path:parameters.curveTypes.catmull-rom",
       "path:parameters.curveTypes.kochanek-bartels",
       "shell:shortcuts.keys.escape",
+      "shell:shortcuts.keys.penClose",
+      "shell:shortcuts.keys.penBack",
       "path:explain.segmentValue",
     ]);
     const latinOnly: string[] = [];
