@@ -130,7 +130,8 @@ test("a fill on two keyframes: the in-between at t = 0.5 has core's OKLab blend;
     [...svg.matchAll(/data-tag="fill ([^"]+)" points="[^"]*" fill="([^"]+)"/g)].map((m) => [m[1], m[2]]),
   );
   await page.getByTestId("morph-at-time").uncheck();
-  expect(cliFills).toEqual(await onionFills(page));
+  // The onion skin comes back on the view's next frame: wait for it before comparing.
+  await expect.poll(() => onionFills(page)).toEqual(cliFills);
   expect(Object.keys(cliFills)).toHaveLength(10);
 
   // Autosave: a reload keeps them, and the panel shows keyframe 1's brush again.
