@@ -44,6 +44,11 @@ for (const [width, height] of [
 
     // New: the blank canvas with keyframe 1 drawn and keyframe 2 under way.
     await page.getByTestId("morph-new").click();
+    // The blank canvas is up (and the pen chosen) before the first click lands: under load the
+    // clean-clone CI clicked while the old scene was still shown and drew no draft.
+    await expect(view).toHaveAttribute("data-draft", "scene");
+    await expect(view).toHaveAttribute("data-tool", "pen");
+    await expect(view.locator(".curve")).toHaveCount(0);
     const drawn = [
       [0.2, 0.3],
       [0.4, 0.3],
