@@ -30,7 +30,12 @@ export {
   MAX_INVERSION_ITERATIONS,
   type SegmentArcLength,
 } from "./arclength/invertArcLength.js";
-export { buildSceneMorph, morphFrameTimes, type SceneMorphStyle } from "./build/morphBuild.js";
+export {
+  buildSceneMorph,
+  DEFAULT_KEY_STROKE_WIDTH,
+  morphFrameTimes,
+  type SceneMorphStyle,
+} from "./build/morphBuild.js";
 export {
   buildSceneMotion,
   controlPointLength,
@@ -310,6 +315,7 @@ export {
   type FfdScene,
   MAX_COORDINATE,
   MAX_MORPH_STEPS,
+  MAX_MORPH_STROKE_WIDTH,
   MIN_KEYFRAME_GAP,
   type MorphDisplay,
   type MorphScene,

@@ -1,4 +1,9 @@
-import { type MorphScene, mixColorsOklab } from "@animlab/core";
+import {
+  DEFAULT_KEY_STROKE_WIDTH,
+  MAX_MORPH_STROKE_WIDTH,
+  type MorphScene,
+  mixColorsOklab,
+} from "@animlab/core";
 import { t } from "../i18n/index.js";
 import { el, uniqueId } from "../ui/dom.js";
 import { CheckboxField, SliderField } from "../ui/fields.js";
@@ -8,11 +13,11 @@ import type { MorphActions } from "./morphActions.js";
 import "./morphStyle.css";
 import { type KeyStylePatch, withKeyStyle } from "./morphStyleEdits.js";
 
-/** The keyframe outline's width when the file sets none (core's DEFAULT_KEY_STROKE_WIDTH). */
-const DEFAULT_WIDTH = 2.5;
-/** The widest pen the slider offers; the number box goes to the schema's 64 px. */
+/** The keyframe outline's width when the file sets none. */
+const DEFAULT_WIDTH = DEFAULT_KEY_STROKE_WIDTH;
+/** The widest pen the slider offers; the number box goes to the schema's widest. */
 const SLIDER_MAX_WIDTH = 16;
-const NUMBER_MAX_WIDTH = 64;
+const NUMBER_MAX_WIDTH = MAX_MORPH_STROKE_WIDTH;
 
 /** A labelled `<input type="color">`: "input" while the picker moves, "change" when it closes. */
 class ColorField {
