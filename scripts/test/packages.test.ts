@@ -14,12 +14,14 @@ import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { ArcLengthParameterization, cardinalSpline } from "../../packages/core/src/index.js";
+import { consumerLockfile } from "./consumerLockfile.js";
 
 /**
  * animlab in someone else's project: the public packages are packed (`npm pack`), installed
- * from their tarballs into a blank project (never from the registry: the cli's @animlab/core is
- * the packed one; the third-party dependencies come from npm's cache, which the suite's own
- * install filled, with only their metadata asked of the registry), a TypeScript consumer and the
+ * from their tarballs into a blank project strictly offline (`npm ci --offline` over a lockfile
+ * built from the monorepo's: the cli's @animlab/core is the packed one, the third-party
+ * dependencies come from npm's cache, which the suite's own install filled, and npm asks the
+ * registry nothing), a TypeScript consumer and the
  * core and three READMEs' examples are type-checked against the shipped .d.ts files, the consumer
  * is run, and every `npx animlab` command of the cli README runs with the installed bin. Needs
  * the packages built (`npm test` builds first).
@@ -59,24 +61,31 @@ beforeAll(() => {
   );
   tarballs = readdirSync(work).filter((name) => name.endsWith(".tgz"));
   mkdirSync(project);
+  const packed = [
+    ["@animlab/core", "core"],
+    ["@animlab/three", "three"],
+    ["@animlab/cli", "cli"],
+  ].map(([name, dir]) => {
+    const file = tarballs.find((tarball) => tarball.startsWith(`animlab-${dir}-`));
+    if (!file) throw new Error(`npm pack wrote no tarball of ${name}`);
+    return { name: name!, folder: `packages/${dir}`, tarball: join(work, file), spec: `file:../${file}` };
+  });
+  const { dependencies, lockfile } = consumerLockfile(
+    readFileSync(join(root, "package-lock.json"), "utf8"),
+    packed,
+    { three: "0.187.0", "@types/three": "0.187.0" },
+  );
   writeFileSync(
     join(project, "package.json"),
-    JSON.stringify({ name: "consumer", private: true, type: "module" }),
+    JSON.stringify({ name: "consumer", private: true, type: "module", dependencies }),
   );
-  const install = spawnSync(
-    "npm",
-    [
-      "install",
-      "--prefer-offline",
-      "--no-audit",
-      "--no-fund",
-      ...tarballs.map((name) => join(work, name)),
-      "three@0.187.0",
-      "@types/three@0.187.0",
-    ],
-    { cwd: project, encoding: "utf8" },
-  );
-  if (install.status !== 0) throw new Error(`npm install failed:\n${install.stderr}`);
+  writeFileSync(join(project, "package-lock.json"), JSON.stringify(lockfile));
+  // Strictly offline: npm may not ask the registry anything (no metadata, no tarball).
+  const install = spawnSync("npm", ["ci", "--offline", "--no-audit", "--no-fund"], {
+    cwd: project,
+    encoding: "utf8",
+  });
+  if (install.status !== 0) throw new Error(`npm ci --offline failed:\n${install.stderr}`);
   installOutput = `${install.stdout}${install.stderr}`;
 }, 300_000);
 
