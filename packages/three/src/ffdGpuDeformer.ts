@@ -15,6 +15,12 @@ import {
 } from "three";
 import { FFD_ATTRIBUTES, FFD_UNIFORMS, ffdGlsl, ffdGlslKey } from "./gpu/ffdGlsl.js";
 
+/** Options of an FfdGpuDeformer. */
+export interface FfdGpuDeformerOptions {
+  /** core's FreeFormDeformation.bind of the geometry's positions, if already computed. */
+  binding?: FfdBinding;
+}
+
 /**
  * A free-form deformation computed by the GPU in the vertex shader of any three.js built-in
  * material (MeshStandardMaterial, MeshPhongMaterial, MeshBasicMaterial, …): the geometry keeps its
@@ -49,7 +55,12 @@ export class FfdGpuDeformer {
   /** Bounds of the rest positions: min xyz, max xyz. */
   private readonly restBounds: Float64Array;
 
-  constructor(geometry: BufferGeometry, ffd: FreeFormDeformation) {
+  /**
+   * `options.binding`: the rest shape's binding when the caller has it already (core's
+   * FreeFormDeformation.bind of these very positions, e.g. an editor's CPU path), so a large mesh
+   * is not bound twice; its vertex count must be the geometry's.
+   */
+  constructor(geometry: BufferGeometry, ffd: FreeFormDeformation, options: FfdGpuDeformerOptions = {}) {
     const position = geometry.getAttribute("position");
     if (position?.itemSize !== 3)
       throw new TypeError("FfdGpuDeformer: the geometry needs a position attribute of 3 components");
@@ -73,7 +84,11 @@ export class FfdGpuDeformer {
       if (z > bounds[5]!) bounds[5] = z;
     }
     this.restBounds = bounds;
-    this.binding = ffd.bind(rest);
+    if (options.binding && options.binding.count !== count)
+      throw new RangeError(
+        `FfdGpuDeformer: the binding has ${options.binding.count} vertices, the geometry ${count}`,
+      );
+    this.binding = options.binding ?? ffd.bind(rest);
     geometry.setAttribute(
       FFD_ATTRIBUTES.local,
       new BufferAttribute(Float32Array.from(this.binding.local), 3),

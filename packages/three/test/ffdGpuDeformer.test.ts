@@ -359,6 +359,34 @@ describe("FfdGpuDeformer: a three.js material deformed on the GPU", () => {
       ).toBeLessThanOrEqual(sphere.radius + 1e-12);
   });
 
+  it("takes the caller's binding of the same positions instead of binding again, and refuses one of another size", () => {
+    const positions = new Float32Array([0.1, 0.2, 0.3, 0.9, 0.4, 0.6, 1.5, -0.5, 0.5]);
+    const ffd = new FreeFormDeformation(
+      { origin: [0, 0, 0], s: [1, 0, 0], t: [0, 1, 0], u: [0, 0, 1], l: 2, m: 2, n: 1 },
+      { outside: "falloff" },
+    );
+    const binding = ffd.bind(positions);
+    const geometry = new BufferGeometry();
+    geometry.setAttribute("position", new BufferAttribute(positions, 3));
+    const gpu = new FfdGpuDeformer(geometry, ffd, { binding });
+    expect(gpu.binding).toBe(binding);
+    expect([...geometry.getAttribute("ffdLocal").array]).toEqual([...Float32Array.from(binding.local)]);
+    expect([...geometry.getAttribute("ffdInfluence").array]).toEqual([
+      ...Float32Array.from(binding.influence),
+    ]);
+    // The same attributes as a deformer that binds by itself.
+    const own = new BufferGeometry();
+    own.setAttribute("position", new BufferAttribute(positions, 3));
+    new FfdGpuDeformer(own, ffd);
+    expect([...own.getAttribute("ffdLocal").array]).toEqual([...geometry.getAttribute("ffdLocal").array]);
+    expect([...own.getAttribute("ffdInfluence").array]).toEqual([
+      ...geometry.getAttribute("ffdInfluence").array,
+    ]);
+    const other = new BufferGeometry();
+    other.setAttribute("position", new BufferAttribute(positions.subarray(0, 6), 3));
+    expect(() => new FfdGpuDeformer(other, ffd, { binding })).toThrow(/3 vertices, the geometry 2/);
+  });
+
   it("patches a built-in material's vertex shader after begin_vertex and beginnormal_vertex, and refuses other shaders", () => {
     const source = "void main() {\n#include <beginnormal_vertex>\n#include <begin_vertex>\n}";
     const patched = patchVertexShader(source, "/*glsl*/");
