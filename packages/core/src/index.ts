@@ -210,6 +210,7 @@ export {
 } from "./motion/motion.js";
 export { MAX_SERIES_SAMPLES, type SpeedSeries, speedSeries } from "./motion/speedSeries.js";
 export { VelocityCurve } from "./motion/velocityCurve.js";
+export { cameraDirection } from "./render/cameraDirection.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
 export {
   type FfdDrawing,
