@@ -134,6 +134,23 @@ export {
 } from "./ffd/lattice.js";
 export { LatticeAnimation } from "./ffd/latticeAnimation.js";
 export { latticeEdges } from "./ffd/latticeEdges.js";
+export {
+  applyMat3,
+  determinantMat3,
+  frameLinearMap,
+  IDENTITY_MAT3,
+  type LatticeFrame,
+  latticeFrameCentre,
+  type Mat3,
+  multiplyMat3,
+  pointsCentre,
+  rotationMat3,
+  scaleMat3,
+  shearMat3,
+  transformAbout,
+  transformLatticeFrame,
+  transformPointsAbout,
+} from "./ffd/latticeFrameTransform.js";
 export { vertexNormals } from "./ffd/meshNormals.js";
 export { emptyBounds, growBounds } from "./ffd/positionBounds.js";
 export { cylinderMesh, planeMesh, type TriangleMesh } from "./ffd/proceduralMeshes.js";
