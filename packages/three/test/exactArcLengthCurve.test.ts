@@ -6,7 +6,7 @@ import {
   type PiecewiseCubic,
 } from "@animlab/core";
 import fc from "fast-check";
-import { CatmullRomCurve3, ExtrudeGeometry, Shape, TubeGeometry, Vector3 } from "three";
+import { CatmullRomCurve3, TubeGeometry, Vector3 } from "three";
 import { describe, expect, it } from "vitest";
 import { UNEVEN_3D } from "../../core/test/testCurves.js";
 import { ExactArcLengthCurve } from "../src/index.js";
@@ -204,16 +204,7 @@ describe("ExactArcLengthCurve", () => {
     tube.dispose();
   });
 
-  it("works as an ExtrudeGeometry path and for a follow-path animation", () => {
-    const square = new Shape([
-      new Vector3(-0.1, -0.1),
-      new Vector3(0.1, -0.1),
-      new Vector3(0.1, 0.1),
-      new Vector3(-0.1, 0.1),
-    ] as never);
-    const extrusion = new ExtrudeGeometry(square, { steps: 50, bevelEnabled: false, extrudePath: curve });
-    expect(extrusion.getAttribute("position").count).toBeGreaterThan(0);
-    extrusion.dispose();
+  it("works for a follow-path animation (ExtrudeGeometry: exactArcLengthCurveFrames.test.ts)", () => {
     // Follow-path: one position and tangent per frame at equal arc lengths.
     const position = new Vector3();
     const tangent = new Vector3();
