@@ -52,7 +52,7 @@ export type Namespace = keyof EnglishCatalogs;
  * stored state's (autosave, versions, storage). The labs' come with each lab
  * (labs/registry.ts), the Export animation dialog's when it opens (app/lazyStudioCommands.ts).
  */
-export const START_NAMESPACES = ["shell", "studio"] as const satisfies readonly Namespace[];
+export const START_NAMESPACES = ["shell", "studio", "examples"] as const satisfies readonly Namespace[];
 
 const language: StudioLanguage = initialLanguage();
 setNumberLanguage(language);

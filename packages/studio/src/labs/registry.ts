@@ -43,7 +43,7 @@ export const LAB_ENTRIES: readonly LabEntry[] = [
   },
   {
     kind: "ffd",
-    namespaces: ["ffd", "path"],
+    namespaces: ["ffd", "ffdGpu", "path"],
     load: async () => (await import("./ffdLab.js")).createFfdLab,
   },
 ];

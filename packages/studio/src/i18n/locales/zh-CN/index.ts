@@ -7,8 +7,10 @@
  * test checks every namespace it finds.
  */
 export { explain } from "./explain.js";
+export { examples } from "./examples.js";
 export { exportDialog as export } from "./export.js";
 export { ffd } from "./ffd.js";
+export { ffdGpu } from "./ffdGpu.js";
 export { morph } from "./morph.js";
 export { morphDraw } from "./morphDraw.js";
 export { morphStyle } from "./morphStyle.js";
