@@ -1,4 +1,15 @@
-import { controlPointsBeforeDeformers, deformersAt, type FfdScene, LatticeAnimation } from "@animlab/core";
+import {
+  applyMat3,
+  controlPointsBeforeDeformers,
+  deformersAt,
+  type FfdScene,
+  fitLattice,
+  frameLinearMap,
+  LatticeAnimation,
+  type LatticeFrame,
+  type Mat3,
+  transformPointsAbout,
+} from "@animlab/core";
 import { t } from "../i18n/index.js";
 import { formatNumber } from "../ui/format.js";
 
@@ -185,4 +196,73 @@ function round(value: number): number {
  */
 export function checkMeshScene(scene: FfdScene, positions: ArrayLike<number>): void {
   new LatticeAnimation(scene, positions);
+}
+
+/**
+ * The lattice's frame X0, S, T, U as the scene places it: its explicit `frame`, or the box
+ * fitted around the mesh `positions` (core's fitLattice with the scene's margin).
+ */
+export function latticeFrameOf(scene: FfdScene, positions: ArrayLike<number>): LatticeFrame {
+  const { frame, divisions, fit } = scene.lattice;
+  if (frame) return frame;
+  const { origin, s, t, u } = fitLattice(positions, divisions, fit?.margin ?? 0.05);
+  return { origin, s, t, u };
+}
+
+/**
+ * The lattice box placed at `frame` (move, rotate, scale, shear; a fitted lattice becomes an
+ * explicit frame), the deformed lattice carried with it. The scene stores each control point as
+ * rest + offset with rest = X0 + (i/l) S + (j/m) T + (k/n) U (Greville abscissae for
+ * B-splines), so under the affine map A(X) = X0' + L (X − X0) that takes the old box onto the new
+ * one, A(rest + offset) = rest' + L offset: every keyframe's offsets are mapped by the linear
+ * part L = [S' T' U'] [S T U]⁻¹ (core's frameLinearMap) and each point keeps its lattice
+ * coordinates. The deformers act along the lattice's own axes and move with it (exactly for
+ * rigid motions and uniform scales; under a shear or an uneven scale they act on the new box).
+ * The mesh stays where it is: its vertices get new (s, t, u) in the new box.
+ */
+export function withLatticeFrame(
+  scene: FfdScene,
+  positions: ArrayLike<number>,
+  frame: LatticeFrame,
+): FfdScene {
+  const linear = frameLinearMap(latticeFrameOf(scene, positions), frame);
+  const keyframes = scene.animation.keyframes.map((key) => ({
+    ...key,
+    moves: key.moves.map((move) => ({ point: move.point, offset: applyMat3(linear, move.offset) })),
+  }));
+  const { fit: _fit, ...lattice } = scene.lattice;
+  const placed = {
+    origin: [...frame.origin] as [number, number, number],
+    s: [...frame.s] as [number, number, number],
+    t: [...frame.t] as [number, number, number],
+    u: [...frame.u] as [number, number, number],
+  };
+  return { ...scene, lattice: { ...lattice, frame: placed }, animation: { ...scene.animation, keyframes } };
+}
+
+/**
+ * The changes of selected control points `indices` (flat) of the shown lattice `points` (flat
+ * xyz, after the deformers) under X ↦ c + L (X − c) + d about the selection's `centre` (core's
+ * transformPointsAbout): each point's [i, j, k] (`pointIndex`) and how far it moves, for
+ * withShownLatticeChange. Points that do not move are left out.
+ */
+export function selectionTransformChanges(
+  points: ArrayLike<number>,
+  indices: readonly number[],
+  pointIndex: (index: number) => readonly [number, number, number],
+  centre: ArrayLike<number>,
+  linear: Mat3,
+  translation: ArrayLike<number>,
+): LatticeChange[] {
+  const moved = transformPointsAbout(points, indices, centre, linear, translation);
+  const changes: LatticeChange[] = [];
+  for (const index of indices) {
+    const delta = [0, 1, 2].map((a) => moved[3 * index + a]! - points[3 * index + a]!) as [
+      number,
+      number,
+      number,
+    ];
+    if (delta.some((d) => d !== 0)) changes.push({ point: pointIndex(index), delta });
+  }
+  return changes;
 }

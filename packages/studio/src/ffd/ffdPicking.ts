@@ -4,7 +4,7 @@ import type { ThreeStage } from "../view3d/threeStage.js";
 
 /**
  * What is under the pointer in the FFD view: the control point (a sphere), the vertex of the
- * mesh; and what a click makes of the selection.
+ * mesh.
  */
 
 /** The visible control point on the stage raycaster's ray (the spheres are drawn on top: the nearest). */
@@ -42,16 +42,5 @@ export function pickVertex(
   return best;
 }
 
-/**
- * The selection after a click on control point `index` (null: off the points): the point alone;
- * with Shift, the selection with the point added or removed (off the points: unchanged).
- */
-export function clickedSelection(
-  selection: readonly number[],
-  index: number | null,
-  shift: boolean,
-): number[] {
-  if (index === null) return shift ? [...selection] : [];
-  if (shift) return selection.includes(index) ? selection.filter((i) => i !== index) : [...selection, index];
-  return [index];
-}
+// What a click makes of the selection is the selection model's rule (state/ffdSelection.ts).
+export { clickedSelection } from "../state/ffdSelection.js";
