@@ -12,12 +12,6 @@ import { type Finding, hardcodedTexts } from "./i18nHardcodedScan.js";
 const SRC = fileURLToPath(new URL("../src/", import.meta.url));
 
 /**
- * Not yet converted: the SVG import's error details (issue 13 §1). The lead removes an entry
- * once its conversion has landed, and the check then covers it too. This list may only shrink.
- */
-const CONVERTED_BY_OTHER_HELPERS_THIS_SESSION = ["morph/svgShape.ts", "morph/svgShapeImport.ts"] as const;
-
-/**
  * Texts that reach the page but are not for the user: a broken invariant of the studio's own
  * code (no input can cause it), by file and text. They stay English like a stack trace.
  */
@@ -41,11 +35,9 @@ function relativePath(file: string): string {
   return relative(SRC, file).replaceAll("\\", "/");
 }
 
+/** Only the catalogs themselves are left out: every other source file is scanned. */
 function excluded(rel: string): boolean {
-  if (rel.startsWith("i18n/")) return true; // the catalogs themselves
-  return CONVERTED_BY_OTHER_HELPERS_THIS_SESSION.some((skip) =>
-    skip.endsWith("/") ? rel.startsWith(skip) : rel === skip,
-  );
+  return rel.startsWith("i18n/");
 }
 
 function findingsIn(file: string): Finding[] {
@@ -62,7 +54,7 @@ function describeFinding(finding: Finding): string {
 describe("no user-visible string literal in the studio outside the catalogs", () => {
   const files = sources(SRC).filter((file) => !excluded(relativePath(file)));
 
-  it("scans every folder of the studio's sources but the excluded ones", () => {
+  it("scans every folder of the studio's sources but the catalogs", () => {
     const folders = new Set(files.map((file) => relativePath(file).split("/")[0]));
     for (const folder of [
       "app",
@@ -75,9 +67,14 @@ describe("no user-visible string literal in the studio outside the catalogs", ()
       "state",
       "view2d",
       "view3d",
+      "morph",
+      "motion",
+      "ffd",
     ])
       expect(folders.has(folder), folder).toBe(true);
-    expect(files.map(relativePath)).toContain("main.ts");
+    expect(files.map(relativePath)).toEqual(
+      expect.arrayContaining(["main.ts", "morph/svgShape.ts", "morph/svgShapeImport.ts"]),
+    );
     expect(files.length).toBeGreaterThan(100);
   });
 
@@ -103,6 +100,8 @@ describe("no user-visible string literal in the studio outside the catalogs", ()
       'hint.setHint("路径视图");',
       'rows.push({ name: "segment i", value: String(segment) });',
       'el("p", { text: t("studio:view3d.hint", { lab: "Path" }) });',
+      'presets.push({ formula: "ease in" });',
+      'el("div", {}, ["Formula"]); throw new RangeError("Bad range");',
     ].join("\n");
     expect(hardcodedTexts("probe.ts", probe).map(describeFinding)).toEqual([
       'probe.ts:1: "Drag to orbit"',
@@ -121,6 +120,9 @@ describe("no user-visible string literal in the studio outside the catalogs", ()
       'probe.ts:11: "Time"',
       'probe.ts:12: "路径视图"',
       'probe.ts:13: "segment i"',
+      'probe.ts:15: "ease in"',
+      'probe.ts:16: "Formula"',
+      'probe.ts:16: "Bad range"',
     ]);
   });
 
@@ -142,11 +144,6 @@ describe("no user-visible string literal in the studio outside the catalogs", ()
       'el("span", { text: "u = A⁻¹(s),  A(u) = ∫ |Q′(v)| dv" });',
     ].join("\n");
     expect(hardcodedTexts("probe.ts", probe).map(describeFinding)).toEqual([]);
-  });
-
-  it("names in its exclusion list only paths that exist", () => {
-    for (const path of CONVERTED_BY_OTHER_HELPERS_THIS_SESSION)
-      expect(() => statSync(join(SRC, path)), path).not.toThrow();
   });
 
   it("keeps the allowlist small and true (each allowed text is still found in its file)", () => {

@@ -53,6 +53,7 @@ export const PROPERTY_SINKS = new Set([
   "question",
   "legend",
   "unit",
+  "formula",
   "name",
 ]);
 

@@ -7,6 +7,7 @@ import {
   pathControlBounds,
   transformPathSegments,
 } from "@animlab/core";
+import { t } from "../i18n/index.js";
 
 export { bezierSubdivisions };
 
@@ -38,7 +39,7 @@ export const SVG_IMPORT_LIMITS: SvgImportLimits = {
   maxPoints: 5_000,
 };
 
-/** A refusal, with a one-line reason (the caller prefixes the file name). */
+/** A refusal, with a one-line reason in the studio's language (the caller prefixes the file name). */
 export class SvgImportError extends Error {
   override readonly name = "SvgImportError";
 }
@@ -71,7 +72,7 @@ export const SHAPE_TAGS = ["path", "polygon", "polyline", "rect", "circle", "ell
  */
 export function checkSvgText(text: string, bytes: number, limits: SvgImportLimits = SVG_IMPORT_LIMITS): void {
   if (bytes > limits.maxBytes)
-    throw new SvgImportError(`the file is ${bytes} bytes, more than the ${limits.maxBytes} allowed`);
+    throw new SvgImportError(t("studio:svgImport.tooLarge", { bytes, limit: limits.maxBytes }));
   let depth = 0;
   let elements = 0;
   const tag =
@@ -82,11 +83,12 @@ export function checkSvgText(text: string, bytes: number, limits: SvgImportLimit
     else {
       refuseActiveContent(match[0]);
       elements++;
-      if (elements > limits.maxElements) throw new SvgImportError(`more than ${limits.maxElements} elements`);
+      if (elements > limits.maxElements)
+        throw new SvgImportError(t("studio:svgImport.tooManyElements", { limit: limits.maxElements }));
       if (match[2] !== "/") {
         depth++;
         if (depth > limits.maxDepth)
-          throw new SvgImportError(`elements nested deeper than ${limits.maxDepth} levels`);
+          throw new SvgImportError(t("studio:svgImport.tooDeep", { limit: limits.maxDepth }));
       }
     }
   }
@@ -100,24 +102,22 @@ export function checkSvgText(text: string, bytes: number, limits: SvgImportLimit
  */
 function refuseActiveContent(tag: string): void {
   const name = /^<([^\s/>]+)/.exec(tag)?.[1] ?? "";
-  if (/^(?:[\w.-]+:)?script$/i.test(name))
-    throw new SvgImportError("it contains a <script> element (active content is not imported)");
+  if (/^(?:[\w.-]+:)?script$/i.test(name)) throw new SvgImportError(t("studio:svgImport.script"));
   const outsideQuotes = tag.replace(/"[^"]*"|'[^']*'/g, '""');
   const handler = /[\s"']((?:[\w.-]+:)?on[a-z]+)\s*=/i.exec(outsideQuotes);
   if (handler)
-    throw new SvgImportError(
-      `<${name.slice(0, 40)}> has an event handler (${handler[1]}); active content is not imported`,
-    );
+    throw new SvgImportError(t("studio:svgImport.handler", { tag: name.slice(0, 40), handler: handler[1] }));
 }
 
 const number = (attributes: SvgShapeElement["attributes"], name: string, fallback?: number): number => {
   const raw = attributes[name];
   if (raw === null || raw === undefined || raw.trim() === "") {
     if (fallback !== undefined) return fallback;
-    throw new SvgImportError(`missing ${name}`);
+    throw new SvgImportError(t("studio:svgImport.missing", { name }));
   }
   const value = Number(raw.trim().replace(/px$/, ""));
-  if (!Number.isFinite(value)) throw new SvgImportError(`${name}="${clip(raw)}" is not a finite number`);
+  if (!Number.isFinite(value))
+    throw new SvgImportError(t("studio:svgImport.notFinite", { name, value: clip(raw) }));
   return value;
 };
 
@@ -128,12 +128,13 @@ function clip(text: string): string {
 /** The numbers of a points attribute (polygon, polyline), in pairs. */
 export function parsePointList(raw: string | null | undefined): Point[] {
   const text = (raw ?? "").trim();
-  if (text === "") throw new SvgImportError("empty points");
+  if (text === "") throw new SvgImportError(t("studio:svgImport.emptyPoints"));
   const parts = text.split(/[\s,]+/);
   const values = parts.map(Number);
   const bad = values.findIndex((v) => !Number.isFinite(v));
-  if (bad >= 0) throw new SvgImportError(`points: "${clip(parts[bad]!)}" is not a finite number`);
-  if (values.length % 2 !== 0) throw new SvgImportError(`points: an odd count of numbers (${values.length})`);
+  if (bad >= 0) throw new SvgImportError(t("studio:svgImport.pointNotFinite", { value: clip(parts[bad]!) }));
+  if (values.length % 2 !== 0)
+    throw new SvgImportError(t("studio:svgImport.oddPoints", { count: values.length }));
   const out: Point[] = [];
   for (let i = 0; i < values.length; i += 2) out.push([values[i]!, values[i + 1]!]);
   return out;
@@ -145,7 +146,7 @@ export function elementPathData(element: SvgShapeElement): string {
   switch (element.tag) {
     case "path": {
       const d = (a.d ?? "").trim();
-      if (d === "") throw new SvgImportError("empty path (no d)");
+      if (d === "") throw new SvgImportError(t("studio:svgImport.emptyPath"));
       return d;
     }
     case "polygon":
@@ -161,7 +162,8 @@ export function elementPathData(element: SvgShapeElement): string {
       const y = number(a, "y", 0);
       const w = number(a, "width");
       const h = number(a, "height");
-      if (!(w > 0 && h > 0)) throw new SvgImportError(`a rect of width ${w} and height ${h}`);
+      if (!(w > 0 && h > 0))
+        throw new SvgImportError(t("studio:svgImport.rectSize", { width: w, height: h }));
       // rx, ry: one defaults to the other, both clamped to half the side (SVG 2, 10.2).
       const rxGiven = a.rx != null && a.rx !== "" && a.rx !== "auto";
       const ryGiven = a.ry != null && a.ry !== "" && a.ry !== "auto";
@@ -183,11 +185,12 @@ export function elementPathData(element: SvgShapeElement): string {
       const cy = number(a, "cy", 0);
       const rx = element.tag === "circle" ? number(a, "r") : number(a, "rx");
       const ry = element.tag === "circle" ? rx : number(a, "ry");
-      if (!(rx > 0 && ry > 0)) throw new SvgImportError(`a ${element.tag} of radius ${rx} × ${ry}`);
+      if (!(rx > 0 && ry > 0))
+        throw new SvgImportError(t("studio:svgImport.radius", { tag: element.tag, rx, ry }));
       return `M${cx + rx} ${cy} A${rx} ${ry} 0 0 1 ${cx} ${cy + ry} A${rx} ${ry} 0 0 1 ${cx - rx} ${cy} A${rx} ${ry} 0 0 1 ${cx} ${cy - ry} A${rx} ${ry} 0 0 1 ${cx + rx} ${cy} Z`;
     }
     default:
-      throw new SvgImportError(`<${element.tag}> is not a shape`);
+      throw new SvgImportError(t("studio:svgImport.notShape", { tag: element.tag }));
   }
 }
 
@@ -197,7 +200,7 @@ export function checkTransform(raw: string): string {
     parseSvgTransform(raw);
   } catch (error) {
     if (error instanceof AnimlabInputError)
-      throw new SvgImportError(`transform="${clip(raw)}" cannot be read (${error.message})`);
+      throw new SvgImportError(t("studio:svgImport.transform", { value: clip(raw), message: error.message }));
     throw error;
   }
   return raw.trim();
@@ -223,19 +226,18 @@ export function elementOutlines(
   try {
     segments = parseSvgPathData(d);
   } catch (error) {
-    if (error instanceof AnimlabInputError) throw new SvgImportError(`path data: ${error.message}`);
+    if (error instanceof AnimlabInputError)
+      throw new SvgImportError(t("studio:svgImport.pathData", { message: error.message }));
     throw error;
   }
   if (transform) segments = transformPathSegments(segments, parseSvgTransform(transform));
   for (const segment of segments) {
     for (const v of segment.values) {
       if (!Number.isFinite(v))
-        throw new SvgImportError(
-          `a coordinate of the ${segment.command} segment is not a finite number (${v})`,
-        );
+        throw new SvgImportError(t("studio:svgImport.coordinate", { command: segment.command, value: v }));
     }
   }
-  if (!segments.some((s) => s.command !== "M")) throw new SvgImportError("empty path (no segments to draw)");
+  if (!segments.some((s) => s.command !== "M")) throw new SvgImportError(t("studio:svgImport.noSegments"));
   // Tolerance: 1/1000 of the extent of every coordinate (end and control points).
   const [minX, minY, maxX, maxY] = pathControlBounds(segments);
   const tolerance = 1e-3 * Math.hypot(maxX - minX || 0, maxY - minY || 0);
@@ -244,10 +246,10 @@ export function elementOutlines(
     flat = flattenPathSegments(segments, { tolerance, maxPoints: limits.maxPoints });
   } catch (error) {
     if (error instanceof AnimlabInputError && error.field === "maxPoints")
-      throw new SvgImportError(`more than ${limits.maxPoints} points after flattening the curves`);
+      throw new SvgImportError(t("studio:svgImport.tooManyPoints", { limit: limits.maxPoints }));
     throw error;
   }
-  if (flat.length === 0) throw new SvgImportError("empty path (fewer than 2 distinct points)");
+  if (flat.length === 0) throw new SvgImportError(t("studio:svgImport.tooFewPoints"));
   return flat.map(({ xy, closed, corners }) => {
     const points: Point[] = [];
     for (let i = 0; i < xy.length; i += 2) points.push([xy[i]!, xy[i + 1]!]);
@@ -325,8 +327,7 @@ export function chooseShape(
   elements: readonly SvgShapeElement[],
   limits: SvgImportLimits = SVG_IMPORT_LIMITS,
 ): ChosenShape {
-  if (elements.length === 0)
-    throw new SvgImportError("no <path>, <polygon>, <polyline>, <rect>, <circle>, <ellipse> or <line> in it");
+  if (elements.length === 0) throw new SvgImportError(t("studio:svgImport.noShapes"));
   const candidates: ShapeCandidate[] = [];
   let index = 0;
   let bestExtent = -1;
@@ -335,7 +336,10 @@ export function chooseShape(
     try {
       outlines = elementOutlines(element, limits);
     } catch (error) {
-      if (error instanceof SvgImportError) throw new SvgImportError(`${element.label}: ${error.message}`);
+      if (error instanceof SvgImportError)
+        throw new SvgImportError(
+          t("studio:svgImport.inElement", { label: element.label, message: error.message }),
+        );
       throw error;
     }
     const outline = mainOutline(outlines);

@@ -1,3 +1,4 @@
+import { t } from "../i18n/index.js";
 import {
   type ChosenShape,
   checkSvgText,
@@ -61,11 +62,11 @@ export function svgShapeFromText(
   const error = document.getElementsByTagName("parsererror")[0];
   if (error) {
     const line = (error.textContent ?? "").trim().split("\n")[0] ?? "";
-    throw new SvgImportError(`not well-formed XML (${line.slice(0, 120)})`);
+    throw new SvgImportError(t("studio:svgImport.notXml", { line: line.slice(0, 120) }));
   }
   const root = document.documentElement;
   if (root.localName !== "svg")
-    throw new SvgImportError(`the root element is <${root.localName}>, not <svg>`);
+    throw new SvgImportError(t("studio:svgImport.notSvg", { tag: root.localName }));
   const shapes: SvgShapeElement[] = [];
   const tags = new Set<string>(SHAPE_TAGS);
   let elements = 0;
@@ -75,9 +76,10 @@ export function svgShapeFromText(
   while (stack.length > 0) {
     const { element, depth, transforms } = stack.pop()!;
     elements++;
-    if (elements > limits.maxElements) throw new SvgImportError(`more than ${limits.maxElements} elements`);
+    if (elements > limits.maxElements)
+      throw new SvgImportError(t("studio:svgImport.tooManyElements", { limit: limits.maxElements }));
     if (depth > limits.maxDepth)
-      throw new SvgImportError(`elements nested deeper than ${limits.maxDepth} levels`);
+      throw new SvgImportError(t("studio:svgImport.tooDeep", { limit: limits.maxDepth }));
     const own = element.getAttribute("transform");
     const chain = own ? [...transforms, own] : transforms;
     if (tags.has(element.localName)) {
@@ -89,8 +91,8 @@ export function svgShapeFromText(
         attributes,
         transforms: chain,
         label: id
-          ? `<${element.localName} id="${id.slice(0, 40)}">`
-          : `<${element.localName}> #${shapes.length + 1}`,
+          ? t("studio:svgImport.labelWithId", { tag: element.localName, id: id.slice(0, 40) })
+          : t("studio:svgImport.labelNumbered", { tag: element.localName, number: shapes.length + 1 }),
       });
       continue;
     }
@@ -109,7 +111,7 @@ export async function svgShapeFromFile(
   limits: SvgImportLimits = SVG_IMPORT_LIMITS,
 ): Promise<ChosenShape> {
   if (file.size > limits.maxBytes)
-    throw new SvgImportError(`the file is ${file.size} bytes, more than the ${limits.maxBytes} allowed`);
+    throw new SvgImportError(t("studio:svgImport.tooLarge", { bytes: file.size, limit: limits.maxBytes }));
   return svgShapeFromText(await file.text(), file.size, limits);
 }
 

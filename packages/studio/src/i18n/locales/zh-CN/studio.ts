@@ -1,4 +1,7 @@
-/** 工作室的视图与存储：二维、三维路径视图的标签和提示，自动保存、标签页同步与版本历史的消息（state/）。 */
+/**
+ * 工作室的视图与存储：二维、三维路径视图的标签和提示，自动保存、标签页同步与版本历史的消息（state/），
+ * 以及导入 SVG 时的拒绝理由（morph/svgShape.ts、svgShapeImport.ts）。
+ */
 import { courseTerms } from "@animlab/core";
 import type { Messages } from "../../messages.js";
 import type { studio as en } from "../en/studio.js";
@@ -36,6 +39,34 @@ export const studio: Messages<typeof en> = {
     mineWhenTheySaved: "另一个标签页保存时此标签页的修改",
     theirsKept: "另一个标签页的版本（你保留了自己的）",
     yourCopy: "你的副本（两者都保留）",
+  },
+  svgImport: {
+    tooLarge: "文件有 {{bytes}} 字节，超过允许的 {{limit}} 字节",
+    tooManyElements: "元素超过 {{limit}} 个",
+    tooDeep: "元素嵌套超过 {{limit}} 层",
+    script: "文件含有 <script> 元素（不导入活动内容）",
+    handler: "<{{tag}}> 带有事件处理属性（{{handler}}）；不导入活动内容",
+    missing: "缺少 {{name}}",
+    notFinite: '{{name}}="{{value}}" 不是有限的数',
+    emptyPoints: "points 为空",
+    pointNotFinite: 'points："{{value}}" 不是有限的数',
+    oddPoints: "points：数的个数为奇数（{{count}}）",
+    emptyPath: "路径为空（没有 d）",
+    rectSize: "宽 {{width}}、高 {{height}} 的 rect",
+    radius: "半径为 {{rx}} × {{ry}} 的 {{tag}}",
+    notShape: "<{{tag}}> 不是形状",
+    transform: 'transform="{{value}}" 无法读取（{{message}}）',
+    pathData: "路径数据：{{message}}",
+    coordinate: "{{command}} 线段的一个坐标不是有限的数（{{value}}）",
+    noSegments: "路径为空（没有可画的线段）",
+    tooManyPoints: "展平曲线后超过 {{limit}} 个点",
+    tooFewPoints: "路径为空（不同的点少于 2 个）",
+    noShapes: "其中没有 <path>、<polygon>、<polyline>、<rect>、<circle>、<ellipse> 或 <line>",
+    inElement: "{{label}}：{{message}}",
+    notXml: "不是格式正确的 XML（{{line}}）",
+    notSvg: "根元素是 <{{tag}}>，不是 <svg>",
+    labelWithId: '<{{tag}} id="{{id}}">',
+    labelNumbered: "第 {{number}} 个 <{{tag}}>",
   },
   coreTexts: {
     uniformMarkers: "u 等间隔（朴素做法）",
