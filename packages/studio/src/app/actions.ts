@@ -10,7 +10,7 @@ import {
 } from "../state/sceneEdits.js";
 import type { SceneStore } from "../state/sceneStore.js";
 import type { StatusBar } from "../ui/statusBar.js";
-import { SceneActions } from "./sceneActions.js";
+import { DrawnSceneActions } from "./sceneActions.js";
 
 /**
  * The picture of a lab's scene for export: core's drawing in `view`, or fitted when `view` is
@@ -26,9 +26,9 @@ export type ScenePicture<S extends EditableScene> = (
  * keyboard shortcuts call these. Each edit builds a candidate scene, which the store validates
  * with core; a refusal is shown in the status area and leaves the scene as it was. Every lab
  * whose scenes have a path (Path lab, Motion lab) has one, over its own store; the commands all
- * labs share (edit, load, undo, save, export) are SceneActions'.
+ * labs share (edit, load, undo, save, export) are DrawnSceneActions' (app/sceneActions.ts).
  */
-export class StudioActions<S extends EditableScene> extends SceneActions<S> {
+export class StudioActions<S extends EditableScene> extends DrawnSceneActions<S> {
   protected readonly pointName: string = t("edits.pointName");
 
   constructor(

@@ -69,8 +69,10 @@ export function saveSceneFile(scene: Scene, status: StatusBar): void {
 }
 
 /**
- * The commands every 2D-drawn lab (Path, Motion, Morph) shares over its own store: edit, load,
- * undo/redo, fit view, save, and SVG/PNG export of the lab's picture (`exportDrawing`).
+ * The commands every lab shares over its own store (Path, Motion, Morph and FFD): edit, load,
+ * undo/redo and save. What differs by lab — the export of its picture, Fit view and Delete —
+ * each lab's actions say (the 2D labs' through DrawnSceneActions below; the FFD lab's in
+ * ffd/ffdActions.ts).
  */
 export abstract class SceneActions<S extends Scene> implements LabCommands {
   constructor(
@@ -78,14 +80,6 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
     readonly interaction: InteractionState,
     readonly status: StatusBar,
   ) {}
-
-  /** The picture to export: the on-screen drawing without selection or hover highlight. */
-  abstract exportDrawing(): Drawing;
-
-  abstract deletePoint(index: number): void;
-
-  /** What the lab calls the points the user selects and deletes ("control point", "point"). */
-  protected abstract readonly pointName: string;
 
   /** Applies an edit; on refusal shows "`what`: <core's message>" and returns false. */
   edit(what: string, make: (scene: S) => S, options: ProposeOptions = {}): boolean {
@@ -108,6 +102,38 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
   /** A scene was loaded: the lab resets its own state (called before the selection is cleared). */
   protected loaded(): void {}
 
+  undo(): void {
+    if (!this.store.undo()) this.status.info(t("status.nothingToUndo"));
+  }
+
+  redo(): void {
+    if (!this.store.redo()) this.status.info(t("status.nothingToRedo"));
+  }
+
+  save(): void {
+    saveSceneFile(this.store.scene, this.status);
+  }
+
+  abstract exportSvg(): void;
+  abstract exportPng(): Promise<void>;
+  abstract fitView(): void;
+  abstract deleteSelected(): void;
+}
+
+/**
+ * The actions of a lab drawn in 2D by core (Path, Motion, Morph): SceneActions plus Fit view on
+ * the store's view, Delete of the selected point, and SVG/PNG export of the lab's picture
+ * (`exportDrawing`).
+ */
+export abstract class DrawnSceneActions<S extends Scene> extends SceneActions<S> {
+  /** The picture to export: the on-screen drawing without selection or hover highlight. */
+  abstract exportDrawing(): Drawing;
+
+  abstract deletePoint(index: number): void;
+
+  /** What the lab calls the points the user selects and deletes ("control point", "point"). */
+  protected abstract readonly pointName: string;
+
   deleteSelected(): void {
     const index = this.interaction.selected;
     if (index === null) {
@@ -117,20 +143,8 @@ export abstract class SceneActions<S extends Scene> implements LabCommands {
     this.deletePoint(index);
   }
 
-  undo(): void {
-    if (!this.store.undo()) this.status.info(t("status.nothingToUndo"));
-  }
-
-  redo(): void {
-    if (!this.store.redo()) this.status.info(t("status.nothingToRedo"));
-  }
-
   fitView(): void {
     this.store.fitView();
-  }
-
-  save(): void {
-    saveSceneFile(this.store.scene, this.status);
   }
 
   exportSvg(): void {

@@ -1,10 +1,9 @@
 import { type FfdScene, parseSceneOfKind } from "@animlab/core";
-import { editScene, loadScene } from "../app/sceneActions.js";
 import { registerStudioAnimations } from "../export/studioAnimations.js";
 import { authoringActions, keyMarksOf } from "../ffd/authoringActions.js";
 import { DeformersPanel } from "../ffd/deformersPanel.js";
+import { FfdActions } from "../ffd/ffdActions.js";
 import { ffdLatticeAnimation } from "../ffd/ffdAnimationExport.js";
-import { FfdCommands } from "../ffd/ffdCommands.js";
 import { triangleCount, vertexCount } from "../ffd/ffdCounts.js";
 import "../ffd/ffd.css";
 import { FfdExplainPanel } from "../ffd/ffdExplainPanel.js";
@@ -163,8 +162,23 @@ export function createFfdLab(context: LabContext): LabStartup {
     }
   };
 
+  // Every edit, the lab's own and its panels', goes through the shared scene actions.
+  const actions = new FfdActions(
+    store,
+    interaction,
+    status,
+    () => view.loaded,
+    (blob, extension) => download(blob, extension),
+    () => {
+      clock.pause();
+      clock.seek(0);
+      setSelection([]);
+      hovered = null;
+      refit = true;
+    },
+  );
   const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean =>
-    editScene(store, status, what, make, options);
+    actions.edit(what, make, options);
 
   // Core's FFD edits (ffdEdits.ts) come with the view: its callbacks below run once both are
   // loaded, so the 2D labs' first load carries no FFD math.
@@ -369,8 +383,6 @@ export function createFfdLab(context: LabContext): LabStartup {
     (file) => void importMesh(file),
   );
 
-  const commands = new FfdCommands(store, interaction, status, () => view.loaded, download);
-
   const selectionText = (target: FfdView) =>
     selection.length === 0
       ? t("ffd:lab.noSelection")
@@ -403,18 +415,11 @@ export function createFfdLab(context: LabContext): LabStartup {
         stage: el("div", { className: "ffd-stage", testId: "ffd-stage" }, [viewHost, timeline.element]),
         explain: el("div", { className: "lab-explain" }, [explain.element]),
       },
-      commands,
+      commands: actions,
       store,
       changed,
       render,
-      load: (scene, from) =>
-        loadScene(store, status, scene, from, () => {
-          clock.pause();
-          clock.seek(0);
-          setSelection([]);
-          hovered = null;
-          refit = true;
-        }),
+      load: (scene, from) => actions.load(scene, from),
       playback: clockPlayback(clock, () => store.scene.animation.fps),
       hidden() {
         clock.pause();

@@ -6,8 +6,9 @@ import type { InteractionState } from "../state/interaction.js";
 import type { StatusBar } from "../ui/statusBar.js";
 
 /**
- * What the studio's toolbar, shortcuts and file drop ask of the open lab. The Path, Motion and
- * Morph labs' actions (app/sceneActions.ts) provide all of it; the FFD lab has its own.
+ * What the studio's toolbar, shortcuts and file drop ask of the open lab. Every lab's actions
+ * provide it through app/sceneActions.ts' SceneActions (the 2D labs' DrawnSceneActions, the
+ * FFD lab's FfdActions).
  */
 export interface LabCommands {
   readonly interaction: InteractionState;

@@ -1,5 +1,5 @@
 import type { Drawing, MorphScene } from "@animlab/core";
-import { SceneActions } from "../app/sceneActions.js";
+import { DrawnSceneActions } from "../app/sceneActions.js";
 import { t } from "../i18n/index.js";
 import { Emitter } from "../state/emitter.js";
 import type { InteractionState } from "../state/interaction.js";
@@ -26,7 +26,7 @@ type Point = [number, number];
  * refusal shows core's message and keeps the scene. The keyframe being edited is lab state (not
  * in the scene, not undoable); the selected point is a point of that keyframe.
  */
-export class MorphActions extends SceneActions<MorphScene> {
+export class MorphActions extends DrawnSceneActions<MorphScene> {
   protected readonly pointName = "point";
   private key = 0;
   /** "Place hint" mode, and the point of the first keyframe already clicked. */

@@ -1,39 +1,34 @@
 import type { FfdScene } from "@animlab/core";
-import { saveSceneFile } from "../app/sceneActions.js";
+import { SceneActions } from "../app/sceneActions.js";
 import { t } from "../i18n/index.js";
-import type { LabCommands } from "../labs/lab.js";
 import type { InteractionState } from "../state/interaction.js";
 import type { SceneStore } from "../state/sceneStore.js";
 import { errorMessage, type StatusBar } from "../ui/statusBar.js";
 import type { FfdView } from "./ffdView.js";
 
 /**
- * The FFD lab's answers to the studio's toolbar and shortcuts (LabCommands): undo, redo and
- * save as every lab (the store, the shared status messages, app/sceneActions' saveSceneFile);
- * PNG from the 3D view, Fit view on the lattice; SVG is 2D only and the lattice's control
+ * The FFD lab's actions: edit, load, undo, redo and save as every lab's (app/sceneActions.ts'
+ * SceneActions: one undo step per edit, validated by core); its own are PNG from the 3D view,
+ * Fit view on the lattice, and the answers that SVG is 2D only and that the lattice's control
  * points cannot be deleted, which the status line says, with what to do instead.
  */
-export class FfdCommands implements LabCommands {
+export class FfdActions extends SceneActions<FfdScene> {
   constructor(
-    readonly store: SceneStore<FfdScene>,
-    readonly interaction: InteractionState,
-    private readonly status: StatusBar,
+    store: SceneStore<FfdScene>,
+    interaction: InteractionState,
+    status: StatusBar,
     /** The 3D view once it is loaded. */
     private readonly view: () => FfdView | null,
     /** Downloads a file named after the scene (`extension`: "png", "obj", "glb") and says so. */
     private readonly download: (blob: Blob, extension: string) => void,
-  ) {}
-
-  undo(): void {
-    if (!this.store.undo()) this.status.info(t("status.nothingToUndo"));
+    /** A scene was loaded: the lab's time, selection and hover go back to their start. */
+    private readonly reset: () => void,
+  ) {
+    super(store, interaction, status);
   }
 
-  redo(): void {
-    if (!this.store.redo()) this.status.info(t("status.nothingToRedo"));
-  }
-
-  save(): void {
-    saveSceneFile(this.store.scene, this.status);
+  protected override loaded(): void {
+    this.reset();
   }
 
   exportSvg(): void {
