@@ -127,6 +127,85 @@ describe("the power-form SIMD kernel", () => {
     );
   });
 
+  it("visits vertices cell by cell: any lattice, order and range gives the loop's bits and the direct sum to 1e-12 (property)", () => {
+    // The kernel sorts a binding's vertices by span cell and evaluates runs of one cell; the
+    // outputs go back to their own indices. Clustered points in shuffled order (several cells,
+    // each visited many times out of order), ranges cutting every cell's run anywhere.
+    const lattices = fc.record({
+      divisions: fc.tuple(
+        fc.integer({ min: 1, max: 7 }),
+        fc.integer({ min: 1, max: 7 }),
+        fc.integer({ min: 1, max: 7 }),
+      ),
+      basis: fc.constantFrom<BasisKind>("bernstein", "bspline"),
+      outside: fc.constantFrom<OutsidePolicy>("unchanged", "clamp", "falloff"),
+    });
+    const points = fc.array(
+      fc.tuple(
+        fc.double({ min: -0.2, max: 1.2, noNaN: true }),
+        fc.double({ min: -0.2, max: 1.2, noNaN: true }),
+        fc.double({ min: -0.2, max: 1.2, noNaN: true }),
+        fc.integer({ min: 1, max: 4 }),
+      ),
+      { minLength: 0, maxLength: 60 },
+    );
+    fc.assert(
+      fc.property(
+        lattices,
+        points,
+        fc.integer(),
+        fc.nat(),
+        fc.nat(),
+        fc.boolean(),
+        (spec, seeds, seed, x, y, single) => {
+          const [l, m, n] = spec.divisions;
+          const lattice: Lattice = {
+            origin: [0.5, -1, 0],
+            s: [1.5, 0, 0.2],
+            t: [0, 2, 0],
+            u: [0.1, 0.3, 1],
+            l,
+            m,
+            n,
+          };
+          const { simd, loop } = pair(lattice, spec.basis, spec.outside, seed % 1000);
+          fc.pre(simd.evaluation === "power");
+          // Each seed point repeated 1-4 times with small offsets, interleaved with the others.
+          const coordinates: number[] = [];
+          for (let copy = 0; copy < 4; copy++) {
+            for (const [s, t, u, copies] of seeds) {
+              if (copy >= copies) continue;
+              const [ds, dt, du] = [0.003 * copy, -0.002 * copy, 0.001 * copy];
+              for (let a = 0; a < 3; a++) {
+                coordinates.push(
+                  lattice.origin[a]! +
+                    (s + ds) * lattice.s[a]! +
+                    (t + dt) * lattice.t[a]! +
+                    (u + du) * lattice.u[a]!,
+                );
+              }
+            }
+          }
+          const positions = Float64Array.from(coordinates);
+          const count = positions.length / 3;
+          const first = count === 0 ? 0 : Math.min(x % (count + 1), y % (count + 1));
+          const last = count === 0 ? 0 : Math.max(x % (count + 1), y % (count + 1));
+          const bound = simd.bind(positions);
+          const boundLoop = loop.bind(positions);
+          const Out = single ? Float32Array : Float64Array;
+          const a = simd.deform(bound, new Out(positions.length).fill(7), first, last);
+          const b = loop.deform(boundLoop, new Out(positions.length).fill(7), first, last);
+          expect(sameBits(a, b)).toBe(true);
+          const whole = simd.deform(bound, new Float64Array(positions.length));
+          const direct = loop.deformDirect(boundLoop, new Float64Array(positions.length));
+          for (let i = 0; i < direct.length; i++)
+            expect(Math.abs(whole[i]! - direct[i]!)).toBeLessThan(1e-12);
+        },
+      ),
+      { numRuns: 80 },
+    );
+  });
+
   it("follows moved control points between frames (the coefficient table is copied per call)", () => {
     const lattice: Lattice = {
       origin: [0, 0, 0],
