@@ -14,3 +14,5 @@ export {
 export * from "./meshes/index.js";
 export { MorphLineGeometry } from "./morphLineGeometry.js";
 export { MorphShapeGeometry } from "./morphShapeGeometry.js";
+export { type FfdCameraView, ffdCameraPlacement, type LatticeBox } from "./picture/ffdCameraPlacement.js";
+export * from "./picture/index.js";

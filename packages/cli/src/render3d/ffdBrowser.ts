@@ -14,19 +14,32 @@ const require = createRequire(import.meta.url);
 /** The origin the page is served from; every request to it is answered by page.route, offline. */
 const ORIGIN = "http://animlab.invalid";
 const THREE_BUILD = dirname(require.resolve("three"));
+/** @animlab/three's built picture set (dist/picture): the FFD picture the studio draws too. */
+const PICTURE_BUILD = join(dirname(fileURLToPath(import.meta.resolve("@animlab/three"))), "picture");
 const PAGE_MODULE = join(dirname(fileURLToPath(import.meta.url)), "ffdPage.js");
 
 const PAGE_HTML = `<!doctype html>
 <html><head><meta charset="utf-8"><title>animlab FFD renderer</title>
 <style>html,body{margin:0;background:#000}canvas{display:block}</style>
-<script type="importmap">{"imports":{"three":"/three.module.js"}}</script>
+<script type="importmap">{"imports":{"three":"/three.module.js","@animlab/three":"/animlab-three/picture/index.js"}}</script>
 <script type="module" src="/ffdPage.js"></script>
 </head><body></body></html>`;
 
-/** Files of the page: the HTML, three.js's ES module build from node_modules, the page module. */
+/**
+ * Files of the page: the HTML, three.js's ES module build from node_modules, the page module,
+ * and @animlab/three's picture modules (plain names under /animlab-three/picture/, no folders).
+ */
 function pageFile(path: string): { body: Buffer | string; contentType: string } | null {
   if (path === "/" || path === "/index.html") return { body: PAGE_HTML, contentType: "text/html" };
   if (path === "/ffdPage.js") return { body: readFileSync(PAGE_MODULE), contentType: "text/javascript" };
+  const picture = /^\/animlab-three\/picture\/([A-Za-z]+\.js)$/.exec(path);
+  if (picture) {
+    try {
+      return { body: readFileSync(join(PICTURE_BUILD, picture[1]!)), contentType: "text/javascript" };
+    } catch {
+      return null;
+    }
+  }
   if (path === "/three.module.js" || path === "/three.core.js")
     return { body: readFileSync(join(THREE_BUILD, path.slice(1))), contentType: "text/javascript" };
   return null;
@@ -49,7 +62,7 @@ export class FfdBrowserRenderer {
   ) {}
 
   static async open(
-    setup: Omit<FfdPageSetup, "indices"> & { indices: Uint32Array },
+    setup: Omit<FfdPageSetup, "indices" | "edges"> & { indices: Uint32Array; edges: Uint32Array },
   ): Promise<FfdBrowserRenderer> {
     const browser = await launchChromium();
     try {
@@ -75,7 +88,11 @@ export class FfdBrowserRenderer {
           EXIT_RUNTIME,
         );
       }
-      const config: FfdPageSetup = { ...setup, indices: toBase64(setup.indices) };
+      const config: FfdPageSetup = {
+        ...setup,
+        indices: toBase64(setup.indices),
+        edges: toBase64(setup.edges),
+      };
       await page.evaluate((c) => (window as unknown as PageApi).animlabFfd.setup(c), config);
       const version = await page.evaluate(() => (window as unknown as PageApi).animlabFfd.webgl());
       if (!version) throw new CliError(t("messages:render.noWebgl"), EXIT_RUNTIME);

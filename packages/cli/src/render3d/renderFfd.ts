@@ -1,7 +1,8 @@
 import { existsSync } from "node:fs";
 import { extname } from "node:path";
-import { AnimlabInputError, type FfdScene } from "@animlab/core";
+import { AnimlabInputError, type FfdScene, latticeEdges } from "@animlab/core";
 import { gifTimingWarning, validateAnimationSettings } from "@animlab/core/animation";
+import { controlPointRadius, ffdCameraPlacement } from "@animlab/three";
 import type { Command } from "commander";
 import {
   type AnimationOptionText,
@@ -99,7 +100,8 @@ export async function renderFfdCommand(
   const deformed = new DeformedMesh(scene, mesh);
   // Every input is good (exit 2 otherwise); now the renderer (exit 1 without Chromium).
   findChromium();
-  const { lattice } = deformed.animation;
+  const { lattice, ffd } = deformed.animation;
+  // The picture's lattice and camera, computed here as the studio computes them (@animlab/three, core).
   const renderer = await FfdBrowserRenderer.open({
     width,
     height,
@@ -109,16 +111,10 @@ export async function renderFfdCommand(
     showLattice: scene.display.showLattice,
     indices: mesh.indices,
     vertexCount: deformed.vertexCount,
-    lattice: {
-      origin: [...lattice.origin],
-      s: [...lattice.s],
-      t: [...lattice.t],
-      u: [...lattice.u],
-      l: lattice.l,
-      m: lattice.m,
-      n: lattice.n,
-    },
-    camera: scene.display.camera,
+    controlPointCount: ffd.controlPointCount,
+    edges: latticeEdges(lattice.l, lattice.m, lattice.n),
+    pointRadius: controlPointRadius(lattice),
+    camera: ffdCameraPlacement(lattice, scene.display.camera),
   });
   const foldOver = scene.display.showFoldOver;
   try {

@@ -1,10 +1,12 @@
+import { cameraDirection } from "@animlab/core";
+import { applyCameraPlacement, type CameraPlacement, FFD_FOV_DEGREES } from "@animlab/three";
 import { GridHelper, PerspectiveCamera, Raycaster, Scene, Vector2, Vector3, WebGLRenderer } from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { TransformControls } from "three/addons/controls/TransformControls.js";
 import { THEME_3D } from "./theme.js";
 
-/** Vertical field of view of the studio's 3D views. */
-export const FOV_DEGREES = 40;
+/** Vertical field of view of the studio's 3D views: the FFD picture's (@animlab/three), in every lab. */
+export const FOV_DEGREES = FFD_FOV_DEGREES;
 /** A press and release closer than this (CSS px) is a click, not an orbit. */
 const CLICK_SLOP_PX = 4;
 
@@ -88,23 +90,28 @@ export class ThreeStage {
 
   /**
    * Puts the camera `distance` from `centre`, looking at it from `azimuth` degrees about the
-   * y (up) axis and `elevation` degrees above the x-z plane: along the direction
-   * (cos phi sin theta, sin phi, cos phi cos theta) of core's OrthographicView
-   * (render/viewTransform.ts); orbiting turns about `centre`.
+   * y (up) axis and `elevation` degrees above the x-z plane: along core's cameraDirection
+   * (cos phi sin theta, sin phi, cos phi cos theta), the direction of its OrthographicView;
+   * orbiting turns about `centre`.
    */
   aim(centre: Vector3, azimuth: number, elevation: number, distance: number): void {
-    const theta = (azimuth * Math.PI) / 180;
-    const phi = (elevation * Math.PI) / 180;
-    const direction = new Vector3(
-      Math.cos(phi) * Math.sin(theta),
-      Math.sin(phi),
-      Math.cos(phi) * Math.cos(theta),
-    );
-    this.camera.position.copy(centre).addScaledVector(direction, distance);
-    this.camera.near = distance / 100;
-    this.camera.far = distance * 100;
-    this.camera.updateProjectionMatrix();
-    this.orbit.target.copy(centre);
+    const direction = new Vector3(...cameraDirection(azimuth, elevation));
+    const position = centre.clone().addScaledVector(direction, distance);
+    this.place({
+      target: [centre.x, centre.y, centre.z],
+      position: [position.x, position.y, position.z],
+      near: distance / 100,
+      far: distance * 100,
+    });
+  }
+
+  /**
+   * Puts the camera where `placement` says (@animlab/three's applyCameraPlacement: the FFD
+   * picture's camera, as `animlab render` places it); orbiting turns about its target.
+   */
+  place(placement: CameraPlacement): void {
+    applyCameraPlacement(this.camera, placement);
+    this.orbit.target.set(...placement.target);
     this.orbit.update();
   }
 
