@@ -19,6 +19,7 @@ import {
   withKeyDeleted,
   withKeyInserted,
   withKeyMoved,
+  withKeySpeed,
   withProfile,
 } from "./motionEdits.js";
 import { type EaseHandle, easeTimes, SpeedCurveEditor } from "./speedCurveEditor.js";
@@ -26,6 +27,7 @@ import { SpeedPlots, type SpeedPlotsOptions } from "./speedPlots.js";
 import { type ProfileType, presetOf, presetProfile, SPEED_PRESETS } from "./speedPresets.js";
 import { SERIES_SAMPLES } from "./speedSeries.js";
 import { roundTime, seedTimingKeys, timingKeysOf, withTimingKeyChanged } from "./timingKeyEdits.js";
+import { VelocityKeyHandles } from "./velocityKeyHandles.js";
 
 type Interpolation = "cardinal" | "monotone";
 
@@ -63,6 +65,8 @@ export class SpeedPanel {
   readonly plotElements: HTMLElement[];
   private readonly preset: SelectField<ProfileType>;
   private readonly editor: SpeedCurveEditor;
+  /** The velocity curve's keys on the v(t) plot, dragged up and down to set the speed there. */
+  private readonly velocityKeys: VelocityKeyHandles;
   private readonly plots: SpeedPlots;
   private readonly ease: Record<EasedType, { fields: SliderField[]; group: HTMLElement }>;
   private readonly velocityGroup: HTMLElement;
@@ -150,6 +154,35 @@ export class SpeedPanel {
           (profile) => withEase(profile, handle, time),
           mergeKey,
         ),
+      endGesture: end,
+    });
+
+    this.velocityKeys = new VelocityKeyHandles(this.plots.plots.get("v")!, {
+      setSpeed: (index, speed, mergeKey) => {
+        const motion = this.built?.motion;
+        if (!motion) return false;
+        // Real speed to the normalised curve's ds/dt: v = (ds/dt) D / T.
+        const D = motion.toLength - motion.fromLength;
+        return this.tryEdit(
+          t("motionKeys:speedKeys.edit", { index, value: formatNumber(speed, 2), unit: t("motion:units") }),
+          (scene) => withKeySpeed(scene, index, (speed * motion.duration) / D),
+          mergeKey,
+        );
+      },
+      addKey: (time) => {
+        const motion = this.built?.motion;
+        if (!motion) return;
+        const x = Math.round((time / motion.duration) * 1000) / 1000;
+        const key = { t: x, s: motion.normalisedProfile.distance(x) };
+        if (
+          this.tryEdit(t("motion:speed.addKey", { t: formatNumber(x, 3) }), (scene) =>
+            withKeyInserted(scene, key),
+          )
+        ) {
+          const keys = velocityCurveOf(actions.store.scene)?.keys ?? [];
+          this.select(keys.findIndex((k) => k.t === key.t));
+        }
+      },
       endGesture: end,
     });
 
@@ -259,6 +292,7 @@ export class SpeedPanel {
       this.interpolation.element,
       this.tension.element,
       this.keySummary,
+      el("p", { className: "hint", testId: "velocity-keys-hint", text: t("motionKeys:speedKeys.hint") }),
       el("div", { className: "coordinates" }, [this.keyT.element, this.keyS.element, this.deleteKey]),
     ]);
 
@@ -362,6 +396,16 @@ export class SpeedPanel {
     });
     const series = speedSeries(built.motion, SERIES_SAMPLES);
     this.plots.render(series, built.motion, t("motion:units"));
+    // The keys on v(t): at each key's time, core's speed there (v = (ds/dt) D / T).
+    const span = built.motion.toLength - built.motion.fromLength;
+    this.velocityKeys.setKeys(
+      span > 0
+        ? keys.map((key) => ({
+            time: key.t * built.motion.duration,
+            speed: (fn.velocity(key.t) * span) / built.motion.duration,
+          }))
+        : [],
+    );
 
     const D = built.motion.toLength - built.motion.fromLength;
     const T = built.motion.duration;

@@ -55,6 +55,11 @@ export const motionKeys = {
   explainProfile_other:
     "{{count}} timing keys: sₖ is the arc length of key k's control point (core's A) or its distance, eₖ its ease; before the first key and after the last the object waits. L = {{L}}, T = {{T}} s.",
   axisDistance: "s / L  (distance)",
+  speedKeys: {
+    key: "Key {{index}} at {{time}} s: v = {{speed}}",
+    edit: "Speed at key {{index}}: v = {{value}} {{unit}}/s",
+    hint: "Drag a key of the v(t) plot up or down to set the speed there (the times and both ends stay: the other intervals take up the change); double-click v(t) to add a key.",
+  },
   objects: {
     custom: "Your own (SVG file)…",
     svgInput: "An SVG file whose largest shape is the object (nose to the right)",

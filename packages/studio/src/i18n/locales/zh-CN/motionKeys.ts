@@ -56,6 +56,11 @@ export const motionKeys: Messages<typeof en> = {
   explainProfile_other:
     "{{count}} 个时间关键帧：sₖ 是关键帧 k 的控制点的弧长（core 的 A）或其距离，eₖ 是其缓动；第一个关键帧之前和最后一个之后物体停着。L = {{L}}，T = {{T}} s。",
   axisDistance: "s / L（距离）",
+  speedKeys: {
+    key: "关键帧 {{index}}，{{time}} s：v = {{speed}}",
+    edit: "关键帧 {{index}} 处的速度：v = {{value}} {{unit}}/s",
+    hint: "在 v(t) 图上上下拖动关键帧，设定该处的速度（时刻与起止不变，由其余区间补偿）；双击 v(t) 添加关键帧。",
+  },
   objects: {
     custom: "自定义（SVG 文件）…",
     svgInput: "以其中最大图形作为物体的 SVG 文件（车头朝右）",
