@@ -10,9 +10,9 @@ import {
 import { featureMarksModel, shownMorphScene } from "../src/morph/featureMarksModel.js";
 import { morphSceneModel, SceneMorphCache } from "../src/morph/morphSceneModel.js";
 
-// Feature points from the studio (featureMarks.ts) and the feature-spline method's check
-// (featureSplineProblem, featureMarksModel): what the lab accepts while points are marked one
-// at a time, and what it draws meanwhile.
+// Feature points from the studio (featureMarks.ts) and the feature-spline method's check (core's
+// featureSplineProblem, which the lab re-exports, and featureMarksModel): what the lab accepts
+// while points are marked one at a time, and what it draws meanwhile.
 
 type Point = [number, number];
 const hexagon: Point[] = Array.from({ length: 6 }, (_, i) => [
@@ -80,7 +80,7 @@ describe("marking feature points", () => {
 describe("featureSplineProblem: what stops the feature-spline method", () => {
   it("none marked, too few, unequal counts, or nothing wrong", () => {
     expect(featureSplineProblem(scene([undefined, undefined]))).toEqual({ kind: "none", minimum: 3 });
-    expect(featureSplineProblem(scene([[0, 2, 4], [1]]))).toEqual({ kind: "few", keys: [2], minimum: 3 });
+    expect(featureSplineProblem(scene([[0, 2, 4], [1]]))).toEqual({ kind: "few", keys: [1], minimum: 3 });
     expect(
       featureSplineProblem(
         scene([
@@ -133,8 +133,10 @@ describe("featureMarksModel: the lab's scene model", () => {
 
   it("accepts a feature-spline scene halfway marked (core would refuse it), and draws its keyframes only", () => {
     const half = scene([[0, 2, 4], [1]]);
-    // Core's build refuses unequal feature counts...
-    expect(() => buildSceneMorph(half)).toThrow(/feature points like keyframe 0/);
+    // Core's build refuses too few feature points, naming the keyframe's field...
+    expect(() => buildSceneMorph(half)).toThrow(
+      /^keyframes\[1\]\.shape\.features must be at least 3 feature points/,
+    );
     // ...the lab keeps the scene as it is, to be marked further.
     const accepted = model().parse(half);
     expect(accepted.morph.method).toBe("feature-spline");

@@ -1,9 +1,15 @@
 import { Morph } from "../morph/morph.js";
 import { type MorphStyle, MorphStyleTrack } from "../morph/morphStyle.js";
 import type { MorphScene } from "../scene/schema.js";
+import { requireFeatureSplineFeatures } from "./morphFeatureSpline.js";
 
-/** The Morph a morph scene describes. */
+/**
+ * The Morph a morph scene describes. A feature-spline scene whose feature points do not allow
+ * the method (none marked, too few, unequal counts) is refused with an AnimlabInputError naming
+ * the keyframe's `shape.features` (morphFeatureSpline.ts), never morphed point by point instead.
+ */
 export function buildSceneMorph(scene: MorphScene): Morph {
+  requireFeatureSplineFeatures(scene);
   const { morph } = scene;
   return new Morph(
     scene.keyframes.map((key) => ({

@@ -12,7 +12,11 @@ export function featureProblemText(problem: FeatureSplineProblem): string {
     case "none":
       return t("morphDraw:features.none", { minimum: problem.minimum });
     case "few":
-      return t("morphDraw:features.few", { keys: problem.keys.join(separator), minimum: problem.minimum });
+      // Keyframes are numbered from 1 for the student (core's indices are from 0).
+      return t("morphDraw:features.few", {
+        keys: problem.keys.map((k) => k + 1).join(separator),
+        minimum: problem.minimum,
+      });
     case "mismatch":
       return t("morphDraw:features.mismatch", {
         counts: problem.counts
