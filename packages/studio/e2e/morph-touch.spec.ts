@@ -1,5 +1,6 @@
-import type { CDPSession, Locator, Page } from "@playwright/test";
+import type { Locator, Page } from "@playwright/test";
 import { distance, expect, type Point, test } from "./fixtures.js";
+import { screenControlPoints, touchGesture } from "./touchGestures.js";
 
 // The Morph lab's view on a phone-sized touch screen (issue 12, point 2): two fingers pinch to
 // zoom about their midpoint and pan — the view transform changes (core's pinchView, as in the
@@ -7,33 +8,7 @@ import { distance, expect, type Point, test } from "./fixtures.js";
 test.use({ hasTouch: true, viewport: { width: 390, height: 844 } });
 
 /** The edited keyframe's handles' centres on the screen (client CSS px). */
-async function screenHandles(view: Locator): Promise<Point[]> {
-  return view.evaluate((svg) => {
-    const matrix = (svg as SVGSVGElement).getScreenCTM()!;
-    return [...svg.querySelectorAll("circle.control-point")].map((c) => {
-      const p = new DOMPoint(Number(c.getAttribute("cx")), Number(c.getAttribute("cy"))).matrixTransform(
-        matrix,
-      );
-      return [p.x, p.y] as Point;
-    });
-  });
-}
-
-type Touch = { x: number; y: number; id: number };
-
-/** Fingers from `from` to `to` (client px, one entry a finger) in `steps` moves, then lifted. */
-async function touchGesture(cdp: CDPSession, from: Point[], to: Point[], steps = 8): Promise<void> {
-  const at = (t: number): Touch[] =>
-    from.map((start, id) => ({
-      x: start[0] + (to[id]![0] - start[0]) * t,
-      y: start[1] + (to[id]![1] - start[1]) * t,
-      id,
-    }));
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
-  for (let step = 1; step <= steps; step++)
-    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(step / steps) });
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-}
+const screenHandles = (view: Locator) => screenControlPoints(view);
 
 async function openMorphLab(page: Page): Promise<Locator> {
   await page.getByTestId("lab-morph").click();

@@ -1,5 +1,6 @@
-import type { CDPSession, Page } from "@playwright/test";
+import type { Page } from "@playwright/test";
 import { circleCentre, distance, expect, type Point, test, toPage } from "./fixtures.js";
+import { screenControlPoints, touchGesture } from "./touchGestures.js";
 
 // Touch in the Path lab's 2D view, on a phone-sized touch screen: a tap adds a point where it
 // lands, a finger drags a point, two fingers pinch to zoom about their midpoint and pan (a view
@@ -7,33 +8,7 @@ import { circleCentre, distance, expect, type Point, test, toPage } from "./fixt
 test.use({ hasTouch: true, viewport: { width: 390, height: 844 } });
 
 /** The control points' centres on the screen (client CSS px). */
-async function screenPoints(page: Page): Promise<Point[]> {
-  return page.getByTestId("path-view").evaluate((svg) => {
-    const matrix = (svg as SVGSVGElement).getScreenCTM()!;
-    return [...svg.querySelectorAll("circle.control-point")].map((c) => {
-      const p = new DOMPoint(Number(c.getAttribute("cx")), Number(c.getAttribute("cy"))).matrixTransform(
-        matrix,
-      );
-      return [p.x, p.y] as Point;
-    });
-  });
-}
-
-type Touch = { x: number; y: number; id: number };
-
-/** Fingers from `from` to `to` (client px, one entry a finger) in `steps` moves, then lifted. */
-async function touchGesture(cdp: CDPSession, from: Point[], to: Point[], steps = 8): Promise<void> {
-  const at = (t: number): Touch[] =>
-    from.map((start, id) => ({
-      x: start[0] + (to[id]![0] - start[0]) * t,
-      y: start[1] + (to[id]![1] - start[1]) * t,
-      id,
-    }));
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
-  for (let step = 1; step <= steps; step++)
-    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(step / steps) });
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-}
+const screenPoints = (page: Page) => screenControlPoints(page.getByTestId("path-view"));
 
 test("a tap adds a control point where the finger lands", async ({ studio: page }) => {
   const [x, y] = await toPage(page, [700, 520]);

@@ -1,5 +1,6 @@
-import type { CDPSession, Page } from "@playwright/test";
+import type { Page } from "@playwright/test";
 import { distance, expect, type Point, test } from "./fixtures.js";
+import { screenControlPoints, touchGesture } from "./touchGestures.js";
 
 // The 2D path view on a phone-sized touch screen (issue 12, point 2 and 9): the grid's labels
 // are as large on screen as on a laptop (11 CSS px, not 800/350 times smaller), and in the
@@ -8,33 +9,7 @@ import { distance, expect, type Point, test } from "./fixtures.js";
 test.use({ hasTouch: true, viewport: { width: 390, height: 844 } });
 
 /** The control points' centres on the screen (client CSS px). */
-async function screenPoints(page: Page): Promise<Point[]> {
-  return page.getByTestId("path-view").evaluate((svg) => {
-    const matrix = (svg as SVGSVGElement).getScreenCTM()!;
-    return [...svg.querySelectorAll("circle.control-point")].map((c) => {
-      const p = new DOMPoint(Number(c.getAttribute("cx")), Number(c.getAttribute("cy"))).matrixTransform(
-        matrix,
-      );
-      return [p.x, p.y] as Point;
-    });
-  });
-}
-
-type Touch = { x: number; y: number; id: number };
-
-/** Fingers from `from` to `to` (client px, one entry a finger) in `steps` moves, then lifted. */
-async function touchGesture(cdp: CDPSession, from: Point[], to: Point[], steps = 8): Promise<void> {
-  const at = (t: number): Touch[] =>
-    from.map((start, id) => ({
-      x: start[0] + (to[id]![0] - start[0]) * t,
-      y: start[1] + (to[id]![1] - start[1]) * t,
-      id,
-    }));
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: at(0) });
-  for (let step = 1; step <= steps; step++)
-    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: at(step / steps) });
-  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-}
+const screenPoints = (page: Page) => screenControlPoints(page.getByTestId("path-view"));
 
 test("the grid's labels are 11 CSS px high on a phone, as on a laptop", async ({ studio: page }) => {
   await page.getByTestId("panel-tab-parameters").click();
