@@ -1,4 +1,5 @@
 import type { BasisKind } from "@animlab/core";
+import { bernsteinDeformBody } from "./ffdGlslBernstein.js";
 
 /**
  * The free-form deformation of core (FreeFormDeformation, displacement form) written for a
@@ -83,6 +84,16 @@ export function ffdGlsl(shape: FfdGlslShape): string {
     { name: "U", d: shape.n },
   ].map((axis) => ({ ...axis, p: degree(axis.d) }));
   const [S, T, U] = axes as [(typeof axes)[0], (typeof axes)[0], (typeof axes)[0]];
+  // A Bernstein lattice (one span) is written out as straight-line code (ffdGlslBernstein.ts);
+  // a B-spline lattice's span depends on the vertex, so it keeps the per-axis routines and loops.
+  const evaluation =
+    shape.basis === "bernstein"
+      ? `  vec3 sum = vec3(0.0);
+  vec3 ds = vec3(0.0);
+  vec3 dt = vec3(0.0);
+  vec3 du = vec3(0.0);
+${bernsteinDeformBody(shape, FFD_UNIFORMS.displacement)}`
+      : loopedEvaluation(shape, S, T, U);
   return `// animlab free-form deformation (${ffdGlslKey(shape)}), @animlab/three gpu/ffdGlsl.ts
 uniform highp sampler2D ${FFD_UNIFORMS.displacement};
 uniform mat3 ${FFD_UNIFORMS.localFromWorld};
@@ -94,12 +105,26 @@ float ffdKnot(int i, int count, int p) {
   if (i >= count) return 1.0;
   return float(i - p) / float(count - p);
 }
-${axes.map(axisFunction).join("")}
+${shape.basis === "bernstein" ? "" : axes.map(axisFunction).join("")}
 void ffdDeform(vec3 rest, vec3 local, float influence, vec3 normal, out vec3 position, out vec3 deformedNormal) {
   vec3 c = clamp(local, 0.0, 1.0);
   // 1 along an axis the coordinate lies within the lattice, 0 where it was clamped.
   vec3 inside = vec3(equal(c, local));
-  int fs; int ft; int fu;
+${evaluation}
+  position = rest + influence * sum;
+  // J = I + w sum_a D_a (outer) r_a; r_a is row a of localFromWorld (column a of its transpose).
+  mat3 rowsT = transpose(${FFD_UNIFORMS.localFromWorld});
+  mat3 jac = mat3(1.0) + influence * (
+      outerProduct(ds * inside.x, rowsT[0]) + outerProduct(dt * inside.y, rowsT[1]) + outerProduct(du * inside.z, rowsT[2]));
+  // cof(J) = det(J) J^-T: its columns are the cross products of J's columns.
+  deformedNormal = mat3(cross(jac[1], jac[2]), cross(jac[2], jac[0]), cross(jac[0], jac[1])) * normal;
+}
+`;
+}
+
+/** The B-spline evaluation: per-axis routines (axisFunction), then the sums over the span's texels. */
+function loopedEvaluation(shape: FfdGlslShape, S: { p: number }, T: { p: number }, U: { p: number }): string {
+  return `  int fs; int ft; int fu;
   float ws[${S.p + 1}]; float wt[${T.p + 1}]; float wu[${U.p + 1}];
   float dws[${S.p + 1}]; float dwt[${T.p + 1}]; float dwu[${U.p + 1}];
   ffdAxisS(c.x, fs, ws, dws);
@@ -125,14 +150,6 @@ void ffdDeform(vec3 rest, vec3 local, float influence, vec3 normal, out vec3 pos
       }
     }
   }
-  position = rest + influence * sum;
-  // J = I + w sum_a D_a (outer) r_a; r_a is row a of localFromWorld (column a of its transpose).
-  mat3 rowsT = transpose(${FFD_UNIFORMS.localFromWorld});
-  mat3 jac = mat3(1.0) + influence * (
-      outerProduct(ds * inside.x, rowsT[0]) + outerProduct(dt * inside.y, rowsT[1]) + outerProduct(du * inside.z, rowsT[2]));
-  // cof(J) = det(J) J^-T: its columns are the cross products of J's columns.
-  deformedNormal = mat3(cross(jac[1], jac[2]), cross(jac[2], jac[0]), cross(jac[0], jac[1])) * normal;
-}
 `;
 }
 
