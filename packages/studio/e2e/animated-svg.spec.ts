@@ -45,6 +45,30 @@ function boxOf(d: string): { x: number; y: number; width: number; height: number
   return { x, y, width: Math.max(...xs) - x, height: Math.max(...ys) - y };
 }
 
+/**
+ * Opens the morph's animated SVG alone and checks, at each (seconds, frame), that the outline
+ * the browser plays has the bounding box of the file's frame `frame` (to 0.01 px).
+ */
+async function expectOutlineAt(
+  browser: Browser,
+  path: string,
+  frames: string[],
+  times: readonly (readonly [seconds: number, frame: number])[],
+): Promise<void> {
+  const alone = await openAlone(browser, path);
+  for (const [seconds, frame] of times) {
+    await seek(alone, seconds);
+    const box = await alone.evaluate(() => {
+      const b = (document.querySelector("path.morph-shape") as SVGPathElement).getBBox();
+      return { x: b.x, y: b.y, width: b.width, height: b.height };
+    });
+    const expected = boxOf(frames[frame]!);
+    for (const key of ["x", "y", "width", "height"] as const)
+      expect(Math.abs(box[key] - expected[key])).toBeLessThan(0.01);
+  }
+  await alone.close();
+}
+
 test("Morph lab: the animated SVG plays on its own; its outline at 0 s and 1 s is the file's frame 0 and frame 10", async ({
   studio: page,
   browser,
@@ -68,21 +92,10 @@ test("Morph lab: the animated SVG plays on its own; its outline at 0 s and 1 s i
   expect(frames).toHaveLength(21);
   expect(boxOf(frames[0]!)).not.toEqual(boxOf(frames[10]!));
 
-  const alone = await openAlone(browser, path);
-  for (const [seconds, frame] of [
+  await expectOutlineAt(browser, path, frames, [
     [0, 0],
     [1, 10],
-  ] as const) {
-    await seek(alone, seconds);
-    const box = await alone.evaluate(() => {
-      const b = (document.querySelector("path.morph-shape") as SVGPathElement).getBBox();
-      return { x: b.x, y: b.y, width: b.width, height: b.height };
-    });
-    const expected = boxOf(frames[frame]!);
-    for (const key of ["x", "y", "width", "height"] as const)
-      expect(Math.abs(box[key] - expected[key])).toBeLessThan(0.01);
-  }
-  await alone.close();
+  ]);
 });
 
 test("Motion lab: the animated SVG moves and turns the car along the file's arc-length-timed positions", async ({
@@ -151,19 +164,8 @@ test("the CLI's animated SVG (animlab export morph.json -o x.svg) plays on its o
   // The example's 1 s at 10 frames per second: frames at 0, 0.1, …, 1 s.
   expect(frames).toHaveLength(11);
   expect(boxOf(frames[0]!)).not.toEqual(boxOf(frames[5]!));
-  const alone = await openAlone(browser, path);
-  for (const [seconds, frame] of [
+  await expectOutlineAt(browser, path, frames, [
     [0, 0],
     [0.5, 5],
-  ] as const) {
-    await seek(alone, seconds);
-    const box = await alone.evaluate(() => {
-      const b = (document.querySelector("path.morph-shape") as SVGPathElement).getBBox();
-      return { x: b.x, y: b.y, width: b.width, height: b.height };
-    });
-    const expected = boxOf(frames[frame]!);
-    for (const key of ["x", "y", "width", "height"] as const)
-      expect(Math.abs(box[key] - expected[key])).toBeLessThan(0.01);
-  }
-  await alone.close();
+  ]);
 });
