@@ -7,6 +7,7 @@ import {
 } from "@animlab/core";
 import "../morph/morph.css";
 import { t } from "../i18n/index.js";
+import { readSavedDraft, writeSavedDraft } from "../morph/draftMemory.js";
 import { DrawActions } from "../morph/drawActions.js";
 import { DrawToolbar } from "../morph/drawToolbar.js";
 import { featureSplineProblem } from "../morph/featureMarks.js";
@@ -104,6 +105,20 @@ export function createMorphLab(context: LabContext): LabStartup {
     return morphSceneDrawing(shown, { view: store.view, built: cache.get(shown) });
   });
   const draw = new DrawActions(actions, () => range(store.scene).t0 + clock.time);
+  // A New scene with fewer than two outlines drawn is not a scene yet: its outlines are kept
+  // beside the autosave and drawn on again after a reload (morph/draftMemory.ts).
+  const { storage } = context;
+  if (storage) {
+    const saved = readSavedDraft(storage);
+    if (saved) draw.resumeSceneDraft(saved);
+    let kept = JSON.stringify(saved);
+    draw.changed.on(() => {
+      const draft = draw.draft;
+      const shapes = draft?.kind === "scene" ? draft.shapes : null;
+      const now = JSON.stringify(shapes);
+      if (now !== kept && writeSavedDraft(storage, shapes)) kept = now;
+    });
+  }
   const changed = new Emitter<void>();
   draw.changed.on(() => changed.emit());
   store.changed.on(() => changed.emit());

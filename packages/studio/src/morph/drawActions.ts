@@ -160,6 +160,15 @@ export class DrawActions {
     this.status.info(t("morphDraw:status.newScene"));
   }
 
+  /**
+   * New scene again, with `shapes` (fewer than two outlines) already drawn: the draft kept across
+   * a reload (draftMemory.ts). The next outline drawn is keyframe `shapes.length + 1`.
+   */
+  resumeSceneDraft(shapes: readonly (readonly Point[])[]): void {
+    this.startDraft({ kind: "scene", shapes: shapes.map((shape) => shape.map(([x, y]): Point => [x, y])) });
+    this.status.info(t("morphDraw:status.draftResumed", { count: shapes.length, key: shapes.length + 1 }));
+  }
+
   /** New keyframe: a blank one at the timeline's time (newKeyframeTime), drawn with the pen or freehand. */
   newKeyframe(): void {
     if (this.currentDraft?.kind === "scene") {

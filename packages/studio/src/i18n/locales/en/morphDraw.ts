@@ -86,6 +86,8 @@ export const morphDraw = {
   },
   status: {
     newScene: `New scene: draw ${keyframe.en} 1.`,
+    draftResumed_one: `The new scene you were drawing is back ({{count}} outline): draw ${keyframe.en} {{key}}.`,
+    draftResumed_other: `The new scene you were drawing is back ({{count}} outlines): draw ${keyframe.en} {{key}}.`,
     drawKey: `Drawing the new scene: draw ${keyframe.en} {{key}}.`,
     newKeyframe: `New ${keyframe.en} at t = {{time}} s: draw its outline.`,
     draftCancelled: "Drawing cancelled; the scene is as it was.",

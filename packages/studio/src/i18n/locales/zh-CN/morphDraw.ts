@@ -84,6 +84,8 @@ export const morphDraw: Messages<typeof en> = {
   },
   status: {
     newScene: `新建场景：请画${keyframe.zh} 1。`,
+    draftResumed_one: `你正在绘制的新场景已恢复（{{count}} 个轮廓）：请画${keyframe.zh} {{key}}。`,
+    draftResumed_other: `你正在绘制的新场景已恢复（{{count}} 个轮廓）：请画${keyframe.zh} {{key}}。`,
     drawKey: `正在绘制新场景：请画${keyframe.zh} {{key}}。`,
     newKeyframe: `t = {{time}} 秒处的新${keyframe.zh}：请画出它的轮廓。`,
     draftCancelled: "已取消绘制；场景保持原样。",
