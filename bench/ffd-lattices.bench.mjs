@@ -11,8 +11,9 @@
 //
 // With FFD_BEFORE the older build runs beside the current one, alternating within each round, and
 // the table gains its columns and the ratio now / before (same process, same points, same minute).
-// Timing: the fastest of `REPEATS` calls per round (wall clock, performance.now), ROUNDS rounds;
-// each cell shows the spread over the rounds (min–max), as docs/performance.md reports them.
+// Timing: the fastest of `REPEATS` calls per round (wall clock, performance.now; "cpu": process
+// CPU time, while the workers are idle), ROUNDS rounds; each cell shows the spread over the
+// rounds (min–max), as docs/performance.md reports them.
 import { loadavg } from "node:os";
 import { Worker } from "node:worker_threads";
 
@@ -59,6 +60,21 @@ function fastest(fn, repeats = REPEATS) {
     const start = performance.now();
     fn();
     min = Math.min(min, performance.now() - start);
+  }
+  return min;
+}
+
+/**
+ * The fastest of `repeats` calls in process CPU time (ms): on a loaded machine the wall clock
+ * counts the wait for a core; CPU time does not (this process runs one thread here).
+ */
+function fastestCpu(fn, repeats = REPEATS) {
+  let min = Number.POSITIVE_INFINITY;
+  for (let r = 0; r < repeats; r++) {
+    const start = process.cpuUsage();
+    fn();
+    const used = process.cpuUsage(start);
+    min = Math.min(min, (used.user + used.system) / 1000);
   }
   return min;
 }
@@ -189,12 +205,14 @@ for (const count of [100_000, 1_000_000]) {
       for (let round = 0; round < ROUNDS; round++) {
         for (const c of cases) {
           const frame = fastest(() => c.ffd.deform(c.binding, c.out));
+          const frameCpu = fastestCpu(() => c.ffd.deform(c.binding, c.out));
           const drag = fastest(() =>
             c.ffd.applyControlPointMove(c.binding, c.ffd.index(1, 0, 1), 1e-3, 0, 0, c.out),
           );
           const two = await c.workers.time();
           for (const [key, ms] of [
             ["1 thread", frame],
+            ["1 thread cpu", frameCpu],
             ["2 workers", two],
             ["drag", drag],
           ]) {
@@ -205,7 +223,7 @@ for (const count of [100_000, 1_000_000]) {
       }
       for (const c of cases) await c.workers.close();
       const row = {};
-      for (const key of ["1 thread", "2 workers", "drag"]) {
+      for (const key of ["1 thread", "1 thread cpu", "2 workers", "drag"]) {
         row[`${key} M/s`] = spread(results[`${key} now`]);
         if (before) {
           row[`${key} before`] = spread(results[`${key} before`]);
@@ -222,7 +240,7 @@ for (const count of [100_000, 1_000_000]) {
 console.table(rows);
 
 // Small lattices: each evaluator on the same binding, 20,000 points of a cloud (the rod and the
-// course's 2 x 3 x 4 are the studio's own; the cubes are its presets), one thread.
+// course's 2 x 3 x 4 are the studio's own; the cubes are its presets), one thread, CPU time.
 const small = [
   ["3x5x3 rod Bernstein", [2, 4, 2], "bernstein"],
   ["2x3x4 Bernstein", [1, 2, 3], "bernstein"],
@@ -244,25 +262,18 @@ const smallRows = {};
     const loop = new current.FreeFormDeformation(ffd.lattice, { basis, simd: false });
     loop.setControlPoints(ffd.controlPoints);
     const results = { direct: [], loop: [], deform: [] };
+    // Ten frames per timed call (20,000 vertices take well under a millisecond in the kernels).
+    const tenFrames = (evaluate) =>
+      rate(
+        10 * count,
+        fastestCpu(() => {
+          for (let f = 0; f < 10; f++) evaluate();
+        }),
+      );
     for (let round = 0; round < ROUNDS; round++) {
-      results.direct.push(
-        rate(
-          count,
-          fastest(() => ffd.deformDirect(binding, out)),
-        ),
-      );
-      results.loop.push(
-        rate(
-          count,
-          fastest(() => loop.deform(binding, out)),
-        ),
-      );
-      results.deform.push(
-        rate(
-          count,
-          fastest(() => ffd.deform(binding, out)),
-        ),
-      );
+      results.direct.push(tenFrames(() => ffd.deformDirect(binding, out)));
+      results.loop.push(tenFrames(() => loop.deform(binding, out)));
+      results.deform.push(tenFrames(() => ffd.deform(binding, out)));
     }
     const winner = Object.entries(results).sort((a, b) => Math.max(...b[1]) - Math.max(...a[1]))[0][0];
     smallRows[name] = {

@@ -15,7 +15,7 @@ import {
 } from "@animlab/core";
 import { type AnimationSettings, drawingFrameSource, type FrameSource } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
-import { type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
+import { type FigureSection, type FigureTable, formatNumber, lazyTable } from "./figureSet.js";
 import { type FiguresMessages, sceneTitle, translateCoreTexts } from "./locales/index.js";
 
 /** The car GIF: 8 frames per second over the scene's duration at this size. */
@@ -195,8 +195,25 @@ export function arcLengthErrorTable(
   m: FiguresMessages,
   id = "arclength-error",
 ): FigureTable {
+  return lazyTable(id, () => ({
+    title: m("arclength.errorTitle"),
+    caption: m("arclength.errorCaption", {
+      chords: CHORD_TABLES.join(", "),
+      checks: String(INVERSION_CHECKS),
+    }),
+    header: [
+      ...m("arclength.errorHeaderStart", { returnObjects: true }),
+      ...CHORD_TABLES.map((n) => m("arclength.errorHeaderChord", { n: String(n) })),
+      ...INVERSION_MODES.map((mode) => m("arclength.errorHeaderInversion", { mode })),
+    ],
+    rows: errorRows(scenes, m),
+  }));
+}
+
+/** The error table's rows: per path L, its error estimate, the chord tables' errors and the inversions'. */
+function errorRows(scenes: MotionScene[], m: FiguresMessages): string[][] {
   const location: CurveLocation = { segment: 0, u: 0 };
-  const rows = scenes.map((scene) => {
+  return scenes.map((scene) => {
     const curve = buildPathCurve(scene.path);
     const arc = new ArcLengthParameterization(curve);
     const L = arc.totalLength;
@@ -221,18 +238,4 @@ export function arcLengthErrorTable(
       ...inversion,
     ];
   });
-  return {
-    id,
-    title: m("arclength.errorTitle"),
-    caption: m("arclength.errorCaption", {
-      chords: CHORD_TABLES.join(", "),
-      checks: String(INVERSION_CHECKS),
-    }),
-    header: [
-      ...m("arclength.errorHeaderStart", { returnObjects: true }),
-      ...CHORD_TABLES.map((n) => m("arclength.errorHeaderChord", { n: String(n) })),
-      ...INVERSION_MODES.map((mode) => m("arclength.errorHeaderInversion", { mode })),
-    ],
-    rows,
-  };
 }

@@ -4,7 +4,7 @@ import { drawingFrameSource } from "@animlab/core/animation";
 import { loadFfdMesh } from "../meshes.js";
 import { readExample } from "./examples.js";
 import { type FfdLineModel, ffdLineModel, ffdLinePicture } from "./ffdLineDrawing.js";
-import { type Figure, type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
+import { type Figure, type FigureSection, type FigureTable, formatNumber, lazyTable } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
 import { type FiguresMessages, sceneTitle } from "./locales/index.js";
 
@@ -151,7 +151,20 @@ function localCoordinateTable(
   end: number,
   m: FiguresMessages,
 ): FigureTable {
-  const model = modelOf();
+  return lazyTable(`ffd-${name}-local`, () => {
+    const model = modelOf();
+    const count = model.mesh.positions.length / 3;
+    return {
+      title: m("ffd.localTitle", { label, count: String(TABLE_VERTICES) }),
+      caption: m("ffd.localCaption", { label, count: String(count), end: String(end) }),
+      header: m("ffd.localHeader", { end: String(end), returnObjects: true }),
+      rows: localCoordinateRows(model, end),
+    };
+  });
+}
+
+/** The local-coordinate table's rows: vertex, rest position, (s, t, u), deformed position. */
+function localCoordinateRows(model: FfdModel, end: number): string[][] {
   const { mesh } = model;
   const count = mesh.positions.length / 3;
   const binding = model.animation.ffd.bind(mesh.positions);
@@ -163,11 +176,5 @@ function localCoordinateTable(
       `(${[0, 1, 2].map((a) => formatNumber(values[3 * v + a]!, 4)).join(", ")})`;
     rows.push([String(v), triple(mesh.positions), triple(binding.local), triple(deformed)]);
   }
-  return {
-    id: `ffd-${name}-local`,
-    title: m("ffd.localTitle", { label, count: String(TABLE_VERTICES) }),
-    caption: m("ffd.localCaption", { label, count: String(count), end: String(end) }),
-    header: m("ffd.localHeader", { end: String(end), returnObjects: true }),
-    rows,
-  };
+  return rows;
 }

@@ -40,6 +40,34 @@ export interface FigureTable {
   rows: string[][];
 }
 
+/**
+ * A table whose content is computed when first read (its id at once, for the name checks): a
+ * worker thread that only writes figures never computes the set's tables, and with workers the
+ * main thread computes them while the workers draw.
+ */
+export function lazyTable(id: string, build: () => Omit<FigureTable, "id">): FigureTable {
+  let built: Omit<FigureTable, "id"> | undefined;
+  const content = () => {
+    built ??= build();
+    return built;
+  };
+  return {
+    id,
+    get title() {
+      return content().title;
+    },
+    get caption() {
+      return content().caption;
+    },
+    get header() {
+      return content().header;
+    },
+    get rows() {
+      return content().rows;
+    },
+  };
+}
+
 /** One lab's part of the set. */
 export interface FigureSection {
   id: "path" | "morph" | "ffd" | "arclength";

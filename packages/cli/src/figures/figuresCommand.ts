@@ -16,7 +16,7 @@ import { type FiguresMessages, figuresLanguage, figuresMessages } from "./locale
 import { morphSection } from "./morphFigures.js";
 import { pathSection } from "./pathFigures.js";
 import { reportMarkdown } from "./reportMarkdown.js";
-import { readStudentScenes, withStudentScenes } from "./sceneFigures.js";
+import { readStudentScenes, type StudentScene, withStudentScenes } from "./sceneFigures.js";
 
 export interface FiguresOptions {
   out: string;
@@ -38,9 +38,17 @@ export interface FiguresResult {
   language: Language;
 }
 
+/** The builders of the set's sections, in the set's order. */
+const SECTIONS: Record<FigureSection["id"], (examples: string, m: FiguresMessages) => FigureSection> = {
+  path: pathSection,
+  morph: morphSection,
+  ffd: ffdSection,
+  arclength: arcLengthSection,
+};
+
 /**
  * Every section of the set in `language`, built from the examples in `examples`, with the
- * student's scene files joined (nothing is rendered yet).
+ * student's scene files joined (nothing is rendered yet, and the tables are computed when read).
  */
 export function figureSections(
   examples: string,
@@ -49,13 +57,29 @@ export function figureSections(
 ): FigureSection[] {
   const m = figuresMessages(language);
   const students = readStudentScenes(scenes);
-  const sections = [
-    pathSection(examples, m),
-    morphSection(examples, m),
-    ffdSection(examples, m),
-    arcLengthSection(examples, m),
-  ];
+  const sections = Object.values(SECTIONS).map((build) => build(examples, m));
   return students.length > 0 ? withStudentScenes(sections, students, m) : sections;
+}
+
+/**
+ * One section of the set, as figureSections builds it (the student's scenes of its kind joined
+ * after the examples'): what a worker thread builds for the figures it is given. The names were
+ * checked against each other when the whole set was built.
+ */
+export function figureSection(
+  id: FigureSection["id"],
+  examples: string,
+  language: Language,
+  students: readonly StudentScene[],
+): FigureSection {
+  const m = figuresMessages(language);
+  const section = SECTIONS[id](examples, m);
+  return students.length > 0 ? withStudentScenes([section], students, m)[0]! : section;
+}
+
+/** Computes every table of the sections (each is computed once, when first read: lazyTable). */
+function computeTables(sections: readonly FigureSection[]): void {
+  for (const section of sections) for (const table of section.tables) void table.rows;
 }
 
 /** Every file the set writes, relative to the output directory, in index order. */
@@ -109,8 +133,10 @@ export async function figuresCommand(
     mkdirSync(temporary, { recursive: true });
     const workers = Math.min(options.workers ?? 1, figures.length);
     if (workers > 1) {
-      await writeFiguresOnWorkers(
-        figures,
+      // The workers draw the figures; this thread computes the tables meanwhile (they are
+      // lazy: figureSections builds only their ids), once the workers are on their way.
+      const drawn = writeFiguresOnWorkers(
+        sections,
         { language, scenes },
         temporary,
         workers,
@@ -118,7 +144,17 @@ export async function figuresCommand(
         () => interrupted,
         m,
       );
+      await new Promise<void>((done) => setImmediate(done));
+      let tablesFailed: { error: unknown } | null = null;
+      try {
+        computeTables(sections);
+      } catch (error) {
+        tablesFailed = { error };
+      }
+      await drawn;
+      if (tablesFailed) throw tablesFailed.error;
     } else {
+      computeTables(sections);
       for (const figure of figures) {
         await writeFigure(figure, temporary, async () => {
           await checkInterrupt();
@@ -142,13 +178,20 @@ export async function figuresCommand(
   return { out: options.out, files, sections, language };
 }
 
+/** A figure of the set as a worker is given it: its section and its index there. */
+export interface FigureTask {
+  section: FigureSection["id"];
+  index: number;
+}
+
 /**
- * Writes the figures on `count` worker threads (figuresWorker.ts: each builds the same sections
- * from the same examples and writes the figures it is given into `directory`), the largest first
- * so that the last to finish is a small one. Each file is the one this thread would write.
+ * Writes the figures on `count` worker threads (figuresWorker.ts: each builds only the sections
+ * of the figures it is given, from the same examples, and writes them into `directory`), the
+ * largest first so that the last to finish is a small one. Each file is the one this thread
+ * would write.
  */
 async function writeFiguresOnWorkers(
-  figures: readonly Figure[],
+  sections: readonly FigureSection[],
   set: { language: Language; scenes: string[] },
   directory: string,
   count: number,
@@ -156,16 +199,23 @@ async function writeFiguresOnWorkers(
   interrupted: () => NodeJS.Signals | null,
   m: FiguresMessages,
 ): Promise<void> {
-  const order = figures
+  const tasks = sections.flatMap((section) =>
+    section.figures.map((figure, index) => ({
+      task: { section: section.id, index },
+      work: figureWork(figure),
+    })),
+  );
+  const order = tasks
     .map((_, i) => i)
-    .sort((a, b) => figureWork(figures[b]!) - figureWork(figures[a]!) || a - b);
+    .sort((a, b) => tasks[b]!.work - tasks[a]!.work || a - b)
+    .map((i) => tasks[i]!.task);
   const stop = new AbortController();
   const poll = setInterval(() => {
     const signal = interrupted();
     if (signal) stop.abort(new CliError(m("errors.interrupted", { signal }), EXIT_RUNTIME));
   }, 100);
   try {
-    await runOnWorkers<number, null>({
+    await runOnWorkers<FigureTask, null>({
       script: new URL("./figuresWorker.js", import.meta.url),
       workerData: { examples: examplesDirectory(), directory, ...set },
       tasks: order,

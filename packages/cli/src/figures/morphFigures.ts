@@ -10,7 +10,7 @@ import {
 } from "@animlab/core";
 import { drawingFrameSource } from "@animlab/core/animation";
 import { readExample } from "./examples.js";
-import { type Figure, type FigureSection, type FigureTable, formatNumber } from "./figureSet.js";
+import { type Figure, type FigureSection, type FigureTable, formatNumber, lazyTable } from "./figureSet.js";
 import { panelGrid } from "./layout.js";
 import { type FiguresMessages, sceneTitle } from "./locales/index.js";
 
@@ -164,6 +164,16 @@ export function qualityTable(
   m: FiguresMessages,
   id = "morph-quality",
 ): FigureTable {
+  return lazyTable(id, () => ({
+    title: m("morph.qualityTitle"),
+    caption: m("morph.qualityCaption"),
+    header: m("morph.qualityHeader", { returnObjects: true }),
+    rows: qualityRows(pairs, m),
+  }));
+}
+
+/** The quality table's rows: per pair and method, the worst of the in-betweens and the middle one's areas. */
+function qualityRows(pairs: { label: string; scene: MorphScene }[], m: FiguresMessages): string[][] {
   const rows: string[][] = [];
   for (const { label, scene } of pairs) {
     for (const { label: methodLabel, scene: variant, morph } of methodMorphs(scene, ONION, m)) {
@@ -190,11 +200,5 @@ export function qualityTable(
       ]);
     }
   }
-  return {
-    id,
-    title: m("morph.qualityTitle"),
-    caption: m("morph.qualityCaption"),
-    header: m("morph.qualityHeader", { returnObjects: true }),
-    rows,
-  };
+  return rows;
 }
