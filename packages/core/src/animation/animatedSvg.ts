@@ -2,9 +2,10 @@ import { buildSceneMorph, buildSceneMorphStyle, morphFrameStyle } from "../build
 import { buildSceneMotion } from "../build/motionBuild.js";
 import { AnimlabInputError } from "../errors.js";
 import { wrapAngle } from "../morph/polygon.js";
+import type { MotionSample } from "../motion/motion.js";
 import type { Drawing, PolylineShape, Shape } from "../render/drawing.js";
 import { morphSceneDrawing } from "../render/morphDrawing.js";
-import { motionSceneDrawing } from "../render/motionDrawing.js";
+import { motionSceneDrawing, objectOutlines } from "../render/motionDrawing.js";
 import { escapeXml, shapeToSvg, svgNumber } from "../render/svg.js";
 import { projectPoints, toView, toViewFlat } from "../render/viewTransform.js";
 import type { MorphScene, MotionScene } from "../scene/schema.js";
@@ -24,12 +25,13 @@ import { validateAnimationSettings } from "./settings.js";
  *   one value per frame of frameTiming (the in-between shape of core's Morph at that frame's
  *   time, in view pixels), calcMode linear. Every value has the same commands (M, then
  *   n − 1 L, Z for a closed outline), so the browser interpolates point by point between frames.
- * - Motion: the path picture without the object, then the object drawn about the origin in a
- *   <g> moved by <animateMotion values="x0,y0; x1,y1; ..."> (the object's position at each
+ * - Motion: the path picture without the objects, then each object (the first, then each of
+ *   motion.followers) drawn about the origin in a <g class="moving-object" data-object="i">
+ *   of its own, moved by <animateMotion values="x0,y0; x1,y1; ..."> (its position at each
  *   frame's time, core's arc-length timing: equal time steps are the distances the speed
- *   profile gives, not equal steps of the curve parameter) and turned by <animateTransform
- *   type="rotate"> (the heading of the path's tangent at each frame, unwrapped so the
- *   interpolation never turns the long way round).
+ *   profile gives, not equal steps of the curve parameter; a follower's at t − offset, held at
+ *   the ends) and turned by <animateTransform type="rotate"> (the heading of the path's tangent
+ *   there, unwrapped so the interpolation never turns the long way round).
  *
  * keyTimes are the frame times over the duration, frame i at i / fps (the last at the duration).
  * A looping animation repeats forever; otherwise it plays once and holds the last frame
@@ -158,30 +160,76 @@ function motionSvg(scene: MotionScene, settings: AnimationSettings, times: Float
     const out = toView(view, projected[0]!, projected[1]!);
     return [out[0]!, out[1]!];
   };
-  // Position and heading (degrees, y down, so positive turns clockwise on screen) per frame.
-  const positions: string[] = [];
+  const timing = timingAttributes(times, settings);
+  // The drawing's object shapes come in one run per object (objectOutlines): the first object,
+  // then each follower, each drawn at time 0 (a follower at 0 − offset, held at the start).
+  const objectShapes = first.shapes.filter((shape) => shape.role === "object") as PolylineShape[];
+  const movers = [
+    { object: scene.motion.object, offset: 0 },
+    ...(scene.motion.followers ?? []).map((follower) => ({ object: follower, offset: follower.offset })),
+  ];
+  const groups: string[] = [];
+  let next = 0;
+  movers.forEach(({ object, offset }, index) => {
+    const shapes = objectShapes.slice(next, next + objectOutlines(object).length);
+    next += shapes.length;
+    const track = objectTrack(times, (time) => motion.sampleAt(time * timeScale - offset), dim, viewPoint);
+    groups.push(...movingObjectSvg(index, offset, shapes, track, timing));
+  });
+  const still = first.shapes.filter((shape) => shape.role !== "object");
+  const body = [...still.map(shapeToSvg), ...groups];
+  return { svg: documentSvg(first, scene.title, body), frames: times.length, duration: settings.duration };
+}
+
+/** An object's place on screen per frame: view position and unwrapped heading (radians, y down). */
+interface ScreenTrack {
+  positions: [number, number][];
+  angles: number[];
+}
+
+/**
+ * Position and heading on screen per frame (heading in radians, y down, so positive turns
+ * clockwise on screen), the headings unwrapped: each within half a turn of the previous one.
+ */
+function objectTrack(
+  times: Float64Array,
+  sampleAt: (time: number) => MotionSample,
+  dim: number,
+  viewPoint: (point: ArrayLike<number>) => [number, number],
+): ScreenTrack {
+  const positions: [number, number][] = [];
   const angles: number[] = [];
   const ahead = new Float64Array(dim);
-  let x0 = 0;
-  let y0 = 0;
   for (const time of times) {
-    const sample = motion.sampleAt(time * timeScale);
+    const sample = sampleAt(time);
     const [x, y] = viewPoint(sample.position);
     for (let axis = 0; axis < dim; axis++) ahead[axis] = sample.position[axis]! + sample.tangent[axis]!;
     const [ax, ay] = viewPoint(ahead);
     const raw = Math.atan2(ay - y, ax - x);
-    // Unwrapped: each heading within half a turn of the previous one.
     const angle =
       angles.length === 0 ? raw : angles[angles.length - 1]! + wrapAngle(raw - angles[angles.length - 1]!);
-    if (angles.length === 0) [x0, y0] = [x, y];
     angles.push(angle);
-    positions.push(`${svgNumber(x)},${svgNumber(y)}`);
+    positions.push([x, y]);
   }
-  // The object as motionSceneDrawing draws it at time 0, moved back to the origin and turned to heading 0.
-  const cos = Math.cos(-angles[0]!);
-  const sin = Math.sin(-angles[0]!);
-  const objects = first.shapes.filter((shape) => shape.role === "object") as PolylineShape[];
-  const local = objects.map((shape) => {
+  return { positions, angles };
+}
+
+/**
+ * One moving object of the animated SVG: its outlines as drawn at the first frame, moved back
+ * to the origin and turned to heading 0, in a <g> moved by <animateMotion> and turned by
+ * <animateTransform type="rotate">, so each object (the first, then each follower) moves on its own.
+ */
+function movingObjectSvg(
+  index: number,
+  offset: number,
+  shapes: readonly PolylineShape[],
+  track: ScreenTrack,
+  timing: string,
+): string[] {
+  const [x0, y0] = track.positions[0]!;
+  const cos = Math.cos(-track.angles[0]!);
+  const sin = Math.sin(-track.angles[0]!);
+  const local = shapes.map((shape) => {
     const points: number[] = [];
     for (let i = 0; i < shape.points.length; i += 2) {
       const dx = shape.points[i]! - x0;
@@ -190,18 +238,15 @@ function motionSvg(scene: MotionScene, settings: AnimationSettings, times: Float
     }
     return shapeToSvg({ ...shape, points });
   });
-  const still = first.shapes.filter((shape) => shape.role !== "object");
-  const timing = timingAttributes(times, settings);
-  const degrees = angles.map((a) => String(Math.round(((a * 180) / Math.PI) * 1e4) / 1e4));
-  const body = still.map(shapeToSvg);
-  body.push(
-    `<g class="moving-object">`,
+  const positions = track.positions.map(([x, y]) => `${svgNumber(x)},${svgNumber(y)}`);
+  const degrees = track.angles.map((a) => String(Math.round(((a * 180) / Math.PI) * 1e4) / 1e4));
+  return [
+    `<g class="moving-object" data-object="${index}" data-offset="${svgNumber(offset)}">`,
     `<animateMotion values="${positions.join(";")}" ${timing}/>`,
     `<g>`,
     `<animateTransform attributeName="transform" type="rotate" values="${degrees.join(";")}" ${timing}/>`,
     ...local,
     "</g>",
     "</g>",
-  );
-  return { svg: documentSvg(first, scene.title, body), frames: times.length, duration: settings.duration };
+  ];
 }

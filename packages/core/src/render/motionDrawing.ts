@@ -162,6 +162,20 @@ export function normalisedOutline(outline: readonly (readonly number[])[]): numb
 }
 
 /**
+ * The outlines of a moving object in its own frame, unit length, nose along +x: the user's own
+ * outline, or the car's body and windscreen, or the arrow. motionSceneDrawing draws them in this
+ * order for the first object, then for each follower, so the drawing's `object` shapes come
+ * in runs of objectOutlines(o).length, one run per object.
+ */
+export function objectOutlines(object: MovingObject): number[][] {
+  return object.outline
+    ? [normalisedOutline(object.outline)]
+    : object.model === "car"
+      ? [CAR_BODY, CAR_WINDSCREEN]
+      : [ARROW];
+}
+
+/**
  * The object's outlines at a sample: each outline point (u, v) of the unit-length model goes
  * to position + size (u T + v N), T the direction of travel and N its left normal (2D) or the
  * frame's binormal (3D).
@@ -174,11 +188,7 @@ function objectShapes(
   toViewPoint: (point: ArrayLike<number>) => [number, number],
 ): Shape[] {
   const size = object.size > 0 ? object.size : defaultSize;
-  const outlines = object.outline
-    ? [normalisedOutline(object.outline)]
-    : object.model === "car"
-      ? [CAR_BODY, CAR_WINDSCREEN]
-      : [ARROW];
+  const outlines = objectOutlines(object);
   const forward = sample.tangent;
   const side = dim === 2 ? [-forward[1]!, forward[0]!] : sample.binormal!;
   return outlines.map((outline, k): Shape => {

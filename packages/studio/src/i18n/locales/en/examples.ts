@@ -26,6 +26,7 @@ export const examples = {
     "morph-walk-cycle": "A walking horse: four keyframes, smooth timing",
     "motion-car-road": "A car on a winding road: accelerate, cruise, decelerate",
     "motion-flight-3d": "A 3D flight loop with banking",
+    "motion-path-keys": "A car that stops at every station, two more objects behind it",
     "motion-uniform-vs-arclength": "Equal u steps are not equal distances",
     "motion-velocity-curve": "A drawn distance-time curve",
     "path-closed-3d": "Closed 3D path (a saddle loop)",

@@ -27,6 +27,7 @@ export const examples: Messages<typeof en> = {
     "morph-walk-cycle": `行走的马：四个${keyframe.zh}，平滑时序`,
     "motion-car-road": "蜿蜒道路上的汽车：加速、匀速、减速",
     "motion-flight-3d": "带倾斜转弯的三维飞行回环",
+    "motion-path-keys": "每站都停的汽车，后面跟着两个物体",
     "motion-uniform-vs-arclength": "u 的等步长不是相等的距离",
     "motion-velocity-curve": "手绘的距离—时间曲线",
     "path-closed-3d": "闭合的三维路径（马鞍形回环）",
