@@ -12,7 +12,9 @@ export interface CameraPlacement {
   target: [number, number, number];
   /** The camera's position. */
   position: [number, number, number];
+  /** The near clipping plane's distance from the camera. */
   near: number;
+  /** The far clipping plane's distance from the camera. */
   far: number;
 }
 
