@@ -16,11 +16,18 @@ function versionTime(ms: number, now = Date.now()): string {
   return `${new Date(ms).toLocaleDateString(currentLanguage(), { day: "numeric", month: "short" })}, ${clockTime(ms)}`;
 }
 
-/** A picture of a 2D scene (core's still drawing, as an SVG data URL), or null for a 3D scene. */
-function thumbnailUrl(sceneText: string): string | null {
+/**
+ * A picture of a version (an SVG data URL): core's still drawing of a 2D scene, and of an FFD
+ * scene core's line drawing of its mesh and lattice (versionFfdThumbnail.ts, fetched with the
+ * first one); null for an FFD scene whose mesh file this browser does not hold.
+ */
+async function thumbnailUrl(sceneText: string): Promise<string | null> {
   const scene = JSON.parse(sceneText) as Scene;
-  if (scene.kind === "ffd") return null; // drawn in 3D only: no 2D still (core's sceneDrawing)
-  return `data:image/svg+xml;charset=utf-8,${encodeURIComponent(drawingToSvg(translatedDrawing(sceneDrawing(scene)), scene.title))}`;
+  const svg =
+    scene.kind === "ffd"
+      ? (await import("./versionFfdThumbnail.js")).ffdThumbnailSvg(sceneText)
+      : drawingToSvg(translatedDrawing(sceneDrawing(scene)), scene.title);
+  return svg === null ? null : `data:image/svg+xml;charset=utf-8,${encodeURIComponent(svg)}`;
 }
 
 /**
@@ -129,7 +136,7 @@ export class VersionsPanel {
     const draw = async () => {
       const record = await this.versions.read(kind, entry.id);
       try {
-        const url = record ? thumbnailUrl(record.scene) : null;
+        const url = record ? await thumbnailUrl(record.scene) : null;
         if (url)
           thumb.replaceChildren(
             el("img", {

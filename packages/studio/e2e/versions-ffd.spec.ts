@@ -1,0 +1,87 @@
+import {
+  drawingToSvg,
+  type FfdScene,
+  ffdDrawing,
+  LatticeAnimation,
+  meshWireTrails,
+  parseSceneOfKind,
+} from "@animlab/core";
+import { builtinMesh, toTriangleMesh } from "@animlab/three";
+import type { Page } from "@playwright/test";
+import { expect, savedScene, test } from "./fixtures.js";
+
+// The Versions… panel shows FFD versions with a picture too (issue 18): core's 2D line drawing
+// of the scene (render/ffdDrawing.ts: the deformed mesh's wire, the lattice lines and control
+// points, from the scene's camera), as for the other labs' versions. The newest version's
+// picture is checked against core's drawing of the saved scene, made here in Node.
+
+/** The FFD lab's autosaved lattice divisions (the localStorage mirror of IndexedDB's record). */
+function storedDivisions(page: Page): Promise<number[] | null> {
+  return page.evaluate(() => {
+    const text = localStorage.getItem("animlab.scene.v1.ffd");
+    return text === null ? null : (JSON.parse(text) as FfdScene).lattice.divisions;
+  });
+}
+
+/** The SVG text of a version's picture (its data: URL). */
+async function thumbnailSvg(page: Page, row: number): Promise<string> {
+  const src = await page.getByTestId("version-row").nth(row).locator("img").getAttribute("src");
+  const prefix = "data:image/svg+xml;charset=utf-8,";
+  expect(src?.startsWith(prefix)).toBe(true);
+  return decodeURIComponent(src!.slice(prefix.length));
+}
+
+/** Core's line drawing of `scene` at t = 0 as the panel draws it (192 × 128 px, the scene's colours). */
+function coreThumbnail(scene: FfdScene): string {
+  if (scene.mesh.type !== "builtin") throw new Error("a built-in mesh is expected here");
+  const mesh = toTriangleMesh(builtinMesh(scene.mesh), scene.mesh.name);
+  const animation = new LatticeAnimation(scene, mesh.positions);
+  animation.setTime(0);
+  const binding = animation.ffd.bind(mesh.positions);
+  const drawing = ffdDrawing({
+    divisions: scene.lattice.divisions,
+    controlPoints: Float64Array.from(animation.ffd.controlPoints),
+    positions: animation.ffd.deform(binding, new Float64Array(mesh.positions.length)),
+    wire: meshWireTrails(mesh.indices, mesh.positions.length / 3),
+    camera: scene.display.camera,
+    width: 192,
+    height: 128,
+    padding: 8,
+    background: scene.display.background,
+    latticeColor: scene.display.latticeColor,
+  });
+  return drawingToSvg(drawing, scene.title);
+}
+
+test("Versions… in the FFD lab: each version with core's line drawing of its mesh and lattice", async ({
+  studio: page,
+}) => {
+  test.setTimeout(120_000);
+  await page.getByTestId("lab-ffd").click();
+  await expect(page.getByTestId("ffd-canvas")).toBeVisible();
+  for (const [preset, divisions] of [
+    ["course", [1, 2, 3]],
+    ["cube3", [2, 2, 2]],
+  ] as const) {
+    await page.getByTestId("ffd-preset").selectOption(preset);
+    await expect.poll(() => storedDivisions(page)).toEqual(divisions);
+  }
+  await page.getByTestId("versions-button").click();
+  const panel = page.getByTestId("versions");
+  await expect(panel).toBeVisible();
+  const rows = panel.getByTestId("version-row");
+  await expect.poll(() => rows.count()).toBeGreaterThanOrEqual(2);
+  const count = await rows.count();
+  await expect(panel.locator("img.version-thumb")).toHaveCount(count);
+
+  // Newest first: the 3 × 3 × 3 lattice (27 control points), then the course's 2 × 3 × 4 (24).
+  const newest = await thumbnailSvg(page, 0);
+  const older = await thumbnailSvg(page, 1);
+  expect(newest.match(/<circle class="control-point"/g)?.length).toBe(27);
+  expect(older.match(/<circle class="control-point"/g)?.length).toBe(24);
+  expect(newest).toContain('class="curve"'); // the mesh's wire
+  await page.keyboard.press("Escape");
+  await expect(panel).toBeHidden();
+  const scene = parseSceneOfKind(await savedScene(page), "ffd");
+  expect(newest).toBe(coreThumbnail(scene));
+});

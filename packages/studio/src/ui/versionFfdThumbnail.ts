@@ -1,0 +1,50 @@
+import { drawingToSvg, ffdDrawing, LatticeAnimation, meshWireTrails, parseSceneOfKind } from "@animlab/core";
+import { ffdMesh } from "../ffd/ffdMeshes.js";
+
+/**
+ * The Versions… panel's picture of an FFD version: core's 2D line drawing of the scene
+ * (render/ffdDrawing.ts, the same drawing `animlab render ffd.json -o x.svg` and `animlab
+ * figures` make): the mesh's wire deformed by the lattice at t = 0 (core's LatticeAnimation and
+ * FreeFormDeformation), the lattice lines and control points on top (unless the scene hides the
+ * lattice), seen from the scene's camera, in its background and lattice colours. Fetched with
+ * the first FFD version shown (versionsPanel.ts), so the shell does not carry the FFD code.
+ */
+
+/** The picture's size in pixels: twice the panel's 96 × 64 px box, so its lines stay crisp. */
+export const FFD_THUMBNAIL_SIZE = { width: 192, height: 128 } as const;
+
+/**
+ * The SVG of an FFD version (`sceneText`, the stored scene JSON), or null when its mesh is a file
+ * this browser does not hold (ffdMesh refuses it). A scene core refuses throws.
+ */
+export function ffdThumbnailSvg(sceneText: string): string | null {
+  const scene = parseSceneOfKind(JSON.parse(sceneText), "ffd");
+  let mesh: ReturnType<typeof ffdMesh>;
+  try {
+    mesh = ffdMesh(scene.mesh);
+  } catch {
+    return null;
+  }
+  const animation = new LatticeAnimation(scene, mesh.positions);
+  animation.setTime(0);
+  const binding = animation.ffd.bind(mesh.positions);
+  const positions = animation.ffd.deform(binding, new Float64Array(mesh.positions.length));
+  const drawing = ffdDrawing({
+    divisions: scene.lattice.divisions,
+    controlPoints: Float64Array.from(animation.ffd.controlPoints),
+    positions,
+    wire: meshWireTrails(mesh.indices, mesh.positions.length / 3),
+    camera: scene.display.camera,
+    ...FFD_THUMBNAIL_SIZE,
+    padding: 8,
+    background: scene.display.background,
+    latticeColor: scene.display.latticeColor,
+  });
+  const shown = scene.display.showLattice
+    ? drawing
+    : {
+        ...drawing,
+        shapes: drawing.shapes.filter((s) => s.role !== "control-polygon" && s.role !== "control-point"),
+      };
+  return drawingToSvg(shown, scene.title);
+}
