@@ -3,9 +3,11 @@
 // was measured. For planes of 25k to 1M vertices (binary PLY files opened as the lab's mesh) in
 // a 3×3×3 and a 5×5×5 Bernstein lattice bent over two seconds, each path forced in turn
 // (window.animlabFfdGpu.force), the timeline is moved to a new time and the page times, from the
-// input event: the step (the lab's synchronous work), the first picture drawn (a readPixels after
-// the draw waits for the renderer), and the complete picture (on the CPU path a large mesh's
-// normals come from a worker and are drawn again). Medians and spread of 8 frames after 2
+// input event, the first picture drawn (a readPixels after
+// the draw waits for the renderer) and the complete picture (on the CPU path a large mesh's
+// normals come from a worker and are drawn again); beside them the step's own figure from the
+// Performance section (CPU: evaluation, normals copy, fold-over, colours, bounds; GPU: the
+// upload of the lattice). Medians and spread of 8 frames after 2
 // warm-ups. Run after building the studio:
 //   (cd packages/studio && npx vite build)   # or ANIMLAB_STUDIO_OUTDIR=/some/dir npx vite build
 //   node bench/ffd-gpu-studio.bench.mjs [--sizes 25000,100000] [--lattices 2,4]
@@ -106,10 +108,12 @@ async function frame(page, time, path) {
       const t0 = performance.now();
       input.value = String(time);
       input.dispatchEvent(new Event("input", { bubbles: true }));
-      const step = performance.now() - t0;
       while (hooks.frames[path] === before) await nextFrame();
       sync();
       const drawn = performance.now() - t0;
+      // The step's own figure, as the Performance section reports it ("last step: … ms").
+      const text = document.querySelector('[data-testid="ffd-step-time"]').textContent;
+      const step = Number(/([\d.]+) ms/.exec(text.replaceAll(",", ""))?.[1] ?? Number.NaN);
       let complete = drawn;
       if (canvas.dataset.normalsPending === "true") {
         while (canvas.dataset.normalsPending === "true") await nextFrame();
@@ -146,7 +150,7 @@ try {
       .join(" ")}`,
   );
   console.log(
-    "ms from the time change: step (main thread), first picture drawn, complete picture (CPU: normals landed); median [min–max] of 8 frames",
+    "ms: the step (Performance section), and from the time change the first picture drawn and the complete picture (CPU: normals landed); median [min–max] of 8 frames",
   );
   await page.getByTestId("lab-ffd").click();
   for (const d of LATTICES) {
@@ -188,8 +192,9 @@ try {
       const cell = (frames, key) =>
         `${median(frames.map((f) => f[key])).toFixed(1)} [${range(frames.map((f) => f[key]))}]`;
       const ratio = median(row.gpu.map((f) => f.complete)) / median(row.cpu.map((f) => f.complete));
+      const drawnRatio = median(row.gpu.map((f) => f.drawn)) / median(row.cpu.map((f) => f.drawn));
       console.log(
-        `${d + 1}³, ${String(count).padStart(8)} vertices | CPU step ${cell(row.cpu, "step")}, drawn ${cell(row.cpu, "drawn")}, complete ${cell(row.cpu, "complete")} | GPU step ${cell(row.gpu, "step")}, drawn ${cell(row.gpu, "drawn")} | GPU/CPU complete ${ratio.toFixed(2)}`,
+        `${d + 1}³, ${String(count).padStart(8)} vertices | CPU step ${cell(row.cpu, "step")}, drawn ${cell(row.cpu, "drawn")}, complete ${cell(row.cpu, "complete")} | GPU step ${cell(row.gpu, "step")}, drawn ${cell(row.gpu, "drawn")} | GPU/CPU drawn ${drawnRatio.toFixed(2)}, complete ${ratio.toFixed(2)}`,
       );
     }
   }
