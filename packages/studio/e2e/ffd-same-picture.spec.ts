@@ -5,7 +5,7 @@ import { join, resolve } from "node:path";
 import type { Page } from "@playwright/test";
 import { decodeImage, type Rgba } from "./canvasPixels.js";
 import { openFfdExample } from "./ffdHelpers.js";
-import { expect, test } from "./fixtures.js";
+import { expect, openSceneFile, test } from "./fixtures.js";
 
 // Issue 14 item 3: the studio's FFD view and `animlab render` draw one three.js picture
 // (@animlab/three's FfdPicture: lights, material, lattice, camera placement, field of view), so
@@ -120,6 +120,41 @@ async function cliPicture(page: Page, scene: string): Promise<Rgba> {
   }
 }
 
+/**
+ * Checks that `studio` and the CLI's picture of `file` agree (see compare), and that the same
+ * comparison fails for the scene with its camera turned by 3 degrees.
+ */
+async function expectSamePicture(page: Page, name: string, file: string, studio: Rgba): Promise<Comparison> {
+  const result = compare(studio, await cliPicture(page, file));
+  console.log(`${name}: ${JSON.stringify(result)}`);
+  // Something is drawn: the mesh (and the lattice) cover thousands of pixels (about 11,600 of
+  // the rod's 172,800, 10,100 of the teapot's, 4,300 of the folded cylinder's). Measured here (Debian's Chromium, SwiftShader,
+  // both sides): every pixel the same, mean difference 0. Allowed: 0.5 % of the drawn pixels
+  // off by more than TOLERANCE (antialiased rims where two computations of the normals may
+  // round apart), a mean difference under 0.5 of 255 over the drawn pixels.
+  expect(result.drawn).toBeGreaterThan(3000);
+  expect(result.drawnWithin).toBeGreaterThan(0.995);
+  expect(result.drawnMeanDifference).toBeLessThan(0.5);
+  expect(result.meanDifference).toBeLessThan(0.1);
+
+  // The test can tell two pictures apart: the camera turned by 3 degrees fails it (measured:
+  // 53 % of the rod's drawn pixels within TOLERANCE, 42 % of the teapot's, 62 % of the folded cylinder's).
+  const scene = JSON.parse(readFileSync(file, "utf8"));
+  const camera = scene.display?.camera ?? {};
+  scene.display = { ...scene.display, camera: { ...camera, azimuth: (camera.azimuth ?? 35) + 3 } };
+  const dir = mkdtempSync(join(tmpdir(), "ffd-same-picture-"));
+  try {
+    const turned = join(dir, "turned.json");
+    writeFileSync(turned, JSON.stringify(scene));
+    const off = compare(studio, await cliPicture(page, turned));
+    console.log(`${name}, camera +3 degrees: ${JSON.stringify(off)}`);
+    expect(off.drawnWithin).toBeLessThan(0.9);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  return result;
+}
+
 for (const id of ["ffd-twisting-rod", "ffd-teapot-squash"]) {
   test(`${id}: the studio's FFD picture and animlab render's PNG are the same picture`, async ({
     studio: page,
@@ -127,34 +162,64 @@ for (const id of ["ffd-twisting-rod", "ffd-teapot-squash"]) {
     test.setTimeout(120_000);
     await page.setViewportSize({ width: 1440, height: 900 });
     await openFfdExample(page, id);
-    const studio = await studioPicture(page);
-    const file = join(root, "examples", `${id}.json`);
-    const result = compare(studio, await cliPicture(page, file));
-    console.log(`${id}: ${JSON.stringify(result)}`);
-    // Something is drawn: the mesh and the lattice cover thousands of pixels (about 11,600 of
-    // the rod's 172,800, 10,100 of the teapot's). Measured here (Debian's Chromium, SwiftShader,
-    // both sides): every pixel the same, mean difference 0. Allowed: 0.5 % of the drawn pixels
-    // off by more than TOLERANCE (antialiased rims where two computations of the normals may
-    // round apart), a mean difference under 0.5 of 255 over the drawn pixels.
-    expect(result.drawn).toBeGreaterThan(5000);
-    expect(result.drawnWithin).toBeGreaterThan(0.995);
-    expect(result.drawnMeanDifference).toBeLessThan(0.5);
-    expect(result.meanDifference).toBeLessThan(0.1);
-
-    // The test can tell two pictures apart: the camera turned by 3 degrees fails it (measured:
-    // 53 % of the rod's drawn pixels within TOLERANCE, 42 % of the teapot's).
-    const scene = JSON.parse(readFileSync(file, "utf8"));
-    const camera = scene.display?.camera ?? {};
-    scene.display = { ...scene.display, camera: { ...camera, azimuth: (camera.azimuth ?? 35) + 3 } };
-    const dir = mkdtempSync(join(tmpdir(), "ffd-same-picture-"));
-    try {
-      const turned = join(dir, `${id}.json`);
-      writeFileSync(turned, JSON.stringify(scene));
-      const off = compare(studio, await cliPicture(page, turned));
-      console.log(`${id}, camera +3 degrees: ${JSON.stringify(off)}`);
-      expect(off.drawnWithin).toBeLessThan(0.9);
-    } finally {
-      rmSync(dir, { recursive: true, force: true });
-    }
+    await expectSamePicture(page, id, join(root, "examples", `${id}.json`), await studioPicture(page));
   });
 }
+
+/** Pixels of the fold-over red (#e00000, lit). */
+function foldRed({ rgba }: Rgba): number {
+  let count = 0;
+  for (let i = 0; i < rgba.length; i += 4)
+    if (rgba[i]! > 120 && rgba[i + 1]! < 60 && rgba[i + 2]! < 60) count++;
+  return count;
+}
+
+test("a folded cylinder in its own colours and camera, no lattice: the same picture, fold-over red included", async ({
+  studio: page,
+}) => {
+  test.setTimeout(120_000);
+  await page.setViewportSize({ width: 1440, height: 900 });
+  // A 2 x 2 x 2 lattice whose two top corners are pulled down through the rod: the top folds
+  // (the CLI's fold-over test's scene), seen from below the x-z plane on white.
+  const scene = {
+    version: 1,
+    kind: "ffd",
+    title: "Folded rod",
+    mesh: { type: "builtin", name: "cylinder", resolution: 24 },
+    lattice: { divisions: [1, 1, 1] },
+    animation: {
+      duration: 1,
+      fps: 1,
+      keyframes: [
+        {
+          time: 0,
+          moves: [
+            { point: [1, 1, 1], offset: [-2.5, -6, -2.5] },
+            { point: [1, 1, 0], offset: [-2.5, -6, 0] },
+          ],
+        },
+      ],
+    },
+    display: {
+      showLattice: false,
+      showFoldOver: true,
+      meshColor: "#c9a227",
+      background: "#ffffff",
+      camera: { azimuth: 60, elevation: -10, distance: 2.5 },
+    },
+  };
+  const dir = mkdtempSync(join(tmpdir(), "ffd-same-picture-"));
+  try {
+    const file = join(dir, "folded.json");
+    writeFileSync(file, JSON.stringify(scene));
+    await page.getByTestId("lab-ffd").click();
+    await openSceneFile(page, "folded.json", scene);
+    await expect(page.getByTestId("ffd-mesh-stats")).toContainText(/[1-9]\d* folded/);
+    const studio = await studioPicture(page);
+    await expectSamePicture(page, "folded cylinder", file, studio);
+    // The fold-over red is there in the studio's picture (and so in the CLI's, pixel for pixel).
+    expect(foldRed(studio)).toBeGreaterThan(300);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
