@@ -218,18 +218,27 @@ export function latticeFrameOf(scene: FfdScene, positions: ArrayLike<number>): L
  * part L = [S' T' U'] [S T U]⁻¹ (core's frameLinearMap) and each point keeps its lattice
  * coordinates. The deformers act along the lattice's own axes and move with it (exactly for
  * rigid motions and uniform scales; under a shear or an uneven scale they act on the new box).
- * The mesh stays where it is: its vertices get new (s, t, u) in the new box.
+ * The mesh stays where it is: its vertices get new (s, t, u) in the new box. `linear`: the map's
+ * linear part when the caller knows it exactly (a gesture's L), else it is solved from the boxes.
  */
 export function withLatticeFrame(
   scene: FfdScene,
   positions: ArrayLike<number>,
   frame: LatticeFrame,
+  linear: Mat3 | null = null,
 ): FfdScene {
-  const linear = frameLinearMap(latticeFrameOf(scene, positions), frame);
-  const keyframes = scene.animation.keyframes.map((key) => ({
-    ...key,
-    moves: key.moves.map((move) => ({ point: move.point, offset: applyMat3(linear, move.offset) })),
-  }));
+  const from = latticeFrameOf(scene, positions);
+  const same = (["s", "t", "u"] as const).every((k) => from[k].every((c, a) => c === frame[k][a]));
+  // A move of the box (the same axes) keeps the offsets as they are, bit for bit.
+  const map = same ? null : (linear ?? frameLinearMap(from, frame));
+  const keyframes = scene.animation.keyframes.map((key) =>
+    map
+      ? {
+          ...key,
+          moves: key.moves.map((move) => ({ point: move.point, offset: applyMat3(map, move.offset) })),
+        }
+      : key,
+  );
   const { fit: _fit, ...lattice } = scene.lattice;
   const placed = {
     origin: [...frame.origin] as [number, number, number],

@@ -38,7 +38,7 @@ export class GizmoDragging {
       // The incremental update adds to the positions: they must be the lattice's now.
       this.step.settle();
       const index = object.userData.index as number;
-      const indices = state.selection.includes(index) ? [...state.selection] : [index];
+      const indices = state.selection.has(index) ? [...state.selection.indices] : [index];
       state.gizmoDrag = { start: object.position.clone(), last: object.position.clone(), indices };
       return;
     }

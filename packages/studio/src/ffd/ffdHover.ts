@@ -60,7 +60,7 @@ export class PointerHover {
     else if (point !== null) {
       this.tooltip.showControlPoint(
         `P${latticePointIndex(built.animation.lattice, point).join("")}`,
-        state.selection.includes(point),
+        state.selection.has(point),
         event.clientX,
         event.clientY,
       );

@@ -8,7 +8,9 @@ import { controlPointCount, triangleCount, vertexCount } from "./ffdCounts.js";
 import { FfdPerformanceSection } from "./ffdPerformanceSection.js";
 import { LATTICE_PRESETS, type LatticePreset, latticePresetOf } from "./ffdSceneEdits.js";
 import type { DeformStats } from "./ffdViewTypes.js";
+import { LatticeFrameSection } from "./latticeFrameSection.js";
 import { MESH_FILE_ACCEPT } from "./meshFileNames.js";
+import type { FfdSelectionTools } from "./selectionTools.js";
 
 /** What the FFD panels ask of the lab. */
 export interface FfdPanelActions {
@@ -73,9 +75,14 @@ export class FfdSettingsPanel {
   private readonly bounds = el("p", { testId: "ffd-bounds", className: "hint ffd-bounds" });
   private readonly selection = el("p", { testId: "ffd-selection", className: "hint" });
   private readonly performance: FfdPerformanceSection;
+  /** The lattice box X0, S, T, U and the selection tools' menus (with the lab's tools). */
+  private readonly frame: LatticeFrameSection | null;
 
-  /** `animate`: the Keyframes and Deformers sections, shown after Lattice. */
-  constructor(actions: FfdPanelActions, animate: readonly HTMLElement[] = []) {
+  /**
+   * `animate`: the Keyframes and Deformers sections, shown after Lattice; `tools`: the view's
+   * selection and placement tools (the Lattice box fields and the G/R/S target and gizmo mode).
+   */
+  constructor(actions: FfdPanelActions, animate: readonly HTMLElement[] = [], tools?: FfdSelectionTools) {
     this.divisions = (["l", "m", "n"] as const).map(
       (name, axis) =>
         new NumberField({
@@ -162,6 +169,7 @@ export class FfdSettingsPanel {
       onChange: (v) => actions.setDisplay("showFoldOver", v),
     });
     this.performance = new FfdPerformanceSection(() => actions.measure());
+    this.frame = tools ? new LatticeFrameSection(tools) : null;
 
     this.element = el("div", { className: "parameter-panel ffd-settings", testId: "ffd-settings" }, [
       el("h2", { text: t("ffd:settings.heading") }),
@@ -180,6 +188,7 @@ export class FfdSettingsPanel {
           button("ffd-fit", t("ffd:settings.fit"), () => actions.fitLattice()),
           button("ffd-reset", t("ffd:settings.reset"), () => actions.resetLattice()),
         ]),
+        ...(this.frame ? [this.frame.element] : []),
       ]),
       ...animate,
       panelSection({ id: "ffd.drag", title: t("ffd:settings.sections.drag") }, [
@@ -223,6 +232,7 @@ export class FfdSettingsPanel {
 
   update(scene: FfdScene, directMode: boolean): void {
     this.dragMode.setValue(directMode ? "mesh" : "points");
+    this.frame?.update(scene);
     const { lattice, mesh, display } = scene;
     for (const [axis, field] of this.divisions.entries()) field.setValue(lattice.divisions[axis]!);
     this.preset.setValue(latticePresetOf(scene) ?? "");

@@ -1,10 +1,11 @@
-import type { FfdScene } from "@animlab/core";
+import type { FfdScene, LatticeFrame } from "@animlab/core";
 import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { ThreeStage } from "../view3d/threeStage.js";
 import { buildKeys, builtFor, rebuild } from "./ffdBuild.js";
 import { DeformStep } from "./ffdDeformStep.js";
 import { DirectDragging } from "./ffdDirectDrag.js";
+import { latticeFrameOf, withLatticeFrame } from "./ffdEdits.js";
 import {
   canvasPng,
   type ExportedMesh,
@@ -23,6 +24,8 @@ import { ffdTestHooks, publishGizmo, publishScreenPoints } from "./ffdTestHooks.
 import { latticePointIndex, vertexInfo } from "./ffdVertexInfo.js";
 import { FfdViewState } from "./ffdViewState.js";
 import type { DeformStats, FfdViewEvents, VertexInfo } from "./ffdViewTypes.js";
+import { SelectionGestures } from "./selectionGestures.js";
+import type { FfdSelectionTools, FfdToolsView } from "./selectionTools.js";
 
 export type {
   DeformStats,
@@ -48,9 +51,11 @@ export type {
  * (ffdPicking.ts, ffdHover.ts), the gizmo and direct drags (ffdGizmoDrag.ts, ffdDirectDrag.ts),
  * the Explain panel's numbers (ffdVertexInfo.ts), exports (ffdExports.ts), the benchmark
  * (ffdMeasure.ts) and what tests and tools read on the canvas (ffdTestHooks.ts: ffdTestHooks,
- * data-control-points, data-direct-drag, data-lattice, data-normals-pending, data-gizmo).
+ * data-control-points, data-direct-drag, data-lattice, data-normals-pending, data-gizmo), and
+ * the selection gestures (selectionGestures.ts: box select, G/R/S, the gizmo on the centre of
+ * the selection or of the lattice box), which show their scene as a preview until stored.
  */
-export class FfdView {
+export class FfdView implements FfdToolsView {
   readonly element: HTMLElement;
   readonly canvas: HTMLCanvasElement;
   private readonly state = new FfdViewState();
@@ -59,6 +64,15 @@ export class FfdView {
   private readonly step: DeformStep;
   private readonly gizmo: GizmoDragging;
   private readonly hover: PointerHover;
+  private readonly gestures: SelectionGestures;
+  /** What the lab last asked to show (a gesture's preview is shown instead while it lasts). */
+  private asked: {
+    scene: FfdScene;
+    time: number;
+    selection: readonly number[];
+    marked: number | null;
+  } | null = null;
+  private preview: FfdScene | null = null;
 
   constructor(private readonly events: FfdViewEvents) {
     this.canvas = el("canvas", {
@@ -69,8 +83,12 @@ export class FfdView {
     this.element = el("div", { className: "path-view-3d ffd-view", testId: "ffd-view" }, [this.canvas]);
     this.stage = new ThreeStage(this.canvas, this.element, {
       render: () => this.renderNow(),
-      dragging: (dragging) => this.gizmo.dragging(dragging),
-      objectChange: () => this.gizmo.objectChanged(),
+      dragging: (dragging) => {
+        if (!this.gestures.pivotDragging(dragging)) this.gizmo.dragging(dragging);
+      },
+      objectChange: () => {
+        if (!this.gestures.pivotChanged()) this.gizmo.objectChanged();
+      },
       click: (event) => this.onClick(event),
     });
     this.graph = new FfdSceneGraph(this.stage);
@@ -96,6 +114,12 @@ export class FfdView {
         this.requestRender();
       },
       pointerMoved: () => this.publishScreenPoints(),
+    });
+    this.gestures = new SelectionGestures(this.state, this.stage, this.canvas, this.element, {
+      preview: (scene) => this.setPreview(scene),
+      selected: (indices) => events.selected(indices),
+      moved: (indices, delta) => events.moved(indices, delta),
+      screenPoints: () => this.screenPoints(),
     });
     Object.defineProperty(this.canvas, "ffdTestHooks", {
       value: ffdTestHooks(
@@ -134,10 +158,53 @@ export class FfdView {
     refit: boolean,
     marked: number | null = null,
   ): void {
+    if (!this.state.exporting) this.asked = { scene, time, selection, marked };
+    this.showScene(this.preview ?? scene, time, selection, refit, marked);
+  }
+
+  /**
+   * The selection and placement tools (the lab's: their target, the gizmo's mode and the edit
+   * that stores rotations, scales and box placements); the view redraws when they change.
+   */
+  connectTools(tools: FfdSelectionTools): void {
+    this.gestures.tools = tools;
+    tools.view = this;
+    tools.changed.on(() => {
+      if (this.state.shownScene) this.syncLattice(this.state.shownScene);
+      this.requestRender();
+    });
+  }
+
+  /** `scene`'s lattice box: its frame, or the box fitted around the shown mesh (ffdEdits' latticeFrameOf). */
+  frameOf(scene: FfdScene): LatticeFrame | null {
+    if (scene.lattice.frame) return scene.lattice.frame;
+    return this.state.built ? latticeFrameOf(scene, this.restPositions) : null;
+  }
+
+  /** `scene` with its box at `frame`, the deformed lattice carried with it (ffdEdits' withLatticeFrame). */
+  placeFrame(scene: FfdScene, frame: LatticeFrame): FfdScene {
+    return withLatticeFrame(scene, this.restPositions, frame);
+  }
+
+  /** Shows a gesture's scene instead of the lab's (null: the lab's scene again, as it was). */
+  private setPreview(scene: FfdScene | null): void {
+    this.preview = scene;
+    const asked = this.asked;
+    if (asked) this.showScene(scene ?? asked.scene, asked.time, asked.selection, false, asked.marked);
+  }
+
+  private showScene(
+    scene: FfdScene,
+    time: number,
+    selection: readonly number[],
+    refit: boolean,
+    marked: number | null,
+  ): void {
     const { state } = this;
     const rebuilt = this.ensure(scene);
     if (!state.built) return;
-    state.selection = [...selection];
+    if (rebuilt.mesh || rebuilt.lattice) this.gestures.tools?.rebuilt.emit();
+    state.selection.set(selection);
     state.marked = marked;
     if (rebuilt.lattice || scene !== state.shownScene || time !== state.shownTime) {
       if (!state.dragging) this.step.deformAll(scene, time);
@@ -183,7 +250,8 @@ export class FfdView {
   /** A new lattice: its spheres and edges, no gizmo and no hovered point. */
   private buildLattice(): void {
     this.graph.removeLattice();
-    this.stage.transform.detach();
+    // The pivot (the centre of the selection or the box) outlives a new lattice: a box drag rebuilds it.
+    if (this.stage.transform.object !== this.gestures.pivot) this.stage.transform.detach();
     this.hover.setHoveredPoint(null);
     this.graph.buildLattice(this.state.built!.animation);
   }
@@ -194,9 +262,12 @@ export class FfdView {
     const built = state.built!;
     this.graph.placeLattice(built.animation.ffd.controlPoints, scene.display, state.gizmoDrag?.indices ?? []);
     this.styleControlPoints(scene);
-    const primary = state.selection.at(-1);
-    const target = primary === undefined ? undefined : this.graph.spheres[primary];
+    const primary = state.selection.primary;
+    const pivot = this.gestures.pivotWanted();
+    const target = pivot ? this.gestures.pivot : primary === null ? undefined : this.graph.spheres[primary];
     if (target && scene.display.showLattice) {
+      if (pivot) this.gestures.placePivot();
+      stage.transform.setMode(pivot ? (this.gestures.tools?.gizmoMode ?? "translate") : "translate");
       if (stage.transform.object !== target) stage.transform.attach(target);
     } else if (stage.transform.object) stage.transform.detach();
     this.graph.placeMarker(state.marked, built.binding.count);
@@ -206,13 +277,28 @@ export class FfdView {
   }
 
   private styleControlPoints(scene: FfdScene): void {
-    this.graph.styleControlPoints(scene.display.latticeColor, this.state.selection, this.state.hoveredPoint);
+    this.graph.styleControlPoints(
+      scene.display.latticeColor,
+      this.state.selection.indices,
+      this.state.hoveredPoint,
+    );
   }
 
   /** A click selects the control point under it (shift+click adds or removes it). */
   private onClick(event: PointerEvent): void {
+    if (this.gestures.busy) return;
     const index = pickControlPoint(this.stage, this.graph.spheres);
-    this.events.selected(clickedSelection(this.state.selection, index, event.shiftKey));
+    this.events.selected(clickedSelection(this.state.selection.indices, index, event.shiftKey));
+  }
+
+  /** The control points' canvas positions (CSS px), null where the lattice is hidden. */
+  private screenPoints(): (readonly [number, number] | null)[] {
+    const rect = this.canvas.getBoundingClientRect();
+    return this.graph.spheres.map((sphere) => {
+      if (!sphere.visible) return null;
+      const v = sphere.position.clone().project(this.stage.camera);
+      return [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height] as const;
+    });
   }
 
   /** The Explain panel's numbers for `vertex`: (s, t, u), the control points' weights. */

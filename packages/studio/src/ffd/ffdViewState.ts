@@ -1,5 +1,6 @@
 import type { FfdBinding, FfdScene, LatticeAnimation, TriangleMesh } from "@animlab/core";
 import type { Plane, Vector3 } from "three";
+import { FfdSelection } from "../state/ffdSelection.js";
 import type { DeformStats, DirectDragState } from "./ffdViewTypes.js";
 
 /** The mesh, its lattice animation and binding the view shows (ffdBuild.ts rebuilds them when they change). */
@@ -43,7 +44,8 @@ export class FfdViewState {
   built: Built | null = null;
   shownScene: FfdScene | null = null;
   shownTime = Number.NaN;
-  selection: number[] = [];
+  /** The selected control points (the lab's selection, state/ffdSelection.ts). */
+  readonly selection = new FfdSelection();
   /** The control point under the pointer (highlighted before a click picks it), or null. */
   hoveredPoint: number | null = null;
   /** The vertex of the mesh under the pointer now (null off the mesh), shown in the tooltip. */

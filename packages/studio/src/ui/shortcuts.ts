@@ -33,6 +33,11 @@ const SHORTCUT_IDS = [
   "escape",
   "penClose",
   "penBack",
+  "boxSelect",
+  "grabRotateScale",
+  "constrain",
+  "gestureNumber",
+  "gestureEnd",
   "help",
 ] as const;
 

@@ -68,6 +68,12 @@ export const ffd = {
     deleteDeformerKey: "Delete key {{key}} of deformer {{deformer}}",
     keyExists: "a key is already at t = {{time}} s (animation.keyframes[{{index}}]): move the time first",
     noRoomForCopy: "no room after the key at t = {{time}} s for a copy",
+    rotatePoints: "Rotate {{points}}",
+    scalePoints: "Scale {{points}}",
+    grabFrame: `Move the ${lattice.en} box`,
+    rotateFrame: `Rotate the ${lattice.en} box`,
+    scaleFrame: `Scale the ${lattice.en} box`,
+    frameField: `${capitalized(lattice.en)} box {{field}}`,
   },
   /** Arguments the view's split of a large mesh refuses (deformSplit.ts). */
   split: {
@@ -130,6 +136,33 @@ export const ffd = {
     showFoldOver: "Show fold-over (det J ≤ 0 in red)",
     exportObj: "Export OBJ",
     exportGlb: "Export GLB",
+  },
+  /** The Lattice box and the selection tools (latticeFrameSection.ts). */
+  frame: {
+    heading: `${capitalized(lattice.en)} box X0, S, T, U`,
+    hint: `The box X0 + sS + tT + uU. Moving, turning, scaling or shearing it carries the deformed ${lattice.en} with it (the ${keyframe.en}s' offsets follow the box); the mesh stays, so it is deformed by another part of the box.`,
+    fitted: `Fitted to the mesh: an edit here makes it an explicit box.`,
+    loading: "The box's numbers come with the 3D view.",
+    field: "{{vector}} {{axis}}",
+    target: "G, R, S and the gizmo act on",
+    targets: { points: `the selected ${controlPoint.en}s`, frame: `the ${lattice.en} box` },
+    gizmo: "Gizmo",
+    gizmoModes: { translate: "move", rotate: "rotate", scale: "scale" },
+    keysHint:
+      "Ctrl+drag (or B, then drag): box select, Shift adds · G, R, S: grab, rotate, scale about the centre; X, Y, Z constrain; type a number; click or Enter confirms, Esc or right-click cancels.",
+  },
+  /** The G, R, S line shown in the view during a gesture (grabRotateScale.ts). */
+  gesture: {
+    grab: "{{what}}: move {{axis}} by {{amount}}",
+    rotate: "{{what}}: rotate about {{axis}} by {{amount}}",
+    scale: "{{what}}: scale {{axis}} by {{amount}}",
+    free: "free",
+    targetPoints_one: `{{count}} ${controlPoint.en}`,
+    targetPoints_other: `{{count}} ${controlPoint.en}s`,
+    targetFrame: `the ${lattice.en} box`,
+    typed: "typed {{typed}}",
+    finish: "click or Enter: confirm · Esc or right-click: cancel",
+    flat: "the box would be flat (its axes must span space)",
   },
   performance: {
     title: "Performance",
