@@ -2,8 +2,8 @@ import { readFileSync } from "node:fs";
 import { LatticeAnimation, parseSceneOfKind } from "@animlab/core";
 import type { Page } from "@playwright/test";
 import { GPU_DEFORM_VERTICES } from "../src/ffd/gpuDeformPath.js";
-import { readCanvas } from "./canvasPixels.js";
-import { openPerformance } from "./ffdHelpers.js";
+import { countPixels, readCanvas } from "./canvasPixels.js";
+import { meshBlue, openPerformance } from "./ffdHelpers.js";
 import { expect, openSceneFile, savedScene, setRange, test } from "./fixtures.js";
 
 // Issue 17, goal 2 in the studio: a mesh of GPU_DEFORM_VERTICES vertices or more deforms in the
@@ -22,7 +22,12 @@ const BEND_SCENE = {
   animation: { duration: 2, deformers: [{ type: "bend", axis: "s", from: 0, to: 1.2 }] },
 };
 
-/** A square plane (side 4, in y = 0) of side x side vertices as binary PLY, and its float32 positions. */
+/**
+ * A square plane (side 4, in y = 0) of side x side vertices as binary PLY, and its float32
+ * positions in the order the studio's mesh has them: the importer numbers vertices in the order
+ * the triangles first use them, so `positions` is in that order (checked: an export is compared
+ * with core's deform of it to 1e-6).
+ */
 function planePly(side: number): { buffer: Buffer; positions: Float32Array } {
   const count = side * side;
   const faces = 2 * (side - 1) * (side - 1);
@@ -55,7 +60,19 @@ function planePly(side: number): { buffer: Buffer; positions: Float32Array } {
         o += 13;
       }
     }
-  return { buffer: Buffer.concat([head, body]), positions };
+  const order: number[] = [];
+  const seen = new Uint8Array(count);
+  for (let f = 0; f < faces; f++)
+    for (let c = 0; c < 3; c++) {
+      const v = body.readInt32LE(12 * count + 13 * f + 1 + 4 * c);
+      if (!seen[v]) {
+        seen[v] = 1;
+        order.push(v);
+      }
+    }
+  const used = new Float32Array(3 * order.length);
+  order.forEach((v, i) => used.set(positions.subarray(3 * v, 3 * v + 3), 3 * i));
+  return { buffer: Buffer.concat([head, body]), positions: used };
 }
 
 /** The path the lab shows on its canvas and the window hooks' picture counts. */
@@ -169,6 +186,9 @@ test("a mesh over the threshold deforms on the GPU: the CPU path's picture, and 
   // the deformed triangles, so shading may differ by a few levels; positions agree to float32, so
   // coverage differs at most along a silhouette. Stated: no more than 0.5 % of the pixels differ
   // by more than 16 of 255 in a channel, and the mean difference is under 1 level.
+  // Both pictures show the lit mesh (its blue, over thousands of pixels).
+  const blue = [countPixels(gpuPicture, meshBlue), countPixels(cpuPicture, meshBlue)];
+  expect(Math.min(...blue)).toBeGreaterThan(2000);
   let differing = 0;
   let total = 0;
   for (let i = 0; i < gpuPicture.length; i += 4) {
@@ -182,7 +202,7 @@ test("a mesh over the threshold deforms on the GPU: the CPU path's picture, and 
   }
   const pixels = gpuPicture.length / 4;
   console.log(
-    `GPU against CPU picture: ${differing} of ${pixels} pixels differ by more than 16/255; mean difference ${(total / (3 * pixels)).toFixed(3)}/255`,
+    `GPU against CPU picture (${blue.join(" and ")} mesh pixels): ${differing} of ${pixels} pixels differ by more than 16/255; mean difference ${(total / (3 * pixels)).toFixed(3)}/255`,
   );
   expect(differing / pixels).toBeLessThan(0.005);
   expect(total / (3 * pixels)).toBeLessThan(1);

@@ -8,7 +8,7 @@ import type { DeformStats } from "./ffdViewTypes.js";
  * vertices; docs/performance.md ("FFD lab: CPU or GPU per mesh size") has the figures and why
  * the threshold is where it is.
  */
-export const GPU_DEFORM_VERTICES = 500_000;
+export const GPU_DEFORM_VERTICES = 100_000;
 
 /** Which path deforms the shown mesh. */
 export type DeformPath = "cpu" | "gpu";
