@@ -80,6 +80,10 @@ describe("catalogs: en and zh-CN", () => {
       "shell:shortcuts.keys.penClose",
       "shell:shortcuts.keys.penBack",
       "path:explain.segmentValue",
+      // The FFD lab's two deform paths are named by their processors, and the number keys by the keyboard's.
+      "ffdGpu:paths.cpu",
+      "ffdGpu:paths.gpu",
+      "shell:shortcuts.keys.gestureNumber",
     ]);
     const latinOnly: string[] = [];
     for (const ns of namespaces) {
