@@ -73,7 +73,13 @@ export class DeformStep {
     private readonly host: StepHost,
   ) {
     this.gpu = new GpuMeshPicture(graph, () => this.gpuFailed());
-    registerGpuHooks({ reconsider: () => this.reconsider(), status: () => this.path });
+    // A view no longer on the page (the lab was left) answers no test.
+    registerGpuHooks({
+      reconsider: () => {
+        if (canvas.isConnected) this.reconsider();
+      },
+      status: () => (canvas.isConnected ? this.path : null),
+    });
   }
 
   /**

@@ -7,7 +7,10 @@ import type { ThreeStage } from "../view3d/threeStage.js";
 
 /**
  * The FFD view's exports: the deformed mesh as OBJ or binary glTF (three's exporters, without
- * the fold-over colours), the canvas as PNG, and the frames of "Export animation…".
+ * the fold-over colours), the canvas as PNG, and the frames of "Export animation…". Every
+ * export is core's CPU deform: with the GPU path on, the view settles the CPU's positions first
+ * (DeformStep.settle) and draws exported frames from them (DeformStep.deformAll while exporting),
+ * so nothing here is read back from the GPU.
  */
 
 /** The mesh to export: the shown positions and normals, the triangles, the scene's mesh colour and title. */

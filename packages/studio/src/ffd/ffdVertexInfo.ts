@@ -6,6 +6,9 @@ import type { VertexInfo } from "./ffdViewTypes.js";
  * The Explain panel's numbers for `vertex`: its shown position X′, its lattice coordinates
  * (s, t, u) from core's binding, and the non-zero weights of the control points (core's
  * vertexWeights), largest first, with their sum. Null for a vertex the mesh does not have.
+ * X′ is read from the CPU's positions: with the GPU path on (gpuDeformPath.ts) they are core's
+ * deform of the last still frame (gpuCatchUp.ts), not read back from the GPU; (s, t, u) and the
+ * weights come from the binding and do not depend on the path.
  */
 export function vertexInfo(built: Built | null, positions: Float32Array, vertex: number): VertexInfo | null {
   if (!built || vertex >= built.binding.count) return null;

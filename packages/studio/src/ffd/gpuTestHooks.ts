@@ -61,7 +61,8 @@ export function registerGpuHooks(target: GpuHookTarget): () => void {
         for (const t of targets) t.reconsider();
       },
       status() {
-        for (const t of targets) {
+        // The newest view first (an older one left on a lab switch answers null).
+        for (const t of [...targets].reverse()) {
           const status = t.status();
           if (status) return status;
         }
