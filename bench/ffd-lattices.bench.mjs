@@ -8,6 +8,7 @@
 //
 //   node bench/ffd-lattices.bench.mjs
 //   FFD_BEFORE=/path/to/an/older/core/dist/index.js node bench/ffd-lattices.bench.mjs
+//   FFD_ONLY=7x7x7 FFD_ROUNDS=5 node bench/ffd-lattices.bench.mjs     (one lattice, more rounds)
 //
 // With FFD_BEFORE the older build runs beside the current one, alternating within each round, and
 // the table gains its columns and the ratio now / before (same process, same points, same minute).
@@ -22,6 +23,8 @@ const before = process.env.FFD_BEFORE ? await import(process.env.FFD_BEFORE) : n
 const coreUrl = process.env.FFD_CORE ?? new URL(import.meta.resolve("@animlab/core")).href;
 const ROUNDS = Number(process.env.FFD_ROUNDS ?? 3);
 const REPEATS = Number(process.env.FFD_REPEATS ?? 7);
+/** FFD_ONLY=7x7x7 runs only the cases whose name contains it (and skips the small lattices). */
+const ONLY = process.env.FFD_ONLY ?? "";
 
 /** A deterministic cloud in [-1, 1]³ (LCG), f32 as a mesh's positions are. */
 function randomCloud(count, seed = 1) {
@@ -190,6 +193,7 @@ const heavy = [
 for (const count of [100_000, 1_000_000]) {
   const cloud = randomCloud(count, count === 100_000 ? 2 : 3);
   for (const [name, divisions, basis, cells] of heavy) {
+    if (!name.includes(ONLY)) continue;
     for (const [order, positions] of [
       ["random order", cloud],
       ["cell order", cellOrdered(cloud, cells)],
@@ -254,7 +258,7 @@ const small = [
   ["5x5x5 B-spline", [4, 4, 4], "bspline"],
 ];
 const smallRows = {};
-{
+if (ONLY === "") {
   const count = 20_000;
   const positions = randomCloud(count, 5);
   for (const [name, divisions, basis] of small) {
@@ -285,7 +289,7 @@ const smallRows = {};
     };
   }
 }
-console.table(smallRows);
+if (ONLY === "") console.table(smallRows);
 console.log(
   `load average at end: ${loadavg()
     .map((x) => x.toFixed(2))

@@ -206,6 +206,40 @@ describe("the power-form SIMD kernel", () => {
     );
   });
 
+  it("sorts by cell block by block: 10,000 points, ranges across and on the blocks' edges equal the loop (property)", () => {
+    // The cell order sorts each block of 1,024 vertices on its own (wasm/powerKernel.ts
+    // MIN_BLOCK; this lattice has 48 cells); ranges may start and end in any block, or on a
+    // block's first vertex.
+    const lattice: Lattice = {
+      origin: [0, 0, 0],
+      s: [1, 0, 0],
+      t: [0, 1, 0],
+      u: [0, 0, 1],
+      l: 6,
+      m: 5,
+      n: 6,
+    };
+    const { simd, loop } = pair(lattice, "bspline", "falloff", 9);
+    const positions = pointsIn(lattice, 10_000, 5);
+    const bound = simd.bind(positions);
+    const boundLoop = loop.bind(positions);
+    const whole = simd.deform(bound, new Float64Array(positions.length));
+    expect(sameBits(whole, loop.deform(boundLoop, new Float64Array(positions.length)))).toBe(true);
+    const edge = fc.constantFrom(0, 1, 1023, 1024, 1025, 2047, 2048, 9215, 9216, 9999, 10_000);
+    const anywhere = fc.integer({ min: 0, max: 10_000 });
+    fc.assert(
+      fc.property(fc.oneof(edge, anywhere), fc.oneof(edge, anywhere), fc.boolean(), (x, y, single) => {
+        const first = Math.min(x, y);
+        const last = Math.max(x, y);
+        const Out = single ? Float32Array : Float64Array;
+        const a = simd.deform(bound, new Out(positions.length).fill(7), first, last);
+        const b = loop.deform(boundLoop, new Out(positions.length).fill(7), first, last);
+        expect(sameBits(a, b)).toBe(true);
+      }),
+      { numRuns: 40 },
+    );
+  });
+
   it("follows moved control points between frames (the coefficient table is copied per call)", () => {
     const lattice: Lattice = {
       origin: [0, 0, 0],

@@ -10,11 +10,11 @@ import { lazyKernel, PAGE_BYTES, type WasmMemory, wasm } from "./wasmKernel.js";
  * bit for bit the JavaScript loop's result (same operations in the same order for each vertex;
  * f32 outputs rounded once, as a Float32Array store rounds).
  *
- * Cell order: the binding's vertices are sorted by span cell once (a stable counting sort), so
- * that consecutive vertices share their cell's block of coefficients and the kernel loads each
- * coefficient once for four vertices; each output is stored at its vertex's own index. Only the
- * order of the vertices changes, never a vertex's arithmetic. A random cloud in a 7 × 7 × 7 cubic
- * B-spline lattice (64 cells) ran 1.6 times faster so (docs/performance.md).
+ * Cell order: the binding's vertices are sorted by span cell once (a stable counting sort within
+ * blocks of MIN_BLOCK or more vertices), so that consecutive vertices share their cell's block of
+ * coefficients and the kernel loads each coefficient once for four vertices; each output is
+ * stored at its vertex's own index. Only the order of the vertices changes, never a vertex's
+ * arithmetic (docs/performance.md has the measurements).
  *
  * Each binding gets its own WebAssembly memory holding the coefficient table, the binding's
  * per-vertex span data in cell order (the coordinates within the span ys, yt, yu, computed once
@@ -57,6 +57,18 @@ type Bases = readonly [AxisPowerBasis, AxisPowerBasis, AxisPowerBasis];
 const sameBases = (a: Bases, b: Bases) =>
   a.every((basis, i) => basis.spans === b[i]!.spans && basis.degree === b[i]!.degree);
 
+/**
+ * Vertices per block of the cell order, at least: each block's vertices are sorted by cell on
+ * their own, so that the outputs of one block, stored at their own indices, fall in a window of
+ * 24 × 1024 bytes (in the first-level cache) however the vertices are ordered. Sorting all of
+ * them at once scattered the stores of a million vertices over 24 MB, and the frame took 1.6
+ * times as long as unsorted; blocks of 512, 1024, 4096 and 16384 vertices measured 1.0, 1.0,
+ * 0.9 and 0.9 of the speed of 1024 (7 × 7 × 7 B-spline, 64 cells, a random cloud). A lattice of
+ * many cells gets blocks of 16 vertices per cell, so that a cell's run still holds a few pairs.
+ */
+const MIN_BLOCK = 1024;
+const VERTICES_PER_CELL = 16;
+
 /** One binding's copy in WebAssembly memory for one lattice layout, with its kernel instance. */
 export class PowerSimdBinding {
   readonly count: number;
@@ -69,15 +81,16 @@ export class PowerSimdBinding {
   private readonly outAddress: number;
   private readonly out64: Float64Array;
   private readonly out32: Float32Array;
-  /** Column position → vertex index (the permutation column), and each cell's first position (cells + 1). */
+  /** Column position → vertex index (the permutation column in the kernel's memory). */
   private readonly order: Int32Array;
-  private readonly cellStart: Int32Array;
-  /** Runs (first, end, table byte offset) of every non-empty cell, and room for a range's runs. */
-  private readonly runsAddress: number;
+  /** Runs (first, end, table byte offset) of every block's non-empty cells, block by block. */
+  private readonly runs: Int32Array;
   private readonly runCount: number;
-  private readonly rangeRunsAddress: number;
+  /** Vertices per block of the cell order, and the index of each block's first run (blocks + 1). */
+  private readonly blockVertices: number;
+  private readonly blockRuns: Int32Array;
+  /** Room for the runs of a range [first, last), and its address. */
   private readonly rangeRuns: Int32Array;
-  private readonly cellBase: Int32Array;
 
   private constructor(module: object, binding: FfdBinding, bases: Bases, tableLength: number) {
     const count = binding.count;
@@ -92,35 +105,39 @@ export class PowerSimdBinding {
     const kt = bt.spans;
     const ku = bu.spans;
     const cells = ks * kt * ku;
+    this.blockVertices = Math.max(MIN_BLOCK, VERTICES_PER_CELL * cells);
+    const blocks = Math.ceil(count / this.blockVertices);
+    const maxRuns = Math.max(1, Math.min(count, blocks * cells));
     const padded = count + (count & 1);
     const tableBytes = 16 * Math.ceil((8 * tableLength) / 16);
     const columnBytes = 8 * padded;
     const permBytes = 16 * Math.ceil((4 * padded) / 16);
-    const runBytes = 16 * Math.ceil((12 * cells) / 16);
+    const runBytes = 16 * Math.ceil((12 * maxRuns) / 16);
     const bytes = tableBytes + 7 * columnBytes + permBytes + 2 * runBytes + 24 * padded;
     this.memory = new wasm!.Memory({ initial: Math.max(1, Math.ceil(bytes / PAGE_BYTES)) });
     const instance = new wasm!.Instance(module, { env: { memory: this.memory } });
     const exports = instance.exports as Record<string, DeformExport>;
-    const suffix = pu >= 1 && pu <= 4 ? String(pu) : "n";
-    this.f64 = exports[`deform_f64_u${suffix}`]!;
-    this.f32 = exports[`deform_f32_u${suffix}`]!;
+    const suffix = pu >= 1 && pu <= 4 ? `u${pu}` : "un";
+    this.f64 = exports[`deform_f64_${suffix}`]!;
+    this.f32 = exports[`deform_f32_${suffix}`]!;
     const buffer = this.memory.buffer;
     this.tableView = new Float64Array(buffer, 0, tableLength);
     this.columns = Array.from({ length: 8 }, (_, c) => tableBytes + c * columnBytes);
-    this.runsAddress = tableBytes + 7 * columnBytes + permBytes;
-    this.rangeRunsAddress = this.runsAddress + runBytes;
-    this.rangeRuns = new Int32Array(buffer, this.rangeRunsAddress, 3 * cells);
-    this.outAddress = this.rangeRunsAddress + runBytes;
+    const runsAddress = tableBytes + 7 * columnBytes + permBytes;
+    this.runs = new Int32Array(buffer, runsAddress, 3 * maxRuns);
+    this.rangeRuns = new Int32Array(buffer, runsAddress + runBytes, 3 * maxRuns);
+    this.outAddress = runsAddress + 2 * runBytes;
     this.out64 = new Float64Array(buffer, this.outAddress, 3 * count);
     this.out32 = new Float32Array(buffer, this.outAddress, 3 * count);
     const column = (c: number) => new Float64Array(buffer, this.columns[c]!, count);
     const [ys, yt, yu, w, x, y, z] = [0, 1, 2, 3, 4, 5, 6].map(column) as Float64Array[];
-    const perm = new Int32Array(buffer, this.columns[7]!, count);
+    const order = new Int32Array(buffer, this.columns[7]!, count);
+    this.order = order;
     const { local, influence, rest } = binding;
-    // Each vertex's span cell, as deformPiecewisePowerForm computes it; then a stable counting
-    // sort by cell (cellStart: the prefix sums of the cells' vertex counts).
+    // Each vertex's span cell, as deformPiecewisePowerForm computes it; then, block by block, a
+    // stable counting sort by cell (start: the prefix sums of the block's cell counts) and one
+    // run per non-empty cell.
     const cellOf = new Int32Array(count);
-    const cellStart = new Int32Array(cells + 1);
     for (let v = 0; v < count; v++) {
       const s = local[3 * v]! * ks;
       const t = local[3 * v + 1]! * kt;
@@ -128,17 +145,31 @@ export class PowerSimdBinding {
       const sigma = s <= 0 ? 0 : s >= ks ? ks - 1 : Math.floor(s);
       const tau = t <= 0 ? 0 : t >= kt ? kt - 1 : Math.floor(t);
       const ups = u <= 0 ? 0 : u >= ku ? ku - 1 : Math.floor(u);
-      const cell = (sigma * kt + tau) * ku + ups;
-      cellOf[v] = cell;
-      cellStart[cell + 1]!++;
+      cellOf[v] = (sigma * kt + tau) * ku + ups;
     }
-    for (let c = 0; c < cells; c++) cellStart[c + 1]! += cellStart[c]!;
-    const next = cellStart.slice(0, cells);
-    const order = perm;
-    for (let v = 0; v < count; v++) order[next[cellOf[v]!]!++] = v;
-    this.order = order;
-    this.cellStart = cellStart;
-    this.cellBase = Int32Array.from({ length: cells }, (_, c) => 8 * c * block);
+    const start = new Int32Array(cells + 1);
+    this.blockRuns = new Int32Array(blocks + 1);
+    let r = 0;
+    for (let k = 0; k < blocks; k++) {
+      const first = k * this.blockVertices;
+      const last = Math.min(count, first + this.blockVertices);
+      start.fill(0);
+      for (let v = first; v < last; v++) start[cellOf[v]! + 1]!++;
+      start[0] = first;
+      for (let c = 0; c < cells; c++) {
+        const end = start[c]! + start[c + 1]!;
+        if (end > start[c]!) {
+          this.runs[3 * r] = start[c]!;
+          this.runs[3 * r + 1] = end;
+          this.runs[3 * r + 2] = 8 * c * block;
+          r++;
+        }
+        start[c + 1] = end;
+      }
+      for (let v = first; v < last; v++) order[start[cellOf[v]!]!++] = v;
+      this.blockRuns[k + 1] = r;
+    }
+    this.runCount = r;
     for (let i = 0; i < count; i++) {
       const v = order[i]!;
       // The coordinate within the span, as deformPiecewisePowerForm computes it.
@@ -156,25 +187,15 @@ export class PowerSimdBinding {
       y![i] = rest[3 * v + 1]!;
       z![i] = rest[3 * v + 2]!;
     }
-    const runs = new Int32Array(buffer, this.runsAddress, 3 * cells);
-    let r = 0;
-    for (let c = 0; c < cells; c++) {
-      if (cellStart[c + 1]! === cellStart[c]!) continue;
-      runs[3 * r] = cellStart[c]!;
-      runs[3 * r + 1] = cellStart[c + 1]!;
-      runs[3 * r + 2] = this.cellBase[c]!;
-      r++;
-    }
-    this.runCount = r;
   }
 
   /**
-   * The runs of the vertices [first, last) into the range runs: within a cell the positions
-   * hold increasing vertex indices (the sort is stable), so the vertices of a range are one run
-   * per cell, found by binary search. Returns the number of runs.
+   * The runs of the vertices [first, last) into rangeRuns: the runs of the blocks the range
+   * meets, each cut to the range (within a run the positions hold increasing vertex indices, as
+   * the sort is stable, so the cut is found by binary search). Returns the number of runs.
    */
   private rangeRunCount(first: number, last: number): number {
-    const { order, cellStart, rangeRuns, cellBase } = this;
+    const { order, runs, rangeRuns, blockRuns, blockVertices } = this;
     /** The first position in [lo, hi) whose vertex index is at least v. */
     const lowerBound = (v: number, lo: number, hi: number) => {
       while (lo < hi) {
@@ -185,16 +206,16 @@ export class PowerSimdBinding {
       return lo;
     };
     let r = 0;
-    for (let c = 0; c + 1 < cellStart.length; c++) {
-      const start = cellStart[c]!;
-      const end = cellStart[c + 1]!;
-      if (start === end) continue;
-      const lo = lowerBound(first, start, end);
-      const hi = lowerBound(last, lo, end);
+    const end = blockRuns[Math.floor((last - 1) / blockVertices) + 1]!;
+    for (let q = blockRuns[Math.floor(first / blockVertices)]!; q < end; q++) {
+      const start = runs[3 * q]!;
+      const stop = runs[3 * q + 1]!;
+      const lo = order[start]! >= first ? start : lowerBound(first, start, stop);
+      const hi = order[stop - 1]! < last ? stop : lowerBound(last, lo, stop);
       if (lo === hi) continue;
       rangeRuns[3 * r] = lo;
       rangeRuns[3 * r + 1] = hi;
-      rangeRuns[3 * r + 2] = cellBase[c]!;
+      rangeRuns[3 * r + 2] = runs[3 * q + 2]!;
       r++;
     }
     return r;
@@ -230,7 +251,7 @@ export class PowerSimdBinding {
     if (last <= first) return out;
     this.tableView.set(table);
     const whole = first === 0 && last === this.count;
-    const runs = whole ? this.runsAddress : this.rangeRunsAddress;
+    const runs = whole ? this.runs.byteOffset : this.rangeRuns.byteOffset;
     const runCount = whole ? this.runCount : this.rangeRunCount(first, last);
     const [bs, bt, bu] = this.bases;
     const pu = bu.degree;
