@@ -4,7 +4,7 @@ import { type AutosaveRevision, parseRevision, revisionKey, textDigest } from ".
 import { type GuardedOutcome, IndexedDbStorage } from "./indexedDbStorage.js";
 import type { SceneModel } from "./sceneModel.js";
 import type { SceneStore, Snapshot } from "./sceneStore.js";
-import { type SaveNotice, TAB_ID, type TabSync } from "./tabSync.js";
+import { type ClosedNotice, type SaveNotice, TAB_ID, type TabSync } from "./tabSync.js";
 import type { NewVersion, VersionHistory } from "./versionHistory.js";
 
 /**
@@ -129,6 +129,8 @@ export class Autosave<S extends Scene> {
   private savedView: string | null = null;
   /** Another tab's save waiting for the user's choice (autosave pauses meanwhile). */
   private conflict: Head | null = null;
+  /** This tab's scene text kept as a version when the conflict opened. */
+  private keptAtConflict: string | null = null;
   private failing = false;
   /** Another tab's scene is being taken (follow): that change is stored already, not ours to write. */
   private following = false;
@@ -166,8 +168,12 @@ export class Autosave<S extends Scene> {
           });
     }
     options.tabs?.received.on((notice) => this.received(notice));
+    options.tabs?.closed.on((notice) => void this.otherTabClosed(notice));
     const flush = () => this.flush();
-    window.addEventListener("pagehide", flush);
+    window.addEventListener("pagehide", () => {
+      flush();
+      this.closingInConflict();
+    });
     window.addEventListener("beforeunload", flush);
     document.addEventListener("visibilitychange", () => {
       if (document.visibilityState === "hidden") flush();
@@ -367,6 +373,7 @@ export class Autosave<S extends Scene> {
     this.conflict = theirs;
     // Kept at once: closing the tab before answering loses nothing either.
     const mine = this.store.snapshot;
+    this.keptAtConflict = JSON.stringify(mine.scene);
     void this.keep({
       scene: JSON.stringify(mine.scene),
       view: JSON.stringify(mine.view),
@@ -381,10 +388,52 @@ export class Autosave<S extends Scene> {
     void ask.then((choice) => this.choose(choice));
   }
 
+  /**
+   * The page goes away with the conflict unanswered: this tab's scene (changed since the
+   * conflict opened, e.g. by a drag that went on under the question, or not) is kept as a
+   * version again if it changed, and handed to the tabs still open, which keep it too and say so
+   * (otherTabClosed): the version this tab starts writing now may not finish as the page closes.
+   */
+  private closingInConflict(): void {
+    if (!this.conflict) return;
+    const mine = this.store.snapshot;
+    const scene = JSON.stringify(mine.scene);
+    const view = JSON.stringify(mine.view);
+    if (scene !== this.keptAtConflict) {
+      this.keptAtConflict = scene;
+      void this.keep({ scene, view, label: t("studio:versionLabels.mineWhenTheySaved"), pinned: true });
+    }
+    this.options.tabs?.announceClosed({ key: this.sceneKey, scene, view });
+  }
+
+  /**
+   * Another tab closed before its question about a save was answered: its unsaved scene is kept
+   * as a pinned version here (unless the history already holds that state, or it is this tab's
+   * own scene), and the user is told where to find it.
+   */
+  private async otherTabClosed(notice: ClosedNotice): Promise<void> {
+    if (notice.key !== this.sceneKey) return;
+    if (notice.scene === JSON.stringify(this.store.snapshot.scene)) return; // nothing of theirs is lost
+    const versions = this.options.versions;
+    if (versions) {
+      const digest = textDigest(notice.scene);
+      const known = (await versions.list(this.store.model.kind)).some((entry) => entry.digest === digest);
+      if (!known)
+        await this.keep({
+          scene: notice.scene,
+          view: notice.view,
+          label: t("studio:versionLabels.closedTab"),
+          pinned: true,
+        });
+    }
+    this.options.onError(new Error(t("studio:storage.closedTabKept", { lab: this.options.labTitle })));
+  }
+
   private choose(choice: ConflictChoice): void {
     const theirs = this.conflict;
     if (!theirs) return;
     this.conflict = null;
+    this.keptAtConflict = null;
     const mine = this.store.snapshot;
     const mineText = { scene: JSON.stringify(mine.scene), view: JSON.stringify(mine.view) };
     this.base = theirs.revision.rev;

@@ -12,6 +12,19 @@ export interface SaveNotice {
   readonly tab: string;
 }
 
+/**
+ * A tab closed while its question about another tab's save was unanswered: its unsaved scene,
+ * so that a tab still open keeps it as a version and says so (autosave.ts).
+ */
+export interface ClosedNotice {
+  readonly type: "closed";
+  /** The scene's storage key (one per lab). */
+  readonly key: string;
+  readonly scene: string;
+  readonly view: string | null;
+  readonly tab: string;
+}
+
 /** Name of the BroadcastChannel every tab of the studio (same origin) shares. */
 export const TAB_CHANNEL = "animlab.autosave.v1";
 
@@ -30,6 +43,8 @@ export const TAB_ID: string =
 export class TabSync {
   /** Another tab saved a lab (never fired for this tab's own saves). */
   readonly received = new Emitter<SaveNotice>();
+  /** Another tab closed with a conflict unanswered (BroadcastChannel only). */
+  readonly closed = new Emitter<ClosedNotice>();
   private readonly channel: BroadcastChannel | null;
 
   constructor(private readonly local: Storage | null) {
@@ -38,6 +53,8 @@ export class TabSync {
       this.channel.onmessage = (event: MessageEvent<unknown>) => {
         const notice = asNotice(event.data);
         if (notice && notice.tab !== TAB_ID) this.received.emit(notice);
+        const closed = asClosedNotice(event.data);
+        if (closed && closed.tab !== TAB_ID) this.closed.emit(closed);
       };
     } else if (typeof window !== "undefined") {
       window.addEventListener("storage", (event) => this.fromStorageEvent(event));
@@ -46,6 +63,11 @@ export class TabSync {
 
   announce(notice: Omit<SaveNotice, "type" | "tab">): void {
     this.channel?.postMessage({ type: "saved", tab: TAB_ID, ...notice } satisfies SaveNotice);
+  }
+
+  /** Tells the other tabs that this tab closes with `notice.scene` unsaved (its conflict unanswered). */
+  announceClosed(notice: Omit<ClosedNotice, "type" | "tab">): void {
+    this.channel?.postMessage({ type: "closed", tab: TAB_ID, ...notice } satisfies ClosedNotice);
   }
 
   private fromStorageEvent(event: StorageEvent): void {
@@ -71,4 +93,12 @@ function asNotice(data: unknown): SaveNotice | undefined {
   if (type !== "saved" || typeof key !== "string" || typeof scene !== "string") return undefined;
   if (typeof revision !== "string" || typeof tab !== "string") return undefined;
   return { type, key, scene, view: typeof view === "string" ? view : null, revision, tab };
+}
+
+function asClosedNotice(data: unknown): ClosedNotice | undefined {
+  if (typeof data !== "object" || data === null) return undefined;
+  const { type, key, scene, view, tab } = data as Record<string, unknown>;
+  if (type !== "closed" || typeof key !== "string" || typeof scene !== "string" || typeof tab !== "string")
+    return undefined;
+  return { type, key, scene, view: typeof view === "string" ? view : null, tab };
 }

@@ -33,6 +33,8 @@ export const studio = {
     indexedDbFailed: "IndexedDB write failed: {{message}}",
     indexedDbTimeout: "IndexedDB did not open within {{ms}} ms",
     versionFailed: "Keeping a version failed: {{message}}",
+    closedTabKept:
+      "Another tab closed before its {{lab}} question was answered: its unsaved changes are kept in Versions….",
     transactionAborted: "the transaction was aborted",
   },
   versionLabels: {
@@ -40,6 +42,7 @@ export const studio = {
     mineWhenTheySaved: "This tab's changes when another tab saved",
     theirsKept: "The other tab's version (you kept yours)",
     yourCopy: "Your copy (you kept both)",
+    closedTab: "A closed tab's unsaved changes",
   },
   /**
    * Why an SVG file's shape is not imported: one line after the file's name. Texts in <…> are

@@ -32,6 +32,7 @@ export const studio: Messages<typeof en> = {
     indexedDbFailed: "写入 IndexedDB 失败：{{message}}",
     indexedDbTimeout: "IndexedDB 在 {{ms}} 毫秒内没有打开",
     versionFailed: "保留版本失败：{{message}}",
+    closedTabKept: "另一个标签页在回答{{lab}}的问题之前被关闭：它未保存的修改已保留在“版本…”中。",
     transactionAborted: "事务被中止",
   },
   versionLabels: {
@@ -39,6 +40,7 @@ export const studio: Messages<typeof en> = {
     mineWhenTheySaved: "另一个标签页保存时此标签页的修改",
     theirsKept: "另一个标签页的版本（你保留了自己的）",
     yourCopy: "你的副本（两者都保留）",
+    closedTab: "已关闭标签页的未保存修改",
   },
   svgImport: {
     tooLarge: "文件有 {{bytes}} 字节，超过允许的 {{limit}} 字节",
