@@ -11,12 +11,13 @@ import {
   PointsMaterial,
   type Raycaster,
 } from "three";
+import { CONTROL_POINT_COLORS } from "./picture/controlPointLook.js";
 
 /** Options of an FfdLatticeHelper: colours, point size and the picking radius. */
 export interface FfdLatticeHelperOptions {
   /** Colour of the control points; default "#d62728" (the studio's and the figures' lattice red). */
   pointColor?: ColorRepresentation;
-  /** Colour of the selected control point; default "#ffbf00". */
+  /** Colour of the selected control point; default the FFD picture's selection orange (CONTROL_POINT_COLORS.selection, "#ff8c1a"). */
   selectedColor?: ColorRepresentation;
   /** Colour of the lattice edges; default pointColor. */
   edgeColor?: ColorRepresentation;
@@ -56,7 +57,7 @@ export class FfdLatticeHelper extends Object3D {
     this.ffd = ffd;
     const count = ffd.controlPointCount;
     this.pointColor = new Color(options.pointColor ?? "#d62728");
-    this.selectedColor = new Color(options.selectedColor ?? "#ffbf00");
+    this.selectedColor = new Color(options.selectedColor ?? CONTROL_POINT_COLORS.selection);
     this.positions = new BufferAttribute(new Float32Array(3 * count), 3);
     this.colors = new BufferAttribute(new Float32Array(3 * count), 3);
     const pointGeometry = new BufferGeometry();

@@ -1,9 +1,9 @@
 import { readFileSync } from "node:fs";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
-import { cameraDirection, controlIndex, latticeEdges } from "@animlab/core";
+import { cameraDirection, controlIndex, FreeFormDeformation, latticeEdges } from "@animlab/core";
 import fc from "fast-check";
-import { type BufferAttribute, type DirectionalLight, PerspectiveCamera, Vector3 } from "three";
+import { type BufferAttribute, Color, type DirectionalLight, PerspectiveCamera, Vector3 } from "three";
 import ts from "typescript";
 import { describe, expect, it } from "vitest";
 import {
@@ -15,6 +15,7 @@ import {
   controlPointState,
   createFfdLights,
   FFD_FOV_DEGREES,
+  FfdLatticeHelper,
   FfdPicture,
   FOLD_OVER_COLOR,
   ffdCameraPlacement,
@@ -247,5 +248,15 @@ describe("FfdPicture and its lattice", () => {
     expect(object.spheres[other]!.scale.x).toBeCloseTo(0.05 * CONTROL_POINT_SCALE.hovered, 15);
     expect(hex(3)).toBe("#d62728");
     expect(object.spheres[3]!.scale.x).toBe(0.05);
+  });
+
+  it("FfdLatticeHelper selects in the picture's selection orange by default", () => {
+    const helper = new FfdLatticeHelper(new FreeFormDeformation(lattice));
+    helper.selected = 4;
+    const colors = (helper.points.geometry.getAttribute("color") as BufferAttribute).array;
+    const expected = new Color(CONTROL_POINT_COLORS.selection);
+    expect([colors[12], colors[13], colors[14]]).toEqual(
+      [expected.r, expected.g, expected.b].map(Math.fround),
+    );
   });
 });
