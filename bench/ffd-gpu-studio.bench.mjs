@@ -116,9 +116,9 @@ async function frame(page, time, path) {
       const step = Number(/([\d.]+) ms/.exec(text.replaceAll(",", ""))?.[1] ?? Number.NaN);
       let complete = drawn;
       if (canvas.dataset.normalsPending === "true") {
+        // The view publishes data-normals-pending when it draws: "false" is written by the draw
+        // that shows the worker's normals.
         while (canvas.dataset.normalsPending === "true") await nextFrame();
-        const landed = hooks.frames[path];
-        while (hooks.frames[path] === landed) await nextFrame();
         sync();
         complete = performance.now() - t0;
       }
