@@ -58,7 +58,8 @@ test("Versions… in the FFD lab: each version with core's line drawing of its m
 }) => {
   test.setTimeout(120_000);
   await page.getByTestId("lab-ffd").click();
-  await expect(page.getByTestId("ffd-canvas")).toBeVisible();
+  // The FFD lab's first load (three.js and its meshes) can take more than 5 s on a loaded machine.
+  await expect(page.getByTestId("ffd-canvas")).toBeVisible({ timeout: 30_000 });
   for (const [preset, divisions] of [
     ["course", [1, 2, 3]],
     ["cube3", [2, 2, 2]],

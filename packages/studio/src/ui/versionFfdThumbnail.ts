@@ -1,5 +1,5 @@
 import { drawingToSvg, ffdDrawing, LatticeAnimation, meshWireTrails, parseSceneOfKind } from "@animlab/core";
-import { ffdMesh } from "../ffd/ffdMeshes.js";
+import { builtinMesh, toTriangleMesh } from "@animlab/three";
 
 /**
  * The Versions… panel's picture of an FFD version: core's 2D line drawing of the scene
@@ -8,6 +8,10 @@ import { ffdMesh } from "../ffd/ffdMeshes.js";
  * FreeFormDeformation), the lattice lines and control points on top (unless the scene hides the
  * lattice), seen from the scene's camera, in its background and lattice colours. Fetched with
  * the first FFD version shown (versionsPanel.ts), so the shell does not carry the FFD code.
+ *
+ * The mesh is a built-in model, from @animlab/three's builtinMesh as the FFD lab (ffd/ffdMeshes.ts)
+ * and the CLI read it. A mesh file imported in this browser is the FFD lab's (its meshStore, whose
+ * reader comes with the lab and its messages): such a version has no picture here yet.
  */
 
 /** The picture's size in pixels: twice the panel's 96 × 64 px box, so its lines stay crisp. */
@@ -15,16 +19,12 @@ export const FFD_THUMBNAIL_SIZE = { width: 192, height: 128 } as const;
 
 /**
  * The SVG of an FFD version (`sceneText`, the stored scene JSON), or null when its mesh is a file
- * this browser does not hold (ffdMesh refuses it). A scene core refuses throws.
+ * (see above). A scene core refuses throws.
  */
 export function ffdThumbnailSvg(sceneText: string): string | null {
   const scene = parseSceneOfKind(JSON.parse(sceneText), "ffd");
-  let mesh: ReturnType<typeof ffdMesh>;
-  try {
-    mesh = ffdMesh(scene.mesh);
-  } catch {
-    return null;
-  }
+  if (scene.mesh.type !== "builtin") return null;
+  const mesh = toTriangleMesh(builtinMesh(scene.mesh), scene.mesh.name);
   const animation = new LatticeAnimation(scene, mesh.positions);
   animation.setTime(0);
   const binding = animation.ffd.bind(mesh.positions);

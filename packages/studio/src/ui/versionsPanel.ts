@@ -19,7 +19,7 @@ function versionTime(ms: number, now = Date.now()): string {
 /**
  * A picture of a version (an SVG data URL): core's still drawing of a 2D scene, and of an FFD
  * scene core's line drawing of its mesh and lattice (versionFfdThumbnail.ts, fetched with the
- * first one); null for an FFD scene whose mesh file this browser does not hold.
+ * first one); null for an FFD scene of a mesh file.
  */
 async function thumbnailUrl(sceneText: string): Promise<string | null> {
   const scene = JSON.parse(sceneText) as Scene;
