@@ -155,12 +155,22 @@ async function expectSamePicture(page: Page, name: string, file: string, studio:
   return result;
 }
 
+/**
+ * Opens the FFD lab and waits for its canvas: the first FFD test of a run fetches the lab's
+ * three.js chunks cold, which on a loaded machine takes longer than expect's default 5 s.
+ */
+async function openFfdLab(page: Page): Promise<void> {
+  await page.getByTestId("lab-ffd").click();
+  await expect(page.getByTestId("ffd-canvas")).toBeVisible({ timeout: 60_000 });
+}
+
 for (const id of ["ffd-twisting-rod", "ffd-teapot-squash"]) {
   test(`${id}: the studio's FFD picture and animlab render's PNG are the same picture`, async ({
     studio: page,
   }) => {
     test.setTimeout(120_000);
     await page.setViewportSize({ width: 1440, height: 900 });
+    await openFfdLab(page);
     await openFfdExample(page, id);
     await expectSamePicture(page, id, join(root, "examples", `${id}.json`), await studioPicture(page));
   });
@@ -212,7 +222,7 @@ test("a folded cylinder in its own colours and camera, no lattice: the same pict
   try {
     const file = join(dir, "folded.json");
     writeFileSync(file, JSON.stringify(scene));
-    await page.getByTestId("lab-ffd").click();
+    await openFfdLab(page);
     await openSceneFile(page, "folded.json", scene);
     await expect(page.getByTestId("ffd-mesh-stats")).toContainText(/[1-9]\d* folded/);
     const studio = await studioPicture(page);
