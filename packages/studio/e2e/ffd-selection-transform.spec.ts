@@ -282,6 +282,8 @@ test("box select: Ctrl+drag picks the points inside, drawn in the selection oran
 test("G X 0.5 moves the selection by exactly 0.5; R and S about its centre; Escape restores exactly; one undo step each; animlab sample agrees", async ({
   studio: page,
 }) => {
+  // Several saves, each validated and sampled by the CLI (a Node process each).
+  test.slow();
   await openScene(page);
   const points = await stillPoints(page);
   const { from, to } = leftGroup(points);
@@ -372,6 +374,8 @@ test("G X 0.5 moves the selection by exactly 0.5; R and S about its centre; Esca
 test("the lattice box: G Y typed, R Z typed and a shear typed in S move it with the deformed lattice; animlab sample agrees", async ({
   studio: page,
 }) => {
+  // Several saves, each validated and sampled by the CLI (a Node process each).
+  test.slow();
   await openScene(page);
   const points = await stillPoints(page);
   const { from, to } = leftGroup(points);
@@ -431,6 +435,95 @@ test("the lattice box: G Y typed, R Z typed and a shear typed in S move it with 
   await checkWithCli(page, saved.path);
   await page.keyboard.press("Control+z");
   await expect.poll(async () => (await shownLattice(page)).t[0]).toBe(turned.t[0]);
+});
+
+interface GizmoState {
+  pivot?: boolean;
+  index?: number;
+  mode: string;
+  gizmo: [number, number];
+}
+
+async function gizmo(page: Page): Promise<GizmoState | null> {
+  const text = await page.getByTestId("ffd-canvas").getAttribute("data-gizmo");
+  return text ? (JSON.parse(text) as GizmoState) : null;
+}
+
+/** A drag of the gizmo's centre handle by (dx, dy) CSS px. */
+async function dragGizmoCentre(page: Page, dx: number, dy: number): Promise<void> {
+  const [x, y] = await canvasPoint(page, (await gizmo(page))!.gizmo);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx / 2, y + dy / 2, { steps: 4 });
+  await page.mouse.move(x + dx, y + dy, { steps: 4 });
+  await page.mouse.up();
+}
+
+test("the gizmo on the centre: the lattice box moved by its handle, a selection scaled about its centre; one undo step each; animlab sample agrees", async ({
+  studio: page,
+}) => {
+  // Several saves, each validated and sampled by the CLI (a Node process each).
+  test.slow();
+  await openScene(page);
+  const fitted = await shownLattice(page);
+  await page.getByTestId("ffd-transform-target").selectOption("frame");
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await expect.poll(async () => (await gizmo(page))?.pivot).toBe(true);
+  await stillPoints(page);
+  await dragGizmoCentre(page, 70, -30);
+  await expect.poll(async () => (await shownLattice(page)).origin).not.toEqual(fitted.origin);
+  let saved = await save(page);
+  const frame = saved.scene.lattice.frame!;
+  // A move: the axes are the fitted box's, bit for bit; the centre handle moves in the view's plane.
+  expect([frame.s, frame.t, frame.u]).toEqual([fitted.s, fitted.t, fitted.u]);
+  expect(frame.origin).not.toEqual(fitted.origin);
+  await checkWithCli(page, saved.path);
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => (await shownLattice(page)).origin).toEqual(fitted.origin);
+
+  // The selection, scaled with the centre handle of the gizmo in scale mode.
+  await page.getByTestId("ffd-transform-target").selectOption("points");
+  await page.getByTestId("ffd-gizmo-mode").selectOption("scale");
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  const points = await stillPoints(page);
+  const { from, to } = leftGroup(points);
+  const chosen = inside(points, from, to);
+  await boxDrag(page, from, to);
+  await expect.poll(async () => await gizmo(page)).toMatchObject({ pivot: true, mode: "scale" });
+  await page.mouse.move(5, 5);
+  const unscaled = JSON.stringify(await controlPoints(page));
+  await dragGizmoCentre(page, 60, -60);
+  await expect.poll(async () => JSON.stringify(await controlPoints(page))).not.toBe(unscaled);
+  saved = await save(page);
+  // Every chosen point is c + k (P − c) for one factor k (offsets stored to 1e-6).
+  const rest = chosen.map((index) => {
+    const [i, j, k] = ijk(index);
+    return [0, 1, 2].map(
+      (a) => fitted.origin[a]! + (i / 2) * fitted.s[a]! + (j / 2) * fitted.t[a]! + (k / 2) * fitted.u[a]!,
+    );
+  });
+  const c = [0, 1, 2].map((a) => rest.reduce((sum, p) => sum + p[a]!, 0) / rest.length);
+  const moved = chosen.map((index, n) => {
+    const move = saved.scene.animation.keyframes[0]!.moves.find((m) => m.point.join() === ijk(index).join());
+    return [0, 1, 2].map((a) => rest[n]![a]! + (move?.offset[a] ?? 0));
+  });
+  const far = rest.reduce(
+    (best, p, n) =>
+      Math.hypot(...p.map((v, a) => v - c[a]!)) > Math.hypot(...rest[best]!.map((v, a) => v - c[a]!))
+        ? n
+        : best,
+    0,
+  );
+  const factor =
+    Math.hypot(...moved[far]!.map((v, a) => v - c[a]!)) / Math.hypot(...rest[far]!.map((v, a) => v - c[a]!));
+  expect(Math.abs(factor - 1)).toBeGreaterThan(0.01);
+  for (const [n, p] of rest.entries())
+    for (let a = 0; a < 3; a++)
+      expect(Math.abs(moved[n]![a]! - (c[a]! + factor * (p[a]! - c[a]!)))).toBeLessThanOrEqual(2e-5);
+  await checkWithCli(page, saved.path);
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => JSON.stringify(await controlPoints(page))).toBe(unscaled);
+  expect((await save(page)).scene.animation.keyframes).toEqual([]);
 });
 
 test("screens: the Lattice box and the G/R/S line at 390×844, 1024×768 and 1440×900", async ({

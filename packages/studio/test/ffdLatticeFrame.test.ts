@@ -20,6 +20,7 @@ import {
   withLatticeFrame,
   withShownLatticeChange,
 } from "../src/ffd/ffdEdits.js";
+import { TransformSession } from "../src/ffd/selectionTransform.js";
 
 /** The FFD lab's lattice placement and selection transforms (ffdEdits.ts), checked by core's schema. */
 
@@ -186,5 +187,46 @@ describe("selection transforms (selectionTransformChanges)", () => {
     expect(
       selectionTransformChanges(shown, indices, pointIndex, centre, scaleMat3(1, 1, 1), [0, 0, 0]),
     ).toEqual([]);
+  });
+});
+
+describe("a gesture's session (selectionTransform.ts)", () => {
+  function session(target: "points" | "frame") {
+    const s = scene();
+    const animation = new LatticeAnimation(s, mesh.positions);
+    const points = Float64Array.from(animation.setTime(0));
+    const { m, n } = animation.lattice;
+    return new TransformSession({
+      target,
+      scene: s,
+      time: 0,
+      rest: mesh.positions,
+      points,
+      indices: [0, 1, 2],
+      pointIndex: (index) =>
+        [
+          Math.floor(index / ((m + 1) * (n + 1))),
+          Math.floor(index / (n + 1)) % (m + 1),
+          index % (n + 1),
+        ] as const,
+      frame: latticeFrameOf(s, mesh.positions),
+    });
+  }
+
+  it("the box turns about its centre; a map that flattens it makes no scene", () => {
+    const box = session("frame");
+    expect(box.centre).toEqual(latticeFrameCentre(box.start.frame));
+    const turned = box.sceneFor(rotationMat3([0, 0, 1], 0.5), [0, 0, 0])!;
+    expect(
+      latticeFrameCentre(turned.lattice.frame!).map((v, a) => Math.abs(v - box.centre[a]!) < 1e-12),
+    ).toEqual([true, true, true]);
+    expect(box.sceneFor(scaleMat3(1, 0, 1), [0, 0, 0])).toBeNull();
+  });
+
+  it("the points' identity map leaves the scene as it is (the same object: nothing to store)", () => {
+    const points = session("points");
+    expect(points.centre).toEqual(pointsCentre(points.start.points, [0, 1, 2]));
+    expect(points.sceneFor(scaleMat3(1, 1, 1), [0, 0, 0])).toBe(points.start.scene);
+    expect(points.sceneFor(scaleMat3(2, 2, 2), [0, 0, 0])).not.toBe(points.start.scene);
   });
 });

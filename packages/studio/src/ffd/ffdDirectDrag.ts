@@ -48,7 +48,7 @@ export class DirectDragging {
     if (!(state.directMode || event.altKey) || event.button !== 0 || this.stage.transform.axis !== null)
       return;
     const built = state.built;
-    if (!built || !state.shownScene || state.gizmoDrag) return;
+    if (!built || !state.shownScene || state.gizmoDrag || state.gesturing) return;
     const vertex = pickVertex(this.stage, this.graph.mesh, this.graph.positions, event);
     if (vertex === null) return; // off the mesh: orbit as usual
     event.stopImmediatePropagation();

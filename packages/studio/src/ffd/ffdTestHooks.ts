@@ -124,7 +124,7 @@ export function publishScreenPoints(
 
 /**
  * After a render (data-gizmo): where the gizmo's arrows were drawn and where the point it moves
- * was drawn in the same frame (CSS px from the canvas's top left). The gizmo follows its point
+ * was drawn in the same frame (CSS px from the canvas's top left), what it is on and its mode. The gizmo follows its point
  * while the lattice animates (playback, scrubbing).
  */
 export function publishGizmo(canvas: HTMLCanvasElement, stage: ThreeStage): void {
@@ -140,7 +140,10 @@ export function publishGizmo(canvas: HTMLCanvasElement, stage: ThreeStage): void
     return [((v.x + 1) / 2) * rect.width, ((1 - v.y) / 2) * rect.height];
   };
   canvas.dataset.gizmo = JSON.stringify({
-    index: object.userData.index as number,
+    // The gizmo is on a control point (its flat index) or on the pivot at the centre of the
+    // selection or of the lattice box (selectionGestures.ts), in TransformControls' mode.
+    ...(object.userData.pivot === true ? { pivot: true } : { index: object.userData.index as number }),
+    mode: stage.transform.mode,
     gizmo: toScreen(gizmo),
     point: toScreen(object.getWorldPosition(new Vector3())),
   });

@@ -55,6 +55,8 @@ export class FfdViewState {
   gizmoDrag: GizmoDrag | null = null;
   meshDrag: MeshDrag | null = null;
   direct: DirectDragState | null = null;
+  /** True during a G/R/S gesture or a box select (selectionGestures.ts): presses are theirs. */
+  gesturing = false;
   /** Drag mode: false = control points with the gizmo, true = points of the mesh (also Alt+drag). */
   directMode = false;
   /** While an exported frame is drawn: every part of the step runs now (the frame must be complete). */

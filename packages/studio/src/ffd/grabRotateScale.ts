@@ -20,6 +20,8 @@ export interface GrabRotateScaleHost {
   confirm(session: TransformSession, state: GestureState): void;
   /** Ends the preview: the scene as it was. */
   cancel(): void;
+  /** A gesture started (true) or ended (false). */
+  active(active: boolean): void;
   /** A world point's position on the canvas (CSS px from its top left). */
   toScreen(point: readonly [number, number, number]): [number, number];
   /** The motion in the plane through `centre` facing the camera between two canvas points (CSS px). */
@@ -165,6 +167,7 @@ export class GrabRotateScale {
       angle: Math.atan2(from[1] - centre[1], from[0] - centre[0]),
     };
     this.canvas.classList.add("ffd-gesturing");
+    this.host.active(true);
     this.update();
     return true;
   }
@@ -218,6 +221,7 @@ export class GrabRotateScale {
 
   private end(): void {
     this.gesture = null;
+    this.host.active(false);
     this.canvas.classList.remove("ffd-gesturing");
     this.overlay.hidden = true;
     delete this.canvas.dataset.gesture;

@@ -64,6 +64,9 @@ export class SelectionGestures {
         preview: (session, gesture) => this.previewGesture(session, gesture),
         confirm: (session, gesture) => this.confirmGesture(session, gesture),
         cancel: () => host.preview(null),
+        active: (active) => {
+          state.gesturing = active;
+        },
         toScreen: (point) => this.toScreen(point),
         planeMotion: (centre, from, to) => this.planeMotion(centre, from, to),
         viewDirection: () => {
