@@ -3,7 +3,7 @@ import { LatticeAnimation, parseSceneOfKind } from "@animlab/core";
 import type { Page } from "@playwright/test";
 import { GPU_DEFORM_VERTICES } from "../src/ffd/gpuDeformPath.js";
 import { countPixels, readCanvas } from "./canvasPixels.js";
-import { meshBlue, openPerformance } from "./ffdHelpers.js";
+import { controlPoint, meshBlue, openPerformance } from "./ffdHelpers.js";
 import { expect, openSceneFile, savedScene, setRange, test } from "./fixtures.js";
 
 // Issue 17, goal 2 in the studio: a mesh of GPU_DEFORM_VERTICES vertices or more deforms in the
@@ -226,6 +226,48 @@ test("a mesh over the threshold deforms on the GPU: the CPU path's picture, and 
   let worst = 0;
   for (let i = 0; i < expected.length; i++) worst = Math.max(worst, Math.abs(exported[i]! - expected[i]!));
   expect(worst).toBeLessThan(1e-6);
+
+  // A gizmo drag of the centre control point with the GPU path on: the CPU's positions are
+  // settled at the press and drawn while dragging (core's incremental update); after the
+  // release the GPU draws the stored move and the CPU's positions catch up, bit for bit.
+  const [x, y] = await controlPoint(page, 13);
+  await page.mouse.click(x, y);
+  await expect(page.getByTestId("ffd-selection")).toContainText("Selected: P");
+  const boundsBefore = await page.getByTestId("ffd-bounds").textContent();
+  const drawnBefore = await gpuState(page);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let move = 1; move <= 5; move++) await page.mouse.move(x + 2 * move, y - 6 * move);
+  await expect
+    .poll(async () => (await gpuState(page)).cpu, { timeout: 60_000 })
+    .toBeGreaterThan(drawnBefore.cpu);
+  await page.mouse.up();
+  await expect
+    .poll(async () => page.getByTestId("ffd-bounds").textContent(), { timeout: 60_000 })
+    .not.toBe(boundsBefore);
+  await expect(page.getByTestId("ffd-canvas")).toHaveAttribute("data-deform-path", "gpu");
+  await expect
+    .poll(async () => (await gpuState(page)).gpu, { timeout: 60_000 })
+    .toBeGreaterThan(drawnBefore.gpu);
+  await expect
+    .poll(
+      () =>
+        page
+          .getByTestId("ffd-canvas")
+          .evaluate((c) => (c as unknown as { ffdTestHooks: { pending(): boolean } }).ffdTestHooks.pending()),
+      { timeout: 60_000 },
+    )
+    .toBe(false);
+  const dragged = await page
+    .getByTestId("ffd-canvas")
+    .evaluate((c) =>
+      (
+        c as unknown as {
+          ffdTestHooks: { compareWithSynchronous(): { mismatches: number; vertices: number } };
+        }
+      ).ffdTestHooks.compareWithSynchronous(),
+    );
+  expect(dragged).toMatchObject({ mismatches: 0, vertices });
 });
 
 test("a small mesh stays on the CPU; without WebGL2, or when the shader does not compile, the GPU path falls back and says why", async ({
