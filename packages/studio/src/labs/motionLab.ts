@@ -151,7 +151,7 @@ export function createMotionLab(context: LabContext): LabStartup {
       if (target) {
         if (editChanged) target.update(scene, built, selected, hoverSegment, refit3d || shown?.view !== view);
         refit3d = false;
-        target.place(sample);
+        target.place(built, clock.time);
       }
     } else {
       view2d.render(

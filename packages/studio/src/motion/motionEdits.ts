@@ -1,10 +1,9 @@
-import {
-  type DistanceTimeKey,
-  keysWithKeySpeed,
-  type MotionDisplay,
-  type MotionScene,
-  type MotionSpec,
-  type SpeedProfileSpec,
+import type {
+  DistanceTimeKey,
+  MotionDisplay,
+  MotionScene,
+  MotionSpec,
+  SpeedProfileSpec,
 } from "@animlab/core";
 
 /**
@@ -44,7 +43,8 @@ export function velocityCurveOf(scene: MotionScene): VelocityCurveSpec | undefin
   return profile.type === "velocity-curve" ? profile : undefined;
 }
 
-function withKeys(scene: MotionScene, keys: DistanceTimeKey[]): MotionScene {
+/** The velocity curve with `keys` (other profiles: the scene unchanged). */
+export function withKeys(scene: MotionScene, keys: DistanceTimeKey[]): MotionScene {
   const curve = velocityCurveOf(scene);
   if (!curve) return scene;
   return withProfile(scene, { ...curve, keys });
@@ -87,16 +87,4 @@ export function withKeyDeleted(scene: MotionScene, index: number): MotionScene {
 /** The first and last keys hold the curve to t = 0 and t = 1 (core's rule): they are not deleted. */
 export function isEndKey(keys: readonly DistanceTimeKey[], index: number): boolean {
   return index === 0 || index === keys.length - 1;
-}
-
-/**
- * The velocity curve with the normalised speed ds/dt at key `index` set to `speed` (core's
- * keysWithKeySpeed: key times and both ends kept, the other intervals take up the change).
- * Throws core's AnimlabInputError where no other interval can (two keys).
- */
-export function withKeySpeed(scene: MotionScene, index: number, speed: number): MotionScene {
-  const curve = velocityCurveOf(scene);
-  if (!curve) return scene;
-  const interpolation = curve.interpolation === "monotone" ? "monotone" : "cardinal";
-  return withKeys(scene, keysWithKeySpeed(curve.keys, index, speed, interpolation, curve.tension));
 }

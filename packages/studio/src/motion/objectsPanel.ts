@@ -58,6 +58,12 @@ export class ObjectsPanel {
   private readonly model: SelectField<Model>;
   private readonly svgInput: HTMLInputElement;
   private readonly svgButton: HTMLButtonElement;
+  /**
+   * The 3D view's own mesh for the first object (objectMeshRow.ts), fetched with the first 3D
+   * scene, not with the lab.
+   */
+  private readonly meshRow: HTMLElement;
+  private meshRowLoading = false;
   private readonly list: HTMLOListElement;
   private readonly add: HTMLButtonElement;
   private rows: { element: HTMLElement; offset: NumberField; model: SelectField<Model> }[] = [];
@@ -107,9 +113,11 @@ export class ObjectsPanel {
       attrs: { type: "button", title: t("motionKeys:objects.addTitle") },
     });
     this.add.addEventListener("click", () => this.addFollower());
+    this.meshRow = el("div", { className: "object-mesh-host" });
     this.element = el("div", { className: "objects-panel", testId: "objects-panel" }, [
       this.model.element,
       el("div", { className: "object-svg-row" }, [this.svgButton, this.svgInput]),
+      this.meshRow,
     ]);
     this.followersElement = el("div", { className: "followers-panel", testId: "followers-panel" }, [
       el("p", { className: "hint", text: t("motionKeys:objects.followersHint") }),
@@ -236,6 +244,17 @@ export class ObjectsPanel {
     const { object } = scene.motion;
     this.model.setValue(modelOf(object));
     this.svgButton.hidden = object.outline === undefined;
+    // The mesh is drawn by the 3D view only.
+    this.meshRow.hidden = scene.path.dimension !== 3;
+    if (scene.path.dimension === 3 && !this.meshRowLoading) {
+      this.meshRowLoading = true;
+      import("./objectMeshRow.js")
+        .then(({ ObjectMeshRow }) => this.meshRow.append(new ObjectMeshRow(this.actions).element))
+        .catch((error) => {
+          this.meshRowLoading = false;
+          this.actions.status.error(errorMessage(error));
+        });
+    }
     const followers = scene.motion.followers ?? [];
     if (this.rows.length !== followers.length) {
       this.rows = followers.map((_, i) => this.row(i));

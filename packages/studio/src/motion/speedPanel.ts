@@ -19,7 +19,6 @@ import {
   withKeyDeleted,
   withKeyInserted,
   withKeyMoved,
-  withKeySpeed,
   withProfile,
 } from "./motionEdits.js";
 import { type EaseHandle, easeTimes, SpeedCurveEditor } from "./speedCurveEditor.js";
@@ -27,7 +26,7 @@ import { SpeedPlots, type SpeedPlotsOptions } from "./speedPlots.js";
 import { type ProfileType, presetOf, presetProfile, SPEED_PRESETS } from "./speedPresets.js";
 import { SERIES_SAMPLES } from "./speedSeries.js";
 import { roundTime, seedTimingKeys, timingKeysOf, withTimingKeyChanged } from "./timingKeyEdits.js";
-import { VelocityKeyHandles } from "./velocityKeyHandles.js";
+import type { VelocityKeyHandle, VelocityKeyHandles } from "./velocityKeyHandles.js";
 
 type Interpolation = "cardinal" | "monotone";
 
@@ -66,7 +65,10 @@ export class SpeedPanel {
   private readonly preset: SelectField<ProfileType>;
   private readonly editor: SpeedCurveEditor;
   /** The velocity curve's keys on the v(t) plot, dragged up and down to set the speed there. */
-  private readonly velocityKeys: VelocityKeyHandles;
+  private velocityKeys: VelocityKeyHandles | null = null;
+  /** The handles' module (and the edit they make) is fetched with the first velocity curve. */
+  private velocityKeysLoading: Promise<void> | null = null;
+  private velocityKeyValues: VelocityKeyHandle[] = [];
   private readonly plots: SpeedPlots;
   private readonly ease: Record<EasedType, { fields: SliderField[]; group: HTMLElement }>;
   private readonly velocityGroup: HTMLElement;
@@ -154,35 +156,6 @@ export class SpeedPanel {
           (profile) => withEase(profile, handle, time),
           mergeKey,
         ),
-      endGesture: end,
-    });
-
-    this.velocityKeys = new VelocityKeyHandles(this.plots.plots.get("v")!, {
-      setSpeed: (index, speed, mergeKey) => {
-        const motion = this.built?.motion;
-        if (!motion) return false;
-        // Real speed to the normalised curve's ds/dt: v = (ds/dt) D / T.
-        const D = motion.toLength - motion.fromLength;
-        return this.tryEdit(
-          t("motionKeys:speedKeys.edit", { index, value: formatNumber(speed, 2), unit: t("motion:units") }),
-          (scene) => withKeySpeed(scene, index, (speed * motion.duration) / D),
-          mergeKey,
-        );
-      },
-      addKey: (time) => {
-        const motion = this.built?.motion;
-        if (!motion) return;
-        const x = Math.round((time / motion.duration) * 1000) / 1000;
-        const key = { t: x, s: motion.normalisedProfile.distance(x) };
-        if (
-          this.tryEdit(t("motion:speed.addKey", { t: formatNumber(x, 3) }), (scene) =>
-            withKeyInserted(scene, key),
-          )
-        ) {
-          const keys = velocityCurveOf(actions.store.scene)?.keys ?? [];
-          this.select(keys.findIndex((k) => k.t === key.t));
-        }
-      },
       endGesture: end,
     });
 
@@ -330,6 +303,58 @@ export class SpeedPanel {
     );
   }
 
+  /**
+   * The velocity curve's keys on the v(t) plot (velocityKeyHandles.ts): its module, with core's
+   * keysWithKeySpeed, is fetched the first time a velocity curve is shown, not with the lab.
+   */
+  private showVelocityKeys(handles: VelocityKeyHandle[]): void {
+    this.velocityKeyValues = handles;
+    if (this.velocityKeys) {
+      this.velocityKeys.setKeys(handles);
+      return;
+    }
+    if (handles.length === 0 || this.velocityKeysLoading) return;
+    const actions = this.actions;
+    const end = () => actions.store.closeGroup();
+    this.velocityKeysLoading = import("./velocityKeyHandles.js").then(
+      ({ VelocityKeyHandles, withKeySpeed }) => {
+        this.velocityKeys = new VelocityKeyHandles(this.plots.plots.get("v")!, {
+          setSpeed: (index, speed, mergeKey) => {
+            const motion = this.built?.motion;
+            if (!motion) return false;
+            // Real speed to the normalised curve's ds/dt: v = (ds/dt) D / T.
+            const D = motion.toLength - motion.fromLength;
+            return this.tryEdit(
+              t("motionKeys:speedKeys.edit", {
+                index,
+                value: formatNumber(speed, 2),
+                unit: t("motion:units"),
+              }),
+              (scene) => withKeySpeed(scene, index, (speed * motion.duration) / D),
+              mergeKey,
+            );
+          },
+          addKey: (time) => {
+            const motion = this.built?.motion;
+            if (!motion) return;
+            const x = Math.round((time / motion.duration) * 1000) / 1000;
+            const key = { t: x, s: motion.normalisedProfile.distance(x) };
+            if (
+              this.tryEdit(t("motion:speed.addKey", { t: formatNumber(x, 3) }), (scene) =>
+                withKeyInserted(scene, key),
+              )
+            ) {
+              const keys = velocityCurveOf(actions.store.scene)?.keys ?? [];
+              this.select(keys.findIndex((k) => k.t === key.t));
+            }
+          },
+          endGesture: end,
+        });
+        this.velocityKeys.setKeys(this.velocityKeyValues);
+      },
+    );
+  }
+
   /** An edit from this panel; a refusal is also shown beside the graph. */
   private tryEdit(what: string, make: (scene: MotionScene) => MotionScene, mergeKey?: string): boolean {
     const ok = this.actions.edit(what, make, mergeKey ? { mergeKey } : {});
@@ -398,7 +423,7 @@ export class SpeedPanel {
     this.plots.render(series, built.motion, t("motion:units"));
     // The keys on v(t): at each key's time, core's speed there (v = (ds/dt) D / T).
     const span = built.motion.toLength - built.motion.fromLength;
-    this.velocityKeys.setKeys(
+    this.showVelocityKeys(
       span > 0
         ? keys.map((key) => ({
             time: key.t * built.motion.duration,

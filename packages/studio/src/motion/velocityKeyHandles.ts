@@ -4,6 +4,9 @@ import { formatNumber } from "../ui/format.js";
 import { setSvgAttributes, svgEl } from "../ui/svg.js";
 import type { InteractivePlot } from "./interactivePlot.js";
 
+// The edit the handles make, with them: fetched with the first velocity curve (SpeedPanel).
+export { withKeySpeed } from "./keySpeedEdit.js";
+
 /** One key of the velocity curve as the v(t) plot shows it, in real units. */
 export interface VelocityKeyHandle {
   /** Seconds. */

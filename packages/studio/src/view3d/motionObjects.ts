@@ -1,14 +1,17 @@
 import {
   ARC_LENGTH_MARKER_COLOR,
+  type Motion,
   type MotionSample,
   type MotionScene,
   OBJECT_COLOR,
   type SceneMotion,
+  type TriangleMesh,
   UNIFORM_MARKER_COLOR,
   uniformParameterPositions,
 } from "@animlab/core";
 import {
   BoxGeometry,
+  BufferAttribute,
   BufferGeometry,
   ConeGeometry,
   DoubleSide,
@@ -22,6 +25,7 @@ import {
   SphereGeometry,
   Vector3,
 } from "three";
+import type { ObjectMesh } from "../motion/objectMesh.js";
 import { disposeTree } from "./dispose.js";
 
 const COCKPIT_COLOR = "#cfe3f2";
@@ -72,15 +76,61 @@ function buildModel(model: "car" | "arrow"): Group {
 }
 
 /**
- * three.js objects of a motion scene for the 3D view: the moving object, posed by core's frame
- * (tangent, normal, binormal) at the current time, and the markers, small spheres at the
- * object's positions at equal time steps (arc length) and, for comparison, at equal steps of
- * u (core's uniformParameterPositions).
+ * The user's mesh as a model in the object's frame (nose along +x, up along +y, as its file
+ * draws it): centred on its bounding box and scaled so its largest side is 1, so `size` is its
+ * length as it is the car's.
+ */
+function meshModel(mesh: TriangleMesh): Group {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute("position", new Float32BufferAttribute(mesh.positions, 3));
+  geometry.setIndex(new BufferAttribute(mesh.indices, 1));
+  geometry.computeBoundingBox();
+  const box = geometry.boundingBox!;
+  const centre = box.getCenter(new Vector3());
+  const side = box.getSize(new Vector3());
+  const largest = Math.max(side.x, side.y, side.z) || 1;
+  geometry.translate(-centre.x, -centre.y, -centre.z);
+  geometry.scale(1 / largest, 1 / largest, 1 / largest);
+  geometry.computeVertexNormals();
+  const material = new MeshStandardMaterial({
+    color: OBJECT_COLOR,
+    roughness: 0.5,
+    metalness: 0.1,
+    side: DoubleSide,
+  });
+  const group = new Group();
+  group.add(new Mesh(geometry, material));
+  return group;
+}
+
+/** One moving object of the view: its three.js model and how far behind the first it runs. */
+interface Mover {
+  model: Group;
+  /** What it was built from: "car", "arrow" or "mesh:<name>". */
+  kind: string;
+  offset: number;
+  size: number;
+}
+
+/** Where each object was placed last (the view's element carries it for tests and tools). */
+export interface PlacedObject {
+  kind: string;
+  offset: number;
+  size: number;
+  position: number[];
+}
+
+/**
+ * three.js objects of a motion scene for the 3D view: the moving objects — the first one (the
+ * car, the arrow, or the user's own mesh) and each of motion.followers with its own model and
+ * size — posed by core's frame (tangent, normal, binormal), the first at the current time and
+ * each follower at t − offset (held at the ends, as core's sampleMotionScene has it), and the
+ * markers, small spheres at the first object's positions at equal time steps (arc length) and,
+ * for comparison, at equal steps of u (core's uniformParameterPositions).
  */
 export class MotionObjects {
   readonly group = new Group();
-  private object: Group | null = null;
-  private model: string | null = null;
+  private movers: Mover[] = [];
   private markers = new Group();
   private readonly basis = new Matrix4();
   private readonly axes = [new Vector3(), new Vector3(), new Vector3()] as const;
@@ -90,20 +140,42 @@ export class MotionObjects {
     this.group.add(this.markers);
   }
 
-  /** Rebuilds the markers and sizes the object (after every change of the scene). */
-  setScene(scene: MotionScene, built: SceneMotion, radius: number): void {
-    const { model, size } = scene.motion.object;
-    if (model !== this.model) {
-      if (this.object) {
-        this.group.remove(this.object);
-        disposeTree(this.object);
+  /**
+   * Rebuilds the markers and the objects that changed, and sizes them (after every change of
+   * the scene or of the user's mesh, `mesh`: the first object's model when given).
+   */
+  setScene(scene: MotionScene, built: SceneMotion, radius: number, mesh: ObjectMesh | null = null): void {
+    const { object } = scene.motion;
+    const wanted = [
+      { kind: mesh ? `mesh:${mesh.name}` : object.model, offset: 0, size: object.size },
+      ...(scene.motion.followers ?? []).map((f) => ({ kind: f.model, offset: f.offset, size: f.size })),
+    ];
+    const next: Mover[] = wanted.map((want, index) => {
+      const old = this.movers[index];
+      // The mesh's own object when the file changed (its name is its key here).
+      const reuse = old && old.kind === want.kind && (index > 0 || !mesh || this.meshShown === mesh);
+      const model = reuse
+        ? old.model
+        : index === 0 && mesh
+          ? meshModel(mesh.mesh)
+          : buildModel(want.kind as "car" | "arrow");
+      if (!reuse) {
+        if (old) {
+          this.group.remove(old.model);
+          disposeTree(old.model);
+        }
+        model.name = index === 0 ? "moving-object" : `follower-${index}`;
+        this.group.add(model);
       }
-      this.object = buildModel(model);
-      this.object.name = "moving-object";
-      this.group.add(this.object);
-      this.model = model;
+      model.scale.setScalar(want.size > 0 ? want.size : DEFAULT_LENGTH * radius);
+      return { model, ...want };
+    });
+    for (const old of this.movers.slice(next.length)) {
+      this.group.remove(old.model);
+      disposeTree(old.model);
     }
-    this.object?.scale.setScalar(size > 0 ? size : DEFAULT_LENGTH * radius);
+    this.movers = next;
+    this.meshShown = mesh;
 
     this.group.remove(this.markers);
     disposeTree(this.markers);
@@ -124,10 +196,23 @@ export class MotionObjects {
     this.group.add(this.markers);
   }
 
-  /** Poses the object at a sample of core's motion. */
-  place(sample: MotionSample): void {
-    const object = this.object;
-    if (!object || !sample.normal || !sample.binormal) return;
+  private meshShown: ObjectMesh | null = null;
+
+  /**
+   * Poses every object at `time` seconds of core's motion: the first at `time`, each follower
+   * at time − offset. Returns where each one is.
+   */
+  place(motion: Motion, time: number): PlacedObject[] {
+    return this.movers.map((mover) => {
+      const sample = motion.sampleAt(time - mover.offset);
+      this.pose(mover.model, sample);
+      return { kind: mover.kind, offset: mover.offset, size: mover.model.scale.x, position: sample.position };
+    });
+  }
+
+  /** Poses one object at a sample of core's motion (its frame: tangent, normal, binormal). */
+  private pose(object: Group, sample: MotionSample): void {
+    if (!sample.normal || !sample.binormal) return;
     const [x, y, z] = this.axes;
     x.fromArray(sample.tangent);
     y.fromArray(sample.normal);

@@ -77,5 +77,17 @@ export const motionKeys = {
     offsetEdit: "Object {{index}}: {{value}} s behind",
     deleteTitle: "Remove object {{index}}",
     deleteEdit: "Remove object {{index}}",
+    meshLabel: "3D model",
+    noMesh: "the car or arrow",
+    openMesh: "Open mesh…",
+    openMeshTitle:
+      "Draw your own mesh (OBJ, STL, PLY, glTF or GLB, nose along +x, up along +y) as the object in the 3D view, its largest side the object's size; kept in this browser, not in the scene file",
+    meshInput: "A mesh file for the moving object (OBJ, STL, PLY, glTF, GLB)",
+    clearMesh: "Use the model",
+    clearMeshTitle: "Draw the scene's model (car or arrow) again in the 3D view",
+    meshOpened: "The 3D object is now {{name}} ({{triangles}} triangles)",
+    meshCleared: "The 3D object is the scene's model again",
+    meshError: "{{name}}: {{message}}",
+    meshTitle: "{{name}}: {{triangles}} triangles, drawn in the 3D view (kept in this browser)",
   },
 };

@@ -77,5 +77,17 @@ export const motionKeys: Messages<typeof en> = {
     offsetEdit: "物体 {{index}}：晚 {{value}} s",
     deleteTitle: "移除物体 {{index}}",
     deleteEdit: "移除物体 {{index}}",
+    meshLabel: "三维模型",
+    noMesh: "汽车或箭头",
+    openMesh: "打开模型文件…",
+    openMeshTitle:
+      "在三维视图中用你自己的模型（OBJ、STL、PLY、glTF 或 GLB，车头朝 +x，向上为 +y）作为运动物体，其最长边即物体尺寸；保存在本浏览器中，不写入场景文件",
+    meshInput: "运动物体的模型文件（OBJ、STL、PLY、glTF、GLB）",
+    clearMesh: "使用模型",
+    clearMeshTitle: "在三维视图中重新绘制场景的模型（汽车或箭头）",
+    meshOpened: "三维物体现在是 {{name}}（{{triangles}} 个三角形）",
+    meshCleared: "三维物体又是场景的模型了",
+    meshError: "{{name}}：{{message}}",
+    meshTitle: "{{name}}：{{triangles}} 个三角形，绘制在三维视图中（保存在本浏览器中）",
   },
 };
