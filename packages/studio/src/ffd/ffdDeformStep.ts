@@ -107,12 +107,16 @@ export class DeformStep {
 
   /**
    * The path for the built mesh now: WebGL2 (the canvas's context; or a test's simulated
-   * fault), the shader not failed, a test's force, the vertex count against the threshold.
+   * fault), the shader not failed, a test's force, the lattice, the vertex count against the
+   * threshold.
    */
   private choosePath(built: Built): DeformPathStatus {
     const webgl2 = simulatedGpuFault() !== "noWebgl2" && this.canvas.getContext("webgl2") !== null;
+    const { ffd } = built.animation;
     this.path = chooseDeformPath({
       vertices: built.binding.count,
+      latticePoints: ffd.controlPointCount,
+      basis: ffd.basis,
       webgl2,
       shaderFailed: this.gpu.failed,
       force: forcedDeformPath(),

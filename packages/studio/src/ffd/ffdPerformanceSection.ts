@@ -40,7 +40,8 @@ export class FfdPerformanceSection {
   showStats(stats: DeformStats): void {
     const withPath = deformPathOf(stats);
     if (withPath) {
-      const { path, reason, vertices, threshold } = withPath.deformPath;
+      const { path, reason, vertices, threshold, latticePoints, basis, maxLatticePoints } =
+        withPath.deformPath;
       this.deformPath.dataset.path = path;
       this.deformPath.dataset.reason = reason;
       this.deformPath.textContent = t("ffdGpu:path", {
@@ -48,6 +49,9 @@ export class FfdPerformanceSection {
         reason: t(`ffdGpu:reasons.${reason}`, {
           vertices: formatCount(vertices),
           threshold: formatCount(threshold),
+          points: formatCount(latticePoints),
+          basis: t(`ffdGpu:bases.${basis}`),
+          max: formatCount(maxLatticePoints),
         }),
       });
     }

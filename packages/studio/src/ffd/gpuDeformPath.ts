@@ -10,16 +10,27 @@ import type { DeformStats } from "./ffdViewTypes.js";
  */
 export const GPU_DEFORM_VERTICES = 100_000;
 
+/**
+ * The largest lattice the GPU path takes: Bernstein lattices of at most this many control
+ * points (3 x 3 x 3 and smaller, the course's 2 x 3 x 4 among them). Measured in the same
+ * benchmark: at 100k vertices a 3 x 3 x 3 lattice's frame is 0.85 (first picture) and 0.61
+ * (complete) of the CPU path's, a 5 x 5 x 5 lattice's 3.26 and 1.41 (the shader reads every
+ * control point for every vertex); B-spline lattices keep the looped shader, 50x core's time
+ * in bench/ffd-gpu.bench.mjs. Larger lattices stay on the CPU whatever the mesh's size.
+ */
+export const GPU_MAX_LATTICE_POINTS = 27;
+
 /** Which path deforms the shown mesh. */
 export type DeformPath = "cpu" | "gpu";
 
 /**
- * Why: the vertex count against the threshold, no WebGL2 context, the shader did not compile
+ * Why: the vertex count against the threshold, a lattice the shader is slower for, no WebGL2 context, the shader did not compile
  * or link, or a test forced the path (gpuTestHooks.ts).
  */
 export type DeformPathReason =
   | "belowThreshold"
   | "aboveThreshold"
+  | "latticeTooLarge"
   | "noWebgl2"
   | "shaderFailed"
   | "forcedCpu"
@@ -34,11 +45,18 @@ export interface DeformPathStatus {
   reason: DeformPathReason;
   vertices: number;
   threshold: number;
+  /** The lattice's control points and basis, and the most the GPU path takes. */
+  latticePoints: number;
+  basis: "bernstein" | "bspline";
+  maxLatticePoints: number;
 }
 
 /** What the choice depends on. */
 export interface DeformPathInputs {
   vertices: number;
+  /** The lattice's control points ((l + 1)(m + 1)(n + 1)) and basis. */
+  latticePoints: number;
+  basis: "bernstein" | "bspline";
   /** A WebGL2 context draws the view. */
   webgl2: boolean;
   /** The deforming shader failed to compile or link on this context (once failed, CPU for good). */
@@ -49,7 +67,8 @@ export interface DeformPathInputs {
 
 /**
  * The path for a mesh: the GPU needs WebGL2 and a shader that compiled (whatever a test
- * forces); then a forced path, else the GPU from `threshold` vertices on (GPU_DEFORM_VERTICES).
+ * forces); then a forced path; else the CPU below `threshold` vertices (GPU_DEFORM_VERTICES)
+ * and for a lattice the shader is slower for (GPU_MAX_LATTICE_POINTS), the GPU otherwise.
  */
 export function chooseDeformPath(inputs: DeformPathInputs): DeformPathStatus {
   const threshold = inputs.threshold ?? GPU_DEFORM_VERTICES;
@@ -58,12 +77,18 @@ export function chooseDeformPath(inputs: DeformPathInputs): DeformPathStatus {
     reason,
     vertices: inputs.vertices,
     threshold,
+    latticePoints: inputs.latticePoints,
+    basis: inputs.basis,
+    maxLatticePoints: GPU_MAX_LATTICE_POINTS,
   });
   if (!inputs.webgl2) return status("cpu", "noWebgl2");
   if (inputs.shaderFailed) return status("cpu", "shaderFailed");
   if (inputs.force === "cpu") return status("cpu", "forcedCpu");
   if (inputs.force === "gpu") return status("gpu", "forcedGpu");
-  return inputs.vertices >= threshold ? status("gpu", "aboveThreshold") : status("cpu", "belowThreshold");
+  if (inputs.vertices < threshold) return status("cpu", "belowThreshold");
+  if (inputs.basis !== "bernstein" || inputs.latticePoints > GPU_MAX_LATTICE_POINTS)
+    return status("cpu", "latticeTooLarge");
+  return status("gpu", "aboveThreshold");
 }
 
 /** The GPU path's own figures of the last step (null on the CPU path). */
