@@ -233,6 +233,13 @@ export {
   STANDARD_GRAVITY,
 } from "./motion/motion.js";
 export { MAX_SERIES_SAMPLES, type SpeedSeries, speedSeries } from "./motion/speedSeries.js";
+export {
+  type KeyInterpolation,
+  keyedDistanceTime,
+  keySpeed,
+  keySpeedIntervals,
+  keysWithKeySpeed,
+} from "./motion/keySpeed.js";
 export { VelocityCurve } from "./motion/velocityCurve.js";
 export { cameraDirection } from "./render/cameraDirection.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";
