@@ -110,7 +110,7 @@ export class SelectionGestures {
    */
   startSession(kind: GestureKind): TransformSession | null {
     const { built, shownScene } = this.state;
-    if (!built || !shownScene || this.state.dragging) return null;
+    if (!built || !shownScene || this.state.dragging || this.pivotDrag) return null;
     const target = this.tools?.target ?? "points";
     if (!this.tools && (target === "frame" || kind !== "grab")) return null;
     const indices = [...this.state.selection.indices];
