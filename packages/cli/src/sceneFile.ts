@@ -1,7 +1,13 @@
 import { readFileSync, statSync } from "node:fs";
-import { parseSceneText, type Scene, SceneValidationError } from "@animlab/core";
+import {
+  featureSplineError,
+  featureSplineProblem,
+  parseSceneText,
+  type Scene,
+  SceneValidationError,
+} from "@animlab/core";
 import { CliError, EXIT_BAD_INPUT } from "./exitCodes.js";
-import { invalidSceneText, issueText } from "./i18n/coreErrors.js";
+import { inputErrorText, invalidSceneText, issueText } from "./i18n/coreErrors.js";
 import { t } from "./i18n/index.js";
 
 /** Scene files larger than this are refused before they are read (they are hand-edited JSON). */
@@ -38,10 +44,20 @@ export function readSceneFile(file: string): Scene {
   }
 }
 
-/** All problems of a scene file, one line each (for `animlab validate`). */
+/**
+ * All problems of a scene file, one line each (for `animlab validate`): the schema's, and for a
+ * valid morph scene that asks for the feature-spline method without the feature points it needs,
+ * the refusal `render` and `sample` would give (core's rule, build/morphFeatureSpline.ts) — so
+ * a file validate calls ok is one the other commands accept.
+ */
 export function sceneFileProblems(file: string): string[] {
   try {
-    readSceneFile(file);
+    const scene = readSceneFile(file);
+    const problem = scene.kind === "morph" ? featureSplineProblem(scene) : null;
+    if (scene.kind === "morph" && problem) {
+      const issue = inputErrorText(featureSplineError(scene, problem));
+      return [t("messages:core.problemLine", { file, issue })];
+    }
     return [];
   } catch (error) {
     if (error instanceof CliError) {

@@ -6,7 +6,7 @@ import { animlab, scratch } from "./runAnimlab.js";
 // A morph scene that asks for the course's feature-point + spline method must mark its feature
 // points (core's rule, build/morphFeatureSpline.ts): `animlab render` and `sample` refuse one
 // with none marked, or too few, naming the keyframe's shape.features (exit code 2), instead of
-// interpolating every point in silence; a scene marked as the rule asks renders.
+// interpolating every point in silence, and `validate` reports it too; a scene marked as the rule asks renders.
 
 type Point = [number, number];
 const hexagon: Point[] = Array.from({ length: 6 }, (_, i) => [
@@ -55,6 +55,20 @@ describe("feature-spline scenes without their feature points", () => {
     expect(sampled.code).toBe(2);
     expect(sampled.stdout).toBe("");
     expect(sampled.stderr.trim()).toBe(`animlab: ${NONE}`);
+  });
+
+  it("validate reports the same refusal, so a file it calls ok is one render accepts", () => {
+    const checked = animlab(["validate", none]);
+    expect(checked.code).toBe(2);
+    expect(checked.stdout).toBe("");
+    expect(checked.stderr.split("\n")[0]).toBe(`${none}: ${NONE}`);
+    const marked = sceneFile(dir, "validated.json", [
+      [0, 2, 4],
+      [1, 3, 5],
+    ]);
+    const ok = animlab(["validate", marked]);
+    expect(ok.code, ok.stderr).toBe(0);
+    expect(ok.stdout).toMatch(/^ok /);
   });
 
   it("names keyframe 1 when it alone has too few, in the CLI's language too", () => {
