@@ -21,6 +21,7 @@ import type { FfdView } from "../ffd/ffdView.js";
 import { KeyframesPanel } from "../ffd/keyframesPanel.js";
 import { meshFileFormat } from "../ffd/meshFileNames.js";
 import type { MeshStore } from "../ffd/meshStore.js";
+import { FfdSelectionTools } from "../ffd/selectionTools.js";
 import { t } from "../i18n/index.js";
 import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
@@ -179,6 +180,8 @@ export function createFfdLab(context: LabContext): LabStartup {
   );
   const edit = (what: string, make: (scene: FfdScene) => FfdScene, options: ProposeOptions = {}): boolean =>
     actions.edit(what, make, options);
+  // Box select, G/R/S, the gizmo's modes and the Lattice box fields (ffd/selectionTools.ts).
+  const tools = new FfdSelectionTools({ edit, closeGroup: () => store.closeGroup() });
 
   // Core's FFD edits (ffdEdits.ts) come with the view: its callbacks below run once both are
   // loaded, so the 2D labs' first load carries no FFD math.
@@ -229,6 +232,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     },
     (loaded) => {
       loaded.setDirectMode(directMode);
+      loaded.connectTools(tools);
       viewHost.append(loaded.element);
       refit = true;
       changed.emit();
@@ -372,7 +376,7 @@ export function createFfdLab(context: LabContext): LabStartup {
   });
   const keyframes = new KeyframesPanel(authoring);
   const deformers = new DeformersPanel(authoring);
-  const settings = new FfdSettingsPanel(panelActions, [keyframes.element, deformers.element]);
+  const settings = new FfdSettingsPanel(panelActions, [keyframes.element, deformers.element], tools);
   const timeline = new FfdTimeline({ ...panelActions, ...authoring, seek: panelActions.seek });
   const explain = new FfdExplainPanel();
   const viewHost = el("div", { className: "view-host", testId: "ffd-view-host" });

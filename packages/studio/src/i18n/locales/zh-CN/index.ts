@@ -6,8 +6,8 @@
  * the namespaces from these two modules (catalogs.ts types zh-CN against en), and the catalog
  * test checks every namespace it finds.
  */
-export { explain } from "./explain.js";
 export { examples } from "./examples.js";
+export { explain } from "./explain.js";
 export { exportDialog as export } from "./export.js";
 export { ffd } from "./ffd.js";
 export { ffdGpu } from "./ffdGpu.js";
