@@ -13,9 +13,9 @@ export const GPU_DEFORM_VERTICES = 100_000;
 /**
  * The largest lattice the GPU path takes: Bernstein lattices of at most this many control
  * points (3 x 3 x 3 and smaller, the course's 2 x 3 x 4 among them). Measured in the same
- * benchmark: at 100k vertices a 3 x 3 x 3 lattice's frame is 0.85 (first picture) and 0.61
- * (complete) of the CPU path's, a 5 x 5 x 5 lattice's 3.26 and 1.41 (the shader reads every
- * control point for every vertex); B-spline lattices keep the looped shader, 50x core's time
+ * benchmark: at 100k vertices a 3 x 3 x 3 lattice's frame is 0.80-0.85 (first picture) and
+ * 0.43-0.61 (complete) of the CPU path's, a 5 x 5 x 5 lattice's 1.08-3.26 and 0.84-1.41 (the
+ * shader reads every control point for every vertex: its first picture is never the sooner); B-spline lattices keep the looped shader, 50x core's time
  * in bench/ffd-gpu.bench.mjs. Larger lattices stay on the CPU whatever the mesh's size.
  */
 export const GPU_MAX_LATTICE_POINTS = 27;
