@@ -3,7 +3,13 @@ import { t } from "./i18n/index.js";
 import type { examples as englishExamples } from "./i18n/locales/en/examples.js";
 import { isLabKind, LAB_KINDS, type LabKind } from "./state/editableScene.js";
 
-/** The example scenes of the repository (examples/*.json), bundled into the studio. */
+/**
+ * An example scene of the repository (examples/*.json), bundled into the studio. Its lab is named
+ * by its file name (`path-…`, `motion-…`, `morph-…`, `ffd-…`; test/examples.test.ts checks that
+ * each file's kind agrees), so the Examples menu is listed without reading the files: the scenes
+ * are fetched when opened (issue 17: a first visit fetches its lab's default example only, not
+ * the 26 files' 11 kB).
+ */
 export interface Example {
   /** The file name without `.json`, e.g. `path-reference`. */
   id: string;
@@ -11,7 +17,8 @@ export interface Example {
   title: string;
   /** The lab that opens it (the scene's kind). */
   kind: LabKind;
-  scene: Scene;
+  /** The scene, validated by core (a refusal names the file and the field). */
+  load(): Promise<Scene>;
 }
 
 /** The example each lab opens on when nothing was autosaved. */
@@ -34,24 +41,56 @@ export function exampleTitle(id: string, fileTitle: string): string {
   return t(`examples:titles.${id as CataloguedExampleId}`, { defaultValue: fileTitle });
 }
 
-const files = import.meta.glob<unknown>("../../../examples/*.json", { eager: true, import: "default" });
+const files = import.meta.glob<unknown>("../../../examples/*.json", { import: "default" });
+/** The labs' default examples (DEFAULT_EXAMPLE_IDS), in the first chunk: a first visit opens one. */
+const defaultFiles = import.meta.glob<unknown>(
+  [
+    "../../../examples/path-reference.json",
+    "../../../examples/motion-car-road.json",
+    "../../../examples/ffd-twisting-rod.json",
+    "../../../examples/morph-pencil-flipped.json",
+  ],
+  { eager: true, import: "default" },
+);
+
+const idOf = (path: string) => path.slice(path.lastIndexOf("/") + 1).replace(/\.json$/, "");
+
+/** The lab an example's file name names (`motion-car-road` → "motion"), or null. */
+export function exampleKind(id: string): LabKind | null {
+  const prefix = id.slice(0, id.indexOf("-"));
+  return isLabKind(prefix) ? prefix : null;
+}
+
+/** Parses an example's JSON with core, and checks that its kind is the one its name says. */
+function parseExample(id: string, kind: LabKind, json: unknown): Scene {
+  const scene = parseScene(json, `${id}.json`);
+  if (scene.kind !== kind)
+    throw new Error(`${id}.json: kind is "${scene.kind}", but the file name says "${kind}"`);
+  return scene;
+}
 
 /**
- * Every example a lab opens, validated by core; an example that fails validation is reported,
- * not hidden (examples of kinds no lab opens yet are left out). Sorted by lab, each lab's default example first, then by file name.
+ * Every example a lab opens (examples of kinds no lab opens yet are left out), sorted by lab,
+ * each lab's default example first, then by file name; and the labs' default scenes, parsed now
+ * (a lab starts on one when nothing was autosaved). A default example that fails validation is
+ * reported in `errors`, not hidden; any other is reported when it is opened.
  */
-export function loadExamples(): { examples: Example[]; errors: string[] } {
+export function loadExamples(): {
+  examples: Example[];
+  defaults: ReadonlyMap<LabKind, Scene>;
+  errors: string[];
+} {
   const examples: Example[] = [];
-  const errors: string[] = [];
-  for (const [path, json] of Object.entries(files)) {
-    const id = path.slice(path.lastIndexOf("/") + 1).replace(/\.json$/, "");
-    try {
-      const scene = parseScene(json, `${id}.json`);
-      if (isLabKind(scene.kind))
-        examples.push({ id, title: exampleTitle(id, scene.title), kind: scene.kind, scene });
-    } catch (error) {
-      errors.push(error instanceof Error ? error.message : String(error));
-    }
+  for (const [path, load] of Object.entries(files)) {
+    const id = idOf(path);
+    const kind = exampleKind(id);
+    if (!kind) continue;
+    examples.push({
+      id,
+      kind,
+      title: exampleTitle(id, id),
+      load: () => load().then((json) => parseExample(id, kind, json)),
+    });
   }
   const rank = (example: Example) => LAB_KINDS.indexOf(example.kind);
   examples.sort(
@@ -60,10 +99,29 @@ export function loadExamples(): { examples: Example[]; errors: string[] } {
       Number(b.id === DEFAULT_EXAMPLE_IDS[b.kind]) - Number(a.id === DEFAULT_EXAMPLE_IDS[a.kind]) ||
       a.id.localeCompare(b.id),
   );
-  return { examples, errors };
+  const defaults = new Map<LabKind, Scene>();
+  const errors: string[] = [];
+  for (const [path, json] of Object.entries(defaultFiles)) {
+    const id = idOf(path);
+    const kind = exampleKind(id);
+    if (!kind) continue;
+    try {
+      defaults.set(kind, parseExample(id, kind, json));
+    } catch (error) {
+      errors.push(error instanceof Error ? error.message : String(error));
+    }
+  }
+  return { examples, defaults, errors };
 }
 
-/** The default example of a lab, or its first one. */
-export function defaultExample(examples: readonly Example[], kind: LabKind): Example | undefined {
-  return examples.find((e) => e.id === DEFAULT_EXAMPLE_IDS[kind]) ?? examples.find((e) => e.kind === kind);
+/**
+ * Fetches every example's file once the studio is idle, so that opening one from the menu later
+ * is immediate (and works offline before the service worker has cached it). Nothing is parsed.
+ */
+export function prefetchExamples(): void {
+  const fetchAll = () => {
+    for (const load of Object.values(files)) load().catch(() => undefined);
+  };
+  if ("requestIdleCallback" in window) requestIdleCallback(fetchAll, { timeout: 3000 });
+  else setTimeout(fetchAll, 1000);
 }

@@ -1,4 +1,4 @@
-import { loadExamples } from "../examples.js";
+import { loadExamples, prefetchExamples } from "../examples.js";
 import { t } from "../i18n/index.js";
 import { unrestorableAutosaves } from "../labs/autosaveCheck.js";
 import type { Lab } from "../labs/lab.js";
@@ -49,8 +49,8 @@ async function openStudio(root: HTMLElement): Promise<void> {
   const labSet = new LabSet(LAB_ENTRIES);
   // The opened lab's code and messages are fetched while the examples are parsed below.
   labSet.fetch(initial).catch(() => undefined); // a failure is reported by the build below
-  const { examples, errors } = loadExamples();
-  labSet.start({ status, storage, examples });
+  const { examples, defaults, errors } = loadExamples();
+  labSet.start({ status, storage, examples, defaultScenes: defaults });
   // Tabs, versions, crashes and refused storage (issue 18): state/persistence.ts.
   const persistence = studioPersistence();
   persistence.resolveConflict = askConflict;
@@ -243,4 +243,6 @@ async function openStudio(root: HTMLElement): Promise<void> {
   if (!storage) storageWarning.show(t("status.storageRefused"));
   if (!storage) status.warning(t("status.autosaveOff"));
   for (const error of errors) status.error(t("status.exampleFailed", { message: error }));
+  // The other examples' files, fetched once the first frame is up (the menu then opens at once).
+  prefetchExamples();
 }

@@ -1,6 +1,7 @@
 import type { Scene } from "@animlab/core";
 import type { Example } from "../examples.js";
 import type { Restored } from "../state/autosave.js";
+import type { LabKind } from "../state/editableScene.js";
 import type { StatusBar } from "../ui/statusBar.js";
 import type { Lab } from "./lab.js";
 
@@ -10,6 +11,8 @@ export interface LabContext {
   /** The studio's storage (IndexedDB with a localStorage mirror, or localStorage alone), or null when the browser blocks both (no autosave then). */
   readonly storage: Storage | null;
   readonly examples: readonly Example[];
+  /** Each lab's default example, parsed (a lab starts on it when nothing was autosaved). */
+  readonly defaultScenes: ReadonlyMap<LabKind, Scene>;
 }
 
 /** A new lab, and what became of its autosaved scene (the studio reports it). */

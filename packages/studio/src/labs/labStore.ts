@@ -1,5 +1,4 @@
 import type { Scene } from "@animlab/core";
-import { defaultExample } from "../examples.js";
 import { t } from "../i18n/index.js";
 import { Autosave, type Restored, restoreAutosave } from "../state/autosave.js";
 import type { LabKind } from "../state/editableScene.js";
@@ -19,13 +18,13 @@ export function createLabStore<S extends Scene & { kind: LabKind }>(
   context: LabContext,
   minimal: () => S,
 ): { store: SceneStore<S>; restored: Pick<LabStartup, "restored" | "restoreError"> } {
-  const { storage, status, examples } = context;
+  const { storage, status, defaultScenes } = context;
   const restored: Restored<S> = storage ? restoreAutosave(storage, model) : { kind: "none" };
   let initial: { scene: S; view: ReturnType<SceneModel<S>["fittedView"]> };
   if (restored.kind === "restored") {
     initial = { scene: restored.scene, view: restored.view ?? model.fittedView(restored.scene) };
   } else {
-    const scene = fallbackScene(model, defaultExample(examples, model.kind)?.scene, minimal, status);
+    const scene = fallbackScene(model, defaultScenes.get(model.kind), minimal, status);
     initial = { scene, view: model.fittedView(scene) };
   }
   const store = new SceneStore(initial, model);

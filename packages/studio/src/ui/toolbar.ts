@@ -69,7 +69,14 @@ export class Toolbar {
     menu.addEventListener("change", () => {
       const example = examples.find((e) => e.id === menu.value);
       menu.value = "";
-      if (example) actions.load(example.scene, t("toolbar.exampleFrom", { title: example.title }));
+      if (!example) return;
+      // The example's file is fetched on its first opening (examples.ts); a refusal is reported.
+      example
+        .load()
+        .then((scene) => actions.load(scene, t("toolbar.exampleFrom", { title: example.title })))
+        .catch((error: unknown) =>
+          actions.status.error(t("status.exampleFailed", { message: errorMessage(error) })),
+        );
     });
 
     const fileInput = hiddenFileInput(
