@@ -5,7 +5,7 @@ import {
   segmentCountFor,
   type ViewTransform,
 } from "@animlab/core";
-import { StudioActions } from "../app/actions.js";
+import { PathActions } from "../app/pathActions.js";
 import { MotionExplainPanel } from "../motion/motionExplainPanel.js";
 import { motionSceneModel } from "../motion/motionSceneModel.js";
 import { MotionSettingsPanel } from "../motion/motionSettingsPanel.js";
@@ -77,7 +77,7 @@ export function createMotionLab(context: LabContext): LabStartup {
     window.addEventListener("pagehide", save);
   }
   // Export SVG / PNG show the object where it is now.
-  const actions = new StudioActions(store, interaction, status, (scene, view) =>
+  const actions = new PathActions(store, interaction, status, (scene, view) =>
     motionSceneDrawing(scene, { ...(view ? { view } : {}), time: clock.time, built: cache.get(scene) }),
   );
   const changed = new Emitter<void>();

@@ -6,7 +6,7 @@ import {
   sampleCount,
   segmentCountFor,
 } from "@animlab/core";
-import { StudioActions } from "../app/actions.js";
+import { PathActions } from "../app/pathActions.js";
 import { t } from "../i18n/index.js";
 import { curveOfPath } from "../state/curveOfScene.js";
 import { Emitter } from "../state/emitter.js";
@@ -73,7 +73,7 @@ export function createPathLab(context: LabContext): LabStartup {
   const { store, restored } = createLabStore(model, context, minimalPathScene);
   const interaction = new InteractionState();
   // Compared tensions are drawn with the scene's own curve bold on top, on screen and exported.
-  const actions = new StudioActions(store, interaction, status, (scene, view) =>
+  const actions = new PathActions(store, interaction, status, (scene, view) =>
     pathSceneDrawing(scene, { currentOnTop: true, ...(view ? { view } : {}) }),
   );
   const changed = new Emitter<void>();

@@ -1,5 +1,5 @@
 import type { MotionSample, MotionScene, SceneMotion } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { ArcLengthFigure } from "../explain/arcLengthFigure.js";
 import { InversionTraceTable } from "../explain/inversionTraceTable.js";
 import { currentLanguage, t } from "../i18n/index.js";
@@ -69,7 +69,7 @@ export class MotionExplainPanel {
    * With `actions`, the A(u) explanation can show both kinds of markers in the view; `readout`
    * is where the A(u) plot writes its hovered values.
    */
-  constructor(actions?: StudioActions<MotionScene>, readout?: PlotReadout) {
+  constructor(actions?: PathActions<MotionScene>, readout?: PlotReadout) {
     this.plot = new ArcLengthFigure(
       actions
         ? (show) =>

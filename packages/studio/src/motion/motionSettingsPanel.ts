@@ -1,5 +1,5 @@
 import type { InversionMode, MotionScene, MotionSpec, SceneMotion } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { CheckboxField, SelectField, SliderField } from "../ui/fields.js";
@@ -43,7 +43,7 @@ export class MotionSettingsPanel {
   private readonly uniformMarkers: CheckboxField;
   private readonly markerCount: SliderField;
 
-  constructor(actions: StudioActions<MotionScene>) {
+  constructor(actions: PathActions<MotionScene>) {
     const end = () => actions.store.closeGroup();
     const edit = (what: string, key: string, make: (scene: MotionScene) => MotionScene) =>
       actions.edit(what, make, { mergeKey: key });

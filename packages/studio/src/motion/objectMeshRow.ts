@@ -1,5 +1,5 @@
 import type { MotionScene } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 // The picker's filter from the studio's small mesh-names module, not @animlab/three (which
 // would bring its whole mesh reader along; the reader comes with the first file: objectMesh.ts).
 import { MESH_FILE_ACCEPT } from "../ffd/meshFileNames.js";
@@ -19,7 +19,7 @@ export class ObjectMeshRow {
   private readonly name: HTMLElement;
   private readonly clear: HTMLButtonElement;
 
-  constructor(private readonly actions: StudioActions<MotionScene>) {
+  constructor(private readonly actions: PathActions<MotionScene>) {
     const input = hiddenFileInput(
       "object-mesh-input",
       MESH_FILE_ACCEPT,

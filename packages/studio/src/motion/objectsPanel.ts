@@ -1,5 +1,5 @@
 import type { MotionScene, MotionSpec } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { NumberField, SelectField } from "../ui/fields.js";
@@ -69,7 +69,7 @@ export class ObjectsPanel {
   private rows: { element: HTMLElement; offset: NumberField; model: SelectField<Model> }[] = [];
   private scene: MotionScene | null = null;
 
-  constructor(private readonly actions: StudioActions<MotionScene>) {
+  constructor(private readonly actions: PathActions<MotionScene>) {
     const models = (custom: boolean) => [
       { value: "car" as const, label: t("motion:settings.modelCar") },
       { value: "arrow" as const, label: t("motion:settings.modelArrow") },

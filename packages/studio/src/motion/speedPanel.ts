@@ -8,7 +8,7 @@ import {
   speedSeries,
   VelocityCurve,
 } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { NumberField, SelectField, SliderField } from "../ui/fields.js";
@@ -90,7 +90,7 @@ export class SpeedPanel {
 
   /** `plots`: how the s, v, a plots seek the clock and where they write hovered values. */
   constructor(
-    private readonly actions: StudioActions<MotionScene>,
+    private readonly actions: PathActions<MotionScene>,
     plots: SpeedPlotsOptions,
   ) {
     this.plots = new SpeedPlots(plots);

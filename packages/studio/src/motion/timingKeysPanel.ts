@@ -1,5 +1,5 @@
 import { controlPointLength, type MotionScene, type SceneMotion } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { t } from "../i18n/index.js";
 import { el } from "../ui/dom.js";
 import { formatNumber } from "../ui/format.js";
@@ -38,7 +38,7 @@ export class TimingKeysPanel {
   private time = 0;
 
   constructor(
-    private readonly actions: StudioActions<MotionScene>,
+    private readonly actions: PathActions<MotionScene>,
     private readonly clockTime: () => number,
   ) {
     this.hint = el("p", { className: "hint", testId: "timing-keys-hint" });

@@ -1,5 +1,5 @@
 import { type CurveSpec, MAX_GRAIN, type PathDisplay, sampleCount, segmentCountFor } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { t } from "../i18n/index.js";
 import { CURVE_TYPES, type CurveType, convertCurve } from "../state/curveConversion.js";
 import type { EditableScene } from "../state/editableScene.js";
@@ -83,7 +83,7 @@ export class ParameterPanel<S extends EditableScene> {
    * shown as "Grid" and "Grid step" under Display (a view setting, not part of the scene).
    */
   constructor(
-    actions: StudioActions<S>,
+    actions: PathActions<S>,
     sectionPrefix = "path",
     private readonly grid?: GridPreference,
   ) {

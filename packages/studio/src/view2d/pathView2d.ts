@@ -1,5 +1,5 @@
 import { closestPointOnCurve, type PathDrawing, snapToGrid, toScene, toView } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { SvgDrawingRenderer } from "../render/svgDrawingRenderer.js";
 import "./pathView2d.css";
 import { t } from "../i18n/index.js";
@@ -71,7 +71,7 @@ export class PathView2d<S extends EditableScene> {
   private dragLast: [number, number] | null = null;
 
   constructor(
-    private readonly actions: StudioActions<S>,
+    private readonly actions: PathActions<S>,
     private readonly options: PathView2dOptions = {},
   ) {
     const svg = editorSvg("path-view", "path-view", t("studio:view2d.ariaLabel"));

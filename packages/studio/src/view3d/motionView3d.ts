@@ -1,5 +1,5 @@
 import type { MotionScene, SceneMotion } from "@animlab/core";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { objectMeshStore } from "../motion/objectMesh.js";
 import { pathSceneOf } from "../motion/pathSceneOf.js";
 import { MotionObjects } from "./motionObjects.js";
@@ -19,7 +19,7 @@ export class MotionView3d {
   private time = 0;
   private readonly mesh = objectMeshStore;
 
-  constructor(actions: StudioActions<MotionScene>) {
+  constructor(actions: PathActions<MotionScene>) {
     this.path = new PathView3d(actions);
     this.path.overlay.add(this.objects.group);
     // A mesh chosen (or restored from an earlier visit) replaces the first object at once.

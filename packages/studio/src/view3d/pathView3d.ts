@@ -13,7 +13,7 @@ import {
   Vector3,
 } from "three";
 import { CSS2DObject, CSS2DRenderer } from "three/addons/renderers/CSS2DRenderer.js";
-import type { StudioActions } from "../app/actions.js";
+import type { PathActions } from "../app/pathActions.js";
 import { t } from "../i18n/index.js";
 import type { EditableScene } from "../state/editableScene.js";
 import { el } from "../ui/dom.js";
@@ -54,7 +54,7 @@ export class PathView3d<S extends EditableScene> {
   private dragKey: string | null = null;
   private dragIndex: number | null = null;
 
-  constructor(private readonly actions: StudioActions<S>) {
+  constructor(private readonly actions: PathActions<S>) {
     this.canvas = el("canvas", {
       testId: "path-canvas-3d",
       attrs: {

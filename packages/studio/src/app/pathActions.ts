@@ -22,13 +22,14 @@ export type ScenePicture<S extends EditableScene> = (
 ) => PathDrawing;
 
 /**
- * Everything the user can do to a lab's scene, in one place: toolbar, panels, views and
- * keyboard shortcuts call these. Each edit builds a candidate scene, which the store validates
+ * The path-editing actions of the labs whose scenes have a path (Path lab, Motion lab): add,
+ * insert, move, delete control points and set the curve's parameters, in one place — toolbar,
+ * panels, views and keyboard shortcuts call these. Each edit builds a candidate scene, which the store validates
  * with core; a refusal is shown in the status area and leaves the scene as it was. Every lab
  * whose scenes have a path (Path lab, Motion lab) has one, over its own store; the commands all
  * labs share (edit, load, undo, save, export) are DrawnSceneActions' (app/sceneActions.ts).
  */
-export class StudioActions<S extends EditableScene> extends DrawnSceneActions<S> {
+export class PathActions<S extends EditableScene> extends DrawnSceneActions<S> {
   protected readonly pointName: string = t("edits.pointName");
 
   constructor(
