@@ -13,12 +13,14 @@
 // animlab builds its per-segment tables lazily (on the first query or arcLengthAt in a
 // segment), so two build figures are given: the constructor (lengths, exact to the tolerance),
 // and the constructor plus every segment's table ("full": one query per segment forces it).
-// ARC_BEFORE=/path/to/an/older/core/dist/index.js adds that build's constructor in the same run.
-import * as core from "@animlab/core";
+// ARC_BEFORE=/path/to/an/older/core/dist/index.js adds that build's constructor, full build and
+// query in the same run (and ARC_CORE=/path/to/index.js measures another build as "animlab").
+import * as installed from "@animlab/core";
 import { CatmullRomCurve3, Vector3 } from "three";
 import { Bench } from "tinybench";
 import { UNEVEN_POINTS_3D } from "./testCurve.mjs";
 
+const core = process.env.ARC_CORE ? await import(process.env.ARC_CORE) : installed;
 const before = process.env.ARC_BEFORE ? await import(process.env.ARC_BEFORE) : undefined;
 const sizes = (process.env.ARC_SIZES ?? "10,100,1000,10000").split(",").map(Number);
 
@@ -97,14 +99,18 @@ for (const n of sizes) {
   const target = new Vector3();
   let k = 0;
   // Touch every segment's table before timing queries (the lazy build is timed separately).
-  const full = () => {
-    const a = new core.ArcLengthParameterization(curve);
+  const fullOf = (lib) => () => {
+    const a = new lib.ArcLengthParameterization(curve);
     for (let i = 0; i < segments; i++) {
       a.pointAtLength(a.cumulativeLengths[i] + 0.5 * a.segmentLengths[i], out, "table");
     }
     return a.totalLength;
   };
+  const full = fullOf(core);
+  const fullBefore = before ? fullOf(before) : undefined;
   full();
+  const arcBefore = before ? new before.ArcLengthParameterization(curve) : undefined;
+  if (arcBefore) for (let i = 0; i < segments; i++) arcBefore.arcLengthAt(i, 0.5);
   for (let i = 0; i < segments; i++) arc.arcLengthAt(i, 0.5);
   const slow = n >= 1000;
   const makeBench = () => {
@@ -135,6 +141,9 @@ for (const n of sizes) {
       add(bench, "animlab before (constructor)", buildReps, () => {
         sink += new before.ArcLengthParameterization(curve).totalLength;
       });
+      add(bench, "animlab before (full tables)", buildReps, () => {
+        sink += fullBefore();
+      });
     }
     const q = 997;
     add(bench, "three.js getPointAt (200)", 4000, () => {
@@ -149,6 +158,12 @@ for (const n of sizes) {
       arc.pointAtLength(((k++ % q) / q) * L, out, "table");
       sink += out[0];
     });
+    if (arcBefore) {
+      add(bench, "animlab before pointAtLength (table)", 4000, () => {
+        arcBefore.pointAtLength(((k++ % q) / q) * L, out, "table");
+        sink += out[0];
+      });
+    }
     return bench;
   };
   const perRound = [];
@@ -175,20 +190,44 @@ for (const n of sizes) {
     "three 20/seg build µs": t["three.js build (20/segment)"].toFixed(1),
     "animlab build µs": t["animlab build (constructor)"].toFixed(1),
     "animlab full µs": t["animlab build (full tables)"].toFixed(1),
-    ...(before ? { "before µs": t["animlab before (constructor)"].toFixed(1) } : {}),
+    ...(before
+      ? {
+          "before µs": t["animlab before (constructor)"].toFixed(1),
+          "before full µs": t["animlab before (full tables)"].toFixed(1),
+        }
+      : {}),
     "build / three 200": ratio("animlab build (constructor)", "three.js build (200)"),
     "full / three 200": ratio("animlab build (full tables)", "three.js build (200)"),
     "full / three 20/seg": ratio("animlab build (full tables)", "three.js build (20/segment)"),
     ...(before
-      ? { "before / three 200": ratio("animlab before (constructor)", "three.js build (200)") }
+      ? {
+          "before / three 200": ratio("animlab before (constructor)", "three.js build (200)"),
+          "full / before full": ratio("animlab build (full tables)", "animlab before (full tables)"),
+        }
       : {}),
     "three getPointAt(200) ns": (t["three.js getPointAt (200)"] * 1e3).toFixed(0),
     "three getPointAt(20/seg) ns": (t["three.js getPointAt (20/segment)"] * 1e3).toFixed(0),
     "animlab query ns": (t["animlab pointAtLength (table)"] * 1e3).toFixed(0),
     "query / three 200": ratio("animlab pointAtLength (table)", "three.js getPointAt (200)"),
     "query / three 20/seg": ratio("animlab pointAtLength (table)", "three.js getPointAt (20/segment)"),
+    ...(before
+      ? {
+          "before query ns": (t["animlab before pointAtLength (table)"] * 1e3).toFixed(0),
+          "query / before query": ratio(
+            "animlab pointAtLength (table)",
+            "animlab before pointAtLength (table)",
+          ),
+        }
+      : {}),
     intervals: arc.tableSize,
   });
 }
-console.table(rows);
+const { loadavg } = await import("node:os");
+console.log(
+  `load average at the end: ${loadavg()
+    .map((x) => x.toFixed(1))
+    .join(", ")}`,
+);
+if (process.env.ARC_JSON) console.log(JSON.stringify(rows));
+else console.table(rows);
 if (sink === 42) console.log("");

@@ -146,7 +146,7 @@ console.table(
   Object.fromEntries(bench.tasks.map((t) => [t.name, `${(t.result.latency.mean * 1e6).toFixed(0)} ns`])),
 );
 console.log(
-  `table size: ${arc.tableSize} intervals (${arc.tableSize * 21 * 8} bytes); three.js: 201 / 5001 lengths`,
+  `table size: ${arc.tableSize} intervals (${arc.tableSize * 22 * 8} bytes); three.js: 201 / 5001 lengths`,
 );
 console.log(
   `error ratio three.js(200) / animlab(table): ${(rows[0].worstInverse / rows[2].worstInverse).toExponential(2)}`,

@@ -305,6 +305,25 @@ describe("the inverse u = A^-1(s)", () => {
     expect(eager.builtTables).toBe(curve.segmentCount - eager.rebuiltSegments);
   });
 
+  it("gives the same table results after many updates as a fresh build (the pool drops unused records)", () => {
+    // Every update rebuilds 4 of the 7 tables; their old records stay in the shared pool until
+    // they outnumber the live ones, then the pool is packed. Results must not depend on that.
+    const arc = new ArcLengthParameterization(cardinalSpline(REFERENCE));
+    let points = REFERENCE;
+    for (let step = 0; step < 40; step++) {
+      points = points.map((p, i) => (i === 3 ? [p[0]! + 0.7 * Math.sin(step), p[1]! + 0.3] : p));
+      arc.update(cardinalSpline(points));
+      expect(arc.tableSize).toBeGreaterThan(0); // builds every table
+    }
+    const fresh = new ArcLengthParameterization(cardinalSpline(points), { tolerance: arc.tolerance });
+    for (let k = 0; k <= 300; k++) {
+      const s = (k / 300) * fresh.totalLength;
+      expect(arc.parameterAtLength(s, undefined, "table")).toEqual(
+        fresh.parameterAtLength(s, undefined, "table"),
+      );
+    }
+  });
+
   it("never gives NaN and stays monotone for random curves with duplicates (property)", () => {
     fc.assert(
       fc.property(

@@ -16,7 +16,8 @@ import {
 import type { InversionStep } from "./inversionTrace.js";
 import { invertByBisection, invertByNewton, type SegmentArcLength } from "./invertArcLength.js";
 import { derivativeCoefficients, speedFromCoefficients } from "./segmentSpeed.js";
-import { buildSegmentTable, type SegmentTable, STRIDE } from "./segmentTable.js";
+import { buildSegmentTable, STRIDE, TablePool } from "./segmentTable.js";
+import { EXACT, SEGMENT_STRIDE } from "./segmentTableQuery.js";
 import { speedMinima } from "./speedMinima.js";
 import { invertInTable } from "./tableInversion.js";
 
@@ -64,8 +65,8 @@ export class ArcLengthParameterization {
 
   private derivatives: Float64Array;
   private segmentErrors: Float64Array;
-  /** Each segment's real-time table, once built (undefined until a query needs it). */
-  private tables: (SegmentTable | undefined)[];
+  /** The segments' real-time tables, each built when a query first needs it. */
+  private pool: TablePool;
   /** Interior speed minima of each segment (see speedMinima.ts). */
   private minima: number[][];
   /** A grid of equal cells of s over [0, L] for {@link segmentAt} (see finish()). */
@@ -79,7 +80,7 @@ export class ArcLengthParameterization {
     this.segmentLengths = new Float64Array(n);
     this.segmentErrors = new Float64Array(n);
     this.cumulativeLengths = new Float64Array(n + 1);
-    this.tables = new Array<SegmentTable | undefined>(n);
+    this.pool = new TablePool(n);
     this.minima = new Array<number[]>(n);
     // One 8-point rule per segment: the default tolerance's estimate of L, and each segment's
     // first estimate (see buildSegment).
@@ -111,7 +112,6 @@ export class ArcLengthParameterization {
     const previous = this.curve;
     const n = next.segmentCount;
     const sameShape = next.dim === previous.dim && n === previous.segmentCount;
-    const oldTables = this.tables;
     const oldLengths = this.segmentLengths;
     const oldErrors = this.segmentErrors;
     const oldMinima = this.minima;
@@ -121,7 +121,7 @@ export class ArcLengthParameterization {
       this.segmentLengths = new Float64Array(n);
       this.segmentErrors = new Float64Array(n);
       this.cumulativeLengths = new Float64Array(n + 1);
-      this.tables = new Array<SegmentTable | undefined>(n);
+      this.pool = new TablePool(n);
       this.minima = new Array<number[]>(n);
     }
     let rebuilt = 0;
@@ -132,15 +132,19 @@ export class ArcLengthParameterization {
         if (next.coefficients[i * block + k] !== previous.coefficients[i * block + k]) unchanged = false;
       }
       if (unchanged) {
-        this.tables[i] = oldTables[i];
         this.segmentLengths[i] = oldLengths[i]!;
         this.segmentErrors[i] = oldErrors[i]!;
         this.minima[i] = oldMinima[i]!;
       } else {
         this.buildSegment(i, gaussSpeedIntegral(this.derivatives, next.dim, i, 0, 1));
-        this.tables[i] = undefined;
+        this.pool.drop(i);
         rebuilt++;
       }
+    }
+    // Unused records of rebuilt tables are dropped once they are half the pool.
+    const pool = this.pool;
+    if (pool.recordCount > 2 * pool.liveRecords + 256) {
+      this.pool = pool.rebuilt(n, (i) => pool.isBuilt(i));
     }
     this.rebuiltSegments = rebuilt;
     this.finish();
@@ -231,18 +235,21 @@ export class ArcLengthParameterization {
 
   /**
    * Number of intervals in the real-time tables of all segments (a measure of their memory:
-   * STRIDE = 21 doubles each). Builds the tables not built yet.
+   * STRIDE = 22 doubles each). Builds the tables not built yet.
    */
   get tableSize(): number {
     let count = 0;
-    for (let i = 0; i < this.curve.segmentCount; i++) count += this.tableOf(i).exact.length;
+    for (let i = 0; i < this.curve.segmentCount; i++) {
+      this.tableOf(i);
+      count += this.pool.countOf(i);
+    }
     return count;
   }
 
   /** Number of segments whose real-time table has been built (tables are built on first use). */
   get builtTables(): number {
     let count = 0;
-    for (const table of this.tables) if (table !== undefined) count++;
+    for (let i = 0; i < this.curve.segmentCount; i++) if (this.pool.isBuilt(i)) count++;
     return count;
   }
 
@@ -278,11 +285,10 @@ export class ArcLengthParameterization {
     );
   }
 
-  /** The segment's real-time table, built now if this is its first use. */
-  private tableOf(segment: number): SegmentTable {
-    const built = this.tables[segment];
-    if (built !== undefined) return built;
-    const table = buildSegmentTable(
+  /** Builds the segment's real-time table if this is its first use. */
+  private tableOf(segment: number): void {
+    if (this.pool.isBuilt(segment)) return;
+    buildSegmentTable(
       this.derivatives,
       this.curve.dim,
       segment,
@@ -290,9 +296,8 @@ export class ArcLengthParameterization {
       this.minima[segment]!,
       this.tolerance,
       this.totalLengthEstimate(),
+      this.pool,
     );
-    this.tables[segment] = table;
-    return table;
   }
 
   /**
@@ -300,10 +305,11 @@ export class ArcLengthParameterization {
    * there to u (adaptive quadrature in a leaf interval, else the fixed 8-point rule).
    */
   private localLength(segment: number, u: number): number {
-    const { intervals, exact } = this.tableOf(segment);
-    const count = exact.length;
-    let lo = 0;
-    let hi = count - 1;
+    this.tableOf(segment);
+    const pool = this.pool;
+    const intervals = pool.records;
+    let lo = pool.segments[segment * SEGMENT_STRIDE]!;
+    let hi = lo + pool.segments[segment * SEGMENT_STRIDE + 1]! - 1;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
       if (intervals[mid * STRIDE + 2]! <= u) lo = mid;
@@ -312,7 +318,7 @@ export class ArcLengthParameterization {
     const o = lo * STRIDE;
     const u0 = intervals[o + 2]!;
     const partial =
-      exact[lo] === 1
+      intervals[o + EXACT] === 1
         ? this.integrate(segment, u0, u)
         : gaussSpeedIntegral(this.derivatives, this.curve.dim, segment, u0, u);
     return intervals[o]! + partial;
@@ -345,9 +351,9 @@ export class ArcLengthParameterization {
   private invertByTable(s: number, out: CurveLocation, steps?: InversionStep[]): CurveLocation {
     const segment = this.segmentAt(s);
     out.segment = segment;
-    const table = this.tables[segment] ?? this.tableOf(segment);
+    this.tableOf(segment);
     const local = s - this.cumulativeLengths[segment]!;
-    out.u = invertInTable(table, local, this.arcOf(segment), this.tolerance / 8, steps);
+    out.u = invertInTable(this.pool, segment, local, this.arcOf(segment), this.tolerance / 8, steps);
     return out;
   }
 

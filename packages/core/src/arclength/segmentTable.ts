@@ -1,11 +1,14 @@
 // Building one segment's table for the `table` inversion mode of ArcLengthParameterization; the
-// table's record layout and its queries are in segmentTableQuery.ts, the speed interpolant's
+// table's record layout, pool and queries are in segmentTableQuery.ts, the speed interpolant's
 // constants in chebyshevSpeed.ts.
 import { CHEBYSHEV, POWER, SPEED_POINTS } from "./chebyshevSpeed.js";
 import { adaptiveSpeedIntegral, shortSpeedIntegral } from "./integrateSpeed.js";
-import { type SegmentTable, STRIDE } from "./segmentTableQuery.js";
+import { EXACT, SEGMENT_STRIDE, STRIDE, type TablePool } from "./segmentTableQuery.js";
 
-export { intervalAt, type SegmentTable, STRIDE, tableLength, tableNewtonStep } from "./segmentTableQuery.js";
+export { intervalAt, STRIDE, TablePool, tableLength, tableNewtonStep } from "./segmentTableQuery.js";
+
+/** Numbers per interval in the build's scratch records (a pool record without its flag). */
+const SCRATCH_STRIDE = 21;
 
 /** Speeds at the Chebyshev points of the candidate interval (scratch). */
 const speedSamples = new Float64Array(SPEED_POINTS);
@@ -77,7 +80,7 @@ function modelError(
 }
 
 // Scratch for the build (reused; a table is copied out of it at the end).
-let records = new Float64Array(STRIDE * 64);
+let records = new Float64Array(SCRATCH_STRIDE * 64);
 let flags = new Uint8Array(64);
 /** Pending intervals: u0, v0, w0, u1, v1, w1, depth (w = dv/du). */
 let pending = new Float64Array(7 * 64);
@@ -99,7 +102,7 @@ let pending = new Float64Array(7 * 64);
  * they did not, the piece's intervals would all be solved exactly. Intervals where the speed
  * vanishes at an end (a cusp or a stationary point) are subdivided to the depth limit and then
  * flagged for the Newton-bisection solver, with adaptive lengths. Nothing is allocated per
- * interval: the build runs in module scratch arrays and copies the table out at the end.
+ * interval: the build runs in module scratch arrays and appends the table to `pool` at the end.
  */
 export function buildSegmentTable(
   derivatives: Float64Array,
@@ -109,14 +112,15 @@ export function buildSegmentTable(
   minima: readonly number[],
   tolerance: number,
   totalLengthEstimate: number,
-): SegmentTable {
+  pool: TablePool,
+): void {
   if (!(length > 0)) {
-    return {
-      intervals: Float64Array.from({ length: STRIDE }, (_, j) => (j === 3 ? 1 : 0)),
-      exact: new Uint8Array(1),
-      index: new Int32Array([0, 0]),
-      cellScale: 0,
-    };
+    // One empty interval over [0, 1].
+    records.fill(0, 0, SCRATCH_STRIDE);
+    records[3] = 1;
+    flags[0] = 0;
+    appendTable(pool, segment, 1, 0);
+    return;
   }
   const o = segment * dim * 3;
   const three = dim === 3;
@@ -266,7 +270,7 @@ export function buildSegmentTable(
       ) {
         // An untrusted interval is solved exactly: its length by the adaptive rule.
         if (!trusted) h = adaptiveSpeedIntegral(derivatives, dim, segment, u0, u1, quadratureTolerance);
-        if ((count + 1) * STRIDE > records.length) {
+        if ((count + 1) * SCRATCH_STRIDE > records.length) {
           const grown = new Float64Array(records.length * 2);
           grown.set(records);
           records = grown;
@@ -274,7 +278,7 @@ export function buildSegmentTable(
           grownFlags.set(flags);
           flags = grownFlags;
         }
-        const r = count * STRIDE;
+        const r = count * SCRATCH_STRIDE;
         sRun = s0 + h;
         records[r] = s0;
         records[r + 1] = sRun;
@@ -349,7 +353,7 @@ export function buildSegmentTable(
     if (Math.abs(sRun - pieceS1) > Math.max(quadratureTolerance, rounding)) {
       let s = pieceS0;
       for (let j = firstOfPiece; j < count; j++) {
-        const r = j * STRIDE;
+        const r = j * SCRATCH_STRIDE;
         records[r] = s;
         s += adaptiveSpeedIntegral(
           derivatives,
@@ -368,28 +372,51 @@ export function buildSegmentTable(
       // node lengths, which arcLengthAt adds to, stay within ~1e-15 of the adaptive ones.
       const scale = (pieceS1 - pieceS0) / (sRun - pieceS0);
       for (let j = firstOfPiece; j < count; j++) {
-        const r = j * STRIDE;
+        const r = j * SCRATCH_STRIDE;
         records[r] = pieceS0 + (records[r]! - pieceS0) * scale;
         records[r + 1] = pieceS0 + (records[r + 1]! - pieceS0) * scale;
       }
     }
     // The piece's last interval ends exactly at the piece's end (its model keeps its own 1/h).
-    records[(count - 1) * STRIDE + 1] = pieceS1;
+    records[(count - 1) * SCRATCH_STRIDE + 1] = pieceS1;
     pieceStart = pieceEnd;
     pieceS0 = pieceS1;
   }
-  const intervals = records.slice(0, count * STRIDE);
-  const exact = flags.slice(0, count);
-  // The lookup grid: four cells per interval.
+  appendTable(pool, segment, count, length);
+}
+
+/**
+ * Appends the scratch table (`count` intervals of a segment of length `length`) to the pool,
+ * each record with its exact flag, and builds its lookup grid: four cells per interval.
+ */
+function appendTable(pool: TablePool, segment: number, count: number, length: number): void {
+  pool.reserveRecords(count);
+  const first = pool.recordCount;
+  const t = pool.records;
+  for (let j = 0; j < count; j++) {
+    const r = (first + j) * STRIDE;
+    const q = j * SCRATCH_STRIDE;
+    for (let i = 0; i < SCRATCH_STRIDE; i++) t[r + i] = records[q + i]!;
+    t[r + EXACT] = flags[j]!;
+  }
   const cells = 4 * count;
-  const cellScale = cells / length;
-  const index = new Int32Array(cells + 1);
+  pool.reserveGrid(cells + 1);
+  const g = pool.gridCount;
+  const grid = pool.grid;
+  const cellScale = length > 0 ? cells / length : 0;
   let k = 0;
   for (let c = 0; c < cells; c++) {
-    const start = c / cellScale;
-    while (k + 1 < count && intervals[(k + 1) * STRIDE]! <= start) k++;
-    index[c] = k;
+    const start = cellScale > 0 ? c / cellScale : 0;
+    while (k + 1 < count && records[(k + 1) * SCRATCH_STRIDE]! <= start) k++;
+    grid[g + c] = first + k;
   }
-  index[cells] = count - 1;
-  return { intervals, exact, index, cellScale };
+  grid[g + cells] = first + count - 1;
+  const m = segment * SEGMENT_STRIDE;
+  pool.segments[m] = first;
+  pool.segments[m + 1] = count;
+  pool.segments[m + 2] = g;
+  pool.cellScales[segment] = cellScale;
+  pool.recordCount = first + count;
+  pool.gridCount = g + cells + 1;
+  pool.liveRecords += count;
 }
