@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import { readCanvas } from "./canvasPixels.js";
-import { controlPoint } from "./ffdHelpers.js";
+import { controlPoint, forceCpuDeformation } from "./ffdHelpers.js";
 import { expect, openSceneFile, setRange, test } from "./fixtures.js";
 
 // The browser's deformation step on a 200k-vertex mesh (issue 5's goal: under 10 ms with a
@@ -85,6 +85,9 @@ test("the deformation step of a 200k-vertex mesh in a 3 x 3 x 3 lattice, part by
 }, testInfo) => {
   test.setTimeout(300_000);
   await page.getByTestId("lab-ffd").click();
+  // The CPU step is what this spec measures: a 200,704-vertex mesh would deform in the vertex
+  // shader (ffd/gpuDeformPath.ts, from 100,000 vertices on a small Bernstein lattice).
+  await forceCpuDeformation(page);
   await openSceneFile(page, "plane.json", PLANE_SCENE);
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices", { timeout: 60_000 });
   // Core's WebAssembly SIMD kernel runs in the built page (its policy allows 'wasm-unsafe-eval').

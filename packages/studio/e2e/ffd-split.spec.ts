@@ -1,7 +1,7 @@
 import type { Page } from "@playwright/test";
 import type { FfdTestHooks } from "../src/ffd/ffdView.js";
 import { readCanvas } from "./canvasPixels.js";
-import { controlPoint } from "./ffdHelpers.js";
+import { controlPoint, forceCpuDeformation } from "./ffdHelpers.js";
 import { expect, openSceneFile, setRange, test } from "./fixtures.js";
 
 // A 200k-vertex mesh's deformation step is split between the main thread and a worker
@@ -57,6 +57,9 @@ test("a 200k-vertex plane's split steps show exactly core's synchronous evaluati
 }) => {
   test.setTimeout(180_000);
   await page.getByTestId("lab-ffd").click();
+  // The CPU step is what this spec measures: a 200,704-vertex mesh would deform in the vertex
+  // shader (ffd/gpuDeformPath.ts, from 100,000 vertices on a small Bernstein lattice).
+  await forceCpuDeformation(page);
   await openSceneFile(page, "plane.json", PLANE_SCENE);
   await expect(page.getByTestId("ffd-mesh-stats")).toContainText("200704 vertices", { timeout: 60_000 }); // 12 s under load
   await expect(page.getByTestId("ffd-deform-time")).toContainText("(WebAssembly SIMD)");

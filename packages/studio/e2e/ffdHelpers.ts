@@ -33,3 +33,16 @@ export async function openPerformance(page: Page): Promise<void> {
     await section.locator("summary").click();
   await expect(page.getByTestId("ffd-measure")).toBeVisible();
 }
+
+/**
+ * Keeps the FFD lab's deformation on the CPU whatever the mesh's size (the GPU path's test hook,
+ * ffd/gpuTestHooks.ts): for specs that measure or check the CPU step itself.
+ */
+export async function forceCpuDeformation(page: Page): Promise<void> {
+  await page.waitForFunction(() => "animlabFfdGpu" in window);
+  await page.evaluate(() =>
+    (
+      window as unknown as { animlabFfdGpu: { force(mode: "cpu" | "gpu" | "auto"): void } }
+    ).animlabFfdGpu.force("cpu"),
+  );
+}

@@ -49,11 +49,13 @@ export class DirectDragging {
       return;
     const built = state.built;
     if (!built || !state.shownScene || state.gizmoDrag || state.gesturing) return;
+    // The CPU positions of the frame shown first (on the GPU path they may lag a playing
+    // animation by up to one still frame), then the vertex under the cursor among them.
+    this.step.settle();
     const vertex = pickVertex(this.stage, this.graph.mesh, this.graph.positions, event);
     if (vertex === null) return; // off the mesh: orbit as usual
     event.stopImmediatePropagation();
     event.preventDefault();
-    this.step.settle();
     if (built.binding.influence[vertex] === 0) {
       this.events.error(t("ffd:view.outsideVertex", { vertex, outside: built.animation.ffd.outside }));
       return;

@@ -1,8 +1,10 @@
 import type { FfdScene } from "@animlab/core";
+import { FOLD_OVER_COLOR } from "@animlab/three";
 import { Color } from "three";
 import type { Built } from "./ffdViewState.js";
 
-const FOLD_COLOR = new Color("#e00000");
+/** The shared picture's fold-over red (@animlab/three), as the CLI draws it. */
+const FOLD_COLOR = new Color(FOLD_OVER_COLOR);
 /** A fold-over test cheaper than this (ms) runs in every step; a dearer one once the mesh is still. */
 const FOLD_INLINE_MS = 4;
 /** How long the mesh must be still before a dear fold-over test runs (ms). */
