@@ -226,6 +226,13 @@ export { type MorphQuality, morphQuality } from "./morph/quality.js";
 export { meanRotation } from "./morph/rotationRule.js";
 export { countSelfIntersections } from "./morph/selfIntersections.js";
 export {
+  type KeyInterpolation,
+  keyedDistanceTime,
+  keySpeed,
+  keySpeedIntervals,
+  keysWithKeySpeed,
+} from "./motion/keySpeed.js";
+export {
   Motion,
   type MotionKinematics,
   type MotionOptions,
@@ -233,13 +240,6 @@ export {
   STANDARD_GRAVITY,
 } from "./motion/motion.js";
 export { MAX_SERIES_SAMPLES, type SpeedSeries, speedSeries } from "./motion/speedSeries.js";
-export {
-  type KeyInterpolation,
-  keyedDistanceTime,
-  keySpeed,
-  keySpeedIntervals,
-  keysWithKeySpeed,
-} from "./motion/keySpeed.js";
 export { VelocityCurve } from "./motion/velocityCurve.js";
 export { cameraDirection } from "./render/cameraDirection.js";
 export type { CircleShape, Drawing, PolylineShape, Shape, ShapeRole, TextShape } from "./render/drawing.js";

@@ -71,7 +71,7 @@ function planePly(side: number): { buffer: Buffer; positions: Float32Array } {
       }
     }
   const used = new Float32Array(3 * order.length);
-  order.forEach((v, i) => used.set(positions.subarray(3 * v, 3 * v + 3), 3 * i));
+  for (const [i, v] of order.entries()) used.set(positions.subarray(3 * v, 3 * v + 3), 3 * i);
   return { buffer: Buffer.concat([head, body]), positions: used };
 }
 
@@ -258,15 +258,13 @@ test("a mesh over the threshold deforms on the GPU: the CPU path's picture, and 
       { timeout: 60_000 },
     )
     .toBe(false);
-  const dragged = await page
-    .getByTestId("ffd-canvas")
-    .evaluate((c) =>
-      (
-        c as unknown as {
-          ffdTestHooks: { compareWithSynchronous(): { mismatches: number; vertices: number } };
-        }
-      ).ffdTestHooks.compareWithSynchronous(),
-    );
+  const dragged = await page.getByTestId("ffd-canvas").evaluate((c) =>
+    (
+      c as unknown as {
+        ffdTestHooks: { compareWithSynchronous(): { mismatches: number; vertices: number } };
+      }
+    ).ffdTestHooks.compareWithSynchronous(),
+  );
   expect(dragged).toMatchObject({ mismatches: 0, vertices });
 });
 
