@@ -1,6 +1,6 @@
 // @animlab/three: animlab's exact math in three.js's own types.
 export { ExactArcLengthCurve } from "./exactArcLengthCurve.js";
-export { FfdGpuDeformer, patchVertexShader } from "./ffdGpuDeformer.js";
+export { FfdGpuDeformer, type FfdGpuDeformerOptions, patchVertexShader } from "./ffdGpuDeformer.js";
 export { FfdLatticeHelper, type FfdLatticeHelperOptions } from "./ffdLatticeHelper.js";
 export { FfdModifier, type FfdModifierOptions } from "./ffdModifier.js";
 export {
