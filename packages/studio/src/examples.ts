@@ -65,7 +65,7 @@ export function exampleKind(id: string): LabKind | null {
 function parseExample(id: string, kind: LabKind, json: unknown): Scene {
   const scene = parseScene(json, `${id}.json`);
   if (scene.kind !== kind)
-    throw new Error(`${id}.json: kind is "${scene.kind}", but the file name says "${kind}"`);
+    throw new Error(t("examples:kindMismatch", { file: `${id}.json`, kind: scene.kind, named: kind }));
   return scene;
 }
 

@@ -6,6 +6,8 @@
  */
 export const examples = {
   title: "Examples",
+  /** An example file whose scene is of another kind than its name says (examples.ts). */
+  kindMismatch: '{{file}}: kind is "{{kind}}", but the file name says "{{named}}"',
   titles: {
     "ffd-squash-stretch": "Squash and stretch, keyed with the Deformers panel",
     "ffd-teapot-squash": "A teapot that squashes, stretches and leans",

@@ -7,6 +7,7 @@ const { cardinalSpline, controlPoint, tension, keyframe, freeFormDeformation, la
 
 export const examples: Messages<typeof en> = {
   title: "示例",
+  kindMismatch: "{{file}}：kind 为 “{{kind}}”，但文件名表明是 “{{named}}”",
   titles: {
     "ffd-squash-stretch": "挤压与拉伸，用变形器面板设置关键帧",
     "ffd-teapot-squash": "被挤压、拉伸又倾斜的茶壶",
