@@ -26,6 +26,7 @@ import { t } from "../i18n/index.js";
 import { downloadBlob } from "../io/download.js";
 import { fileStem } from "../io/fileName.js";
 import { Emitter } from "../state/emitter.js";
+import { FfdSelection } from "../state/ffdSelection.js";
 import { InteractionState } from "../state/interaction.js";
 import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
 import type { ProposeOptions } from "../state/sceneStore.js";
@@ -73,18 +74,19 @@ export function createFfdLab(context: LabContext): LabStartup {
     clock.setDuration(store.scene.animation.duration);
     changed.emit();
   });
-  let selection: number[] = [];
   /**
-   * The selected control points; the last one is also the interaction's selection, so the
-   * studio's Delete and Escape act on it (Escape clears the whole selection).
+   * The selected control points (state/ffdSelection.ts); the primary one (the last picked) is
+   * also the interaction's selection, so the studio's Delete and Escape act on it (Escape clears
+   * the whole selection).
    */
+  const selection = new FfdSelection();
   const setSelection = (next: readonly number[]) => {
-    selection = [...next];
-    interaction.select(selection.at(-1) ?? null);
+    selection.set(next);
+    interaction.select(selection.primary);
   };
   interaction.changed.on(() => {
-    if (interaction.selected !== null || selection.length === 0) return;
-    selection = [];
+    if (interaction.selected !== null || selection.size === 0) return;
+    selection.set([]);
     changed.emit();
   });
   let hovered: number | null = null;
@@ -388,9 +390,9 @@ export function createFfdLab(context: LabContext): LabStartup {
   );
 
   const selectionText = (target: FfdView) =>
-    selection.length === 0
+    selection.size === 0
       ? t("ffd:lab.noSelection")
-      : t("ffd:lab.selected", { points: pointNames(selection.map((i) => target.pointIndex(i))) });
+      : t("ffd:lab.selected", { points: pointNames(selection.indices.map((i) => target.pointIndex(i))) });
 
   const render = () => {
     const scene = store.scene;
@@ -402,7 +404,7 @@ export function createFfdLab(context: LabContext): LabStartup {
     if (!meshReady(scene)) return;
     const target = view.get();
     if (!target) return;
-    target.show(scene, clock.time, selection, refit, hovered);
+    target.show(scene, clock.time, selection.indices, refit, hovered);
     refit = false;
     settings.showStats(target.stats, selectionText(target));
     explain.update(hovered === null ? null : target.vertexInfo(hovered), target.stats);
