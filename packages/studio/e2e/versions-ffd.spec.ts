@@ -6,8 +6,9 @@ import {
   meshWireTrails,
   parseSceneOfKind,
 } from "@animlab/core";
-import { builtinMesh, toTriangleMesh } from "@animlab/three";
+import { builtinMesh, readMeshFile, toTriangleMesh } from "@animlab/three";
 import type { Page } from "@playwright/test";
+import { CUBE_OBJ } from "../test/meshFixtures.js";
 import { expect, savedScene, test } from "./fixtures.js";
 
 // The Versions… panel shows FFD versions with a picture too (issue 18): core's 2D line drawing
@@ -85,4 +86,52 @@ test("Versions… in the FFD lab: each version with core's line drawing of its m
   await expect(panel).toBeHidden();
   const scene = parseSceneOfKind(await savedScene(page), "ffd");
   expect(newest).toBe(coreThumbnail(scene));
+});
+
+test("an FFD version of an imported mesh file has its picture too: the file's mesh from the lab's store", async ({
+  studio: page,
+}) => {
+  test.setTimeout(120_000);
+  await page.getByTestId("lab-ffd").click();
+  await expect(page.getByTestId("ffd-canvas")).toBeVisible({ timeout: 30_000 });
+  await page
+    .getByTestId("ffd-open-mesh-input")
+    .setInputFiles({ name: "cube.obj", mimeType: "application/octet-stream", buffer: Buffer.from(CUBE_OBJ) });
+  await expect(page.getByTestId("ffd-mesh-stats")).toHaveText("8 vertices, 12 triangles, 0 folded");
+  await page.getByTestId("ffd-preset").selectOption("cube3");
+  await expect.poll(() => storedDivisions(page)).toEqual([2, 2, 2]);
+  await page.getByTestId("versions-button").click();
+  const panel = page.getByTestId("versions");
+  await expect(panel).toBeVisible();
+  await expect.poll(() => panel.locator("img.version-thumb").count()).toBeGreaterThanOrEqual(1);
+  const newest = await thumbnailSvg(page, 0);
+  await page.keyboard.press("Escape");
+  await expect(panel).toBeHidden();
+  // The unit cube's wire (core's wire trails of its triangles) inside the 3 × 3 × 3 lattice.
+  const scene = parseSceneOfKind(await savedScene(page), "ffd");
+  expect(scene.mesh).toEqual({ type: "file", path: "cube.obj" });
+  const cube = await readMeshFile("cube.obj", new TextEncoder().encode(CUBE_OBJ));
+  const indices = Uint32Array.from(cube.indices);
+  const positions = Float64Array.from(cube.positions);
+  const animation = new LatticeAnimation(scene, positions);
+  animation.setTime(0);
+  const expected = drawingToSvg(
+    ffdDrawing({
+      divisions: scene.lattice.divisions,
+      controlPoints: Float64Array.from(animation.ffd.controlPoints),
+      positions: animation.ffd.deform(animation.ffd.bind(positions), new Float64Array(positions.length)),
+      wire: meshWireTrails(indices, positions.length / 3),
+      camera: scene.display.camera,
+      width: 192,
+      height: 128,
+      padding: 8,
+      background: scene.display.background,
+      latticeColor: scene.display.latticeColor,
+    }),
+    scene.title,
+  );
+  expect(newest.match(/<circle class="control-point"/g)?.length).toBe(27);
+  const curves = (svg: string) => svg.match(/class="curve"/g)?.length ?? 0;
+  expect(curves(newest)).toBeGreaterThan(0);
+  expect(curves(newest)).toBe(curves(expected));
 });

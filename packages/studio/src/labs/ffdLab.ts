@@ -28,6 +28,7 @@ import { fileStem } from "../io/fileName.js";
 import { Emitter } from "../state/emitter.js";
 import { FfdSelection } from "../state/ffdSelection.js";
 import { InteractionState } from "../state/interaction.js";
+import { setMeshFileResolver } from "../state/meshFileResolver.js";
 import { clockPlayback, PlaybackClock } from "../state/playbackClock.js";
 import type { ProposeOptions } from "../state/sceneStore.js";
 import { el } from "../ui/dom.js";
@@ -100,6 +101,8 @@ export function createFfdLab(context: LabContext): LabStartup {
     meshes ??= (await import("../ffd/meshStore.js")).meshStore;
     return meshes;
   };
+  // The Versions… panel draws FFD versions of imported meshes from this store too.
+  setMeshFileResolver(async (path) => (await (await loadMeshStore()).load(path))?.mesh ?? null);
 
   /**
    * True when the scene's mesh can be shown now. A mesh file not in memory is loaded from this

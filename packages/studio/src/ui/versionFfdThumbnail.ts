@@ -1,5 +1,13 @@
-import { drawingToSvg, ffdDrawing, LatticeAnimation, meshWireTrails, parseSceneOfKind } from "@animlab/core";
+import {
+  drawingToSvg,
+  ffdDrawing,
+  LatticeAnimation,
+  meshWireTrails,
+  parseSceneOfKind,
+  type TriangleMesh,
+} from "@animlab/core";
 import { builtinMesh, toTriangleMesh } from "@animlab/three";
+import { resolveMeshFile } from "../state/meshFileResolver.js";
 
 /**
  * The Versions… panel's picture of an FFD version: core's 2D line drawing of the scene
@@ -10,8 +18,10 @@ import { builtinMesh, toTriangleMesh } from "@animlab/three";
  * the first FFD version shown (versionsPanel.ts), so the shell does not carry the FFD code.
  *
  * The mesh is a built-in model, from @animlab/three's builtinMesh as the FFD lab (ffd/ffdMeshes.ts)
- * and the CLI read it. A mesh file imported in this browser is the FFD lab's (its meshStore, whose
- * reader comes with the lab and its messages): such a version has no picture here yet.
+ * and the CLI read it, or a mesh file imported in this browser, read from the FFD lab's mesh
+ * store (state/meshFileResolver.ts: the lab registers it when built; the panel lists the open
+ * lab's versions, so FFD versions show while the FFD lab is open). A file this browser does not
+ * have gives no picture.
  */
 
 /** The picture's size in pixels: twice the panel's 96 × 64 px box, so its lines stay crisp. */
@@ -19,12 +29,15 @@ export const FFD_THUMBNAIL_SIZE = { width: 192, height: 128 } as const;
 
 /**
  * The SVG of an FFD version (`sceneText`, the stored scene JSON), or null when its mesh is a file
- * (see above). A scene core refuses throws.
+ * this browser does not have (see above). A scene core refuses throws.
  */
-export function ffdThumbnailSvg(sceneText: string): string | null {
+export async function ffdThumbnailSvg(sceneText: string): Promise<string | null> {
   const scene = parseSceneOfKind(JSON.parse(sceneText), "ffd");
-  if (scene.mesh.type !== "builtin") return null;
-  const mesh = toTriangleMesh(builtinMesh(scene.mesh), scene.mesh.name);
+  const mesh: TriangleMesh | null =
+    scene.mesh.type === "builtin"
+      ? toTriangleMesh(builtinMesh(scene.mesh), scene.mesh.name)
+      : await resolveMeshFile(scene.mesh.path);
+  if (!mesh) return null;
   const animation = new LatticeAnimation(scene, mesh.positions);
   animation.setTime(0);
   const binding = animation.ffd.bind(mesh.positions);

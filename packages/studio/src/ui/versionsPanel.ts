@@ -19,13 +19,13 @@ function versionTime(ms: number, now = Date.now()): string {
 /**
  * A picture of a version (an SVG data URL): core's still drawing of a 2D scene, and of an FFD
  * scene core's line drawing of its mesh and lattice (versionFfdThumbnail.ts, fetched with the
- * first one); null for an FFD scene of a mesh file.
+ * first one); null for an FFD scene of a mesh file this browser does not have.
  */
 async function thumbnailUrl(sceneText: string): Promise<string | null> {
   const scene = JSON.parse(sceneText) as Scene;
   const svg =
     scene.kind === "ffd"
-      ? (await import("./versionFfdThumbnail.js")).ffdThumbnailSvg(sceneText)
+      ? await (await import("./versionFfdThumbnail.js")).ffdThumbnailSvg(sceneText)
       : drawingToSvg(translatedDrawing(sceneDrawing(scene)), scene.title);
   return svg === null ? null : `data:image/svg+xml;charset=utf-8,${encodeURIComponent(svg)}`;
 }
