@@ -32,18 +32,20 @@ async function thumbnailSvg(page: Page, row: number): Promise<string> {
   return decodeURIComponent(src!.slice(prefix.length));
 }
 
-/** Core's line drawing of `scene` at t = 0 as the panel draws it (192 × 128 px, the scene's colours). */
-function coreThumbnail(scene: FfdScene): string {
-  if (scene.mesh.type !== "builtin") throw new Error("a built-in mesh is expected here");
-  const mesh = toTriangleMesh(builtinMesh(scene.mesh), scene.mesh.name);
-  const animation = new LatticeAnimation(scene, mesh.positions);
+/** Core's line drawing of `scene` at t = 0 on `mesh`, as the panel draws it (192 × 128 px, the scene's colours). */
+function coreDrawing(
+  scene: FfdScene,
+  mesh: { positions: ArrayLike<number>; indices: ArrayLike<number> },
+): string {
+  const positions = Float64Array.from(mesh.positions);
+  const animation = new LatticeAnimation(scene, positions);
   animation.setTime(0);
-  const binding = animation.ffd.bind(mesh.positions);
+  const binding = animation.ffd.bind(positions);
   const drawing = ffdDrawing({
     divisions: scene.lattice.divisions,
     controlPoints: Float64Array.from(animation.ffd.controlPoints),
-    positions: animation.ffd.deform(binding, new Float64Array(mesh.positions.length)),
-    wire: meshWireTrails(mesh.indices, mesh.positions.length / 3),
+    positions: animation.ffd.deform(binding, new Float64Array(positions.length)),
+    wire: meshWireTrails(Uint32Array.from(mesh.indices), positions.length / 3),
     camera: scene.display.camera,
     width: 192,
     height: 128,
@@ -52,6 +54,12 @@ function coreThumbnail(scene: FfdScene): string {
     latticeColor: scene.display.latticeColor,
   });
   return drawingToSvg(drawing, scene.title);
+}
+
+/** Core's drawing of a scene of a built-in mesh. */
+function coreThumbnail(scene: FfdScene): string {
+  if (scene.mesh.type !== "builtin") throw new Error("a built-in mesh is expected here");
+  return coreDrawing(scene, toTriangleMesh(builtinMesh(scene.mesh), scene.mesh.name));
 }
 
 test("Versions… in the FFD lab: each version with core's line drawing of its mesh and lattice", async ({
@@ -110,26 +118,7 @@ test("an FFD version of an imported mesh file has its picture too: the file's me
   // The unit cube's wire (core's wire trails of its triangles) inside the 3 × 3 × 3 lattice.
   const scene = parseSceneOfKind(await savedScene(page), "ffd");
   expect(scene.mesh).toEqual({ type: "file", path: "cube.obj" });
-  const cube = await readMeshFile("cube.obj", new TextEncoder().encode(CUBE_OBJ));
-  const indices = Uint32Array.from(cube.indices);
-  const positions = Float64Array.from(cube.positions);
-  const animation = new LatticeAnimation(scene, positions);
-  animation.setTime(0);
-  const expected = drawingToSvg(
-    ffdDrawing({
-      divisions: scene.lattice.divisions,
-      controlPoints: Float64Array.from(animation.ffd.controlPoints),
-      positions: animation.ffd.deform(animation.ffd.bind(positions), new Float64Array(positions.length)),
-      wire: meshWireTrails(indices, positions.length / 3),
-      camera: scene.display.camera,
-      width: 192,
-      height: 128,
-      padding: 8,
-      background: scene.display.background,
-      latticeColor: scene.display.latticeColor,
-    }),
-    scene.title,
-  );
+  const expected = coreDrawing(scene, await readMeshFile("cube.obj", new TextEncoder().encode(CUBE_OBJ)));
   expect(newest.match(/<circle class="control-point"/g)?.length).toBe(27);
   const curves = (svg: string) => svg.match(/class="curve"/g)?.length ?? 0;
   expect(curves(newest)).toBeGreaterThan(0);
