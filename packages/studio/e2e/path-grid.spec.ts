@@ -76,15 +76,18 @@ test("Grid on draws a light grid with labelled axes under the curve", async ({ s
     ["0", null],
     [null, "0"],
   ]);
-  // A larger step draws fewer lines.
+  // A larger step draws fewer lines, each at a multiple of it (polled: the grid is redrawn on the
+  // next frame after the step changes; the count at step 20 is this scene's, not the first one's).
+  const verticals = () =>
+    page
+      .locator("line.grid-line[data-x], line.grid-axis[data-x]")
+      .evaluateAll((lines) => lines.map((line) => Number(line.getAttribute("data-x"))));
+  const atStep20 = (await verticals()).length;
   await page.getByTestId("grid-step").fill("50");
-  await expect
-    .poll(async () => page.locator("line.grid-line[data-x], line.grid-axis[data-x]").count())
-    .toBeLessThan(xs.length);
-  const coarse = await page
-    .locator("line[data-x]")
-    .evaluateAll((lines) => lines.map((line) => Number(line.getAttribute("data-x"))));
-  for (const x of coarse) expect(Math.abs(x % 50)).toBe(0);
+  await expect.poll(async () => (await verticals()).every((x) => Math.abs(x % 50) === 0)).toBe(true);
+  const coarse = await verticals();
+  expect(coarse.length).toBeGreaterThan(1);
+  expect(coarse.length).toBeLessThan(atStep20);
 });
 
 test("with the grid on a dragged point lands exactly on a grid multiple, and a click adds on one", async ({
