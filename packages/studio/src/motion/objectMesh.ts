@@ -19,9 +19,9 @@ const KEY = "object";
 
 /**
  * The Motion lab's object mesh (issue 15: "the user's own (… a mesh in 3D)"): an OBJ, STL,
- * PLY, glTF or GLB file read by @animlab/three's readMeshFile, the mesh reader the FFD lab and
- * the CLI share (double-precision OBJ text, glTF Transform for glTF/GLB, the same checks and
- * limits, MeshFileError naming the file), drawn as the first object in the 3D view in place of
+ * PLY, glTF or GLB file read by @animlab/three's readMeshFile, the CLI's mesh reader
+ * (double-precision OBJ text, glTF Transform for glTF/GLB, MESH_LIMITS, MeshFileError naming the
+ * file; the FFD lab still reads its files with three.js's loaders, ffd/meshFiles.ts), drawn as the first object in the 3D view in place of
  * the car or arrow. The scene format has no field for it (motion.object is a model, a size and
  * a 2D outline), so it is this browser's choice, kept in IndexedDB (idb-keyval) across reloads
  * and not written to the scene file. The reader and idb-keyval are fetched on first use, not
